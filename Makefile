@@ -1,0 +1,57 @@
+# Convenience front end over CMake. `make paper` reproduces the paper's tables; `make test` is
+# what CI runs. Everything real lives in CMakeLists.txt; this file only sequences the steps.
+
+BUILD_DIR  ?= build
+ASAN_DIR   ?= build-asan
+BUILD_TYPE ?= Release
+JOBS       ?= $(shell nproc)
+CMAKE_ARGS ?=
+PAPER_ARGS ?=
+# Per-test default; gtest_discover_tests sets its own TIMEOUT property, which wins.
+CTEST_ARGS ?= --output-on-failure -j2 --timeout 1800
+
+CLANG_FORMAT ?= clang-format
+CLANG_TIDY   ?= clang-tidy
+TIDY_FLAGS   ?= --quiet
+
+# The project's own sources (never build trees or third-party code).
+SOURCE_DIRS  := kernel variants bench datasets reports tests apps
+FORMAT_FILES  = $(shell find $(SOURCE_DIRS) -type f \( -name '*.cpp' -o -name '*.hpp' \) 2>/dev/null)
+TIDY_FILES   ?= $(wildcard kernel/src/*.cpp)
+
+.PHONY: all deps configure build paper test asan format tidy clean
+
+all: build
+
+deps:
+	scripts/install-deps.sh
+
+# Re-running cmake on an existing tree is cheap and picks up changed options.
+configure: deps
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_ARGS)
+
+build: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+paper: build
+	$(BUILD_DIR)/apps/dfsr paper $(PAPER_ARGS)
+
+test: build
+	ctest --test-dir $(BUILD_DIR) $(CTEST_ARGS)
+
+# Separate tree: sanitizer objects must never mix with the Release build used for timings.
+asan: deps
+	cmake -S . -B $(ASAN_DIR) -DDFSR_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CMAKE_ARGS)
+	cmake --build $(ASAN_DIR) -j$(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(ASAN_DIR) $(CTEST_ARGS)
+
+format:
+	$(CLANG_FORMAT) -i $(FORMAT_FILES)
+
+# Needs compile_commands.json, which the configure step exports.
+tidy: configure
+	$(if $(strip $(TIDY_FILES)),$(CLANG_TIDY) -p $(BUILD_DIR) $(TIDY_FLAGS) $(TIDY_FILES),@echo "tidy: no files")
+
+clean:
+	rm -rf $(BUILD_DIR) $(ASAN_DIR)

@@ -1,0 +1,6 @@
+# The command-line tool `dfsr`.
+file(GLOB DFSR_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(dfsr ${DFSR_APP_SOURCES})
+target_link_libraries(dfsr PRIVATE dfsr_bench)
+target_compile_definitions(dfsr PRIVATE DFSR_VERSION="${PROJECT_VERSION}")
+dfsr_warnings(dfsr)

@@ -1,0 +1,176 @@
+// dfsr: the command-line tool. Subcommands: paper, run, list-variants, list-scenarios.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/datasets/scenario.hpp"
+#include "dfsr/reports/paper_table.hpp"
+#include "dfsr/reports/results_json.hpp"
+#include "dfsr/variants/registry.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(dfsr - dynamic free-space roadmaps for quadrotor motion planning
+
+Usage:
+  dfsr paper [options]          the paper's three timing tables on the built-in scenarios
+  dfsr run --scenario NAME [options]
+                                one scenario run: its table and a results.jsonl row
+  dfsr list-variants            every seam, variant, summary and parameter
+  dfsr list-scenarios           the built-in scenarios
+  dfsr --help | --version
+
+Options (paper and run):
+  --scenarios A,B,...     scenarios for `paper` (default cluster,sparse,real)
+  --scenario NAME         scenario for `run`
+  --seed N                scenario seed (default 1)
+  --seed-generator SPEC   seed generator variant (default rils)
+  --redundancy SPEC       redundancy check variant (default vertex)
+  --stabbing SPEC         stabbing index variant (default brute)
+  --graph-update SPEC     graph updater variant (default prior)
+  --config NAME           configuration name recorded in the results (default default)
+  --check-every K         oracle checks after every K-th event; 0 = none (default 25)
+  --coverage RHO          polyhedronization target coverage in (0,1] (default 0.9)
+  --scale X               map footprint scale in (0,4] (default 1)
+  --ticks N               override the scenario's duration in ticks
+  --obstacles N           override the number of dynamic obstacles
+  --real-map PATH         geb079.bt for the real scenario (default: Debian's liboctomap-dev copy)
+  --out DIR               output folder (default reports/out/paper)
+  --quiet                 no progress lines
+
+A spec is a name with optional parameters, e.g. rils(points=corners).
+)";
+
+struct Args {
+  std::string command;
+  std::vector<std::string> scenarios{"cluster", "sparse", "real"};
+  std::string scenario;
+  std::uint64_t seed = 1;
+  dfsr::bench::RunConfig run;
+  dfsr::datasets::ScenarioOptions scenario_options;
+  std::string out = "reports/out/paper";
+  bool quiet = false;
+};
+
+std::vector<std::string> SplitComma(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+double ParseNumber(const std::string& flag, const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (end == v.c_str() || *end != '\0' || !std::isfinite(x))
+    throw dfsr::Error(flag + ": expected a finite number, got '" + v + "'");
+  return x;
+}
+
+long ParseInteger(const std::string& flag, const std::string& v, long lo, long hi) {
+  char* end = nullptr;
+  const long x = std::strtol(v.c_str(), &end, 10);
+  if (end == v.c_str() || *end != '\0' || x < lo || x > hi)
+    throw dfsr::Error(flag + ": expected an integer in [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "], got '" + v + "'");
+  return x;
+}
+
+Args Parse(int argc, char** argv) {
+  Args a;
+  if (argc < 2) throw dfsr::Error("no command given; see dfsr --help");
+  a.command = argv[1];
+  for (int i = 2; i < argc; ++i) {
+    const std::string flag = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw dfsr::Error(flag + ": needs a value");
+      return argv[++i];
+    };
+    if (flag == "--scenarios") a.scenarios = SplitComma(value());
+    else if (flag == "--scenario") a.scenario = value();
+    else if (flag == "--seed") a.seed = static_cast<std::uint64_t>(ParseInteger(flag, value(), 0, 1L << 62));
+    else if (flag == "--seed-generator") a.run.seed_generator = value();
+    else if (flag == "--redundancy") a.run.redundancy = value();
+    else if (flag == "--stabbing") a.run.stabbing = value();
+    else if (flag == "--graph-update") a.run.graph_update = value();
+    else if (flag == "--config") a.run.config = value();
+    else if (flag == "--check-every") a.run.check_every = static_cast<int>(ParseInteger(flag, value(), 0, 1000000));
+    else if (flag == "--coverage") a.run.polyhedronization.target_coverage = ParseNumber(flag, value());
+    else if (flag == "--scale") a.scenario_options.scale = ParseNumber(flag, value());
+    else if (flag == "--ticks") a.scenario_options.ticks = static_cast<int>(ParseInteger(flag, value(), 1, 1000000));
+    else if (flag == "--obstacles") a.scenario_options.obstacles = static_cast<int>(ParseInteger(flag, value(), 0, 4096));
+    else if (flag == "--real-map") a.scenario_options.real_map_path = value();
+    else if (flag == "--out") a.out = value();
+    else if (flag == "--quiet") a.quiet = true;
+    else throw dfsr::Error("unknown option '" + flag + "'; see dfsr --help");
+  }
+  return a;
+}
+
+int RunScenarios(const Args& a, const std::vector<std::string>& names, bool paper) {
+  std::vector<dfsr::reports::RunRecord> records;
+  dfsr::bench::RunConfig cfg = a.run;
+  if (!a.quiet) cfg.progress = [](const std::string& s) { std::cerr << "[dfsr] " << s << std::endl; };
+  std::filesystem::create_directories(a.out);
+  const std::string jsonl = (std::filesystem::path(a.out) / "results.jsonl").string();
+  if (paper) std::filesystem::remove(jsonl);  // `paper` writes a fresh table set.
+  for (const std::string& name : names) {
+    if (!a.quiet) std::cerr << "[dfsr] " << name << ": generating scenario (seed " << a.seed << ")" << std::endl;
+    const dfsr::datasets::Scenario sc = dfsr::datasets::MakeScenario(name, a.seed, a.scenario_options);
+    records.push_back(dfsr::bench::RunScenario(sc, cfg));
+    dfsr::reports::AppendJsonLine(jsonl, records.back());
+    std::cout << dfsr::reports::PaperText({records.back()}) << std::endl;
+  }
+  const std::string md = (std::filesystem::path(a.out) / (paper ? "paper.md" : "run.md")).string();
+  std::ofstream(md) << "# dfsr: the paper's tables\n\n" << dfsr::reports::PaperMarkdown(records);
+  std::cerr << "[dfsr] wrote " << md << " and " << jsonl << std::endl;
+  bool ok = true;
+  for (const auto& r : records) ok = ok && r.checks.ok();
+  if (!ok) std::cerr << "[dfsr] ORACLE CHECKS FAILED (see the Checks lines)" << std::endl;
+  return ok ? 0 : 3;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+                      std::string(argv[1]) == "help")) {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (argc >= 2 && std::string(argv[1]) == "--version") {
+      std::cout << "dfsr " << DFSR_VERSION << "\n";
+      return 0;
+    }
+    const Args a = Parse(argc, argv);
+    if (a.command == "list-variants") {
+      std::cout << dfsr::variants::DescribeVariants();
+      return 0;
+    }
+    if (a.command == "list-scenarios") {
+      for (const auto& n : dfsr::datasets::ScenarioNames()) std::cout << n << "\n";
+      return 0;
+    }
+    if (a.command == "paper") {
+      if (a.scenarios.empty()) throw dfsr::Error("--scenarios: no scenario given");
+      return RunScenarios(a, a.scenarios, true);
+    }
+    if (a.command == "run") {
+      if (a.scenario.empty()) throw dfsr::Error("run: --scenario NAME is required");
+      return RunScenarios(a, {a.scenario}, false);
+    }
+    throw dfsr::Error("unknown command '" + a.command + "'; commands: paper, run, list-variants, list-scenarios");
+  } catch (const std::exception& e) {
+    std::cerr << "dfsr: error: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,15 @@
+# Scenario runner (the timed event loop with oracle checks) and micro-benchmarks.
+file(GLOB_RECURSE DFSR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(dfsr_bench STATIC ${DFSR_BENCH_SOURCES})
+target_include_directories(dfsr_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dfsr_bench PUBLIC dfsr_variants dfsr_datasets dfsr_reports)
+dfsr_warnings(dfsr_bench)
+
+if(DFSR_BUILD_BENCH)
+  file(GLOB DFSR_MICRO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)
+  if(DFSR_MICRO_SOURCES)
+    add_executable(dfsr_micro ${DFSR_MICRO_SOURCES})
+    target_link_libraries(dfsr_micro PRIVATE dfsr_bench benchmark::benchmark)
+    dfsr_warnings(dfsr_micro)
+  endif()
+endif()

@@ -1,0 +1,180 @@
+#include "dfsr/bench/scenario_runner.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include "dfsr/reports/context.hpp"
+#include "dfsr/roadmap/safety.hpp"
+#include "dfsr/variants/registry.hpp"
+
+namespace dfsr::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// Oracle: the graph rebuilt from scratch by a separate door builder.
+GraphDiff CheckGraph(DynamicRoadmap& roadmap) {
+  DoorBuilder doors(roadmap.options().doors);
+  GraphContext ctx = roadmap.graph_context();
+  ctx.doors = &doors;
+  NavigationGraph oracle;
+  BuildGraphFromScratch(ctx, oracle);
+  return CompareGraphs(oracle, roadmap.graph());
+}
+
+// Oracle: no leaf's interior meets a placed obstacle's inflated box (clipped volumes).
+std::size_t CheckDynamicSafety(const DynamicRoadmap& roadmap) {
+  std::size_t violations = 0;
+  const Hierarchy& h = roadmap.hierarchy();
+  const std::vector<NodeId> leaves = h.Leaves();
+  for (std::size_t o = 0; o < roadmap.obstacle_count(); ++o) {
+    const auto& pose = roadmap.InflatedPose(static_cast<int>(o));
+    if (!pose) continue;
+    const Polytope box = pose->AsPolytope();
+    const Aabb bounds = pose->Bounds();
+    for (NodeId id : leaves)
+      if (h[id].piece.geometry.aabb.Overlaps(bounds) && InteriorsMeet(h[id].piece, box))
+        ++violations;
+  }
+  return violations;
+}
+
+}  // namespace
+
+reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cfg) {
+  variants::RegisterBuiltinVariants();
+  const auto wall0 = Clock::now();
+  auto say = [&](const std::string& s) {
+    if (cfg.progress) cfg.progress(s);
+  };
+  // Variants first: a bad spec fails before any work.
+  auto generator = variants::SeedGenerators().Create(cfg.seed_generator);
+  auto stabbing = variants::StabbingIndexes().Create(cfg.stabbing);
+  auto redundancy = variants::RedundancyChecks().Create(cfg.redundancy);
+  auto updater = variants::GraphUpdaters().Create(cfg.graph_update);
+  if (sc.tick_hz <= 0 || !std::isfinite(sc.tick_hz)) throw Error("scenario '" + sc.name + "': tick rate must be positive");
+
+  reports::RunRecord rec;
+  rec.scenario = sc.name;
+  rec.config = cfg.config;
+  rec.seed = sc.seed;
+  rec.variants = {{"seed", variants::SeedGenerators().Canonical(cfg.seed_generator)},
+                  {"redundancy", variants::RedundancyChecks().Canonical(cfg.redundancy)},
+                  {"stabbing", variants::StabbingIndexes().Canonical(cfg.stabbing)},
+                  {"graph_update", variants::GraphUpdaters().Canonical(cfg.graph_update)}};
+  rec.map_description = sc.description;
+  rec.dynamic_obstacles = sc.obstacles.size();
+  rec.ticks = static_cast<std::size_t>(sc.ticks);
+  rec.context = reports::CaptureContext(1);
+
+  say(sc.name + ": c-space (robot radius " + std::to_string(sc.robot_radius) + " m)");
+  const CspaceMap cspace = CspaceMap::Build(sc.map, sc.robot_radius);
+
+  PolyhedronizationOptions popt = cfg.polyhedronization;
+  popt.seed = HashCombine(sc.seed, popt.seed);
+  std::size_t last_reported = 0;
+  popt.progress = [&](std::size_t n, double rho) {
+    if (n >= last_reported + 250) {
+      last_reported = n;
+      std::ostringstream s;
+      s << sc.name << ": polyhedronization " << n << " polytopes, coverage " << rho;
+      say(s.str());
+    }
+  };
+  PolyhedronizationResult poly = Polyhedronize(cspace, *generator, popt);
+  rec.roadmap.polytopes = poly.polytopes.size();
+  rec.roadmap.coverage = poly.coverage;
+  rec.roadmap.build_s = poly.seconds;
+  rec.roadmap.samples = poly.samples;
+  rec.roadmap.rejected = poly.rejected;
+
+  if (cfg.check_static) {
+    say(sc.name + ": static safety oracle over " + std::to_string(poly.polytopes.size()) + " polytopes");
+    for (const Piece& p : poly.polytopes) rec.checks.safety_violations += StaticViolations(p, cspace);
+  }
+
+  RoadmapOptions ropt = cfg.roadmap;
+  ropt.robot_radius = sc.robot_radius;
+  DynamicRoadmap roadmap(std::move(poly.polytopes), std::move(stabbing), std::move(redundancy),
+                         std::move(updater), ropt);
+  const auto g0 = Clock::now();
+  roadmap.BuildGraph();
+  rec.roadmap.graph_build_s = Seconds(g0, Clock::now());
+  rec.roadmap.edges = roadmap.graph().edge_count();
+  const NavigationGraph initial = roadmap.graph();
+  say(sc.name + ": " + std::to_string(rec.roadmap.polytopes) + " polytopes, " +
+      std::to_string(rec.roadmap.edges) + " edges; running " + std::to_string(sc.ticks) + " ticks");
+
+  std::vector<double> td, tr, tg;
+  std::size_t event = 0;
+  const std::size_t total_events = static_cast<std::size_t>(sc.ticks) * sc.obstacles.size();
+  auto check = [&](bool force) {
+    if (cfg.check_every <= 0) return;
+    if (!force && event % static_cast<std::size_t>(cfg.check_every) != 0) return;
+    ++rec.checks.checked_events;
+    rec.checks.safety_violations += CheckDynamicSafety(roadmap);
+    if (!CheckGraph(roadmap).empty()) ++rec.checks.graph_mismatches;
+  };
+
+  std::vector<int> ids;
+  for (std::size_t o = 0; o < sc.obstacles.size(); ++o) ids.push_back(roadmap.AddObstacle());
+  for (int t = 0; t < sc.ticks; ++t) {
+    const double time = t / sc.tick_hz;
+    for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
+      const Obb pose = sc.obstacles[o].PoseAt(time);
+      auto a = Clock::now();
+      const std::size_t restored = roadmap.Restore(ids[o]);
+      auto b = Clock::now();
+      if (restored > 0) tr.push_back(Seconds(a, b));
+      a = Clock::now();
+      const std::size_t decomposed = roadmap.Place(ids[o], pose);
+      b = Clock::now();
+      if (decomposed > 0) td.push_back(Seconds(a, b));
+      if (roadmap.HasPendingChanges()) {
+        a = Clock::now();
+        roadmap.UpdateGraph();
+        b = Clock::now();
+        tg.push_back(Seconds(a, b));
+      }
+      ++event;
+      check(event == 1 || event == total_events);
+    }
+    if ((t + 1) % 50 == 0 || t + 1 == sc.ticks) {
+      std::ostringstream s;
+      s << sc.name << ": tick " << (t + 1) << "/" << sc.ticks << ", " << roadmap.graph().vertex_count()
+        << " leaves, " << roadmap.graph().edge_count() << " edges";
+      say(s.str());
+    }
+  }
+  // Every obstacle leaves: the roadmap and graph must be the initial ones again.
+  for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
+    auto a = Clock::now();
+    const std::size_t restored = roadmap.Restore(ids[o]);
+    auto b = Clock::now();
+    if (restored > 0) tr.push_back(Seconds(a, b));
+    if (roadmap.HasPendingChanges()) {
+      a = Clock::now();
+      roadmap.UpdateGraph();
+      b = Clock::now();
+      tg.push_back(Seconds(a, b));
+    }
+  }
+  if (cfg.check_every > 0) {
+    const Hierarchy& h = roadmap.hierarchy();
+    bool same = h.alive_count() == h.root_count();
+    for (std::size_t r = 0; same && r < h.root_count(); ++r)
+      same = h[static_cast<NodeId>(r)].state == NodeState::kComplete;
+    if (!same || !CompareGraphs(initial, roadmap.graph(), 0.0).empty()) ++rec.checks.restore_mismatches;
+    ++rec.checks.checked_events;
+  }
+  rec.decomposition = reports::EventStats::FromSeconds(td);
+  rec.restoration = reports::EventStats::FromSeconds(tr);
+  rec.graph_update = reports::EventStats::FromSeconds(tg);
+  rec.wall_s = Seconds(wall0, Clock::now());
+  return rec;
+}
+
+}  // namespace dfsr::bench

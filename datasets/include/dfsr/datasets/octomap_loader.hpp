@@ -1,0 +1,34 @@
+// Loads an OctoMap binary tree (.bt) into a dense OccupancyGrid.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "dfsr/occupancy_grid.hpp"
+
+namespace dfsr::datasets {
+
+struct LoadOptions {
+  /// Voxel size of the grid (m); 0 = the tree's own resolution (an exact copy).
+  double resolution = 0.0;
+  /// World box to keep; default: the bounding box of the tree's known (free or occupied)
+  /// leaves, since everything outside it was never observed. The grid origin is this box's
+  /// low corner snapped down to the tree's voxel lattice, so at the tree's resolution grid
+  /// and tree voxels coincide.
+  std::optional<Aabb> crop;
+  /// What unobserved space becomes. kUnknown keeps the distinction (it is blocked in c-space
+  /// all the same, the design's rule); kOccupied merges it; kFree is the optimistic rule
+  /// (unsafe, for experiments only).
+  Cell unknown_as = Cell::kUnknown;
+};
+
+/// Re-voxelisation is conservative: a grid voxel is occupied if any occupied leaf overlaps it
+/// (with positive volume), free only if free leaves cover all of it, and `unknown_as`
+/// otherwise. Leaves come at mixed depths; each is treated as its whole cube.
+/// Throws dfsr::Error naming the file and the problem: unreadable file, not an OctoMap binary
+/// OcTree, malformed header, truncated or corrupt data, node-count mismatch, empty tree, an
+/// empty crop, or bad options. The data is validated before liboctomap parses it, because
+/// liboctomap does not check for a truncated stream.
+OccupancyGrid LoadOctomap(const std::string& path, const LoadOptions& options = {});
+
+}  // namespace dfsr::datasets

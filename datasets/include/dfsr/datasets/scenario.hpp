@@ -1,0 +1,55 @@
+// A scenario: map, robot radius, dynamic obstacles and their motion, tick rate, duration.
+// Everything is generated deterministically from the seed with dfsr::Rng.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dfsr/obb.hpp"
+#include "dfsr/occupancy_grid.hpp"
+
+namespace dfsr::datasets {
+
+/// One dynamic obstacle: a box that moves between waypoints at constant speed, yaw along the
+/// motion. PoseAt(t) is a pure function of time, so motion is reproducible.
+struct DynamicObstacle {
+  std::string kind;            ///< "pillar", "vehicle", "person".
+  Vec3 half = Vec3::Constant(0.5);
+  std::vector<Vec3> waypoints;  ///< Visited in order, then looped back to the first.
+  double speed = 1.0;           ///< m/s.
+  /// Pose at time t >= 0 (s), not inflated.
+  Obb PoseAt(double t) const;
+};
+
+struct Scenario {
+  std::string name;
+  std::uint64_t seed = 0;
+  OccupancyGrid map;           ///< Occupied / free / unknown, before robot dilation.
+  double robot_radius = 0.2;   ///< m.
+  double tick_hz = 10.0;
+  int ticks = 0;               ///< Duration in ticks.
+  std::vector<DynamicObstacle> obstacles;
+  std::string description;     ///< One line for reports.
+};
+
+struct ScenarioOptions {
+  /// Scales the map footprint (x and y) by this factor, < 1 for reduced test maps. 1 = paper.
+  double scale = 1.0;
+  /// Overrides the number of ticks if > 0.
+  int ticks = 0;
+  /// Overrides the number of dynamic obstacles if >= 0.
+  int obstacles = -1;
+  /// Path of geb079.bt for "real" (default: Debian's liboctomap-dev location).
+  std::string real_map_path;
+};
+
+/// Names of the built-in scenarios: "cluster", "sparse", "real".
+std::vector<std::string> ScenarioNames();
+
+/// Builds a built-in scenario. Throws dfsr::Error for an unknown name (listing the valid ones),
+/// a bad option, or a missing / malformed map file.
+Scenario MakeScenario(const std::string& name, std::uint64_t seed,
+                      const ScenarioOptions& options = {});
+
+}  // namespace dfsr::datasets

@@ -1,0 +1,165 @@
+// The built-in scenarios: cluster (Perlin blobs), sparse (garage), real (geb079 scan).
+#include "dfsr/datasets/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "dfsr/datasets/cluster_map.hpp"
+#include "dfsr/datasets/garage_map.hpp"
+#include "dfsr/datasets/octomap_loader.hpp"
+#include "obstacle_paths.hpp"
+
+#ifndef DFSR_DEFAULT_GEB079
+#define DFSR_DEFAULT_GEB079 "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt"
+#endif
+
+namespace dfsr::datasets {
+namespace {
+
+// Independent streams per part, so changing the obstacles never changes the map.
+constexpr std::uint64_t kMapStream = 1;
+constexpr std::uint64_t kObstacleStream = 2;
+
+// Durations at 10 Hz: one decomposition event per obstacle per tick gives ~1000-1200 events,
+// the paper's order (853-1140 decompositions per scenario).
+constexpr int kSimTicks = 300;   // 4 obstacles
+constexpr int kRealTicks = 1000;  // 1 obstacle
+
+// The real map's grid: 0.1 m keeps the corridor's known box (39 x 15 x 3.1 m) at 1.87 M
+// voxels; the native 0.08 m would be 3.55 M.
+constexpr double kRealResolution = 0.1;
+
+struct ObstacleKind {
+  const char* kind;
+  Vec3 half;
+  bool on_ground;
+  double min_speed;  // m/s
+  double max_speed;
+};
+
+// A 1 x 1 x 2 m pillar (a walking group / moving shelf), a 0.6 x 0.5 x 0.4 m robot, a
+// 0.5 x 0.5 x 1.8 m person.
+const ObstacleKind kPillar{"pillar", Vec3(0.5, 0.5, 1.0), true, 0.5, 1.5};
+const ObstacleKind kFlyer{"vehicle", Vec3(0.3, 0.25, 0.2), false, 0.5, 2.0};
+const ObstacleKind kGroundRobot{"vehicle", Vec3(0.3, 0.25, 0.2), true, 0.5, 2.0};
+const ObstacleKind kPerson{"person", Vec3(0.25, 0.25, 0.9), true, 0.5, 1.5};
+
+void Validate(const ScenarioOptions& o) {
+  if (!std::isfinite(o.scale) || o.scale <= 0.0 || o.scale > 4.0) {
+    throw Error("scenario option scale must be finite and in (0, 4], got " +
+                std::to_string(o.scale));
+  }
+  if (o.ticks < 0) throw Error("scenario option ticks must be >= 0, got " + std::to_string(o.ticks));
+  if (o.obstacles < -1) {
+    throw Error("scenario option obstacles must be >= 0 (or -1 for the default), got " +
+                std::to_string(o.obstacles));
+  }
+}
+
+void AddObstacles(Scenario& sc, const std::vector<ObstacleKind>& cycle, int count) {
+  std::uint64_t name_hash = 0xCBF29CE484222325ULL;  // FNV-1a: scenarios get unrelated paths
+  for (const char ch : sc.name) name_hash = (name_hash ^ static_cast<unsigned char>(ch)) * 0x100000001B3ULL;
+  const std::uint64_t base = HashCombine(HashCombine(sc.seed, kObstacleStream), name_hash);
+  for (int i = 0; i < count; ++i) {
+    // Obstacle i depends only on (seed, i): overriding the count keeps the first ones.
+    const ObstacleKind& k = cycle[static_cast<std::size_t>(i) % cycle.size()];
+    Rng rng(HashCombine(base, static_cast<std::uint64_t>(i)));
+    DynamicObstacle ob;
+    ob.kind = k.kind;
+    ob.half = k.half;
+    ob.speed = rng.Uniform(k.min_speed, k.max_speed);
+    PathSpec spec;
+    spec.half = k.half;
+    spec.on_ground = k.on_ground;
+    ob.waypoints = PickWaypoints(sc.map, spec, rng);
+    sc.obstacles.push_back(std::move(ob));
+  }
+}
+
+/// The central `scale` part of the grid's x-y footprint (full height); scale >= 1 keeps all.
+OccupancyGrid CropFootprint(const OccupancyGrid& g, double scale) {
+  if (scale >= 1.0) return g;
+  const Index3& d = g.dims();
+  Index3 size(std::max(1, static_cast<int>(std::lround(d.x() * scale))),
+              std::max(1, static_cast<int>(std::lround(d.y() * scale))), d.z());
+  const Index3 lo((d.x() - size.x()) / 2, (d.y() - size.y()) / 2, 0);
+  OccupancyGrid out(size, g.origin() + g.resolution() * lo.cast<double>(), g.resolution());
+  for (int k = 0; k < size.z(); ++k) {
+    for (int j = 0; j < size.y(); ++j) {
+      for (int i = 0; i < size.x(); ++i) out.set(i, j, k, g.at(lo.x() + i, lo.y() + j, k));
+    }
+  }
+  return out;
+}
+
+OccupancyGrid ClusterMap(std::uint64_t seed, const ScenarioOptions& o) {
+  ClusterMapOptions m;
+  m.size = Vec3(50.0 * o.scale, 50.0 * o.scale, 5.0);
+  return MakeClusterMap(m, seed);
+}
+
+OccupancyGrid GarageMap(std::uint64_t seed, const ScenarioOptions& o) {
+  GarageMapOptions m;
+  m.size = Vec3(50.0 * o.scale, 50.0 * o.scale, 5.0);
+  return MakeGarageMap(m, seed);
+}
+
+OccupancyGrid RealMap(std::uint64_t /*seed: a scan has none*/, const ScenarioOptions& o) {
+  LoadOptions load;
+  load.resolution = kRealResolution;
+  const std::string path = o.real_map_path.empty() ? DFSR_DEFAULT_GEB079 : o.real_map_path;
+  return CropFootprint(LoadOctomap(path, load), o.scale);
+}
+
+struct ScenarioDef {
+  const char* name;
+  OccupancyGrid (*map)(std::uint64_t, const ScenarioOptions&);
+  std::vector<ObstacleKind> cycle;  ///< Obstacle i has kind cycle[i % size].
+  int obstacles;
+  int ticks;
+  const char* description;
+};
+
+const std::vector<ScenarioDef>& Defs() {
+  static const std::vector<ScenarioDef> defs = {
+      {"cluster", ClusterMap, {kPillar, kFlyer}, 4, kSimTicks,
+       "cluster: Perlin blobs (fill 0.3, period 33 voxels), 50x50x5 m at 0.2 m, 2 pillars and "
+       "2 flying robots"},
+      {"sparse", GarageMap, {kGroundRobot}, 4, kSimTicks,
+       "sparse: underground garage (8 m column grid, parked cars), 50x50x5 m at 0.2 m, 4 ground "
+       "robots"},
+      {"real", RealMap, {kPerson}, 1, kRealTicks,
+       "real: geb079 corridor scan (OctoMap 0.08 m) at 0.1 m, unknown blocked, 1 person"},
+  };
+  return defs;
+}
+
+}  // namespace
+
+std::vector<std::string> ScenarioNames() {
+  std::vector<std::string> names;
+  for (const auto& d : Defs()) names.emplace_back(d.name);
+  return names;
+}
+
+Scenario MakeScenario(const std::string& name, std::uint64_t seed, const ScenarioOptions& options) {
+  Validate(options);
+  for (const auto& d : Defs()) {
+    if (name != d.name) continue;
+    Scenario sc;
+    sc.name = name;
+    sc.seed = seed;
+    sc.map = d.map(HashCombine(seed, kMapStream), options);
+    sc.ticks = options.ticks > 0 ? options.ticks : d.ticks;
+    sc.description = d.description;
+    AddObstacles(sc, d.cycle, options.obstacles >= 0 ? options.obstacles : d.obstacles);
+    return sc;
+  }
+  std::ostringstream msg;
+  msg << "unknown scenario '" << name << "'; valid:";
+  for (const auto& n : ScenarioNames()) msg << ' ' << n;
+  throw Error(msg.str());
+}
+
+}  // namespace dfsr::datasets

@@ -1,0 +1,69 @@
+// Small fixed-dimension linear programs (dimension 1..4), Seidel's randomized incremental
+// algorithm: expected O(m) for m constraints. The random order comes from a caller-owned Rng,
+// so the solver has no static state and is thread safe.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "dfsr/polytope.hpp"
+#include "dfsr/rng.hpp"
+
+namespace dfsr {
+
+inline constexpr int kLpMaxDim = 4;
+using LpVec = Eigen::Matrix<double, kLpMaxDim, 1>;
+
+/// One constraint a·x <= b (only the first `dim` entries of a are used).
+struct LpRow {
+  LpVec a = LpVec::Zero();
+  double b = 0.0;
+};
+
+enum class LpStatus { kOptimal, kInfeasible, kUnbounded };
+
+struct LpResult {
+  LpStatus status = LpStatus::kInfeasible;
+  LpVec x = LpVec::Zero();  ///< An optimal point (first `dim` entries).
+  double value = 0.0;       ///< c·x at the optimum.
+};
+
+/// Reusable buffers, so that repeated solves do not allocate once warmed up.
+struct LpWorkspace {
+  std::vector<LpRow> rows;     ///< Input staging for the helpers below.
+  std::vector<LpRow> scratch;  ///< Projected constraints of the recursion levels.
+  std::vector<int> order;      ///< Random permutation.
+};
+
+struct LpOptions {
+  /// Every variable is boxed to |x_j| <= bound, so each subproblem is bounded; an optimum on
+  /// that box is reported as kUnbounded. 1e6 m is far beyond any map.
+  double bound = 1e6;
+  /// A constraint counts as violated when a·x > b + feasibility_tol (rows are unit-scale).
+  double feasibility_tol = 1e-10;
+};
+
+/// minimise c·x subject to rows (dimension dim in 1..4).
+LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
+                 LpWorkspace& ws, const LpOptions& options = {});
+
+/// Largest ball inside a polytope (or inside the intersection of several).
+struct ChebyshevBall {
+  Vec3 center = Vec3::Zero();
+  double radius = -1.0;  ///< < 0: the polytope is empty (radius is -distance of infeasibility
+                         ///< bound, not meaningful beyond its sign).
+  bool unbounded = false;
+};
+
+/// Chebyshev centre of the intersection of the given polytopes: max t s.t. n·x + t <= d for
+/// every row of every part. Radius is clamped to `cap` (the solve is bounded by it).
+ChebyshevBall Chebyshev(std::span<const Polytope* const> parts, Rng& rng, LpWorkspace& ws,
+                        double cap = 1e3);
+ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap = 1e3);
+ChebyshevBall ChebyshevOfIntersection(const Polytope& a, const Polytope& b, Rng& rng,
+                                      LpWorkspace& ws, double cap = 1e3);
+
+/// max n·x over the polytope (the support function). status kInfeasible if empty.
+LpResult MaximizeOver(const Polytope& p, const Vec3& n, Rng& rng, LpWorkspace& ws);
+
+}  // namespace dfsr

@@ -1,0 +1,61 @@
+// Extension point: keeps the navigation graph equal to the graph of the current leaves.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dfsr/roadmap/navigation_graph.hpp"
+
+namespace dfsr {
+
+/// One change of the leaf set, in the order the roadmap made them.
+struct GraphStep {
+  enum class Kind : std::uint8_t {
+    kSplit,    ///< Leaf `node` decomposed: removed = {node}, added = its kept children.
+    kRestore,  ///< Node `node` restored: removed = the leaves under it, added = {node}.
+  };
+  Kind kind = Kind::kSplit;
+  NodeId node = kNoNode;
+  std::vector<NodeId> removed;
+  std::vector<NodeId> added;
+};
+
+/// What a graph updater may read: the hierarchy, the static adjacency of the roots (which
+/// never changes: roots are never modified), and the shared door builder.
+struct GraphContext {
+  const Hierarchy* hierarchy = nullptr;
+  /// root_adjacency[r]: roots adjacent to root r (ascending, without r).
+  const std::vector<std::vector<NodeId>>* root_adjacency = nullptr;
+  DoorBuilder* doors = nullptr;
+};
+
+/// Contract (tested for every registered updater against `rebuild`): after Update(steps),
+/// the graph has exactly the current leaves as vertices and exactly the edges
+/// DoorBuilder::Compute finds between them.
+class GraphUpdater {
+ public:
+  virtual ~GraphUpdater() = default;
+  GraphUpdater() = default;
+  GraphUpdater(const GraphUpdater&) = delete;
+  GraphUpdater& operator=(const GraphUpdater&) = delete;
+
+  /// Applies the steps in order. Steps must describe the hierarchy's changes since the last
+  /// update; every id in `added` must be readable (alive, or deleted by a later step).
+  void Update(const GraphContext& ctx, std::span<const GraphStep> steps, NavigationGraph& graph);
+
+  virtual std::string spec() const = 0;
+
+ protected:
+  virtual void DoUpdate(const GraphContext& ctx, std::span<const GraphStep> steps,
+                        NavigationGraph& graph) = 0;
+};
+
+/// The whole graph of the current leaves from scratch (all AABB-overlapping pairs by a sweep
+/// along x, then the door LP). The oracle, and the initial build of every updater.
+void BuildGraphFromScratch(const GraphContext& ctx, NavigationGraph& graph);
+
+/// Root adjacency from the graph of the roots alone (all roots complete).
+std::vector<std::vector<NodeId>> RootAdjacency(const NavigationGraph& root_graph,
+                                               std::size_t root_count);
+
+}  // namespace dfsr

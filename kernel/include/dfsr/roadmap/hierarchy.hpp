@@ -1,0 +1,95 @@
+// The polytope hierarchy of the dynamic roadmap: roots from Algorithm 1, children from
+// decompositions. Leaves (complete nodes) are the roadmap's current free polytopes.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dfsr/roadmap/piece.hpp"
+
+namespace dfsr {
+
+using NodeId = std::int32_t;
+inline constexpr NodeId kNoNode = -1;
+
+enum class NodeState : std::uint8_t { kComplete, kDecomposed };
+
+struct Node {
+  Piece piece;
+  NodeId parent = kNoNode;
+  NodeId root = kNoNode;     ///< The root this node descends from (itself for a root).
+  NodeState state = NodeState::kComplete;
+  int cut_by = -1;           ///< Obstacle that decomposed this node (state kDecomposed).
+  int cut_slot = -1;         ///< Position in that obstacle's cut list (O(1) removal).
+  int face = -1;             ///< Face of the cutting box that made this piece (-1: root).
+  int depth = 0;
+  bool alive = false;
+  bool readable = false;  ///< Alive, or deleted but not yet released.
+  std::vector<NodeId> children;
+};
+
+/// Node storage with stable ids. A deleted node keeps its piece, and its id is recycled only
+/// after ReleaseFreed(): a graph update replays a sequence of steps in which a node may have
+/// been added and deleted again, and reads every such node's piece.
+class Hierarchy {
+ public:
+  NodeId AddRoot(Piece piece);
+  NodeId AddChild(NodeId parent, Piece piece, int face);
+
+  /// Deletes every descendant of id (not id itself), appending deleted leaf ids to
+  /// `removed_leaves`; calls on_decomposed(node) for each deleted decomposed node first.
+  template <class OnDecomposed>
+  void DeleteDescendants(NodeId id, std::vector<NodeId>& removed_leaves,
+                         OnDecomposed&& on_decomposed);
+
+  /// Makes freed ids reusable. Call when nothing refers to removed nodes any more.
+  void ReleaseFreed();
+
+  const Node& operator[](NodeId id) const { return nodes_[static_cast<std::size_t>(id)]; }
+  Node& operator[](NodeId id) { return nodes_[static_cast<std::size_t>(id)]; }
+  std::size_t capacity() const { return nodes_.size(); }
+  std::size_t root_count() const { return roots_; }
+  std::size_t alive_count() const { return alive_; }
+  /// Alive, or deleted in the current event (its piece still readable).
+  bool Readable(NodeId id) const {
+    return id >= 0 && static_cast<std::size_t>(id) < nodes_.size() &&
+           nodes_[static_cast<std::size_t>(id)].readable;
+  }
+
+  /// Ids of all complete alive nodes, ascending.
+  std::vector<NodeId> Leaves() const;
+  /// Complete alive descendants of id (id itself if complete).
+  void LeavesUnder(NodeId id, std::vector<NodeId>& out) const;
+
+ private:
+  NodeId Allocate();
+  std::vector<Node> nodes_;
+  std::vector<NodeId> free_;     ///< Reusable ids.
+  std::vector<NodeId> pending_;  ///< Freed in the current event.
+  std::size_t roots_ = 0;
+  std::size_t alive_ = 0;
+};
+
+template <class OnDecomposed>
+void Hierarchy::DeleteDescendants(NodeId id, std::vector<NodeId>& removed_leaves,
+                                  OnDecomposed&& on_decomposed) {
+  std::vector<NodeId> stack((*this)[id].children);
+  (*this)[id].children.clear();
+  while (!stack.empty()) {
+    const NodeId n = stack.back();
+    stack.pop_back();
+    Node& node = (*this)[n];
+    if (node.state == NodeState::kDecomposed) {
+      on_decomposed(n);
+      stack.insert(stack.end(), node.children.begin(), node.children.end());
+    } else {
+      removed_leaves.push_back(n);
+    }
+    node.children.clear();
+    node.alive = false;
+    --alive_;
+    pending_.push_back(n);
+  }
+}
+
+}  // namespace dfsr

@@ -1,0 +1,95 @@
+// The navigation graph: vertices are leaf polytopes ("rooms", at their centroids), edges join
+// leaves whose intersection holds a ball of radius >= edge_epsilon; the edge's "door" is the
+// centre of that ball. Edge cost: |room_a - door| + |door - room_b|.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "dfsr/lp.hpp"
+#include "dfsr/roadmap/hierarchy.hpp"
+
+namespace dfsr {
+
+struct GraphEdge {
+  NodeId other = kNoNode;
+  Vec3 door = Vec3::Zero();
+  double width = 0.0;  ///< Chebyshev radius of the intersection (m).
+  double cost = 0.0;   ///< m.
+};
+
+struct DoorOptions {
+  /// Two leaves are adjacent when their intersection holds a ball of this radius (m). Small
+  /// against the 0.2 m voxels, large against float noise, and it makes adjacency robust.
+  double edge_epsilon = 1e-3;
+  enum class Point { kChebyshev, kCentroid } point = Point::kChebyshev;
+};
+
+/// Computes the edge of a pair deterministically: the same pair gives bit-identical doors
+/// whichever updater asks (rows of the lower id first; the LP's Rng seeded from the ids).
+class DoorBuilder {
+ public:
+  explicit DoorBuilder(DoorOptions options = {}) : options_(options) {}
+  /// True and fills `edge` (other = b) if a and b are adjacent.
+  bool Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge);
+  const DoorOptions& options() const { return options_; }
+  std::size_t lp_calls() const { return lp_calls_; }
+
+ private:
+  DoorOptions options_;
+  LpWorkspace ws_;
+  std::size_t lp_calls_ = 0;
+};
+
+class NavigationGraph {
+ public:
+  void Reset(std::size_t root_count);
+  void AddVertex(const Hierarchy& h, NodeId id);
+  /// Removes the vertex and its edges; returns its former neighbours (ascending).
+  std::vector<NodeId> RemoveVertex(NodeId id);
+  /// Adds the edge a-b (both directions) from edge = Compute(a, b).
+  void AddEdge(NodeId a, const GraphEdge& edge_from_a);
+
+  bool HasVertex(NodeId id) const {
+    return static_cast<std::size_t>(id) < present_.size() && present_[static_cast<std::size_t>(id)];
+  }
+  std::span<const GraphEdge> Neighbors(NodeId id) const { return adj_[static_cast<std::size_t>(id)]; }
+  const Vec3& Room(NodeId id) const { return room_[static_cast<std::size_t>(id)]; }
+  /// Vertices that descend from root r (any order).
+  std::span<const NodeId> VerticesOfRoot(NodeId r) const { return by_root_[static_cast<std::size_t>(r)]; }
+  std::size_t vertex_count() const { return vertices_; }
+  std::size_t edge_count() const { return edges_; }
+  std::vector<NodeId> Vertices() const;
+
+  /// Sorted edge list (a < b) with doors, for comparisons.
+  struct EdgeRecord {
+    NodeId a, b;
+    Vec3 door;
+    double width;
+  };
+  std::vector<EdgeRecord> EdgeList() const;
+
+ private:
+  void Grow(NodeId id);
+  std::vector<std::vector<GraphEdge>> adj_;
+  std::vector<Vec3> room_;
+  std::vector<std::uint8_t> present_;
+  std::vector<NodeId> root_of_;
+  std::vector<int> slot_in_root_;
+  std::vector<std::vector<NodeId>> by_root_;
+  std::size_t vertices_ = 0;
+  std::size_t edges_ = 0;
+};
+
+/// Difference between two graphs (the oracle's verdict); empty() means equal.
+struct GraphDiff {
+  std::size_t missing_vertices = 0, extra_vertices = 0;
+  std::size_t missing_edges = 0, extra_edges = 0, door_mismatches = 0;
+  bool empty() const {
+    return missing_vertices + extra_vertices + missing_edges + extra_edges + door_mismatches == 0;
+  }
+};
+GraphDiff CompareGraphs(const NavigationGraph& expected, const NavigationGraph& actual,
+                        double door_tol = 1e-9);
+
+}  // namespace dfsr

@@ -1,0 +1,43 @@
+// Map polyhedronization (the paper's Algorithm 1): cover the free c-space with convex
+// polytopes grown from random uncovered seeds inside local boxes.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "dfsr/roadmap/piece.hpp"
+#include "dfsr/roadmap/seed_generator.hpp"
+
+namespace dfsr {
+
+struct PolyhedronizationOptions {
+  /// Stop when this fraction of free c-space voxels is covered (rho_e).
+  double target_coverage = 0.9;
+  /// Stop after this many seeds (S), good or not.
+  std::size_t max_samples = 100000;
+  /// Local box half-sizes around the seed (m), clipped to the map (DESIGN.md §5: ±2.5 m).
+  Vec3 box_half = Vec3(2.5, 2.5, 2.5);
+  /// IsGoodPoly: minimum volume (m^3) - 8 voxels of 0.2 m.
+  double min_volume = 0.064;
+  /// IsGoodPoly: minimum Chebyshev radius (m) - half a 0.2 m voxel.
+  double min_radius = 0.1;
+  std::uint64_t seed = 1;
+  /// Called after every accepted polytope with (polytopes, coverage); may be empty.
+  std::function<void(std::size_t, double)> progress;
+};
+
+struct PolyhedronizationResult {
+  std::vector<Piece> polytopes;
+  double coverage = 0.0;
+  std::size_t samples = 0;
+  std::size_t rejected = 0;
+  std::size_t free_voxels = 0;
+  double seconds = 0.0;
+  std::vector<double> polytope_seconds;  ///< Generator time per sample.
+};
+
+PolyhedronizationResult Polyhedronize(const CspaceMap& map, const SeedGenerator& generator,
+                                      const PolyhedronizationOptions& options);
+
+}  // namespace dfsr

@@ -1,0 +1,266 @@
+// Seidel's randomized incremental LP, generic in the dimension (1..4).
+//
+// Every level solves  min c·x  s.t. rows, |x_j| <= B  in k variables. Rows are added in the
+// caller's random order; when row i is violated by the current optimum, the new optimum lies on
+// a·x = b, so one variable is substituted away (the one with the largest |a_j|, which keeps the
+// substitution well conditioned) and the first i rows are projected to k - 1 variables.
+// Substitution is exact algebra, so a projected row's violation equals the original row's
+// violation at the lifted point: feasibility_tol keeps its meaning at every level.
+#include "dfsr/lp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dfsr {
+
+namespace {
+
+// A coefficient below this (rows are unit-scale) is treated as zero: the row no longer
+// constrains that variable.
+constexpr double kZeroCoef = 1e-13;
+// A projected objective component below this times |c|_inf is cancellation noise: the
+// subproblem's objective is treated as zero (any feasible point is optimal).
+constexpr double kZeroObjective = 1e-13;
+// A coordinate within this relative distance of the bound counts as on the bound.
+constexpr double kOnBound = 1e-9;
+
+struct Level {
+  double bound;
+  double tol;
+  double c_zero;  // Absolute threshold below which an objective component is zero.
+};
+
+// Optimum of the box alone: the corner opposite to c, 0 where c has no component.
+template <int K>
+void BoxOptimum(const double* c, const Level& lv, double* x) {
+  for (int j = 0; j < K; ++j) {
+    x[j] = c[j] > lv.c_zero ? -lv.bound : (c[j] < -lv.c_zero ? lv.bound : 0.0);
+  }
+}
+
+// One variable: intersect the bounds of all rows with the box. The infeasibility test uses the
+// two tightest bounds p (lower) and q (upper): the best point between them violates both by
+// gap * |a_p| a_q / (|a_p| + a_q), which must not exceed tol.
+bool SolveInterval(double c, const LpRow* rows, int m, const Level& lv, double* x) {
+  double lo = -lv.bound, lo_a = 1.0;
+  double hi = lv.bound, hi_a = 1.0;
+  for (int i = 0; i < m; ++i) {
+    const double a = rows[i].a[0];
+    const double b = rows[i].b;
+    if (a > kZeroCoef) {
+      if (b < hi * a) {  // b / a < hi, without the division.
+        hi = b / a;
+        hi_a = a;
+      }
+    } else if (a < -kZeroCoef) {
+      if (b < lo * a) {  // b / a > lo.
+        lo = b / a;
+        lo_a = -a;
+      }
+    } else if (b < -lv.tol) {
+      return false;
+    }
+  }
+  if (lo > hi) {
+    if ((lo - hi) * lo_a * hi_a / (lo_a + hi_a) > lv.tol) return false;
+    *x = (lo_a * lo + hi_a * hi) / (lo_a + hi_a);
+    return true;
+  }
+  if (c > lv.c_zero) {
+    *x = lo;
+  } else if (c < -lv.c_zero) {
+    *x = hi;
+  } else {
+    *x = std::clamp(0.0, lo, hi);  // Zero objective: the feasible point nearest the origin.
+  }
+  return true;
+}
+
+// Writes row r with variable e substituted by (b - sum_{j != e} a_j x_j) / a_e.
+template <int K>
+void ProjectRow(int e, const double* a, double b, double ae_inv, const LpRow& r, LpRow& out) {
+  const double f = r.a[e] * ae_inv;
+  double full[K];
+  for (int j = 0; j < K; ++j) full[j] = r.a[j] - f * a[j];
+  for (int j = 0; j < K - 1; ++j) out.a[j] = full[j < e ? j : j + 1];
+  for (int j = K - 1; j < kLpMaxDim; ++j) out.a[j] = 0.0;
+  out.b = r.b - f * b;
+}
+
+// Solves level K over rows[0, m) (reordered in place); `stack` has room for the deeper
+// levels. Returns false if infeasible; x (K entries) is the optimum.
+template <int K>
+bool SolveLevel(const double* c, LpRow* rows, int m, LpRow* stack, const Level& lv, double* x) {
+  if constexpr (K == 1) {
+    return SolveInterval(c[0], rows, m, lv, x);
+  } else {
+    BoxOptimum<K>(c, lv, x);
+    for (int i = 0; i < m; ++i) {
+      const LpRow& h = rows[i];
+      double ax = 0.0;
+      for (int j = 0; j < K; ++j) ax += h.a[j] * x[j];
+      if (ax - h.b <= lv.tol) continue;
+
+      // The new optimum lies on h: eliminate its largest coefficient.
+      int e = 0;
+      for (int j = 1; j < K; ++j) {
+        if (std::abs(h.a[j]) > std::abs(h.a[e])) e = j;
+      }
+      const double ae = h.a[e];
+      if (std::abs(ae) <= kZeroCoef) return false;  // 0·x <= b with b < -tol.
+      const double ae_inv = 1.0 / ae;
+      const double* a = h.a.data();
+
+      // Sub-rows: the box of x_e (now an ordinary row), then rows[0, i).
+      LpRow* sub = stack;
+      int ms = 0;
+      LpRow box;
+      box.a.setZero();
+      box.b = lv.bound;
+      box.a[e] = 1.0;
+      ProjectRow<K>(e, a, h.b, ae_inv, box, sub[ms++]);
+      box.a[e] = -1.0;
+      ProjectRow<K>(e, a, h.b, ae_inv, box, sub[ms++]);
+      for (int r = 0; r < i; ++r) ProjectRow<K>(e, a, h.b, ae_inv, rows[r], sub[ms++]);
+
+      double cs[K - 1];
+      const double fc = c[e] * ae_inv;
+      for (int j = 0, jj = 0; j < K; ++j) {
+        if (j != e) cs[jj++] = c[j] - fc * a[j];
+      }
+      double y[K - 1];
+      if (!SolveLevel<K - 1>(cs, sub, ms, stack + ms, lv, y)) return false;
+
+      double rest = h.b;
+      for (int j = 0, jj = 0; j < K; ++j) {
+        if (j == e) continue;
+        x[j] = y[jj++];
+        rest -= a[j] * x[j];
+      }
+      x[e] = rest * ae_inv;
+      // Move-to-front: rows that were tight once tend to be tight at the optimum, and checking
+      // them first makes the next subproblems start near their optimum. The set of the first
+      // i + 1 rows is unchanged, so the loop invariant (x optimal for them) still holds.
+      std::rotate(rows, rows + i, rows + i + 1);
+    }
+    return true;
+  }
+}
+
+bool Solve(int dim, const double* c, LpRow* rows, int m, LpRow* stack, const Level& lv,
+           double* x) {
+  switch (dim) {
+    case 1:
+      return SolveLevel<1>(c, rows, m, stack, lv, x);
+    case 2:
+      return SolveLevel<2>(c, rows, m, stack, lv, x);
+    case 3:
+      return SolveLevel<3>(c, rows, m, stack, lv, x);
+    default:
+      return SolveLevel<4>(c, rows, m, stack, lv, x);
+  }
+}
+
+}  // namespace
+
+LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
+                 LpWorkspace& ws, const LpOptions& options) {
+  if (dim < 1 || dim > kLpMaxDim) throw Error("SolveLp: dimension must be in 1..4");
+  if (!(options.bound > 0.0) || !std::isfinite(options.bound)) {
+    throw Error("SolveLp: options.bound must be finite and > 0");
+  }
+  const int m = static_cast<int>(rows.size());
+
+  // Random order (Fisher-Yates), then the permuted copy at the bottom of the scratch stack,
+  // then room for dim - 1 levels of at most m + 2 * dim rows each.
+  if (ws.order.size() < rows.size()) ws.order.resize(rows.size());
+  for (int i = 0; i < m; ++i) ws.order[static_cast<std::size_t>(i)] = i;
+  for (int i = m - 1; i > 0; --i) {
+    const auto j = static_cast<std::size_t>(rng.Below(static_cast<std::uint64_t>(i) + 1));
+    std::swap(ws.order[static_cast<std::size_t>(i)], ws.order[j]);
+  }
+  const std::size_t need =
+      static_cast<std::size_t>(m) + static_cast<std::size_t>(dim) * (rows.size() + 2 * kLpMaxDim);
+  if (ws.scratch.size() < need) ws.scratch.resize(need);
+  LpRow* base = ws.scratch.data();
+  for (int i = 0; i < m; ++i) {
+    base[i] = rows[static_cast<std::size_t>(ws.order[static_cast<std::size_t>(i)])];
+  }
+
+  Level lv{options.bound, options.feasibility_tol, 0.0};
+  double cmax = 0.0;
+  for (int j = 0; j < dim; ++j) cmax = std::max(cmax, std::abs(c[j]));
+  lv.c_zero = kZeroObjective * cmax;
+
+  double cc[kLpMaxDim];
+  for (int j = 0; j < dim; ++j) cc[j] = c[j];
+  double x[kLpMaxDim] = {0.0, 0.0, 0.0, 0.0};
+  LpResult res;
+  if (!Solve(dim, cc, base, m, base + m, lv, x)) {
+    res.status = LpStatus::kInfeasible;
+    return res;
+  }
+  res.status = LpStatus::kOptimal;
+  for (int j = 0; j < dim; ++j) {
+    res.x[j] = x[j];
+    res.value += c[j] * x[j];
+    if (std::abs(x[j]) >= options.bound * (1.0 - kOnBound)) res.status = LpStatus::kUnbounded;
+  }
+  return res;
+}
+
+ChebyshevBall Chebyshev(std::span<const Polytope* const> parts, Rng& rng, LpWorkspace& ws,
+                        double cap) {
+  ws.rows.clear();
+  for (const Polytope* p : parts) {
+    for (const Halfspace& h : p->rows()) {
+      LpRow r;
+      r.a << h.n.x(), h.n.y(), h.n.z(), 1.0;
+      r.b = h.d;
+      ws.rows.push_back(r);
+    }
+  }
+  LpRow top;
+  top.a << 0.0, 0.0, 0.0, 1.0;
+  top.b = cap;
+  ws.rows.push_back(top);
+
+  LpVec c(0.0, 0.0, 0.0, -1.0);
+  const LpOptions options;
+  const LpResult lp = SolveLp(4, c, ws.rows, rng, ws, options);
+  ChebyshevBall ball;
+  if (lp.status == LpStatus::kInfeasible) return ball;
+  ball.center = lp.x.head<3>();
+  ball.radius = std::min(lp.x[3], cap);
+  ball.unbounded = lp.status == LpStatus::kUnbounded &&
+                   (ball.center.cwiseAbs().array() >= options.bound * (1.0 - kOnBound)).any();
+  return ball;
+}
+
+ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap) {
+  const Polytope* parts[1] = {&p};
+  return Chebyshev(parts, rng, ws, cap);
+}
+
+ChebyshevBall ChebyshevOfIntersection(const Polytope& a, const Polytope& b, Rng& rng,
+                                      LpWorkspace& ws, double cap) {
+  const Polytope* parts[2] = {&a, &b};
+  return Chebyshev(parts, rng, ws, cap);
+}
+
+LpResult MaximizeOver(const Polytope& p, const Vec3& n, Rng& rng, LpWorkspace& ws) {
+  ws.rows.clear();
+  for (const Halfspace& h : p.rows()) {
+    LpRow r;
+    r.a << h.n.x(), h.n.y(), h.n.z(), 0.0;
+    r.b = h.d;
+    ws.rows.push_back(r);
+  }
+  LpVec c = LpVec::Zero();
+  c.head<3>() = -n;
+  LpResult res = SolveLp(3, c, ws.rows, rng, ws);
+  res.value = -res.value;  // Report max n·x, not the minimised -n·x.
+  return res;
+}
+
+}  // namespace dfsr

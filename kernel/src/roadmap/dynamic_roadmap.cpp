@@ -1,0 +1,233 @@
+#include "dfsr/roadmap/dynamic_roadmap.hpp"
+
+#include <algorithm>
+
+namespace dfsr {
+
+DynamicRoadmap::DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<StabbingIndex> stabbing,
+                               std::unique_ptr<RedundancyCheck> redundancy,
+                               std::unique_ptr<GraphUpdater> updater, RoadmapOptions options)
+    : stabbing_(std::move(stabbing)),
+      redundancy_(std::move(redundancy)),
+      updater_(std::move(updater)),
+      options_(options),
+      doors_(options.doors) {
+  if (!stabbing_ || !redundancy_ || !updater_)
+    throw Error("DynamicRoadmap: a stabbing index, a redundancy check and a graph updater are required");
+  if (!std::isfinite(options_.robot_radius) || options_.robot_radius < 0)
+    throw Error("DynamicRoadmap: robot_radius must be finite and >= 0");
+  std::vector<Aabb> boxes;
+  boxes.reserve(roots.size());
+  for (Piece& p : roots) {
+    if (p.empty()) throw Error("DynamicRoadmap: a root polytope is empty");
+    boxes.push_back(p.geometry.aabb);
+    hierarchy_.AddRoot(std::move(p));
+  }
+  stabbing_->Build(boxes);
+}
+
+DynamicRoadmap::~DynamicRoadmap() = default;
+
+GraphContext DynamicRoadmap::graph_context() {
+  return GraphContext{&hierarchy_, &root_adjacency_, &doors_};
+}
+
+void DynamicRoadmap::BuildGraph() {
+  if (hierarchy_.alive_count() != hierarchy_.root_count())
+    throw Error("DynamicRoadmap::BuildGraph: must be called before any obstacle is placed");
+  root_adjacency_.assign(hierarchy_.root_count(), {});
+  GraphContext ctx = graph_context();
+  BuildGraphFromScratch(ctx, graph_);
+  root_adjacency_ = RootAdjacency(graph_, hierarchy_.root_count());
+}
+
+int DynamicRoadmap::AddObstacle() {
+  obstacles_.emplace_back();
+  return static_cast<int>(obstacles_.size() - 1);
+}
+
+const std::optional<Obb>& DynamicRoadmap::InflatedPose(int obstacle) const {
+  if (obstacle < 0 || static_cast<std::size_t>(obstacle) >= obstacles_.size())
+    throw Error("DynamicRoadmap: unknown obstacle id " + std::to_string(obstacle));
+  return obstacles_[static_cast<std::size_t>(obstacle)].inflated;
+}
+
+DynamicRoadmap::ObstacleState DynamicRoadmap::MakeState(const Obb& inflated) {
+  ObstacleState s;
+  s.inflated = inflated;
+  s.faces = inflated.Faces();
+  s.corners = inflated.Corners();
+  s.bounds = inflated.Bounds();
+  s.box.Reserve(6);
+  for (const Halfspace& f : s.faces) s.box.AddUnitRow(f);
+  return s;
+}
+
+bool DynamicRoadmap::Meets(const Piece& piece, const Obb& box) {
+  return Meets(piece, MakeState(box));
+}
+
+bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box) {
+  if (piece.empty() || !piece.geometry.aabb.Overlaps(box.bounds)) return false;
+  const double tol = options_.meet_tolerance;
+  // Separation by a face of the box: every vertex of the piece beyond it.
+  for (const Halfspace& f : box.faces) {
+    bool all_beyond = true;
+    for (const Vec3& v : piece.geometry.vertices)
+      if (f.SignedDistance(v) < -tol) {
+        all_beyond = false;
+        break;
+      }
+    if (all_beyond) return false;
+  }
+  // Separation by a face of the piece: every corner of the box beyond it.
+  for (const Halfspace& r : piece.poly.rows()) {
+    bool all_beyond = true;
+    for (const Vec3& c : box.corners)
+      if (r.SignedDistance(c) < -tol) {
+        all_beyond = false;
+        break;
+      }
+    if (all_beyond) return false;
+  }
+  // Edge-edge configurations: the overlap LP decides.
+  const ChebyshevBall ball = ChebyshevOfIntersection(piece.poly, box.box, rng_, ws_);
+  return ball.radius > tol;
+}
+
+std::size_t DynamicRoadmap::Place(int obstacle, const Obb& pose) {
+  if (obstacle < 0 || static_cast<std::size_t>(obstacle) >= obstacles_.size())
+    throw Error("DynamicRoadmap::Place: unknown obstacle id " + std::to_string(obstacle));
+  pose.Validate();
+  ObstacleState& st = obstacles_[static_cast<std::size_t>(obstacle)];
+  if (st.inflated) throw Error("DynamicRoadmap::Place: obstacle is already placed (Restore first)");
+  std::vector<NodeId> keep_cut = std::move(st.cut);
+  st = MakeState(pose.Inflated(options_.robot_radius));
+  st.cut = std::move(keep_cut);
+  counters_ = {};
+  candidate_buffer_.clear();
+  stabbing_->QueryBox(st.bounds, candidate_buffer_);
+  counters_.candidates = candidate_buffer_.size();
+  const std::vector<int> roots = candidate_buffer_;  // DecomposeTree may reuse the buffer.
+  for (int r : roots) DecomposeTree(static_cast<NodeId>(r), obstacle);
+  return counters_.decomposed;
+}
+
+void DynamicRoadmap::DecomposeTree(NodeId node, int obstacle) {
+  const ObstacleState& st = obstacles_[static_cast<std::size_t>(obstacle)];
+  if (!Meets(hierarchy_[node].piece, st)) return;
+  if (hierarchy_[node].state == NodeState::kComplete) {
+    DecomposeLeaf(node, obstacle);
+    return;
+  }
+  const std::vector<NodeId> children = hierarchy_[node].children;
+  for (NodeId c : children) DecomposeTree(c, obstacle);
+}
+
+void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
+  ObstacleState& st = obstacles_[static_cast<std::size_t>(obstacle)];
+  struct Kept {
+    Piece piece;
+    int face;
+  };
+  std::vector<Kept> kept;
+  kept.reserve(6);
+  {
+    const Piece& parent = hierarchy_[node].piece;
+    for (int k = 0; k < 6; ++k) {
+      Piece q = parent.Clipped(st.faces[static_cast<std::size_t>(k)].Flipped());
+      if (q.empty() || q.geometry.volume < options_.pieces.min_volume) {
+        ++counters_.pieces_dropped;
+        continue;
+      }
+      if (Chebyshev(q.poly, rng_, ws_).radius < options_.pieces.min_radius) {
+        ++counters_.pieces_dropped;
+        continue;
+      }
+      // DeRedun: drop q if a kept piece contains it; drop kept pieces q contains.
+      bool redundant = false;
+      for (const Kept& kp : kept)
+        if (redundancy_->Contains(q, kp.piece)) {
+          redundant = true;
+          break;
+        }
+      if (redundant) {
+        ++counters_.pieces_dropped;
+        continue;
+      }
+      const std::size_t before = kept.size();
+      kept.erase(std::remove_if(kept.begin(), kept.end(),
+                                [&](const Kept& kp) { return redundancy_->Contains(kp.piece, q); }),
+                 kept.end());
+      counters_.pieces_dropped += before - kept.size();
+      kept.push_back({std::move(q), k});
+    }
+  }
+  GraphStep step;
+  step.kind = GraphStep::Kind::kSplit;
+  step.node = node;
+  step.removed.push_back(node);
+  for (Kept& kp : kept) step.added.push_back(hierarchy_.AddChild(node, std::move(kp.piece), kp.face));
+  Node& n = hierarchy_[node];
+  n.state = NodeState::kDecomposed;
+  n.cut_by = obstacle;
+  n.cut_slot = static_cast<int>(st.cut.size());
+  st.cut.push_back(node);
+  ++counters_.decomposed;
+  counters_.pieces_kept += kept.size();
+  steps_.push_back(std::move(step));
+}
+
+void DynamicRoadmap::RemoveFromCutList(NodeId node) {
+  Node& n = hierarchy_[node];
+  auto& list = obstacles_[static_cast<std::size_t>(n.cut_by)].cut;
+  const auto slot = static_cast<std::size_t>(n.cut_slot);
+  if (slot < list.size() && list[slot] == node) {
+    list[slot] = list.back();
+    hierarchy_[list[slot]].cut_slot = static_cast<int>(slot);
+    list.pop_back();
+  }
+  n.cut_by = -1;
+  n.cut_slot = -1;
+}
+
+std::size_t DynamicRoadmap::Restore(int obstacle) {
+  if (obstacle < 0 || static_cast<std::size_t>(obstacle) >= obstacles_.size())
+    throw Error("DynamicRoadmap::Restore: unknown obstacle id " + std::to_string(obstacle));
+  counters_ = {};
+  ObstacleState& st = obstacles_[static_cast<std::size_t>(obstacle)];
+  if (!st.inflated) return 0;
+  const std::vector<NodeId> cut = std::move(st.cut);
+  st = ObstacleState{};
+  for (NodeId id : cut) {
+    Node& n = hierarchy_[id];
+    if (!n.alive || n.state != NodeState::kDecomposed || n.cut_by != obstacle) continue;
+    GraphStep step;
+    step.kind = GraphStep::Kind::kRestore;
+    step.node = id;
+    hierarchy_.DeleteDescendants(id, step.removed, [&](NodeId d) {
+      if (hierarchy_[d].cut_by >= 0 && hierarchy_[d].cut_by != obstacle) RemoveFromCutList(d);
+    });
+    Node& restored = hierarchy_[id];
+    restored.state = NodeState::kComplete;
+    restored.cut_by = -1;
+    restored.cut_slot = -1;
+    step.added.push_back(id);
+    steps_.push_back(std::move(step));
+    ++counters_.restored;
+    // Algorithm 3: decomposed again by every other obstacle that still meets it.
+    for (std::size_t o = 0; o < obstacles_.size(); ++o)
+      if (static_cast<int>(o) != obstacle && obstacles_[o].inflated)
+        DecomposeTree(id, static_cast<int>(o));
+  }
+  return counters_.restored;
+}
+
+void DynamicRoadmap::UpdateGraph() {
+  GraphContext ctx = graph_context();
+  updater_->Update(ctx, steps_, graph_);
+  steps_.clear();
+  hierarchy_.ReleaseFreed();
+}
+
+}  // namespace dfsr

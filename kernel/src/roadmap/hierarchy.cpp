@@ -1,0 +1,79 @@
+#include "dfsr/roadmap/hierarchy.hpp"
+
+#include <algorithm>
+
+namespace dfsr {
+
+NodeId Hierarchy::Allocate() {
+  ++alive_;
+  if (!free_.empty()) {
+    const NodeId id = free_.back();
+    free_.pop_back();
+    nodes_[static_cast<std::size_t>(id)] = Node{};
+    nodes_[static_cast<std::size_t>(id)].readable = true;
+    return id;
+  }
+  nodes_.emplace_back();
+  nodes_.back().readable = true;
+  return static_cast<NodeId>(nodes_.size() - 1);
+}
+
+NodeId Hierarchy::AddRoot(Piece piece) {
+  if (alive_ != roots_) throw Error("Hierarchy::AddRoot: roots must be added before any child");
+  const NodeId id = Allocate();
+  Node& n = (*this)[id];
+  n.piece = std::move(piece);
+  n.root = id;
+  n.alive = true;
+  ++roots_;
+  return id;
+}
+
+NodeId Hierarchy::AddChild(NodeId parent, Piece piece, int face) {
+  const NodeId id = Allocate();
+  Node& n = (*this)[id];
+  const Node& p = (*this)[parent];
+  n.piece = std::move(piece);
+  n.parent = parent;
+  n.root = p.root;
+  n.depth = p.depth + 1;
+  n.face = face;
+  n.alive = true;
+  (*this)[parent].children.push_back(id);
+  return id;
+}
+
+void Hierarchy::ReleaseFreed() {
+  // Recycle in descending order so the smallest ids are reused first: deterministic, and it
+  // keeps the id range compact.
+  for (NodeId id : pending_) {
+    nodes_[static_cast<std::size_t>(id)].piece = Piece{};
+    nodes_[static_cast<std::size_t>(id)].readable = false;
+  }
+  free_.insert(free_.end(), pending_.begin(), pending_.end());
+  std::sort(free_.begin(), free_.end(), std::greater<>());
+  pending_.clear();
+}
+
+std::vector<NodeId> Hierarchy::Leaves() const {
+  std::vector<NodeId> out;
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (nodes_[i].alive && nodes_[i].state == NodeState::kComplete)
+      out.push_back(static_cast<NodeId>(i));
+  return out;
+}
+
+void Hierarchy::LeavesUnder(NodeId id, std::vector<NodeId>& out) const {
+  std::vector<NodeId> stack{id};
+  while (!stack.empty()) {
+    const NodeId n = stack.back();
+    stack.pop_back();
+    const Node& node = (*this)[n];
+    if (node.state == NodeState::kComplete)
+      out.push_back(n);
+    else
+      stack.insert(stack.end(), node.children.begin(), node.children.end());
+  }
+}
+
+}  // namespace dfsr

@@ -1,0 +1,166 @@
+#include "dfsr/roadmap/navigation_graph.hpp"
+
+#include <algorithm>
+
+namespace dfsr {
+
+bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
+  const NodeId lo = std::min(a, b);
+  const NodeId hi = std::max(a, b);
+  const Piece& pa = h[lo].piece;
+  const Piece& pb = h[hi].piece;
+  if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb)) return false;
+  // Seeded from the pair, so every updater (and the oracle) gets the same door bit for bit.
+  Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
+  ++lp_calls_;
+  const ChebyshevBall ball = ChebyshevOfIntersection(pa.poly, pb.poly, rng, ws_);
+  if (ball.radius < options_.edge_epsilon) return false;
+  edge.other = b;
+  edge.width = ball.radius;
+  if (options_.point == DoorOptions::Point::kCentroid) {
+    Polytope both = Polytope::Intersection(pa.poly, pb.poly);
+    edge.door = ComputeGeometry(both).centroid;
+  } else {
+    edge.door = ball.center;
+  }
+  const Vec3& ra = h[a].piece.geometry.centroid;
+  const Vec3& rb = h[b].piece.geometry.centroid;
+  edge.cost = (ra - edge.door).norm() + (edge.door - rb).norm();
+  return true;
+}
+
+void NavigationGraph::Reset(std::size_t root_count) {
+  adj_.clear();
+  room_.clear();
+  present_.clear();
+  root_of_.clear();
+  slot_in_root_.clear();
+  by_root_.assign(root_count, {});
+  vertices_ = 0;
+  edges_ = 0;
+}
+
+void NavigationGraph::Grow(NodeId id) {
+  const auto n = static_cast<std::size_t>(id) + 1;
+  if (adj_.size() >= n) return;
+  adj_.resize(n);
+  room_.resize(n, Vec3::Zero());
+  present_.resize(n, 0);
+  root_of_.resize(n, kNoNode);
+  slot_in_root_.resize(n, -1);
+}
+
+void NavigationGraph::AddVertex(const Hierarchy& h, NodeId id) {
+  Grow(id);
+  const auto i = static_cast<std::size_t>(id);
+  if (present_[i]) throw Error("NavigationGraph::AddVertex: vertex already present");
+  present_[i] = 1;
+  adj_[i].clear();
+  room_[i] = h[id].piece.geometry.centroid;
+  const NodeId r = h[id].root;
+  root_of_[i] = r;
+  auto& list = by_root_[static_cast<std::size_t>(r)];
+  slot_in_root_[i] = static_cast<int>(list.size());
+  list.push_back(id);
+  ++vertices_;
+}
+
+std::vector<NodeId> NavigationGraph::RemoveVertex(NodeId id) {
+  std::vector<NodeId> former;
+  if (!HasVertex(id)) return former;
+  const auto i = static_cast<std::size_t>(id);
+  for (const GraphEdge& e : adj_[i]) {
+    former.push_back(e.other);
+    auto& back = adj_[static_cast<std::size_t>(e.other)];
+    for (std::size_t k = 0; k < back.size(); ++k) {
+      if (back[k].other == id) {
+        back[k] = back.back();
+        back.pop_back();
+        break;
+      }
+    }
+    --edges_;
+  }
+  adj_[i].clear();
+  present_[i] = 0;
+  auto& list = by_root_[static_cast<std::size_t>(root_of_[i])];
+  const int slot = slot_in_root_[i];
+  list[static_cast<std::size_t>(slot)] = list.back();
+  slot_in_root_[static_cast<std::size_t>(list.back())] = slot;
+  list.pop_back();
+  --vertices_;
+  std::sort(former.begin(), former.end());
+  return former;
+}
+
+void NavigationGraph::AddEdge(NodeId a, const GraphEdge& e) {
+  GraphEdge back = e;
+  back.other = a;
+  adj_[static_cast<std::size_t>(a)].push_back(e);
+  adj_[static_cast<std::size_t>(e.other)].push_back(back);
+  ++edges_;
+}
+
+std::vector<NodeId> NavigationGraph::Vertices() const {
+  std::vector<NodeId> out;
+  for (std::size_t i = 0; i < present_.size(); ++i)
+    if (present_[i]) out.push_back(static_cast<NodeId>(i));
+  return out;
+}
+
+std::vector<NavigationGraph::EdgeRecord> NavigationGraph::EdgeList() const {
+  std::vector<EdgeRecord> out;
+  out.reserve(edges_);
+  for (std::size_t i = 0; i < adj_.size(); ++i) {
+    if (!present_[i]) continue;
+    for (const GraphEdge& e : adj_[i])
+      if (static_cast<NodeId>(i) < e.other)
+        out.push_back({static_cast<NodeId>(i), e.other, e.door, e.width});
+  }
+  std::sort(out.begin(), out.end(), [](const EdgeRecord& x, const EdgeRecord& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  return out;
+}
+
+GraphDiff CompareGraphs(const NavigationGraph& expected, const NavigationGraph& actual,
+                        double door_tol) {
+  GraphDiff diff;
+  const auto ev = expected.Vertices();
+  const auto av = actual.Vertices();
+  std::size_t i = 0, j = 0;
+  while (i < ev.size() || j < av.size()) {
+    if (j == av.size() || (i < ev.size() && ev[i] < av[j])) {
+      ++diff.missing_vertices;
+      ++i;
+    } else if (i == ev.size() || av[j] < ev[i]) {
+      ++diff.extra_vertices;
+      ++j;
+    } else {
+      ++i;
+      ++j;
+    }
+  }
+  const auto ee = expected.EdgeList();
+  const auto ae = actual.EdgeList();
+  auto less = [](const NavigationGraph::EdgeRecord& x, const NavigationGraph::EdgeRecord& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  };
+  i = j = 0;
+  while (i < ee.size() || j < ae.size()) {
+    if (j == ae.size() || (i < ee.size() && less(ee[i], ae[j]))) {
+      ++diff.missing_edges;
+      ++i;
+    } else if (i == ee.size() || less(ae[j], ee[i])) {
+      ++diff.extra_edges;
+      ++j;
+    } else {
+      if ((ee[i].door - ae[j].door).norm() > door_tol) ++diff.door_mismatches;
+      ++i;
+      ++j;
+    }
+  }
+  return diff;
+}
+
+}  // namespace dfsr

@@ -1,0 +1,35 @@
+#include "dfsr/roadmap/piece.hpp"
+
+namespace dfsr {
+namespace {
+
+// Keeps the rows that own a face, in their original order, and renumbers the faces.
+Piece Compact(const Polytope& rows, PolytopeGeometry geometry) {
+  Piece out;
+  if (geometry.empty()) return out;
+  std::vector<int> remap(rows.size(), -1);
+  for (const auto& f : geometry.faces)
+    if (f.row >= 0) remap[static_cast<std::size_t>(f.row)] = 0;
+  out.poly.Reserve(geometry.faces.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (remap[i] < 0) continue;
+    remap[i] = static_cast<int>(out.poly.size());
+    out.poly.AddUnitRow(rows.row(i));
+  }
+  for (auto& f : geometry.faces) f.row = remap[static_cast<std::size_t>(f.row)];
+  out.geometry = std::move(geometry);
+  return out;
+}
+
+}  // namespace
+
+Piece Piece::FromPolytope(const Polytope& p) { return Compact(p, ComputeGeometry(p)); }
+
+Piece Piece::Clipped(const Halfspace& h) const {
+  if (empty()) return {};
+  Polytope rows = poly;
+  rows.AddUnitRow(h);
+  return Compact(rows, Clip(geometry, h, static_cast<int>(poly.size())));
+}
+
+}  // namespace dfsr

@@ -1,0 +1,25 @@
+// The paper's timing tables (DESIGN.md section 9) with the paper's own figures beside ours.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dfsr/reports/run_record.hpp"
+
+namespace dfsr::reports {
+
+/// The paper's figures (DESIGN.md section 10) for "cluster", "sparse" or "real" (the
+/// real-world row; "real-world" is accepted too). Any other scenario gets all zeros, which
+/// the tables print as "—" (not reported).
+PaperFigures PaperFiguresFor(const std::string& scenario);
+
+/// Per run: a "## <scenario> (<config>)" heading, the event table (Decomposition,
+/// Restoration, Graph Update × Times, Total, Average, Median, p95, Max, paper average, ratio),
+/// the map statistics table with the paper's polytope and edge counts, the checks line, the
+/// variants and a context footer.
+std::string PaperMarkdown(const std::vector<RunRecord>& runs);
+
+/// The same content for a terminal: aligned plain-text columns.
+std::string PaperText(const std::vector<RunRecord>& runs);
+
+}  // namespace dfsr::reports

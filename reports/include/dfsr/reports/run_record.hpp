@@ -1,0 +1,75 @@
+// The record of one scenario run: what the paper's tables and results.jsonl are made from.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace dfsr::reports {
+
+/// Timing summary of one event kind (decomposition, restoration or graph update).
+struct EventStats {
+  std::size_t count = 0;
+  double total_s = 0.0;
+  double mean_ms = 0.0;
+  double median_ms = 0.0;
+  double p95_ms = 0.0;
+  double max_ms = 0.0;
+
+  /// Summary of per-event durations in seconds (empty input gives all zeros).
+  static EventStats FromSeconds(std::vector<double> seconds);
+};
+
+struct RoadmapStats {
+  std::size_t polytopes = 0;
+  std::size_t edges = 0;
+  double coverage = 0.0;   ///< rho: covered free c-space voxels / free c-space voxels.
+  double build_s = 0.0;    ///< Polyhedronization wall time (s).
+  std::size_t samples = 0;   ///< Seeds tried.
+  std::size_t rejected = 0;  ///< Seeds whose polytope was not good.
+  double graph_build_s = 0.0;  ///< Initial navigation graph (s).
+};
+
+struct Checks {
+  std::size_t checked_events = 0;
+  std::size_t safety_violations = 0;
+  std::size_t graph_mismatches = 0;
+  std::size_t restore_mismatches = 0;
+  bool ok() const { return safety_violations == 0 && graph_mismatches == 0 && restore_mismatches == 0; }
+};
+
+/// Build and machine facts: every result file records them.
+struct RunContext {
+  std::string commit;
+  std::string compiler;
+  std::string flags;
+  std::string cpu;
+  int threads = 1;
+  std::string date;   ///< ISO 8601, UTC.
+  std::string host;
+};
+
+/// Paper's figures for a scenario (DESIGN.md section 10), printed beside ours.
+struct PaperFigures {
+  std::size_t polytopes = 0;  ///< 0 = not reported.
+  std::size_t edges = 0;
+  EventStats decomposition, restoration, graph_update;  ///< count, total_s, mean_ms only.
+};
+
+struct RunRecord {
+  std::string scenario;
+  std::string config = "default";
+  std::uint64_t seed = 0;
+  std::map<std::string, std::string> variants;  ///< seam -> spec string.
+  std::string map_description;
+  std::size_t dynamic_obstacles = 0;
+  std::size_t ticks = 0;
+  RoadmapStats roadmap;
+  EventStats decomposition, restoration, graph_update;
+  Checks checks;
+  RunContext context;
+  double wall_s = 0.0;  ///< Whole run including checks (s).
+};
+
+}  // namespace dfsr::reports

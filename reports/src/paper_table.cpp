@@ -1,0 +1,237 @@
+#include "dfsr/reports/paper_table.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace dfsr::reports {
+namespace {
+
+constexpr const char* kNone = "—";
+
+EventStats Paper(std::size_t count, double total_s, double mean_ms) {
+  EventStats e;
+  e.count = count;
+  e.total_s = total_s;
+  e.mean_ms = mean_ms;
+  return e;
+}
+
+// ---- number formatting -------------------------------------------------------------------
+
+std::string Format(const char* fmt, double v) {
+  if (!std::isfinite(v)) return kNone;
+  std::array<char, 64> buf{};
+  std::snprintf(buf.data(), buf.size(), fmt, v);
+  return buf.data();
+}
+
+/// Milliseconds: three decimals from 1 ms up, four significant digits below, so that
+/// sub-millisecond restorations (the paper's 0.1414 ms) keep their precision.
+std::string Ms(double v) { return Format(std::fabs(v) >= 1.0 ? "%.3f" : "%#.4g", v); }
+
+/// Total seconds: four decimals, as the paper's restoration totals are fractions of a second.
+std::string Seconds(double v) { return Format("%.4f", v); }
+
+std::string Count(std::size_t n) { return std::to_string(n); }
+
+std::string CountOrNone(std::size_t n) { return n == 0 ? kNone : Count(n); }
+
+// ---- tables ------------------------------------------------------------------------------
+
+enum class Style { kMarkdown, kText };
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  bool first_is_label = true;  ///< Left-align the first column; numbers are right-aligned.
+};
+
+/// Display width in code points (cells hold "ρ" and "—", which are multi-byte UTF-8).
+std::size_t Width(const std::string& s) {
+  return static_cast<std::size_t>(std::count_if(
+      s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0U) != 0x80U; }));
+}
+
+std::string Escape(const std::string& s, Style style) {
+  if (style == Style::kText) return s;
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+std::string Render(const Table& t, Style style) {
+  std::ostringstream out;
+  if (style == Style::kMarkdown) {
+    auto line = [&](const std::vector<std::string>& cells) {
+      out << '|';
+      for (const auto& c : cells) out << ' ' << Escape(c, style) << " |";
+      out << '\n';
+    };
+    line(t.header);
+    out << '|';
+    for (std::size_t i = 0; i < t.header.size(); ++i) {
+      out << (i == 0 && t.first_is_label ? "---|" : "---:|");
+    }
+    out << '\n';
+    for (const auto& row : t.rows) line(row);
+    return out.str();
+  }
+  std::vector<std::size_t> width(t.header.size(), 0);
+  for (std::size_t i = 0; i < t.header.size(); ++i) width[i] = Width(t.header[i]);
+  for (const auto& row : t.rows) {
+    for (std::size_t i = 0; i < row.size() && i < width.size(); ++i) {
+      width[i] = std::max(width[i], Width(row[i]));
+    }
+  }
+  auto line = [&](const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const std::string pad(width[i] - Width(cells[i]), ' ');
+      const bool left = i == 0 && t.first_is_label;
+      out << (i == 0 ? "" : "  ") << (left ? cells[i] + pad : pad + cells[i]);
+    }
+    out << '\n';
+  };
+  line(t.header);
+  std::size_t total = 0;
+  for (std::size_t w : width) total += w;
+  out << std::string(total + 2 * (width.size() - 1), '-') << '\n';
+  for (const auto& row : t.rows) line(row);
+  return out.str();
+}
+
+std::string Code(const std::string& s, Style style) {
+  return style == Style::kMarkdown ? "`" + s + "`" : s;
+}
+
+// ---- one run -----------------------------------------------------------------------------
+
+Table EventTable(const RunRecord& r, const PaperFigures& paper) {
+  Table t;
+  t.header = {"Event",    "Times",    "Total Time (s)", "Average (ms)",      "Median (ms)",
+              "p95 (ms)", "Max (ms)", "Paper avg (ms)", "Ratio (ours/paper)"};
+  auto row = [&](const char* name, const EventStats& ours, const EventStats& theirs) {
+    const bool comparable = ours.count > 0 && theirs.mean_ms > 0.0;
+    t.rows.push_back({name, Count(ours.count), Seconds(ours.total_s), Ms(ours.mean_ms),
+                      Ms(ours.median_ms), Ms(ours.p95_ms), Ms(ours.max_ms),
+                      theirs.mean_ms > 0.0 ? Format("%g", theirs.mean_ms) : kNone,
+                      comparable ? Format("%.2f", ours.mean_ms / theirs.mean_ms) : kNone});
+  };
+  row("Decomposition", r.decomposition, paper.decomposition);
+  row("Restoration", r.restoration, paper.restoration);
+  row("Graph Update", r.graph_update, paper.graph_update);
+  return t;
+}
+
+Table MapTable(const RunRecord& r, const PaperFigures& paper) {
+  Table t;
+  t.first_is_label = false;
+  t.header = {"Polytopes",       "Edges",      "Coverage ρ", "Polyhedronization (s)",
+              "Paper polytopes", "Paper edges"};
+  t.rows.push_back({Count(r.roadmap.polytopes), Count(r.roadmap.edges),
+                    Format("%.4f", r.roadmap.coverage), Format("%.2f", r.roadmap.build_s),
+                    CountOrNone(paper.polytopes), CountOrNone(paper.edges)});
+  return t;
+}
+
+std::string ChecksLine(const Checks& c) {
+  std::ostringstream out;
+  out << "Checks: " << c.checked_events << " events checked, safety violations "
+      << c.safety_violations << ", graph mismatches " << c.graph_mismatches
+      << ", restore mismatches " << c.restore_mismatches << " — " << (c.ok() ? "OK" : "FAILED");
+  return out.str();
+}
+
+std::string Section(const RunRecord& r, Style style) {
+  const PaperFigures paper = PaperFiguresFor(r.scenario);
+  std::ostringstream out;
+  const std::string title = r.scenario + " (" + r.config + ")";
+  if (style == Style::kMarkdown) {
+    out << "## " << title << "\n\n";
+  } else {
+    out << title << '\n' << std::string(Width(title), '=') << "\n\n";
+  }
+  out << "Map: " << (r.map_description.empty() ? kNone : r.map_description) << "; "
+      << r.dynamic_obstacles << " dynamic obstacles; " << r.ticks << " ticks; seed " << r.seed
+      << ".\n\n";
+
+  out << Render(EventTable(r, paper), style) << '\n';
+  if (paper.decomposition.count > 0) {
+    out << "Paper event counts: " << paper.decomposition.count << " decompositions ("
+        << Format("%g", paper.decomposition.total_s) << " s), " << paper.restoration.count
+        << " restorations (" << Format("%g", paper.restoration.total_s) << " s), "
+        << paper.graph_update.count << " graph updates ("
+        << Format("%g", paper.graph_update.total_s) << " s).\n\n";
+  }
+
+  out << Render(MapTable(r, paper), style) << '\n';
+  out << "Seeds tried " << r.roadmap.samples << " (rejected " << r.roadmap.rejected
+      << "); initial graph " << Format("%.3f", r.roadmap.graph_build_s) << " s; whole run "
+      << Format("%.2f", r.wall_s) << " s.\n\n";
+
+  out << ChecksLine(r.checks) << "\n\n";
+
+  out << "Variants:" << (r.variants.empty() ? " (defaults)\n" : "\n");
+  if (style == Style::kMarkdown && !r.variants.empty()) out << '\n';
+  for (const auto& [seam, spec] : r.variants) {
+    out << (style == Style::kMarkdown ? "- " : "  ") << seam << ": " << Code(spec, style) << '\n';
+  }
+  out << '\n';
+
+  const RunContext& c = r.context;
+  const std::string footer = "commit " + Code(c.commit, style) + ", " + c.compiler + ", flags " +
+                             Code(c.flags, style) + ", CPU " + c.cpu + ", " +
+                             std::to_string(c.threads) + " threads, " + c.date;
+  out << (style == Style::kMarkdown ? "_" + footer + "_" : footer) << '\n';
+  return out.str();
+}
+
+std::string Document(const std::vector<RunRecord>& runs, Style style) {
+  if (runs.empty()) return "No runs.\n";
+  std::string out;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (i > 0) out += '\n';
+    out += Section(runs[i], style);
+  }
+  return out;
+}
+
+}  // namespace
+
+PaperFigures PaperFiguresFor(const std::string& scenario) {
+  PaperFigures f;
+  if (scenario == "cluster") {
+    f.polytopes = 2613;
+    f.edges = 37753;
+    f.decomposition = Paper(853, 2.375, 2.784);
+    f.restoration = Paper(809, 0.390, 0.482);
+    f.graph_update = Paper(801, 20.039, 25.017);
+  } else if (scenario == "sparse") {
+    f.polytopes = 651;
+    f.edges = 5468;
+    f.decomposition = Paper(1140, 3.166, 2.777);
+    f.restoration = Paper(1527, 0.55458, 0.3632);
+    f.graph_update = Paper(1115, 18.763, 16.823);
+  } else if (scenario == "real" || scenario == "real-world") {
+    // The paper reports no polytope or edge counts for its real-world map.
+    f.decomposition = Paper(1070, 1.6806, 1.569);
+    f.restoration = Paper(1069, 0.151254, 0.1414);
+    f.graph_update = Paper(1070, 3.735, 3.491);
+  }
+  return f;
+}
+
+std::string PaperMarkdown(const std::vector<RunRecord>& runs) {
+  return Document(runs, Style::kMarkdown);
+}
+
+std::string PaperText(const std::vector<RunRecord>& runs) { return Document(runs, Style::kText); }
+
+}  // namespace dfsr::reports

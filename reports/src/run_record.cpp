@@ -1,0 +1,45 @@
+#include "dfsr/reports/run_record.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "dfsr/types.hpp"
+
+namespace dfsr::reports {
+namespace {
+
+/// Quantile q in [0, 1] of sorted, non-empty data by linear interpolation between closest
+/// ranks (Hyndman & Fan type 7, the default of NumPy and R): h = (n - 1) q. It is continuous
+/// in the data, and for the median it gives the usual mean of the two middle values.
+double Quantile(const std::vector<double>& sorted, double q) {
+  const double h = static_cast<double>(sorted.size() - 1) * q;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+}  // namespace
+
+EventStats EventStats::FromSeconds(std::vector<double> seconds) {
+  EventStats s;
+  if (seconds.empty()) return s;
+  for (double t : seconds) {
+    // A negative or non-finite duration is a timer bug; summarising it would hide it.
+    if (!std::isfinite(t) || t < 0.0) {
+      throw Error("EventStats::FromSeconds: invalid duration " + std::to_string(t) + " s");
+    }
+  }
+  std::sort(seconds.begin(), seconds.end());
+  constexpr double kMs = 1e3;
+  s.count = seconds.size();
+  s.total_s = std::accumulate(seconds.begin(), seconds.end(), 0.0);
+  s.mean_ms = kMs * s.total_s / static_cast<double>(s.count);
+  s.median_ms = kMs * Quantile(seconds, 0.5);
+  s.p95_ms = kMs * Quantile(seconds, 0.95);
+  s.max_ms = kMs * seconds.back();
+  return s;
+}
+
+}  // namespace dfsr::reports

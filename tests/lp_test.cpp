@@ -1,0 +1,266 @@
+// Seidel LP, Chebyshev ball and support function on hand-made cases. Exact-solver comparisons
+// on random programs are in tests/cgal/geometry_oracle_test.cpp.
+#include "dfsr/lp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "dfsr/obb.hpp"
+
+namespace dfsr {
+namespace {
+
+LpRow Row(double a0, double a1, double a2, double a3, double b) {
+  LpRow r;
+  r.a << a0, a1, a2, a3;
+  r.b = b;
+  return r;
+}
+
+LpVec Vec(double a0, double a1 = 0, double a2 = 0, double a3 = 0) {
+  return LpVec(a0, a1, a2, a3);
+}
+
+// Rows |x_j| <= h for j < dim.
+std::vector<LpRow> BoxRows(int dim, double h) {
+  std::vector<LpRow> rows;
+  for (int j = 0; j < dim; ++j) {
+    LpRow r;
+    r.a[j] = 1.0;
+    r.b = h;
+    rows.push_back(r);
+    r.a[j] = -1.0;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+TEST(Lp, BoxCornerInEveryDimension) {
+  Rng rng(1);
+  LpWorkspace ws;
+  for (int dim = 1; dim <= 4; ++dim) {
+    const auto rows = BoxRows(dim, 2.0);
+    const LpVec c(1.0, -2.0, 3.0, -4.0);
+    for (int rep = 0; rep < 20; ++rep) {
+      const LpResult r = SolveLp(dim, c, rows, rng, ws);
+      ASSERT_EQ(r.status, LpStatus::kOptimal);
+      double want = 0.0;
+      for (int j = 0; j < dim; ++j) {
+        EXPECT_NEAR(r.x[j], c[j] > 0 ? -2.0 : 2.0, 1e-12);
+        want -= 2.0 * std::abs(c[j]);
+      }
+      EXPECT_NEAR(r.value, want, 1e-12);
+    }
+  }
+}
+
+TEST(Lp, OneDimensionalInterval) {
+  Rng rng(2);
+  LpWorkspace ws;
+  const std::vector<LpRow> rows = {Row(2, 0, 0, 0, 3), Row(-1, 0, 0, 0, 1), Row(1, 0, 0, 0, 5)};
+  LpResult r = SolveLp(1, Vec(-1), rows, rng, ws);
+  ASSERT_EQ(r.status, LpStatus::kOptimal);
+  EXPECT_NEAR(r.x[0], 1.5, 1e-15);
+  r = SolveLp(1, Vec(1), rows, rng, ws);
+  ASSERT_EQ(r.status, LpStatus::kOptimal);
+  EXPECT_NEAR(r.x[0], -1.0, 1e-15);
+  // Zero objective: any feasible point (the one nearest the origin).
+  r = SolveLp(1, Vec(0), rows, rng, ws);
+  ASSERT_EQ(r.status, LpStatus::kOptimal);
+  EXPECT_NEAR(r.x[0], 0.0, 1e-15);
+}
+
+TEST(Lp, Infeasible) {
+  Rng rng(3);
+  LpWorkspace ws;
+  // x >= 1 and x <= -1.
+  EXPECT_EQ(SolveLp(1, Vec(1), std::vector{Row(-1, 0, 0, 0, -1), Row(1, 0, 0, 0, -1)}, rng, ws)
+                .status,
+            LpStatus::kInfeasible);
+  // Triangle x >= 0, y >= 0, x + y <= -0.1 in 2-D; and the same lifted to 3-D and 4-D.
+  const std::vector<LpRow> tri = {Row(-1, 0, 0, 0, 0), Row(0, -1, 0, 0, 0),
+                                  Row(std::sqrt(0.5), std::sqrt(0.5), 0, 0, -0.1)};
+  for (int dim = 2; dim <= 4; ++dim) {
+    for (int rep = 0; rep < 20; ++rep) {
+      EXPECT_EQ(SolveLp(dim, Vec(1, 1, 1, 1), tri, rng, ws).status, LpStatus::kInfeasible);
+    }
+  }
+  // Touching within feasibility_tol is feasible: x >= 1, x <= 1 - 1e-12.
+  EXPECT_EQ(SolveLp(1, Vec(1), std::vector{Row(-1, 0, 0, 0, -1), Row(1, 0, 0, 0, 1 - 1e-12)},
+                    rng, ws)
+                .status,
+            LpStatus::kOptimal);
+}
+
+TEST(Lp, Unbounded) {
+  Rng rng(4);
+  LpWorkspace ws;
+  // min -x s.t. y <= 1.
+  LpResult r = SolveLp(2, Vec(-1, 0), std::vector{Row(0, 1, 0, 0, 1)}, rng, ws);
+  EXPECT_EQ(r.status, LpStatus::kUnbounded);
+  // No rows at all, non-zero objective.
+  r = SolveLp(3, Vec(0, 0, 1), std::span<const LpRow>{}, rng, ws);
+  EXPECT_EQ(r.status, LpStatus::kUnbounded);
+  // min x + y s.t. x - y <= 0, x >= 0 (a cone along +y: bounded below at 0).
+  r = SolveLp(2, Vec(1, 1), std::vector{Row(1, -1, 0, 0, 0), Row(-1, 0, 0, 0, 0)}, rng, ws);
+  EXPECT_EQ(r.status, LpStatus::kOptimal);
+  EXPECT_NEAR(r.value, 0.0, 1e-12);
+}
+
+TEST(Lp, ObjectiveParallelToAFaceIsOptimal) {
+  Rng rng(5);
+  LpWorkspace ws;
+  // min -y s.t. y <= 1 (and |x| <= 1): a whole edge is optimal, bounded optimum value.
+  auto rows = BoxRows(2, 1.0);
+  for (int rep = 0; rep < 20; ++rep) {
+    LpResult r = SolveLp(2, Vec(0, -1), rows, rng, ws);
+    ASSERT_EQ(r.status, LpStatus::kOptimal);
+    EXPECT_NEAR(r.value, -1.0, 1e-12);
+    EXPECT_LE(std::abs(r.x[0]), 1.0 + 1e-12);
+  }
+  // min x + y s.t. x + y >= 1 only: an unbounded optimal face, but a bounded value.
+  const double s = std::sqrt(0.5);
+  LpResult r = SolveLp(2, Vec(1, 1), std::vector{Row(-s, -s, 0, 0, -s)}, rng, ws);
+  EXPECT_EQ(r.status, LpStatus::kOptimal);
+  EXPECT_NEAR(r.value, 1.0, 1e-12);
+}
+
+TEST(Lp, DegenerateTiesAndDuplicates) {
+  Rng rng(6);
+  LpWorkspace ws;
+  // Pyramid apex at the origin: many rows through one point, each duplicated; min z.
+  std::vector<LpRow> rows;
+  for (int k = 0; k < 8; ++k) {
+    const double a = 2.0 * M_PI * k / 8.0;
+    const Vec3 n = Vec3(std::cos(a), std::sin(a), -1.0).normalized();
+    rows.push_back(Row(n.x(), n.y(), n.z(), 0, 0));
+    rows.push_back(Row(n.x(), n.y(), n.z(), 0, 0));
+  }
+  rows.push_back(Row(0, 0, 1, 0, 1));
+  for (int rep = 0; rep < 50; ++rep) {
+    LpResult r = SolveLp(3, Vec(0.1, -0.2, 1), rows, rng, ws);
+    ASSERT_EQ(r.status, LpStatus::kOptimal);
+    EXPECT_NEAR(r.value, 0.0, 1e-12);
+    EXPECT_NEAR(r.x.head<3>().norm(), 0.0, 1e-9);
+  }
+}
+
+TEST(Lp, FourDimensionalSimplex) {
+  Rng rng(7);
+  LpWorkspace ws;
+  // min -(x0 + 2 x1 + 3 x2 + 4 x3) s.t. x >= 0, sum x <= 1: the vertex e3, value -4.
+  std::vector<LpRow> rows;
+  for (int j = 0; j < 4; ++j) {
+    LpRow r;
+    r.a[j] = -1.0;
+    rows.push_back(r);
+  }
+  rows.push_back(Row(0.5, 0.5, 0.5, 0.5, 0.5));
+  for (int rep = 0; rep < 20; ++rep) {
+    LpResult r = SolveLp(4, Vec(-1, -2, -3, -4), rows, rng, ws);
+    ASSERT_EQ(r.status, LpStatus::kOptimal);
+    EXPECT_NEAR(r.value, -4.0, 1e-12);
+    EXPECT_NEAR(r.x[3], 1.0, 1e-12);
+  }
+}
+
+TEST(Lp, WarmWorkspaceDoesNotReallocate) {
+  Rng rng(8);
+  LpWorkspace ws;
+  const auto rows = BoxRows(4, 1.0);
+  SolveLp(4, Vec(1, 1, 1, 1), rows, rng, ws);
+  const LpRow* scratch = ws.scratch.data();
+  const int* order = ws.order.data();
+  for (int rep = 0; rep < 10; ++rep) SolveLp(4, Vec(-1, 1, -1, 1), rows, rng, ws);
+  EXPECT_EQ(ws.scratch.data(), scratch);
+  EXPECT_EQ(ws.order.data(), order);
+}
+
+TEST(Lp, RejectsBadDimension) {
+  Rng rng(9);
+  LpWorkspace ws;
+  EXPECT_THROW(SolveLp(5, Vec(1), std::span<const LpRow>{}, rng, ws), Error);
+  EXPECT_THROW(SolveLp(0, Vec(1), std::span<const LpRow>{}, rng, ws), Error);
+}
+
+TEST(Chebyshev, BoxCentreAndRadius) {
+  Rng rng(10);
+  LpWorkspace ws;
+  const Polytope box = Polytope::FromAabb(Aabb::FromCorners({-1, 0, 2}, {3, 1, 5}));
+  const ChebyshevBall b = Chebyshev(box, rng, ws);
+  EXPECT_NEAR(b.radius, 0.5, 1e-12);
+  EXPECT_FALSE(b.unbounded);
+  EXPECT_NEAR(b.center.y(), 0.5, 1e-12);
+  EXPECT_TRUE(box.Contains(b.center));
+  EXPECT_LE(box.MaxViolation(b.center), -0.5 + 1e-12);
+  // A cube: the centre is unique.
+  const ChebyshevBall c = Chebyshev(Polytope::FromAabb(Aabb::Centered({1, 2, 3}, {2, 2, 2})),
+                                    rng, ws);
+  EXPECT_NEAR(c.radius, 2.0, 1e-12);
+  EXPECT_NEAR((c.center - Vec3(1, 2, 3)).norm(), 0.0, 1e-12);
+}
+
+TEST(Chebyshev, SimplexInradius) {
+  Rng rng(11);
+  LpWorkspace ws;
+  Polytope p;
+  p.AddRow({-1, 0, 0}, 0);
+  p.AddRow({0, -1, 0}, 0);
+  p.AddRow({0, 0, -1}, 0);
+  p.AddRow({1, 1, 1}, 1);
+  const double r = 1.0 / (3.0 + std::sqrt(3.0));
+  const ChebyshevBall b = Chebyshev(p, rng, ws);
+  EXPECT_NEAR(b.radius, r, 1e-12);
+  EXPECT_NEAR((b.center - Vec3::Constant(r)).norm(), 0.0, 1e-10);
+}
+
+TEST(Chebyshev, EmptyIntersectionIsNegative) {
+  Rng rng(12);
+  LpWorkspace ws;
+  const Polytope a = Polytope::FromAabb(Aabb::FromCorners({0, 0, 0}, {1, 1, 1}));
+  const Polytope b = Polytope::FromAabb(Aabb::FromCorners({2, 0, 0}, {3, 1, 1}));
+  const ChebyshevBall ab = ChebyshevOfIntersection(a, b, rng, ws);
+  EXPECT_NEAR(ab.radius, -0.5, 1e-12);
+  // Touching boxes: radius 0.
+  const Polytope t = Polytope::FromAabb(Aabb::FromCorners({1, 0, 0}, {2, 1, 1}));
+  EXPECT_NEAR(ChebyshevOfIntersection(a, t, rng, ws).radius, 0.0, 1e-12);
+}
+
+TEST(Chebyshev, CapAndUnboundedPolytopes) {
+  Rng rng(13);
+  LpWorkspace ws;
+  Polytope half;
+  half.AddRow({0, 0, 1}, 0);
+  const ChebyshevBall b = Chebyshev(half, rng, ws, 5.0);
+  EXPECT_NEAR(b.radius, 5.0, 1e-12);
+  EXPECT_TRUE(half.Contains(b.center));
+}
+
+TEST(Chebyshev, OfAnObb) {
+  Rng rng(14);
+  LpWorkspace ws;
+  const Obb box = Obb::FromYaw({1, -2, 0.5}, 0.7, {0.4, 1.0, 2.0});
+  const ChebyshevBall b = Chebyshev(box.AsPolytope(), rng, ws);
+  EXPECT_NEAR(b.radius, 0.4, 1e-12);
+}
+
+TEST(MaximizeOver, SupportOfABox) {
+  Rng rng(15);
+  LpWorkspace ws;
+  const Polytope box = Polytope::FromAabb(Aabb::FromCorners({-1, -2, -3}, {1, 2, 3}));
+  const LpResult r = MaximizeOver(box, {1, 1, 1}, rng, ws);
+  ASSERT_EQ(r.status, LpStatus::kOptimal);
+  EXPECT_NEAR(r.value, 6.0, 1e-12);
+  EXPECT_NEAR((r.x.head<3>() - Vec3(1, 2, 3)).norm(), 0.0, 1e-12);
+  Polytope empty = box;
+  empty.AddRow({1, 0, 0}, -5);
+  EXPECT_EQ(MaximizeOver(empty, {1, 0, 0}, rng, ws).status, LpStatus::kInfeasible);
+  Polytope open;
+  open.AddRow({1, 0, 0}, 1);
+  EXPECT_EQ(MaximizeOver(open, {0, 1, 0}, rng, ws).status, LpStatus::kUnbounded);
+}
+
+}  // namespace
+}  // namespace dfsr

@@ -1,0 +1,139 @@
+// Oracle tests of the dynamic roadmap on small random maps: after every event the incremental
+// graph equals the rebuilt one, no leaf meets an inflated obstacle or a blocked voxel, and when
+// every obstacle has left the roadmap and graph are the initial ones.
+#include <gtest/gtest.h>
+
+#include "dfsr/roadmap/safety.hpp"
+#include "support/roadmap_fixture.hpp"
+
+namespace dfsr {
+namespace {
+
+GraphDiff RebuiltDiff(DynamicRoadmap& rm) {
+  DoorBuilder doors(rm.options().doors);
+  GraphContext ctx = rm.graph_context();
+  ctx.doors = &doors;
+  NavigationGraph oracle;
+  BuildGraphFromScratch(ctx, oracle);
+  return CompareGraphs(oracle, rm.graph());
+}
+
+std::size_t DynamicViolations(const DynamicRoadmap& rm) {
+  std::size_t v = 0;
+  for (NodeId id : rm.hierarchy().Leaves())
+    for (std::size_t o = 0; o < rm.obstacle_count(); ++o) {
+      const auto& pose = rm.InflatedPose(static_cast<int>(o));
+      if (pose && InteriorsMeet(rm.hierarchy()[id].piece, pose->AsPolytope())) ++v;
+    }
+  return v;
+}
+
+Obb RandomPose(Rng& rng, const Vec3& size) {
+  const Vec3 c(rng.Uniform(0, size.x()), rng.Uniform(0, size.y()), rng.Uniform(0, size.z()));
+  const Vec3 half(rng.Uniform(0.15, 0.6), rng.Uniform(0.15, 0.6), rng.Uniform(0.15, 1.0));
+  return Obb::FromYaw(c, rng.Uniform(-3.14159, 3.14159), half);
+}
+
+class RoadmapOracle : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RoadmapOracle, IncrementalEqualsRebuiltSafeAndRestores) {
+  for (std::uint64_t seed : {1, 2}) {
+    auto s = testing::BuildSmallRoadmap(seed, GetParam());
+    DynamicRoadmap& rm = *s.roadmap;
+    ASSERT_GT(rm.hierarchy().root_count(), 10U);
+    for (const Piece& p : s.poly.polytopes) ASSERT_EQ(StaticViolations(p, s.cspace), 0U);
+    const NavigationGraph initial = rm.graph();
+    ASSERT_GT(initial.edge_count(), 0U);
+    Rng rng(seed * 77);
+    std::vector<int> ids;
+    for (int i = 0; i < 3; ++i) ids.push_back(rm.AddObstacle());
+    std::size_t decomposed = 0, restored = 0;
+    for (int event = 0; event < 60; ++event) {
+      const int o = ids[static_cast<std::size_t>(event) % ids.size()];
+      restored += rm.Restore(o);
+      decomposed += rm.Place(o, RandomPose(rng, Vec3(8, 8, 3)));
+      rm.UpdateGraph();
+      const GraphDiff d = RebuiltDiff(rm);
+      ASSERT_TRUE(d.empty()) << "event " << event << ": missing " << d.missing_edges << " extra "
+                             << d.extra_edges << " doors " << d.door_mismatches << " vertices "
+                             << d.missing_vertices << "/" << d.extra_vertices;
+      ASSERT_EQ(DynamicViolations(rm), 0U) << "event " << event;
+    }
+    EXPECT_GT(decomposed, 20U);
+    EXPECT_GT(restored, 10U);
+    for (int o : ids) rm.Restore(o);
+    rm.UpdateGraph();
+    EXPECT_EQ(rm.hierarchy().alive_count(), rm.hierarchy().root_count());
+    EXPECT_TRUE(CompareGraphs(initial, rm.graph(), 0.0).empty());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryUpdater, RoadmapOracle,
+                         ::testing::Values("prior", "local", "rebuild", "prior(skip_opposite=false)"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+TEST(Roadmap, DecompositionPiecesAvoidTheBoxAndCoverTheRest) {
+  auto s = testing::BuildSmallRoadmap(3);
+  DynamicRoadmap& rm = *s.roadmap;
+  const int o = rm.AddObstacle();
+  const Obb pose = Obb::FromYaw(Vec3(4, 4, 1.5), 0.3, Vec3(0.5, 0.4, 0.8));
+  ASSERT_GT(rm.Place(o, pose), 0U);
+  const Obb inflated = pose.Inflated(0.2);
+  // Sample points of every decomposed root outside the box: each lies in a leaf under it, or
+  // in a dropped sliver (thinner than the piece criteria allow).
+  Rng rng(5);
+  const Hierarchy& h = rm.hierarchy();
+  std::size_t tested = 0, covered = 0;
+  for (std::size_t r = 0; r < h.root_count(); ++r) {
+    const Node& root = h[static_cast<NodeId>(r)];
+    if (root.state != NodeState::kDecomposed) continue;
+    std::vector<NodeId> leaves;
+    h.LeavesUnder(static_cast<NodeId>(r), leaves);
+    for (int k = 0; k < 200; ++k) {
+      const Aabb& b = root.piece.geometry.aabb;
+      const Vec3 p(rng.Uniform(b.lo.x(), b.hi.x()), rng.Uniform(b.lo.y(), b.hi.y()),
+                   rng.Uniform(b.lo.z(), b.hi.z()));
+      if (!root.piece.poly.Contains(p) || inflated.Contains(p, 0.05)) continue;
+      ++tested;
+      for (NodeId l : leaves)
+        if (h[l].piece.poly.Contains(p)) {
+          ++covered;
+          break;
+        }
+    }
+  }
+  ASSERT_GT(tested, 50U);
+  EXPECT_GE(static_cast<double>(covered), 0.99 * static_cast<double>(tested));
+}
+
+TEST(Roadmap, BadInputIsAClearError) {
+  auto s = testing::BuildSmallRoadmap(4);
+  DynamicRoadmap& rm = *s.roadmap;
+  const int o = rm.AddObstacle();
+  Obb bad = Obb::FromYaw(Vec3(1, 1, 1), 0, Vec3(0.5, 0.5, 0.5));
+  bad.center.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(rm.Place(o, bad), Error);
+  EXPECT_THROW(rm.Place(o, Obb::FromYaw(Vec3(1, 1, 1), 0, Vec3(0.0, 0.5, 0.5))), Error);
+  EXPECT_THROW(rm.Place(99, Obb::FromYaw(Vec3(1, 1, 1), 0, Vec3(0.5, 0.5, 0.5))), Error);
+  // A box far outside the map meets nothing.
+  EXPECT_EQ(rm.Place(o, Obb::FromYaw(Vec3(100, 100, 100), 0, Vec3(0.5, 0.5, 0.5))), 0U);
+  EXPECT_THROW(rm.Place(o, Obb::FromYaw(Vec3(1, 1, 1), 0, Vec3(0.5, 0.5, 0.5))), Error);  // placed
+  EXPECT_EQ(rm.Restore(o), 0U);
+}
+
+TEST(Roadmap, DeterministicForTheSameSeed) {
+  auto a = testing::BuildSmallRoadmap(6);
+  auto b = testing::BuildSmallRoadmap(6);
+  ASSERT_EQ(a.poly.polytopes.size(), b.poly.polytopes.size());
+  for (std::size_t i = 0; i < a.poly.polytopes.size(); ++i)
+    EXPECT_TRUE(a.poly.polytopes[i].poly == b.poly.polytopes[i].poly);
+  EXPECT_TRUE(CompareGraphs(a.roadmap->graph(), b.roadmap->graph(), 0.0).empty());
+}
+
+}  // namespace
+}  // namespace dfsr

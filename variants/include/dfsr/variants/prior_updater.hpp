@@ -1,0 +1,30 @@
+// Graph updater "prior": the paper's prior knowledge.
+// - Split of P into pieces: a piece can only meet P's former neighbours (it lies in P) and its
+//   siblings; pieces cut by opposite faces of one box are disjoint and never tested.
+// - Restore of N (a descendant of root R): N can only meet leaves under R or under the roots
+//   adjacent to R, a static adjacency computed once (roots never change). The paper re-links
+//   through the neighbours of the replaced leaves; that misses a neighbour whose overlap with N
+//   lay inside the departed box, so dfsr uses the static root adjacency, which is exact.
+#pragma once
+
+#include <vector>
+
+#include "dfsr/roadmap/graph_updater.hpp"
+
+namespace dfsr::variants {
+
+class PriorUpdater final : public GraphUpdater {
+ public:
+  explicit PriorUpdater(bool skip_opposite = true) : skip_opposite_(skip_opposite) {}
+  std::string spec() const override;
+
+ protected:
+  void DoUpdate(const GraphContext& ctx, std::span<const GraphStep> steps,
+                NavigationGraph& graph) override;
+
+ private:
+  bool skip_opposite_;
+  std::vector<NodeId> candidates_;
+};
+
+}  // namespace dfsr::variants

@@ -1,0 +1,58 @@
+// One string-keyed registry per seam. Variants are registered explicitly from
+// RegisterBuiltinVariants() (self-registering statics are dropped by static linking).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dfsr/roadmap/graph_updater.hpp"
+#include "dfsr/roadmap/redundancy_check.hpp"
+#include "dfsr/roadmap/seed_generator.hpp"
+#include "dfsr/roadmap/stabbing_index.hpp"
+#include "dfsr/variants/parameters.hpp"
+#include "dfsr/variants/spec.hpp"
+
+namespace dfsr::variants {
+
+template <class Base>
+class Registry {
+ public:
+  using Factory = std::function<std::unique_ptr<Base>(const ParamValues&)>;
+  struct Entry {
+    std::string name;
+    std::string summary;
+    std::vector<ParamDecl> params;
+    Factory factory;
+  };
+
+  explicit Registry(std::string seam) : seam_(std::move(seam)) {}
+  void Register(Entry e);
+  /// Creates from a spec string; throws dfsr::Error for an unknown name (listing the valid
+  /// ones) or a bad parameter (listing the declared ones).
+  std::unique_ptr<Base> Create(const std::string& spec) const;
+  /// Canonical spec with every parameter (defaults filled in).
+  std::string Canonical(const std::string& spec) const;
+  const std::vector<Entry>& entries() const { return entries_; }
+  std::vector<std::string> names() const;
+  const std::string& seam() const { return seam_; }
+  const Entry& Find(const std::string& name) const;
+
+ private:
+  std::string seam_;
+  std::vector<Entry> entries_;
+};
+
+Registry<SeedGenerator>& SeedGenerators();
+Registry<RedundancyCheck>& RedundancyChecks();
+Registry<StabbingIndex>& StabbingIndexes();
+Registry<GraphUpdater>& GraphUpdaters();
+
+/// Registers every built-in variant (idempotent). Call once at start-up.
+void RegisterBuiltinVariants();
+
+/// `dfsr list-variants` text: every seam, name, summary and parameter.
+std::string DescribeVariants();
+
+}  // namespace dfsr::variants

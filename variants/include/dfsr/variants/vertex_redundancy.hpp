@@ -1,0 +1,21 @@
+// Redundancy check "vertex": a ⊆ b iff every vertex of a satisfies every row of b (exact for
+// convex polytopes, up to the containment tolerance). The paper's choice.
+#pragma once
+
+#include "dfsr/roadmap/redundancy_check.hpp"
+
+namespace dfsr::variants {
+
+class VertexRedundancy final : public RedundancyCheck {
+ public:
+  explicit VertexRedundancy(double tol = 1e-9) : tol_(tol) {}
+  std::string spec() const override;
+
+ protected:
+  bool DoContains(const Piece& a, const Piece& b) const override;
+
+ private:
+  double tol_;  ///< m: a vertex may stand this far outside a row of b.
+};
+
+}  // namespace dfsr::variants

@@ -1,0 +1,88 @@
+#include "dfsr/variants/registry.hpp"
+
+#include <sstream>
+
+namespace dfsr::variants {
+
+template <class Base>
+void Registry<Base>::Register(Entry e) {
+  for (const auto& x : entries_)
+    if (x.name == e.name) throw Error("registry '" + seam_ + "': '" + e.name + "' registered twice");
+  entries_.push_back(std::move(e));
+}
+
+template <class Base>
+std::vector<std::string> Registry<Base>::names() const {
+  std::vector<std::string> out;
+  for (const auto& e : entries_) out.push_back(e.name);
+  return out;
+}
+
+template <class Base>
+const typename Registry<Base>::Entry& Registry<Base>::Find(const std::string& name) const {
+  for (const auto& e : entries_)
+    if (e.name == name) return e;
+  std::string valid;
+  for (const auto& e : entries_) valid += (valid.empty() ? "" : ", ") + e.name;
+  throw Error("unknown " + seam_ + " variant '" + name + "'; valid: " + valid);
+}
+
+template <class Base>
+std::unique_ptr<Base> Registry<Base>::Create(const std::string& text) const {
+  const VariantSpec spec = VariantSpec::Parse(text);
+  const Entry& e = Find(spec.name);
+  return e.factory(ParamValues(spec.name, e.params, spec.params));
+}
+
+template <class Base>
+std::string Registry<Base>::Canonical(const std::string& text) const {
+  VariantSpec spec = VariantSpec::Parse(text);
+  const Entry& e = Find(spec.name);
+  spec.params = ParamValues(spec.name, e.params, spec.params).all();
+  return spec.ToString();
+}
+
+template class Registry<SeedGenerator>;
+template class Registry<RedundancyCheck>;
+template class Registry<StabbingIndex>;
+template class Registry<GraphUpdater>;
+
+Registry<SeedGenerator>& SeedGenerators() {
+  static Registry<SeedGenerator> r("seed");
+  return r;
+}
+Registry<RedundancyCheck>& RedundancyChecks() {
+  static Registry<RedundancyCheck> r("redundancy");
+  return r;
+}
+Registry<StabbingIndex>& StabbingIndexes() {
+  static Registry<StabbingIndex> r("stabbing");
+  return r;
+}
+Registry<GraphUpdater>& GraphUpdaters() {
+  static Registry<GraphUpdater> r("graph_update");
+  return r;
+}
+
+namespace {
+template <class Base>
+void Describe(std::ostringstream& s, const Registry<Base>& r) {
+  s << "[" << r.seam() << "]\n";
+  for (const auto& e : r.entries()) {
+    s << "  " << e.name << " - " << e.summary << "\n";
+    for (const auto& p : e.params) s << "      " << p.Describe() << "\n";
+  }
+}
+}  // namespace
+
+std::string DescribeVariants() {
+  RegisterBuiltinVariants();
+  std::ostringstream s;
+  Describe(s, SeedGenerators());
+  Describe(s, RedundancyChecks());
+  Describe(s, StabbingIndexes());
+  Describe(s, GraphUpdaters());
+  return s.str();
+}
+
+}  // namespace dfsr::variants
