@@ -3,14 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
-
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <map>
-#include <fstream>
-#include <iterator>
 
 #include "dfsr/datasets/cluster_map.hpp"
 #include "dfsr/datasets/garage_map.hpp"
@@ -63,7 +62,8 @@ TEST(Scenario, NamesAndUnknownNameListsThem) {
 }
 
 TEST(Scenario, BadOptionsThrow) {
-  for (const double scale : {0.0, -1.0, 4.5, std::nan(""), std::numeric_limits<double>::infinity()}) {
+  for (const double scale :
+       {0.0, -1.0, 4.5, std::nan(""), std::numeric_limits<double>::infinity()}) {
     ScenarioOptions o;
     o.scale = scale;
     EXPECT_THROW(MakeScenario("cluster", 1, o), Error) << scale;
@@ -251,9 +251,10 @@ TEST(ClusterMap, FillIsExact) {
 class BadFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("dfsr_datasets_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        std::filesystem::temp_directory_path() /
+        ("dfsr_datasets_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -281,8 +282,9 @@ TEST_F(BadFiles, MissingGarbageTruncated) {
   ExpectLoadError(Write("empty.bt", ""), "not an OctoMap");
   ExpectLoadError(Write("header.bt", "# Octomap OcTree binary file\nid OcTree\nsize 10\n"),
                   "no 'data'");
-  ExpectLoadError(Write("other.bt", "# Octomap OcTree binary file\nid ColorOcTree\nsize 1\n"
-                                    "res 0.1\ndata\n\x00\x00"),
+  ExpectLoadError(Write("other.bt",
+                        "# Octomap OcTree binary file\nid ColorOcTree\nsize 1\n"
+                        "res 0.1\ndata\n\x00\x00"),
                   "not OcTree");
   if (!HaveGeb079()) GTEST_SKIP() << kGeb079 << " not installed";
   const std::string full = Geb079Bytes();

@@ -19,9 +19,7 @@ LpRow Row(double a0, double a1, double a2, double a3, double b) {
   return r;
 }
 
-LpVec Vec(double a0, double a1 = 0, double a2 = 0, double a3 = 0) {
-  return LpVec(a0, a1, a2, a3);
-}
+LpVec Vec(double a0, double a1 = 0, double a2 = 0, double a3 = 0) { return LpVec(a0, a1, a2, a3); }
 
 // Rows |x_j| <= h for j < dim.
 std::vector<LpRow> BoxRows(int dim, double h) {
@@ -76,9 +74,9 @@ TEST(Lp, Infeasible) {
   Rng rng(3);
   LpWorkspace ws;
   // x >= 1 and x <= -1.
-  EXPECT_EQ(SolveLp(1, Vec(1), std::vector{Row(-1, 0, 0, 0, -1), Row(1, 0, 0, 0, -1)}, rng, ws)
-                .status,
-            LpStatus::kInfeasible);
+  EXPECT_EQ(
+      SolveLp(1, Vec(1), std::vector{Row(-1, 0, 0, 0, -1), Row(1, 0, 0, 0, -1)}, rng, ws).status,
+      LpStatus::kInfeasible);
   // Triangle x >= 0, y >= 0, x + y <= -0.1 in 2-D; and the same lifted to 3-D and 4-D.
   const std::vector<LpRow> tri = {Row(-1, 0, 0, 0, 0), Row(0, -1, 0, 0, 0),
                                   Row(std::sqrt(0.5), std::sqrt(0.5), 0, 0, -0.1)};
@@ -88,10 +86,10 @@ TEST(Lp, Infeasible) {
     }
   }
   // Touching within feasibility_tol is feasible: x >= 1, x <= 1 - 1e-12.
-  EXPECT_EQ(SolveLp(1, Vec(1), std::vector{Row(-1, 0, 0, 0, -1), Row(1, 0, 0, 0, 1 - 1e-12)},
-                    rng, ws)
-                .status,
-            LpStatus::kOptimal);
+  EXPECT_EQ(
+      SolveLp(1, Vec(1), std::vector{Row(-1, 0, 0, 0, -1), Row(1, 0, 0, 0, 1 - 1e-12)}, rng, ws)
+          .status,
+      LpStatus::kOptimal);
 }
 
 TEST(Lp, Unbounded) {
@@ -196,8 +194,8 @@ TEST(Chebyshev, BoxCentreAndRadius) {
   EXPECT_TRUE(box.Contains(b.center));
   EXPECT_LE(box.MaxViolation(b.center), -0.5 + 1e-12);
   // A cube: the centre is unique.
-  const ChebyshevBall c = Chebyshev(Polytope::FromAabb(Aabb::Centered({1, 2, 3}, {2, 2, 2})),
-                                    rng, ws);
+  const ChebyshevBall c =
+      Chebyshev(Polytope::FromAabb(Aabb::Centered({1, 2, 3}, {2, 2, 2})), rng, ws);
   EXPECT_NEAR(c.radius, 2.0, 1e-12);
   EXPECT_NEAR((c.center - Vec3(1, 2, 3)).norm(), 0.0, 1e-12);
 }
@@ -260,6 +258,50 @@ TEST(MaximizeOver, SupportOfABox) {
   Polytope open;
   open.AddRow({1, 0, 0}, 1);
   EXPECT_EQ(MaximizeOver(open, {0, 1, 0}, rng, ws).status, LpStatus::kUnbounded);
+}
+
+// Regression: the door LP of two leaves from an oracle test. With a variable box of 1e6 and a
+// tolerance of 1e-10, 43 of 20000 random orders reported it infeasible (the box's rounding in
+// projected rows exceeded the tolerance). Every order must find the same radius.
+TEST(Lp, DoorLpIsFeasibleInEveryOrder) {
+  const double a_rows[][4] = {
+      {0, -0.8574929257125441, 0.51449575542752657, -2.1608821727956111},
+      {-1, -0, -0, -0.40000000000000013},
+      {0, 0, 1, 3},
+      {0.30151134457776307, -0.30151134457776507, -0.90453403373329055, -2.1105794120443528},
+      {0.3162277660168375, 0, -0.94868329805051388, -0.69570108523704455},
+      {0.57735026918962407, -0.57735026918962795, -0.5773502691896254, -2.5403411844343662},
+      {0.70710678118654668, 0, -0.70710678118654835, 0.28284271247461618},
+      {0.70710678118654524, -0.7071067811865499, 0, -1.9798989873223489},
+      {1, 0, 0, 2},
+      {-0.56225353023174907, -0.72289739601224923, 0.4016096644512494, -2.682752558534347},
+      {-0.4146154399324441, 0.90999672360378625, 0, 3.8247911465567888}};
+  const double b_rows[][4] = {
+      {-1, -0, -0, -0},
+      {0, 1, 0, 4.4000000000000004},
+      {0, 0, 1, 3},
+      {0, -0.70710678118654746, -0.70710678118654746, -3.2526911934581189},
+      {0, -0.85749292571254432, -0.51449575542752624, -3.2927728347361698},
+      {0.94345635304972653, -0.10482848367219193, -0.31448545101657532, -0.10482848367219169},
+      {0.94868329805051388, 0, -0.31622776601683777, 0.18973665961010316},
+      {0, -0.98058067569092011, -0.19611613513818418, -2.8632955730174876},
+      {0.98787833990721308, -0.10976425998969044, -0.10976425998969044, 0.39515133596288476},
+      {0.9938837346736189, 0, -0.11043152607484663, 0.70676176687901759},
+      {0, -1, 0, -2.4000000000000004},
+      {0.9938837346736189, -0.11043152607484663, 0, 0.68467546166404825},
+      {1, 0, 0, 1},
+      {-0, -0, -1, -1.8223041560349125}};
+  Polytope a, b;
+  for (const auto& r : a_rows) a.AddRow(Vec3(r[0], r[1], r[2]), r[3]);
+  for (const auto& r : b_rows) b.AddRow(Vec3(r[0], r[1], r[2]), r[3]);
+  LpWorkspace ws;
+  int bad = 0;
+  for (std::uint64_t seed = 0; seed < 20000; ++seed) {
+    Rng rng(seed);
+    const ChebyshevBall ball = ChebyshevOfIntersection(a, b, rng, ws);
+    if (std::abs(ball.radius - 0.0870139) > 1e-6) ++bad;
+  }
+  EXPECT_EQ(bad, 0);
 }
 
 }  // namespace

@@ -160,12 +160,12 @@ TEST(DilateForRobot, KnownShapes) {
   OccupancyGrid g(Index3(11, 11, 11), Vec3::Zero(), 0.2);
   g.set(5, 5, 5, Cell::kUnknown);  // unknown counts as occupied
   EXPECT_EQ(DilateForRobot(g, 0.0).Count(Cell::kOccupied), 1U);
-  EXPECT_EQ(DilateForRobot(g, 0.2).Count(Cell::kOccupied), 27U);   // r = res: touching cubes
+  EXPECT_EQ(DilateForRobot(g, 0.2).Count(Cell::kOccupied), 27U);    // r = res: touching cubes
   EXPECT_EQ(DilateForRobot(g, 0.35).Count(Cell::kOccupied), 125U);  // gaps (1,1,1)*0.2 < 0.35
   // Cubes outside the map are not obstacles: an empty map stays empty.
-  EXPECT_EQ(DilateForRobot(OccupancyGrid(Index3(4, 4, 4), Vec3::Zero(), 0.2), 1.0)
-                .Count(Cell::kOccupied),
-            0U);
+  EXPECT_EQ(
+      DilateForRobot(OccupancyGrid(Index3(4, 4, 4), Vec3::Zero(), 0.2), 1.0).Count(Cell::kOccupied),
+      0U);
   EXPECT_THROW(DilateForRobot(g, -0.1), Error);
   EXPECT_THROW(DilateForRobot(g, NAN), Error);
 }
@@ -191,8 +191,8 @@ TEST(SurfaceVoxels, MatchesBruteForce) {
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
             const Index3 b = a + Index3(dx, dy, dz);
-            near_free = near_free || (g.InBounds(b.x(), b.y(), b.z()) &&
-                                      !g.IsBlocked(b.x(), b.y(), b.z()));
+            near_free =
+                near_free || (g.InBounds(b.x(), b.y(), b.z()) && !g.IsBlocked(b.x(), b.y(), b.z()));
           }
         }
       }
@@ -201,8 +201,8 @@ TEST(SurfaceVoxels, MatchesBruteForce) {
     EXPECT_EQ(SurfaceVoxels(g), brute) << seed;
   }
   // A solid block has no surface; a lone blocked voxel in free space is surface.
-  EXPECT_TRUE(SurfaceVoxels(OccupancyGrid(Index3(3, 3, 3), Vec3::Zero(), 1, Cell::kOccupied))
-                  .empty());
+  EXPECT_TRUE(
+      SurfaceVoxels(OccupancyGrid(Index3(3, 3, 3), Vec3::Zero(), 1, Cell::kOccupied)).empty());
 }
 
 TEST(ComputeFreeComponents, SixConnectivity) {

@@ -29,8 +29,8 @@ void ExpectFacesOriented(const PolytopeGeometry& g, const Polytope& p) {
     ASSERT_GE(f.row, 0);
     EXPECT_GT(nw.normalized().dot(p.row(static_cast<std::size_t>(f.row)).n), 1.0 - 1e-6);
     for (int v : f.vertices) {
-      EXPECT_NEAR(p.row(static_cast<std::size_t>(f.row)).SignedDistance(
-                      g.vertices[static_cast<std::size_t>(v)]),
+      EXPECT_NEAR(p.row(static_cast<std::size_t>(f.row))
+                      .SignedDistance(g.vertices[static_cast<std::size_t>(v)]),
                   0.0, 1e-9);
     }
   }

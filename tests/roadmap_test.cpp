@@ -68,10 +68,16 @@ TEST_P(RoadmapOracle, IncrementalEqualsRebuiltSafeAndRestores) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryUpdater, RoadmapOracle,
-                         ::testing::Values("prior", "local", "rebuild", "prior(skip_opposite=false)"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+std::vector<std::string> EveryUpdaterSpec() {
+  variants::RegisterBuiltinVariants();
+  std::vector<std::string> specs = variants::GraphUpdaters().names();
+  specs.push_back("prior(skip_opposite=false)");
+  return specs;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryUpdater, RoadmapOracle, ::testing::ValuesIn(EveryUpdaterSpec()),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
                            for (char& c : n)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;

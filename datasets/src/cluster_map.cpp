@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "dfsr/datasets/perlin_noise.hpp"
 #include "dfsr/datasets/map_dims.hpp"
+#include "dfsr/datasets/perlin_noise.hpp"
 
 namespace dfsr::datasets {
 

@@ -110,7 +110,7 @@ class GarageBuilder {
   /// the walls and the end columns).
   void ParkingRow(const std::vector<int>& cx, int cj) {
     const int w = std::max(1, V(o_.column_width));
-    const int gap = V(0.2);  // clearance to columns and to the car opposite
+    const int gap = V(0.2);                      // clearance to columns and to the car opposite
     std::vector<std::pair<int, int>> stretches;  // free [a, b) along x between columns
     int a = 1;
     for (const int ci : cx) {

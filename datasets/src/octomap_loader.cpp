@@ -44,8 +44,8 @@ Header ParseHeader(const std::string& path, const std::string& bytes) {
     if (line.rfind(kFullMagic, 0) == 0) {
       Fail(path, "full-data OcTree (.ot) is not supported; save it as a binary tree (.bt)");
     }
-    Fail(path, "not an OctoMap binary tree (first line is not '" + std::string(kBinaryMagic) +
-                   "')");
+    Fail(path,
+         "not an OctoMap binary tree (first line is not '" + std::string(kBinaryMagic) + "')");
   }
   Header h;
   while (std::getline(s, line)) {
@@ -156,7 +156,8 @@ OccupancyGrid LoadOctomap(const std::string& path, const LoadOptions& options) {
   Vec3 origin;
   Index3 dims;
   for (int a = 0; a < 3; ++a) {
-    origin[a] = std::floor(box.lo[a] / tree_res + 1e-6) * tree_res;  // lo is on the lattice up to noise
+    origin[a] =
+        std::floor(box.lo[a] / tree_res + 1e-6) * tree_res;  // lo is on the lattice up to noise
     const double n = std::ceil((box.hi[a] - origin[a]) / res - 1e-9);
     if (!(n <= 2147483647.0)) Fail(path, "grid too large for the crop box and resolution");
     dims[a] = std::max(1, static_cast<int>(n));

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "dfsr/datasets/cluster_map.hpp"
 #include "dfsr/datasets/garage_map.hpp"
@@ -23,7 +24,7 @@ constexpr std::uint64_t kObstacleStream = 2;
 
 // Durations at 10 Hz: one decomposition event per obstacle per tick gives ~1000-1200 events,
 // the paper's order (853-1140 decompositions per scenario).
-constexpr int kSimTicks = 300;   // 4 obstacles
+constexpr int kSimTicks = 300;    // 4 obstacles
 constexpr int kRealTicks = 1000;  // 1 obstacle
 
 // The real map's grid: 0.1 m keeps the corridor's known box (39 x 15 x 3.1 m) at 1.87 M
@@ -50,7 +51,9 @@ void Validate(const ScenarioOptions& o) {
     throw Error("scenario option scale must be finite and in (0, 4], got " +
                 std::to_string(o.scale));
   }
-  if (o.ticks < 0) throw Error("scenario option ticks must be >= 0, got " + std::to_string(o.ticks));
+  if (o.ticks < 0) {
+    throw Error("scenario option ticks must be >= 0, got " + std::to_string(o.ticks));
+  }
   if (o.obstacles < -1) {
     throw Error("scenario option obstacles must be >= 0 (or -1 for the default), got " +
                 std::to_string(o.obstacles));
@@ -59,7 +62,9 @@ void Validate(const ScenarioOptions& o) {
 
 void AddObstacles(Scenario& sc, const std::vector<ObstacleKind>& cycle, int count) {
   std::uint64_t name_hash = 0xCBF29CE484222325ULL;  // FNV-1a: scenarios get unrelated paths
-  for (const char ch : sc.name) name_hash = (name_hash ^ static_cast<unsigned char>(ch)) * 0x100000001B3ULL;
+  for (const char ch : sc.name) {
+    name_hash = (name_hash ^ static_cast<unsigned char>(ch)) * 0x100000001B3ULL;
+  }
   const std::uint64_t base = HashCombine(HashCombine(sc.seed, kObstacleStream), name_hash);
   for (int i = 0; i < count; ++i) {
     // Obstacle i depends only on (seed, i): overriding the count keeps the first ones.
@@ -123,13 +128,25 @@ struct ScenarioDef {
 
 const std::vector<ScenarioDef>& Defs() {
   static const std::vector<ScenarioDef> defs = {
-      {"cluster", ClusterMap, {kPillar, kFlyer}, 4, kSimTicks,
+      {"cluster",
+       ClusterMap,
+       {kPillar, kFlyer},
+       4,
+       kSimTicks,
        "cluster: Perlin blobs (fill 0.3, period 33 voxels), 50x50x5 m at 0.2 m, 2 pillars and "
        "2 flying robots"},
-      {"sparse", GarageMap, {kGroundRobot}, 4, kSimTicks,
+      {"sparse",
+       GarageMap,
+       {kGroundRobot},
+       4,
+       kSimTicks,
        "sparse: underground garage (8 m column grid, parked cars), 50x50x5 m at 0.2 m, 4 ground "
        "robots"},
-      {"real", RealMap, {kPerson}, 1, kRealTicks,
+      {"real",
+       RealMap,
+       {kPerson},
+       1,
+       kRealTicks,
        "real: geb079 corridor scan (OctoMap 0.08 m) at 0.1 m, unknown blocked, 1 person"},
   };
   return defs;

@@ -147,8 +147,7 @@ bool SolveLevel(const double* c, LpRow* rows, int m, LpRow* stack, const Level& 
   }
 }
 
-bool Solve(int dim, const double* c, LpRow* rows, int m, LpRow* stack, const Level& lv,
-           double* x) {
+bool Solve(int dim, const double* c, LpRow* rows, int m, LpRow* stack, const Level& lv, double* x) {
   switch (dim) {
     case 1:
       return SolveLevel<1>(c, rows, m, stack, lv, x);
@@ -163,8 +162,8 @@ bool Solve(int dim, const double* c, LpRow* rows, int m, LpRow* stack, const Lev
 
 }  // namespace
 
-LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
-                 LpWorkspace& ws, const LpOptions& options) {
+LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng, LpWorkspace& ws,
+                 const LpOptions& options) {
   if (dim < 1 || dim > kLpMaxDim) throw Error("SolveLp: dimension must be in 1..4");
   if (!(options.bound > 0.0) || !std::isfinite(options.bound)) {
     throw Error("SolveLp: options.bound must be finite and > 0");

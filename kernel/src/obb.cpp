@@ -25,8 +25,8 @@ void Obb::Validate() const {
   const double err = (rotation.transpose() * rotation - Mat3::Identity()).cwiseAbs().maxCoeff();
   if (!(err <= kOrthonormalTol)) {
     std::ostringstream msg;
-    msg << "Obb: rotation is not orthonormal (max |R^T R - I| = " << err << " > "
-        << kOrthonormalTol << ")";
+    msg << "Obb: rotation is not orthonormal (max |R^T R - I| = " << err << " > " << kOrthonormalTol
+        << ")";
     throw Error(msg.str());
   }
   for (int a = 0; a < 3; ++a) {

@@ -63,7 +63,8 @@ double TwiceArea(const std::vector<Vec3>& verts, const int* loop, int cnt, doubl
     diam2 = std::max(diam2, q.squaredNorm());
     p = q;
   }
-  *diameter = std::sqrt(std::max(diam2, (verts[static_cast<std::size_t>(loop[1])] - o).squaredNorm()));
+  *diameter =
+      std::sqrt(std::max(diam2, (verts[static_cast<std::size_t>(loop[1])] - o).squaredNorm()));
   return nw.norm();
 }
 
@@ -162,7 +163,8 @@ class Clipper {
       const FaceRef f = out.faces[k];
       const int start = write;
       for (int t = 0; t < f.cnt; ++t) {
-        const int v = alias_[static_cast<std::size_t>(out.idx[static_cast<std::size_t>(f.off + t)])];
+        const int v =
+            alias_[static_cast<std::size_t>(out.idx[static_cast<std::size_t>(f.off + t)])];
         if (write > start && out.idx[static_cast<std::size_t>(write - 1)] == v) continue;
         out.idx[static_cast<std::size_t>(write++)] = v;
       }
@@ -235,8 +237,9 @@ class Clipper {
           (exact - pt).squaredNorm() <= 1e-12 * (1.0 + pt.squaredNorm())) {
         pt = exact;
       }
+      const double merge2 = opt_.merge_tol * opt_.merge_tol;
       for (int k : cut_) {
-        if ((out.verts[static_cast<std::size_t>(k)] - pt).norm() <= opt_.merge_tol) {
+        if ((out.verts[static_cast<std::size_t>(k)] - pt).squaredNorm() <= merge2) {
           alias_[static_cast<std::size_t>(c.v)] = k;
           break;
         }
@@ -268,7 +271,13 @@ class Clipper {
       const Vec3 r = out.verts[static_cast<std::size_t>(c)] - mid;
       sort_.emplace_back(PseudoAngle(r.dot(u), r.dot(w)), c);
     }
-    std::sort(sort_.begin(), sort_.end());
+    // Insertion sort: the cut has a handful of points.
+    for (std::size_t i = 1; i < sort_.size(); ++i) {
+      const auto key = sort_[i];
+      std::size_t j = i;
+      for (; j > 0 && sort_[j - 1].first > key.first; --j) sort_[j] = sort_[j - 1];
+      sort_[j] = key;
+    }
     const int start = static_cast<int>(out.idx.size());
     for (const auto& [angle, c] : sort_) out.idx.push_back(c);
     if (KeepFace(out, start, static_cast<int>(sort_.size()), true)) {
@@ -325,7 +334,8 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
     }
     const Vec3 a = g.vertices[static_cast<std::size_t>(face.vertices[0])] - p;
     for (int t = 1; t + 1 < f.cnt; ++t) {
-      const Vec3 b = g.vertices[static_cast<std::size_t>(face.vertices[static_cast<std::size_t>(t)])] - p;
+      const Vec3 b =
+          g.vertices[static_cast<std::size_t>(face.vertices[static_cast<std::size_t>(t)])] - p;
       const Vec3 c =
           g.vertices[static_cast<std::size_t>(face.vertices[static_cast<std::size_t>(t + 1)])] - p;
       const Vec3 bc = b.cross(c);

@@ -130,8 +130,11 @@ std::vector<LpRow> RandomLp(Rng& rng, int dim, int m, int kind, LpVec* c) {
     if (kind == 1 && a.dot(u) < 0.2) a = (a + 1.2 * u).normalized();
     LpRow r;
     r.a = a;
-    // A tenth of the rows pass through p: ties at a degenerate vertex.
-    r.b = a.dot(p) + (rng.Below(10) == 0 ? 0.0 : rng.Uniform(0.1, 2));
+    // A tenth of the rows pass through p: ties at a degenerate vertex. Their normals share the
+    // half-space a·u > 0, so that they leave a cone with interior at p (not just the point p,
+    // which rounding of b would make exactly infeasible or not, at random).
+    const bool through = rng.Below(10) == 0 && a.dot(u) > 0.2;
+    r.b = a.dot(p) + (through ? 0.0 : rng.Uniform(0.1, 2));
     rows.push_back(r);
   }
   if (kind == 2) {
@@ -149,7 +152,7 @@ TEST(LpOracle, RandomPrograms) {
   Rng rng(77);
   LpWorkspace ws;
   int counts[3] = {0, 0, 0};
-  for (int trial = 0; trial < 600; ++trial) {
+  for (int trial = 0; trial < 5000; ++trial) {
     const int dim = 2 + static_cast<int>(rng.Below(3));
     const int m = 5 + static_cast<int>(rng.Below(56));
     const int kind = static_cast<int>(rng.Below(3));
@@ -169,16 +172,16 @@ TEST(LpOracle, RandomPrograms) {
     }
   }
   // The generator produced every status.
-  EXPECT_GT(counts[0], 50);
-  EXPECT_GT(counts[1], 50);
-  EXPECT_GT(counts[2], 50);
+  EXPECT_GT(counts[0], 500);
+  EXPECT_GT(counts[1], 500);
+  EXPECT_GT(counts[2], 500);
 }
 
 TEST(LpOracle, ChebyshevRadius) {
   Rng rng(99);
   LpWorkspace ws;
   const double cap = 1e3;
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < 2000; ++trial) {
     const auto a = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(25)));
     const auto b = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(25)));
     // A single polytope, or the (possibly empty) intersection of two.

@@ -37,10 +37,13 @@ struct LpWorkspace {
 
 struct LpOptions {
   /// Every variable is boxed to |x_j| <= bound, so each subproblem is bounded; an optimum on
-  /// that box is reported as kUnbounded. 1e6 m is far beyond any map.
-  double bound = 1e6;
+  /// that box is reported as kUnbounded. 1e4 m is beyond any map, and small enough that the
+  /// rounding the box carries into projected rows (~bound * 1e-16 per level) stays far below
+  /// feasibility_tol: with 1e6 and 1e-10, 0.2 % of random orders of a feasible door LP were
+  /// reported infeasible (tests/lp_test.cpp pins that case).
+  double bound = 1e4;
   /// A constraint counts as violated when a·x > b + feasibility_tol (rows are unit-scale).
-  double feasibility_tol = 1e-10;
+  double feasibility_tol = 1e-9;
 };
 
 /// minimise c·x subject to rows (dimension dim in 1..4).
@@ -52,6 +55,8 @@ struct ChebyshevBall {
   Vec3 center = Vec3::Zero();
   double radius = -1.0;  ///< < 0: the polytope is empty (radius is -distance of infeasibility
                          ///< bound, not meaningful beyond its sign).
+  /// The LP left the centre on the variable box (|x_j| = LpOptions::bound): the set is
+  /// unbounded in a direction the solve did not pin down. radius == cap also means "at least".
   bool unbounded = false;
 };
 

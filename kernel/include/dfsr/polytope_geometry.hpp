@@ -42,7 +42,9 @@ struct GeometryOptions {
 /// polytope gives an empty geometry. Throws dfsr::Error if unbounded.
 PolytopeGeometry ComputeGeometry(const Polytope& p, const GeometryOptions& options = {});
 
-/// The polytope without its redundant rows (those that bound no face of positive area).
+/// The polytope without its redundant rows (those that bound no face of positive area), in
+/// their original order; of duplicate rows the first is kept. An empty polytope is returned
+/// unchanged (no rows at all would mean all of R^3). Throws dfsr::Error if unbounded.
 Polytope RemoveRedundantRows(const Polytope& p, const GeometryOptions& options = {});
 
 /// Clip a geometry by one more half-space, keeping the face structure (used by
@@ -52,6 +54,7 @@ PolytopeGeometry Clip(const PolytopeGeometry& g, const Halfspace& h, int row_ind
                       const GeometryOptions& options = {});
 
 /// Geometry of an axis-aligned box (6 faces, rows 0..5 as Polytope::FromAabb orders them).
+/// A box without positive size in every axis gives an empty geometry.
 PolytopeGeometry BoxGeometry(const Aabb& box);
 
 }  // namespace dfsr

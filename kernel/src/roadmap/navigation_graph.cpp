@@ -4,12 +4,41 @@
 
 namespace dfsr {
 
+namespace {
+
+// True if every vertex of `q` lies at most `margin` inside some row of `p`: then p ∩ q lies in a
+// slab of that thickness and holds no ball of radius > margin / 2. An exact filter: it never
+// rejects a pair whose intersection holds a ball of radius >= margin.
+bool SeparatedByAFaceOf(const Piece& p, const Piece& q, double margin) {
+  for (const Halfspace& r : p.poly.rows()) {
+    bool beyond = true;
+    for (const Vec3& v : q.geometry.vertices)
+      if (r.SignedDistance(v) < -margin) {
+        beyond = false;
+        break;
+      }
+    if (beyond) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool DoorBuilder::MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const {
+  const Piece& pa = h[a].piece;
+  const Piece& pb = h[b].piece;
+  const double eps = options_.edge_epsilon;
+  if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
+  // A face of either piece that (nearly) separates them: no ball of radius eps fits between.
+  return !SeparatedByAFaceOf(pa, pb, eps) && !SeparatedByAFaceOf(pb, pa, eps);
+}
+
 bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
+  if (!MayBeAdjacent(h, a, b)) return false;
   const NodeId lo = std::min(a, b);
   const NodeId hi = std::max(a, b);
   const Piece& pa = h[lo].piece;
   const Piece& pb = h[hi].piece;
-  if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb)) return false;
   // Seeded from the pair, so every updater (and the oracle) gets the same door bit for bit.
   Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
   ++lp_calls_;
@@ -155,7 +184,8 @@ GraphDiff CompareGraphs(const NavigationGraph& expected, const NavigationGraph& 
       ++diff.extra_edges;
       ++j;
     } else {
-      if ((ee[i].door - ae[j].door).norm() > door_tol) ++diff.door_mismatches;
+      // Written so that a NaN door (a candidate edge left behind) counts as a mismatch.
+      if (!((ee[i].door - ae[j].door).norm() <= door_tol)) ++diff.door_mismatches;
       ++i;
       ++j;
     }

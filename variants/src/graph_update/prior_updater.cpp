@@ -1,6 +1,7 @@
 #include "dfsr/variants/prior_updater.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace dfsr::variants {
 
@@ -8,25 +9,50 @@ std::string PriorUpdater::spec() const {
   return std::string("prior(skip_opposite=") + (skip_opposite_ ? "true" : "false") + ")";
 }
 
+void PriorUpdater::Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t step,
+                        NavigationGraph& g) {
+  const Hierarchy& h = *ctx.hierarchy;
+  if (Transient(c, step) || Transient(a, step)) {
+    // Removed later in this update: a candidate edge is enough to carry the relation on.
+    if (ctx.doors->MayBeAdjacent(h, c, a)) {
+      GraphEdge e;
+      e.other = a;
+      e.width = -1.0;
+      e.door = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+      e.cost = std::numeric_limits<double>::infinity();
+      g.AddEdge(c, e);
+    }
+    return;
+  }
+  if (skip_opposite_) {
+    // Pieces of the same obstacle's cut on opposite faces of its box lie in disjoint slabs.
+    const Node& nc = h[c];
+    const Node& na = h[a];
+    if (nc.face >= 0 && na.face >= 0 && (nc.face ^ 1) == na.face &&
+        h[nc.parent].cut_by >= 0 && h[nc.parent].cut_by == h[na.parent].cut_by)
+      return;
+  }
+  GraphEdge e;
+  if (ctx.doors->Compute(h, c, a, e)) g.AddEdge(c, e);
+}
+
 void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> steps,
                             NavigationGraph& graph) {
   const Hierarchy& h = *ctx.hierarchy;
-  GraphEdge e;
-  for (const GraphStep& s : steps) {
+  removed_at_.assign(h.capacity(), -1);
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    for (NodeId r : steps[i].removed) removed_at_[static_cast<std::size_t>(r)] = static_cast<long>(i);
+
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const GraphStep& s = steps[i];
     if (s.kind == GraphStep::Kind::kSplit) {
       // Pieces lie inside the parent: their neighbours are among its neighbours and siblings.
       const std::vector<NodeId> former = graph.RemoveVertex(s.node);
-      for (std::size_t i = 0; i < s.added.size(); ++i) {
-        const NodeId c = s.added[i];
+      for (std::size_t k = 0; k < s.added.size(); ++k) {
+        const NodeId c = s.added[k];
         graph.AddVertex(h, c);
-        for (NodeId a : former)
-          if (ctx.doors->Compute(h, c, a, e)) graph.AddEdge(c, e);
-        for (std::size_t j = 0; j < i; ++j) {
-          const NodeId sib = s.added[j];
-          // Opposite faces of one box bound disjoint slabs: no test needed.
-          if (skip_opposite_ && (h[c].face ^ 1) == h[sib].face) continue;
-          if (ctx.doors->Compute(h, c, sib, e)) graph.AddEdge(c, e);
-        }
+        for (NodeId a : former) Link(ctx, c, a, i, graph);
+        for (std::size_t j = 0; j < k; ++j) Link(ctx, c, s.added[j], i, graph);
       }
       continue;
     }
@@ -41,8 +67,7 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
       gather(root);
       for (NodeId r : (*ctx.root_adjacency)[static_cast<std::size_t>(root)]) gather(r);
       graph.AddVertex(h, n);
-      for (NodeId a : candidates_)
-        if (ctx.doors->Compute(h, n, a, e)) graph.AddEdge(n, e);
+      for (NodeId a : candidates_) Link(ctx, n, a, i, graph);
     }
   }
 }

@@ -15,7 +15,7 @@ struct GarageMapOptions {
   double first_column = 5.0;          ///< m from the outer wall to the first column line.
   /// Probability that a parking stall holds a car (seeded gaps, as in a real garage).
   double car_probability = 0.7;
-  double stall_width = 2.4;           ///< m along the row.
+  double stall_width = 2.4;  ///< m along the row.
 };
 
 /// Layout (all in voxels, so box edges never straddle a voxel centre):

@@ -35,6 +35,8 @@ struct Scenario {
 
 struct ScenarioOptions {
   /// Scales the map footprint (x and y) by this factor, < 1 for reduced test maps. 1 = paper.
+  /// Must be finite and in (0, 4]. For "real", scale < 1 keeps the central part of the scan
+  /// and scale > 1 the whole scan (a scan cannot grow).
   double scale = 1.0;
   /// Overrides the number of ticks if > 0.
   int ticks = 0;

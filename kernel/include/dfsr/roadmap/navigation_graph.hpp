@@ -14,8 +14,11 @@ namespace dfsr {
 struct GraphEdge {
   NodeId other = kNoNode;
   Vec3 door = Vec3::Zero();
-  double width = 0.0;  ///< Chebyshev radius of the intersection (m).
+  double width = 0.0;  ///< Chebyshev radius of the intersection (m); < 0: a candidate edge.
   double cost = 0.0;   ///< m.
+  /// A candidate edge: the pair may be adjacent (no LP was run). Updaters use them between
+  /// leaves that a later step of the same update removes; none is left after an update.
+  bool candidate() const { return width < 0.0; }
 };
 
 struct DoorOptions {
@@ -32,6 +35,9 @@ class DoorBuilder {
   explicit DoorBuilder(DoorOptions options = {}) : options_(options) {}
   /// True and fills `edge` (other = b) if a and b are adjacent.
   bool Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge);
+  /// False only if a and b are certainly not adjacent (an AABB gap, or a face of either
+  /// that leaves no room for a ball of radius edge_epsilon). No LP; Compute starts with it.
+  bool MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const;
   const DoorOptions& options() const { return options_; }
   std::size_t lp_calls() const { return lp_calls_; }
 

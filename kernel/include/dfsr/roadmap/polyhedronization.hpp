@@ -15,13 +15,17 @@ struct PolyhedronizationOptions {
   /// Stop when this fraction of free c-space voxels is covered (rho_e).
   double target_coverage = 0.9;
   /// Stop after this many seeds (S), good or not.
-  std::size_t max_samples = 100000;
+  std::size_t max_samples = 30000;
   /// Local box half-sizes around the seed (m), clipped to the map (DESIGN.md §5: ±2.5 m).
   Vec3 box_half = Vec3(2.5, 2.5, 2.5);
-  /// IsGoodPoly: minimum volume (m^3) - 8 voxels of 0.2 m.
-  double min_volume = 0.064;
-  /// IsGoodPoly: minimum Chebyshev radius (m) - half a 0.2 m voxel.
-  double min_radius = 0.1;
+  /// IsGoodPoly: minimum volume, in voxel volumes (8: a 2x2x2 block).
+  double min_volume_voxels = 8.0;
+  /// IsGoodPoly: minimum Chebyshev radius, in voxel edges (0.5: a voxel's inscribed ball).
+  double min_radius_voxels = 0.5;
+  /// A seed whose polytope is not good is not drawn again (the generators are deterministic,
+  /// so it would fail again). Algorithm 1 as printed redraws it; on maps with thin free space
+  /// (the real scan) that spends most samples on seeds known to fail.
+  bool retire_failed_seeds = true;
   std::uint64_t seed = 1;
   /// Called after every accepted polytope with (polytopes, coverage); may be empty.
   std::function<void(std::size_t, double)> progress;

@@ -1,0 +1,69 @@
+// The whole pipeline on the three built-in scenarios (reduced footprints so the suite stays
+// fast), with the oracles checked after every event: prior == rebuild, exact static and
+// dynamic safety, and the initial roadmap back once every obstacle has left.
+#include <gtest/gtest.h>
+
+#include "dfsr/bench/scenario_runner.hpp"
+
+namespace dfsr {
+namespace {
+
+struct Case {
+  std::string scenario;
+  double scale;
+  int ticks;
+  friend void PrintTo(const Case& c, std::ostream* os) {
+    *os << c.scenario << " (scale " << c.scale << ", " << c.ticks << " ticks)";
+  }
+};
+
+class ScenarioOracle : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ScenarioOracle, EveryEventPassesTheOracles) {
+  const Case c = GetParam();
+  datasets::ScenarioOptions so;
+  so.scale = c.scale;
+  so.ticks = c.ticks;
+  const datasets::Scenario sc = datasets::MakeScenario(c.scenario, 1, so);
+  bench::RunConfig cfg;
+  cfg.check_every = 1;
+  cfg.graph_update = "prior";
+  const reports::RunRecord r = bench::RunScenario(sc, cfg);
+  EXPECT_GT(r.roadmap.polytopes, 5U);
+  EXPECT_GT(r.roadmap.edges, 5U);
+  EXPECT_GT(r.decomposition.count, 50U) << "too few events to mean anything";
+  EXPECT_GT(r.restoration.count, 50U);
+  EXPECT_GT(r.graph_update.count, 50U);
+  EXPECT_GE(r.checks.checked_events, r.graph_update.count / 2);
+  EXPECT_EQ(r.checks.safety_violations, 0U);
+  EXPECT_EQ(r.checks.graph_mismatches, 0U);
+  EXPECT_EQ(r.checks.restore_mismatches, 0U);
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltIn, ScenarioOracle,
+                         ::testing::Values(Case{"cluster", 0.5, 60}, Case{"sparse", 0.5, 60},
+                                           Case{"real", 0.5, 200}),
+                         [](const auto& param_info) { return param_info.param.scenario; });
+
+TEST(ScenarioRunner, UnknownVariantIsAClearErrorBeforeAnyWork) {
+  datasets::ScenarioOptions so;
+  so.scale = 0.2;
+  so.ticks = 1;
+  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
+  bench::RunConfig cfg;
+  cfg.stabbing = "no_such_index";
+  try {
+    bench::RunScenario(sc, cfg);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("brute"), std::string::npos) << e.what();
+  }
+  cfg.stabbing = "brute(leaf=3)";
+  EXPECT_THROW(bench::RunScenario(sc, cfg), Error);
+  cfg.stabbing = "brute";
+  cfg.graph_update = "prior(skip_opposite=maybe)";
+  EXPECT_THROW(bench::RunScenario(sc, cfg), Error);
+}
+
+}  // namespace
+}  // namespace dfsr

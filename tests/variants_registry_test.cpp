@@ -1,0 +1,178 @@
+// The variant registry: specs, typed parameters, clear errors, and a contract test per seam
+// over every registered name.
+#include <gtest/gtest.h>
+
+#include "dfsr/roadmap/safety.hpp"
+#include "dfsr/variants/registry.hpp"
+#include "support/roadmap_fixture.hpp"
+
+namespace dfsr::variants {
+namespace {
+
+TEST(VariantSpec, ParsesNamesAndParameters) {
+  const VariantSpec s = VariantSpec::Parse(" segment_tree( leaf = 8 , depth=3) ");
+  EXPECT_EQ(s.name, "segment_tree");
+  EXPECT_EQ(s.params.at("leaf"), "8");
+  EXPECT_EQ(s.ToString(), "segment_tree(depth=3,leaf=8)");
+  EXPECT_EQ(VariantSpec::Parse("brute").ToString(), "brute");
+  EXPECT_THROW(VariantSpec::Parse(""), Error);
+  EXPECT_THROW(VariantSpec::Parse("x(a=1"), Error);
+  EXPECT_THROW(VariantSpec::Parse("x(a)"), Error);
+  EXPECT_THROW(VariantSpec::Parse("x(a=1,a=2)"), Error);
+}
+
+TEST(Registry, UnknownNamesAndParametersListWhatIsValid) {
+  RegisterBuiltinVariants();
+  try {
+    SeedGenerators().Create("nope");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("rils"), std::string::npos);
+  }
+  try {
+    SeedGenerators().Create("rils(colour=red)");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("points"), std::string::npos);
+  }
+  EXPECT_THROW(SeedGenerators().Create("rils(points=edges)"), Error);
+  EXPECT_THROW(RedundancyChecks().Create("vertex(tol=-1)"), Error);
+  EXPECT_THROW(RedundancyChecks().Create("vertex(tol=nan)"), Error);
+  EXPECT_EQ(GraphUpdaters().Canonical("prior"), "prior(skip_opposite=true)");
+  const std::string all = DescribeVariants();
+  for (const char* n : {"rils", "vertex", "brute", "rebuild", "local", "prior"})
+    EXPECT_NE(all.find(n), std::string::npos) << n;
+}
+
+// Every seed generator: seed inside, exact static safety, inside the box, deterministic,
+// seed in an obstacle gives no polytope, degenerate boxes are errors.
+TEST(SeedGeneratorContract, EveryRegisteredGenerator) {
+  RegisterBuiltinVariants();
+  const CspaceMap map = CspaceMap::Build(testing::RandomBlockMap(11), 0.2);
+  for (const auto& e : SeedGenerators().entries()) {
+    SCOPED_TRACE(e.name);
+    const auto gen = SeedGenerators().Create(e.name);
+    Rng pick(3);
+    int tried = 0;
+    while (tried < 40) {
+      const auto idx = static_cast<std::size_t>(pick.Below(map.grid.size()));
+      if (map.grid.IsBlocked(idx)) continue;
+      ++tried;
+      SeedRequest req;
+      req.seed = map.grid.VoxelCenter(idx);
+      req.box = Aabb::Centered(req.seed, Vec3::Constant(1.5)).Intersection(map.grid.bounds());
+      Rng r1(9), r2(9);
+      const auto p = gen->Generate(req, map, r1);
+      ASSERT_TRUE(p.has_value());
+      const auto q = gen->Generate(req, map, r2);
+      ASSERT_TRUE(q.has_value());
+      EXPECT_TRUE(*p == *q) << "not deterministic";
+      EXPECT_TRUE(p->Contains(req.seed));
+      const Piece piece = Piece::FromPolytope(*p);
+      EXPECT_TRUE(req.box.Padded(1e-9).Contains(piece.geometry.aabb.lo));
+      EXPECT_TRUE(req.box.Padded(1e-9).Contains(piece.geometry.aabb.hi));
+      EXPECT_EQ(StaticViolations(piece, map), 0U);
+    }
+    // A seed in an obstacle: no polytope.
+    for (std::size_t i = 0; i < map.grid.size(); ++i)
+      if (map.grid.IsBlocked(i)) {
+        SeedRequest req;
+        req.seed = map.grid.VoxelCenter(i);
+        req.box = Aabb::Centered(req.seed, Vec3::Constant(1.0)).Intersection(map.grid.bounds());
+        Rng r(1);
+        EXPECT_FALSE(gen->Generate(req, map, r).has_value());
+        break;
+      }
+    SeedRequest bad;
+    bad.seed = Vec3(1.1, 1.1, 1.1);
+    bad.box = Aabb::FromCorners(Vec3(1.1, 0.5, 0.5), Vec3(1.1, 2, 2));
+    Rng r(1);
+    EXPECT_THROW(gen->Generate(bad, map, r), Error);
+    bad.box = Aabb::FromCorners(Vec3(0.5, 0.5, 0.5), Vec3(2, 2, 2));
+    bad.seed.x() = std::numeric_limits<double>::infinity();
+    EXPECT_THROW(gen->Generate(bad, map, r), Error);
+  }
+}
+
+// An empty map: the generator returns the box itself.
+TEST(SeedGeneratorContract, EmptyObstacleSetGivesTheBox) {
+  RegisterBuiltinVariants();
+  const CspaceMap map = CspaceMap::Build(OccupancyGrid(Index3(20, 20, 10), Vec3::Zero(), 0.2), 0.2);
+  for (const auto& e : SeedGenerators().entries()) {
+    const auto gen = SeedGenerators().Create(e.name);
+    SeedRequest req;
+    req.seed = Vec3(2.1, 2.1, 1.1);
+    req.box = Aabb::FromCorners(Vec3(1, 1, 0.5), Vec3(3, 3.5, 1.5));
+    Rng r(1);
+    const auto p = gen->Generate(req, map, r);
+    ASSERT_TRUE(p.has_value()) << e.name;
+    const Piece piece = Piece::FromPolytope(*p);
+    EXPECT_NEAR(piece.geometry.volume, 2.0 * 2.5 * 1.0, 1e-9) << e.name;
+  }
+}
+
+// Every redundancy check agrees with exact containment by vertices on random pieces.
+TEST(RedundancyCheckContract, EveryRegisteredCheckAgreesOnRandomDecompositions) {
+  RegisterBuiltinVariants();
+  auto s = testing::BuildSmallRoadmap(21);
+  const auto& roots = s.poly.polytopes;
+  Rng rng(4);
+  for (const auto& e : RedundancyChecks().entries()) {
+    const auto check = RedundancyChecks().Create(e.name);
+    int contained = 0, not_contained = 0;
+    for (int t = 0; t < 300; ++t) {
+      const Piece& p = roots[rng.Below(roots.size())];
+      const Obb box = Obb::FromYaw(p.geometry.centroid + Vec3(rng.Uniform(-0.3, 0.3), rng.Uniform(-0.3, 0.3), 0),
+                                   rng.Uniform(-3, 3), Vec3(rng.Uniform(0.1, 0.5), rng.Uniform(0.1, 0.5), rng.Uniform(0.1, 0.5)));
+      std::vector<Piece> pieces;
+      for (const Halfspace& f : box.Faces()) {
+        Piece q = p.Clipped(f.Flipped());
+        if (!q.empty() && q.geometry.volume > 1e-6) pieces.push_back(std::move(q));
+      }
+      for (const Piece& a : pieces)
+        for (const Piece& b : pieces) {
+          bool truth = true;
+          for (const Vec3& v : a.geometry.vertices) truth = truth && b.poly.Contains(v, 1e-9);
+          EXPECT_EQ(check->Contains(a, b), truth) << e.name;
+          (truth ? contained : not_contained)++;
+        }
+    }
+    EXPECT_GT(contained, 0);
+    EXPECT_GT(not_contained, 0);
+  }
+}
+
+// Every stabbing index agrees with a brute-force scan on random boxes.
+TEST(StabbingIndexContract, EveryRegisteredIndexAgreesWithAScan) {
+  RegisterBuiltinVariants();
+  Rng rng(8);
+  std::vector<Aabb> boxes;
+  for (int i = 0; i < 500; ++i) {
+    const Vec3 c(rng.Uniform(0, 50), rng.Uniform(0, 50), rng.Uniform(0, 5));
+    boxes.push_back(Aabb::Centered(c, Vec3(rng.Uniform(0.1, 3), rng.Uniform(0.1, 3), rng.Uniform(0.1, 2))));
+  }
+  for (const auto& e : StabbingIndexes().entries()) {
+    const auto index = StabbingIndexes().Create(e.name);
+    index->Build(boxes);
+    for (int q = 0; q < 300; ++q) {
+      const Vec3 p(rng.Uniform(-1, 51), rng.Uniform(-1, 51), rng.Uniform(-1, 6));
+      std::vector<int> got, want;
+      index->QueryPoint(p, got);
+      for (std::size_t i = 0; i < boxes.size(); ++i)
+        if (boxes[i].Contains(p)) want.push_back(static_cast<int>(i));
+      EXPECT_EQ(got, want) << e.name;
+      const Aabb qb = Aabb::Centered(p, Vec3(rng.Uniform(0, 2), rng.Uniform(0, 2), rng.Uniform(0, 1)));
+      got.clear();
+      want.clear();
+      index->QueryBox(qb, got);
+      for (std::size_t i = 0; i < boxes.size(); ++i)
+        if (boxes[i].Overlaps(qb)) want.push_back(static_cast<int>(i));
+      EXPECT_EQ(got, want) << e.name;
+    }
+    std::vector<int> out;
+    EXPECT_THROW(index->QueryPoint(Vec3(std::nan(""), 0, 0), out), Error);
+  }
+}
+
+}  // namespace
+}  // namespace dfsr::variants
