@@ -94,23 +94,40 @@ Args Parse(int argc, char** argv) {
       if (i + 1 >= argc) throw dfsr::Error(flag + ": needs a value");
       return argv[++i];
     };
-    if (flag == "--scenarios") a.scenarios = SplitComma(value());
-    else if (flag == "--scenario") a.scenario = value();
-    else if (flag == "--seed") a.seed = static_cast<std::uint64_t>(ParseInteger(flag, value(), 0, 1L << 62));
-    else if (flag == "--seed-generator") a.run.seed_generator = value();
-    else if (flag == "--redundancy") a.run.redundancy = value();
-    else if (flag == "--stabbing") a.run.stabbing = value();
-    else if (flag == "--graph-update") a.run.graph_update = value();
-    else if (flag == "--config") a.run.config = value();
-    else if (flag == "--check-every") a.run.check_every = static_cast<int>(ParseInteger(flag, value(), 0, 1000000));
-    else if (flag == "--coverage") a.run.polyhedronization.target_coverage = ParseNumber(flag, value());
-    else if (flag == "--scale") a.scenario_options.scale = ParseNumber(flag, value());
-    else if (flag == "--ticks") a.scenario_options.ticks = static_cast<int>(ParseInteger(flag, value(), 1, 1000000));
-    else if (flag == "--obstacles") a.scenario_options.obstacles = static_cast<int>(ParseInteger(flag, value(), 0, 4096));
-    else if (flag == "--real-map") a.scenario_options.real_map_path = value();
-    else if (flag == "--out") a.out = value();
-    else if (flag == "--quiet") a.quiet = true;
-    else throw dfsr::Error("unknown option '" + flag + "'; see dfsr --help");
+    if (flag == "--scenarios")
+      a.scenarios = SplitComma(value());
+    else if (flag == "--scenario")
+      a.scenario = value();
+    else if (flag == "--seed")
+      a.seed = static_cast<std::uint64_t>(ParseInteger(flag, value(), 0, 1L << 62));
+    else if (flag == "--seed-generator")
+      a.run.seed_generator = value();
+    else if (flag == "--redundancy")
+      a.run.redundancy = value();
+    else if (flag == "--stabbing")
+      a.run.stabbing = value();
+    else if (flag == "--graph-update")
+      a.run.graph_update = value();
+    else if (flag == "--config")
+      a.run.config = value();
+    else if (flag == "--check-every")
+      a.run.check_every = static_cast<int>(ParseInteger(flag, value(), 0, 1000000));
+    else if (flag == "--coverage")
+      a.run.polyhedronization.target_coverage = ParseNumber(flag, value());
+    else if (flag == "--scale")
+      a.scenario_options.scale = ParseNumber(flag, value());
+    else if (flag == "--ticks")
+      a.scenario_options.ticks = static_cast<int>(ParseInteger(flag, value(), 1, 1000000));
+    else if (flag == "--obstacles")
+      a.scenario_options.obstacles = static_cast<int>(ParseInteger(flag, value(), 0, 4096));
+    else if (flag == "--real-map")
+      a.scenario_options.real_map_path = value();
+    else if (flag == "--out")
+      a.out = value();
+    else if (flag == "--quiet")
+      a.quiet = true;
+    else
+      throw dfsr::Error("unknown option '" + flag + "'; see dfsr --help");
   }
   return a;
 }
@@ -118,13 +135,17 @@ Args Parse(int argc, char** argv) {
 int RunScenarios(const Args& a, const std::vector<std::string>& names, bool paper) {
   std::vector<dfsr::reports::RunRecord> records;
   dfsr::bench::RunConfig cfg = a.run;
-  if (!a.quiet) cfg.progress = [](const std::string& s) { std::cerr << "[dfsr] " << s << std::endl; };
+  if (!a.quiet)
+    cfg.progress = [](const std::string& s) { std::cerr << "[dfsr] " << s << std::endl; };
   std::filesystem::create_directories(a.out);
   const std::string jsonl = (std::filesystem::path(a.out) / "results.jsonl").string();
   if (paper) std::filesystem::remove(jsonl);  // `paper` writes a fresh table set.
   for (const std::string& name : names) {
-    if (!a.quiet) std::cerr << "[dfsr] " << name << ": generating scenario (seed " << a.seed << ")" << std::endl;
-    const dfsr::datasets::Scenario sc = dfsr::datasets::MakeScenario(name, a.seed, a.scenario_options);
+    if (!a.quiet)
+      std::cerr << "[dfsr] " << name << ": generating scenario (seed " << a.seed << ")"
+                << std::endl;
+    const dfsr::datasets::Scenario sc =
+        dfsr::datasets::MakeScenario(name, a.seed, a.scenario_options);
     records.push_back(dfsr::bench::RunScenario(sc, cfg));
     dfsr::reports::AppendJsonLine(jsonl, records.back());
     std::cout << dfsr::reports::PaperText({records.back()}) << std::endl;
@@ -168,7 +189,8 @@ int main(int argc, char** argv) {
       if (a.scenario.empty()) throw dfsr::Error("run: --scenario NAME is required");
       return RunScenarios(a, {a.scenario}, false);
     }
-    throw dfsr::Error("unknown command '" + a.command + "'; commands: paper, run, list-variants, list-scenarios");
+    throw dfsr::Error("unknown command '" + a.command +
+                      "'; commands: paper, run, list-variants, list-scenarios");
   } catch (const std::exception& e) {
     std::cerr << "dfsr: error: " << e.what() << "\n";
     return 2;

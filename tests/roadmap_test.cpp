@@ -3,30 +3,11 @@
 // every obstacle has left the roadmap and graph are the initial ones.
 #include <gtest/gtest.h>
 
-#include "dfsr/roadmap/safety.hpp"
+#include "dfsr/roadmap/oracles.hpp"
 #include "support/roadmap_fixture.hpp"
 
 namespace dfsr {
 namespace {
-
-GraphDiff RebuiltDiff(DynamicRoadmap& rm) {
-  DoorBuilder doors(rm.options().doors);
-  GraphContext ctx = rm.graph_context();
-  ctx.doors = &doors;
-  NavigationGraph oracle;
-  BuildGraphFromScratch(ctx, oracle);
-  return CompareGraphs(oracle, rm.graph());
-}
-
-std::size_t DynamicViolations(const DynamicRoadmap& rm) {
-  std::size_t v = 0;
-  for (NodeId id : rm.hierarchy().Leaves())
-    for (std::size_t o = 0; o < rm.obstacle_count(); ++o) {
-      const auto& pose = rm.InflatedPose(static_cast<int>(o));
-      if (pose && InteriorsMeet(rm.hierarchy()[id].piece, pose->AsPolytope())) ++v;
-    }
-  return v;
-}
 
 Obb RandomPose(Rng& rng, const Vec3& size) {
   const Vec3 c(rng.Uniform(0, size.x()), rng.Uniform(0, size.y()), rng.Uniform(0, size.z()));
@@ -53,18 +34,17 @@ TEST_P(RoadmapOracle, IncrementalEqualsRebuiltSafeAndRestores) {
       restored += rm.Restore(o);
       decomposed += rm.Place(o, RandomPose(rng, Vec3(8, 8, 3)));
       rm.UpdateGraph();
-      const GraphDiff d = RebuiltDiff(rm);
+      const GraphDiff d = CompareWithRebuilt(rm);
       ASSERT_TRUE(d.empty()) << "event " << event << ": missing " << d.missing_edges << " extra "
                              << d.extra_edges << " doors " << d.door_mismatches << " vertices "
                              << d.missing_vertices << "/" << d.extra_vertices;
-      ASSERT_EQ(DynamicViolations(rm), 0U) << "event " << event;
+      ASSERT_EQ(DynamicSafetyViolations(rm), 0U) << "event " << event;
     }
     EXPECT_GT(decomposed, 20U);
     EXPECT_GT(restored, 10U);
     for (int o : ids) rm.Restore(o);
     rm.UpdateGraph();
-    EXPECT_EQ(rm.hierarchy().alive_count(), rm.hierarchy().root_count());
-    EXPECT_TRUE(CompareGraphs(initial, rm.graph(), 0.0).empty());
+    EXPECT_TRUE(IsRestoredTo(rm, initial));
   }
 }
 

@@ -122,8 +122,10 @@ TEST(RedundancyCheckContract, EveryRegisteredCheckAgreesOnRandomDecompositions) 
     int contained = 0, not_contained = 0;
     for (int t = 0; t < 300; ++t) {
       const Piece& p = roots[rng.Below(roots.size())];
-      const Obb box = Obb::FromYaw(p.geometry.centroid + Vec3(rng.Uniform(-0.3, 0.3), rng.Uniform(-0.3, 0.3), 0),
-                                   rng.Uniform(-3, 3), Vec3(rng.Uniform(0.1, 0.5), rng.Uniform(0.1, 0.5), rng.Uniform(0.1, 0.5)));
+      const Obb box = Obb::FromYaw(
+          p.geometry.centroid + Vec3(rng.Uniform(-0.3, 0.3), rng.Uniform(-0.3, 0.3), 0),
+          rng.Uniform(-3, 3),
+          Vec3(rng.Uniform(0.1, 0.5), rng.Uniform(0.1, 0.5), rng.Uniform(0.1, 0.5)));
       std::vector<Piece> pieces;
       for (const Halfspace& f : box.Faces()) {
         Piece q = p.Clipped(f.Flipped());
@@ -149,7 +151,8 @@ TEST(StabbingIndexContract, EveryRegisteredIndexAgreesWithAScan) {
   std::vector<Aabb> boxes;
   for (int i = 0; i < 500; ++i) {
     const Vec3 c(rng.Uniform(0, 50), rng.Uniform(0, 50), rng.Uniform(0, 5));
-    boxes.push_back(Aabb::Centered(c, Vec3(rng.Uniform(0.1, 3), rng.Uniform(0.1, 3), rng.Uniform(0.1, 2))));
+    boxes.push_back(
+        Aabb::Centered(c, Vec3(rng.Uniform(0.1, 3), rng.Uniform(0.1, 3), rng.Uniform(0.1, 2))));
   }
   for (const auto& e : StabbingIndexes().entries()) {
     const auto index = StabbingIndexes().Create(e.name);
@@ -161,7 +164,8 @@ TEST(StabbingIndexContract, EveryRegisteredIndexAgreesWithAScan) {
       for (std::size_t i = 0; i < boxes.size(); ++i)
         if (boxes[i].Contains(p)) want.push_back(static_cast<int>(i));
       EXPECT_EQ(got, want) << e.name;
-      const Aabb qb = Aabb::Centered(p, Vec3(rng.Uniform(0, 2), rng.Uniform(0, 2), rng.Uniform(0, 1)));
+      const Aabb qb =
+          Aabb::Centered(p, Vec3(rng.Uniform(0, 2), rng.Uniform(0, 2), rng.Uniform(0, 1)));
       got.clear();
       want.clear();
       index->QueryBox(qb, got);

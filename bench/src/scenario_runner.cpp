@@ -1,10 +1,11 @@
 #include "dfsr/bench/scenario_runner.hpp"
 
 #include <chrono>
+#include <optional>
 #include <sstream>
 
 #include "dfsr/reports/context.hpp"
-#include "dfsr/roadmap/safety.hpp"
+#include "dfsr/roadmap/oracles.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::bench {
@@ -13,33 +14,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
-}
-
-// Oracle: the graph rebuilt from scratch by a separate door builder.
-GraphDiff CheckGraph(DynamicRoadmap& roadmap) {
-  DoorBuilder doors(roadmap.options().doors);
-  GraphContext ctx = roadmap.graph_context();
-  ctx.doors = &doors;
-  NavigationGraph oracle;
-  BuildGraphFromScratch(ctx, oracle);
-  return CompareGraphs(oracle, roadmap.graph());
-}
-
-// Oracle: no leaf's interior meets a placed obstacle's inflated box (clipped volumes).
-std::size_t CheckDynamicSafety(const DynamicRoadmap& roadmap) {
-  std::size_t violations = 0;
-  const Hierarchy& h = roadmap.hierarchy();
-  const std::vector<NodeId> leaves = h.Leaves();
-  for (std::size_t o = 0; o < roadmap.obstacle_count(); ++o) {
-    const auto& pose = roadmap.InflatedPose(static_cast<int>(o));
-    if (!pose) continue;
-    const Polytope box = pose->AsPolytope();
-    const Aabb bounds = pose->Bounds();
-    for (NodeId id : leaves)
-      if (h[id].piece.geometry.aabb.Overlaps(bounds) && InteriorsMeet(h[id].piece, box))
-        ++violations;
-  }
-  return violations;
 }
 
 }  // namespace
@@ -55,7 +29,8 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   auto stabbing = variants::StabbingIndexes().Create(cfg.stabbing);
   auto redundancy = variants::RedundancyChecks().Create(cfg.redundancy);
   auto updater = variants::GraphUpdaters().Create(cfg.graph_update);
-  if (sc.tick_hz <= 0 || !std::isfinite(sc.tick_hz)) throw Error("scenario '" + sc.name + "': tick rate must be positive");
+  if (sc.tick_hz <= 0 || !std::isfinite(sc.tick_hz))
+    throw Error("scenario '" + sc.name + "': tick rate must be positive");
 
   reports::RunRecord rec;
   rec.scenario = sc.name;
@@ -92,8 +67,10 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.roadmap.rejected = poly.rejected;
 
   if (cfg.check_static) {
-    say(sc.name + ": static safety oracle over " + std::to_string(poly.polytopes.size()) + " polytopes");
-    for (const Piece& p : poly.polytopes) rec.checks.safety_violations += StaticViolations(p, cspace);
+    say(sc.name + ": static safety oracle over " + std::to_string(poly.polytopes.size()) +
+        " polytopes");
+    for (const Piece& p : poly.polytopes)
+      rec.checks.safety_violations += StaticViolations(p, cspace);
   }
 
   RoadmapOptions ropt = cfg.roadmap;
@@ -115,8 +92,28 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     if (cfg.check_every <= 0) return;
     if (!force && event % static_cast<std::size_t>(cfg.check_every) != 0) return;
     ++rec.checks.checked_events;
-    rec.checks.safety_violations += CheckDynamicSafety(roadmap);
-    if (!CheckGraph(roadmap).empty()) ++rec.checks.graph_mismatches;
+    rec.checks.safety_violations += DynamicSafetyViolations(roadmap);
+    if (!CompareWithRebuilt(roadmap).empty()) ++rec.checks.graph_mismatches;
+  };
+
+  // One obstacle's move: restoration (old pose), decomposition (new pose, if any), graph update.
+  auto move = [&](int id, const std::optional<Obb>& pose) {
+    auto a = Clock::now();
+    const std::size_t restored = roadmap.Restore(id);
+    auto b = Clock::now();
+    if (restored > 0) tr.push_back(Seconds(a, b));
+    if (pose) {
+      a = Clock::now();
+      const std::size_t decomposed = roadmap.Place(id, *pose);
+      b = Clock::now();
+      if (decomposed > 0) td.push_back(Seconds(a, b));
+    }
+    if (roadmap.HasPendingChanges()) {
+      a = Clock::now();
+      roadmap.UpdateGraph();
+      b = Clock::now();
+      tg.push_back(Seconds(a, b));
+    }
   };
 
   std::vector<int> ids;
@@ -124,50 +121,22 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   for (int t = 0; t < sc.ticks; ++t) {
     const double time = t / sc.tick_hz;
     for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
-      const Obb pose = sc.obstacles[o].PoseAt(time);
-      auto a = Clock::now();
-      const std::size_t restored = roadmap.Restore(ids[o]);
-      auto b = Clock::now();
-      if (restored > 0) tr.push_back(Seconds(a, b));
-      a = Clock::now();
-      const std::size_t decomposed = roadmap.Place(ids[o], pose);
-      b = Clock::now();
-      if (decomposed > 0) td.push_back(Seconds(a, b));
-      if (roadmap.HasPendingChanges()) {
-        a = Clock::now();
-        roadmap.UpdateGraph();
-        b = Clock::now();
-        tg.push_back(Seconds(a, b));
-      }
+      move(ids[o], sc.obstacles[o].PoseAt(time));
       ++event;
       check(event == 1 || event == total_events);
     }
     if ((t + 1) % 50 == 0 || t + 1 == sc.ticks) {
       std::ostringstream s;
-      s << sc.name << ": tick " << (t + 1) << "/" << sc.ticks << ", " << roadmap.graph().vertex_count()
-        << " leaves, " << roadmap.graph().edge_count() << " edges";
+      s << sc.name << ": tick " << (t + 1) << "/" << sc.ticks << ", "
+        << roadmap.graph().vertex_count() << " leaves, " << roadmap.graph().edge_count()
+        << " edges";
       say(s.str());
     }
   }
   // Every obstacle leaves: the roadmap and graph must be the initial ones again.
-  for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
-    auto a = Clock::now();
-    const std::size_t restored = roadmap.Restore(ids[o]);
-    auto b = Clock::now();
-    if (restored > 0) tr.push_back(Seconds(a, b));
-    if (roadmap.HasPendingChanges()) {
-      a = Clock::now();
-      roadmap.UpdateGraph();
-      b = Clock::now();
-      tg.push_back(Seconds(a, b));
-    }
-  }
+  for (int id : ids) move(id, std::nullopt);
   if (cfg.check_every > 0) {
-    const Hierarchy& h = roadmap.hierarchy();
-    bool same = h.alive_count() == h.root_count();
-    for (std::size_t r = 0; same && r < h.root_count(); ++r)
-      same = h[static_cast<NodeId>(r)].state == NodeState::kComplete;
-    if (!same || !CompareGraphs(initial, roadmap.graph(), 0.0).empty()) ++rec.checks.restore_mismatches;
+    if (!IsRestoredTo(roadmap, initial)) ++rec.checks.restore_mismatches;
     ++rec.checks.checked_events;
   }
   rec.decomposition = reports::EventStats::FromSeconds(td);

@@ -47,8 +47,8 @@ struct LpOptions {
 };
 
 /// minimise c·x subject to rows (dimension dim in 1..4).
-LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
-                 LpWorkspace& ws, const LpOptions& options = {});
+LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng, LpWorkspace& ws,
+                 const LpOptions& options = {});
 
 /// Largest ball inside a polytope (or inside the intersection of several).
 struct ChebyshevBall {

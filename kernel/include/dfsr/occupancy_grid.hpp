@@ -16,8 +16,7 @@ class OccupancyGrid {
   OccupancyGrid() = default;
   /// All cells start as `fill`. Throws dfsr::Error on non-positive dims or resolution,
   /// non-finite origin, or more than 2^31 cells.
-  OccupancyGrid(const Index3& dims, const Vec3& origin, double resolution,
-                Cell fill = Cell::kFree);
+  OccupancyGrid(const Index3& dims, const Vec3& origin, double resolution, Cell fill = Cell::kFree);
 
   const Index3& dims() const { return dims_; }
   const Vec3& origin() const { return origin_; }

@@ -15,8 +15,8 @@
 namespace dfsr {
 
 struct PolytopeFace {
-  int row = -1;                ///< Index of the polytope row this face lies on.
-  std::vector<int> vertices;   ///< Indices into PolytopeGeometry::vertices, CCW seen from outside.
+  int row = -1;               ///< Index of the polytope row this face lies on.
+  std::vector<int> vertices;  ///< Indices into PolytopeGeometry::vertices, CCW seen from outside.
 };
 
 struct PolytopeGeometry {

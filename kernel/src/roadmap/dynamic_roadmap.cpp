@@ -13,7 +13,8 @@ DynamicRoadmap::DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<Stabbin
       options_(options),
       doors_(options.doors) {
   if (!stabbing_ || !redundancy_ || !updater_)
-    throw Error("DynamicRoadmap: a stabbing index, a redundancy check and a graph updater are required");
+    throw Error(
+        "DynamicRoadmap: a stabbing index, a redundancy check and a graph updater are required");
   if (!std::isfinite(options_.robot_radius) || options_.robot_radius < 0)
     throw Error("DynamicRoadmap: robot_radius must be finite and >= 0");
   std::vector<Aabb> boxes;
@@ -70,26 +71,10 @@ bool DynamicRoadmap::Meets(const Piece& piece, const Obb& box) {
 bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box) {
   if (piece.empty() || !piece.geometry.aabb.Overlaps(box.bounds)) return false;
   const double tol = options_.meet_tolerance;
-  // Separation by a face of the box: every vertex of the piece beyond it.
-  for (const Halfspace& f : box.faces) {
-    bool all_beyond = true;
-    for (const Vec3& v : piece.geometry.vertices)
-      if (f.SignedDistance(v) < -tol) {
-        all_beyond = false;
-        break;
-      }
-    if (all_beyond) return false;
-  }
-  // Separation by a face of the piece: every corner of the box beyond it.
-  for (const Halfspace& r : piece.poly.rows()) {
-    bool all_beyond = true;
-    for (const Vec3& c : box.corners)
-      if (r.SignedDistance(c) < -tol) {
-        all_beyond = false;
-        break;
-      }
-    if (all_beyond) return false;
-  }
+  // Separation by a face of the box (every vertex of the piece beyond it) or of the piece.
+  if (SeparatedByARow(box.faces, piece.geometry.vertices, tol) ||
+      SeparatedByARow(piece.poly.rows(), box.corners, tol))
+    return false;
   // Edge-edge configurations: the overlap LP decides.
   const ChebyshevBall ball = ChebyshevOfIntersection(piece.poly, box.box, rng_, ws_);
   return ball.radius > tol;
@@ -101,9 +86,7 @@ std::size_t DynamicRoadmap::Place(int obstacle, const Obb& pose) {
   pose.Validate();
   ObstacleState& st = obstacles_[static_cast<std::size_t>(obstacle)];
   if (st.inflated) throw Error("DynamicRoadmap::Place: obstacle is already placed (Restore first)");
-  std::vector<NodeId> keep_cut = std::move(st.cut);
-  st = MakeState(pose.Inflated(options_.robot_radius));
-  st.cut = std::move(keep_cut);
+  st = MakeState(pose.Inflated(options_.robot_radius));  // Not placed: its cut list is empty.
   counters_ = {};
   candidate_buffer_.clear();
   stabbing_->QueryBox(st.bounds, candidate_buffer_);
@@ -167,7 +150,8 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   step.kind = GraphStep::Kind::kSplit;
   step.node = node;
   step.removed.push_back(node);
-  for (Kept& kp : kept) step.added.push_back(hierarchy_.AddChild(node, std::move(kp.piece), kp.face));
+  for (Kept& kp : kept)
+    step.added.push_back(hierarchy_.AddChild(node, std::move(kp.piece), kp.face));
   Node& n = hierarchy_[node];
   n.state = NodeState::kDecomposed;
   n.cut_by = obstacle;

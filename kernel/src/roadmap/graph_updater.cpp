@@ -36,7 +36,8 @@ void BuildGraphFromScratch(const GraphContext& ctx, NavigationGraph& graph) {
     for (std::size_t j = i + 1; j < order.size(); ++j) {
       const Aabb& bj = h[order[j]].piece.geometry.aabb;
       if (bj.lo.x() > bi.hi.x()) break;
-      if (bi.Overlaps(bj)) pairs.push_back({std::min(order[i], order[j]), std::max(order[i], order[j])});
+      if (bi.Overlaps(bj))
+        pairs.push_back({std::min(order[i], order[j]), std::max(order[i], order[j])});
     }
   }
   // Edges in a canonical order, so the adjacency lists do not depend on the sweep.

@@ -4,33 +4,14 @@
 
 namespace dfsr {
 
-namespace {
-
-// True if every vertex of `q` lies at most `margin` inside some row of `p`: then p ∩ q lies in a
-// slab of that thickness and holds no ball of radius > margin / 2. An exact filter: it never
-// rejects a pair whose intersection holds a ball of radius >= margin.
-bool SeparatedByAFaceOf(const Piece& p, const Piece& q, double margin) {
-  for (const Halfspace& r : p.poly.rows()) {
-    bool beyond = true;
-    for (const Vec3& v : q.geometry.vertices)
-      if (r.SignedDistance(v) < -margin) {
-        beyond = false;
-        break;
-      }
-    if (beyond) return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 bool DoorBuilder::MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const {
   const Piece& pa = h[a].piece;
   const Piece& pb = h[b].piece;
   const double eps = options_.edge_epsilon;
   if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
   // A face of either piece that (nearly) separates them: no ball of radius eps fits between.
-  return !SeparatedByAFaceOf(pa, pb, eps) && !SeparatedByAFaceOf(pb, pa, eps);
+  return !SeparatedByARow(pa.poly.rows(), pb.geometry.vertices, eps) &&
+         !SeparatedByARow(pb.poly.rows(), pa.geometry.vertices, eps);
 }
 
 bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {

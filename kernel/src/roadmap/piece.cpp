@@ -23,6 +23,19 @@ Piece Compact(const Polytope& rows, PolytopeGeometry geometry) {
 
 }  // namespace
 
+bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> points, double margin) {
+  for (const Halfspace& r : rows) {
+    bool beyond = true;
+    for (const Vec3& v : points)
+      if (r.SignedDistance(v) < -margin) {
+        beyond = false;
+        break;
+      }
+    if (beyond) return true;
+  }
+  return false;
+}
+
 Piece Piece::FromPolytope(const Polytope& p) { return Compact(p, ComputeGeometry(p)); }
 
 Piece Piece::Clipped(const Halfspace& h) const {

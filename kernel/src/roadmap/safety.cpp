@@ -21,7 +21,8 @@ bool InteriorsMeet(const Piece& piece, const Polytope& box, const SafetyOptions&
   return IntersectionVolume(piece, box.rows()) > options.volume_tol;
 }
 
-std::size_t StaticViolations(const Piece& piece, const CspaceMap& map, const SafetyOptions& options) {
+std::size_t StaticViolations(const Piece& piece, const CspaceMap& map,
+                             const SafetyOptions& options) {
   if (piece.empty()) return 0;
   std::size_t violations = 0;
   const Aabb bounds = map.grid.bounds().Padded(1e-9);

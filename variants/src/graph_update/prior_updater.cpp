@@ -28,8 +28,8 @@ void PriorUpdater::Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t
     // Pieces of the same obstacle's cut on opposite faces of its box lie in disjoint slabs.
     const Node& nc = h[c];
     const Node& na = h[a];
-    if (nc.face >= 0 && na.face >= 0 && (nc.face ^ 1) == na.face &&
-        h[nc.parent].cut_by >= 0 && h[nc.parent].cut_by == h[na.parent].cut_by)
+    if (nc.face >= 0 && na.face >= 0 && (nc.face ^ 1) == na.face && h[nc.parent].cut_by >= 0 &&
+        h[nc.parent].cut_by == h[na.parent].cut_by)
       return;
   }
   GraphEdge e;
@@ -41,7 +41,8 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
   const Hierarchy& h = *ctx.hierarchy;
   removed_at_.assign(h.capacity(), -1);
   for (std::size_t i = 0; i < steps.size(); ++i)
-    for (NodeId r : steps[i].removed) removed_at_[static_cast<std::size_t>(r)] = static_cast<long>(i);
+    for (NodeId r : steps[i].removed)
+      removed_at_[static_cast<std::size_t>(r)] = static_cast<long>(i);
 
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const GraphStep& s = steps[i];

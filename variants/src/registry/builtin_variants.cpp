@@ -37,18 +37,22 @@ void RegisterAll() {
          return std::make_unique<VertexRedundancy>(v.GetDouble("tol"));
        }});
 
-  StabbingIndexes().Register({"brute", "linear scan over the roots' AABBs (the reference)", {},
+  StabbingIndexes().Register({"brute",
+                              "linear scan over the roots' AABBs (the reference)",
+                              {},
                               [](const ParamValues&) -> std::unique_ptr<StabbingIndex> {
                                 return std::make_unique<BruteStabbing>();
                               }});
 
-  GraphUpdaters().Register({"rebuild", "the whole graph from scratch after every event (the oracle)",
+  GraphUpdaters().Register({"rebuild",
+                            "the whole graph from scratch after every event (the oracle)",
                             {},
                             [](const ParamValues&) -> std::unique_ptr<GraphUpdater> {
                               return std::make_unique<RebuildUpdater>();
                             }});
   GraphUpdaters().Register(
-      {"local", "each new leaf against every vertex whose AABB overlaps it (no prior knowledge)",
+      {"local",
+       "each new leaf against every vertex whose AABB overlaps it (no prior knowledge)",
        {},
        [](const ParamValues&) -> std::unique_ptr<GraphUpdater> {
          return std::make_unique<LocalUpdater>();

@@ -35,8 +35,8 @@ ParamDecl ParamDecl::Double(std::string key, double def, double lo, double hi, s
   return {std::move(key), Type::kDouble, Num(def), lo, hi, {}, std::move(doc)};
 }
 ParamDecl ParamDecl::Int(std::string key, long def, long lo, long hi, std::string doc) {
-  return {std::move(key), Type::kInt, std::to_string(def), static_cast<double>(lo),
-          static_cast<double>(hi), {}, std::move(doc)};
+  return {std::move(key),          Type::kInt, std::to_string(def), static_cast<double>(lo),
+          static_cast<double>(hi), {},         std::move(doc)};
 }
 ParamDecl ParamDecl::Bool(std::string key, bool def, std::string doc) {
   return {std::move(key), Type::kBool, def ? "true" : "false", 0, 1, {}, std::move(doc)};
@@ -49,9 +49,15 @@ ParamDecl ParamDecl::Choice(std::string key, std::string def, std::vector<std::s
 std::string ParamDecl::Describe() const {
   std::string s = key + ": ";
   switch (type) {
-    case Type::kDouble: s += "real in [" + Num(min) + ", " + Num(max) + "]"; break;
-    case Type::kInt: s += "integer in [" + Num(min) + ", " + Num(max) + "]"; break;
-    case Type::kBool: s += "true|false"; break;
+    case Type::kDouble:
+      s += "real in [" + Num(min) + ", " + Num(max) + "]";
+      break;
+    case Type::kInt:
+      s += "integer in [" + Num(min) + ", " + Num(max) + "]";
+      break;
+    case Type::kBool:
+      s += "true|false";
+      break;
     case Type::kChoice: {
       s += "one of {";
       for (std::size_t i = 0; i < choices.size(); ++i) s += (i ? ", " : "") + choices[i];
@@ -73,12 +79,15 @@ ParamValues::ParamValues(const std::string& variant, const std::vector<ParamDecl
   for (const auto& [k, v] : given) {
     bool known = false;
     for (const auto& d : decls) known = known || d.key == k;
-    if (!known) throw Error("variant '" + variant + "': unknown parameter '" + k + "'; valid parameters" + valid_keys());
+    if (!known)
+      throw Error("variant '" + variant + "': unknown parameter '" + k + "'; valid parameters" +
+                  valid_keys());
   }
   for (const auto& d : decls) {
     auto it = given.find(d.key);
     const std::string value = it == given.end() ? d.default_value : it->second;
-    const std::string where = "variant '" + variant + "': parameter " + d.Describe() + "; got '" + value + "'";
+    const std::string where =
+        "variant '" + variant + "': parameter " + d.Describe() + "; got '" + value + "'";
     switch (d.type) {
       case ParamDecl::Type::kDouble: {
         double x = 0;
@@ -107,11 +116,16 @@ ParamValues::ParamValues(const std::string& variant, const std::vector<ParamDecl
 
 const std::string& ParamValues::Raw(const std::string& key) const {
   auto it = values_.find(key);
-  if (it == values_.end()) throw Error("variant '" + variant_ + "': no parameter '" + key + "' declared");
+  if (it == values_.end())
+    throw Error("variant '" + variant_ + "': no parameter '" + key + "' declared");
   return it->second;
 }
-double ParamValues::GetDouble(const std::string& key) const { return std::strtod(Raw(key).c_str(), nullptr); }
-long ParamValues::GetInt(const std::string& key) const { return std::strtol(Raw(key).c_str(), nullptr, 10); }
+double ParamValues::GetDouble(const std::string& key) const {
+  return std::strtod(Raw(key).c_str(), nullptr);
+}
+long ParamValues::GetInt(const std::string& key) const {
+  return std::strtol(Raw(key).c_str(), nullptr, 10);
+}
 bool ParamValues::GetBool(const std::string& key) const { return Raw(key) == "true"; }
 const std::string& ParamValues::GetChoice(const std::string& key) const { return Raw(key); }
 

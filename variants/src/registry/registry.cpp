@@ -7,7 +7,8 @@ namespace dfsr::variants {
 template <class Base>
 void Registry<Base>::Register(Entry e) {
   for (const auto& x : entries_)
-    if (x.name == e.name) throw Error("registry '" + seam_ + "': '" + e.name + "' registered twice");
+    if (x.name == e.name)
+      throw Error("registry '" + seam_ + "': '" + e.name + "' registered twice");
   entries_.push_back(std::move(e));
 }
 

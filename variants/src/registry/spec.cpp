@@ -29,7 +29,8 @@ VariantSpec VariantSpec::Parse(const std::string& text) {
   const std::size_t open = t.find('(');
   spec.name = Trim(t.substr(0, open));
   if (!IsIdentifier(spec.name))
-    throw Error("variant spec '" + text + "': expected a name such as rils or segment_tree(leaf=8)");
+    throw Error("variant spec '" + text +
+                "': expected a name such as rils or segment_tree(leaf=8)");
   if (open == std::string::npos) return spec;
   if (t.back() != ')') throw Error("variant spec '" + text + "': missing ')' at the end");
   const std::string body = t.substr(open + 1, t.size() - open - 2);
@@ -37,7 +38,8 @@ VariantSpec VariantSpec::Parse(const std::string& text) {
   std::size_t pos = 0;
   while (pos <= body.size()) {
     const std::size_t comma = body.find(',', pos);
-    const std::string item = body.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    const std::string item =
+        body.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos)
       throw Error("variant spec '" + text + "': parameter '" + Trim(item) + "' needs key=value");

@@ -31,6 +31,6 @@ struct RunConfig {
 };
 
 /// Throws dfsr::Error for unknown variants or bad parameters (before any work is done).
-reports::RunRecord RunScenario(const datasets::Scenario& scenario, const RunConfig& config);
+reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cfg);
 
 }  // namespace dfsr::bench

@@ -14,7 +14,7 @@ namespace dfsr::datasets {
 /// One dynamic obstacle: a box that moves between waypoints at constant speed, yaw along the
 /// motion. PoseAt(t) is a pure function of time, so motion is reproducible.
 struct DynamicObstacle {
-  std::string kind;            ///< "pillar", "vehicle", "person".
+  std::string kind;  ///< "pillar", "vehicle", "person".
   Vec3 half = Vec3::Constant(0.5);
   std::vector<Vec3> waypoints;  ///< Visited in order, then looped back to the first.
   double speed = 1.0;           ///< m/s.
@@ -25,12 +25,12 @@ struct DynamicObstacle {
 struct Scenario {
   std::string name;
   std::uint64_t seed = 0;
-  OccupancyGrid map;           ///< Occupied / free / unknown, before robot dilation.
-  double robot_radius = 0.2;   ///< m.
+  OccupancyGrid map;          ///< Occupied / free / unknown, before robot dilation.
+  double robot_radius = 0.2;  ///< m.
   double tick_hz = 10.0;
-  int ticks = 0;               ///< Duration in ticks.
+  int ticks = 0;  ///< Duration in ticks.
   std::vector<DynamicObstacle> obstacles;
-  std::string description;     ///< One line for reports.
+  std::string description;  ///< One line for reports.
 };
 
 struct ScenarioOptions {

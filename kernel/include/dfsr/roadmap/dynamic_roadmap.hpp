@@ -37,8 +37,8 @@ struct RoadmapOptions {
 
 /// Counters of the last call, for reports and tests.
 struct EventCounters {
-  std::size_t candidates = 0;      ///< Roots returned by the stabbing index.
-  std::size_t decomposed = 0;      ///< Leaves decomposed.
+  std::size_t candidates = 0;  ///< Roots returned by the stabbing index.
+  std::size_t decomposed = 0;  ///< Leaves decomposed.
   std::size_t pieces_kept = 0;
   std::size_t pieces_dropped = 0;  ///< Not good or redundant.
   std::size_t restored = 0;        ///< Nodes restored.
@@ -48,8 +48,8 @@ class DynamicRoadmap {
  public:
   /// Takes the roots (Algorithm 1's polytopes, bounded and non-empty) and the seams.
   DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<StabbingIndex> stabbing,
-                 std::unique_ptr<RedundancyCheck> redundancy,
-                 std::unique_ptr<GraphUpdater> updater, RoadmapOptions options = {});
+                 std::unique_ptr<RedundancyCheck> redundancy, std::unique_ptr<GraphUpdater> updater,
+                 RoadmapOptions options = {});
   ~DynamicRoadmap();
   DynamicRoadmap(const DynamicRoadmap&) = delete;
   DynamicRoadmap& operator=(const DynamicRoadmap&) = delete;
@@ -99,8 +99,8 @@ class DynamicRoadmap {
   };
   static ObstacleState MakeState(const Obb& inflated);
   bool Meets(const Piece& piece, const ObstacleState& box);
-  void DecomposeTree(NodeId node, int obstacle);      // Algorithm 2's recursion.
-  void DecomposeLeaf(NodeId node, int obstacle);      // Algorithm 2's Decomposition().
+  void DecomposeTree(NodeId node, int obstacle);  // Algorithm 2's recursion.
+  void DecomposeLeaf(NodeId node, int obstacle);  // Algorithm 2's Decomposition().
   void RemoveFromCutList(NodeId node);
 
   Hierarchy hierarchy_;

@@ -17,11 +17,11 @@ enum class NodeState : std::uint8_t { kComplete, kDecomposed };
 struct Node {
   Piece piece;
   NodeId parent = kNoNode;
-  NodeId root = kNoNode;     ///< The root this node descends from (itself for a root).
+  NodeId root = kNoNode;  ///< The root this node descends from (itself for a root).
   NodeState state = NodeState::kComplete;
-  int cut_by = -1;           ///< Obstacle that decomposed this node (state kDecomposed).
-  int cut_slot = -1;         ///< Position in that obstacle's cut list (O(1) removal).
-  int face = -1;             ///< Face of the cutting box that made this piece (-1: root).
+  int cut_by = -1;    ///< Obstacle that decomposed this node (state kDecomposed).
+  int cut_slot = -1;  ///< Position in that obstacle's cut list (O(1) removal).
+  int face = -1;      ///< Face of the cutting box that made this piece (-1: root).
   int depth = 0;
   bool alive = false;
   bool readable = false;  ///< Alive, or deleted but not yet released.

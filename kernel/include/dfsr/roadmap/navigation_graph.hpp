@@ -59,10 +59,14 @@ class NavigationGraph {
   bool HasVertex(NodeId id) const {
     return static_cast<std::size_t>(id) < present_.size() && present_[static_cast<std::size_t>(id)];
   }
-  std::span<const GraphEdge> Neighbors(NodeId id) const { return adj_[static_cast<std::size_t>(id)]; }
+  std::span<const GraphEdge> Neighbors(NodeId id) const {
+    return adj_[static_cast<std::size_t>(id)];
+  }
   const Vec3& Room(NodeId id) const { return room_[static_cast<std::size_t>(id)]; }
   /// Vertices that descend from root r (any order).
-  std::span<const NodeId> VerticesOfRoot(NodeId r) const { return by_root_[static_cast<std::size_t>(r)]; }
+  std::span<const NodeId> VerticesOfRoot(NodeId r) const {
+    return by_root_[static_cast<std::size_t>(r)];
+  }
   std::size_t vertex_count() const { return vertices_; }
   std::size_t edge_count() const { return edges_; }
   std::vector<NodeId> Vertices() const;

@@ -2,6 +2,8 @@
 // centroid): the unit the roadmap stores and the seams exchange.
 #pragma once
 
+#include <span>
+
 #include "dfsr/polytope.hpp"
 #include "dfsr/polytope_geometry.hpp"
 
@@ -18,5 +20,11 @@ struct Piece {
   /// This piece cut by h (the part where h holds), computed by clipping the cached geometry.
   Piece Clipped(const Halfspace& h) const;
 };
+
+/// True if some row has every point at most `margin` inside it (SignedDistance >= -margin):
+/// then the convex hull of the points meets the rows' polytope within a slab of that thickness.
+/// With the vertices of one convex solid and the rows of another, margin 0 is an exact
+/// separation test; a positive margin proves the intersection holds no ball wider than it.
+bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> points, double margin);
 
 }  // namespace dfsr

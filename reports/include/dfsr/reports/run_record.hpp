@@ -24,10 +24,10 @@ struct EventStats {
 struct RoadmapStats {
   std::size_t polytopes = 0;
   std::size_t edges = 0;
-  double coverage = 0.0;   ///< rho: covered free c-space voxels / free c-space voxels.
-  double build_s = 0.0;    ///< Polyhedronization wall time (s).
-  std::size_t samples = 0;   ///< Seeds tried.
-  std::size_t rejected = 0;  ///< Seeds whose polytope was not good.
+  double coverage = 0.0;       ///< rho: covered free c-space voxels / free c-space voxels.
+  double build_s = 0.0;        ///< Polyhedronization wall time (s).
+  std::size_t samples = 0;     ///< Seeds tried.
+  std::size_t rejected = 0;    ///< Seeds whose polytope was not good.
   double graph_build_s = 0.0;  ///< Initial navigation graph (s).
 };
 
@@ -36,7 +36,9 @@ struct Checks {
   std::size_t safety_violations = 0;
   std::size_t graph_mismatches = 0;
   std::size_t restore_mismatches = 0;
-  bool ok() const { return safety_violations == 0 && graph_mismatches == 0 && restore_mismatches == 0; }
+  bool ok() const {
+    return safety_violations == 0 && graph_mismatches == 0 && restore_mismatches == 0;
+  }
 };
 
 /// Build and machine facts: every result file records them.
@@ -46,7 +48,7 @@ struct RunContext {
   std::string flags;
   std::string cpu;
   int threads = 1;
-  std::string date;   ///< ISO 8601, UTC.
+  std::string date;  ///< ISO 8601, UTC.
   std::string host;
 };
 

@@ -12,9 +12,9 @@ struct ParamDecl {
   std::string key;
   Type type = Type::kDouble;
   std::string default_value;
-  double min = 0.0, max = 0.0;        ///< Inclusive range for kInt / kDouble.
-  std::vector<std::string> choices;   ///< For kChoice.
-  std::string doc;                    ///< One line, with units.
+  double min = 0.0, max = 0.0;       ///< Inclusive range for kInt / kDouble.
+  std::vector<std::string> choices;  ///< For kChoice.
+  std::string doc;                   ///< One line, with units.
 
   static ParamDecl Double(std::string key, double def, double lo, double hi, std::string doc);
   static ParamDecl Int(std::string key, long def, long lo, long hi, std::string doc);

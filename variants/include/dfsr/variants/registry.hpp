@@ -31,9 +31,9 @@ class Registry {
   void Register(Entry e);
   /// Creates from a spec string; throws dfsr::Error for an unknown name (listing the valid
   /// ones) or a bad parameter (listing the declared ones).
-  std::unique_ptr<Base> Create(const std::string& spec) const;
+  std::unique_ptr<Base> Create(const std::string& text) const;
   /// Canonical spec with every parameter (defaults filled in).
-  std::string Canonical(const std::string& spec) const;
+  std::string Canonical(const std::string& text) const;
   const std::vector<Entry>& entries() const { return entries_; }
   std::vector<std::string> names() const;
   const std::string& seam() const { return seam_; }
