@@ -208,17 +208,17 @@ LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
   return res;
 }
 
-ChebyshevBall Chebyshev(std::span<const Polytope* const> parts, Rng& rng, LpWorkspace& ws,
-                        double cap) {
-  ws.rows.clear();
-  for (const Polytope* p : parts) {
-    for (const Halfspace& h : p->rows()) {
-      LpRow r;
-      r.a << h.n.x(), h.n.y(), h.n.z(), 1.0;
-      r.b = h.d;
-      ws.rows.push_back(r);
-    }
-  }
+namespace {
+
+void StageChebyshevRow(const Halfspace& h, LpWorkspace& ws) {
+  LpRow r;
+  r.a << h.n.x(), h.n.y(), h.n.z(), 1.0;
+  r.b = h.d;
+  ws.rows.push_back(r);
+}
+
+// max t s.t. n·x + t <= d over the rows staged in ws.rows, and t <= cap.
+ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap) {
   LpRow top;
   top.a << 0.0, 0.0, 0.0, 1.0;
   top.b = cap;
@@ -234,6 +234,23 @@ ChebyshevBall Chebyshev(std::span<const Polytope* const> parts, Rng& rng, LpWork
   ball.unbounded = lp.status == LpStatus::kUnbounded &&
                    (ball.center.cwiseAbs().array() >= options.bound * (1.0 - kOnBound)).any();
   return ball;
+}
+
+}  // namespace
+
+ChebyshevBall Chebyshev(std::span<const Polytope* const> parts, Rng& rng, LpWorkspace& ws,
+                        double cap) {
+  ws.rows.clear();
+  for (const Polytope* p : parts)
+    for (const Halfspace& h : p->rows()) StageChebyshevRow(h, ws);
+  return SolveStagedChebyshev(rng, ws, cap);
+}
+
+ChebyshevBall ChebyshevOfHalfspaces(std::span<const Halfspace> rows, Rng& rng, LpWorkspace& ws,
+                                    double cap) {
+  ws.rows.clear();
+  for (const Halfspace& h : rows) StageChebyshevRow(h, ws);
+  return SolveStagedChebyshev(rng, ws, cap);
 }
 
 ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap) {

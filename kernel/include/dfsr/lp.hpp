@@ -65,6 +65,9 @@ struct ChebyshevBall {
 ChebyshevBall Chebyshev(std::span<const Polytope* const> parts, Rng& rng, LpWorkspace& ws,
                         double cap = 1e3);
 ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap = 1e3);
+/// The same over a list of unit rows (no polytope needed).
+ChebyshevBall ChebyshevOfHalfspaces(std::span<const Halfspace> rows, Rng& rng, LpWorkspace& ws,
+                                    double cap = 1e3);
 ChebyshevBall ChebyshevOfIntersection(const Polytope& a, const Polytope& b, Rng& rng,
                                       LpWorkspace& ws, double cap = 1e3);
 

@@ -1,6 +1,7 @@
 #include "dfsr/roadmap/navigation_graph.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace dfsr {
 
@@ -14,16 +15,58 @@ bool DoorBuilder::MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const {
          !SeparatedByARow(pb.poly.rows(), pa.geometry.vertices, eps);
 }
 
+namespace {
+
+// Rows of p that some point (a vertex of the other piece) lies outside: only these can cut the
+// other piece. Returns false if some row leaves no room for a ball of radius `margin`
+// (every point at most `margin` inside it): the pieces are then not adjacent.
+bool CuttingRows(const Piece& p, std::span<const Vec3> points, double margin,
+                 std::vector<std::uint8_t>& cuts) {
+  cuts.assign(p.poly.size(), 0);
+  for (std::size_t i = 0; i < p.poly.size(); ++i) {
+    const Halfspace& r = p.poly.row(i);
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    for (const Vec3& v : points) {
+      const double s = r.SignedDistance(v);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+      if (lo < -margin && hi > 0.0) break;  // The row cuts the points: nothing more to learn.
+    }
+    if (lo >= -margin) return false;
+    cuts[i] = hi > 0.0;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
-  if (!MayBeAdjacent(h, a, b)) return false;
   const NodeId lo = std::min(a, b);
   const NodeId hi = std::max(a, b);
   const Piece& pa = h[lo].piece;
   const Piece& pb = h[hi].piece;
+  const double eps = options_.edge_epsilon;
+  if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
+  if (!CuttingRows(pa, pb.geometry.vertices, eps, cuts_a_) ||
+      !CuttingRows(pb, pa.geometry.vertices, eps, cuts_b_))
+    return false;
+  // A row of one piece that contains the other piece does not change the intersection, so it
+  // can be left out of the LP - from one side only (both at once would not be exact). Leave
+  // out the side with more such rows.
+  auto count = [](const std::vector<std::uint8_t>& c) {
+    return static_cast<std::size_t>(std::count(c.begin(), c.end(), std::uint8_t{0}));
+  };
+  const bool trim_a = count(cuts_a_) >= count(cuts_b_);
+  rows_.clear();
+  for (std::size_t i = 0; i < pa.poly.size(); ++i)
+    if (!trim_a || cuts_a_[i]) rows_.push_back(pa.poly.row(i));
+  for (std::size_t i = 0; i < pb.poly.size(); ++i)
+    if (trim_a || cuts_b_[i]) rows_.push_back(pb.poly.row(i));
   // Seeded from the pair, so every updater (and the oracle) gets the same door bit for bit.
   Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
   ++lp_calls_;
-  const ChebyshevBall ball = ChebyshevOfIntersection(pa.poly, pb.poly, rng, ws_);
+  const ChebyshevBall ball = ChebyshevOfHalfspaces(rows_, rng, ws_);
   if (ball.radius < options_.edge_epsilon) return false;
   edge.other = b;
   edge.width = ball.radius;

@@ -37,12 +37,16 @@ void RegisterAll() {
          return std::make_unique<VertexRedundancy>(v.GetDouble("tol"));
        }});
 
+  // [redundancy variants: add new RedundancyChecks().Register(...) calls above this line]
+
   StabbingIndexes().Register({"brute",
                               "linear scan over the roots' AABBs (the reference)",
                               {},
                               [](const ParamValues&) -> std::unique_ptr<StabbingIndex> {
                                 return std::make_unique<BruteStabbing>();
                               }});
+
+  // [stabbing variants: add new StabbingIndexes().Register(...) calls above this line]
 
   GraphUpdaters().Register({"rebuild",
                             "the whole graph from scratch after every event (the oracle)",

@@ -44,6 +44,8 @@ class DoorBuilder {
  private:
   DoorOptions options_;
   LpWorkspace ws_;
+  std::vector<Halfspace> rows_;  ///< The door LP's rows (reused: no allocation when warm).
+  std::vector<std::uint8_t> cuts_a_, cuts_b_;
   std::size_t lp_calls_ = 0;
 };
 
