@@ -1,0 +1,170 @@
+// Google Benchmark micro-benchmarks of the inner kernels, so that each event's cost can be
+// explained as a sum of kernel costs. Inputs are pieces of a real roadmap (the cluster
+// scenario at half scale), not synthetic shapes.
+//   build/bench/dfsr_micro --benchmark_out=micro.json --benchmark_out_format=json
+#include <benchmark/benchmark.h>
+
+#include "dfsr/datasets/scenario.hpp"
+#include "dfsr/roadmap/dynamic_roadmap.hpp"
+#include "dfsr/roadmap/polyhedronization.hpp"
+#include "dfsr/variants/registry.hpp"
+
+namespace {
+
+using namespace dfsr;
+
+// Roots of a roadmap of the cluster map (built once, shared by all benchmarks).
+const std::vector<Piece>& Roots() {
+  static const std::vector<Piece> roots = [] {
+    variants::RegisterBuiltinVariants();
+    datasets::ScenarioOptions so;
+    so.scale = 0.5;
+    const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
+    const CspaceMap cs = CspaceMap::Build(sc.map, sc.robot_radius);
+    const auto gen = variants::SeedGenerators().Create("rils");
+    return Polyhedronize(cs, *gen, PolyhedronizationOptions{}).polytopes;
+  }();
+  return roots;
+}
+
+// Pairs of roots whose AABBs overlap: the inputs of door LPs.
+const std::vector<std::pair<int, int>>& OverlappingPairs() {
+  static const std::vector<std::pair<int, int>> pairs = [] {
+    std::vector<std::pair<int, int>> out;
+    const auto& r = Roots();
+    for (std::size_t i = 0; i < r.size(); ++i)
+      for (std::size_t j = i + 1; j < r.size(); ++j)
+        if (r[i].geometry.aabb.Overlaps(r[j].geometry.aabb))
+          out.emplace_back(static_cast<int>(i), static_cast<int>(j));
+    return out;
+  }();
+  return pairs;
+}
+
+Obb BoxNear(const Piece& p, Rng& rng) {
+  return Obb::FromYaw(p.geometry.centroid + Vec3(rng.Uniform(-0.5, 0.5), rng.Uniform(-0.5, 0.5), 0),
+                      rng.Uniform(-3.1, 3.1), Vec3(0.7, 0.7, 1.2));
+}
+
+void BM_PointInPolytope(benchmark::State& state) {
+  const auto& roots = Roots();
+  Rng rng(1);
+  std::size_t i = 0, inside = 0;
+  for (auto _ : state) {
+    const Piece& p = roots[i++ % roots.size()];
+    inside += p.poly.Contains(p.geometry.centroid + Vec3(0.1, -0.1, 0.05)) ? 1 : 0;
+    benchmark::DoNotOptimize(inside);
+  }
+  state.counters["rows"] = static_cast<double>(roots[0].poly.size());
+}
+BENCHMARK(BM_PointInPolytope);
+
+void BM_OverlapLp(benchmark::State& state) {
+  const auto& roots = Roots();
+  const auto& pairs = OverlappingPairs();
+  LpWorkspace ws;
+  Rng rng(2);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& [a, b] = pairs[i++ % pairs.size()];
+    benchmark::DoNotOptimize(ChebyshevOfIntersection(
+        roots[static_cast<std::size_t>(a)].poly, roots[static_cast<std::size_t>(b)].poly, rng, ws));
+  }
+}
+BENCHMARK(BM_OverlapLp);
+
+void BM_ChebyshevOfPiece(benchmark::State& state) {
+  const auto& roots = Roots();
+  LpWorkspace ws;
+  Rng rng(3);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(Chebyshev(roots[i++ % roots.size()].poly, rng, ws));
+}
+BENCHMARK(BM_ChebyshevOfPiece);
+
+void BM_PolytopeObbMeets(benchmark::State& state) {
+  variants::RegisterBuiltinVariants();
+  const auto& roots = Roots();
+  std::vector<Piece> copy = roots;
+  DynamicRoadmap rm(std::move(copy), variants::StabbingIndexes().Create("brute"),
+                    variants::RedundancyChecks().Create("vertex"),
+                    variants::GraphUpdaters().Create("prior"));
+  Rng rng(4);
+  std::vector<Obb> boxes;
+  for (std::size_t k = 0; k < 256; ++k) boxes.push_back(BoxNear(roots[k % roots.size()], rng));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++;
+    benchmark::DoNotOptimize(rm.Meets(roots[k % roots.size()], boxes[k % boxes.size()]));
+  }
+}
+BENCHMARK(BM_PolytopeObbMeets);
+
+void BM_ClipByHalfspace(benchmark::State& state) {
+  const auto& roots = Roots();
+  Rng rng(5);
+  std::vector<Halfspace> cuts;
+  for (std::size_t k = 0; k < 256; ++k) {
+    const Piece& p = roots[k % roots.size()];
+    cuts.push_back(BoxNear(p, rng).Faces()[k % 6].Flipped());
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++;
+    benchmark::DoNotOptimize(roots[k % roots.size()].Clipped(cuts[k % cuts.size()]));
+  }
+}
+BENCHMARK(BM_ClipByHalfspace);
+
+void BM_VertexEnumeration(benchmark::State& state) {
+  const auto& roots = Roots();
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(ComputeGeometry(roots[i++ % roots.size()].poly));
+}
+BENCHMARK(BM_VertexEnumeration);
+
+// One stabbing query per registered index at 1e3, 1e4, 1e5 boxes (map-like random boxes).
+void BM_Stabbing(benchmark::State& state, const std::string& spec, bool points) {
+  variants::RegisterBuiltinVariants();
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const double side = 50.0 * std::sqrt(static_cast<double>(n) / 1000.0);  // Constant density.
+  Rng rng(6);
+  std::vector<Aabb> boxes;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 c(rng.Uniform(0, side), rng.Uniform(0, side), rng.Uniform(0, 5));
+    boxes.push_back(Aabb::Centered(
+        c, Vec3(rng.Uniform(0.3, 2.5), rng.Uniform(0.3, 2.5), rng.Uniform(0.3, 2.5))));
+  }
+  const auto index = variants::StabbingIndexes().Create(spec);
+  index->Build(boxes);
+  std::vector<int> out;
+  std::size_t found = 0;
+  for (auto _ : state) {
+    out.clear();
+    const Vec3 p(rng.Uniform(0, side), rng.Uniform(0, side), rng.Uniform(0, 5));
+    if (points)
+      index->QueryPoint(p, out);
+    else
+      index->QueryBox(Aabb::Centered(p, Vec3(0.9, 0.9, 1.4)), out);
+    found += out.size();
+  }
+  state.counters["hits"] =
+      benchmark::Counter(static_cast<double>(found), benchmark::Counter::kAvgIterations);
+}
+
+[[maybe_unused]] const bool kRegistered = [] {
+  variants::RegisterBuiltinVariants();
+  for (const auto& name : variants::StabbingIndexes().names())
+    for (const bool points : {true, false})
+      benchmark::RegisterBenchmark(
+          ("BM_Stabbing/" + name + (points ? "/point" : "/box")).c_str(),
+          [name, points](benchmark::State& s) { BM_Stabbing(s, name, points); })
+          ->Arg(1000)
+          ->Arg(10000)
+          ->Arg(100000);
+  return true;
+}();
+
+}  // namespace
+
+BENCHMARK_MAIN();
