@@ -135,7 +135,11 @@ TEST(RedundancyCheckContract, EveryRegisteredCheckAgreesOnRandomDecompositions) 
         for (const Piece& b : pieces) {
           bool truth = true;
           for (const Vec3& v : a.geometry.vertices) truth = truth && b.poly.Contains(v, 1e-9);
-          EXPECT_EQ(check->Contains(a, b), truth) << e.name;
+          const bool got = check->Contains(a, b);
+          if (check->exact())
+            EXPECT_EQ(got, truth) << e.name;
+          else  // A baseline may miss a containment but never claim a false one.
+            EXPECT_TRUE(!got || truth) << e.name;
           (truth ? contained : not_contained)++;
         }
     }

@@ -2,11 +2,17 @@
 #include <mutex>
 
 #include "dfsr/variants/brute_stabbing.hpp"
+#include "dfsr/variants/cgal_redundancy.hpp"
+#include "dfsr/variants/embree_stabbing.hpp"
 #include "dfsr/variants/local_updater.hpp"
+#include "dfsr/variants/lp_redundancy.hpp"
+#include "dfsr/variants/no_redundancy.hpp"
 #include "dfsr/variants/prior_updater.hpp"
 #include "dfsr/variants/rebuild_updater.hpp"
 #include "dfsr/variants/registry.hpp"
 #include "dfsr/variants/rils.hpp"
+#include "dfsr/variants/rtree_stabbing.hpp"
+#include "dfsr/variants/segment_tree_stabbing.hpp"
 #include "dfsr/variants/vertex_redundancy.hpp"
 
 namespace dfsr::variants {
@@ -37,6 +43,30 @@ void RegisterAll() {
          return std::make_unique<VertexRedundancy>(v.GetDouble("tol"));
        }});
 
+  RedundancyChecks().Register(
+      {"lp",
+       "a ⊆ b iff max n·x over a <= d + tol for every row of b (one LP per row; rows shared "
+       "with a skipped)",
+       {ParamDecl::Double("tol", 1e-9, 0.0, 1e-3, "containment tolerance on each row (m)")},
+       [](const ParamValues& v) -> std::unique_ptr<RedundancyCheck> {
+         return std::make_unique<LpRedundancy>(v.GetDouble("tol"));
+       }});
+  RedundancyChecks().Register(
+      {"cgal",
+       "exact reference: the LPs of lp solved and compared exactly by CGAL (Gmpzf) on the "
+       "double rows",
+       {ParamDecl::Double("tol", 0.0, 0.0, 1e-3,
+                          "b's offsets relaxed by this, exactly (m); 0 = exact containment")},
+       [](const ParamValues& v) -> std::unique_ptr<RedundancyCheck> {
+         return std::make_unique<CgalRedundancy>(v.GetDouble("tol"));
+       }});
+  RedundancyChecks().Register({"none",
+                               "never contained: keeps every good piece (baseline; not exact)",
+                               {},
+                               [](const ParamValues&) -> std::unique_ptr<RedundancyCheck> {
+                                 return std::make_unique<NoRedundancy>();
+                               }});
+
   // [redundancy variants: add new RedundancyChecks().Register(...) calls above this line]
 
   StabbingIndexes().Register({"brute",
@@ -45,6 +75,33 @@ void RegisterAll() {
                               [](const ParamValues&) -> std::unique_ptr<StabbingIndex> {
                                 return std::make_unique<BruteStabbing>();
                               }});
+
+  StabbingIndexes().Register(
+      {"segment_tree",
+       "the paper's multi-level segment tree (x, y segment trees; z interval tree): O(n log^2 n) "
+       "storage, O(log^3 n + k) point query; box query O(log n + k_x), k_x = boxes in q's x-slab",
+       {ParamDecl::Int("leaf", 8, 1, 64,
+                       "boxes (count) at or below which a y/z structure is a flat bucket")},
+       [](const ParamValues& v) -> std::unique_ptr<StabbingIndex> {
+         return std::make_unique<SegmentTreeStabbing>(static_cast<int>(v.GetInt("leaf")));
+       }});
+  StabbingIndexes().Register(
+      {"rtree",
+       "Boost.Geometry R*-tree, bulk-loaded; candidates re-tested exactly",
+       {ParamDecl::Int("max_elements", 16, 4, 64, "node capacity (entries per node)")},
+       [](const ParamValues& v) -> std::unique_ptr<StabbingIndex> {
+         return std::make_unique<RtreeStabbing>(static_cast<int>(v.GetInt("max_elements")));
+       }});
+  StabbingIndexes().Register(
+      {"embree_bvh",
+       "Embree 3 BVH over user-geometry boxes (float, padded), rtcPointQuery for points and "
+       "boxes, candidates re-tested exactly in double",
+       {ParamDecl::Choice("quality", "high", {"low", "medium", "high"},
+                          "Embree BVH build quality (higher: slower build, faster queries)")},
+       [](const ParamValues& v) -> std::unique_ptr<StabbingIndex> {
+         return std::make_unique<EmbreeStabbing>(
+             EmbreeStabbing::ParseQuality(v.GetChoice("quality")));
+       }});
 
   // [stabbing variants: add new StabbingIndexes().Register(...) calls above this line]
 

@@ -25,6 +25,10 @@ class RedundancyCheck {
     return DoContains(a, b);
   }
   virtual std::string spec() const = 0;
+  /// Whether the check meets the contract above. A non-exact check (a baseline) may answer
+  /// false when a ⊆ b, but never true when a ⊄ b: dropping an uncovered piece loses free
+  /// space, keeping a nested one only costs pieces and graph size.
+  virtual bool exact() const { return true; }
 
  protected:
   virtual bool DoContains(const Piece& a, const Piece& b) const = 0;

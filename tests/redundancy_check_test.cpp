@@ -1,0 +1,178 @@
+// The redundancy checks against each other: every exact check gives the same answers on random
+// decompositions and on hand-made degenerate cases; the "none" baseline keeps more pieces than
+// a real check while the roadmap stays correct.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "dfsr/obb.hpp"
+#include "dfsr/roadmap/oracles.hpp"
+#include "support/roadmap_fixture.hpp"
+
+namespace dfsr::variants {
+namespace {
+
+std::vector<std::unique_ptr<RedundancyCheck>> ExactChecks() {
+  RegisterBuiltinVariants();
+  std::vector<std::unique_ptr<RedundancyCheck>> out;
+  for (const char* name : {"vertex", "lp", "cgal"}) out.push_back(RedundancyChecks().Create(name));
+  return out;
+}
+
+Piece BoxPiece(const Vec3& lo, const Vec3& hi) {
+  return Piece::FromPolytope(Polytope::FromAabb(Aabb::FromCorners(lo, hi)));
+}
+
+// A random bounded polytope around c: 12 random tangent planes inside a 2 m box.
+Piece RandomPiece(Rng& rng, const Vec3& c) {
+  Polytope p = Polytope::FromAabb(Aabb::Centered(c, Vec3::Constant(1.0)));
+  for (int i = 0; i < 12; ++i) {
+    const Vec3 n(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+    if (n.norm() < 0.1) continue;
+    p.AddRow(n, n.dot(c) + n.norm() * rng.Uniform(0.4, 1.2));
+  }
+  return Piece::FromPolytope(p);
+}
+
+// The pieces Algorithm 2 makes of p for a box: p beyond each of the box's faces.
+std::vector<Piece> Decompose(const Piece& p, const Obb& box) {
+  std::vector<Piece> pieces;
+  for (const Halfspace& f : box.Faces()) {
+    Piece q = p.Clipped(f.Flipped());
+    if (!q.empty() && q.geometry.volume > 1e-6) pieces.push_back(std::move(q));
+  }
+  return pieces;
+}
+
+TEST(RedundancyCheck, SpecsAreCanonicalAndOnlyNoneIsInexact) {
+  RegisterBuiltinVariants();
+  for (const auto& e : RedundancyChecks().entries()) {
+    const auto check = RedundancyChecks().Create(e.name);
+    EXPECT_EQ(check->spec(), RedundancyChecks().Canonical(e.name));
+    EXPECT_EQ(check->exact(), e.name != "none") << e.name;
+  }
+  EXPECT_EQ(RedundancyChecks().Create("lp(tol=0.001)")->spec(), "lp(tol=0.001)");
+  EXPECT_THROW(RedundancyChecks().Create("cgal(tol=-1)"), Error);
+}
+
+TEST(RedundancyCheck, ExactChecksAgreeOnRandomDecompositions) {
+  const auto checks = ExactChecks();
+  Rng rng(17);
+  int contained = 0, not_contained = 0;
+  for (int t = 0; t < 120; ++t) {
+    const Piece p = RandomPiece(rng, Vec3(rng.Uniform(0, 5), rng.Uniform(0, 5), 1.0));
+    const Obb box =
+        Obb::FromYaw(p.geometry.centroid + Vec3(rng.Uniform(-0.4, 0.4), rng.Uniform(-0.4, 0.4), 0),
+                     rng.Uniform(-3, 3),
+                     Vec3(rng.Uniform(0.1, 0.7), rng.Uniform(0.1, 0.7), rng.Uniform(0.1, 0.7)));
+    const std::vector<Piece> pieces = Decompose(p, box);
+    for (const Piece& a : pieces)
+      for (const Piece& b : pieces) {
+        const bool want = checks[0]->Contains(a, b);
+        for (const auto& c : checks) EXPECT_EQ(c->Contains(a, b), want) << c->spec();
+        (want ? contained : not_contained)++;
+      }
+  }
+  // Off-diagonal containments must occur, or the agreement says little.
+  EXPECT_GT(contained, 200);
+  EXPECT_GT(not_contained, 200);
+}
+
+struct HandCase {
+  const char* what;
+  Piece a, b;
+  bool a_in_b;
+};
+
+std::vector<HandCase> HandCases() {
+  const Piece unit = BoxPiece(Vec3::Zero(), Vec3::Ones());
+  const Vec3 oblique = Vec3(1, 2, 3).normalized();
+  return {
+      {"identical", unit, unit, true},
+      {"half sharing five faces", unit.Clipped({Vec3::UnitX(), 0.5}), unit, true},
+      {"oblique cut sharing faces", unit.Clipped({oblique, oblique.dot(Vec3::Constant(0.5))}), unit,
+       true},
+      {"whole in its half", unit, unit.Clipped({Vec3::UnitX(), 0.5}), false},
+      {"touching along a face", BoxPiece(Vec3(1, 0, 0), Vec3(2, 1, 1)), unit, false},
+      {"touching along an edge", BoxPiece(Vec3(1, 1, 0), Vec3(2, 2, 1)), unit, false},
+      {"sliver inside on a face", unit.Clipped({-Vec3::UnitX(), -(1 - 1e-6)}), unit, true},
+      {"sliver 1e-6 m out of a face", BoxPiece(Vec3(0.5, 0, 0), Vec3(1 + 1e-6, 1, 1)), unit, false},
+      {"thin oblique sliver inside", unit.Clipped({oblique, 1e-4}), unit, true},
+  };
+}
+
+TEST(RedundancyCheck, ExactChecksAgreeOnHandCases) {
+  const auto checks = ExactChecks();
+  const auto none = RedundancyChecks().Create("none");
+  for (const HandCase& h : HandCases()) {
+    ASSERT_FALSE(h.a.empty()) << h.what;
+    for (const auto& c : checks)
+      EXPECT_EQ(c->Contains(h.a, h.b), h.a_in_b) << h.what << " " << c->spec();
+    EXPECT_FALSE(none->Contains(h.a, h.b)) << h.what;
+  }
+}
+
+// Below the tolerance the exact check differs from the tolerant ones, unless given the same tol.
+TEST(RedundancyCheck, CgalIsExactUnlessGivenATolerance) {
+  RegisterBuiltinVariants();
+  const Piece unit = BoxPiece(Vec3::Zero(), Vec3::Ones());
+  const Piece out = BoxPiece(Vec3(0.5, 0, 0), Vec3(1 + 1e-12, 1, 1));
+  EXPECT_TRUE(RedundancyChecks().Create("vertex")->Contains(out, unit));
+  EXPECT_TRUE(RedundancyChecks().Create("lp")->Contains(out, unit));
+  EXPECT_FALSE(RedundancyChecks().Create("cgal")->Contains(out, unit));
+  EXPECT_TRUE(RedundancyChecks().Create("cgal(tol=1e-9)")->Contains(out, unit));
+}
+
+// Places the same obstacles in roadmaps built with `redundancy`; returns the pieces kept.
+std::size_t PiecesKept(const std::string& redundancy) {
+  auto s = testing::BuildSmallRoadmap(5, "prior", "rils", "brute", redundancy);
+  DynamicRoadmap& rm = *s.roadmap;
+  const int o = rm.AddObstacle();
+  Rng rng(23);
+  std::size_t kept = 0;
+  for (int event = 0; event < 12; ++event) {
+    rm.Restore(o);
+    const Vec3 c(rng.Uniform(1, 7), rng.Uniform(1, 7), rng.Uniform(0.5, 2.5));
+    rm.Place(o, Obb::FromYaw(c, rng.Uniform(-3, 3), Vec3(0.3, 0.25, 0.5)));
+    kept += rm.last_counters().pieces_kept;
+    rm.UpdateGraph();
+    EXPECT_TRUE(CompareWithRebuilt(rm).empty()) << redundancy << " event " << event;
+  }
+  return kept;
+}
+
+TEST(RedundancyCheck, NoneKeepsMorePiecesThanVertexAndStaysCorrect) {
+  EXPECT_GT(PiecesKept("none"), PiecesKept("vertex"));
+}
+
+// Rough cost per Contains call on decomposition pieces whose AABBs nest (not a benchmark: run by
+// hand with
+// --gtest_also_run_disabled_tests).
+TEST(RedundancyCheck, DISABLED_RoughCostPerCall) {
+  RegisterBuiltinVariants();
+  Rng rng(3);
+  std::vector<std::pair<Piece, Piece>> pairs;
+  while (pairs.size() < 2000) {
+    const Piece p = RandomPiece(rng, Vec3(2, 2, 1));
+    const auto pieces = Decompose(p, Obb::FromYaw(p.geometry.centroid, rng.Uniform(-3, 3),
+                                                  Vec3::Constant(rng.Uniform(0.1, 0.6))));
+    for (const Piece& a : pieces)
+      for (const Piece& b : pieces)
+        if (&a != &b && b.geometry.aabb.Padded(1e-9).Contains(a.geometry.aabb.lo) &&
+            b.geometry.aabb.Padded(1e-9).Contains(a.geometry.aabb.hi))
+          pairs.emplace_back(a, b);  // Only pairs past the seam's AABB pre-test.
+  }
+  for (const char* name : {"vertex", "lp", "cgal"}) {
+    const auto check = RedundancyChecks().Create(name);
+    const auto t0 = std::chrono::steady_clock::now();
+    int yes = 0;
+    for (const auto& [a, b] : pairs) yes += check->Contains(a, b) ? 1 : 0;
+    const std::chrono::duration<double, std::micro> dt = std::chrono::steady_clock::now() - t0;
+    std::printf("%-6s %8.2f us/call (%d of %zu contained)\n", name, dt.count() / pairs.size(), yes,
+                pairs.size());
+  }
+}
+
+}  // namespace
+}  // namespace dfsr::variants

@@ -1,0 +1,35 @@
+#include "dfsr/variants/lp_redundancy.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace dfsr::variants {
+
+namespace {
+
+// Bit-identical rows: pieces of one parent copy the parent's rows, so such a row of b holds on
+// a exactly and needs no LP.
+bool HasRow(const Polytope& p, const Halfspace& h) {
+  return std::ranges::any_of(p.rows(),
+                             [&](const Halfspace& r) { return r.n == h.n && r.d == h.d; });
+}
+
+}  // namespace
+
+std::string LpRedundancy::spec() const {
+  std::ostringstream s;
+  s << "lp(tol=" << tol_ << ")";
+  return s.str();
+}
+
+bool LpRedundancy::DoContains(const Piece& a, const Piece& b) const {
+  for (const Halfspace& h : b.poly.rows()) {
+    if (HasRow(a.poly, h)) continue;
+    const LpResult r = MaximizeOver(a.poly, h.n, rng_, ws_);
+    // A failed solve (a numerically empty or unbounded) never claims containment.
+    if (r.status != LpStatus::kOptimal || r.value > h.d + tol_) return false;
+  }
+  return true;
+}
+
+}  // namespace dfsr::variants
