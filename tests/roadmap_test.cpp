@@ -15,11 +15,20 @@ Obb RandomPose(Rng& rng, const Vec3& size) {
   return Obb::FromYaw(c, rng.Uniform(-3.14159, 3.14159), half);
 }
 
-class RoadmapOracle : public ::testing::TestWithParam<std::string> {};
+// One combination of seams: graph updater, stabbing index, redundancy check.
+struct Seams {
+  std::string updater = "prior", stabbing = "brute", redundancy = "vertex";
+  friend void PrintTo(const Seams& c, std::ostream* os) {
+    *os << c.updater << " + " << c.stabbing << " + " << c.redundancy;
+  }
+};
+
+class RoadmapOracle : public ::testing::TestWithParam<Seams> {};
 
 TEST_P(RoadmapOracle, IncrementalEqualsRebuiltSafeAndRestores) {
+  const Seams& c = GetParam();
   for (std::uint64_t seed : {1, 2}) {
-    auto s = testing::BuildSmallRoadmap(seed, GetParam());
+    auto s = testing::BuildSmallRoadmap(seed, c.updater, "rils", c.stabbing, c.redundancy);
     DynamicRoadmap& rm = *s.roadmap;
     ASSERT_GT(rm.hierarchy().root_count(), 10U);
     for (const Piece& p : s.poly.polytopes) ASSERT_EQ(StaticViolations(p, s.cspace), 0U);
@@ -48,18 +57,26 @@ TEST_P(RoadmapOracle, IncrementalEqualsRebuiltSafeAndRestores) {
   }
 }
 
-std::vector<std::string> EveryUpdaterSpec() {
+// Every registered updater with the reference index and check; then every registered index
+// and check with `prior`. A variant is covered the moment it is registered.
+std::vector<Seams> EveryVariant() {
   variants::RegisterBuiltinVariants();
-  std::vector<std::string> specs = variants::GraphUpdaters().names();
-  specs.push_back("prior(skip_opposite=false)");
-  return specs;
+  std::vector<Seams> out;
+  for (const auto& u : variants::GraphUpdaters().names()) out.push_back({u, "brute", "vertex"});
+  out.push_back({"prior(skip_opposite=false)", "brute", "vertex"});
+  for (const auto& st : variants::StabbingIndexes().names())
+    if (st != "brute") out.push_back({"prior", st, "vertex"});
+  for (const auto& r : variants::RedundancyChecks().names())
+    if (r != "vertex") out.push_back({"prior", "brute", r});
+  return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryUpdater, RoadmapOracle, ::testing::ValuesIn(EveryUpdaterSpec()),
+INSTANTIATE_TEST_SUITE_P(EveryVariant, RoadmapOracle, ::testing::ValuesIn(EveryVariant()),
                          [](const auto& param_info) {
-                           std::string n = param_info.param;
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           const Seams& c = param_info.param;
+                           std::string n = c.updater + "_" + c.stabbing + "_" + c.redundancy;
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return n;
                          });
 
