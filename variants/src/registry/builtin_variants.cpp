@@ -35,6 +35,8 @@ void RegisterAll() {
          return std::make_unique<Rils>(o);
        }});
 
+  // [seed variants: add new SeedGenerators().Register(...) calls above this line]
+
   RedundancyChecks().Register(
       {"vertex",
        "a ⊆ b iff every vertex of a satisfies every row of b (the paper's check)",
