@@ -4,6 +4,8 @@
 #include "dfsr/variants/brute_stabbing.hpp"
 #include "dfsr/variants/cgal_redundancy.hpp"
 #include "dfsr/variants/embree_stabbing.hpp"
+#include "dfsr/variants/firi.hpp"
+#include "dfsr/variants/iris.hpp"
 #include "dfsr/variants/local_updater.hpp"
 #include "dfsr/variants/lp_redundancy.hpp"
 #include "dfsr/variants/no_redundancy.hpp"
@@ -33,6 +35,57 @@ void RegisterAll() {
                                                        : RilsOptions::Points::kCentres;
          o.repair = v.GetBool("repair");
          return std::make_unique<Rils>(o);
+       }});
+
+  SeedGenerators().Register(
+      {"iris",
+       "IRIS (Deits & Tedrake): ellipsoid from a small sphere at the seed; each round one "
+       "separating plane per surface voxel cube (nearest first, least-distance QP), the box, "
+       "then the MVIE; until the volume stops growing",
+       {ParamDecl::Double("start_radius", 1e-2, 1e-6, 1.0,
+                          "radius of the starting sphere at the seed (m)"),
+        ParamDecl::Double("volume_tol", 2e-2, 0.0, 1.0,
+                          "stop when a round grows the ellipsoid volume by less than this "
+                          "fraction"),
+        ParamDecl::Int("max_iterations", 100, 1, 10000, "rounds (planes + MVIE) at most"),
+        ParamDecl::Bool("require_seed", true,
+                        "return the previous region if a round's region loses the seed")},
+       [](const ParamValues& v) -> std::unique_ptr<SeedGenerator> {
+         IrisOptions o;
+         o.start_radius = v.GetDouble("start_radius");
+         o.volume_tol = v.GetDouble("volume_tol");
+         o.max_iterations = static_cast<int>(v.GetInt("max_iterations"));
+         o.require_seed = v.GetBool("require_seed");
+         return std::make_unique<Iris>(o);
+       }});
+
+  SeedGenerators().Register(
+      {"firi",
+       "FIRI (Wang et al. T-RO 2025): restrictive inflation in the ellipsoid's frame, greedy "
+       "nearest-first selection, warm-started MVIE, repeated; then exact repair",
+       {ParamDecl::Choice("points", "centres", {"centres", "corners"},
+                          "obstacle points per surface voxel: its centre or its 8 corners"),
+        ParamDecl::Choice("mode", "volume", {"volume", "fixed"},
+                          "volume: stop on a small ellipsoid-volume gain; fixed: `iterations` "
+                          "inflations"),
+        ParamDecl::Double("volume_tol", 0.02, 0.0, 10.0,
+                          "volume mode: stop when an MVIE gains less than this (relative)"),
+        ParamDecl::Int("max_iterations", 10, 1, 1000, "volume mode: cap on inflations (count)"),
+        ParamDecl::Int("iterations", 4, 1, 1000,
+                       "fixed mode: inflations (count; GCOPTER: 4, with 3 MVIEs)"),
+        ParamDecl::Bool("repair", true,
+                        "exact repair against whole voxel cubes (false: raw output, unsafe)")},
+       [](const ParamValues& v) -> std::unique_ptr<SeedGenerator> {
+         FiriOptions o;
+         o.points = v.GetChoice("points") == "corners" ? FiriOptions::Points::kCorners
+                                                       : FiriOptions::Points::kCentres;
+         o.mode = v.GetChoice("mode") == "fixed" ? FiriOptions::Mode::kFixed
+                                                 : FiriOptions::Mode::kVolume;
+         o.volume_tol = v.GetDouble("volume_tol");
+         o.max_iterations = static_cast<int>(v.GetInt("max_iterations"));
+         o.iterations = static_cast<int>(v.GetInt("iterations"));
+         o.repair = v.GetBool("repair");
+         return std::make_unique<Firi>(o);
        }});
 
   // [seed variants: add new SeedGenerators().Register(...) calls above this line]

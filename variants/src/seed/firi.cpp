@@ -1,0 +1,221 @@
+#include "dfsr/variants/firi.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+
+namespace dfsr::variants {
+namespace {
+
+constexpr double kOnPlane = 1e-10;  // Normalised units: the inside-test tolerance of rils.
+constexpr double kCut = 1e-12;      // Normalised units: a seed this far beyond counts as inside.
+constexpr double kTiny = 1e-12;     // Normalised units: shorter vectors are degenerate.
+
+bool CutsOff(const Halfspace& h, const Vec3& x) { return h.SignedDistance(x) > kCut; }
+
+// The greedy pass of one inflation. Ellipsoid frame: u = C⁻¹(x - c).
+Polytope Inflate(const Ellipsoid& e, const std::vector<Vec3>& points, const Polytope& box,
+                 const Vec3& seed, std::vector<Vec3>& u, std::vector<Halfspace>& planes,
+                 int& point_planes) {
+  const Mat3 cinv = e.C.inverse();  // C is SPD and 3x3: the explicit inverse is exact enough.
+  const Vec3 s = cinv * (seed - e.d);
+  const std::size_t n = points.size();
+  const std::size_t m = n + box.size();
+  std::vector<double> key(m);
+  std::vector<std::uint8_t> alive(n, 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    u[i] = cinv * (points[i] - e.d);
+    if (u[i].norm() < kTiny) {  // Only if a point sits at the centre: left to the repair.
+      alive[i] = 0;
+      key[i] = 0;
+      continue;
+    }
+    planes[i] = RestrictivePlane(u[i], s, s);
+    key[i] = planes[i].d;
+  }
+  // Box rows n·x <= d read (C n)·u <= d - n·c in the frame; their distance is the key.
+  std::vector<Halfspace> box_u(box.size());
+  for (std::size_t j = 0; j < box.size(); ++j) {
+    const Halfspace& r = box.row(j);
+    const Vec3 cn = e.C.transpose() * r.n;
+    const double len = cn.norm();
+    box_u[j] = {cn / len, (r.d - r.n.dot(e.d)) / len};
+    key[n + j] = box_u[j].d;
+  }
+  std::vector<std::uint32_t> order(m);
+  std::iota(order.begin(), order.end(), 0U);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return key[a] != key[b] ? key[a] < key[b] : a < b;  // Ties by index: deterministic.
+  });
+  Polytope poly;
+  point_planes = 0;
+  for (std::size_t oi = 0; oi < m; ++oi) {
+    const std::uint32_t i = order[oi];
+    const Halfspace* h = nullptr;
+    if (i >= n) {  // Box rows are always kept, exactly as given (the result stays in the box).
+      poly.AddUnitRow(box.row(i - n));
+      h = &box_u[i - n];
+    } else {
+      if (!alive[i]) continue;
+      // Back to the world: a·C⁻¹(x - c) <= o is (C⁻ᵀa)·x <= (C⁻ᵀa)·v, v on the plane. The max
+      // with the seed only absorbs round-off (the plane keeps the seed by construction).
+      const Vec3 nw = cinv.transpose() * planes[i].n;
+      poly.AddRow(nw, std::max(nw.dot(points[i]), nw.dot(seed)));
+      ++point_planes;
+      h = &planes[i];
+    }
+    for (std::size_t oj = oi + 1; oj < m; ++oj) {  // Drop points on or beyond the new plane.
+      const std::uint32_t j = order[oj];
+      if (j < n && alive[j] && h->SignedDistance(u[j]) >= -kOnPlane) alive[j] = 0;
+    }
+  }
+  return poly;
+}
+
+}  // namespace
+
+// Restrictive inflation = the T-RO paper's small QP per point, solved in closed form. In the
+// frame, a half-space containing the origin is {u : w·u <= 1}; its distance from the origin is
+// 1/|w|. The widest one with v outside and the seed inside solves
+//   min |w|²  s.t.  w·v >= 1,  w·a <= 1  (and w·b <= 1).
+// Without the seed constraint: w = v/|v|², the plane through v tangent to the sphere |u| = |v|
+// (FIRI's plain step). It keeps a iff v·a <= |v|². Otherwise the seed constraint is active,
+// and for a point seed (a = b) KKT gives w = λv - μa with both constraints tight, λ, μ >= 0:
+// the plane holds both v and a, and it is the one of that pencil farthest from the origin,
+// i.e. normal to the foot p of the perpendicular from the origin to the line (a, v):
+//   p = a - (a·e/|e|²) e, e = v - a;  plane p·u <= |p|.
+// With A = |v|², B = v·a, S = |a|² the Gram system gives μ = (B - A)/(AS - B²) >= 0 iff
+// B >= A (the trigger), and λ = (S - B)/(AS - B²) >= 0 since B > A and B > S together would
+// break Cauchy-Schwarz: the closed form is the QP's optimum. (The plane through v normal to a
+// never works here: it keeps a iff S <= B, which the same argument rules out.) The seed ends on
+// the boundary, which the containment tolerance accepts. For a segment, if b is still cut off,
+// the plane through a, b and v (the notes' third case).
+Halfspace RestrictivePlane(const Vec3& v, const Vec3& a, const Vec3& b) {
+  const double len = v.norm();
+  Halfspace h{v / len, len};
+  if (!CutsOff(h, a) && !CutsOff(h, b)) return h;
+  const Vec3& s = CutsOff(h, a) ? a : b;
+  const Vec3 e = v - s;
+  const double e2 = e.squaredNorm();
+  if (e2 > kTiny * kTiny) {
+    const Vec3 p = s - (s.dot(e) / e2) * e;
+    const double pl = p.norm();
+    if (pl > kTiny) {
+      h = {p / pl, pl};
+      if (!CutsOff(h, a) && !CutsOff(h, b)) return h;
+    }
+  }
+  Vec3 nrm = (b - a).cross(v - a);
+  if (nrm.norm() > kTiny) {
+    nrm.normalize();
+    const double off = nrm.dot(v);
+    return off >= 0 ? Halfspace{nrm, off} : Halfspace{-nrm, -off};
+  }
+  // Degenerate (v between the origin and the seed on one line): no plane keeps both the origin
+  // and the seed; keep the seed, v on the boundary.
+  if (e2 <= kTiny * kTiny) return {v / len, len};  // v at the seed: nothing to separate.
+  return {e / std::sqrt(e2), e.dot(v) / std::sqrt(e2)};
+}
+
+Firi::Firi(FiriOptions options) : options_(options) {
+  if (options_.max_iterations < 1 || options_.iterations < 1)
+    throw Error("firi: iterations and max_iterations must be at least 1");
+  if (!(options_.volume_tol >= 0)) throw Error("firi: volume_tol must be non-negative");
+}
+
+std::string Firi::spec() const {
+  std::ostringstream s;  // Keys sorted, values as the registry prints them: the canonical spec.
+  s << "firi(iterations=" << options_.iterations << ",max_iterations=" << options_.max_iterations
+    << ",mode=" << (options_.mode == FiriOptions::Mode::kVolume ? "volume" : "fixed")
+    << ",points=" << (options_.points == FiriOptions::Points::kCentres ? "centres" : "corners")
+    << ",repair=" << (options_.repair ? "true" : "false") << ",volume_tol=" << options_.volume_tol
+    << ")";
+  return s.str();
+}
+
+std::optional<Polytope> Firi::Run(const SeedRequest& req, const CspaceMap& map, Rng& rng,
+                                  FiriTrace* trace) const {
+  std::vector<std::uint32_t> cubes;
+  map.SurfaceVoxelsIn(req.box, cubes);
+  const double h = 0.5 * map.grid.resolution();
+  std::vector<Vec3> points;
+  points.reserve(cubes.size() * (options_.points == FiriOptions::Points::kCorners ? 8 : 1));
+  for (std::uint32_t idx : cubes) {
+    const Vec3 c = map.grid.VoxelCenter(idx);
+    if (options_.points == FiriOptions::Points::kCentres) {
+      points.push_back(c);
+    } else {
+      for (int k = 0; k < 8; ++k)
+        points.emplace_back(c.x() + ((k & 1) ? h : -h), c.y() + ((k & 2) ? h : -h),
+                            c.z() + ((k & 4) ? h : -h));
+    }
+  }
+  for (const Vec3& p : points)
+    if ((p - req.seed).squaredNorm() < kTiny * kTiny) return std::nullopt;  // Seed on a point.
+  const Polytope box = Polytope::FromAabb(req.box);
+  if (points.empty()) return box;  // Nothing to avoid (GCOPTER's version crashes here).
+
+  // Start: a ball at the seed. Its radius does not matter: the first round's planes (through
+  // each point, normal to point - seed: the rils planes) and their order scale with it alike.
+  // Half a voxel just keeps the frame's numbers near 1.
+  Ellipsoid ell;
+  ell.C = Mat3::Identity() * h;
+  ell.d = req.seed;
+  MvieOptions mvie;
+  mvie.gap_tolerance = 1e-3;  // A 0.1 % volume error: well below the 2 % stopping test.
+  const bool fixed = options_.mode == FiriOptions::Mode::kFixed;
+  const int rounds = fixed ? options_.iterations : options_.max_iterations;
+  std::vector<Vec3> u(points.size());
+  std::vector<Halfspace> planes(points.size());
+  Polytope poly;
+  for (int k = 1; k <= rounds; ++k) {
+    int point_planes = 0;
+    poly = Inflate(ell, points, box, req.seed, u, planes, point_planes);
+    if (trace) ++trace->inflations;
+    // No point plane: the polytope is the box, and every later round gives the box again.
+    if (point_planes == 0 || k == rounds) break;
+    MvieResult r;
+    try {
+      r = MaximumVolumeInscribedEllipsoid(poly, mvie, &ell);
+    } catch (const Error&) {
+      break;  // Too thin for an ellipsoid: keep the polytope we have.
+    }
+    const double v = r.ellipsoid.Volume();
+    if (trace) {
+      ++trace->mvies;
+      trace->volumes.push_back(v);
+    }
+    // The first MVIE is compared with nothing: the start ball is arbitrary.
+    const bool converged = !fixed && k >= 2 && v < (1.0 + options_.volume_tol) * ell.Volume();
+    ell = r.ellipsoid;
+    if (converged) break;
+  }
+  if (options_.repair) {
+    // The repair's cuts are normal to (cube point - centre). Centred on the ellipsoid they
+    // follow the region FIRI grew; centred on the seed (the fallback, if that cuts the seed
+    // off) they trim the far end of a region that grew away from the seed.
+    // The midpoint is a second try: halfway, the cuts still follow the region mostly.
+    bool ok = false;
+    for (const double w : {1.0, 0.5}) {
+      const Vec3 centre = req.seed + w * (ell.d - req.seed);
+      if ((centre - req.seed).norm() < 1e-9) break;
+      Polytope centred = poly;
+      try {
+        RepairStaticSafety(centred, centre, req.box, map, rng);
+      } catch (const Error&) {  // The centre lies in an obstacle cube.
+        continue;
+      }
+      if (centred.Contains(req.seed)) {
+        poly = std::move(centred);
+        ok = true;
+        break;
+      }
+    }
+    if (!ok) RepairStaticSafety(poly, req.seed, req.box, map, rng);
+  }
+  return poly;
+}
+
+}  // namespace dfsr::variants
