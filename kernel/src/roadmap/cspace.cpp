@@ -5,6 +5,16 @@
 
 namespace dfsr {
 
+const char* ToString(ObstaclePoints p) {
+  return p == ObstaclePoints::kCorners ? "corners" : "centres";
+}
+
+ObstaclePoints ObstaclePointsFromString(const std::string& s) {
+  if (s == "centres") return ObstaclePoints::kCentres;
+  if (s == "corners") return ObstaclePoints::kCorners;
+  throw Error("obstacle points '" + s + "': expected centres or corners");
+}
+
 CspaceMap CspaceMap::Build(const OccupancyGrid& map, double robot_radius) {
   CspaceMap c;
   c.robot_radius = robot_radius;
@@ -41,6 +51,25 @@ void CspaceMap::SurfaceVoxelsIn(const Aabb& box, std::vector<std::uint32_t>& out
         const std::size_t idx = grid.Index(i, j, k);
         if (surface[idx]) out.push_back(static_cast<std::uint32_t>(idx));
       }
+}
+
+void CspaceMap::ObstaclePointsIn(const Aabb& box, ObstaclePoints kind,
+                                 std::vector<Vec3>& out) const {
+  std::vector<std::uint32_t> cubes;
+  SurfaceVoxelsIn(box, cubes);
+  const double h = 0.5 * grid.resolution();
+  out.clear();
+  out.reserve(cubes.size() * (kind == ObstaclePoints::kCorners ? 8 : 1));
+  for (std::uint32_t idx : cubes) {
+    const Vec3 c = grid.VoxelCenter(idx);
+    if (kind == ObstaclePoints::kCentres) {
+      out.push_back(c);
+      continue;
+    }
+    for (int k = 0; k < 8; ++k)
+      out.emplace_back(c.x() + ((k & 1) ? h : -h), c.y() + ((k & 2) ? h : -h),
+                       c.z() + ((k & 4) ? h : -h));
+  }
 }
 
 }  // namespace dfsr

@@ -31,8 +31,7 @@ void RegisterAll() {
                         "exact repair against whole voxel cubes (false: raw output, unsafe)")},
        [](const ParamValues& v) -> std::unique_ptr<SeedGenerator> {
          RilsOptions o;
-         o.points = v.GetChoice("points") == "corners" ? RilsOptions::Points::kCorners
-                                                       : RilsOptions::Points::kCentres;
+         o.points = ObstaclePointsFromString(v.GetChoice("points"));
          o.repair = v.GetBool("repair");
          return std::make_unique<Rils>(o);
        }});
@@ -77,8 +76,7 @@ void RegisterAll() {
                         "exact repair against whole voxel cubes (false: raw output, unsafe)")},
        [](const ParamValues& v) -> std::unique_ptr<SeedGenerator> {
          FiriOptions o;
-         o.points = v.GetChoice("points") == "corners" ? FiriOptions::Points::kCorners
-                                                       : FiriOptions::Points::kCentres;
+         o.points = ObstaclePointsFromString(v.GetChoice("points"));
          o.mode = v.GetChoice("mode") == "fixed" ? FiriOptions::Mode::kFixed
                                                  : FiriOptions::Mode::kVolume;
          o.volume_tol = v.GetDouble("volume_tol");

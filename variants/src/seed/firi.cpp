@@ -129,29 +129,15 @@ std::string Firi::spec() const {
   std::ostringstream s;  // Keys sorted, values as the registry prints them: the canonical spec.
   s << "firi(iterations=" << options_.iterations << ",max_iterations=" << options_.max_iterations
     << ",mode=" << (options_.mode == FiriOptions::Mode::kVolume ? "volume" : "fixed")
-    << ",points=" << (options_.points == FiriOptions::Points::kCentres ? "centres" : "corners")
-    << ",repair=" << (options_.repair ? "true" : "false") << ",volume_tol=" << options_.volume_tol
-    << ")";
+    << ",points=" << ToString(options_.points) << ",repair=" << (options_.repair ? "true" : "false")
+    << ",volume_tol=" << options_.volume_tol << ")";
   return s.str();
 }
 
 std::optional<Polytope> Firi::Run(const SeedRequest& req, const CspaceMap& map, Rng& rng,
                                   FiriTrace* trace) const {
-  std::vector<std::uint32_t> cubes;
-  map.SurfaceVoxelsIn(req.box, cubes);
-  const double h = 0.5 * map.grid.resolution();
   std::vector<Vec3> points;
-  points.reserve(cubes.size() * (options_.points == FiriOptions::Points::kCorners ? 8 : 1));
-  for (std::uint32_t idx : cubes) {
-    const Vec3 c = map.grid.VoxelCenter(idx);
-    if (options_.points == FiriOptions::Points::kCentres) {
-      points.push_back(c);
-    } else {
-      for (int k = 0; k < 8; ++k)
-        points.emplace_back(c.x() + ((k & 1) ? h : -h), c.y() + ((k & 2) ? h : -h),
-                            c.z() + ((k & 4) ? h : -h));
-    }
-  }
+  map.ObstaclePointsIn(req.box, options_.points, points);
   for (const Vec3& p : points)
     if ((p - req.seed).squaredNorm() < kTiny * kTiny) return std::nullopt;  // Seed on a point.
   const Polytope box = Polytope::FromAabb(req.box);
@@ -161,7 +147,7 @@ std::optional<Polytope> Firi::Run(const SeedRequest& req, const CspaceMap& map, 
   // each point, normal to point - seed: the rils planes) and their order scale with it alike.
   // Half a voxel just keeps the frame's numbers near 1.
   Ellipsoid ell;
-  ell.C = Mat3::Identity() * h;
+  ell.C = Mat3::Identity() * (0.5 * map.grid.resolution());
   ell.d = req.seed;
   MvieOptions mvie;
   mvie.gap_tolerance = 1e-3;  // A 0.1 % volume error: well below the 2 % stopping test.

@@ -7,7 +7,7 @@ namespace dfsr::variants {
 
 std::string Rils::spec() const {
   std::string s = "rils(points=";
-  s += options_.points == RilsOptions::Points::kCentres ? "centres" : "corners";
+  s += ToString(options_.points);
   s += options_.repair ? ",repair=true)" : ",repair=false)";
   return s;
 }
@@ -15,21 +15,8 @@ std::string Rils::spec() const {
 std::optional<Polytope> Rils::DoGenerate(const SeedRequest& req, const CspaceMap& map,
                                          Rng& rng) const {
   constexpr double kOnPlane = 1e-10;  // m: DecompUtil's inside-test tolerance.
-  std::vector<std::uint32_t> cubes;
-  map.SurfaceVoxelsIn(req.box, cubes);
-  const double h = 0.5 * map.grid.resolution();
   std::vector<Vec3> points;
-  points.reserve(cubes.size() * (options_.points == RilsOptions::Points::kCorners ? 8 : 1));
-  for (std::uint32_t idx : cubes) {
-    const Vec3 c = map.grid.VoxelCenter(idx);
-    if (options_.points == RilsOptions::Points::kCentres) {
-      points.push_back(c);
-    } else {
-      for (int k = 0; k < 8; ++k)
-        points.emplace_back(c.x() + ((k & 1) ? h : -h), c.y() + ((k & 2) ? h : -h),
-                            c.z() + ((k & 4) ? h : -h));
-    }
-  }
+  map.ObstaclePointsIn(req.box, options_.points, points);
   // Nearest first (ties by index: deterministic).
   std::vector<double> dist2(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) dist2[i] = (points[i] - req.seed).squaredNorm();

@@ -16,10 +16,9 @@
 namespace dfsr::variants {
 
 struct FiriOptions {
-  enum class Points { kCentres, kCorners };
   enum class Mode { kVolume, kFixed };
   /// Which points of each surface voxel are obstacles (as in rils).
-  Points points = Points::kCentres;
+  ObstaclePoints points = ObstaclePoints::kCentres;
   /// kVolume: stop when an MVIE gains less than volume_tol relative volume (the T-RO paper), or
   /// after max_iterations inflations. kFixed: exactly `iterations` inflations and one MVIE
   /// between each two (GCOPTER: 4 inflations, 3 MVIEs).

@@ -10,9 +10,8 @@
 namespace dfsr::variants {
 
 struct RilsOptions {
-  enum class Points { kCentres, kCorners };
   /// Which points of each surface voxel are obstacles. Centres: fewer points, more repair.
-  Points points = Points::kCentres;
+  ObstaclePoints points = ObstaclePoints::kCentres;
   /// Run the exact repair (false only to measure how unsafe the raw output is).
   bool repair = true;
 };
