@@ -1,4 +1,5 @@
-// dfsr: the command-line tool. Subcommands: paper, run, list-variants, list-scenarios.
+// dfsr: the command-line tool. Subcommands: paper, run, compare-seeds, list-variants,
+// list-scenarios.
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/bench/seed_comparison.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/reports/paper_table.hpp"
 #include "dfsr/reports/results_json.hpp"
@@ -22,6 +24,9 @@ Usage:
   dfsr paper [options]          the paper's three timing tables on the built-in scenarios
   dfsr run --scenario NAME [options]
                                 one scenario run: its table and a results.jsonl row
+  dfsr compare-seeds [--scenario cluster] [--seeds 500] [--generators A,B,...]
+                                every seed generator on the same seeds: time, faces, volume,
+                                safety; DIR/seed_comparison.{json,md} (default reports/out/seeds)
   dfsr list-variants            every seam, variant, summary and parameter
   dfsr list-scenarios           the built-in scenarios
   dfsr --help | --version
@@ -38,11 +43,14 @@ Options (paper and run):
   --check-every K         oracle checks after every K-th event; 0 = none (default 25)
   --coverage RHO          polyhedronization target coverage in (0,1] (default 0.9)
   --scale X               map footprint scale in (0,4] (default 1)
+  --threads N             polyhedronization worker threads; 0 = all cores (default 1)
   --ticks N               override the scenario's duration in ticks
   --obstacles N           override the number of dynamic obstacles
   --real-map PATH         geb079.bt for the real scenario (default: Debian's liboctomap-dev copy)
   --out DIR               output folder (default reports/out/paper)
   --quiet                 no progress lines
+  --seeds N               compare-seeds: seeds per generator (default 500)
+  --generators A,B,...    compare-seeds: generator specs (default every registered one)
 
 A spec is a name with optional parameters, e.g. rils(points=corners).
 )";
@@ -56,6 +64,8 @@ struct Args {
   dfsr::datasets::ScenarioOptions scenario_options;
   std::string out = "reports/out/paper";
   bool quiet = false;
+  std::size_t seeds = 500;              ///< compare-seeds.
+  std::vector<std::string> generators;  ///< compare-seeds; empty = every registered one.
 };
 
 std::vector<std::string> SplitComma(const std::string& s) {
@@ -88,6 +98,7 @@ Args Parse(int argc, char** argv) {
   Args a;
   if (argc < 2) throw dfsr::Error("no command given; see dfsr --help");
   a.command = argv[1];
+  if (a.command == "compare-seeds") a.out = "reports/out/seeds";  // Its own default folder.
   for (int i = 2; i < argc; ++i) {
     const std::string flag = argv[i];
     auto value = [&]() -> std::string {
@@ -114,6 +125,8 @@ Args Parse(int argc, char** argv) {
       a.run.check_every = static_cast<int>(ParseInteger(flag, value(), 0, 1000000));
     else if (flag == "--coverage")
       a.run.polyhedronization.target_coverage = ParseNumber(flag, value());
+    else if (flag == "--threads")
+      a.run.threads = static_cast<int>(ParseInteger(flag, value(), 0, 1024));
     else if (flag == "--scale")
       a.scenario_options.scale = ParseNumber(flag, value());
     else if (flag == "--ticks")
@@ -124,6 +137,10 @@ Args Parse(int argc, char** argv) {
       a.scenario_options.real_map_path = value();
     else if (flag == "--out")
       a.out = value();
+    else if (flag == "--seeds")
+      a.seeds = static_cast<std::size_t>(ParseInteger(flag, value(), 1, 10000000));
+    else if (flag == "--generators")
+      a.generators = SplitComma(value());
     else if (flag == "--quiet")
       a.quiet = true;
     else
@@ -159,6 +176,28 @@ int RunScenarios(const Args& a, const std::vector<std::string>& names, bool pape
   return ok ? 0 : 3;
 }
 
+/// `dfsr compare-seeds`: the seed generators on the same seeds (scenario and draws from --seed).
+int CompareSeeds(const Args& a) {
+  const std::string name = a.scenario.empty() ? "cluster" : a.scenario;
+  const dfsr::datasets::Scenario sc =
+      dfsr::datasets::MakeScenario(name, a.seed, a.scenario_options);
+  dfsr::bench::SeedComparisonOptions o;
+  o.seeds = a.seeds;
+  o.generators = a.generators;
+  o.rng_seed = a.seed;
+  if (!a.quiet) o.progress = [](const std::string& s) { std::cerr << "[dfsr] " << s << std::endl; };
+  const dfsr::bench::SeedComparisonResult r = dfsr::bench::CompareSeedGenerators(sc, o);
+  std::filesystem::create_directories(a.out);
+  const std::string json = (std::filesystem::path(a.out) / "seed_comparison.json").string();
+  const std::string md = (std::filesystem::path(a.out) / "seed_comparison.md").string();
+  const std::string table = dfsr::bench::SeedComparisonMarkdown(r);
+  std::ofstream(json) << dfsr::bench::SeedComparisonJson(r) << "\n";
+  std::ofstream(md) << "# dfsr: seed generators compared\n\n" << table;
+  std::cout << table << std::endl;
+  std::cerr << "[dfsr] wrote " << md << " and " << json << std::endl;
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -185,12 +224,13 @@ int main(int argc, char** argv) {
       if (a.scenarios.empty()) throw dfsr::Error("--scenarios: no scenario given");
       return RunScenarios(a, a.scenarios, true);
     }
+    if (a.command == "compare-seeds") return CompareSeeds(a);
     if (a.command == "run") {
       if (a.scenario.empty()) throw dfsr::Error("run: --scenario NAME is required");
       return RunScenarios(a, {a.scenario}, false);
     }
     throw dfsr::Error("unknown command '" + a.command +
-                      "'; commands: paper, run, list-variants, list-scenarios");
+                      "'; commands: paper, run, compare-seeds, list-variants, list-scenarios");
   } catch (const std::exception& e) {
     std::cerr << "dfsr: error: " << e.what() << "\n";
     return 2;

@@ -69,8 +69,9 @@ TEST(Determinism, SameSeedSameRoadmapAndGraph) {
   EXPECT_EQ(a.polytopes, b.polytopes);
   EXPECT_EQ(a.edges, b.edges);
   EXPECT_EQ(a.hash, b.hash);
-  // Pinned on x86-64 / g++ 12 (Debian 12); any IEEE-754 machine must reproduce it.
-  EXPECT_EQ(a.hash, 0xab6f1aece0147735ULL) << std::hex << "0x" << a.hash << " (" << std::dec
+  // Pinned on x86-64 / g++ 12 (Debian 12); any IEEE-754 machine must reproduce it. Re-pinned
+  // when Algorithm 1 moved to batched seeds with per-seed Rngs (was 0xab6f1aece0147735).
+  EXPECT_EQ(a.hash, 0xea3042543071fa7fULL) << std::hex << "0x" << a.hash << " (" << std::dec
                                            << a.polytopes << " polytopes, " << a.edges << " edges)";
 }
 

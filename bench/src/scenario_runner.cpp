@@ -43,13 +43,14 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.map_description = sc.description;
   rec.dynamic_obstacles = sc.obstacles.size();
   rec.ticks = static_cast<std::size_t>(sc.ticks);
-  rec.context = reports::CaptureContext(1);
+  rec.context = reports::CaptureContext(cfg.threads);
 
   say(sc.name + ": c-space (robot radius " + std::to_string(sc.robot_radius) + " m)");
   const CspaceMap cspace = CspaceMap::Build(sc.map, sc.robot_radius);
 
   PolyhedronizationOptions popt = cfg.polyhedronization;
   popt.seed = HashCombine(sc.seed, popt.seed);
+  popt.threads = cfg.threads;
   std::size_t last_reported = 0;
   popt.progress = [&](std::size_t n, double rho) {
     if (n >= last_reported + 250) {

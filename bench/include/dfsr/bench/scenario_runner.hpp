@@ -20,6 +20,9 @@ struct RunConfig {
   std::string stabbing = "brute";
   std::string graph_update = "prior";
   PolyhedronizationOptions polyhedronization;
+  /// Worker threads of the polyhedronization (0 = all cores); overrides
+  /// polyhedronization.threads and is recorded in the run's context. The result is the same.
+  int threads = 1;
   RoadmapOptions roadmap;
   /// Check the oracles after every k-th event (0: never; 1: every event). Events are counted
   /// per obstacle move. The first and last events are always checked when k > 0.

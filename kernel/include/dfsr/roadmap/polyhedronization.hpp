@@ -2,6 +2,7 @@
 // polytopes grown from random uncovered seeds inside local boxes.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -27,6 +28,14 @@ struct PolyhedronizationOptions {
   /// (the real scan) that spends most samples on seeds known to fail.
   bool retire_failed_seeds = true;
   std::uint64_t seed = 1;
+  /// Worker threads for the generator calls (0 = std::thread::hardware_concurrency()). The
+  /// result does not depend on it: see `batch`.
+  int threads = 1;
+  /// Seeds drawn per round (without replacement, with the Rng of `seed`); each gets its own Rng,
+  /// HashCombine(seed, draw index), so the batch, not the thread count, fixes the result. The
+  /// round's polytopes are then accepted in draw order as in the serial Algorithm 1; a seed
+  /// covered by an earlier polytope of its round is skipped and not counted as a sample.
+  std::size_t batch = 16;
   /// Called after every accepted polytope with (polytopes, coverage); may be empty.
   std::function<void(std::size_t, double)> progress;
 };

@@ -1,0 +1,84 @@
+// Seed-generator comparison: every generator gets the SAME free c-space seeds and local boxes,
+// so time, size and safety differences are the generators', not the draws'. Reports per-seed
+// samples, their summaries, and one whole-map polyhedronization per generator.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dfsr/datasets/scenario.hpp"
+#include "dfsr/reports/run_record.hpp"
+#include "dfsr/types.hpp"
+
+namespace dfsr::bench {
+
+struct SeedComparisonOptions {
+  /// Generator specs; empty = every registered name with default parameters.
+  std::vector<std::string> generators;
+  std::size_t seeds = 500;
+  Vec3 box_half = Vec3::Constant(2.5);  ///< Local box half-sizes (m), clipped to the map.
+  std::uint64_t rng_seed = 1;           ///< Seed draws and the generators' Rng states.
+  /// Whole-map dfsr::Polyhedronize per generator (default options).
+  bool polyhedronize = true;
+  /// Called with one line of progress at a time; may be empty.
+  std::function<void(const std::string&)> progress;
+};
+
+/// One generator on one seed.
+struct SeedSample {
+  Vec3 seed = Vec3::Zero();
+  bool produced = false;  ///< Generate returned a polytope.
+  double seconds = 0.0;   ///< Generate only (steady_clock).
+  std::size_t faces = 0;  ///< Irredundant rows (Piece::FromPolytope).
+  double volume = 0.0;    ///< m^3.
+  bool contains_seed = false;
+  std::size_t violations = 0;  ///< StaticViolations of the output.
+  /// StaticViolations of the same spec with repair=false; -1 if it has no repair parameter.
+  long violations_before_repair = -1;
+};
+
+struct GeneratorComparison {
+  std::string spec;  ///< Canonical (every parameter).
+  bool has_repair = false;
+  std::vector<SeedSample> samples;  ///< One per seed, in seed order.
+  // Summaries of `samples`.
+  double median_ms = 0.0;
+  double p95_ms = 0.0;
+  double median_faces = 0.0;
+  double median_volume = 0.0;
+  double contained_fraction = 0.0;
+  std::size_t seeds_with_violations = 0;
+  long seeds_with_violations_before_repair = -1;  ///< -1 without a repair parameter.
+  double volume_ge_rils_fraction = 0.0;           ///< NaN when rils is not compared.
+  // Whole-map polyhedronization.
+  std::size_t polytopes = 0;
+  double coverage = 0.0;
+  double polyhedronize_s = 0.0;
+};
+
+struct SeedComparisonResult {
+  std::string scenario;
+  std::size_t free_voxels = 0;
+  Vec3 box_half = Vec3::Zero();
+  std::uint64_t rng_seed = 0;
+  std::vector<Vec3> seeds;
+  std::vector<GeneratorComparison> generators;
+  reports::RunContext context;
+};
+
+/// Throws dfsr::Error for an unknown generator or bad parameter (before any work), zero
+/// seeds, a bad box, or a map with no free c-space voxel.
+SeedComparisonResult CompareSeedGenerators(const datasets::Scenario& sc,
+                                           const SeedComparisonOptions& options);
+
+/// One JSON document: scenario, free_voxels, box_half, rng_seed, seeds, context{commit,
+/// compiler, flags, cpu, threads, date, host}, generators[{spec, has_repair, summary{...},
+/// polyhedronization{polytopes, coverage, seconds}, samples{...}}]. NaN is written as null.
+std::string SeedComparisonJson(const SeedComparisonResult& result);
+
+/// Markdown table, one row per generator.
+std::string SeedComparisonMarkdown(const SeedComparisonResult& result);
+
+}  // namespace dfsr::bench

@@ -1,0 +1,282 @@
+#include "dfsr/bench/seed_comparison.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "dfsr/reports/context.hpp"
+#include "dfsr/roadmap/cspace.hpp"
+#include "dfsr/roadmap/piece.hpp"
+#include "dfsr/roadmap/polyhedronization.hpp"
+#include "dfsr/roadmap/safety.hpp"
+#include "dfsr/variants/registry.hpp"
+
+namespace dfsr::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Json = nlohmann::ordered_json;  // Documented key order, easy to diff.
+
+constexpr const char* kRepairKey = "repair";
+constexpr const char* kReference = "rils";  // The volume baseline: the paper's generator.
+
+/// Median / quantile of the same kind as EventStats (type 7, linear between ranks).
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double h = static_cast<double>(v.size() - 1) * q;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+bool HasRepair(const std::string& spec) {
+  const auto& entry = variants::SeedGenerators().Find(variants::VariantSpec::Parse(spec).name);
+  return std::any_of(entry.params.begin(), entry.params.end(),
+                     [](const auto& p) { return p.key == kRepairKey; });
+}
+
+std::string WithoutRepair(const std::string& canonical) {
+  variants::VariantSpec s = variants::VariantSpec::Parse(canonical);
+  s.params[kRepairKey] = "false";
+  return s.ToString();
+}
+
+/// The seeds: free c-space voxel centres drawn uniformly (with replacement) with dfsr::Rng.
+std::vector<Vec3> DrawSeeds(const CspaceMap& map, std::size_t n, std::uint64_t rng_seed,
+                            std::size_t& free_voxels) {
+  const OccupancyGrid& g = map.grid;
+  std::vector<std::uint32_t> free;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (!g.IsBlocked(i)) free.push_back(static_cast<std::uint32_t>(i));
+  free_voxels = free.size();
+  if (free.empty()) throw Error("CompareSeedGenerators: the map has no free c-space voxel");
+  Rng rng(rng_seed);
+  std::vector<Vec3> seeds;
+  seeds.reserve(n);
+  for (std::size_t s = 0; s < n; ++s) seeds.push_back(g.VoxelCenter(free[rng.Below(free.size())]));
+  return seeds;
+}
+
+void Summarise(GeneratorComparison& g) {
+  std::vector<double> seconds, faces, volume;
+  std::size_t contained = 0, before = 0;
+  for (const SeedSample& s : g.samples) {
+    seconds.push_back(s.seconds);
+    faces.push_back(static_cast<double>(s.faces));
+    volume.push_back(s.volume);
+    contained += s.contains_seed ? 1U : 0U;
+    g.seeds_with_violations += s.violations > 0 ? 1U : 0U;
+    before += s.violations_before_repair > 0 ? 1U : 0U;
+  }
+  const reports::EventStats t = reports::EventStats::FromSeconds(seconds);
+  g.median_ms = t.median_ms;
+  g.p95_ms = t.p95_ms;
+  g.median_faces = Quantile(faces, 0.5);
+  g.median_volume = Quantile(volume, 0.5);
+  g.contained_fraction = static_cast<double>(contained) /
+                         static_cast<double>(std::max<std::size_t>(1, g.samples.size()));
+  g.seeds_with_violations_before_repair = g.has_repair ? static_cast<long>(before) : -1;
+}
+
+/// Fraction of seeds where g's volume is at least the reference's (same seed, same box).
+void CompareVolumes(std::vector<GeneratorComparison>& gens) {
+  const auto ref = std::find_if(gens.begin(), gens.end(), [](const GeneratorComparison& g) {
+    return variants::VariantSpec::Parse(g.spec).name == kReference;
+  });
+  for (GeneratorComparison& g : gens) {
+    if (ref == gens.end() || g.samples.empty()) {
+      g.volume_ge_rils_fraction = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    std::size_t ge = 0;
+    for (std::size_t i = 0; i < g.samples.size(); ++i)
+      ge += g.samples[i].volume >= ref->samples[i].volume ? 1U : 0U;
+    g.volume_ge_rils_fraction = static_cast<double>(ge) / static_cast<double>(g.samples.size());
+  }
+}
+
+Json Number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+Json Point(const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
+
+std::string Fmt(const char* fmt, double v) {
+  if (!std::isfinite(v)) return "—";
+  std::array<char, 64> buf{};
+  std::snprintf(buf.data(), buf.size(), fmt, v);
+  return buf.data();
+}
+
+}  // namespace
+
+SeedComparisonResult CompareSeedGenerators(const datasets::Scenario& sc,
+                                           const SeedComparisonOptions& o) {
+  if (o.seeds == 0) throw Error("CompareSeedGenerators: seeds must be > 0");
+  if (!o.box_half.allFinite() || (o.box_half.array() <= 0.0).any())
+    throw Error("CompareSeedGenerators: box_half must be finite and positive");
+  variants::RegisterBuiltinVariants();
+  auto& registry = variants::SeedGenerators();
+  const std::vector<std::string> specs = o.generators.empty() ? registry.names() : o.generators;
+
+  // Create every generator first, so a bad spec fails before any work.
+  struct Contender {
+    std::unique_ptr<SeedGenerator> repaired, unrepaired;
+    GeneratorComparison row;
+  };
+  std::vector<Contender> contenders;
+  for (const std::string& spec : specs) {
+    Contender c;
+    c.row.spec = registry.Canonical(spec);
+    c.row.has_repair = HasRepair(c.row.spec);
+    c.repaired = registry.Create(c.row.spec);
+    if (c.row.has_repair) c.unrepaired = registry.Create(WithoutRepair(c.row.spec));
+    contenders.push_back(std::move(c));
+  }
+
+  SeedComparisonResult out;
+  out.scenario = sc.name;
+  out.box_half = o.box_half;
+  out.rng_seed = o.rng_seed;
+  out.context = reports::CaptureContext(1);
+  const CspaceMap map = CspaceMap::Build(sc.map, sc.robot_radius);
+  out.seeds = DrawSeeds(map, o.seeds, o.rng_seed, out.free_voxels);
+  const Aabb bounds = map.grid.bounds();
+
+  for (Contender& c : contenders) {
+    if (o.progress) o.progress(c.row.spec + ": " + std::to_string(o.seeds) + " seeds");
+    for (std::size_t i = 0; i < out.seeds.size(); ++i) {
+      SeedSample s;
+      s.seed = out.seeds[i];
+      SeedRequest req;
+      req.seed = s.seed;
+      req.box = Aabb::Centered(s.seed, o.box_half).Intersection(bounds);
+      // Same Rng state per seed for every generator (and for the un-repaired twin).
+      const std::uint64_t state = HashCombine(o.rng_seed, i);
+      Rng rng(state);
+      const auto t0 = Clock::now();
+      const std::optional<Polytope> poly = c.repaired->Generate(req, map, rng);
+      s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (poly) {
+        const Piece piece = Piece::FromPolytope(*poly);
+        s.produced = true;
+        s.faces = piece.poly.size();
+        s.volume = piece.empty() ? 0.0 : piece.geometry.volume;
+        s.contains_seed = !piece.empty() && piece.poly.Contains(s.seed);
+        s.violations = piece.empty() ? 0 : StaticViolations(piece, map);
+      }
+      if (c.unrepaired) {
+        Rng twin(state);
+        const std::optional<Polytope> raw = c.unrepaired->Generate(req, map, twin);
+        s.violations_before_repair = 0;
+        if (raw) {
+          const Piece piece = Piece::FromPolytope(*raw);
+          if (!piece.empty())
+            s.violations_before_repair = static_cast<long>(StaticViolations(piece, map));
+        }
+      }
+      c.row.samples.push_back(s);
+    }
+    Summarise(c.row);
+    if (o.polyhedronize) {
+      if (o.progress) o.progress(c.row.spec + ": whole-map polyhedronization");
+      const PolyhedronizationResult p = Polyhedronize(map, *c.repaired, PolyhedronizationOptions{});
+      c.row.polytopes = p.polytopes.size();
+      c.row.coverage = p.coverage;
+      c.row.polyhedronize_s = p.seconds;
+    }
+    out.generators.push_back(std::move(c.row));
+  }
+  CompareVolumes(out.generators);
+  return out;
+}
+
+std::string SeedComparisonJson(const SeedComparisonResult& r) {
+  const reports::RunContext& c = r.context;
+  Json seeds = Json::array();
+  for (const Vec3& p : r.seeds) seeds.push_back(Point(p));
+  Json gens = Json::array();
+  for (const GeneratorComparison& g : r.generators) {
+    Json ms = Json::array(), faces = Json::array(), volume = Json::array(),
+         contained = Json::array(), violations = Json::array(), before = Json::array();
+    for (const SeedSample& s : g.samples) {
+      ms.push_back(Number(1e3 * s.seconds));
+      faces.push_back(s.faces);
+      volume.push_back(Number(s.volume));
+      contained.push_back(s.contains_seed);
+      violations.push_back(s.violations);
+      before.push_back(s.violations_before_repair < 0 ? Json(nullptr)
+                                                      : Json(s.violations_before_repair));
+    }
+    const Json before_total = g.seeds_with_violations_before_repair < 0
+                                  ? Json(nullptr)
+                                  : Json(g.seeds_with_violations_before_repair);
+    gens.push_back(Json{{"spec", g.spec},
+                        {"has_repair", g.has_repair},
+                        {"summary",
+                         {{"median_ms", Number(g.median_ms)},
+                          {"p95_ms", Number(g.p95_ms)},
+                          {"median_faces", Number(g.median_faces)},
+                          {"median_volume", Number(g.median_volume)},
+                          {"contained_fraction", Number(g.contained_fraction)},
+                          {"seeds_with_violations", g.seeds_with_violations},
+                          {"seeds_with_violations_before_repair", before_total},
+                          {"volume_ge_rils_fraction", Number(g.volume_ge_rils_fraction)}}},
+                        {"polyhedronization",
+                         {{"polytopes", g.polytopes},
+                          {"coverage", Number(g.coverage)},
+                          {"seconds", Number(g.polyhedronize_s)}}},
+                        {"samples",
+                         {{"ms", ms},
+                          {"faces", faces},
+                          {"volume", volume},
+                          {"contains_seed", contained},
+                          {"violations", violations},
+                          {"violations_before_repair", before}}}});
+  }
+  const Json doc{{"scenario", r.scenario},
+                 {"free_voxels", r.free_voxels},
+                 {"box_half", Point(r.box_half)},
+                 {"rng_seed", r.rng_seed},
+                 {"seeds", seeds},
+                 {"context",
+                  {{"commit", c.commit},
+                   {"compiler", c.compiler},
+                   {"flags", c.flags},
+                   {"cpu", c.cpu},
+                   {"threads", c.threads},
+                   {"date", c.date},
+                   {"host", c.host}}},
+                 {"generators", gens}};
+  return doc.dump(1);
+}
+
+std::string SeedComparisonMarkdown(const SeedComparisonResult& r) {
+  std::ostringstream md;
+  md << "Scenario `" << r.scenario << "`: " << r.seeds.size()
+     << " seeds (free c-space voxel centres, "
+     << "the same for every generator), box ±" << Fmt("%g", r.box_half.x()) << " m.\n\n";
+  md << "| generator | median ms | p95 ms | median faces | median volume (m³) | seed contained | "
+        "seeds with violations | before repair | volume ≥ rils | polytopes | coverage | "
+        "polyhedronize (s) |\n";
+  md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const GeneratorComparison& g : r.generators) {
+    md << "| `" << g.spec << "` | " << Fmt("%.3f", g.median_ms) << " | " << Fmt("%.3f", g.p95_ms)
+       << " | " << Fmt("%.1f", g.median_faces) << " | " << Fmt("%.3f", g.median_volume) << " | "
+       << Fmt("%.3f", g.contained_fraction) << " | " << g.seeds_with_violations << " | "
+       << (g.seeds_with_violations_before_repair < 0
+               ? std::string("—")
+               : std::to_string(g.seeds_with_violations_before_repair))
+       << " | " << Fmt("%.3f", g.volume_ge_rils_fraction) << " | " << g.polytopes << " | "
+       << Fmt("%.3f", g.coverage) << " | " << Fmt("%.2f", g.polyhedronize_s) << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace dfsr::bench
