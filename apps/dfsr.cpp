@@ -15,6 +15,7 @@
 #include "dfsr/reports/paper_table.hpp"
 #include "dfsr/reports/results_json.hpp"
 #include "dfsr/variants/registry.hpp"
+#include "commands.hpp"
 
 namespace {
 
@@ -211,6 +212,14 @@ int main(int argc, char** argv) {
       std::cout << "dfsr " << DFSR_VERSION << "\n";
       return 0;
     }
+    // Subcommands with their own parsers (apps/commands.hpp).
+    if (argc >= 2) {
+      const std::string cmd = argv[1];
+      const std::vector<std::string> rest(argv + 2, argv + argc);
+      if (cmd == "bench") return dfsr::apps::BenchCommand(rest);
+      if (cmd == "merge") return dfsr::apps::MergeCommand(rest);
+      if (cmd == "report") return dfsr::apps::ReportCommand(rest);
+    }
     const Args a = Parse(argc, argv);
     if (a.command == "list-variants") {
       std::cout << dfsr::variants::DescribeVariants();
@@ -230,7 +239,8 @@ int main(int argc, char** argv) {
       return RunScenarios(a, {a.scenario}, false);
     }
     throw dfsr::Error("unknown command '" + a.command +
-                      "'; commands: paper, run, compare-seeds, list-variants, list-scenarios");
+                      "'; commands: paper, run, compare-seeds, bench, merge, report, list-variants, "
+                      "list-scenarios");
   } catch (const std::exception& e) {
     std::cerr << "dfsr: error: " << e.what() << "\n";
     return 2;

@@ -44,6 +44,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.dynamic_obstacles = sc.obstacles.size();
   rec.ticks = static_cast<std::size_t>(sc.ticks);
   rec.context = reports::CaptureContext(cfg.threads);
+  rec.parameters = sc.parameters;
 
   say(sc.name + ": c-space (robot radius " + std::to_string(sc.robot_radius) + " m)");
   const CspaceMap cspace = CspaceMap::Build(sc.map, sc.robot_radius);
@@ -52,7 +53,10 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   popt.seed = HashCombine(sc.seed, popt.seed);
   popt.threads = cfg.threads;
   std::size_t last_reported = 0;
+  const auto poly0 = Clock::now();
+  std::vector<reports::CoveragePoint> trace;
   popt.progress = [&](std::size_t n, double rho) {
+    trace.push_back({n, Seconds(poly0, Clock::now()), rho});
     if (n >= last_reported + 250) {
       last_reported = n;
       std::ostringstream s;
@@ -66,6 +70,10 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.roadmap.build_s = poly.seconds;
   rec.roadmap.samples = poly.samples;
   rec.roadmap.rejected = poly.rejected;
+  // Thin the trace to at most 512 points, keeping the last.
+  const std::size_t stride = trace.size() / 512 + 1;
+  for (std::size_t i = 0; i < trace.size(); ++i)
+    if (i % stride == 0 || i + 1 == trace.size()) rec.coverage_trace.push_back(trace[i]);
 
   if (cfg.check_static) {
     say(sc.name + ": static safety oracle over " + std::to_string(poly.polytopes.size()) +
@@ -86,7 +94,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   say(sc.name + ": " + std::to_string(rec.roadmap.polytopes) + " polytopes, " +
       std::to_string(rec.roadmap.edges) + " edges; running " + std::to_string(sc.ticks) + " ticks");
 
-  std::vector<double> td, tr, tg;
+  std::vector<double> td, tr, tg, ttick;
   std::size_t event = 0;
   const std::size_t total_events = static_cast<std::size_t>(sc.ticks) * sc.obstacles.size();
   auto check = [&](bool force) {
@@ -98,34 +106,42 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   };
 
   // One obstacle's move: restoration (old pose), decomposition (new pose, if any), graph update.
+  // Returns the time of its timed regions (s).
   auto move = [&](int id, const std::optional<Obb>& pose) {
+    double spent = 0.0;
     auto a = Clock::now();
     const std::size_t restored = roadmap.Restore(id);
     auto b = Clock::now();
+    spent += Seconds(a, b);
     if (restored > 0) tr.push_back(Seconds(a, b));
     if (pose) {
       a = Clock::now();
       const std::size_t decomposed = roadmap.Place(id, *pose);
       b = Clock::now();
+      spent += Seconds(a, b);
       if (decomposed > 0) td.push_back(Seconds(a, b));
     }
     if (roadmap.HasPendingChanges()) {
       a = Clock::now();
       roadmap.UpdateGraph();
       b = Clock::now();
+      spent += Seconds(a, b);
       tg.push_back(Seconds(a, b));
     }
+    return spent;
   };
 
   std::vector<int> ids;
   for (std::size_t o = 0; o < sc.obstacles.size(); ++o) ids.push_back(roadmap.AddObstacle());
   for (int t = 0; t < sc.ticks; ++t) {
     const double time = t / sc.tick_hz;
+    double tick_s = 0.0;  // Sum of the timed regions: the checks are not part of a tick.
     for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
-      move(ids[o], sc.obstacles[o].PoseAt(time));
+      tick_s += move(ids[o], sc.obstacles[o].PoseAt(time));
       ++event;
       check(event == 1 || event == total_events);
     }
+    if (!sc.obstacles.empty()) ttick.push_back(tick_s);
     if ((t + 1) % 50 == 0 || t + 1 == sc.ticks) {
       std::ostringstream s;
       s << sc.name << ": tick " << (t + 1) << "/" << sc.ticks << ", "
@@ -143,6 +159,16 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.decomposition = reports::EventStats::FromSeconds(td);
   rec.restoration = reports::EventStats::FromSeconds(tr);
   rec.graph_update = reports::EventStats::FromSeconds(tg);
+  rec.tick = reports::EventStats::FromSeconds(ttick);
+  auto ms = [](const std::vector<double>& s) {
+    std::vector<double> out(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) out[i] = s[i] * 1e3;
+    return out;
+  };
+  rec.samples_ms = {{"decomposition", ms(td)},
+                    {"restoration", ms(tr)},
+                    {"graph_update", ms(tg)},
+                    {"tick", ms(ttick)}};
   rec.wall_s = Seconds(wall0, Clock::now());
   return rec;
 }

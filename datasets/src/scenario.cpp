@@ -171,6 +171,16 @@ Scenario MakeScenario(const std::string& name, std::uint64_t seed, const Scenari
     sc.ticks = options.ticks > 0 ? options.ticks : d.ticks;
     sc.description = d.description;
     AddObstacles(sc, d.cycle, options.obstacles >= 0 ? options.obstacles : d.obstacles);
+    auto text = [](double v) {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    };
+    sc.parameters = {{"scale", text(options.scale)},
+                     {"obstacles", std::to_string(sc.obstacles.size())},
+                     {"ticks", std::to_string(sc.ticks)},
+                     {"tick_hz", text(sc.tick_hz)},
+                     {"robot_radius", text(sc.robot_radius)}};
     return sc;
   }
   std::ostringstream msg;

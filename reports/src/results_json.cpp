@@ -76,6 +76,43 @@ class Reader {
     return out;
   }
 
+  bool Has(const char* key) const { return object_.contains(key); }
+
+  /// An array of numbers (null = NaN).
+  std::vector<double> Doubles(const Json& v, const std::string& path) const {
+    if (!v.is_array()) Fail(path, "must be an array");
+    std::vector<double> out;
+    out.reserve(v.size());
+    for (const Json& x : v) {
+      if (x.is_null())
+        out.push_back(std::numeric_limits<double>::quiet_NaN());
+      else if (x.is_number())
+        out.push_back(x.get<double>());
+      else
+        Fail(path, "must hold numbers");
+    }
+    return out;
+  }
+
+  std::map<std::string, std::vector<double>> DoublesMap(const char* key) const {
+    const Reader r = Object(key);
+    std::map<std::string, std::vector<double>> out;
+    for (const auto& [k, v] : r.object_.items()) out.emplace(k, Doubles(v, r.PathOf(k.c_str())));
+    return out;
+  }
+
+  std::vector<CoveragePoint> Trace(const char* key) const {
+    const Json& v = At(key);
+    if (!v.is_array()) Fail(PathOf(key), "must be an array");
+    std::vector<CoveragePoint> out;
+    for (const Json& p : v) {
+      const std::vector<double> x = Doubles(p, PathOf(key));
+      if (x.size() != 3 || !(x[0] >= 0)) Fail(PathOf(key), "must hold [polytopes, s, rho]");
+      out.push_back({static_cast<std::size_t>(x[0]), x[1], x[2]});
+    }
+    return out;
+  }
+
   EventStats Event(const char* key) const {
     const Reader r = Object(key);
     EventStats e;
@@ -130,7 +167,8 @@ std::string ToJsonLine(const RunRecord& r) {
       {"events",
        {{"decomposition", ToJson(r.decomposition)},
         {"restoration", ToJson(r.restoration)},
-        {"graph_update", ToJson(r.graph_update)}}},
+        {"graph_update", ToJson(r.graph_update)},
+        {"tick", ToJson(r.tick)}}},
       {"checks",
        {{"checked_events", r.checks.checked_events},
         {"safety_violations", r.checks.safety_violations},
@@ -146,8 +184,23 @@ std::string ToJsonLine(const RunRecord& r) {
         {"host", r.context.host}}},
       {"wall_s", Number(r.wall_s)},
   };
+  Json out = j;
+  Json samples = Json::object();
+  for (const auto& [kind, v] : r.samples_ms) {
+    Json a = Json::array();
+    for (double x : v) a.push_back(Number(x));
+    samples[kind] = a;
+  }
+  out["samples_ms"] = samples;
+  Json trace = Json::array();
+  for (const CoveragePoint& c : r.coverage_trace)
+    trace.push_back(Json::array({c.polytopes, Number(c.seconds), Number(c.coverage)}));
+  out["coverage_trace"] = trace;
+  Json params = Json::object();
+  for (const auto& [k, v] : r.parameters) params[k] = v;
+  out["parameters"] = params;
   // Replace invalid UTF-8 (a CPU or host string from a strange machine) instead of throwing.
-  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+  return out.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
 RunRecord FromJsonLine(const std::string& line) {
@@ -182,6 +235,11 @@ RunRecord FromJsonLine(const std::string& line) {
   r.decomposition = events.Event("decomposition");
   r.restoration = events.Event("restoration");
   r.graph_update = events.Event("graph_update");
+  // Keys added after the first release are optional, so older files stay readable.
+  if (events.Has("tick")) r.tick = events.Event("tick");
+  if (top.Has("samples_ms")) r.samples_ms = top.DoublesMap("samples_ms");
+  if (top.Has("coverage_trace")) r.coverage_trace = top.Trace("coverage_trace");
+  if (top.Has("parameters")) r.parameters = top.StringMap("parameters");
 
   const Reader checks = top.Object("checks");
   r.checks.checked_events = checks.Count("checked_events");

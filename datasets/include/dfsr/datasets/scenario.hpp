@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct Scenario {
   int ticks = 0;  ///< Duration in ticks.
   std::vector<DynamicObstacle> obstacles;
   std::string description;  ///< One line for reports.
+  /// The options it was made with, as strings (scale, obstacles, ticks, robot_radius, ...):
+  /// recorded with every run so sweeps can be grouped by them.
+  std::map<std::string, std::string> parameters;
 };
 
 struct ScenarioOptions {

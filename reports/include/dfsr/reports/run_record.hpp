@@ -59,6 +59,13 @@ struct PaperFigures {
   EventStats decomposition, restoration, graph_update;  ///< count, total_s, mean_ms only.
 };
 
+/// One point of the polyhedronization's coverage over time (for coverage plots).
+struct CoveragePoint {
+  std::size_t polytopes = 0;
+  double seconds = 0.0;  ///< Since the polyhedronization started.
+  double coverage = 0.0;
+};
+
 struct RunRecord {
   std::string scenario;
   std::string config = "default";
@@ -69,6 +76,14 @@ struct RunRecord {
   std::size_t ticks = 0;
   RoadmapStats roadmap;
   EventStats decomposition, restoration, graph_update;
+  /// A whole tick: every obstacle's restoration, decomposition and graph update.
+  EventStats tick;
+  /// Per-event durations (ms) by kind: decomposition, restoration, graph_update, tick.
+  std::map<std::string, std::vector<double>> samples_ms;
+  /// Polyhedronization coverage after every accepted polytope (thinned to <= 512 points).
+  std::vector<CoveragePoint> coverage_trace;
+  /// Scenario parameters of the run (scale, obstacles, ticks, ...), as strings, for sweeps.
+  std::map<std::string, std::string> parameters;
   Checks checks;
   RunContext context;
   double wall_s = 0.0;  ///< Whole run including checks (s).

@@ -1,0 +1,109 @@
+-- dfsr results database (SQLite 3). One database holds any number of experiments (matrix
+-- runs); every run row is one cell: one scenario, seed, variant combination and parameter
+-- set, run by one process. Modelled on OMPL's benchmark database: experiments carry the
+-- context, runs the configuration, and per-kind tables the measurements.
+--
+-- Writers insert one run and all of its child rows in one transaction, so a killed process
+-- leaves either a whole cell or nothing. Readers (dfsr report, reports/plots/*.py) only read.
+-- schema_version in `meta` changes whenever a column changes meaning.
+
+CREATE TABLE IF NOT EXISTS meta (
+  key   TEXT PRIMARY KEY,
+  value TEXT NOT NULL
+);
+
+CREATE TABLE IF NOT EXISTS experiments (
+  id          INTEGER PRIMARY KEY,
+  name        TEXT NOT NULL,     -- matrix name (its file's "name"), or "paper" / "run"
+  matrix      TEXT NOT NULL,     -- the matrix as canonical JSON (empty object for single runs)
+  commit_id   TEXT NOT NULL,     -- git describe of the source tree
+  compiler    TEXT NOT NULL,
+  flags       TEXT NOT NULL,
+  cpu         TEXT NOT NULL,
+  host        TEXT NOT NULL,
+  threads     INTEGER NOT NULL,
+  date        TEXT NOT NULL,     -- ISO 8601 UTC, when the experiment row was created
+  UNIQUE (name, matrix, commit_id, host)
+);
+
+CREATE TABLE IF NOT EXISTS runs (
+  id            INTEGER PRIMARY KEY,
+  experiment_id INTEGER NOT NULL REFERENCES experiments(id),
+  cell_key      TEXT NOT NULL UNIQUE, -- hash of the cell's canonical JSON: the idempotence key
+  cell_index    INTEGER NOT NULL,     -- index in its matrix (-1 for single runs)
+  cell          TEXT NOT NULL,        -- the cell as canonical JSON
+  scenario      TEXT NOT NULL,
+  config        TEXT NOT NULL,        -- configuration name ("default", "paper", ...)
+  seed          INTEGER NOT NULL,
+  seed_generator TEXT NOT NULL,       -- canonical variant specs
+  redundancy    TEXT NOT NULL,
+  stabbing      TEXT NOT NULL,
+  graph_update  TEXT NOT NULL,
+  map_description TEXT NOT NULL,
+  dynamic_obstacles INTEGER NOT NULL,
+  ticks         INTEGER NOT NULL,
+  wall_s        REAL,
+  date          TEXT NOT NULL         -- when the run finished
+);
+
+-- Swept and recorded parameters of a run (scale, obstacles, ticks, robot_radius, threads...).
+CREATE TABLE IF NOT EXISTS run_parameters (
+  run_id INTEGER NOT NULL REFERENCES runs(id),
+  key    TEXT NOT NULL,
+  value  TEXT NOT NULL,
+  PRIMARY KEY (run_id, key)
+);
+
+-- Per-event-kind summary: decomposition, restoration, graph_update, tick.
+CREATE TABLE IF NOT EXISTS events (
+  run_id    INTEGER NOT NULL REFERENCES runs(id),
+  kind      TEXT NOT NULL,
+  count     INTEGER NOT NULL,
+  total_s   REAL,
+  mean_ms   REAL,
+  median_ms REAL,
+  p95_ms    REAL,
+  max_ms    REAL,
+  PRIMARY KEY (run_id, kind)
+);
+
+-- Every event's duration, for distributions (box plots).
+CREATE TABLE IF NOT EXISTS event_samples (
+  run_id INTEGER NOT NULL REFERENCES runs(id),
+  kind   TEXT NOT NULL,
+  idx    INTEGER NOT NULL,
+  ms     REAL,
+  PRIMARY KEY (run_id, kind, idx)
+);
+
+CREATE TABLE IF NOT EXISTS roadmap (
+  run_id        INTEGER PRIMARY KEY REFERENCES runs(id),
+  polytopes     INTEGER NOT NULL,
+  edges         INTEGER NOT NULL,
+  coverage      REAL,
+  build_s       REAL,
+  samples       INTEGER NOT NULL,
+  rejected      INTEGER NOT NULL,
+  graph_build_s REAL
+);
+
+-- Polyhedronization coverage over time.
+CREATE TABLE IF NOT EXISTS coverage_trace (
+  run_id    INTEGER NOT NULL REFERENCES runs(id),
+  idx       INTEGER NOT NULL,
+  polytopes INTEGER NOT NULL,
+  seconds   REAL,
+  coverage  REAL,
+  PRIMARY KEY (run_id, idx)
+);
+
+CREATE TABLE IF NOT EXISTS checks (
+  run_id             INTEGER PRIMARY KEY REFERENCES runs(id),
+  checked_events     INTEGER NOT NULL,
+  safety_violations  INTEGER NOT NULL,
+  graph_mismatches   INTEGER NOT NULL,
+  restore_mismatches INTEGER NOT NULL,
+  ok                 INTEGER NOT NULL    -- 1 when all three counts are zero
+);
+
+CREATE INDEX IF NOT EXISTS runs_by_scenario ON runs (scenario, config);
