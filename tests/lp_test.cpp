@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dfsr/obb.hpp"
+#include "random_polytopes.hpp"
 
 namespace dfsr {
 namespace {
@@ -302,6 +303,79 @@ TEST(Lp, DoorLpIsFeasibleInEveryOrder) {
     if (std::abs(ball.radius - 0.0870139) > 1e-6) ++bad;
   }
   EXPECT_EQ(bad, 0);
+}
+
+// The active-set method against Seidel's on random LPs in every dimension with a feasible
+// start: the same optimal value (optima may differ where they are not unique).
+TEST(LpFrom, AgreesWithSeidelOnRandomLps) {
+  Rng rng(7);
+  LpWorkspace ws, ws2;
+  int compared = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int dim = 1 + static_cast<int>(rng.Below(4));
+    const int m = static_cast<int>(rng.Below(40));
+    LpVec centre = LpVec::Zero(), c = LpVec::Zero();
+    for (int j = 0; j < dim; ++j) {
+      centre[j] = rng.Uniform(-5, 5);
+      c[j] = rng.Uniform(-1, 1);
+    }
+    if (trial % 7 == 0) c[static_cast<int>(rng.Below(static_cast<std::uint64_t>(dim)))] = 0.0;
+    std::vector<LpRow> rows;
+    for (int i = 0; i < m; ++i) {
+      LpRow r;
+      for (int j = 0; j < dim; ++j) r.a[j] = rng.Uniform(-1, 1);
+      if (r.a.norm() < 1e-3) continue;
+      r.a /= r.a.norm();
+      // Some rows through a common point (degenerate vertices), the rest at random offsets.
+      r.b = r.a.dot(centre) + (i % 3 == 0 ? 0.0 : rng.Uniform(0.0, 3.0));
+      rows.push_back(r);
+      if (i % 5 == 0) rows.push_back(r);  // Duplicates.
+    }
+    Rng order(static_cast<std::uint64_t>(trial));
+    const LpResult seidel = SolveLp(dim, c, rows, order, ws);
+    const LpResult from = SolveLpFrom(dim, c, rows, centre, ws2);
+    ASSERT_NE(from.status, LpStatus::kInfeasible) << "trial " << trial;
+    ASSERT_EQ(seidel.status == LpStatus::kUnbounded, from.status == LpStatus::kUnbounded)
+        << "trial " << trial;
+    EXPECT_NEAR(seidel.value, from.value, 1e-7 * (1.0 + std::abs(seidel.value)))
+        << "trial " << trial;
+    for (const LpRow& r : rows) ASSERT_LE(r.a.dot(from.x) - r.b, 1e-8) << "trial " << trial;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 4000);
+}
+
+TEST(LpFrom, RejectsAnInfeasibleStart) {
+  LpWorkspace ws;
+  const std::vector<LpRow> rows = {Row(1, 0, 0, 0, 1)};
+  EXPECT_THROW(SolveLpFrom(1, Vec(1), rows, Vec(2), ws), Error);
+  EXPECT_THROW(SolveLpFrom(5, Vec(1), rows, Vec(0), ws), Error);
+}
+
+// Chebyshev balls through the active-set path against Seidel's on random polytopes and on
+// highly degenerate ones (a cube: the ball touches six faces; duplicated rows).
+TEST(LpFrom, ChebyshevMatchesSeidel) {
+  Rng rng(11);
+  LpWorkspace ws;
+  for (int trial = 0; trial < 2000; ++trial) {
+    testing::RandomPolytope rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
+    if (trial % 5 == 0) {
+      rp.poly = Polytope::FromAabb(Aabb::Centered(rp.interior, Vec3::Constant(1.0)));
+      rp.poly.AddUnitRow(rp.poly.row(0));
+    }
+    // Seidel's answer: the same staged rows, solved by SolveLp directly.
+    std::vector<LpRow> rows;
+    for (const Halfspace& h : rp.poly.rows())
+      rows.push_back(Row(h.n.x(), h.n.y(), h.n.z(), 1, h.d));
+    rows.push_back(Row(0, 0, 0, 1, 1e3));
+    Rng order(static_cast<std::uint64_t>(trial));
+    const LpResult seidel = SolveLp(4, Vec(0, 0, 0, -1), rows, order, ws);
+    const Vec3 hint(rng.Uniform(-20, 20), rng.Uniform(-20, 20), rng.Uniform(-20, 20));
+    const ChebyshevBall ball = ChebyshevOfHalfspaces(rp.poly.rows(), order, ws, 1e3, hint);
+    ASSERT_NEAR(ball.radius, seidel.x[3], 1e-9) << "trial " << trial;
+    for (const Halfspace& h : rp.poly.rows())
+      ASSERT_LE(h.SignedDistance(ball.center) + ball.radius, 1e-9) << "trial " << trial;
+  }
 }
 
 }  // namespace

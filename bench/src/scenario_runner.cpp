@@ -95,6 +95,8 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
       std::to_string(rec.roadmap.edges) + " edges; running " + std::to_string(sc.ticks) + " ticks");
 
   std::vector<double> td, tr, tg, ttick;
+  const DoorBuilder::Counters doors0 = roadmap.doors().counters();
+  std::uint64_t decomposed = 0, kept = 0, dropped = 0, restored_nodes = 0;
   std::size_t event = 0;
   const std::size_t total_events = static_cast<std::size_t>(sc.ticks) * sc.obstacles.size();
   auto check = [&](bool force) {
@@ -114,12 +116,16 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     auto b = Clock::now();
     spent += Seconds(a, b);
     if (restored > 0) tr.push_back(Seconds(a, b));
+    restored_nodes += roadmap.last_counters().restored;
     if (pose) {
       a = Clock::now();
-      const std::size_t decomposed = roadmap.Place(id, *pose);
+      const std::size_t n = roadmap.Place(id, *pose);
       b = Clock::now();
       spent += Seconds(a, b);
-      if (decomposed > 0) td.push_back(Seconds(a, b));
+      if (n > 0) td.push_back(Seconds(a, b));
+      decomposed += roadmap.last_counters().decomposed;
+      kept += roadmap.last_counters().pieces_kept;
+      dropped += roadmap.last_counters().pieces_dropped;
     }
     if (roadmap.HasPendingChanges()) {
       a = Clock::now();
@@ -160,6 +166,14 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.restoration = reports::EventStats::FromSeconds(tr);
   rec.graph_update = reports::EventStats::FromSeconds(tg);
   rec.tick = reports::EventStats::FromSeconds(ttick);
+  const DoorBuilder::Counters& doors1 = roadmap.doors().counters();
+  rec.counters = {{"door_pairs", doors1.pairs - doors0.pairs},
+                  {"door_lps", doors1.lp_calls - doors0.lp_calls},
+                  {"doors", doors1.doors - doors0.doors},
+                  {"leaves_decomposed", decomposed},
+                  {"pieces_kept", kept},
+                  {"pieces_dropped", dropped},
+                  {"nodes_restored", restored_nodes}};
   auto ms = [](const std::vector<double>& s) {
     std::vector<double> out(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) out[i] = s[i] * 1e3;

@@ -8,8 +8,13 @@
 // violation at the lifted point: feasibility_tol keeps its meaning at every level.
 #include "dfsr/lp.hpp"
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 namespace dfsr {
 
@@ -208,6 +213,129 @@ LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
   return res;
 }
 
+LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
+                     LpWorkspace& ws, const LpOptions& options, int max_pivots) {
+  if (dim < 1 || dim > kLpMaxDim) throw Error("SolveLpFrom: dimension must be in 1..4");
+  if (!(options.bound > 0.0) || !std::isfinite(options.bound))
+    throw Error("SolveLpFrom: options.bound must be finite and > 0");
+  const int m = static_cast<int>(rows.size());
+  const int total = m + 2 * dim;  // The rows, then the variable box (+x_j <= B, -x_j <= B).
+  if (ws.scratch.size() < static_cast<std::size_t>(total))
+    ws.scratch.resize(static_cast<std::size_t>(total));
+  LpRow* all = ws.scratch.data();
+  for (int i = 0; i < m; ++i) {
+    all[i] = rows[static_cast<std::size_t>(i)];
+    for (int j = dim; j < kLpMaxDim; ++j) all[i].a[j] = 0.0;
+  }
+  for (int j = 0; j < dim; ++j) {
+    for (int s = 0; s < 2; ++s) {
+      LpRow& r = all[m + 2 * j + s];
+      r.a.setZero();
+      r.a[j] = s == 0 ? 1.0 : -1.0;
+      r.b = options.bound;
+    }
+  }
+  // Maximise g·x with g = -c; padding entries stay zero so 4-vectors serve every dim.
+  LpVec g = LpVec::Zero();
+  LpVec x = LpVec::Zero();
+  for (int j = 0; j < dim; ++j) {
+    g[j] = -c[j];
+    x[j] = start[j];
+  }
+  for (int i = 0; i < total; ++i) {
+    const double v = all[i].a.dot(x) - all[i].b;
+    if (!(v <= options.feasibility_tol))
+      throw Error("SolveLpFrom: the start violates row " + std::to_string(i) + " by " +
+                  std::to_string(v));
+  }
+  const double gnorm = g.norm();
+  LpResult res;
+  if (gnorm == 0.0) {  // Zero objective: the start is optimal.
+    res.status = LpStatus::kOptimal;
+    res.x = x;
+    return res;
+  }
+  // Working set: independent rows tight at x (at most dim), kept in ascending order.
+  int work[kLpMaxDim];
+  int k = 0;
+  const int limit = max_pivots > 0 ? max_pivots : 64 + 4 * total;
+  bool optimal = false;
+  for (int pivot = 0; pivot < limit && !optimal; ++pivot) {
+    // Projected gradient p = g - M^T mu, with M mu the projection of g on the rows of W.
+    LpVec p = g;
+    Eigen::Matrix<double, kLpMaxDim, 1> mu = Eigen::Matrix<double, kLpMaxDim, 1>::Zero();
+    if (k > 0) {
+      Eigen::Matrix<double, kLpMaxDim, kLpMaxDim> gram = Eigen::Matrix4d::Identity();
+      Eigen::Matrix<double, kLpMaxDim, 1> rhs = Eigen::Matrix<double, kLpMaxDim, 1>::Zero();
+      for (int u = 0; u < k; ++u) {
+        rhs[u] = all[work[u]].a.dot(g);
+        for (int v = 0; v < k; ++v) gram(u, v) = all[work[u]].a.dot(all[work[v]].a);
+      }
+      mu = gram.ldlt().solve(rhs);  // Identity padding leaves mu[u >= k] = 0.
+      for (int u = 0; u < k; ++u) p -= mu[u] * all[work[u]].a;
+    }
+    const double pn = p.norm();
+    if (k == dim || pn <= 1e-10 * gnorm) {
+      // Stationary on W: optimal unless a multiplier is negative; then leave that row
+      // (the lowest-index one: Bland's rule).
+      int leave = -1;
+      for (int u = 0; u < k; ++u)
+        if (mu[u] < -1e-11 * gnorm && (leave < 0 || work[u] < work[leave])) leave = u;
+      if (leave < 0) {
+        optimal = true;
+        break;
+      }
+      for (int u = leave; u + 1 < k; ++u) work[u] = work[u + 1];
+      --k;
+      continue;
+    }
+    p /= pn;
+    // Ratio test: the first row met along p (lowest index on ties).
+    int enter = -1;
+    double step = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < total; ++i) {
+      const double ap = all[i].a.dot(p);
+      if (ap <= 1e-12) continue;
+      bool in_w = false;
+      for (int u = 0; u < k; ++u) in_w = in_w || work[u] == i;
+      if (in_w) continue;
+      const double alpha = std::max(all[i].b - all[i].a.dot(x), 0.0) / ap;
+      if (alpha < step) {
+        step = alpha;
+        enter = i;
+      }
+    }
+    if (enter < 0) break;  // Cannot happen: the box rows bound every direction.
+    x += step * p;
+    int pos = k++;
+    while (pos > 0 && work[pos - 1] > enter) {
+      work[pos] = work[pos - 1];
+      --pos;
+    }
+    work[pos] = enter;
+  }
+  if (!optimal) return res;  // kInfeasible: the pivot limit; callers fall back to SolveLp.
+  if (k == dim) {
+    // A vertex: solve its rows exactly, removing the rounding the steps accumulated.
+    Eigen::Matrix<double, kLpMaxDim, kLpMaxDim> a = Eigen::Matrix4d::Identity();
+    Eigen::Matrix<double, kLpMaxDim, 1> b = Eigen::Matrix<double, kLpMaxDim, 1>::Zero();
+    for (int u = 0; u < k; ++u) {
+      a.row(u) = all[work[u]].a.transpose();
+      b[u] = all[work[u]].b;
+    }
+    for (int u = k; u < kLpMaxDim; ++u) b[u] = 0.0;
+    const LpVec exact = a.partialPivLu().solve(b);
+    if (exact.allFinite() && (exact - x).lpNorm<Eigen::Infinity>() <= 1e-7) x = exact;
+  }
+  res.status = LpStatus::kOptimal;
+  for (int j = 0; j < dim; ++j) {
+    res.x[j] = x[j];
+    res.value += c[j] * x[j];
+    if (std::abs(x[j]) >= options.bound * (1.0 - kOnBound)) res.status = LpStatus::kUnbounded;
+  }
+  return res;
+}
+
 namespace {
 
 void StageChebyshevRow(const Halfspace& h, LpWorkspace& ws) {
@@ -217,8 +345,10 @@ void StageChebyshevRow(const Halfspace& h, LpWorkspace& ws) {
   ws.rows.push_back(r);
 }
 
-// max t s.t. n·x + t <= d over the rows staged in ws.rows, and t <= cap.
-ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap) {
+// max t s.t. n·x + t <= d over the rows staged in ws.rows, and t <= cap. Starts at the hint
+// with t the smallest slack there (a feasible point of every Chebyshev LP); Seidel's method
+// answers if the active-set method hits its pivot limit.
+ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap, const Vec3& hint) {
   LpRow top;
   top.a << 0.0, 0.0, 0.0, 1.0;
   top.b = cap;
@@ -226,7 +356,13 @@ ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap) {
 
   LpVec c(0.0, 0.0, 0.0, -1.0);
   const LpOptions options;
-  const LpResult lp = SolveLp(4, c, ws.rows, rng, ws, options);
+  LpVec start(hint.x(), hint.y(), hint.z(), cap);
+  for (const LpRow& r : ws.rows)
+    start[3] = std::min(start[3], r.b - r.a.head<3>().dot(start.head<3>()));
+  LpResult lp;
+  if (hint.allFinite() && hint.cwiseAbs().maxCoeff() < options.bound && start[3] > -options.bound)
+    lp = SolveLpFrom(4, c, ws.rows, start, ws, options);
+  if (lp.status == LpStatus::kInfeasible) lp = SolveLp(4, c, ws.rows, rng, ws, options);
   ChebyshevBall ball;
   if (lp.status == LpStatus::kInfeasible) return ball;
   ball.center = lp.x.head<3>();
@@ -239,29 +375,30 @@ ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap) {
 }  // namespace
 
 ChebyshevBall Chebyshev(std::span<const Polytope* const> parts, Rng& rng, LpWorkspace& ws,
-                        double cap) {
+                        double cap, const Vec3& hint) {
   ws.rows.clear();
   for (const Polytope* p : parts)
     for (const Halfspace& h : p->rows()) StageChebyshevRow(h, ws);
-  return SolveStagedChebyshev(rng, ws, cap);
+  return SolveStagedChebyshev(rng, ws, cap, hint);
 }
 
 ChebyshevBall ChebyshevOfHalfspaces(std::span<const Halfspace> rows, Rng& rng, LpWorkspace& ws,
-                                    double cap) {
+                                    double cap, const Vec3& hint) {
   ws.rows.clear();
   for (const Halfspace& h : rows) StageChebyshevRow(h, ws);
-  return SolveStagedChebyshev(rng, ws, cap);
+  return SolveStagedChebyshev(rng, ws, cap, hint);
 }
 
-ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap) {
+ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap,
+                        const Vec3& hint) {
   const Polytope* parts[1] = {&p};
-  return Chebyshev(parts, rng, ws, cap);
+  return Chebyshev(parts, rng, ws, cap, hint);
 }
 
 ChebyshevBall ChebyshevOfIntersection(const Polytope& a, const Polytope& b, Rng& rng,
-                                      LpWorkspace& ws, double cap) {
+                                      LpWorkspace& ws, double cap, const Vec3& hint) {
   const Polytope* parts[2] = {&a, &b};
-  return Chebyshev(parts, rng, ws, cap);
+  return Chebyshev(parts, rng, ws, cap, hint);
 }
 
 LpResult MaximizeOver(const Polytope& p, const Vec3& n, Rng& rng, LpWorkspace& ws) {

@@ -199,6 +199,9 @@ std::string ToJsonLine(const RunRecord& r) {
   Json params = Json::object();
   for (const auto& [k, v] : r.parameters) params[k] = v;
   out["parameters"] = params;
+  Json counters = Json::object();
+  for (const auto& [k, v] : r.counters) counters[k] = v;
+  out["counters"] = counters;
   // Replace invalid UTF-8 (a CPU or host string from a strange machine) instead of throwing.
   return out.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
@@ -240,6 +243,13 @@ RunRecord FromJsonLine(const std::string& line) {
   if (top.Has("samples_ms")) r.samples_ms = top.DoublesMap("samples_ms");
   if (top.Has("coverage_trace")) r.coverage_trace = top.Trace("coverage_trace");
   if (top.Has("parameters")) r.parameters = top.StringMap("parameters");
+  if (top.Has("counters")) {
+    const Reader c = top.Object("counters");
+    for (const auto& [k, v] : j.at("counters").items()) {
+      (void)v;
+      r.counters[k] = c.Unsigned(k.c_str());
+    }
+  }
 
   const Reader checks = top.Object("checks");
   r.checks.checked_events = checks.Count("checked_events");

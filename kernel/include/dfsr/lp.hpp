@@ -31,6 +31,7 @@ struct LpResult {
 /// Reusable buffers, so that repeated solves do not allocate once warmed up.
 struct LpWorkspace {
   std::vector<LpRow> rows;     ///< Input staging for the helpers below.
+  std::vector<double> slack;   ///< SolveLpFrom: b - a·x per row.
   std::vector<LpRow> scratch;  ///< Projected constraints of the recursion levels.
   std::vector<int> order;      ///< Random permutation.
 };
@@ -50,6 +51,16 @@ struct LpOptions {
 LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng, LpWorkspace& ws,
                  const LpOptions& options = {});
 
+/// minimise c·x subject to rows, starting from a point `start` that satisfies every row (within
+/// options.feasibility_tol; otherwise dfsr::Error). A primal active-set method (the simplex
+/// method on the vertices of the feasible set, with Bland's lowest-index rule against cycling):
+/// deterministic for a given row order, and for LPs with a feasible point at hand - every
+/// Chebyshev LP - several times cheaper than Seidel's method (no recursion, one ratio test over
+/// the rows per pivot). Variables are boxed as in SolveLp. Returns kInfeasible only if the
+/// pivot limit (`max_pivots`) is hit, which the callers below answer with SolveLp.
+LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
+                     LpWorkspace& ws, const LpOptions& options = {}, int max_pivots = 0);
+
 /// Largest ball inside a polytope (or inside the intersection of several).
 struct ChebyshevBall {
   Vec3 center = Vec3::Zero();
@@ -62,14 +73,18 @@ struct ChebyshevBall {
 
 /// Chebyshev centre of the intersection of the given polytopes: max t s.t. n·x + t <= d for
 /// every row of every part. Radius is clamped to `cap` (the solve is bounded by it).
+/// `hint`: a point near the set, where the solve starts (any point works; a near one saves
+/// pivots). Seidel's method (with `rng`) answers only if the active-set method gives up.
 ChebyshevBall Chebyshev(std::span<const Polytope* const> parts, Rng& rng, LpWorkspace& ws,
-                        double cap = 1e3);
-ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap = 1e3);
+                        double cap = 1e3, const Vec3& hint = Vec3::Zero());
+ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap = 1e3,
+                        const Vec3& hint = Vec3::Zero());
 /// The same over a list of unit rows (no polytope needed).
 ChebyshevBall ChebyshevOfHalfspaces(std::span<const Halfspace> rows, Rng& rng, LpWorkspace& ws,
-                                    double cap = 1e3);
+                                    double cap = 1e3, const Vec3& hint = Vec3::Zero());
 ChebyshevBall ChebyshevOfIntersection(const Polytope& a, const Polytope& b, Rng& rng,
-                                      LpWorkspace& ws, double cap = 1e3);
+                                      LpWorkspace& ws, double cap = 1e3,
+                                      const Vec3& hint = Vec3::Zero());
 
 /// max n·x over the polytope (the support function). status kInfeasible if empty.
 LpResult MaximizeOver(const Polytope& p, const Vec3& n, Rng& rng, LpWorkspace& ws);

@@ -76,7 +76,8 @@ bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box) {
       SeparatedByARow(piece.poly.rows(), box.corners, tol))
     return false;
   // Edge-edge configurations: the overlap LP decides.
-  const ChebyshevBall ball = ChebyshevOfIntersection(piece.poly, box.box, rng_, ws_);
+  const ChebyshevBall ball =
+      ChebyshevOfIntersection(piece.poly, box.box, rng_, ws_, 1e3, box.inflated->center);
   return ball.radius > tol;
 }
 
@@ -123,7 +124,8 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
         ++counters_.pieces_dropped;
         continue;
       }
-      if (Chebyshev(q.poly, rng_, ws_).radius < options_.pieces.min_radius) {
+      if (Chebyshev(q.poly, rng_, ws_, 1e3, q.geometry.centroid).radius <
+          options_.pieces.min_radius) {
         ++counters_.pieces_dropped;
         continue;
       }

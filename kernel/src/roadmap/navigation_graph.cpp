@@ -47,6 +47,7 @@ bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edg
   const Piece& pa = h[lo].piece;
   const Piece& pb = h[hi].piece;
   const double eps = options_.edge_epsilon;
+  ++counters_.pairs;
   if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
   if (!CuttingRows(pa, pb.geometry.vertices, eps, cuts_a_) ||
       !CuttingRows(pb, pa.geometry.vertices, eps, cuts_b_))
@@ -65,9 +66,13 @@ bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edg
     if (trim_a || cuts_b_[i]) rows_.push_back(pb.poly.row(i));
   // Seeded from the pair, so every updater (and the oracle) gets the same door bit for bit.
   Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
-  ++lp_calls_;
-  const ChebyshevBall ball = ChebyshevOfHalfspaces(rows_, rng, ws_);
+  ++counters_.lp_calls;
+  // Start at the middle of the AABBs' overlap: near the intersection, and a function of the pair.
+  const Vec3 hint = 0.5 * (pa.geometry.aabb.lo.cwiseMax(pb.geometry.aabb.lo) +
+                           pa.geometry.aabb.hi.cwiseMin(pb.geometry.aabb.hi));
+  const ChebyshevBall ball = ChebyshevOfHalfspaces(rows_, rng, ws_, 1e3, hint);
   if (ball.radius < options_.edge_epsilon) return false;
+  ++counters_.doors;
   edge.other = b;
   edge.width = ball.radius;
   if (options_.point == DoorOptions::Point::kCentroid) {

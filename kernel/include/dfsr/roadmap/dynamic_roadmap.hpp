@@ -84,6 +84,7 @@ class DynamicRoadmap {
   const StabbingIndex& stabbing() const { return *stabbing_; }
   const RedundancyCheck& redundancy() const { return *redundancy_; }
   const GraphUpdater& updater() const { return *updater_; }
+  const DoorBuilder& doors() const { return doors_; }
 
   /// Does the piece's interior meet the box's (exact up to meet_tolerance)?
   bool Meets(const Piece& piece, const Obb& box);

@@ -39,14 +39,20 @@ class DoorBuilder {
   /// that leaves no room for a ball of radius edge_epsilon). No LP; Compute starts with it.
   bool MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const;
   const DoorOptions& options() const { return options_; }
-  std::size_t lp_calls() const { return lp_calls_; }
+  /// Work counters since construction: pairs asked about, door LPs solved, doors found.
+  struct Counters {
+    std::size_t pairs = 0;
+    std::size_t lp_calls = 0;
+    std::size_t doors = 0;
+  };
+  const Counters& counters() const { return counters_; }
 
  private:
   DoorOptions options_;
   LpWorkspace ws_;
   std::vector<Halfspace> rows_;  ///< The door LP's rows (reused: no allocation when warm).
   std::vector<std::uint8_t> cuts_a_, cuts_b_;
-  std::size_t lp_calls_ = 0;
+  Counters counters_;
 };
 
 class NavigationGraph {

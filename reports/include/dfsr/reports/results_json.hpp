@@ -16,8 +16,9 @@ namespace dfsr::reports {
 ///          tick: {count, total_s, mean_ms, median_ms, p95_ms, max_ms}},
 ///   checks{checked_events, safety_violations, graph_mismatches, restore_mismatches},
 ///   context{commit, compiler, flags, cpu, threads, date, host}, wall_s,
-///   samples_ms{kind: [ms...]}, coverage_trace[[polytopes, s, rho]...], parameters{key: value}.
-/// events.tick, samples_ms, coverage_trace and parameters are optional when read (older files).
+///   samples_ms{kind: [ms...]}, coverage_trace[[polytopes, s, rho]...], parameters{key: value},
+///   counters{name: count}.
+/// events.tick, samples_ms, coverage_trace, parameters and counters are optional when read (older files).
 /// A non-finite number is written as null (JSON has no NaN) and read back as NaN.
 std::string ToJsonLine(const RunRecord& record);
 

@@ -82,6 +82,9 @@ struct RunRecord {
   std::map<std::string, std::vector<double>> samples_ms;
   /// Polyhedronization coverage after every accepted polytope (thinned to <= 512 points).
   std::vector<CoveragePoint> coverage_trace;
+  /// Work counters of the event loop (door pairs, door LPs, doors, leaves decomposed, pieces
+  /// kept and dropped, nodes restored): what explains an event's time as a sum of kernels.
+  std::map<std::string, std::uint64_t> counters;
   /// Scenario parameters of the run (scale, obstacles, ticks, ...), as strings, for sweeps.
   std::map<std::string, std::string> parameters;
   Checks checks;
