@@ -64,6 +64,7 @@ std::vector<Seams> EveryVariant() {
   std::vector<Seams> out;
   for (const auto& u : variants::GraphUpdaters().names()) out.push_back({u, "brute", "vertex"});
   out.push_back({"prior(skip_opposite=false)", "brute", "vertex"});
+  out.push_back({"prior(reuse_doors=false)", "brute", "vertex"});
   for (const auto& st : variants::StabbingIndexes().names())
     if (st != "brute") out.push_back({"prior", st, "vertex"});
   for (const auto& r : variants::RedundancyChecks().names())

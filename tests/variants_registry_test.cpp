@@ -38,7 +38,7 @@ TEST(Registry, UnknownNamesAndParametersListWhatIsValid) {
   EXPECT_THROW(SeedGenerators().Create("rils(points=edges)"), Error);
   EXPECT_THROW(RedundancyChecks().Create("vertex(tol=-1)"), Error);
   EXPECT_THROW(RedundancyChecks().Create("vertex(tol=nan)"), Error);
-  EXPECT_EQ(GraphUpdaters().Canonical("prior"), "prior(skip_opposite=true)");
+  EXPECT_EQ(GraphUpdaters().Canonical("prior"), "prior(reuse_doors=true,skip_opposite=true)");
   const std::string all = DescribeVariants();
   for (const char* n : {"rils", "vertex", "brute", "rebuild", "local", "prior"})
     EXPECT_NE(all.find(n), std::string::npos) << n;

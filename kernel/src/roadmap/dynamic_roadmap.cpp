@@ -30,16 +30,24 @@ DynamicRoadmap::DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<Stabbin
 DynamicRoadmap::~DynamicRoadmap() = default;
 
 GraphContext DynamicRoadmap::graph_context() {
-  return GraphContext{&hierarchy_, &root_adjacency_, &doors_};
+  return GraphContext{&hierarchy_, &root_adjacency_, &doors_, &root_edges_};
 }
 
 void DynamicRoadmap::BuildGraph() {
   if (hierarchy_.alive_count() != hierarchy_.root_count())
     throw Error("DynamicRoadmap::BuildGraph: must be called before any obstacle is placed");
   root_adjacency_.assign(hierarchy_.root_count(), {});
+  root_edges_.assign(hierarchy_.root_count(), {});
   GraphContext ctx = graph_context();
   BuildGraphFromScratch(ctx, graph_);
   root_adjacency_ = RootAdjacency(graph_, hierarchy_.root_count());
+  root_edges_.assign(hierarchy_.root_count(), {});
+  for (std::size_t r = 0; r < hierarchy_.root_count(); ++r) {
+    const auto n = graph_.Neighbors(static_cast<NodeId>(r));
+    root_edges_[r].assign(n.begin(), n.end());
+    std::sort(root_edges_[r].begin(), root_edges_[r].end(),
+              [](const GraphEdge& x, const GraphEdge& y) { return x.other < y.other; });
+  }
 }
 
 int DynamicRoadmap::AddObstacle() {
@@ -153,7 +161,8 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   step.node = node;
   step.removed.push_back(node);
   for (Kept& kp : kept)
-    step.added.push_back(hierarchy_.AddChild(node, std::move(kp.piece), kp.face));
+    step.added.push_back(hierarchy_.AddChild(
+        node, std::move(kp.piece), kp.face, st.faces[static_cast<std::size_t>(kp.face)].Flipped()));
   Node& n = hierarchy_[node];
   n.state = NodeState::kDecomposed;
   n.cut_by = obstacle;

@@ -29,7 +29,7 @@ NodeId Hierarchy::AddRoot(Piece piece) {
   return id;
 }
 
-NodeId Hierarchy::AddChild(NodeId parent, Piece piece, int face) {
+NodeId Hierarchy::AddChild(NodeId parent, Piece piece, int face, const Halfspace& cut) {
   const NodeId id = Allocate();
   Node& n = (*this)[id];
   const Node& p = (*this)[parent];
@@ -38,6 +38,7 @@ NodeId Hierarchy::AddChild(NodeId parent, Piece piece, int face) {
   n.root = p.root;
   n.depth = p.depth + 1;
   n.face = face;
+  n.cut = cut;
   n.alive = true;
   (*this)[parent].children.push_back(id);
   return id;

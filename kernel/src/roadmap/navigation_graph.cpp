@@ -1,6 +1,7 @@
 #include "dfsr/roadmap/navigation_graph.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace dfsr {
@@ -123,10 +124,16 @@ void NavigationGraph::AddVertex(const Hierarchy& h, NodeId id) {
   ++vertices_;
 }
 
-std::vector<NodeId> NavigationGraph::RemoveVertex(NodeId id) {
+std::vector<NodeId> NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edges) {
   std::vector<NodeId> former;
+  if (former_edges) former_edges->clear();
   if (!HasVertex(id)) return former;
   const auto i = static_cast<std::size_t>(id);
+  if (former_edges) {
+    former_edges->assign(adj_[i].begin(), adj_[i].end());
+    std::sort(former_edges->begin(), former_edges->end(),
+              [](const GraphEdge& x, const GraphEdge& y) { return x.other < y.other; });
+  }
   for (const GraphEdge& e : adj_[i]) {
     former.push_back(e.other);
     auto& back = adj_[static_cast<std::size_t>(e.other)];
@@ -181,8 +188,22 @@ std::vector<NavigationGraph::EdgeRecord> NavigationGraph::EdgeList() const {
   return out;
 }
 
+namespace {
+
+// Is (door, width) a largest ball of a ∩ b, given the largest width `expected`?
+bool ValidDoor(const Hierarchy& h, NodeId a, NodeId b, const Vec3& door, double width,
+               double expected, double tol) {
+  if (!(std::abs(width - expected) <= tol)) return false;
+  for (NodeId id : {a, b})
+    for (const Halfspace& r : h[id].piece.poly.rows())
+      if (!(r.SignedDistance(door) + width <= tol)) return false;
+  return true;
+}
+
+}  // namespace
+
 GraphDiff CompareGraphs(const NavigationGraph& expected, const NavigationGraph& actual,
-                        double door_tol) {
+                        double door_tol, const Hierarchy* hierarchy) {
   GraphDiff diff;
   const auto ev = expected.Vertices();
   const auto av = actual.Vertices();
@@ -214,7 +235,10 @@ GraphDiff CompareGraphs(const NavigationGraph& expected, const NavigationGraph& 
       ++j;
     } else {
       // Written so that a NaN door (a candidate edge left behind) counts as a mismatch.
-      if (!((ee[i].door - ae[j].door).norm() <= door_tol)) ++diff.door_mismatches;
+      if (!((ee[i].door - ae[j].door).norm() <= door_tol) &&
+          !(hierarchy && ValidDoor(*hierarchy, ae[j].a, ae[j].b, ae[j].door, ae[j].width,
+                                   ee[i].width, door_tol)))
+        ++diff.door_mismatches;
       ++i;
       ++j;
     }

@@ -8,7 +8,7 @@ GraphDiff CompareWithRebuilt(DynamicRoadmap& roadmap) {
   ctx.doors = &doors;
   NavigationGraph oracle;
   BuildGraphFromScratch(ctx, oracle);
-  return CompareGraphs(oracle, roadmap.graph());
+  return CompareGraphs(oracle, roadmap.graph(), 1e-9, &roadmap.hierarchy());
 }
 
 std::size_t DynamicSafetyViolations(const DynamicRoadmap& roadmap, const SafetyOptions& options) {

@@ -6,7 +6,28 @@
 namespace dfsr::variants {
 
 std::string PriorUpdater::spec() const {
-  return std::string("prior(skip_opposite=") + (skip_opposite_ ? "true" : "false") + ")";
+  return std::string("prior(reuse_doors=") + (reuse_doors_ ? "true" : "false") +
+         ",skip_opposite=" + (skip_opposite_ ? "true" : "false") + ")";
+}
+
+const GraphEdge* PriorUpdater::Reusable(const Hierarchy& h, NodeId c, const GraphEdge& former) {
+  if (former.candidate() || h[c].face < 0) return nullptr;
+  // The ball B(door, width) lies in the piece's cut half-space: n·door + width <= d.
+  return h[c].cut.SignedDistance(former.door) + former.width <= 0.0 ? &former : nullptr;
+}
+
+bool PriorUpdater::LinkRoots(const GraphContext& ctx, NodeId n, NodeId a,
+                             NavigationGraph& g) const {
+  const Hierarchy& h = *ctx.hierarchy;
+  if (!reuse_doors_ || ctx.root_edges == nullptr || h[n].parent != kNoNode ||
+      h[a].parent != kNoNode)
+    return false;
+  const auto& edges = (*ctx.root_edges)[static_cast<std::size_t>(n)];
+  const auto it = std::lower_bound(edges.begin(), edges.end(), a,
+                                   [](const GraphEdge& e, NodeId id) { return e.other < id; });
+  // Absent from the root graph: the roots are not adjacent (their door never changes).
+  if (it != edges.end() && it->other == a) g.AddEdge(n, *it);
+  return true;
 }
 
 void PriorUpdater::Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t step,
@@ -48,11 +69,24 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
     const GraphStep& s = steps[i];
     if (s.kind == GraphStep::Kind::kSplit) {
       // Pieces lie inside the parent: their neighbours are among its neighbours and siblings.
-      const std::vector<NodeId> former = graph.RemoveVertex(s.node);
+      const std::vector<NodeId> former = graph.RemoveVertex(s.node, &former_);
       for (std::size_t k = 0; k < s.added.size(); ++k) {
         const NodeId c = s.added[k];
         graph.AddVertex(h, c);
-        for (NodeId a : former) Link(ctx, c, a, i, graph);
+        for (const GraphEdge& f : former_) {
+          const GraphEdge* reuse = reuse_doors_ && !Transient(c, i) && !Transient(f.other, i)
+                                       ? Reusable(h, c, f)
+                                       : nullptr;
+          if (reuse == nullptr) {
+            Link(ctx, c, f.other, i, graph);
+            continue;
+          }
+          GraphEdge e = *reuse;
+          const Vec3& rc = h[c].piece.geometry.centroid;
+          const Vec3& ra = h[f.other].piece.geometry.centroid;
+          e.cost = (rc - e.door).norm() + (e.door - ra).norm();
+          graph.AddEdge(c, e);
+        }
         for (std::size_t j = 0; j < k; ++j) Link(ctx, c, s.added[j], i, graph);
       }
       continue;
@@ -68,7 +102,8 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
       gather(root);
       for (NodeId r : (*ctx.root_adjacency)[static_cast<std::size_t>(root)]) gather(r);
       graph.AddVertex(h, n);
-      for (NodeId a : candidates_) Link(ctx, n, a, i, graph);
+      for (NodeId a : candidates_)
+        if (!LinkRoots(ctx, n, a, graph)) Link(ctx, n, a, i, graph);
     }
   }
 }

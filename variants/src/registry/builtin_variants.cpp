@@ -176,9 +176,13 @@ void RegisterAll() {
        "the paper's prior knowledge: pieces against the parent's neighbours and siblings; "
        "restored nodes against leaves of adjacent roots",
        {ParamDecl::Bool("skip_opposite", true,
-                        "skip sibling pairs cut by opposite faces of one box (disjoint)")},
+                        "skip sibling pairs cut by opposite faces of one box (disjoint)"),
+        ParamDecl::Bool("reuse_doors", true,
+                        "keep a parent's door whose ball lies in the piece, and the root "
+                        "graph's doors between roots (exact; no LP)")},
        [](const ParamValues& v) -> std::unique_ptr<GraphUpdater> {
-         return std::make_unique<PriorUpdater>(v.GetBool("skip_opposite"));
+         return std::make_unique<PriorUpdater>(v.GetBool("skip_opposite"),
+                                               v.GetBool("reuse_doors"));
        }});
 }
 

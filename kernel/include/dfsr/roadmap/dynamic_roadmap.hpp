@@ -112,6 +112,7 @@ class DynamicRoadmap {
   RoadmapOptions options_;
   DoorBuilder doors_;
   std::vector<std::vector<NodeId>> root_adjacency_;
+  std::vector<std::vector<GraphEdge>> root_edges_;
   std::vector<ObstacleState> obstacles_;
   std::vector<GraphStep> steps_;
   EventCounters counters_;

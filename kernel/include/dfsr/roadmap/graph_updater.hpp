@@ -27,6 +27,10 @@ struct GraphContext {
   /// root_adjacency[r]: roots adjacent to root r (ascending, without r).
   const std::vector<std::vector<NodeId>>* root_adjacency = nullptr;
   DoorBuilder* doors = nullptr;
+  /// root_edges[r]: the edges of root r in the graph of the roots (ascending `other`). A door
+  /// between two roots never changes, so an updater may reuse these instead of door LPs; they
+  /// are bit-identical to what `doors` computes. May be null (then nothing is reused).
+  const std::vector<std::vector<GraphEdge>>* root_edges = nullptr;
 };
 
 /// Contract (tested for every registered updater against `rebuild`): after Update(steps),

@@ -22,6 +22,8 @@ struct Node {
   int cut_by = -1;    ///< Obstacle that decomposed this node (state kDecomposed).
   int cut_slot = -1;  ///< Position in that obstacle's cut list (O(1) removal).
   int face = -1;      ///< Face of the cutting box that made this piece (-1: root).
+  /// The half-space that made this piece (valid when face >= 0): piece = parent ∩ cut.
+  Halfspace cut;
   int depth = 0;
   bool alive = false;
   bool readable = false;  ///< Alive, or deleted but not yet released.
@@ -34,7 +36,7 @@ struct Node {
 class Hierarchy {
  public:
   NodeId AddRoot(Piece piece);
-  NodeId AddChild(NodeId parent, Piece piece, int face);
+  NodeId AddChild(NodeId parent, Piece piece, int face, const Halfspace& cut);
 
   /// Deletes every descendant of id (not id itself), appending deleted leaf ids to
   /// `removed_leaves`; calls on_decomposed(node) for each deleted decomposed node first.

@@ -59,8 +59,9 @@ class NavigationGraph {
  public:
   void Reset(std::size_t root_count);
   void AddVertex(const Hierarchy& h, NodeId id);
-  /// Removes the vertex and its edges; returns its former neighbours (ascending).
-  std::vector<NodeId> RemoveVertex(NodeId id);
+  /// Removes the vertex and its edges; returns its former neighbours (ascending). With
+  /// `former_edges`, also the edges themselves (in the same order).
+  std::vector<NodeId> RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edges = nullptr);
   /// Adds the edge a-b (both directions) from edge = Compute(a, b).
   void AddEdge(NodeId a, const GraphEdge& edge_from_a);
 
@@ -107,7 +108,11 @@ struct GraphDiff {
     return missing_vertices + extra_vertices + missing_edges + extra_edges + door_mismatches == 0;
   }
 };
+/// Doors compare as points (within door_tol). With `hierarchy`, a door of `actual` also passes
+/// when it is another centre of a largest ball: the widths agree within door_tol and the ball
+/// lies in both pieces within door_tol. (A Chebyshev centre need not be unique; updaters that
+/// reuse doors may hold a different, equally valid one.)
 GraphDiff CompareGraphs(const NavigationGraph& expected, const NavigationGraph& actual,
-                        double door_tol = 1e-9);
+                        double door_tol = 1e-9, const Hierarchy* hierarchy = nullptr);
 
 }  // namespace dfsr

@@ -9,6 +9,11 @@
 //   their parents; and a leaf that a later step of the same update removes (a node restored,
 //   then decomposed again) gets candidate edges from the exact pre-filter instead of door LPs:
 //   its pieces are tested against the candidates, so the result is the same, with fewer LPs.
+// - Beyond the paper, door reuse (reuse_doors): a piece Q = P ∩ h keeps P's door to a neighbour
+//   when that door's ball lies in h (it is then a largest ball of Q's intersection too: the
+//   intersection only shrank, and the ball is still in it), and a restored root takes its
+//   edges to root leaves from the static root graph. Both are exact; a reused door is a valid
+//   Chebyshev centre, not necessarily the one an LP would pick (see CompareGraphs).
 #pragma once
 
 #include <vector>
@@ -19,7 +24,8 @@ namespace dfsr::variants {
 
 class PriorUpdater final : public GraphUpdater {
  public:
-  explicit PriorUpdater(bool skip_opposite = true) : skip_opposite_(skip_opposite) {}
+  explicit PriorUpdater(bool skip_opposite = true, bool reuse_doors = true)
+      : skip_opposite_(skip_opposite), reuse_doors_(reuse_doors) {}
   std::string spec() const override;
 
  protected:
@@ -31,7 +37,13 @@ class PriorUpdater final : public GraphUpdater {
   bool Transient(NodeId id, std::size_t step) const {
     return removed_at_[static_cast<std::size_t>(id)] > static_cast<long>(step);
   }
+  /// The former edge of the split node to a, if reusable for piece c; else null.
+  static const GraphEdge* Reusable(const Hierarchy& h, NodeId c, const GraphEdge& former);
+  /// Links a restored root n to root leaf a from the root graph; false if n is not a root.
+  bool LinkRoots(const GraphContext& ctx, NodeId n, NodeId a, NavigationGraph& g) const;
   bool skip_opposite_;
+  bool reuse_doors_;
+  std::vector<GraphEdge> former_;
   std::vector<NodeId> candidates_;
   std::vector<long> removed_at_;  ///< Last step of the current update that removes each id.
 };
