@@ -5,17 +5,19 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "commands.hpp"
+#include "dfsr/bench/named_configs.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
 #include "dfsr/bench/seed_comparison.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/reports/paper_table.hpp"
 #include "dfsr/reports/results_json.hpp"
 #include "dfsr/variants/registry.hpp"
-#include "commands.hpp"
 
 namespace {
 
@@ -40,7 +42,11 @@ Options (paper and run):
   --redundancy SPEC       redundancy check variant (default vertex)
   --stabbing SPEC         stabbing index variant (default brute)
   --graph-update SPEC     graph updater variant (default prior)
-  --config NAME           configuration name recorded in the results (default default)
+  --query SPEC            stabbing query: box (exact) or points(spacing=M) (default box)
+  --door SPEC             door point: chebyshev or centroid (default chebyshev)
+  --configs A,B,...       named configurations: default, paper, baseline (paper: default,paper;
+                          run: default); the seam options above override their choices
+  --config NAME           the same, one name
   --check-every K         oracle checks after every K-th event; 0 = none (default 25)
   --coverage RHO          polyhedronization target coverage in (0,1] (default 0.9)
   --scale X               map footprint scale in (0,4] (default 1)
@@ -56,8 +62,25 @@ Options (paper and run):
 A spec is a name with optional parameters, e.g. rils(points=corners).
 )";
 
+/// Seam flags given on the command line: they override the named configuration's choices.
+struct SeamOverrides {
+  std::optional<std::string> seed_generator, redundancy, stabbing, graph_update, query, door;
+  void ApplyTo(dfsr::bench::RunConfig& c) const {
+    if (seed_generator) c.seed_generator = *seed_generator;
+    if (redundancy) c.redundancy = *redundancy;
+    if (stabbing) c.stabbing = *stabbing;
+    if (graph_update) c.graph_update = *graph_update;
+    if (query) c.query = *query;
+    if (door) c.door = *door;
+  }
+};
+
 struct Args {
   std::string command;
+  /// Named configurations (bench/named_configs.hpp); `run` uses the first.
+  std::vector<std::string> configs{"default", "paper"};
+  bool configs_given = false;
+  SeamOverrides seams;
   std::vector<std::string> scenarios{"cluster", "sparse", "real"};
   std::string scenario;
   std::uint64_t seed = 1;
@@ -113,16 +136,23 @@ Args Parse(int argc, char** argv) {
     else if (flag == "--seed")
       a.seed = static_cast<std::uint64_t>(ParseInteger(flag, value(), 0, 1L << 62));
     else if (flag == "--seed-generator")
-      a.run.seed_generator = value();
+      a.seams.seed_generator = value();
     else if (flag == "--redundancy")
-      a.run.redundancy = value();
+      a.seams.redundancy = value();
     else if (flag == "--stabbing")
-      a.run.stabbing = value();
+      a.seams.stabbing = value();
     else if (flag == "--graph-update")
-      a.run.graph_update = value();
-    else if (flag == "--config")
-      a.run.config = value();
-    else if (flag == "--check-every")
+      a.seams.graph_update = value();
+    else if (flag == "--query")
+      a.seams.query = value();
+    else if (flag == "--door")
+      a.seams.door = value();
+    else if (flag == "--config" || flag == "--configs") {
+      a.configs = SplitComma(value());
+      a.configs_given = true;
+      if (a.configs.empty()) throw dfsr::Error(flag + ": no configuration given");
+      for (const auto& c : a.configs) dfsr::bench::NamedConfig(c);  // Unknown name: error now.
+    } else if (flag == "--check-every")
       a.run.check_every = static_cast<int>(ParseInteger(flag, value(), 0, 1000000));
     else if (flag == "--coverage")
       a.run.polyhedronization.target_coverage = ParseNumber(flag, value());
@@ -150,11 +180,24 @@ Args Parse(int argc, char** argv) {
   return a;
 }
 
+/// The named configuration with the command line's run options and seam overrides.
+dfsr::bench::RunConfig ConfigFor(const Args& a, const std::string& name) {
+  dfsr::bench::RunConfig c = dfsr::bench::NamedConfig(name);
+  c.check_every = a.run.check_every;
+  c.check_static = a.run.check_static;
+  c.polyhedronization = a.run.polyhedronization;
+  c.threads = a.run.threads;
+  c.roadmap = a.run.roadmap;
+  a.seams.ApplyTo(c);
+  if (!a.quiet) c.progress = [](const std::string& s) { std::cerr << "[dfsr] " << s << std::endl; };
+  return c;
+}
+
 int RunScenarios(const Args& a, const std::vector<std::string>& names, bool paper) {
   std::vector<dfsr::reports::RunRecord> records;
-  dfsr::bench::RunConfig cfg = a.run;
-  if (!a.quiet)
-    cfg.progress = [](const std::string& s) { std::cerr << "[dfsr] " << s << std::endl; };
+  const std::vector<std::string> configs =
+      paper || a.configs_given ? a.configs : std::vector<std::string>{"default"};
+  bool ok = true;
   std::filesystem::create_directories(a.out);
   const std::string jsonl = (std::filesystem::path(a.out) / "results.jsonl").string();
   if (paper) std::filesystem::remove(jsonl);  // `paper` writes a fresh table set.
@@ -164,15 +207,22 @@ int RunScenarios(const Args& a, const std::vector<std::string>& names, bool pape
                 << std::endl;
     const dfsr::datasets::Scenario sc =
         dfsr::datasets::MakeScenario(name, a.seed, a.scenario_options);
-    records.push_back(dfsr::bench::RunScenario(sc, cfg));
-    dfsr::reports::AppendJsonLine(jsonl, records.back());
-    std::cout << dfsr::reports::PaperText({records.back()}) << std::endl;
+    for (const std::string& config : configs) {
+      const dfsr::bench::RunConfig cfg = ConfigFor(a, config);
+      records.push_back(dfsr::bench::RunScenario(sc, cfg));
+      dfsr::reports::AppendJsonLine(jsonl, records.back());
+      std::cout << dfsr::reports::PaperText({records.back()}) << std::endl;
+      // An inexact query (the paper's points) may miss roots: its safety violations are a
+      // finding the tables show; every other check must hold.
+      const auto& c = records.back().checks;
+      const bool exact = dfsr::bench::ExpectsExactSafety(cfg);
+      ok = ok && c.graph_mismatches == 0 && c.restore_mismatches == 0 &&
+           (!exact || c.safety_violations == 0);
+    }
   }
   const std::string md = (std::filesystem::path(a.out) / (paper ? "paper.md" : "run.md")).string();
   std::ofstream(md) << "# dfsr: the paper's tables\n\n" << dfsr::reports::PaperMarkdown(records);
   std::cerr << "[dfsr] wrote " << md << " and " << jsonl << std::endl;
-  bool ok = true;
-  for (const auto& r : records) ok = ok && r.checks.ok();
   if (!ok) std::cerr << "[dfsr] ORACLE CHECKS FAILED (see the Checks lines)" << std::endl;
   return ok ? 0 : 3;
 }
@@ -238,9 +288,10 @@ int main(int argc, char** argv) {
       if (a.scenario.empty()) throw dfsr::Error("run: --scenario NAME is required");
       return RunScenarios(a, {a.scenario}, false);
     }
-    throw dfsr::Error("unknown command '" + a.command +
-                      "'; commands: paper, run, compare-seeds, bench, merge, report, list-variants, "
-                      "list-scenarios");
+    throw dfsr::Error(
+        "unknown command '" + a.command +
+        "'; commands: paper, run, compare-seeds, bench, merge, report, list-variants, "
+        "list-scenarios");
   } catch (const std::exception& e) {
     std::cerr << "dfsr: error: " << e.what() << "\n";
     return 2;

@@ -41,3 +41,7 @@ set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "dfsr paper")
 # The seed-generator comparison: an unknown scenario names the valid ones; its test parses JSON.
 dfsr_cli_error(compare_seeds_unknown_scenario "nope.*cluster" compare-seeds --scenario nope)
 target_link_libraries(dfsr_tests PRIVATE nlohmann_json::nlohmann_json)
+# Capability refusals: a combination the seams rule out names the reason before any work.
+dfsr_cli_error(refused_door_reuse "reuses largest-ball doors.*centroid" run --scenario cluster --door centroid)
+dfsr_cli_error(unknown_config "unknown configuration 'fastest'.*default" paper --configs fastest)
+dfsr_cli_error(unknown_query "unknown query variant 'rays'.*box" run --scenario cluster --query rays)

@@ -2,6 +2,8 @@
 // over every registered name.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "dfsr/roadmap/safety.hpp"
 #include "dfsr/variants/registry.hpp"
 #include "support/roadmap_fixture.hpp"
@@ -179,6 +181,90 @@ TEST(StabbingIndexContract, EveryRegisteredIndexAgreesWithAScan) {
     }
     std::vector<int> out;
     EXPECT_THROW(index->QueryPoint(Vec3(std::nan(""), 0, 0), out), Error);
+  }
+}
+
+// Every query returns roots whose AABB meets the box's AABB, ascending and once each; an exact
+// query returns every root whose AABB meets the box's AABB (the index's exact answer), and an
+// inexact one a subset that contains every root holding a sample corner of the box.
+TEST(StabbingQueryContract, EveryRegisteredQuery) {
+  RegisterBuiltinVariants();
+  Rng rng(9);
+  std::vector<Aabb> boxes;
+  for (int i = 0; i < 400; ++i) {
+    const Vec3 c(rng.Uniform(0, 30), rng.Uniform(0, 30), rng.Uniform(0, 5));
+    boxes.push_back(
+        Aabb::Centered(c, Vec3(rng.Uniform(0.1, 3), rng.Uniform(0.1, 3), rng.Uniform(0.1, 2))));
+  }
+  const auto index = StabbingIndexes().Create("brute");
+  index->Build(boxes);
+  for (const auto& e : StabbingQueries().entries()) {
+    const auto query = StabbingQueries().Create(e.name);
+    for (int q = 0; q < 200; ++q) {
+      const Obb box = Obb::FromYaw(Vec3(rng.Uniform(0, 30), rng.Uniform(0, 30), rng.Uniform(0, 5)),
+                                   rng.Uniform(-3, 3), Vec3(rng.Uniform(0.1, 1), 0.4, 0.8));
+      std::vector<int> got, all;
+      query->Candidates(*index, box, got);
+      ASSERT_TRUE(std::is_sorted(got.begin(), got.end())) << e.name;
+      ASSERT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end()) << e.name;
+      for (std::size_t i = 0; i < boxes.size(); ++i)
+        if (boxes[i].Overlaps(box.Bounds())) all.push_back(static_cast<int>(i));
+      ASSERT_TRUE(std::includes(all.begin(), all.end(), got.begin(), got.end())) << e.name;
+      if (query->exact()) ASSERT_EQ(got, all) << e.name;
+      for (const Vec3& c : box.Corners())
+        for (std::size_t i = 0; i < boxes.size(); ++i)
+          if (boxes[i].Contains(c))
+            ASSERT_TRUE(std::binary_search(got.begin(), got.end(), static_cast<int>(i))) << e.name;
+    }
+  }
+}
+
+// A query the index cannot answer is refused naming both (a stand-in index without points).
+TEST(StabbingQueryContract, RefusesAnIndexWithoutTheCapability) {
+  RegisterBuiltinVariants();
+  class BoxOnly final : public StabbingIndex {
+   public:
+    StabbingCapabilities capabilities() const override { return {false, true, false}; }
+    std::string spec() const override { return "box_only"; }
+
+   protected:
+    void DoBuild(std::span<const Aabb>) override {}
+    void DoQueryPoint(const Vec3&, std::vector<int>&) const override {}
+    void DoQueryBox(const Aabb&, std::vector<int>&) const override {}
+  };
+  BoxOnly index;
+  StabbingQueries().Create("box")->CheckIndex(index);
+  try {
+    StabbingQueries().Create("points")->CheckIndex(index);
+    FAIL() << "points accepted an index without point queries";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("box_only"), std::string::npos) << e.what();
+  }
+}
+
+// Every door point lies in both pieces with the clearance the adjacency threshold promises
+// for the ball centre, and at least inside both pieces for every other rule.
+TEST(DoorPointContract, EveryRegisteredDoorLiesInBothPieces) {
+  RegisterBuiltinVariants();
+  Rng rng(10);
+  LpWorkspace ws;
+  for (const auto& e : DoorPoints().entries()) {
+    const auto door = DoorPoints().Create(e.name);
+    int tested = 0;
+    for (int t = 0; t < 300; ++t) {
+      const Vec3 c(rng.Uniform(-2, 2), rng.Uniform(-2, 2), rng.Uniform(-2, 2));
+      const Piece a = Piece::FromPolytope(Polytope::FromAabb(
+          Aabb::Centered(Vec3::Zero(), Vec3(rng.Uniform(0.5, 2), rng.Uniform(0.5, 2), 1))));
+      const Piece b = Piece::FromPolytope(
+          Polytope::FromAabb(Aabb::Centered(c, Vec3(rng.Uniform(0.5, 2), rng.Uniform(0.5, 2), 1))));
+      const ChebyshevBall ball = ChebyshevOfIntersection(a.poly, b.poly, rng, ws);
+      if (ball.radius < 1e-3) continue;
+      ++tested;
+      const Vec3 p = door->Compute(a, b, ball);
+      EXPECT_TRUE(a.poly.Contains(p, 1e-9) && b.poly.Contains(p, 1e-9)) << e.name;
+      if (door->is_ball_centre()) EXPECT_LE((p - ball.center).norm(), 1e-12) << e.name;
+    }
+    EXPECT_GT(tested, 100) << e.name;
   }
 }
 

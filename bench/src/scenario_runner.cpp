@@ -29,6 +29,14 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   auto stabbing = variants::StabbingIndexes().Create(cfg.stabbing);
   auto redundancy = variants::RedundancyChecks().Create(cfg.redundancy);
   auto updater = variants::GraphUpdaters().Create(cfg.graph_update);
+  std::shared_ptr<const StabbingQuery> query = variants::StabbingQueries().Create(cfg.query);
+  std::shared_ptr<const DoorPoint> door = variants::DoorPoints().Create(cfg.door);
+  // Capabilities before any work: the roadmap refuses these combinations with the reason.
+  query->CheckIndex(*stabbing);
+  if (updater->needs_ball_centre_doors() && !door->is_ball_centre())
+    throw Error("graph updater '" + updater->spec() +
+                "' reuses largest-ball doors, which door point '" + door->spec() +
+                "' does not give; use --door chebyshev, or prior(reuse_doors=false)");
   if (sc.tick_hz <= 0 || !std::isfinite(sc.tick_hz))
     throw Error("scenario '" + sc.name + "': tick rate must be positive");
 
@@ -39,7 +47,9 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.variants = {{"seed", variants::SeedGenerators().Canonical(cfg.seed_generator)},
                   {"redundancy", variants::RedundancyChecks().Canonical(cfg.redundancy)},
                   {"stabbing", variants::StabbingIndexes().Canonical(cfg.stabbing)},
-                  {"graph_update", variants::GraphUpdaters().Canonical(cfg.graph_update)}};
+                  {"graph_update", variants::GraphUpdaters().Canonical(cfg.graph_update)},
+                  {"query", variants::StabbingQueries().Canonical(cfg.query)},
+                  {"door", variants::DoorPoints().Canonical(cfg.door)}};
   rec.map_description = sc.description;
   rec.dynamic_obstacles = sc.obstacles.size();
   rec.ticks = static_cast<std::size_t>(sc.ticks);
@@ -84,6 +94,8 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
 
   RoadmapOptions ropt = cfg.roadmap;
   ropt.robot_radius = sc.robot_radius;
+  ropt.query = query;
+  ropt.doors.point = door;
   DynamicRoadmap roadmap(std::move(poly.polytopes), std::move(stabbing), std::move(redundancy),
                          std::move(updater), ropt);
   const auto g0 = Clock::now();

@@ -15,6 +15,12 @@ DynamicRoadmap::DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<Stabbin
   if (!stabbing_ || !redundancy_ || !updater_)
     throw Error(
         "DynamicRoadmap: a stabbing index, a redundancy check and a graph updater are required");
+  if (options_.query) options_.query->CheckIndex(*stabbing_);
+  if (updater_->needs_ball_centre_doors() && options_.doors.point &&
+      !options_.doors.point->is_ball_centre())
+    throw Error("graph updater '" + updater_->spec() +
+                "' reuses largest-ball doors, which door point '" + options_.doors.point->spec() +
+                "' does not give; use door chebyshev, or prior(reuse_doors=false)");
   if (!std::isfinite(options_.robot_radius) || options_.robot_radius < 0)
     throw Error("DynamicRoadmap: robot_radius must be finite and >= 0");
   std::vector<Aabb> boxes;
@@ -98,7 +104,10 @@ std::size_t DynamicRoadmap::Place(int obstacle, const Obb& pose) {
   st = MakeState(pose.Inflated(options_.robot_radius));  // Not placed: its cut list is empty.
   counters_ = {};
   candidate_buffer_.clear();
-  stabbing_->QueryBox(st.bounds, candidate_buffer_);
+  if (options_.query)
+    options_.query->Candidates(*stabbing_, *st.inflated, candidate_buffer_);
+  else
+    stabbing_->QueryBox(st.bounds, candidate_buffer_);
   counters_.candidates = candidate_buffer_.size();
   const std::vector<int> roots = candidate_buffer_;  // DecomposeTree may reuse the buffer.
   for (int r : roots) DecomposeTree(static_cast<NodeId>(r), obstacle);

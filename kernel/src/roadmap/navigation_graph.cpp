@@ -76,12 +76,7 @@ bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edg
   ++counters_.doors;
   edge.other = b;
   edge.width = ball.radius;
-  if (options_.point == DoorOptions::Point::kCentroid) {
-    Polytope both = Polytope::Intersection(pa.poly, pb.poly);
-    edge.door = ComputeGeometry(both).centroid;
-  } else {
-    edge.door = ball.center;
-  }
+  edge.door = options_.point ? options_.point->Compute(pa, pb, ball) : ball.center;
   const Vec3& ra = h[a].piece.geometry.centroid;
   const Vec3& rb = h[b].piece.geometry.centroid;
   edge.cost = (ra - edge.door).norm() + (edge.door - rb).norm();

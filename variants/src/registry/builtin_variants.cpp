@@ -3,6 +3,7 @@
 
 #include "dfsr/variants/brute_stabbing.hpp"
 #include "dfsr/variants/cgal_redundancy.hpp"
+#include "dfsr/variants/door_points.hpp"
 #include "dfsr/variants/embree_stabbing.hpp"
 #include "dfsr/variants/firi.hpp"
 #include "dfsr/variants/iris.hpp"
@@ -15,6 +16,7 @@
 #include "dfsr/variants/rils.hpp"
 #include "dfsr/variants/rtree_stabbing.hpp"
 #include "dfsr/variants/segment_tree_stabbing.hpp"
+#include "dfsr/variants/stabbing_queries.hpp"
 #include "dfsr/variants/vertex_redundancy.hpp"
 
 namespace dfsr::variants {
@@ -184,6 +186,35 @@ void RegisterAll() {
          return std::make_unique<PriorUpdater>(v.GetBool("skip_opposite"),
                                                v.GetBool("reuse_doors"));
        }});
+
+  StabbingQueries().Register({"box",
+                              "one box query with the inflated box's AABB (exact)",
+                              {},
+                              [](const ParamValues&) -> std::unique_ptr<StabbingQuery> {
+                                return std::make_unique<BoxQuery>();
+                              }});
+  StabbingQueries().Register(
+      {"points",
+       "the paper's mode: a point query per sample of the inflated box on a grid (inexact "
+       "between samples)",
+       {ParamDecl::Double("spacing", 0.1, 0.01, 10.0,
+                          "largest sample distance along a box axis (m)")},
+       [](const ParamValues& v) -> std::unique_ptr<StabbingQuery> {
+         return std::make_unique<PointQuery>(v.GetDouble("spacing"));
+       }});
+
+  DoorPoints().Register({"chebyshev",
+                         "the centre of the intersection's largest ball (the paper's door)",
+                         {},
+                         [](const ParamValues&) -> std::unique_ptr<DoorPoint> {
+                           return std::make_unique<ChebyshevDoor>();
+                         }});
+  DoorPoints().Register({"centroid",
+                         "the intersection's centroid (one clip per row of the other piece)",
+                         {},
+                         [](const ParamValues&) -> std::unique_ptr<DoorPoint> {
+                           return std::make_unique<CentroidDoor>();
+                         }});
 }
 
 }  // namespace

@@ -47,6 +47,8 @@ template class Registry<SeedGenerator>;
 template class Registry<RedundancyCheck>;
 template class Registry<StabbingIndex>;
 template class Registry<GraphUpdater>;
+template class Registry<StabbingQuery>;
+template class Registry<DoorPoint>;
 
 Registry<SeedGenerator>& SeedGenerators() {
   static Registry<SeedGenerator> r("seed");
@@ -62,6 +64,14 @@ Registry<StabbingIndex>& StabbingIndexes() {
 }
 Registry<GraphUpdater>& GraphUpdaters() {
   static Registry<GraphUpdater> r("graph_update");
+  return r;
+}
+Registry<StabbingQuery>& StabbingQueries() {
+  static Registry<StabbingQuery> r("query");
+  return r;
+}
+Registry<DoorPoint>& DoorPoints() {
+  static Registry<DoorPoint> r("door");
   return r;
 }
 
@@ -82,7 +92,9 @@ std::string DescribeVariants() {
   Describe(s, SeedGenerators());
   Describe(s, RedundancyChecks());
   Describe(s, StabbingIndexes());
+  Describe(s, StabbingQueries());
   Describe(s, GraphUpdaters());
+  Describe(s, DoorPoints());
   return s.str();
 }
 

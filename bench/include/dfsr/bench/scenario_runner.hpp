@@ -19,6 +19,8 @@ struct RunConfig {
   std::string redundancy = "vertex";
   std::string stabbing = "brute";
   std::string graph_update = "prior";
+  std::string query = "box";       ///< How the stabbing index is asked (`query` seam).
+  std::string door = "chebyshev";  ///< Where doors go (`door` seam).
   PolyhedronizationOptions polyhedronization;
   /// Worker threads of the polyhedronization (0 = all cores); overrides
   /// polyhedronization.threads and is recorded in the run's context. The result is the same.

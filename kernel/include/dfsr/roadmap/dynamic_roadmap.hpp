@@ -14,6 +14,7 @@
 #include "dfsr/roadmap/hierarchy.hpp"
 #include "dfsr/roadmap/redundancy_check.hpp"
 #include "dfsr/roadmap/stabbing_index.hpp"
+#include "dfsr/roadmap/stabbing_query.hpp"
 
 namespace dfsr {
 
@@ -30,6 +31,9 @@ struct RoadmapOptions {
   double robot_radius = 0.2;
   PieceCriteria pieces;
   DoorOptions doors;
+  /// How the stabbing index is asked (the `query` seam); null: one box query with the inflated
+  /// box's AABB (exact).
+  std::shared_ptr<const StabbingQuery> query;
   /// A polytope meets a box when their intersection holds a ball of this radius (m); pieces
   /// touching the box along a face (radius 0) do not meet it.
   double meet_tolerance = 1e-7;
@@ -46,7 +50,9 @@ struct EventCounters {
 
 class DynamicRoadmap {
  public:
-  /// Takes the roots (Algorithm 1's polytopes, bounded and non-empty) and the seams.
+  /// Takes the roots (Algorithm 1's polytopes, bounded and non-empty) and the seams. Throws
+  /// dfsr::Error for a combination a capability rules out (a query the index cannot answer;
+  /// an updater that reuses largest-ball doors with another door point).
   DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<StabbingIndex> stabbing,
                  std::unique_ptr<RedundancyCheck> redundancy, std::unique_ptr<GraphUpdater> updater,
                  RoadmapOptions options = {});

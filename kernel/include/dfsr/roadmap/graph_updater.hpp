@@ -48,6 +48,8 @@ class GraphUpdater {
   void Update(const GraphContext& ctx, std::span<const GraphStep> steps, NavigationGraph& graph);
 
   virtual std::string spec() const = 0;
+  /// True if the updater relies on doors being largest-ball centres (it reuses them).
+  virtual bool needs_ball_centre_doors() const { return false; }
 
  protected:
   virtual void DoUpdate(const GraphContext& ctx, std::span<const GraphStep> steps,

@@ -6,7 +6,10 @@
 #include <span>
 #include <vector>
 
+#include <memory>
+
 #include "dfsr/lp.hpp"
+#include "dfsr/roadmap/door_point.hpp"
 #include "dfsr/roadmap/hierarchy.hpp"
 
 namespace dfsr {
@@ -25,7 +28,8 @@ struct DoorOptions {
   /// Two leaves are adjacent when their intersection holds a ball of this radius (m). Small
   /// against the 0.2 m voxels, large against float noise, and it makes adjacency robust.
   double edge_epsilon = 1e-3;
-  enum class Point { kChebyshev, kCentroid } point = Point::kChebyshev;
+  /// Where the door goes (the `door` seam); null: the largest ball's centre, the paper's door.
+  std::shared_ptr<const DoorPoint> point;
 };
 
 /// Computes the edge of a pair deterministically: the same pair gives bit-identical doors

@@ -7,10 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "dfsr/roadmap/door_point.hpp"
 #include "dfsr/roadmap/graph_updater.hpp"
 #include "dfsr/roadmap/redundancy_check.hpp"
 #include "dfsr/roadmap/seed_generator.hpp"
 #include "dfsr/roadmap/stabbing_index.hpp"
+#include "dfsr/roadmap/stabbing_query.hpp"
 #include "dfsr/variants/parameters.hpp"
 #include "dfsr/variants/spec.hpp"
 
@@ -48,6 +50,8 @@ Registry<SeedGenerator>& SeedGenerators();
 Registry<RedundancyCheck>& RedundancyChecks();
 Registry<StabbingIndex>& StabbingIndexes();
 Registry<GraphUpdater>& GraphUpdaters();
+Registry<StabbingQuery>& StabbingQueries();
+Registry<DoorPoint>& DoorPoints();
 
 /// Registers every built-in variant (idempotent). Call once at start-up.
 void RegisterBuiltinVariants();

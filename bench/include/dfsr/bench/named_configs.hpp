@@ -1,0 +1,28 @@
+// Named configurations: the variant combinations reports compare by name.
+//   default  - the project's recommendation: the fastest combination that passes every check
+//              (measured; see docs/DESIGN.md "Configurations").
+//   paper    - the paper's own choices: IRIS seeds, a segment tree asked with the obstacle's
+//              sampled points, vertex-based redundancy, the prior-knowledge updater.
+//   baseline - a paper-faithful baseline for speed-ups: brute-force stabbing asked with
+//              points, vertex redundancy, the `local` updater without prior knowledge; same
+//              seeds as default, so both run on the same roadmap.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dfsr/bench/scenario_runner.hpp"
+
+namespace dfsr::bench {
+
+std::vector<std::string> NamedConfigNames();
+
+/// The named configuration (its `config` field set to the name). Throws dfsr::Error for an
+/// unknown name, listing the valid ones.
+RunConfig NamedConfig(const std::string& name);
+
+/// True if the configuration's checks must all be zero: configurations with an inexact
+/// stabbing query (points) may report safety violations, which are a finding, not a failure.
+bool ExpectsExactSafety(const RunConfig& cfg);
+
+}  // namespace dfsr::bench
