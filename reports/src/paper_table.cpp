@@ -1,9 +1,6 @@
 #include "dfsr/reports/paper_table.hpp"
 
 #include <algorithm>
-#include <array>
-#include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -11,7 +8,7 @@
 namespace dfsr::reports {
 namespace {
 
-constexpr const char* kNone = "—";
+constexpr const char* kNone = kNoValue;
 
 EventStats Paper(std::size_t count, double total_s, double mean_ms) {
   EventStats e;
@@ -21,90 +18,14 @@ EventStats Paper(std::size_t count, double total_s, double mean_ms) {
   return e;
 }
 
-// ---- number formatting -------------------------------------------------------------------
-
-std::string Format(const char* fmt, double v) {
-  if (!std::isfinite(v)) return kNone;
-  std::array<char, 64> buf{};
-  std::snprintf(buf.data(), buf.size(), fmt, v);
-  return buf.data();
-}
-
-/// Milliseconds: three decimals from 1 ms up, four significant digits below, so that
-/// sub-millisecond restorations (the paper's 0.1414 ms) keep their precision.
-std::string Ms(double v) { return Format(std::fabs(v) >= 1.0 ? "%.3f" : "%#.4g", v); }
-
-/// Total seconds: four decimals, as the paper's restoration totals are fractions of a second.
-std::string Seconds(double v) { return Format("%.4f", v); }
-
 std::string Count(std::size_t n) { return std::to_string(n); }
 
 std::string CountOrNone(std::size_t n) { return n == 0 ? kNone : Count(n); }
 
-// ---- tables ------------------------------------------------------------------------------
-
 enum class Style { kMarkdown, kText };
 
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  bool first_is_label = true;  ///< Left-align the first column; numbers are right-aligned.
-};
-
-/// Display width in code points (cells hold "ρ" and "—", which are multi-byte UTF-8).
-std::size_t Width(const std::string& s) {
-  return static_cast<std::size_t>(std::count_if(
-      s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0U) != 0x80U; }));
-}
-
-std::string Escape(const std::string& s, Style style) {
-  if (style == Style::kText) return s;
-  std::string out;
-  for (char c : s) {
-    if (c == '|') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
 std::string Render(const Table& t, Style style) {
-  std::ostringstream out;
-  if (style == Style::kMarkdown) {
-    auto line = [&](const std::vector<std::string>& cells) {
-      out << '|';
-      for (const auto& c : cells) out << ' ' << Escape(c, style) << " |";
-      out << '\n';
-    };
-    line(t.header);
-    out << '|';
-    for (std::size_t i = 0; i < t.header.size(); ++i) {
-      out << (i == 0 && t.first_is_label ? "---|" : "---:|");
-    }
-    out << '\n';
-    for (const auto& row : t.rows) line(row);
-    return out.str();
-  }
-  std::vector<std::size_t> width(t.header.size(), 0);
-  for (std::size_t i = 0; i < t.header.size(); ++i) width[i] = Width(t.header[i]);
-  for (const auto& row : t.rows) {
-    for (std::size_t i = 0; i < row.size() && i < width.size(); ++i) {
-      width[i] = std::max(width[i], Width(row[i]));
-    }
-  }
-  auto line = [&](const std::vector<std::string>& cells) {
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      const std::string pad(width[i] - Width(cells[i]), ' ');
-      const bool left = i == 0 && t.first_is_label;
-      out << (i == 0 ? "" : "  ") << (left ? cells[i] + pad : pad + cells[i]);
-    }
-    out << '\n';
-  };
-  line(t.header);
-  std::size_t total = 0;
-  for (std::size_t w : width) total += w;
-  out << std::string(total + 2 * (width.size() - 1), '-') << '\n';
-  for (const auto& row : t.rows) line(row);
-  return out.str();
+  return style == Style::kMarkdown ? RenderMarkdown(t) : RenderText(t);
 }
 
 std::string Code(const std::string& s, Style style) {
@@ -113,42 +34,6 @@ std::string Code(const std::string& s, Style style) {
 
 // ---- one run -----------------------------------------------------------------------------
 
-Table EventTable(const RunRecord& r, const PaperFigures& paper) {
-  Table t;
-  t.header = {"Event",    "Times",    "Total Time (s)", "Average (ms)",      "Median (ms)",
-              "p95 (ms)", "Max (ms)", "Paper avg (ms)", "Ratio (ours/paper)"};
-  auto row = [&](const char* name, const EventStats& ours, const EventStats& theirs) {
-    const bool comparable = ours.count > 0 && theirs.mean_ms > 0.0;
-    t.rows.push_back({name, Count(ours.count), Seconds(ours.total_s), Ms(ours.mean_ms),
-                      Ms(ours.median_ms), Ms(ours.p95_ms), Ms(ours.max_ms),
-                      theirs.mean_ms > 0.0 ? Format("%g", theirs.mean_ms) : kNone,
-                      comparable ? Format("%.2f", ours.mean_ms / theirs.mean_ms) : kNone});
-  };
-  row("Decomposition", r.decomposition, paper.decomposition);
-  row("Restoration", r.restoration, paper.restoration);
-  row("Graph Update", r.graph_update, paper.graph_update);
-  return t;
-}
-
-Table MapTable(const RunRecord& r, const PaperFigures& paper) {
-  Table t;
-  t.first_is_label = false;
-  t.header = {"Polytopes",       "Edges",      "Coverage ρ", "Polyhedronization (s)",
-              "Paper polytopes", "Paper edges"};
-  t.rows.push_back({Count(r.roadmap.polytopes), Count(r.roadmap.edges),
-                    Format("%.4f", r.roadmap.coverage), Format("%.2f", r.roadmap.build_s),
-                    CountOrNone(paper.polytopes), CountOrNone(paper.edges)});
-  return t;
-}
-
-std::string ChecksLine(const Checks& c) {
-  std::ostringstream out;
-  out << "Checks: " << c.checked_events << " events checked, safety violations "
-      << c.safety_violations << ", graph mismatches " << c.graph_mismatches
-      << ", restore mismatches " << c.restore_mismatches << " — " << (c.ok() ? "OK" : "FAILED");
-  return out.str();
-}
-
 std::string Section(const RunRecord& r, Style style) {
   const PaperFigures paper = PaperFiguresFor(r.scenario);
   std::ostringstream out;
@@ -156,25 +41,25 @@ std::string Section(const RunRecord& r, Style style) {
   if (style == Style::kMarkdown) {
     out << "## " << title << "\n\n";
   } else {
-    out << title << '\n' << std::string(Width(title), '=') << "\n\n";
+    out << title << '\n' << std::string(DisplayWidth(title), '=') << "\n\n";
   }
   out << "Map: " << (r.map_description.empty() ? kNone : r.map_description) << "; "
       << r.dynamic_obstacles << " dynamic obstacles; " << r.ticks << " ticks; seed " << r.seed
       << ".\n\n";
 
-  out << Render(EventTable(r, paper), style) << '\n';
+  out << Render(PaperEventTable(r), style) << '\n';
   if (paper.decomposition.count > 0) {
     out << "Paper event counts: " << paper.decomposition.count << " decompositions ("
-        << Format("%g", paper.decomposition.total_s) << " s), " << paper.restoration.count
-        << " restorations (" << Format("%g", paper.restoration.total_s) << " s), "
+        << FormatNumber("%g", paper.decomposition.total_s) << " s), " << paper.restoration.count
+        << " restorations (" << FormatNumber("%g", paper.restoration.total_s) << " s), "
         << paper.graph_update.count << " graph updates ("
-        << Format("%g", paper.graph_update.total_s) << " s).\n\n";
+        << FormatNumber("%g", paper.graph_update.total_s) << " s).\n\n";
   }
 
-  out << Render(MapTable(r, paper), style) << '\n';
+  out << Render(PaperMapTable(r), style) << '\n';
   out << "Seeds tried " << r.roadmap.samples << " (rejected " << r.roadmap.rejected
-      << "); initial graph " << Format("%.3f", r.roadmap.graph_build_s) << " s; whole run "
-      << Format("%.2f", r.wall_s) << " s.\n\n";
+      << "); initial graph " << FormatNumber("%.3f", r.roadmap.graph_build_s) << " s; whole run "
+      << FormatNumber("%.2f", r.wall_s) << " s.\n\n";
 
   out << ChecksLine(r.checks) << "\n\n";
 
@@ -205,6 +90,14 @@ std::string Document(const std::vector<RunRecord>& runs, Style style) {
 
 }  // namespace
 
+std::string ChecksLine(const Checks& c) {
+  std::ostringstream out;
+  out << "Checks: " << c.checked_events << " events checked, safety violations "
+      << c.safety_violations << ", graph mismatches " << c.graph_mismatches
+      << ", restore mismatches " << c.restore_mismatches << " — " << (c.ok() ? "OK" : "FAILED");
+  return out.str();
+}
+
 PaperFigures PaperFiguresFor(const std::string& scenario) {
   PaperFigures f;
   if (scenario == "cluster") {
@@ -226,6 +119,37 @@ PaperFigures PaperFiguresFor(const std::string& scenario) {
     f.graph_update = Paper(1070, 3.735, 3.491);
   }
   return f;
+}
+
+Table PaperEventTable(const RunRecord& r) {
+  const PaperFigures paper = PaperFiguresFor(r.scenario);
+  Table t;
+  t.header = {"Event",    "Times",    "Total Time (s)", "Average (ms)",      "Median (ms)",
+              "p95 (ms)", "Max (ms)", "Paper avg (ms)", "Ratio (ours/paper)"};
+  auto row = [&](const char* name, const EventStats& ours, const EventStats& theirs) {
+    const bool comparable = ours.count > 0 && theirs.mean_ms > 0.0;
+    t.rows.push_back({name, Count(ours.count), FormatSeconds(ours.total_s), FormatMs(ours.mean_ms),
+                      FormatMs(ours.median_ms), FormatMs(ours.p95_ms), FormatMs(ours.max_ms),
+                      theirs.mean_ms > 0.0 ? FormatNumber("%g", theirs.mean_ms) : kNone,
+                      comparable ? FormatNumber("%.2f", ours.mean_ms / theirs.mean_ms) : kNone});
+  };
+  row("Decomposition", r.decomposition, paper.decomposition);
+  row("Restoration", r.restoration, paper.restoration);
+  row("Graph Update", r.graph_update, paper.graph_update);
+  return t;
+}
+
+Table PaperMapTable(const RunRecord& r) {
+  const PaperFigures paper = PaperFiguresFor(r.scenario);
+  Table t;
+  t.label_columns = 0;
+  t.header = {"Polytopes",       "Edges",      "Coverage ρ", "Polyhedronization (s)",
+              "Paper polytopes", "Paper edges"};
+  t.rows.push_back({Count(r.roadmap.polytopes), Count(r.roadmap.edges),
+                    FormatNumber("%.4f", r.roadmap.coverage),
+                    FormatNumber("%.2f", r.roadmap.build_s), CountOrNone(paper.polytopes),
+                    CountOrNone(paper.edges)});
+  return t;
 }
 
 std::string PaperMarkdown(const std::vector<RunRecord>& runs) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dfsr/reports/run_record.hpp"
+#include "dfsr/reports/table.hpp"
 
 namespace dfsr::reports {
 
@@ -12,6 +13,16 @@ namespace dfsr::reports {
 /// real-world row; "real-world" is accepted too). Any other scenario gets all zeros, which
 /// the tables print as "—" (not reported).
 PaperFigures PaperFiguresFor(const std::string& scenario);
+
+/// The event table of one run: Decomposition, Restoration, Graph Update × Times, Total,
+/// Average, Median, p95, Max, the paper's average and the ratio ours/paper.
+Table PaperEventTable(const RunRecord& r);
+
+/// The map statistics of one run beside the paper's polytope and edge counts.
+Table PaperMapTable(const RunRecord& r);
+
+/// "Checks: N events checked, safety violations …, … — OK" (or FAILED).
+std::string ChecksLine(const Checks& c);
 
 /// Per run: a "## <scenario> (<config>)" heading, the event table (Decomposition,
 /// Restoration, Graph Update × Times, Total, Average, Median, p95, Max, paper average, ratio),
