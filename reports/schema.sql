@@ -5,7 +5,12 @@
 --
 -- Writers insert one run and all of its child rows in one transaction, so a killed process
 -- leaves either a whole cell or nothing. Readers (dfsr report, reports/plots/*.py) only read.
--- schema_version in `meta` changes whenever a column changes meaning.
+-- schema_version in `meta` changes whenever a column changes meaning; it is 1
+-- (dfsr::reports::kSchemaVersion), written when the database is created.
+--
+-- A cell's identity: runs.cell is the cell's canonical JSON (sorted keys) and cell_key its
+-- 64-bit FNV-1a hash in 16 hex digits. Non-finite numbers are stored as NULL. A record's
+-- variant of a seam without a runs column is kept in run_parameters as 'variant.<seam>'.
 
 CREATE TABLE IF NOT EXISTS meta (
   key   TEXT PRIMARY KEY,
@@ -43,7 +48,10 @@ CREATE TABLE IF NOT EXISTS runs (
   dynamic_obstacles INTEGER NOT NULL,
   ticks         INTEGER NOT NULL,
   wall_s        REAL,
-  date          TEXT NOT NULL         -- when the run finished
+  date          TEXT NOT NULL,        -- when the run finished
+  threads       INTEGER               -- worker threads of this run; NULL = experiments.threads
+                                      -- (added with the writer: experiments.threads is the
+                                      -- first run's, and a matrix may sweep threads)
 );
 
 -- Swept and recorded parameters of a run (scale, obstacles, ticks, robot_radius, threads...).
@@ -104,6 +112,15 @@ CREATE TABLE IF NOT EXISTS checks (
   graph_mismatches   INTEGER NOT NULL,
   restore_mismatches INTEGER NOT NULL,
   ok                 INTEGER NOT NULL    -- 1 when all three counts are zero
+);
+
+-- Work counters of the run's event loop (door pairs, door LPs, pieces kept and dropped, nodes
+-- restored...): RunRecord::counters. Added with the writer.
+CREATE TABLE IF NOT EXISTS counters (
+  run_id INTEGER NOT NULL REFERENCES runs(id),
+  name   TEXT NOT NULL,
+  value  INTEGER NOT NULL,
+  PRIMARY KEY (run_id, name)
 );
 
 CREATE INDEX IF NOT EXISTS runs_by_scenario ON runs (scenario, config);

@@ -54,13 +54,22 @@ void Validate(const ScenarioOptions& o) {
   if (o.ticks < 0) {
     throw Error("scenario option ticks must be >= 0, got " + std::to_string(o.ticks));
   }
+  if (!std::isfinite(o.robot_radius) || o.robot_radius < 0.0 || o.robot_radius > 2.0) {
+    throw Error("scenario option robot_radius must be finite and in [0, 2] m (0 = default), got " +
+                std::to_string(o.robot_radius));
+  }
+  if (!std::isfinite(o.obstacle_speed) || o.obstacle_speed <= 0.0 || o.obstacle_speed > 10.0) {
+    throw Error("scenario option obstacle_speed must be finite and in (0, 10], got " +
+                std::to_string(o.obstacle_speed));
+  }
   if (o.obstacles < -1) {
     throw Error("scenario option obstacles must be >= 0 (or -1 for the default), got " +
                 std::to_string(o.obstacles));
   }
 }
 
-void AddObstacles(Scenario& sc, const std::vector<ObstacleKind>& cycle, int count) {
+void AddObstacles(Scenario& sc, const std::vector<ObstacleKind>& cycle, int count,
+                  double speed_factor) {
   std::uint64_t name_hash = 0xCBF29CE484222325ULL;  // FNV-1a: scenarios get unrelated paths
   for (const char ch : sc.name) {
     name_hash = (name_hash ^ static_cast<unsigned char>(ch)) * 0x100000001B3ULL;
@@ -73,7 +82,8 @@ void AddObstacles(Scenario& sc, const std::vector<ObstacleKind>& cycle, int coun
     DynamicObstacle ob;
     ob.kind = k.kind;
     ob.half = k.half;
-    ob.speed = rng.Uniform(k.min_speed, k.max_speed);
+    // The draw comes first and is always made, so the speed factor never changes the path.
+    ob.speed = rng.Uniform(k.min_speed, k.max_speed) * speed_factor;
     PathSpec spec;
     spec.half = k.half;
     spec.on_ground = k.on_ground;
@@ -170,7 +180,9 @@ Scenario MakeScenario(const std::string& name, std::uint64_t seed, const Scenari
     sc.map = d.map(HashCombine(seed, kMapStream), options);
     sc.ticks = options.ticks > 0 ? options.ticks : d.ticks;
     sc.description = d.description;
-    AddObstacles(sc, d.cycle, options.obstacles >= 0 ? options.obstacles : d.obstacles);
+    if (options.robot_radius > 0.0) sc.robot_radius = options.robot_radius;
+    AddObstacles(sc, d.cycle, options.obstacles >= 0 ? options.obstacles : d.obstacles,
+                 options.obstacle_speed);
     auto text = [](double v) {
       std::ostringstream s;
       s << v;
@@ -181,6 +193,7 @@ Scenario MakeScenario(const std::string& name, std::uint64_t seed, const Scenari
                      {"ticks", std::to_string(sc.ticks)},
                      {"tick_hz", text(sc.tick_hz)},
                      {"robot_radius", text(sc.robot_radius)}};
+    sc.parameters["obstacle_speed"] = text(options.obstacle_speed);
     return sc;
   }
   std::ostringstream msg;

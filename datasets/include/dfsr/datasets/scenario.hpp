@@ -46,6 +46,12 @@ struct ScenarioOptions {
   int ticks = 0;
   /// Overrides the number of dynamic obstacles if >= 0.
   int obstacles = -1;
+  /// Overrides the robot radius (m) if > 0; must be finite and at most 2 m. 0 = the
+  /// scenario's own (0.2 m).
+  double robot_radius = 0.0;
+  /// Multiplies every dynamic obstacle's speed; finite, in (0, 10]. The waypoints and the
+  /// drawn base speeds do not change, so a speed sweep moves the same obstacles faster.
+  double obstacle_speed = 1.0;
   /// Path of geb079.bt for "real" (default: Debian's liboctomap-dev location).
   std::string real_map_path;
 };

@@ -1,0 +1,64 @@
+// A benchmark matrix (bench/configs/README.md): scenarios x configurations (variant specs) x
+// swept parameters x seeds, expanded into cells. Each cell is one independent, idempotent run
+// identified by the hash of its canonical JSON (its cell_key), so the same matrix runs
+// locally, under GNU parallel or as a Slurm array and the results merge.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/datasets/scenario.hpp"
+
+namespace dfsr::bench {
+
+/// One cell: everything a run needs, plus its identity.
+struct MatrixCell {
+  std::size_t index = 0;  ///< Position in the matrix's deterministic order.
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::string config = "default";  ///< Configuration label (not part of the identity).
+  /// Canonical variant specs (every parameter filled in), by seam: seed_generator,
+  /// redundancy, stabbing, graph_update.
+  std::string seed_generator, redundancy, stabbing, graph_update;
+  datasets::ScenarioOptions scenario_options;
+  double coverage = 0.9;  ///< Polyhedronization target coverage.
+  int check_every = 25;
+  int threads = 1;
+  /// The cell as canonical JSON (sorted keys): scenario, seed, variants, parameters
+  /// (scale, obstacles, ticks, robot_radius, obstacle_speed, coverage), check_every, threads
+  /// and real_map when given. Everything that determines the run, nothing else.
+  std::string json;
+  std::string key;  ///< reports::CellKeyOf(json).
+  /// Key of the cell's seed group: the same JSON without the seed. Cells of one group are
+  /// the repeated seeds that per-cell statistics summarise.
+  std::string group;
+
+  /// The scenario-runner configuration of this cell (no progress callback).
+  RunConfig ToRunConfig() const;
+};
+
+struct Matrix {
+  std::string name;         ///< Its "name": the experiment name and default database folder.
+  std::string description;  ///< Optional free text.
+  std::string json;         ///< The matrix as canonical JSON (experiments.matrix).
+  std::vector<MatrixCell> cells;
+};
+
+/// Parses a matrix from JSON text; `origin` (a file name) prefixes every error. Throws
+/// dfsr::Error naming the key path ("variants.stabbing[1]") for an unknown key, a wrong type,
+/// an empty list, a bad range, an unknown scenario, variant or variant parameter, or a
+/// parameter value out of range. Cells that are the same run (the same key) are kept once,
+/// at their first position.
+Matrix ParseMatrix(const std::string& text, const std::string& origin = "matrix");
+
+/// Reads and parses a matrix file.
+Matrix LoadMatrix(const std::string& path);
+
+/// The cells of shard k of n (0 <= k < n): the indexes i with i % n == k, so every shard gets
+/// a mix of scenarios and the shards partition the matrix exactly.
+std::vector<std::size_t> ShardCells(std::size_t cell_count, std::size_t k, std::size_t n);
+
+}  // namespace dfsr::bench

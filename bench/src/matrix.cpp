@@ -1,0 +1,468 @@
+#include "dfsr/bench/matrix.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "dfsr/reports/results_db.hpp"
+#include "dfsr/types.hpp"
+#include "dfsr/variants/registry.hpp"
+
+namespace dfsr::bench {
+namespace {
+
+using Json = nlohmann::json;  // Sorted keys: dump() is canonical.
+
+/// Ranges expand to at most this many values: a typo like step 0.0001 fails loudly.
+constexpr std::size_t kMaxRangeValues = 10000;
+
+/// One seam: its matrix key, registry and RunConfig default.
+struct Seam {
+  const char* key;
+  std::function<std::string(const std::string&)> canonical;
+  std::string fallback;
+};
+
+const std::vector<Seam>& Seams() {
+  static const std::vector<Seam> seams = [] {
+    variants::RegisterBuiltinVariants();
+    const RunConfig d;
+    return std::vector<Seam>{
+        {"seed_generator",
+         [](const std::string& s) { return variants::SeedGenerators().Canonical(s); },
+         d.seed_generator},
+        {"redundancy",
+         [](const std::string& s) { return variants::RedundancyChecks().Canonical(s); },
+         d.redundancy},
+        {"stabbing", [](const std::string& s) { return variants::StabbingIndexes().Canonical(s); },
+         d.stabbing},
+        {"graph_update",
+         [](const std::string& s) { return variants::GraphUpdaters().Canonical(s); },
+         d.graph_update}};
+  }();
+  return seams;
+}
+
+/// A swept parameter: key, integer or real, valid range and default (the value that means
+/// "the scenario's own" where there is one).
+struct Param {
+  const char* key;
+  bool integer;
+  double lo, hi;
+  bool lo_open;
+  double fallback;
+};
+
+// Order = expansion order (the last one varies fastest, before the seed).
+const std::vector<Param>& Params() {
+  static const std::vector<Param> params = {
+      {"scale", false, 0.0, 4.0, true, 1.0},
+      {"obstacles", true, 0.0, 4096.0, false, -1.0},
+      {"ticks", true, 1.0, 1e6, false, 0.0},
+      {"robot_radius", false, 0.0, 2.0, true, 0.0},
+      {"obstacle_speed", false, 0.0, 10.0, true, 1.0},
+      {"coverage", false, 0.0, 1.0, true, 0.9},
+  };
+  return params;
+}
+
+class Parser {
+ public:
+  explicit Parser(std::string origin) : origin_(std::move(origin)) {}
+
+  [[noreturn]] void Fail(const std::string& path, const std::string& problem) const {
+    throw Error(origin_ + ": " + (path.empty() ? "" : "'" + path + "' ") + problem);
+  }
+
+  void OnlyKeys(const Json& obj, const std::string& path,
+                const std::vector<std::string>& allowed) const {
+    for (const auto& [k, v] : obj.items()) {
+      if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      Fail(path.empty() ? k : path + "." + k, "is not a known key; valid: " + list);
+    }
+  }
+
+  std::string String(const Json& v, const std::string& path) const {
+    if (!v.is_string()) Fail(path, "must be a string");
+    return v.get<std::string>();
+  }
+
+  /// A string or a non-empty list of strings.
+  std::vector<std::pair<std::string, std::string>> Strings(const Json& v,
+                                                           const std::string& path) const {
+    if (v.is_string()) return {{v.get<std::string>(), path}};
+    if (!v.is_array()) Fail(path, "must be a string or a list of strings");
+    if (v.empty()) Fail(path, "must not be empty");
+    std::vector<std::pair<std::string, std::string>> out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string p = path + "[" + std::to_string(i) + "]";
+      out.emplace_back(String(v[i], p), p);
+    }
+    return out;
+  }
+
+  long long Integer(const Json& v, const std::string& path, long long lo, long long hi) const {
+    if (!v.is_number_integer()) Fail(path, "must be an integer");
+    const long long x = v.get<long long>();
+    if (x < lo || x > hi)
+      Fail(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                     std::to_string(x));
+    return x;
+  }
+
+  double Number(const Json& v, const std::string& path) const {
+    if (!v.is_number()) Fail(path, "must be a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) Fail(path, "must be finite");
+    return x;
+  }
+
+  /// Seeds: a non-empty list of distinct non-negative integers, or {"from": a, "count": n}.
+  std::vector<std::uint64_t> Seeds(const Json& v) const {
+    constexpr long long kMaxSeed = (1LL << 62);
+    std::vector<std::uint64_t> out;
+    if (v.is_object()) {
+      OnlyKeys(v, "seeds", {"from", "count"});
+      if (!v.contains("from") || !v.contains("count")) Fail("seeds", "needs 'from' and 'count'");
+      const long long from = Integer(v["from"], "seeds.from", 0, kMaxSeed);
+      const long long count = Integer(v["count"], "seeds.count", 1, 100000);
+      for (long long i = 0; i < count; ++i) out.push_back(static_cast<std::uint64_t>(from + i));
+      return out;
+    }
+    if (!v.is_array()) Fail("seeds", "must be a list of integers or {\"from\": A, \"count\": N}");
+    if (v.empty()) Fail("seeds", "must not be empty");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string p = "seeds[" + std::to_string(i) + "]";
+      const auto s = static_cast<std::uint64_t>(Integer(v[i], p, 0, kMaxSeed));
+      if (std::find(out.begin(), out.end(), s) != out.end()) Fail(p, "repeats a seed");
+      out.push_back(s);
+    }
+    return out;
+  }
+
+  void CheckValue(const Param& p, double x, const std::string& path) const {
+    if (p.integer && x != std::floor(x)) Fail(path, "must be an integer");
+    const bool low = p.lo_open ? x <= p.lo : x < p.lo;
+    if (low || x > p.hi) {
+      std::ostringstream s;
+      s << "must be in " << (p.lo_open ? "(" : "[") << p.lo << ", " << p.hi << "], got " << x;
+      Fail(path, s.str());
+    }
+  }
+
+  /// A value, a non-empty list, or a range {"from", "to", "step"} / {"from", "to", "factor"}.
+  std::vector<double> Sweep(const Param& p, const Json& v, const std::string& path) const {
+    std::vector<double> out;
+    if (v.is_number()) {
+      out.push_back(Number(v, path));
+    } else if (v.is_array()) {
+      if (v.empty()) Fail(path, "must not be empty");
+      for (std::size_t i = 0; i < v.size(); ++i)
+        out.push_back(Number(v[i], path + "[" + std::to_string(i) + "]"));
+    } else if (v.is_object()) {
+      OnlyKeys(v, path, {"from", "to", "step", "factor"});
+      if (!v.contains("from") || !v.contains("to") || v.contains("step") == v.contains("factor"))
+        Fail(path, "a range needs 'from', 'to' and exactly one of 'step' or 'factor'");
+      const double from = Number(v["from"], path + ".from");
+      const double to = Number(v["to"], path + ".to");
+      if (to < from) Fail(path, "is an empty range: 'to' < 'from'");
+      if (v.contains("step")) {
+        const double step = Number(v["step"], path + ".step");
+        if (step <= 0) Fail(path + ".step", "must be > 0");
+        if ((to - from) / step >= kMaxRangeValues) Fail(path, "has too many values");
+        for (std::size_t i = 0;; ++i) {
+          const double x = Round(from + static_cast<double>(i) * step);
+          if (x > to + 1e-9 * step) break;
+          out.push_back(x);
+        }
+      } else {
+        const double factor = Number(v["factor"], path + ".factor");
+        if (factor <= 1) Fail(path + ".factor", "must be > 1");
+        if (from <= 0) Fail(path + ".from", "must be > 0 for a geometric range");
+        for (double x = from; x <= to * (1 + 1e-12); x = Round(x * factor)) {
+          out.push_back(x);
+          if (out.size() > kMaxRangeValues) Fail(path, "has too many values");
+        }
+      }
+    } else {
+      Fail(path, "must be a number, a list of numbers or a range {\"from\", \"to\", \"step\"}");
+    }
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const std::string at = v.is_number() ? path : path + "[" + std::to_string(i) + "]";
+      CheckValue(p, out[i], at);
+      if (std::find(out.begin(), out.begin() + static_cast<long>(i), out[i]) !=
+          out.begin() + static_cast<long>(i))
+        Fail(at, "repeats a value");
+    }
+    return out;
+  }
+
+  /// 12 significant digits: 0.1 + 2 * 0.1 is 0.3 in a cell, not 0.30000000000000004.
+  static double Round(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.12g", x);
+    return std::stod(buf);
+  }
+
+ private:
+  std::string origin_;
+};
+
+/// One configuration before expansion: a label (may be empty) and, per seam, its specs.
+struct ConfigSpec {
+  std::string label;
+  std::vector<std::vector<std::pair<std::string, std::string>>> specs;  // per seam: (spec, path)
+};
+
+/// A resolved configuration: label and one canonical spec per seam.
+struct Config {
+  std::string label;
+  std::vector<std::string> canonical;
+};
+
+std::vector<Config> ExpandConfigs(const Parser& p, const std::vector<ConfigSpec>& specs) {
+  std::vector<Config> out;
+  for (const ConfigSpec& c : specs) {
+    // Canonical specs per seam first: a bad spec fails naming its path.
+    std::vector<std::vector<std::pair<std::string, std::string>>> canon(Seams().size());
+    for (std::size_t s = 0; s < Seams().size(); ++s) {
+      for (const auto& [spec, path] : c.specs[s]) {
+        try {
+          canon[s].emplace_back(Seams()[s].canonical(spec), spec);
+        } catch (const Error& e) {
+          p.Fail(path, e.what());
+        }
+      }
+    }
+    // Cartesian product, the last seam fastest.
+    std::vector<std::size_t> at(Seams().size(), 0);
+    while (true) {
+      Config cfg;
+      std::string auto_label;
+      for (std::size_t s = 0; s < Seams().size(); ++s) {
+        const auto& [canonical, written] = canon[s][at[s]];
+        cfg.canonical.push_back(canonical);
+        if (canonical != Seams()[s].canonical(Seams()[s].fallback))
+          auto_label +=
+              (auto_label.empty() ? "" : ",") + std::string(Seams()[s].key) + "=" + written;
+      }
+      cfg.label = !c.label.empty() ? c.label : auto_label.empty() ? "default" : auto_label;
+      out.push_back(std::move(cfg));
+      std::size_t s = Seams().size();
+      while (s > 0 && ++at[s - 1] == canon[s - 1].size()) at[--s] = 0;
+      if (s == 0) break;
+    }
+  }
+  return out;
+}
+
+/// Seam specs of one object: a spec string or list per seam, the default when absent.
+ConfigSpec SeamSpecs(const Parser& p, const Json& obj, const std::string& path) {
+  ConfigSpec c;
+  for (const Seam& seam : Seams()) {
+    const std::string at = path.empty() ? seam.key : path + "." + seam.key;
+    if (obj.contains(seam.key))
+      c.specs.push_back(p.Strings(obj[seam.key], at));
+    else
+      c.specs.push_back({{seam.fallback, at}});
+  }
+  return c;
+}
+
+}  // namespace
+
+RunConfig MatrixCell::ToRunConfig() const {
+  RunConfig c;
+  c.config = config;
+  c.seed_generator = seed_generator;
+  c.redundancy = redundancy;
+  c.stabbing = stabbing;
+  c.graph_update = graph_update;
+  c.polyhedronization.target_coverage = coverage;
+  c.check_every = check_every;
+  c.threads = threads;
+  return c;
+}
+
+Matrix ParseMatrix(const std::string& text, const std::string& origin) {
+  const Parser p(origin);
+  Json j;
+  try {
+    j = Json::parse(text, nullptr, true, /*ignore_comments=*/true);
+  } catch (const Json::parse_error& e) {
+    p.Fail("", std::string("is not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) p.Fail("", "must be a JSON object");
+  p.OnlyKeys(j, "",
+             {"name", "description", "scenarios", "seeds", "variants", "configs", "parameters",
+              "check_every", "threads", "real_map"});
+
+  Matrix m;
+  if (!j.contains("name")) p.Fail("name", "is missing");
+  m.name = p.String(j["name"], "name");
+  if (m.name.empty() ||
+      m.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                               "0123456789_.-") != std::string::npos ||
+      m.name[0] == '.')
+    p.Fail("name", "must be a non-empty file name of letters, digits, '_', '-' and '.'");
+  if (j.contains("description")) m.description = p.String(j["description"], "description");
+
+  if (!j.contains("scenarios")) p.Fail("scenarios", "is missing");
+  std::vector<std::string> scenarios;
+  for (const auto& [name, path] : p.Strings(j["scenarios"], "scenarios")) {
+    const auto names = datasets::ScenarioNames();
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += " " + n;
+      p.Fail(path, "unknown scenario '" + name + "'; valid:" + list);
+    }
+    if (std::find(scenarios.begin(), scenarios.end(), name) != scenarios.end())
+      p.Fail(path, "repeats scenario '" + name + "'");
+    scenarios.push_back(name);
+  }
+
+  const std::vector<std::uint64_t> seeds =
+      j.contains("seeds") ? p.Seeds(j["seeds"]) : std::vector<std::uint64_t>{1};
+
+  std::vector<std::string> seam_keys;
+  for (const Seam& s : Seams()) seam_keys.emplace_back(s.key);
+  std::vector<ConfigSpec> config_specs;
+  if (j.contains("variants") && j.contains("configs"))
+    p.Fail("configs", "cannot be combined with 'variants' (give one of them)");
+  if (j.contains("variants")) {
+    const Json& v = j["variants"];
+    if (!v.is_object()) p.Fail("variants", "must be an object of seam: spec or [specs]");
+    p.OnlyKeys(v, "variants", seam_keys);
+    config_specs.push_back(SeamSpecs(p, v, "variants"));
+  } else if (j.contains("configs")) {
+    const Json& v = j["configs"];
+    if (!v.is_array()) p.Fail("configs", "must be a list of configuration objects");
+    if (v.empty()) p.Fail("configs", "must not be empty");
+    std::vector<std::string> allowed = seam_keys;
+    allowed.emplace_back("name");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string path = "configs[" + std::to_string(i) + "]";
+      if (!v[i].is_object()) p.Fail(path, "must be an object");
+      p.OnlyKeys(v[i], path, allowed);
+      ConfigSpec c = SeamSpecs(p, v[i], path);
+      if (v[i].contains("name")) c.label = p.String(v[i]["name"], path + ".name");
+      config_specs.push_back(std::move(c));
+    }
+  } else {
+    config_specs.push_back(SeamSpecs(p, Json::object(), "variants"));
+  }
+  const std::vector<Config> configs = ExpandConfigs(p, config_specs);
+
+  // Parameter sweeps, each defaulting to its single "scenario's own" value.
+  std::vector<std::vector<double>> sweeps;
+  Json parameters = j.contains("parameters") ? j["parameters"] : Json::object();
+  if (!parameters.is_object()) p.Fail("parameters", "must be an object of parameter: values");
+  {
+    std::vector<std::string> keys;
+    for (const Param& q : Params()) keys.emplace_back(q.key);
+    p.OnlyKeys(parameters, "parameters", keys);
+  }
+  for (const Param& q : Params()) {
+    sweeps.push_back(parameters.contains(q.key)
+                         ? p.Sweep(q, parameters[q.key], std::string("parameters.") + q.key)
+                         : std::vector<double>{q.fallback});
+  }
+
+  const int check_every =
+      j.contains("check_every")
+          ? static_cast<int>(p.Integer(j["check_every"], "check_every", 0, 1000000))
+          : RunConfig{}.check_every;
+  const int threads =
+      j.contains("threads") ? static_cast<int>(p.Integer(j["threads"], "threads", 0, 1024)) : 1;
+  const std::string real_map = j.contains("real_map") ? p.String(j["real_map"], "real_map") : "";
+
+  m.json = j.dump();
+  std::set<std::string> keys;
+  for (const std::string& scenario : scenarios) {
+    for (const Config& cfg : configs) {
+      std::vector<std::size_t> at(sweeps.size(), 0);
+      while (true) {
+        for (const std::uint64_t seed : seeds) {
+          MatrixCell c;
+          c.scenario = scenario;
+          c.seed = seed;
+          c.config = cfg.label;
+          c.seed_generator = cfg.canonical[0];
+          c.redundancy = cfg.canonical[1];
+          c.stabbing = cfg.canonical[2];
+          c.graph_update = cfg.canonical[3];
+          c.check_every = check_every;
+          c.threads = threads;
+          Json params = Json::object();
+          for (std::size_t k = 0; k < sweeps.size(); ++k) {
+            const Param& q = Params()[k];
+            const double x = sweeps[k][at[k]];
+            if (q.integer)
+              params[q.key] = static_cast<long long>(x);
+            else
+              params[q.key] = x;
+          }
+          datasets::ScenarioOptions& o = c.scenario_options;
+          o.scale = params["scale"].get<double>();
+          o.obstacles = params["obstacles"].get<int>();
+          o.ticks = params["ticks"].get<int>();
+          o.robot_radius = params["robot_radius"].get<double>();
+          o.obstacle_speed = params["obstacle_speed"].get<double>();
+          c.coverage = params["coverage"].get<double>();
+          Json cell = {{"scenario", scenario},
+                       {"variants",
+                        {{"seed_generator", c.seed_generator},
+                         {"redundancy", c.redundancy},
+                         {"stabbing", c.stabbing},
+                         {"graph_update", c.graph_update}}},
+                       {"parameters", params},
+                       {"check_every", check_every},
+                       {"threads", threads}};
+          if (scenario == "real" && !real_map.empty()) {
+            cell["real_map"] = real_map;
+            o.real_map_path = real_map;
+          }
+          c.group = reports::CellKeyOf(cell.dump());
+          cell["seed"] = seed;
+          c.json = cell.dump();
+          c.key = reports::CellKeyOf(c.json);
+          if (!keys.insert(c.key).second) continue;  // The same run twice: kept once.
+          c.index = m.cells.size();
+          m.cells.push_back(std::move(c));
+        }
+        std::size_t k = sweeps.size();
+        while (k > 0 && ++at[k - 1] == sweeps[k - 1].size()) at[--k] = 0;
+        if (k == 0) break;
+      }
+    }
+  }
+  return m;
+}
+
+Matrix LoadMatrix(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot open matrix file " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseMatrix(text.str(), path);
+}
+
+std::vector<std::size_t> ShardCells(std::size_t cell_count, std::size_t k, std::size_t n) {
+  if (n == 0 || k >= n)
+    throw Error("shard " + std::to_string(k) + "/" + std::to_string(n) +
+                ": need 0 <= K < N (shards are numbered from 0)");
+  std::vector<std::size_t> out;
+  for (std::size_t i = k; i < cell_count; i += n) out.push_back(i);
+  return out;
+}
+
+}  // namespace dfsr::bench

@@ -1,0 +1,622 @@
+#include "dfsr/reports/results_db.hpp"
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "dfsr/reports/results_json.hpp"
+#include "dfsr/reports/schema_sql.hpp"  // Generated from reports/schema.sql (CMakeLists.txt).
+#include "dfsr/types.hpp"
+
+namespace dfsr::reports {
+namespace {
+
+using Json = nlohmann::json;  // Sorted keys: dump() is the canonical text.
+
+// RunRecord::variants key of each runs column; other seams go to run_parameters.
+constexpr const char* kVariantPrefix = "variant.";
+const std::vector<std::pair<const char*, const char*>>& VariantColumns() {
+  static const std::vector<std::pair<const char*, const char*>> columns = {
+      {"seed", "seed_generator"},
+      {"redundancy", "redundancy"},
+      {"stabbing", "stabbing"},
+      {"graph_update", "graph_update"}};
+  return columns;
+}
+
+/// A prepared statement with typed binds and reads; every failure is a dfsr::Error naming the
+/// database.
+class Stmt {
+ public:
+  Stmt(sqlite3* db, const std::string& path, const char* sql) : db_(db), path_(path) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) Fail("prepare");
+  }
+  ~Stmt() { sqlite3_finalize(stmt_); }
+  Stmt(const Stmt&) = delete;
+  Stmt& operator=(const Stmt&) = delete;
+
+  Stmt& Bind(int i, const std::string& v) {
+    Check(sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
+    return *this;
+  }
+  Stmt& Bind(int i, long long v) {
+    Check(sqlite3_bind_int64(stmt_, i, v));
+    return *this;
+  }
+  Stmt& BindCount(int i, std::size_t v) { return Bind(i, static_cast<long long>(v)); }
+  /// JSON and dfsr write non-finite numbers as null; so does the database.
+  Stmt& BindReal(int i, double v) {
+    Check(std::isfinite(v) ? sqlite3_bind_double(stmt_, i, v) : sqlite3_bind_null(stmt_, i));
+    return *this;
+  }
+
+  /// Steps once; true while there is a row.
+  bool Step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    Fail("step");
+  }
+  void Run() {
+    while (Step()) {
+    }
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+  }
+
+  std::string Text(int col) const {
+    const auto* p = sqlite3_column_text(stmt_, col);
+    return p == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(p));
+  }
+  long long Int(int col) const { return sqlite3_column_int64(stmt_, col); }
+  std::size_t Count(int col) const { return static_cast<std::size_t>(Int(col)); }
+  double Real(int col) const {
+    return sqlite3_column_type(stmt_, col) == SQLITE_NULL ? std::numeric_limits<double>::quiet_NaN()
+                                                          : sqlite3_column_double(stmt_, col);
+  }
+
+ private:
+  void Check(int rc) const {
+    if (rc != SQLITE_OK) Fail("bind");
+  }
+  [[noreturn]] void Fail(const char* what) const {
+    throw Error("results database " + path_ + ": " + what + ": " + sqlite3_errmsg(db_));
+  }
+  sqlite3* db_;
+  const std::string& path_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+void Exec(sqlite3* db, const std::string& path, const char* sql) {
+  char* msg = nullptr;
+  if (sqlite3_exec(db, sql, nullptr, nullptr, &msg) != SQLITE_OK) {
+    const std::string text = msg != nullptr ? msg : sqlite3_errmsg(db);
+    sqlite3_free(msg);
+    throw Error("results database " + path + ": " + text);
+  }
+}
+
+/// BEGIN IMMEDIATE takes the write lock up front, so two writers never deadlock upgrading
+/// read locks; the destructor rolls back anything not committed.
+class Transaction {
+ public:
+  Transaction(sqlite3* db, const std::string& path) : db_(db), path_(path) {
+    Exec(db_, path_, "BEGIN IMMEDIATE");
+  }
+  ~Transaction() {
+    if (open_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  }
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  void Commit() {
+    Exec(db_, path_, "COMMIT");
+    open_ = false;
+  }
+
+ private:
+  sqlite3* db_;
+  const std::string& path_;
+  bool open_ = true;
+};
+
+const char* const kEventKinds[] = {"decomposition", "restoration", "graph_update", "tick"};
+
+EventStats& EventOf(RunRecord& r, const std::string& kind) {
+  if (kind == "decomposition") return r.decomposition;
+  if (kind == "restoration") return r.restoration;
+  if (kind == "graph_update") return r.graph_update;
+  if (kind == "tick") return r.tick;
+  throw Error("results database: unknown event kind '" + kind + "'");
+}
+
+std::string Describe(const StoredRun& s) {
+  return "cell " + s.cell_key + " (" + s.record.scenario + ", seed " +
+         std::to_string(s.record.seed) + ", config " + s.record.config + ")";
+}
+
+bool IsSqliteFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[16] = {};
+  in.read(magic, sizeof magic);
+  return in.gcount() == sizeof magic && std::string(magic, 15) == "SQLite format 3";
+}
+
+}  // namespace
+
+std::string CellKeyOf(const std::string& canonical_json) {
+  std::uint64_t h = 0xCBF29CE484222325ULL;
+  for (const char c : canonical_json) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001B3ULL;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+StoredRun CellOfRecord(const RunRecord& record, const std::string& experiment) {
+  StoredRun s;
+  s.experiment = experiment;
+  s.record = record;
+  Json cell = {{"scenario", record.scenario},
+               {"config", record.config},
+               {"seed", record.seed},
+               {"variants", record.variants},
+               {"parameters", record.parameters}};
+  s.cell = cell.dump();
+  s.cell_key = CellKeyOf(s.cell);
+  return s;
+}
+
+bool SameResult(const StoredRun& a, const StoredRun& b) {
+  return a.cell_key == b.cell_key && a.cell == b.cell &&
+         ToJsonLine(a.record) == ToJsonLine(b.record);
+}
+
+std::string ToJsonLine(const StoredRun& run) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(ToJsonLine(run.record));
+  j["experiment"] = run.experiment;
+  j["matrix"] = nlohmann::ordered_json::parse(run.matrix);
+  j["cell_key"] = run.cell_key;
+  j["cell_index"] = run.cell_index;
+  j["cell"] = nlohmann::ordered_json::parse(run.cell);
+  return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+StoredRun StoredRunFromJsonLine(const std::string& line) {
+  const RunRecord record = FromJsonLine(line);  // Validates the record part.
+  const Json j = Json::parse(line);
+  if (!j.contains("cell_key")) return CellOfRecord(record);
+  StoredRun s;
+  s.record = record;
+  try {
+    s.experiment = j.at("experiment").get<std::string>();
+    s.matrix = j.at("matrix").dump();
+    s.cell_key = j.at("cell_key").get<std::string>();
+    s.cell_index = j.at("cell_index").get<long long>();
+    s.cell = j.at("cell").dump();
+  } catch (const Json::exception& e) {
+    throw Error(std::string("results JSON: bad cell keys (experiment, matrix, cell_key, "
+                            "cell_index, cell): ") +
+                e.what());
+  }
+  if (CellKeyOf(s.cell) != s.cell_key)
+    throw Error("results JSON: cell_key " + s.cell_key + " is not the key of its cell");
+  return s;
+}
+
+ResultsDb::ResultsDb(const std::string& path, const ResultsDbOptions& options)
+    : path_(path), read_only_(options.read_only) {
+  namespace fs = std::filesystem;
+  if (read_only_ && !fs::exists(path)) throw Error("results database " + path + " does not exist");
+  if (!read_only_ && fs::path(path).has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(fs::path(path).parent_path(), ec);
+    if (ec)
+      throw Error("cannot create the directory of results database " + path + ": " + ec.message());
+  }
+  const int flags = read_only_ ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  if (sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
+    const std::string msg = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw Error("cannot open results database " + path + ": " + msg);
+  }
+  try {
+    sqlite3_busy_timeout(db_, options.busy_timeout_ms);
+    if (!read_only_ && sqlite3_db_readonly(db_, "main") == 1)
+      throw Error("results database " + path + " is read-only (cannot write results there)");
+    long long tables = 0;
+    {
+      // The first read: a file that is not a database fails here.
+      sqlite3_stmt* st = nullptr;
+      const int rc =
+          sqlite3_prepare_v2(db_, "SELECT count(*) FROM sqlite_master", -1, &st, nullptr);
+      if (rc == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW) tables = sqlite3_column_int64(st, 0);
+      const int err = sqlite3_errcode(db_);
+      sqlite3_finalize(st);
+      if (err == SQLITE_NOTADB || err == SQLITE_CORRUPT)
+        throw Error(path + " is not an SQLite database (expected a dfsr results database)");
+      if (rc != SQLITE_OK)
+        throw Error("cannot read results database " + path + ": " + sqlite3_errmsg(db_));
+    }
+    if (tables == 0) {
+      if (read_only_) throw Error(path + " is an empty database, not a dfsr results database");
+      // WAL lets readers run beside one writer; set before the first write, once per file.
+      Exec(db_, path_, "PRAGMA journal_mode=WAL");
+      Transaction t(db_, path_);
+      Exec(db_, path_, kSchemaSql);  // IF NOT EXISTS: a concurrent creator is harmless.
+      Stmt(db_, path_, "INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', ?)")
+          .Bind(1, std::string(kSchemaVersion))
+          .Run();
+      t.Commit();
+    }
+    Stmt has(db_, path_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'");
+    if (!has.Step() || has.Int(0) == 0)
+      throw Error(path + " is an SQLite database but not a dfsr results database (no meta table)");
+    Stmt version(db_, path_, "SELECT value FROM meta WHERE key='schema_version'");
+    const std::string v = version.Step() ? version.Text(0) : "(none)";
+    if (v != kSchemaVersion)
+      throw Error("results database " + path + " has schema_version " + v + "; this dfsr reads " +
+                  kSchemaVersion);
+    Exec(db_, path_, "PRAGMA foreign_keys=ON");
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+ResultsDb::~ResultsDb() { sqlite3_close(db_); }
+
+bool ResultsDb::HasCell(const std::string& cell_key) const {
+  Stmt s(db_, path_, "SELECT 1 FROM runs WHERE cell_key = ?");
+  s.Bind(1, cell_key);
+  return s.Step();
+}
+
+std::set<std::string> ResultsDb::CellKeys() const {
+  std::set<std::string> keys;
+  Stmt s(db_, path_, "SELECT cell_key FROM runs");
+  while (s.Step()) keys.insert(s.Text(0));
+  return keys;
+}
+
+void ResultsDb::Insert(const StoredRun& run, bool replace) {
+  if (read_only_) throw Error("results database " + path_ + " was opened read-only");
+  Transaction t(db_, path_);
+  InsertRows(run, replace);
+  t.Commit();
+}
+
+void ResultsDb::InsertForTest(const StoredRun& run, const std::function<void()>& before_commit) {
+  if (read_only_) throw Error("results database " + path_ + " was opened read-only");
+  Transaction t(db_, path_);
+  InsertRows(run, false);
+  before_commit();
+  t.Commit();
+}
+
+void ResultsDb::InsertRows(const StoredRun& run, bool replace) {
+  const RunRecord& r = run.record;
+  const RunContext& c = r.context;
+  if (CellKeyOf(run.cell) != run.cell_key)
+    throw Error("results database: " + Describe(run) + ": cell_key is not the key of its cell");
+
+  // The experiment: one per (name, matrix, commit, host), created by its first run.
+  long long experiment_id = -1;
+  {
+    Stmt find(db_, path_,
+              "SELECT id, compiler, flags, cpu FROM experiments WHERE name = ? AND matrix = ? "
+              "AND commit_id = ? AND host = ?");
+    find.Bind(1, run.experiment).Bind(2, run.matrix).Bind(3, c.commit).Bind(4, c.host);
+    if (find.Step()) {
+      if (find.Text(1) != c.compiler || find.Text(2) != c.flags || find.Text(3) != c.cpu) {
+        throw Error("results database " + path_ + ": experiment '" + run.experiment +
+                    "' at commit " + c.commit + " on " + c.host +
+                    " was recorded by another build (compiler, flags or CPU differ: '" +
+                    find.Text(2) + "' vs '" + c.flags + "'); write to another database");
+      }
+      experiment_id = find.Int(0);
+    }
+  }
+  if (experiment_id < 0) {
+    Stmt ins(db_, path_,
+             "INSERT INTO experiments (name, matrix, commit_id, compiler, flags, cpu, host, "
+             "threads, date) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    ins.Bind(1, run.experiment).Bind(2, run.matrix).Bind(3, c.commit).Bind(4, c.compiler);
+    ins.Bind(5, c.flags).Bind(6, c.cpu).Bind(7, c.host).Bind(8, static_cast<long long>(c.threads));
+    ins.Bind(9, c.date).Run();
+    experiment_id = sqlite3_last_insert_rowid(db_);
+  }
+
+  if (HasCell(run.cell_key)) {
+    if (!replace) throw Error("results database " + path_ + ": " + Describe(run) + " is stored");
+    for (const char* sql :
+         {"DELETE FROM run_parameters WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
+          "DELETE FROM events WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
+          "DELETE FROM event_samples WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
+          "DELETE FROM roadmap WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
+          "DELETE FROM coverage_trace WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
+          "DELETE FROM checks WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
+          "DELETE FROM counters WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
+          "DELETE FROM runs WHERE cell_key = ?"}) {
+      Stmt(db_, path_, sql).Bind(1, run.cell_key).Run();
+    }
+  }
+
+  std::map<std::string, std::string> parameters = r.parameters;
+  std::map<std::string, std::string> columns;
+  for (const auto& [seam, spec] : r.variants) {
+    bool known = false;
+    for (const auto& [key, column] : VariantColumns()) {
+      if (seam == key) known = true;
+    }
+    if (known)
+      columns[seam] = spec;
+    else
+      parameters[kVariantPrefix + seam] = spec;  // A seam without a column of its own.
+  }
+  {
+    Stmt ins(db_, path_,
+             "INSERT INTO runs (experiment_id, cell_key, cell_index, cell, scenario, config, "
+             "seed, seed_generator, redundancy, stabbing, graph_update, map_description, "
+             "dynamic_obstacles, ticks, wall_s, date, threads) "
+             "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    ins.Bind(1, experiment_id).Bind(2, run.cell_key).Bind(3, run.cell_index).Bind(4, run.cell);
+    ins.Bind(5, r.scenario).Bind(6, r.config).Bind(7, static_cast<long long>(r.seed));
+    ins.Bind(8, columns["seed"]).Bind(9, columns["redundancy"]).Bind(10, columns["stabbing"]);
+    ins.Bind(11, columns["graph_update"]).Bind(12, r.map_description);
+    ins.BindCount(13, r.dynamic_obstacles).BindCount(14, r.ticks).BindReal(15, r.wall_s);
+    ins.Bind(16, c.date).Bind(17, static_cast<long long>(c.threads)).Run();
+  }
+  const long long run_id = sqlite3_last_insert_rowid(db_);
+
+  Stmt param(db_, path_, "INSERT INTO run_parameters (run_id, key, value) VALUES (?, ?, ?)");
+  for (const auto& [k, v] : parameters) param.Bind(1, run_id).Bind(2, k).Bind(3, v).Run();
+
+  Stmt event(db_, path_,
+             "INSERT INTO events (run_id, kind, count, total_s, mean_ms, median_ms, p95_ms, "
+             "max_ms) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  RunRecord copy = r;  // EventOf needs a mutable record.
+  for (const char* kind : kEventKinds) {
+    const EventStats& e = EventOf(copy, kind);
+    event.Bind(1, run_id).Bind(2, std::string(kind)).BindCount(3, e.count).BindReal(4, e.total_s);
+    event.BindReal(5, e.mean_ms).BindReal(6, e.median_ms).BindReal(7, e.p95_ms);
+    event.BindReal(8, e.max_ms).Run();
+  }
+
+  Stmt sample(db_, path_, "INSERT INTO event_samples (run_id, kind, idx, ms) VALUES (?, ?, ?, ?)");
+  for (const auto& [kind, values] : r.samples_ms) {
+    for (std::size_t i = 0; i < values.size(); ++i)
+      sample.Bind(1, run_id).Bind(2, kind).BindCount(3, i).BindReal(4, values[i]).Run();
+  }
+
+  Stmt roadmap(db_, path_,
+               "INSERT INTO roadmap (run_id, polytopes, edges, coverage, build_s, samples, "
+               "rejected, graph_build_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  roadmap.Bind(1, run_id).BindCount(2, r.roadmap.polytopes).BindCount(3, r.roadmap.edges);
+  roadmap.BindReal(4, r.roadmap.coverage).BindReal(5, r.roadmap.build_s);
+  roadmap.BindCount(6, r.roadmap.samples).BindCount(7, r.roadmap.rejected);
+  roadmap.BindReal(8, r.roadmap.graph_build_s).Run();
+
+  Stmt trace(db_, path_,
+             "INSERT INTO coverage_trace (run_id, idx, polytopes, seconds, coverage) "
+             "VALUES (?, ?, ?, ?, ?)");
+  for (std::size_t i = 0; i < r.coverage_trace.size(); ++i) {
+    const CoveragePoint& p = r.coverage_trace[i];
+    trace.Bind(1, run_id).BindCount(2, i).BindCount(3, p.polytopes).BindReal(4, p.seconds);
+    trace.BindReal(5, p.coverage).Run();
+  }
+
+  Stmt counter(db_, path_, "INSERT INTO counters (run_id, name, value) VALUES (?, ?, ?)");
+  for (const auto& [name, value] : r.counters)
+    counter.Bind(1, run_id).Bind(2, name).Bind(3, static_cast<long long>(value)).Run();
+
+  Stmt checks(db_, path_,
+              "INSERT INTO checks (run_id, checked_events, safety_violations, graph_mismatches, "
+              "restore_mismatches, ok) VALUES (?, ?, ?, ?, ?, ?)");
+  checks.Bind(1, run_id).BindCount(2, r.checks.checked_events);
+  checks.BindCount(3, r.checks.safety_violations).BindCount(4, r.checks.graph_mismatches);
+  checks.BindCount(5, r.checks.restore_mismatches).Bind(6, r.checks.ok() ? 1LL : 0LL).Run();
+}
+
+namespace {
+
+constexpr const char* kRunSelect =
+    "SELECT r.id, e.name, e.matrix, r.cell_key, r.cell_index, r.cell, r.scenario, r.config, "
+    "r.seed, r.seed_generator, r.redundancy, r.stabbing, r.graph_update, r.map_description, "
+    "r.dynamic_obstacles, r.ticks, r.wall_s, r.date, COALESCE(r.threads, e.threads), e.commit_id, "
+    "e.compiler, "
+    "e.flags, e.cpu, e.host FROM runs r JOIN experiments e ON e.id = r.experiment_id ";
+
+}  // namespace
+
+std::vector<StoredRun> ResultsDb::ReadRunsWhere(const std::string& cell_key) const {
+  // All runs, or the one of cell_key: the same queries with a filter on the run id.
+  const std::string runs_filter = cell_key.empty() ? "" : "WHERE r.cell_key = ?1 ";
+  const std::string child_filter =
+      cell_key.empty() ? "" : " WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?1)";
+  auto query = [&](const std::string& sql) {
+    auto st = std::make_unique<Stmt>(db_, path_, sql.c_str());
+    if (!cell_key.empty()) st->Bind(1, cell_key);
+    return st;
+  };
+  std::vector<StoredRun> out;
+  std::map<long long, std::size_t> by_id;
+  {
+    auto q = query(std::string(kRunSelect) + runs_filter + "ORDER BY r.id");
+    Stmt& s = *q;
+    while (s.Step()) {
+      StoredRun run;
+      run.experiment = s.Text(1);
+      run.matrix = s.Text(2);
+      run.cell_key = s.Text(3);
+      run.cell_index = s.Int(4);
+      run.cell = s.Text(5);
+      RunRecord& r = run.record;
+      r.scenario = s.Text(6);
+      r.config = s.Text(7);
+      r.seed = static_cast<std::uint64_t>(s.Int(8));
+      for (int i = 0; i < 4; ++i) r.variants[VariantColumns()[i].first] = s.Text(9 + i);
+      r.map_description = s.Text(13);
+      r.dynamic_obstacles = s.Count(14);
+      r.ticks = s.Count(15);
+      r.wall_s = s.Real(16);
+      r.context.date = s.Text(17);
+      r.context.threads = static_cast<int>(s.Int(18));
+      r.context.commit = s.Text(19);
+      r.context.compiler = s.Text(20);
+      r.context.flags = s.Text(21);
+      r.context.cpu = s.Text(22);
+      r.context.host = s.Text(23);
+      by_id[s.Int(0)] = out.size();
+      out.push_back(std::move(run));
+    }
+  }
+  auto record_of = [&](long long id) -> RunRecord& { return out[by_id.at(id)].record; };
+  {
+    auto q = query("SELECT run_id, key, value FROM run_parameters" + child_filter);
+    Stmt& s = *q;
+    while (s.Step()) {
+      RunRecord& r = record_of(s.Int(0));
+      const std::string key = s.Text(1);
+      if (key.rfind(kVariantPrefix, 0) == 0)
+        r.variants[key.substr(std::string(kVariantPrefix).size())] = s.Text(2);
+      else
+        r.parameters[key] = s.Text(2);
+    }
+  }
+  {
+    auto q = query(
+        "SELECT run_id, kind, count, total_s, mean_ms, median_ms, p95_ms, max_ms FROM events" +
+        child_filter);
+    Stmt& s = *q;
+    while (s.Step()) {
+      EventStats& e = EventOf(record_of(s.Int(0)), s.Text(1));
+      e.count = s.Count(2);
+      e.total_s = s.Real(3);
+      e.mean_ms = s.Real(4);
+      e.median_ms = s.Real(5);
+      e.p95_ms = s.Real(6);
+      e.max_ms = s.Real(7);
+    }
+  }
+  {
+    auto q = query("SELECT run_id, kind, ms FROM event_samples" + child_filter +
+                   " ORDER BY run_id, kind, idx");
+    Stmt& s = *q;
+    while (s.Step()) record_of(s.Int(0)).samples_ms[s.Text(1)].push_back(s.Real(2));
+  }
+  {
+    auto q = query(
+        "SELECT run_id, polytopes, edges, coverage, build_s, samples, rejected, graph_build_s "
+        "FROM roadmap" +
+        child_filter);
+    Stmt& s = *q;
+    while (s.Step()) {
+      RoadmapStats& m = record_of(s.Int(0)).roadmap;
+      m.polytopes = s.Count(1);
+      m.edges = s.Count(2);
+      m.coverage = s.Real(3);
+      m.build_s = s.Real(4);
+      m.samples = s.Count(5);
+      m.rejected = s.Count(6);
+      m.graph_build_s = s.Real(7);
+    }
+  }
+  {
+    auto q = query("SELECT run_id, polytopes, seconds, coverage FROM coverage_trace" +
+                   child_filter + " ORDER BY run_id, idx");
+    Stmt& s = *q;
+    while (s.Step())
+      record_of(s.Int(0)).coverage_trace.push_back({s.Count(1), s.Real(2), s.Real(3)});
+  }
+  {
+    auto q = query(
+        "SELECT run_id, checked_events, safety_violations, graph_mismatches, "
+        "restore_mismatches FROM checks" +
+        child_filter);
+    Stmt& s = *q;
+    while (s.Step()) {
+      Checks& k = record_of(s.Int(0)).checks;
+      k.checked_events = s.Count(1);
+      k.safety_violations = s.Count(2);
+      k.graph_mismatches = s.Count(3);
+      k.restore_mismatches = s.Count(4);
+    }
+  }
+  {
+    auto q = query("SELECT run_id, name, value FROM counters" + child_filter);
+    Stmt& s = *q;
+    while (s.Step()) record_of(s.Int(0)).counters[s.Text(1)] = static_cast<std::uint64_t>(s.Int(2));
+  }
+  return out;
+}
+
+std::vector<StoredRun> ResultsDb::ReadRuns() const { return ReadRunsWhere(""); }
+
+StoredRun ResultsDb::ReadCell(const std::string& cell_key) const {
+  if (cell_key.empty()) throw Error("results database " + path_ + ": empty cell key");
+  std::vector<StoredRun> runs = ReadRunsWhere(cell_key);
+  if (runs.empty()) throw Error("results database " + path_ + ": no cell " + cell_key);
+  return std::move(runs.front());
+}
+
+MergeStats MergeInto(ResultsDb& out, const std::vector<std::string>& inputs, bool force) {
+  MergeStats stats;
+  std::map<std::string, std::string> source_of;  // cell_key -> input it came from
+  for (const std::string& input : inputs) {
+    if (std::filesystem::weakly_canonical(input) == std::filesystem::weakly_canonical(out.path()))
+      throw Error("merge: input " + input + " is the output database");
+    std::vector<StoredRun> runs;
+    if (IsSqliteFile(input)) {
+      ResultsDbOptions o;
+      o.read_only = true;
+      runs = ResultsDb(input, o).ReadRuns();
+    } else {
+      std::ifstream in(input);
+      if (!in) throw Error("merge: cannot open " + input);
+      std::string line;
+      for (std::size_t number = 1; std::getline(in, line); ++number) {
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        try {
+          runs.push_back(StoredRunFromJsonLine(line));
+        } catch (const std::exception& e) {
+          throw Error("merge: " + input + ":" + std::to_string(number) + ": " + e.what());
+        }
+      }
+    }
+    const std::set<std::string> stored = out.CellKeys();
+    for (const StoredRun& run : runs) {
+      if (stored.count(run.cell_key) != 0 || source_of.count(run.cell_key) != 0) {
+        const StoredRun existing = out.ReadCell(run.cell_key);
+        if (SameResult(existing, run)) {
+          ++stats.identical;
+          continue;
+        }
+        if (!force) {
+          const auto it = source_of.find(run.cell_key);
+          throw Error("merge: " + Describe(run) + " in " + input +
+                      " conflicts with the result already in " +
+                      (it != source_of.end() ? it->second : out.path()) +
+                      " (a re-run of the same cell); pass --force to keep the later one");
+        }
+        out.Insert(run, true);
+        ++stats.replaced;
+      } else {
+        out.Insert(run, false);
+        ++stats.inserted;
+      }
+      source_of[run.cell_key] = input;
+    }
+  }
+  return stats;
+}
+
+}  // namespace dfsr::reports

@@ -1,0 +1,366 @@
+// Benchmark matrices: deterministic expansion, stable cell keys, named errors, shards, the
+// shipped configs, per-cell statistics, and the scenario options the sweeps use.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "dfsr/bench/matrix.hpp"
+#include "dfsr/bench/matrix_stats.hpp"
+#include "dfsr/datasets/scenario.hpp"
+#include "dfsr/reports/results_db.hpp"
+#include "dfsr/types.hpp"
+#include "dfsr/variants/registry.hpp"
+
+namespace dfsr::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kConfigs = fs::path(DFSR_TEST_FIXTURES) / ".." / ".." / "bench" / "configs";
+
+constexpr const char* kSmall = R"({
+  "name": "small",
+  "scenarios": ["cluster", "sparse"],
+  "seeds": [1, 2],
+  "variants": {"stabbing": ["brute", "rtree"]},
+  "parameters": {"obstacles": [1, 2]}
+})";
+
+TEST(Matrix, ExpandsScenariosThenConfigsThenParametersThenSeeds) {
+  const Matrix m = ParseMatrix(kSmall);
+  ASSERT_EQ(m.cells.size(), 16U);
+  for (std::size_t i = 0; i < m.cells.size(); ++i) EXPECT_EQ(m.cells[i].index, i);
+  auto at = [&](std::size_t i) {
+    const MatrixCell& c = m.cells[i];
+    return c.scenario + "/" + c.stabbing.substr(0, c.stabbing.find('(')) + "/" +
+           std::to_string(c.scenario_options.obstacles) + "/" + std::to_string(c.seed);
+  };
+  EXPECT_EQ(at(0), "cluster/brute/1/1");
+  EXPECT_EQ(at(1), "cluster/brute/1/2");
+  EXPECT_EQ(at(2), "cluster/brute/2/1");
+  EXPECT_EQ(at(4), "cluster/rtree/1/1");
+  EXPECT_EQ(at(8), "sparse/brute/1/1");
+  EXPECT_EQ(at(15), "sparse/rtree/2/2");
+  EXPECT_EQ(m.cells[0].config, "default");
+  EXPECT_EQ(m.cells[4].config, "stabbing=rtree");
+  // Seeds of one cell share a group; anything else separates groups.
+  EXPECT_EQ(m.cells[0].group, m.cells[1].group);
+  EXPECT_NE(m.cells[0].group, m.cells[2].group);
+}
+
+TEST(Matrix, CanonicalCellJsonAndKeyArePinned) {
+  const MatrixCell c = ParseMatrix(kSmall).cells[0];
+  // Changing the cell's text or the hash orphans every stored result: only on purpose. (The
+  // variant specs are the registry's canonical text, pinned by the registry's own tests.)
+  const nlohmann::json j = nlohmann::json::parse(c.json);
+  EXPECT_EQ(j.dump(), c.json) << "canonical: sorted keys, no spaces";
+  nlohmann::json rest = j;
+  rest.erase("variants");
+  EXPECT_EQ(rest.dump(),
+            R"({"check_every":25,"parameters":{"coverage":0.9,"obstacle_speed":1.0,)"
+            R"("obstacles":1,"robot_radius":0.0,"scale":1.0,"ticks":0},"scenario":"cluster",)"
+            R"("seed":1,"threads":1})");
+  EXPECT_EQ(j["variants"]["stabbing"], "brute");
+  EXPECT_EQ(j["variants"].size(), 4U);
+  EXPECT_EQ(c.key, reports::CellKeyOf(c.json));
+  EXPECT_EQ(reports::CellKeyOf(R"({"scenario":"cluster"})"), "f976a9e0e0169f8b");
+  EXPECT_EQ(reports::CellKeyOf(""), "cbf29ce484222325") << "FNV-1a 64 offset basis";
+}
+
+TEST(Matrix, KeyDependsOnTheRunNotOnTheMatrixAroundIt) {
+  const Matrix a = ParseMatrix(kSmall);
+  // Another name, order, label and spelling of the same run: the same key.
+  const Matrix b = ParseMatrix(R"j({
+    "name": "other", "scenarios": ["sparse", "cluster"], "seeds": [2],
+    "configs": [{"name": "mine", "stabbing": "rtree", "graph_update": "prior()"}],
+    "parameters": {"obstacles": 2, "scale": 1}
+  })j");
+  std::set<std::string> keys;
+  for (const MatrixCell& c : a.cells) keys.insert(c.key);
+  for (const MatrixCell& c : b.cells) EXPECT_EQ(keys.count(c.key), 1U) << c.json;
+  EXPECT_EQ(b.cells[0].config, "mine");
+  // Any change that changes the run changes the key.
+  const Matrix c = ParseMatrix(R"({"name": "x", "scenarios": ["cluster"], "check_every": 5})");
+  EXPECT_EQ(keys.count(c.cells[0].key), 0U);
+}
+
+TEST(Matrix, ParsingTwiceGivesTheSameCells) {
+  const Matrix a = ParseMatrix(kSmall);
+  const Matrix b = ParseMatrix(kSmall);
+  ASSERT_EQ(a.cells.size(), b.cells.size());
+  for (std::size_t i = 0; i < a.cells.size(); ++i) {
+    EXPECT_EQ(a.cells[i].json, b.cells[i].json);
+    EXPECT_EQ(a.cells[i].key, b.cells[i].key);
+  }
+  EXPECT_EQ(a.json, b.json);
+}
+
+TEST(Matrix, RangesAndIdenticalCellsKeptOnce) {
+  const Matrix m = ParseMatrix(R"({
+    "name": "r", "scenarios": ["cluster"],
+    "configs": [{"stabbing": ["brute", "rtree"]}, {"graph_update": ["prior", "local"]}],
+    "parameters": {"obstacles": {"from": 1, "to": 64, "factor": 2},
+                   "obstacle_speed": {"from": 0.1, "to": 0.3, "step": 0.1}}
+  })");
+  // 3 distinct configs (the default appears twice) x 7 obstacle counts x 3 speeds.
+  EXPECT_EQ(m.cells.size(), 3U * 7U * 3U);
+  std::vector<int> counts;
+  std::vector<double> speeds;
+  for (std::size_t i = 0; i < 21; i += 3) counts.push_back(m.cells[i].scenario_options.obstacles);
+  for (std::size_t i = 0; i < 3; ++i) speeds.push_back(m.cells[i].scenario_options.obstacle_speed);
+  EXPECT_EQ(counts, (std::vector<int>{1, 2, 4, 8, 16, 32, 64}));
+  EXPECT_EQ(speeds, (std::vector<double>{0.1, 0.2, 0.3}));
+  EXPECT_EQ(m.cells.back().config, "graph_update=local");
+}
+
+TEST(Matrix, ToRunConfigCarriesEverySetting) {
+  const Matrix m = ParseMatrix(R"j({
+    "name": "c", "scenarios": ["cluster"], "seeds": [7],
+    "configs": [{"name": "n", "seed_generator": "firi", "redundancy": "lp",
+                 "stabbing": "segment_tree(leaf=16)", "graph_update": "local"}],
+    "parameters": {"coverage": 0.5, "scale": 0.3, "ticks": 9, "robot_radius": 0.3},
+    "check_every": 3, "threads": 2
+  })j");
+  ASSERT_EQ(m.cells.size(), 1U);
+  const MatrixCell& c = m.cells[0];
+  const RunConfig r = c.ToRunConfig();
+  EXPECT_EQ(r.config, "n");
+  EXPECT_EQ(r.seed_generator.rfind("firi", 0), 0U);
+  EXPECT_EQ(r.redundancy.rfind("lp", 0), 0U);
+  EXPECT_NE(r.stabbing.find("leaf=16"), std::string::npos);
+  EXPECT_EQ(r.graph_update, "local");
+  EXPECT_EQ(r.check_every, 3);
+  EXPECT_EQ(r.threads, 2);
+  EXPECT_DOUBLE_EQ(r.polyhedronization.target_coverage, 0.5);
+  EXPECT_DOUBLE_EQ(c.scenario_options.scale, 0.3);
+  EXPECT_EQ(c.scenario_options.ticks, 9);
+  EXPECT_DOUBLE_EQ(c.scenario_options.robot_radius, 0.3);
+  EXPECT_EQ(c.seed, 7U);
+}
+
+struct BadCase {
+  const char* name;
+  const char* text;
+  const char* expected;  // Substring of the error.
+};
+
+class BadMatrix : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadMatrix, IsAnErrorNamingTheKey) {
+  const BadCase& c = GetParam();
+  try {
+    ParseMatrix(c.text, "m.json");
+    FAIL() << "expected an error containing: " << c.expected;
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(c.expected), std::string::npos) << what;
+    EXPECT_EQ(what.rfind("m.json: ", 0), 0U) << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadMatrix,
+    ::testing::Values(
+        BadCase{"not_json", "{", "is not valid JSON"},
+        BadCase{"not_object", "[1]", "must be a JSON object"},
+        BadCase{"unknown_key", R"({"name":"a","scenarios":["cluster"],"colour":1})",
+                "'colour' is not a known key"},
+        BadCase{"missing_name", R"({"scenarios":["cluster"]})", "'name' is missing"},
+        BadCase{"bad_name", R"({"name":"a/b","scenarios":["cluster"]})", "'name' must be"},
+        BadCase{"empty_scenarios", R"({"name":"a","scenarios":[]})",
+                "'scenarios' must not be empty"},
+        BadCase{"unknown_scenario", R"({"name":"a","scenarios":["cluster","moon"]})",
+                "'scenarios[1]' unknown scenario 'moon'; valid: cluster"},
+        BadCase{"unknown_variant",
+                R"({"name":"a","scenarios":["cluster"],"variants":{"stabbing":["brute","nope"]}})",
+                "'variants.stabbing[1]' unknown stabbing variant 'nope'"},
+        BadCase{
+            "unknown_variant_param",
+            R"j({"name":"a","scenarios":["cluster"],"variants":{"stabbing":"segment_tree(leef=8)"}})j",
+            "leef"},
+        BadCase{"unknown_seam", R"({"name":"a","scenarios":["cluster"],"variants":{"index":"x"}})",
+                "'variants.index' is not a known key"},
+        BadCase{"config_key",
+                R"({"name":"a","scenarios":["cluster"],"configs":[{"stabbing":"brute","x":1}]})",
+                "'configs[0].x' is not a known key"},
+        BadCase{"both", R"({"name":"a","scenarios":["cluster"],"configs":[{}],"variants":{}})",
+                "cannot be combined"},
+        BadCase{"empty_seeds", R"({"name":"a","scenarios":["cluster"],"seeds":[]})",
+                "'seeds' must not be empty"},
+        BadCase{"negative_seed", R"({"name":"a","scenarios":["cluster"],"seeds":[-1]})",
+                "'seeds[0]' must be in"},
+        BadCase{"repeated_seed", R"({"name":"a","scenarios":["cluster"],"seeds":[1,1]})",
+                "'seeds[1]' repeats"},
+        BadCase{"unknown_parameter",
+                R"({"name":"a","scenarios":["cluster"],"parameters":{"speed":[1]}})",
+                "'parameters.speed' is not a known key"},
+        BadCase{"scale_out_of_range",
+                R"({"name":"a","scenarios":["cluster"],"parameters":{"scale":[1,5]}})",
+                "'parameters.scale[1]' must be in (0, 4], got 5"},
+        BadCase{"fractional_ticks",
+                R"({"name":"a","scenarios":["cluster"],"parameters":{"ticks":1.5}})",
+                "'parameters.ticks' must be an integer"},
+        BadCase{
+            "empty_range",
+            R"({"name":"a","scenarios":["cluster"],"parameters":{"obstacles":{"from":4,"to":1,"step":1}}})",
+            "'parameters.obstacles' is an empty range"},
+        BadCase{
+            "zero_step",
+            R"({"name":"a","scenarios":["cluster"],"parameters":{"obstacles":{"from":1,"to":4,"step":0}}})",
+            "'parameters.obstacles.step' must be > 0"},
+        BadCase{"range_keys",
+                R"({"name":"a","scenarios":["cluster"],"parameters":{"scale":{"from":1,"to":2}}})",
+                "exactly one of 'step' or 'factor'"},
+        BadCase{"bad_threads", R"({"name":"a","scenarios":["cluster"],"threads":-2})",
+                "'threads' must be in [0, 1024]"},
+        BadCase{"empty_spec_list",
+                R"({"name":"a","scenarios":["cluster"],"configs":[{"redundancy":[]}]})",
+                "'configs[0].redundancy' must not be empty"}),
+    [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST(Matrix, ShardsPartitionTheCellsExactly) {
+  for (std::size_t n = 1; n <= 6; ++n) {
+    std::vector<int> seen(23, 0);
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t i : ShardCells(23, k, n)) ++seen[i];
+    for (int s : seen) EXPECT_EQ(s, 1) << "n = " << n;
+  }
+  EXPECT_EQ(ShardCells(5, 1, 2), (std::vector<std::size_t>{1, 3}));
+  EXPECT_THROW(ShardCells(5, 2, 2), Error);
+  EXPECT_THROW(ShardCells(5, 0, 0), Error);
+}
+
+TEST(Matrix, ShippedConfigsParse) {
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(kConfigs)) {
+    if (entry.path().extension() != ".json") continue;
+    ++files;
+    const Matrix m = LoadMatrix(entry.path().string());
+    EXPECT_EQ(m.name, entry.path().stem().string()) << "name matches the file";
+    EXPECT_FALSE(m.cells.empty());
+  }
+  EXPECT_GE(files, 7U);
+  EXPECT_EQ(LoadMatrix((kConfigs / "smoke.json").string()).cells.size(), 27U);
+}
+
+TEST(Matrix, AllVariantsNamesEveryRegisteredVariant) {
+  variants::RegisterBuiltinVariants();
+  const Matrix m = LoadMatrix((kConfigs / "all_variants.json").string());
+  std::set<std::string> seen;
+  for (const MatrixCell& c : m.cells) {
+    for (const std::string* s : {&c.seed_generator, &c.redundancy, &c.stabbing, &c.graph_update})
+      seen.insert(s->substr(0, s->find('(')));
+  }
+  auto check = [&](const std::vector<std::string>& names) {
+    for (const std::string& n : names) EXPECT_EQ(seen.count(n), 1U) << n << " is not in the matrix";
+  };
+  check(variants::SeedGenerators().names());
+  check(variants::RedundancyChecks().names());
+  check(variants::StabbingIndexes().names());
+  check(variants::GraphUpdaters().names());
+}
+
+TEST(Matrix, MissingFileIsAnError) {
+  try {
+    LoadMatrix("/nonexistent/m.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/m.json"), std::string::npos);
+  }
+}
+
+TEST(MatrixStats, MedianIqrAndCv) {
+  const SeedSummary s = SeedSummary::Of({4.0, 1.0, 3.0, 2.0});
+  EXPECT_EQ(s.n, 4U);
+  EXPECT_DOUBLE_EQ(s.median, 2.5);
+  EXPECT_DOUBLE_EQ(s.q1, 1.75);
+  EXPECT_DOUBLE_EQ(s.q3, 3.25);
+  EXPECT_DOUBLE_EQ(s.iqr(), 1.5);
+  EXPECT_NEAR(s.cv, std::sqrt(5.0 / 3.0) / 2.5, 1e-12);
+  EXPECT_DOUBLE_EQ(SeedSummary::Of({3.0}).cv, 0.0);
+  EXPECT_EQ(SeedSummary::Of({}).n, 0U);
+}
+
+TEST(MatrixStats, GroupsStoredSeedsAndWarnsOnHighCv) {
+  const Matrix m = ParseMatrix(
+      R"({"name":"s","scenarios":["cluster"],"seeds":[1,2,3],"variants":{"stabbing":["brute","rtree"]}})");
+  std::vector<reports::StoredRun> stored;
+  const double tick_ms[] = {1.0, 1.1, 0.9, 1.0, 5.0, 0.2};
+  for (std::size_t i = 0; i < m.cells.size(); ++i) {
+    reports::StoredRun s;
+    s.cell_key = m.cells[i].key;
+    s.record.tick.count = 10;
+    s.record.tick.mean_ms = tick_ms[i];
+    stored.push_back(s);
+  }
+  stored.pop_back();  // rtree seed 3 not stored yet.
+  const std::vector<GroupStats> g = MatrixStatistics(m, stored);
+  ASSERT_EQ(g.size(), 2U);
+  EXPECT_EQ(g[0].seeds, 3U);
+  EXPECT_EQ(g[1].seeds, 2U);
+  EXPECT_EQ(g[1].expected, 3U);
+  EXPECT_DOUBLE_EQ(g[0].tick_ms.median, 1.0);
+  EXPECT_LT(g[0].tick_ms.cv, kNoisyCv);
+  EXPECT_GT(g[1].tick_ms.cv, kNoisyCv);
+  const std::string text = StatisticsText(g);
+  EXPECT_NE(text.find("in 1 of 2 cells (highest"), std::string::npos) << text;
+  EXPECT_NE(text.find("cluster stabbing=rtree)"), std::string::npos) << text;
+  EXPECT_EQ(StatisticsText({g[0]}).find("warning"), std::string::npos);
+}
+
+TEST(MatrixStats, WarnsAboutFrequencyScalingGovernors) {
+  const fs::path dir = fs::temp_directory_path() / ("dfsr_sysfs_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  EXPECT_TRUE(MachineNoiseWarnings(dir.string()).empty()) << "no sysfs: no warning";
+  for (const auto& [cpu, gov] :
+       {std::pair{"cpu0", "powersave"}, std::pair{"cpu1", "performance"}}) {
+    fs::create_directories(dir / cpu / "cpufreq");
+    std::ofstream(dir / cpu / "cpufreq" / "scaling_governor") << gov << "\n";
+  }
+  fs::create_directories(dir / "cpufreq");  // Not a CPU.
+  const auto w = MachineNoiseWarnings(dir.string());
+  ASSERT_EQ(w.size(), 1U);
+  EXPECT_NE(w[0].find("'powersave'"), std::string::npos) << w[0];
+  fs::remove_all(dir);
+}
+
+TEST(MatrixStats, TimingNoiseOfFixedWork) {
+  const SeedSummary s = MeasureTimingNoise(5, 2.0);
+  EXPECT_EQ(s.n, 5U);
+  EXPECT_GT(s.median, 0.0005);  // About 2 ms each (more on a loaded machine).
+  EXPECT_GE(s.cv, 0.0);
+}
+
+TEST(ScenarioOptions, RobotRadiusAndObstacleSpeedAreRecorded) {
+  datasets::ScenarioOptions o;
+  o.scale = 0.2;
+  o.ticks = 3;
+  const datasets::Scenario base = datasets::MakeScenario("cluster", 4, o);
+  o.robot_radius = 0.35;
+  o.obstacle_speed = 2.0;
+  const datasets::Scenario fast = datasets::MakeScenario("cluster", 4, o);
+  EXPECT_DOUBLE_EQ(fast.robot_radius, 0.35);
+  ASSERT_EQ(base.obstacles.size(), fast.obstacles.size());
+  for (std::size_t i = 0; i < base.obstacles.size(); ++i) {
+    EXPECT_DOUBLE_EQ(fast.obstacles[i].speed, 2.0 * base.obstacles[i].speed);
+    EXPECT_EQ(fast.obstacles[i].waypoints, base.obstacles[i].waypoints) << "same paths";
+  }
+  EXPECT_EQ(fast.parameters.at("robot_radius"), "0.35");
+  EXPECT_EQ(fast.parameters.at("obstacle_speed"), "2");
+  EXPECT_EQ(base.parameters.at("obstacle_speed"), "1");
+  o.obstacle_speed = 0.0;
+  EXPECT_THROW(datasets::MakeScenario("cluster", 4, o), Error);
+  o.obstacle_speed = 1.0;
+  o.robot_radius = -1.0;
+  EXPECT_THROW(datasets::MakeScenario("cluster", 4, o), Error);
+}
+
+}  // namespace
+}  // namespace dfsr::bench

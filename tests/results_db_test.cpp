@@ -1,0 +1,348 @@
+// The results database: round trip, whole-cell transactions (rolled back or killed), clear
+// errors, concurrent writers, and merging databases and JSON lines with duplicate detection.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/reports/results_db.hpp"
+#include "dfsr/reports/results_json.hpp"
+#include "dfsr/types.hpp"
+
+namespace dfsr::reports {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A fresh folder per test.
+class ResultsDbTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("dfsr_db_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+/// A record with every field set, a NaN, and a seam without a runs column.
+StoredRun Sample(int i, const std::string& experiment = "matrix_a") {
+  RunRecord r;
+  r.scenario = i % 2 == 0 ? "cluster" : "sparse";
+  r.config = "cfg" + std::to_string(i % 3);
+  r.seed = static_cast<std::uint64_t>(i) + (1ULL << 40);
+  r.variants = {{"seed", "rils"},
+                {"redundancy", "vertex(tol=1e-09)"},
+                {"stabbing", "brute"},
+                {"graph_update", "prior(skip_opposite=true)"},
+                {"door", "chebyshev"}};
+  r.map_description = "a map";
+  r.dynamic_obstacles = 4;
+  r.ticks = 10 + static_cast<std::size_t>(i);
+  r.roadmap = {100, 900, 0.91, 1.25, 400, 12, 0.5};
+  r.decomposition = EventStats::FromSeconds({0.001, 0.002, 0.004});
+  r.restoration = EventStats::FromSeconds({0.0005});
+  r.graph_update = {};
+  r.tick = EventStats::FromSeconds({0.01, 0.02});
+  r.tick.max_ms = std::numeric_limits<double>::quiet_NaN();
+  r.samples_ms = {{"decomposition", {1.0, 2.0, 4.0}}, {"restoration", {0.5}}, {"tick", {10, 20}}};
+  r.coverage_trace = {{1, 0.01, 0.1}, {2, 0.02, 0.25}, {3, 0.5, 0.91}};
+  r.counters = {{"door_lps", 1234}, {"pieces_kept", 7}};
+  r.parameters = {{"scale", "0.2"}, {"obstacles", "4"}};
+  r.checks = {5, 0, 1, 0};
+  r.context = {"abc123", "g++ 12", "-O3 (Release)", "Some CPU", 2, "2026-12-13T06:00:00Z", "host1"};
+  r.wall_s = 3.5 + i;
+  StoredRun s;
+  s.experiment = experiment;
+  s.matrix = R"({"name":"a"})";
+  s.cell = R"({"cell":)" + std::to_string(i) + "}";
+  s.cell_key = CellKeyOf(s.cell);
+  s.cell_index = i;
+  s.record = r;
+  return s;
+}
+
+void ExpectSameRun(const StoredRun& a, const StoredRun& b) {
+  EXPECT_EQ(a.experiment, b.experiment);
+  EXPECT_EQ(a.matrix, b.matrix);
+  EXPECT_EQ(a.cell_key, b.cell_key);
+  EXPECT_EQ(a.cell_index, b.cell_index);
+  EXPECT_EQ(a.cell, b.cell);
+  EXPECT_EQ(ToJsonLine(a.record), ToJsonLine(b.record));
+  EXPECT_EQ(a.record.variants, b.record.variants);
+  EXPECT_EQ(a.record.counters, b.record.counters);
+  EXPECT_EQ(a.record.parameters, b.record.parameters);
+  EXPECT_EQ(a.record.context.threads, b.record.context.threads);
+  EXPECT_TRUE(SameResult(a, b));
+}
+
+/// Rows in every table but meta, read with plain SQLite.
+long long DataRows(const std::string& path) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  long long rows = 0;
+  for (const char* t : {"experiments", "runs", "run_parameters", "events", "event_samples",
+                        "roadmap", "coverage_trace", "checks", "counters"}) {
+    sqlite3_stmt* st = nullptr;
+    const std::string sql = std::string("SELECT count(*) FROM ") + t;
+    EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr), SQLITE_OK) << t;
+    if (sqlite3_step(st) == SQLITE_ROW) rows += sqlite3_column_int64(st, 0);
+    sqlite3_finalize(st);
+  }
+  sqlite3_close(db);
+  return rows;
+}
+
+void Sql(const std::string& path, const char* sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  sqlite3_close(db);
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST_F(ResultsDbTest, RoundTripEqualsTheRecord) {
+  const std::string path = Path("sub/dir/r.db");  // Parent folders are created.
+  {
+    ResultsDb db(path);
+    for (int i = 0; i < 3; ++i) db.Insert(Sample(i));
+  }
+  ResultsDbOptions ro;
+  ro.read_only = true;
+  const ResultsDb db(path, ro);
+  const std::vector<StoredRun> runs = db.ReadRuns();
+  ASSERT_EQ(runs.size(), 3U);
+  for (int i = 0; i < 3; ++i) ExpectSameRun(runs[static_cast<std::size_t>(i)], Sample(i));
+  EXPECT_TRUE(std::isnan(runs[0].record.tick.max_ms));
+  EXPECT_TRUE(db.HasCell(Sample(1).cell_key));
+  EXPECT_FALSE(db.HasCell("0000000000000000"));
+  ExpectSameRun(db.ReadCell(Sample(2).cell_key), Sample(2));
+  EXPECT_EQ(db.CellKeys().size(), 3U);
+  EXPECT_NE(ErrorOf([&] { db.ReadCell("0000000000000000"); }).find("no cell"), std::string::npos);
+}
+
+TEST_F(ResultsDbTest, RoundTripOfARealRun) {
+  datasets::ScenarioOptions so;
+  so.scale = 0.2;
+  so.ticks = 4;
+  bench::RunConfig cfg;
+  cfg.seed_generator = "iris";
+  cfg.check_every = 1;
+  StoredRun s = CellOfRecord(bench::RunScenario(datasets::MakeScenario("sparse", 2, so), cfg));
+  ASSERT_GT(s.record.roadmap.polytopes, 0U);
+  ASSERT_FALSE(s.record.samples_ms.empty());
+  ResultsDb db(Path("real.db"));
+  db.Insert(s);
+  ExpectSameRun(db.ReadCell(s.cell_key), s);
+}
+
+TEST_F(ResultsDbTest, RolledBackInsertLeavesNothing) {
+  const std::string path = Path("r.db");
+  ResultsDb db(path);
+  const std::string what =
+      ErrorOf([&] { db.InsertForTest(Sample(0), [] { throw Error("disk on fire"); }); });
+  EXPECT_EQ(what, "disk on fire");
+  EXPECT_FALSE(db.HasCell(Sample(0).cell_key));
+  EXPECT_TRUE(db.ReadRuns().empty());
+  EXPECT_EQ(DataRows(path), 0);
+  // The connection is usable again.
+  db.Insert(Sample(0));
+  EXPECT_EQ(db.ReadRuns().size(), 1U);
+}
+
+TEST_F(ResultsDbTest, KilledWriterLeavesNoHalfWrittenCell) {
+  const std::string path = Path("r.db");
+  { ResultsDb(path).Insert(Sample(0)); }
+  const long long before = DataRows(path);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ResultsDb db(path);
+    // Every row of cell 1 is written; the process dies before COMMIT.
+    db.InsertForTest(Sample(1), [] { ::raise(SIGKILL); });
+    ::_exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  ResultsDb db(path);
+  EXPECT_FALSE(db.HasCell(Sample(1).cell_key));
+  ASSERT_EQ(db.ReadRuns().size(), 1U);
+  EXPECT_EQ(DataRows(path), before);
+  db.Insert(Sample(1));  // And the cell can be written afterwards.
+  EXPECT_TRUE(db.HasCell(Sample(1).cell_key));
+}
+
+TEST_F(ResultsDbTest, StoredCellIsAnErrorUnlessReplaced) {
+  ResultsDb db(Path("r.db"));
+  db.Insert(Sample(0));
+  StoredRun again = Sample(0);
+  again.record.wall_s = 99.0;
+  const std::string what = ErrorOf([&] { db.Insert(again); });
+  EXPECT_NE(what.find(again.cell_key), std::string::npos) << what;
+  EXPECT_NE(what.find("is stored"), std::string::npos) << what;
+  db.Insert(again, true);
+  const std::vector<StoredRun> runs = db.ReadRuns();
+  ASSERT_EQ(runs.size(), 1U);
+  EXPECT_EQ(runs[0].record.wall_s, 99.0);
+  // A cell whose key is not its cell's hash is refused.
+  StoredRun bad = Sample(3);
+  bad.cell_key = "0123456789abcdef";
+  EXPECT_NE(ErrorOf([&] { db.Insert(bad); }).find("not the key"), std::string::npos);
+}
+
+TEST_F(ResultsDbTest, AnotherBuildOfTheSameExperimentIsRefused) {
+  ResultsDb db(Path("r.db"));
+  db.Insert(Sample(0));
+  StoredRun other = Sample(1);
+  other.record.context.flags = "-O0";
+  const std::string what = ErrorOf([&] { db.Insert(other); });
+  EXPECT_NE(what.find("another build"), std::string::npos) << what;
+  other.record.context.threads = 8;  // Threads may differ within one experiment.
+  other.record.context.flags = Sample(0).record.context.flags;
+  db.Insert(other);
+  EXPECT_EQ(db.ReadCell(other.cell_key).record.context.threads, 8);
+}
+
+TEST_F(ResultsDbTest, ClearErrorsForFilesThatAreNotResultsDatabases) {
+  const std::string text = Path("text.db");
+  std::ofstream(text) << "this is not a database, just some text that is long enough\n";
+  EXPECT_NE(ErrorOf([&] { ResultsDb db(text); }).find("is not an SQLite database"),
+            std::string::npos);
+
+  const std::string foreign = Path("foreign.db");
+  Sql(foreign, "CREATE TABLE t (x INTEGER)");
+  EXPECT_NE(ErrorOf([&] { ResultsDb db(foreign); }).find("not a dfsr results database"),
+            std::string::npos);
+
+  const std::string old = Path("old.db");
+  { ResultsDb db(old); }
+  Sql(old, "UPDATE meta SET value = '99' WHERE key = 'schema_version'");
+  const std::string what = ErrorOf([&] { ResultsDb db(old); });
+  EXPECT_NE(what.find("schema_version 99"), std::string::npos) << what;
+
+  EXPECT_NE(ErrorOf([&] { ResultsDb db("/proc/dfsr_no_such/r.db"); }).find("/proc/dfsr_no_such"),
+            std::string::npos);
+  ResultsDbOptions ro;
+  ro.read_only = true;
+  EXPECT_NE(ErrorOf([&] { ResultsDb db(Path("missing.db"), ro); }).find("does not exist"),
+            std::string::npos);
+  { ResultsDb(Path("ro.db")).Insert(Sample(0)); }
+  ResultsDb ro_db(Path("ro.db"), ro);
+  EXPECT_NE(ErrorOf([&] { ro_db.Insert(Sample(1)); }).find("read-only"), std::string::npos);
+  if (::geteuid() != 0) {  // root writes through file modes.
+    fs::permissions(Path("ro.db"), fs::perms::owner_read);
+    EXPECT_NE(ErrorOf([&] { ResultsDb db(Path("ro.db")); }).find("read-only"), std::string::npos);
+  }
+}
+
+TEST_F(ResultsDbTest, ConcurrentWritersAllLand) {
+  const std::string path = Path("r.db");
+  { ResultsDb db(path); }
+  constexpr int kWriters = 4;
+  constexpr int kEach = 5;
+  std::vector<pid_t> pids;
+  for (int w = 0; w < kWriters; ++w) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      try {
+        ResultsDb db(path);
+        for (int i = 0; i < kEach; ++i) db.Insert(Sample(w * kEach + i));
+      } catch (...) {
+        ::_exit(1);
+      }
+      ::_exit(0);
+    }
+    pids.push_back(pid);
+  }
+  for (pid_t pid : pids) {
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  EXPECT_EQ(ResultsDb(path).CellKeys().size(), static_cast<std::size_t>(kWriters * kEach));
+}
+
+TEST_F(ResultsDbTest, MergeSkipsIdenticalDuplicatesAndRefusesConflicts) {
+  {
+    ResultsDb a(Path("a.db"));
+    a.Insert(Sample(0));
+    a.Insert(Sample(1));
+    ResultsDb b(Path("b.db"));
+    b.Insert(Sample(1));  // The same result: e.g. a shard merged twice.
+    b.Insert(Sample(2));
+    StoredRun rerun = Sample(0);  // The same cell run again: another result.
+    rerun.record.wall_s = 42.0;
+    ResultsDb c(Path("c.db"));
+    c.Insert(rerun);
+  }
+  ResultsDb out(Path("out.db"));
+  const MergeStats s = MergeInto(out, {Path("a.db"), Path("b.db")}, false);
+  EXPECT_EQ(s.inserted, 3U);
+  EXPECT_EQ(s.identical, 1U);
+  EXPECT_EQ(s.replaced, 0U);
+  for (int i = 0; i < 3; ++i) ExpectSameRun(out.ReadCell(Sample(i).cell_key), Sample(i));
+
+  const std::string what = ErrorOf([&] { MergeInto(out, {Path("c.db")}, false); });
+  EXPECT_NE(what.find(Sample(0).cell_key), std::string::npos) << what;
+  EXPECT_NE(what.find("conflicts"), std::string::npos) << what;
+  EXPECT_NE(what.find("c.db"), std::string::npos) << what;
+  EXPECT_EQ(out.ReadCell(Sample(0).cell_key).record.wall_s, Sample(0).record.wall_s);
+
+  const MergeStats f = MergeInto(out, {Path("c.db")}, true);
+  EXPECT_EQ(f.replaced, 1U);
+  EXPECT_EQ(out.ReadCell(Sample(0).cell_key).record.wall_s, 42.0);
+  EXPECT_EQ(out.CellKeys().size(), 3U);
+  EXPECT_NE(ErrorOf([&] { MergeInto(out, {Path("out.db")}, false); }).find("is the output"),
+            std::string::npos);
+}
+
+TEST_F(ResultsDbTest, MergeReadsJsonLinesWithAndWithoutCells) {
+  const std::string jsonl = Path("results.jsonl");
+  {
+    std::ofstream out(jsonl);
+    out << ToJsonLine(Sample(0)) << "\n\n" << ToJsonLine(Sample(1).record) << "\n";
+  }
+  ResultsDb out(Path("out.db"));
+  const MergeStats s = MergeInto(out, {jsonl, jsonl}, false);
+  EXPECT_EQ(s.inserted, 2U);
+  EXPECT_EQ(s.identical, 2U);
+  ExpectSameRun(out.ReadCell(Sample(0).cell_key), Sample(0));
+  const StoredRun plain = CellOfRecord(Sample(1).record);
+  EXPECT_EQ(plain.experiment, "run");
+  EXPECT_EQ(plain.cell_index, -1);
+  ExpectSameRun(out.ReadCell(plain.cell_key), plain);
+
+  // A database merges with a JSON lines file of the same runs: all identical.
+  ResultsDb again(Path("again.db"));
+  MergeInto(again, {Path("out.db")}, false);
+  EXPECT_EQ(MergeInto(again, {jsonl}, false).identical, 2U);
+
+  std::ofstream(Path("bad.jsonl")) << ToJsonLine(Sample(2)) << "\n{\"scenario\": 1}\n";
+  const std::string what = ErrorOf([&] { MergeInto(out, {Path("bad.jsonl")}, false); });
+  EXPECT_NE(what.find("bad.jsonl:2"), std::string::npos) << what;
+  EXPECT_FALSE(out.HasCell(Sample(2).cell_key)) << "a bad input merges nothing";
+}
+
+}  // namespace
+}  // namespace dfsr::reports
