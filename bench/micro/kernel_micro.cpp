@@ -59,6 +59,8 @@ void BM_PointInPolytope(benchmark::State& state) {
 }
 BENCHMARK(BM_PointInPolytope);
 
+// The overlap (door) LP: the Chebyshev ball of two roots' intersection, by the active-set
+// method from the AABB overlap's middle (what DoorBuilder runs), and by Seidel's method.
 void BM_OverlapLp(benchmark::State& state) {
   const auto& roots = Roots();
   const auto& pairs = OverlappingPairs();
@@ -67,11 +69,40 @@ void BM_OverlapLp(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& [a, b] = pairs[i++ % pairs.size()];
-    benchmark::DoNotOptimize(ChebyshevOfIntersection(
-        roots[static_cast<std::size_t>(a)].poly, roots[static_cast<std::size_t>(b)].poly, rng, ws));
+    const Piece& pa = roots[static_cast<std::size_t>(a)];
+    const Piece& pb = roots[static_cast<std::size_t>(b)];
+    const Vec3 hint = 0.5 * (pa.geometry.aabb.lo.cwiseMax(pb.geometry.aabb.lo) +
+                             pa.geometry.aabb.hi.cwiseMin(pb.geometry.aabb.hi));
+    benchmark::DoNotOptimize(ChebyshevOfIntersection(pa.poly, pb.poly, rng, ws, 1e3, hint));
   }
 }
 BENCHMARK(BM_OverlapLp);
+
+void BM_OverlapLpSeidel(benchmark::State& state) {
+  const auto& roots = Roots();
+  const auto& pairs = OverlappingPairs();
+  LpWorkspace ws;
+  std::vector<LpRow> rows;
+  Rng rng(2);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& [a, b] = pairs[i++ % pairs.size()];
+    rows.clear();
+    for (const Piece* p : {&roots[static_cast<std::size_t>(a)], &roots[static_cast<std::size_t>(b)]})
+      for (const Halfspace& h : p->poly.rows()) {
+        LpRow r;
+        r.a << h.n.x(), h.n.y(), h.n.z(), 1.0;
+        r.b = h.d;
+        rows.push_back(r);
+      }
+    LpRow top;
+    top.a << 0.0, 0.0, 0.0, 1.0;
+    top.b = 1e3;
+    rows.push_back(top);
+    benchmark::DoNotOptimize(SolveLp(4, LpVec(0, 0, 0, -1), rows, rng, ws));
+  }
+}
+BENCHMARK(BM_OverlapLpSeidel);
 
 void BM_ChebyshevOfPiece(benchmark::State& state) {
   const auto& roots = Roots();
