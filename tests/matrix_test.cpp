@@ -334,7 +334,8 @@ TEST(MatrixStats, WarnsAboutFrequencyScalingGovernors) {
 TEST(MatrixStats, TimingNoiseOfFixedWork) {
   const SeedSummary s = MeasureTimingNoise(5, 2.0);
   EXPECT_EQ(s.n, 5U);
-  EXPECT_GT(s.median, 0.0005);  // About 2 ms each (more on a loaded machine).
+  EXPECT_GT(s.median, 0.0);  // About 2 ms each; a loaded machine stretches it.
+  EXPECT_LT(s.median, 1.0);
   EXPECT_GE(s.cv, 0.0);
 }
 

@@ -132,9 +132,9 @@ std::string StatisticsText(const std::vector<GroupStats>& groups) {
   std::ostringstream out;
   out << "Per cell over seeds: median [IQR] CV\n";
   auto line = [&](const std::vector<std::string>& r) {
-    for (std::size_t i = 0; i < r.size(); ++i)
-      out << std::left << std::setw(static_cast<int>(width[i])) << r[i]
-          << (i + 1 < r.size() ? "  " : "\n");
+    for (std::size_t i = 0; i + 1 < r.size(); ++i)
+      out << std::left << std::setw(static_cast<int>(width[i])) << r[i] << "  ";
+    out << r.back() << "\n";
   };
   line(head);
   for (const auto& r : rows) line(r);
@@ -192,9 +192,11 @@ SeedSummary MeasureTimingNoise(int repeats, double ms) {
     work(n);
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
+  // The fastest of three runs of at least 1 ms: a preempted calibration would shrink the work.
   std::size_t n = 1 << 16;
   double t = seconds(n);
-  while (t < 1e-3) t = seconds(n *= 4);  // At least 1 ms to calibrate against.
+  while (t < 1e-3) t = seconds(n *= 4);
+  t = std::min({t, seconds(n), seconds(n)});
   n = static_cast<std::size_t>(static_cast<double>(n) * (ms * 1e-3) / t) + 1;
   std::vector<double> times;
   for (int i = 0; i < std::max(2, repeats); ++i) times.push_back(seconds(n));
