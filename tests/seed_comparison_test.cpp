@@ -31,6 +31,14 @@ TEST(SeedComparison, SameSeedsContractAndJsonOnReducedCluster) {
     EXPECT_DOUBLE_EQ(g.contained_fraction, 1.0);
     EXPECT_GT(g.median_volume, 0.0);
     EXPECT_GT(g.polytopes, 0U);
+    // Whole map once per thread count, and the same roadmap for each.
+    ASSERT_EQ(g.whole_map.size(), o.polyhedronize_threads.size());
+    EXPECT_TRUE(g.whole_map_identical);
+    for (const auto& w : g.whole_map) {
+      EXPECT_EQ(w.polytopes, g.polytopes);
+      EXPECT_DOUBLE_EQ(w.coverage, g.coverage);
+      EXPECT_GT(w.seconds, 0.0);
+    }
     if (g.has_repair) {
       // Voxel-centre points leave cubes cut by the planes: the repair must have had work to do.
       EXPECT_GT(g.seeds_with_violations_before_repair, 0U) << g.spec;
@@ -55,8 +63,16 @@ TEST(SeedComparison, SameSeedsContractAndJsonOnReducedCluster) {
                             "seeds_with_violations_before_repair", "volume_ge_rils_fraction"})
       EXPECT_TRUE(g["summary"].contains(key)) << key;
     EXPECT_EQ(g["samples"]["ms"].size(), 40U);
+    for (const char* key :
+         {"polytopes", "coverage", "samples", "seconds", "identical_across_threads", "runs"})
+      EXPECT_TRUE(g["polyhedronization"].contains(key)) << key;
+    ASSERT_EQ(g["polyhedronization"]["runs"].size(), 2U);
+    EXPECT_EQ(g["polyhedronization"]["runs"][1]["threads"], 2);
   }
-  EXPECT_NE(bench::SeedComparisonMarkdown(r).find("| generator |"), std::string::npos);
+  const std::string md = bench::SeedComparisonMarkdown(r);
+  EXPECT_NE(md.find("| generator |"), std::string::npos);
+  EXPECT_NE(md.find("Whole-map polyhedronization"), std::string::npos);
+  EXPECT_NE(md.find("2 threads (s)"), std::string::npos);
 }
 
 TEST(SeedComparison, UnknownGeneratorIsAClearErrorBeforeAnyWork) {

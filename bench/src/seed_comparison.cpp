@@ -185,11 +185,28 @@ SeedComparisonResult CompareSeedGenerators(const datasets::Scenario& sc,
     }
     Summarise(c.row);
     if (o.polyhedronize) {
-      if (o.progress) o.progress(c.row.spec + ": whole-map polyhedronization");
-      const PolyhedronizationResult p = Polyhedronize(map, *c.repaired, PolyhedronizationOptions{});
-      c.row.polytopes = p.polytopes.size();
-      c.row.coverage = p.coverage;
-      c.row.polyhedronize_s = p.seconds;
+      for (const int threads : o.polyhedronize_threads) {
+        if (o.progress)
+          o.progress(c.row.spec + ": whole-map polyhedronization, " + std::to_string(threads) +
+                     " thread(s)");
+        PolyhedronizationOptions po;
+        po.threads = threads;
+        const PolyhedronizationResult p = Polyhedronize(map, *c.repaired, po);
+        GeneratorComparison::WholeMapRun run;
+        run.threads = threads;
+        run.seconds = p.seconds;
+        run.polytopes = p.polytopes.size();
+        run.coverage = p.coverage;
+        if (c.row.whole_map.empty()) {
+          c.row.polytopes = run.polytopes;
+          c.row.coverage = run.coverage;
+          c.row.polyhedronize_samples = p.samples;
+          c.row.polyhedronize_s = run.seconds;
+        } else if (run.polytopes != c.row.polytopes || run.coverage != c.row.coverage) {
+          c.row.whole_map_identical = false;
+        }
+        c.row.whole_map.push_back(run);
+      }
     }
     out.generators.push_back(std::move(c.row));
   }
@@ -214,6 +231,12 @@ std::string SeedComparisonJson(const SeedComparisonResult& r) {
       before.push_back(s.violations_before_repair < 0 ? Json(nullptr)
                                                       : Json(s.violations_before_repair));
     }
+    Json runs = Json::array();
+    for (const auto& w : g.whole_map)
+      runs.push_back(Json{{"threads", w.threads},
+                          {"seconds", Number(w.seconds)},
+                          {"polytopes", w.polytopes},
+                          {"coverage", Number(w.coverage)}});
     const Json before_total = g.seeds_with_violations_before_repair < 0
                                   ? Json(nullptr)
                                   : Json(g.seeds_with_violations_before_repair);
@@ -231,7 +254,10 @@ std::string SeedComparisonJson(const SeedComparisonResult& r) {
                         {"polyhedronization",
                          {{"polytopes", g.polytopes},
                           {"coverage", Number(g.coverage)},
-                          {"seconds", Number(g.polyhedronize_s)}}},
+                          {"samples", g.polyhedronize_samples},
+                          {"seconds", Number(g.polyhedronize_s)},
+                          {"identical_across_threads", g.whole_map_identical},
+                          {"runs", runs}}},
                         {"samples",
                          {{"ms", ms},
                           {"faces", faces},
@@ -275,6 +301,31 @@ std::string SeedComparisonMarkdown(const SeedComparisonResult& r) {
                : std::to_string(g.seeds_with_violations_before_repair))
        << " | " << Fmt("%.3f", g.volume_ge_rils_fraction) << " | " << g.polytopes << " | "
        << Fmt("%.3f", g.coverage) << " | " << Fmt("%.2f", g.polyhedronize_s) << " |\n";
+  }
+  // Whole-map polyhedronization per thread count (the target: ρ >= 0.9 within 10 s on
+  // 2 threads for the fastest generator).
+  std::vector<int> threads;
+  for (const GeneratorComparison& g : r.generators)
+    for (const auto& w : g.whole_map)
+      if (std::find(threads.begin(), threads.end(), w.threads) == threads.end())
+        threads.push_back(w.threads);
+  if (threads.empty()) return md.str();
+  md << "\nWhole-map polyhedronization (Algorithm 1, default options: ρ target 0.9, box ±2.5 m, "
+        "batch 16; the result is the same for every thread count):\n\n";
+  md << "| generator | polytopes | coverage ρ | samples | identical across threads |";
+  for (const int t : threads) md << " " << t << (t == 1 ? " thread (s)" : " threads (s)") << " |";
+  md << "\n|---|---:|---:|---:|---|";
+  for (std::size_t i = 0; i < threads.size(); ++i) md << "---:|";
+  md << "\n";
+  for (const GeneratorComparison& g : r.generators) {
+    md << "| `" << g.spec << "` | " << g.polytopes << " | " << Fmt("%.3f", g.coverage) << " | "
+       << g.polyhedronize_samples << " | " << (g.whole_map_identical ? "yes" : "NO") << " |";
+    for (const int t : threads) {
+      const auto w = std::find_if(g.whole_map.begin(), g.whole_map.end(),
+                                  [t](const auto& x) { return x.threads == t; });
+      md << " " << (w == g.whole_map.end() ? std::string("—") : Fmt("%.2f", w->seconds)) << " |";
+    }
+    md << "\n";
   }
   return md.str();
 }

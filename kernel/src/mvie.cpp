@@ -36,6 +36,7 @@
 #include "dfsr/mvie.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -140,12 +141,14 @@ void Derivatives(const std::vector<Row>& rows, const Vec9& x, double t, Vec9& g,
   // -log ψ with ψ = s² - |w|², z = (w, s) = L x + const:
   //   ∇_z = (2w, -2s)/ψ,  ∇²_z = diag(2, 2, 2, -2)/ψ + ∇_z ∇_zᵀ.
   // The diagonal part summed over rows only needs S = Σ (2/ψ) a aᵀ, since
-  // (E_k a)·(E_l a) = tr(E_k E_l a aᵀ); the rank-one parts are v vᵀ with v = Lᵀ∇_z
-  // (accumulated in the lower triangle).
+  // (E_k a)·(E_l a) = tr(E_k E_l a aᵀ); the rank-one parts are v vᵀ with v = Lᵀ∇_z, summed
+  // into the lower triangle by plain fixed-size loops (Eigen's rankUpdate and a 9 x m product
+  // both go through its generic kernels, which cost more than the arithmetic at this size).
+  h.setZero();
   Mat3 sm = Mat3::Zero();
   g.setZero();
-  h.setZero();
-  for (const Row& r : rows) {
+  for (std::size_t ri = 0; ri < rows.size(); ++ri) {
+    const Row& r = rows[ri];
     const double s = r.b - r.a.dot(d);
     const Vec3 w = c * r.a;
     const double wn = w.norm();
@@ -162,9 +165,11 @@ void Derivatives(const std::vector<Row>& rows, const Vec9& x, double t, Vec9& g,
     col.tail<3>() = (2.0 * s / psi) * r.a;  // ∂s/∂d = -a times ∂/∂s = -2s/ψ.
     sm.noalias() += (2.0 / psi) * (r.a * r.a.transpose());
     g += col;
-    h.selfadjointView<Eigen::Lower>().rankUpdate(col);
+    for (int k = 0; k < 9; ++k)
+      for (int l = 0; l <= k; ++l) h(k, l) += col[k] * col[l];
   }
-  h.triangularView<Eigen::StrictlyUpper>() = h.transpose();
+  for (int k = 0; k < 9; ++k)
+    for (int l = 0; l < k; ++l) h(l, k) = h(k, l);
   // -t log det C: gradient -t tr(C⁻¹E_k), Hessian t tr(E_k C⁻¹ E_l C⁻¹); plus tr(E_k E_l S).
   const Mat3 id = Mat3::Identity();
   for (int k = 0; k < 6; ++k) {
@@ -197,43 +202,17 @@ MvieResult MaximumVolumeInscribedEllipsoid(const Polytope& p, const MvieOptions&
     Fail("the warm start is not finite");
   }
 
-  Rng rng(options.lp_seed);
-  LpWorkspace ws;
-  const ChebyshevBall ball = Chebyshev(p, rng, ws);
   if (m == 0) Fail("the polytope has no rows (unbounded)");
-  if (ball.radius < 0.0) Fail("the polytope is empty");
-  if (ball.unbounded) Fail("the polytope is unbounded");
-  // Bounded iff the support function is finite in 4 directions that positively span R³.
-  const double s3 = 1.0 / std::sqrt(3.0);
-  const Vec3 dirs[4] = {{s3, s3, s3}, {s3, -s3, -s3}, {-s3, s3, -s3}, {-s3, -s3, s3}};
-  for (const Vec3& u : dirs) {
-    const LpResult lp = MaximizeOver(p, u, rng, ws);
-    if (lp.status == LpStatus::kUnbounded) Fail("the polytope is unbounded");
-    if (lp.status == LpStatus::kInfeasible) Fail("the polytope is empty");
-  }
-  if (!(ball.radius >= options.min_radius)) {
-    std::ostringstream os;
-    os << "the polytope is lower-dimensional (Chebyshev radius " << ball.radius << " m < "
-       << options.min_radius << " m)";
-    Fail(os.str());
-  }
-
-  // Scaled rows: a·(c + r y) <= b  <=>  a·y <= (b - a·c) / r (>= 1 by the ball's definition).
-  const Vec3 c0 = ball.center;
-  const double r0 = ball.radius;
   std::vector<Row> rows(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    rows[i] = {p.row(i).n, (p.row(i).d - p.row(i).n.dot(c0)) / r0};
-  }
-
-  // The LP's centre may sit up to its 1e-9 tolerance closer to a row than r: take the ball's
-  // true clearance (~1 in this frame), so the start is strictly feasible for any radius.
-  double clearance = kInf;
-  for (const Row& r : rows) clearance = std::min(clearance, r.b);
-  if (!(clearance > 0.0)) Fail("the polytope is lower-dimensional (no interior point found)");
-  Vec9 x = Pack(0.99 * clearance * Mat3::Identity(), Vec3::Zero());
-  if (warm_start != nullptr) {
-    // Map to the scaled frame; keep its centre and shrink C just enough to be strictly inside.
+  Vec3 c0 = Vec3::Zero();  // Start frame: x = c0 + r0 y.
+  double r0 = 1.0;
+  const auto scale_rows = [&] {  // a·(c + r y) <= b  <=>  a·y <= (b - a·c) / r.
+    for (std::size_t i = 0; i < m; ++i)
+      rows[i] = {p.row(i).n, (p.row(i).d - p.row(i).n.dot(c0)) / r0};
+  };
+  // The warm start in the start frame, kept about its centre and shrunk C just enough to be
+  // strictly inside; false if its centre is not strictly inside.
+  const auto warm_in_frame = [&](Vec9& xw) {
     const Mat3 cw = 0.5 * (warm_start->C + warm_start->C.transpose()) / r0;
     const Vec3 dw = (warm_start->d - c0) / r0;
     double ratio = kInf;  // min s_i / |C a_i|
@@ -243,11 +222,55 @@ MvieResult MaximumVolumeInscribedEllipsoid(const Polytope& p, const MvieOptions&
       if (!(s > 0.0)) inside = false;
       ratio = std::min(ratio, s / (cw * r.a).norm());
     }
-    if (inside) {
-      const double shrink = ratio > 1.0 ? 1.0 : 0.99 * ratio;
-      const Vec9 xw = Pack(shrink * cw, dw);
-      if (std::isfinite(Barrier(rows, xw, 1.0))) x = xw;
+    if (!inside) return false;
+    const double shrink = ratio > 1.0 ? 1.0 : 0.99 * ratio;
+    xw = Pack(shrink * cw, dw);
+    return std::isfinite(Barrier(rows, xw, 1.0));
+  };
+  Vec9 x;
+  bool started = false;
+  if (options.assume_bounded && warm_start != nullptr) {
+    // A strictly feasible warm start proves an interior (and, at least min_radius thick, full
+    // dimension) without the Chebyshev LP; the caller vouches for boundedness.
+    c0 = warm_start->d;
+    scale_rows();
+    if (warm_in_frame(x)) {
+      const Eigen::SelfAdjointEigenSolver<Mat3> eig(ToC(x), Eigen::EigenvaluesOnly);
+      started = eig.eigenvalues()[0] >= options.min_radius;
     }
+  }
+  if (!started) {
+    Rng rng(options.lp_seed);
+    LpWorkspace ws;
+    const ChebyshevBall ball = Chebyshev(p, rng, ws);
+    if (ball.radius < 0.0) Fail("the polytope is empty");
+    if (ball.unbounded) Fail("the polytope is unbounded");
+    // Bounded iff the support function is finite in 4 directions that positively span R³.
+    const double s3 = 1.0 / std::sqrt(3.0);
+    const Vec3 dirs[4] = {{s3, s3, s3}, {s3, -s3, -s3}, {-s3, s3, -s3}, {-s3, -s3, s3}};
+    for (const Vec3& u : dirs) {
+      const LpResult lp = MaximizeOver(p, u, rng, ws);
+      if (lp.status == LpStatus::kUnbounded) Fail("the polytope is unbounded");
+      if (lp.status == LpStatus::kInfeasible) Fail("the polytope is empty");
+    }
+    if (!(ball.radius >= options.min_radius)) {
+      std::ostringstream os;
+      os << "the polytope is lower-dimensional (Chebyshev radius " << ball.radius << " m < "
+         << options.min_radius << " m)";
+      Fail(os.str());
+    }
+    // In the ball's frame every row is at distance >= 1.
+    c0 = ball.center;
+    r0 = ball.radius;
+    scale_rows();
+    // The LP's centre may sit up to its 1e-9 tolerance closer to a row than r: take the ball's
+    // true clearance (~1 in this frame), so the start is strictly feasible for any radius.
+    double clearance = kInf;
+    for (const Row& r : rows) clearance = std::min(clearance, r.b);
+    if (!(clearance > 0.0)) Fail("the polytope is lower-dimensional (no interior point found)");
+    x = Pack(0.99 * clearance * Mat3::Identity(), Vec3::Zero());
+    Vec9 xw;
+    if (warm_start != nullptr && warm_in_frame(xw)) x = xw;
   }
 
   MvieResult result;
@@ -270,14 +293,26 @@ MvieResult MaximumVolumeInscribedEllipsoid(const Polytope& p, const MvieOptions&
   reframe();
   Vec9 g;
   Mat9 h;
-  // Initial t: the one that makes x most nearly central, min_t |t g0 + g1| (g0 of -log det C,
-  // g1 of the rows); a warm start near the optimum thus starts at a large t.
+  // Initial t: the one that makes x most nearly central, min_t |t g0 + g1| (g0, H0 of
+  // -log det C; g1, H1 of the rows), so that a warm start near the optimum starts at a large t;
+  // then lowered by t_growth steps until x's Newton decrement² there,
+  // (t g0 + g1)ᵀ(t H0 + H1)⁻¹(t g0 + g1), is at most start_decrement. Without that check a warm
+  // start that is not central (FIRI's previous ellipsoid in the new polytope) starts at a t where
+  // damped Newton needs a phase of length ~t: measured, hundreds of steps and the iteration cap.
   Derivatives(rows, x, 0.0, g, h);
   const Vec9 g1 = g;
+  const Mat9 h1 = h;
   Derivatives(rows, x, 1.0, g, h);
   const Vec9 g0 = g - g1;
+  const Mat9 h0 = h - h1;
   double t = std::clamp(-g0.dot(g1) / g0.squaredNorm(), 1.0, t_final);
   if (!std::isfinite(t)) t = 1.0;
+  for (; t > 1.0; t /= options.t_growth) {
+    const Vec9 gt = t * g0 + g1;
+    const Eigen::LLT<Mat9> llt(t * h0 + h1);
+    if (llt.info() == Eigen::Success && gt.dot(llt.solve(gt)) <= options.start_decrement) break;
+  }
+  t = std::max(t, 1.0);
 
   bool centred = false;
   for (;;) {
@@ -286,6 +321,7 @@ MvieResult MaximumVolumeInscribedEllipsoid(const Polytope& p, const MvieOptions&
     centred = false;
     double f = Barrier(rows, x, t);
     double prev_dec2 = kInf;
+    int stalled = 0;  // Consecutive quadratic-region steps that did not shrink the decrement.
     while (result.iterations < options.max_iterations) {
       Derivatives(rows, x, t, g, h);
       Eigen::LLT<Mat9> llt(h);
@@ -305,6 +341,14 @@ MvieResult MaximumVolumeInscribedEllipsoid(const Polytope& p, const MvieOptions&
       // while already tiny is the noise of g (which grows with t), not distance to the centre.
       if (dec2 / 2.0 <= options.noise_floor && dec2 > 0.25 * prev_dec2) {
         centred = true;
+        break;
+      }
+      // In the quadratic region the decrement at least quarters per step; if it keeps not doing
+      // so, round-off in g and H (thin polytopes at large t) has taken over: stop instead of
+      // spending max_iterations on noise. Centred only if already below the noise floor.
+      stalled = dec2 < 1.0 / 16.0 && dec2 > 0.25 * prev_dec2 ? stalled + 1 : 0;
+      if (stalled > options.max_stalled_steps) {
+        centred = dec2 / 2.0 <= options.noise_floor;
         break;
       }
       prev_dec2 = dec2;

@@ -35,8 +35,19 @@ struct MvieOptions {
   double noise_floor = 1e-9;
   /// Barrier parameter growth per outer step: 9 unknowns keep Newton cheap, so long steps win.
   double t_growth = 20.0;
+  /// The first barrier parameter is lowered (by t_growth steps) until the start's Newton
+  /// decrement² there is at most this: a start far from central at a large t costs a damped
+  /// phase of length ~t. Larger keeps more of a warm start's head start (dimensionless).
+  /// 16 (λ = 4): measured on FIRI regions 26 Newton steps per MVIE (unbounded: 68 and 6 % at
+  /// the iteration cap; 1: 34) and on tests/mvie_test.cpp's shifted warm starts the same
+  /// savings as unbounded.
+  double start_decrement = 16.0;
   /// Total Newton steps before giving up (converged = false); typical runs need 20-40.
   int max_iterations = 400;
+  /// Quadratic-region Newton steps in a row that may fail to quarter the decrement before the
+  /// centering stops as round-off bound (converged = false unless below noise_floor). Newton
+  /// there shrinks it quadratically, so 3 misses in a row are noise, not progress.
+  int max_stalled_steps = 3;
   /// Backtracking halvings per Newton step before the step is declared stalled.
   int max_line_search = 60;
   /// Armijo sufficient-decrease fraction of the line search (standard 0.01-0.3).
@@ -44,6 +55,11 @@ struct MvieOptions {
   /// Chebyshev radius (m) below which the polytope counts as lower-dimensional (no interior).
   /// Matches the kernel's 1e-7 m "meets" ball: thinner sets are treated as flat elsewhere too.
   double min_radius = 1e-7;
+  /// The caller knows the rows bound the polytope (e.g. they include a box). With a warm start
+  /// that is strictly inside and at least min_radius thick, the Chebyshev and boundedness LPs
+  /// are then skipped (the warm start proves an interior). An unbounded polytope with this set
+  /// gives an unspecified result.
+  bool assume_bounded = false;
   /// Seed of the Chebyshev/boundedness LPs' random order (deterministic, no shared state).
   std::uint64_t lp_seed = 0x4D564945ULL;
 };

@@ -3,8 +3,11 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <sstream>
+
+#include "point_obstacles.hpp"
 
 namespace dfsr::variants {
 namespace {
@@ -15,61 +18,70 @@ constexpr double kTiny = 1e-12;     // Normalised units: shorter vectors are deg
 
 bool CutsOff(const Halfspace& h, const Vec3& x) { return h.SignedDistance(x) > kCut; }
 
+// Buffers reused across calls (generators are const and may run on several threads).
+struct Workspace {
+  detail::ObstacleSet obstacles;
+  detail::NearestFirst nearest;
+  std::vector<Vec3> u;
+  std::vector<Halfspace> planes;
+  std::vector<double> key;
+  std::vector<std::uint8_t> usable;
+};
+
+Workspace& LocalWorkspace() {
+  thread_local Workspace ws;
+  return ws;
+}
+
 // The greedy pass of one inflation. Ellipsoid frame: u = C⁻¹(x - c).
-Polytope Inflate(const Ellipsoid& e, const std::vector<Vec3>& points, const Polytope& box,
-                 const Vec3& seed, std::vector<Vec3>& u, std::vector<Halfspace>& planes,
+Polytope Inflate(const Ellipsoid& e, const Polytope& box, const SeedShape& shape, Workspace& ws,
                  int& point_planes) {
+  const std::vector<Vec3>& points = ws.obstacles.points;
   const Mat3 cinv = e.C.inverse();  // C is SPD and 3x3: the explicit inverse is exact enough.
-  const Vec3 s = cinv * (seed - e.d);
+  const Vec3 sa = cinv * (shape.a - e.d);
+  const Vec3 sb = shape.is_point() ? sa : Vec3(cinv * (shape.b - e.d));
   const std::size_t n = points.size();
-  const std::size_t m = n + box.size();
-  std::vector<double> key(m);
-  std::vector<std::uint8_t> alive(n, 1);
+  ws.u.resize(n);
+  ws.planes.resize(n);
+  ws.key.resize(n);
+  ws.usable.assign(n, 1);
   for (std::size_t i = 0; i < n; ++i) {
-    u[i] = cinv * (points[i] - e.d);
-    if (u[i].norm() < kTiny) {  // Only if a point sits at the centre: left to the repair.
-      alive[i] = 0;
-      key[i] = 0;
+    ws.u[i] = cinv * (points[i] - e.d);
+    if (ws.u[i].norm() < kTiny) {  // Only if a point sits at the centre: left to the repair.
+      ws.usable[i] = 0;
+      ws.key[i] = 0;
       continue;
     }
-    planes[i] = RestrictivePlane(u[i], s, s);
-    key[i] = planes[i].d;
+    ws.planes[i] = RestrictivePlane(ws.u[i], sa, sb);
+    ws.key[i] = ws.planes[i].d;
   }
+  ws.nearest.Reset(ws.u, ws.key, ws.usable);
   // Box rows n·x <= d read (C n)·u <= d - n·c in the frame; their distance is the key.
-  std::vector<Halfspace> box_u(box.size());
+  std::array<Halfspace, 6> box_u;
   for (std::size_t j = 0; j < box.size(); ++j) {
     const Halfspace& r = box.row(j);
     const Vec3 cn = e.C.transpose() * r.n;
     const double len = cn.norm();
     box_u[j] = {cn / len, (r.d - r.n.dot(e.d)) / len};
-    key[n + j] = box_u[j].d;
+    ws.nearest.AddFixed(box_u[j].d, static_cast<std::uint32_t>(n + j));
   }
-  std::vector<std::uint32_t> order(m);
-  std::iota(order.begin(), order.end(), 0U);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return key[a] != key[b] ? key[a] < key[b] : a < b;  // Ties by index: deterministic.
-  });
   Polytope poly;
   point_planes = 0;
-  for (std::size_t oi = 0; oi < m; ++oi) {
-    const std::uint32_t i = order[oi];
+  std::uint32_t i = 0;
+  while (ws.nearest.Next(i)) {
     const Halfspace* h = nullptr;
     if (i >= n) {  // Box rows are always kept, exactly as given (the result stays in the box).
       poly.AddUnitRow(box.row(i - n));
       h = &box_u[i - n];
     } else {
-      if (!alive[i]) continue;
       // Back to the world: a·C⁻¹(x - c) <= o is (C⁻ᵀa)·x <= (C⁻ᵀa)·v, v on the plane. The max
-      // with the seed only absorbs round-off (the plane keeps the seed by construction).
-      const Vec3 nw = cinv.transpose() * planes[i].n;
-      poly.AddRow(nw, std::max(nw.dot(points[i]), nw.dot(seed)));
+      // with the seed shape only absorbs round-off (the plane keeps it by construction).
+      const Vec3 nw = cinv.transpose() * ws.planes[i].n;
+      poly.AddRow(nw, std::max({nw.dot(points[i]), nw.dot(shape.a), nw.dot(shape.b)}));
       ++point_planes;
-      h = &planes[i];
+      h = &ws.planes[i];
     }
-    for (std::size_t oj = oi + 1; oj < m; ++oj) {  // Drop points on or beyond the new plane.
-      const std::uint32_t j = order[oj];
-      if (j < n && alive[j] && h->SignedDistance(u[j]) >= -kOnPlane) alive[j] = 0;
-    }
+    ws.nearest.Discard(*h, kOnPlane);  // Drop points on or beyond the new plane.
   }
   return poly;
 }
@@ -136,29 +148,34 @@ std::string Firi::spec() const {
 
 std::optional<Polytope> Firi::Run(const SeedRequest& req, const CspaceMap& map, Rng& rng,
                                   FiriTrace* trace) const {
-  std::vector<Vec3> points;
-  map.ObstaclePointsIn(req.box, options_.points, points);
-  for (const Vec3& p : points)
-    if ((p - req.seed).squaredNorm() < kTiny * kTiny) return std::nullopt;  // Seed on a point.
-  const Polytope box = Polytope::FromAabb(req.box);
-  if (points.empty()) return box;  // Nothing to avoid (GCOPTER's version crashes here).
+  return Grow(SeedShape::Point(req.seed), req.box, map, rng, trace);
+}
 
-  // Start: a ball at the seed. Its radius does not matter: the first round's planes (through
-  // each point, normal to point - seed: the rils planes) and their order scale with it alike.
-  // Half a voxel just keeps the frame's numbers near 1.
+std::optional<Polytope> Firi::Grow(const SeedShape& shape, const Aabb& box_aabb,
+                                   const CspaceMap& map, Rng& rng, FiriTrace* trace) const {
+  Workspace& ws = LocalWorkspace();
+  detail::GatherObstacles(map, box_aabb, options_.points, ws.obstacles);
+  if (shape.is_point())
+    for (const Vec3& p : ws.obstacles.points)
+      if ((p - shape.a).squaredNorm() < kTiny * kTiny) return std::nullopt;  // Seed on a point.
+  const Polytope box = Polytope::FromAabb(box_aabb);
+  if (ws.obstacles.points.empty()) return box;  // Nothing to avoid (GCOPTER's crashes here).
+
+  // Start: a ball at the seed (the segment's midpoint). Its radius does not matter: the first
+  // round's planes (through each point, normal to point - seed: the rils planes) and their
+  // order scale with it alike. Half a voxel just keeps the frame's numbers near 1.
   Ellipsoid ell;
   ell.C = Mat3::Identity() * (0.5 * map.grid.resolution());
-  ell.d = req.seed;
+  ell.d = shape.Mid();
   MvieOptions mvie;
-  mvie.gap_tolerance = 1e-3;  // A 0.1 % volume error: well below the 2 % stopping test.
+  mvie.gap_tolerance = 1e-3;   // A 0.1 % volume error: well below the 2 % stopping test.
+  mvie.assume_bounded = true;  // The box rows are always in: skip the LPs (warm start inside).
   const bool fixed = options_.mode == FiriOptions::Mode::kFixed;
   const int rounds = fixed ? options_.iterations : options_.max_iterations;
-  std::vector<Vec3> u(points.size());
-  std::vector<Halfspace> planes(points.size());
   Polytope poly;
   for (int k = 1; k <= rounds; ++k) {
     int point_planes = 0;
-    poly = Inflate(ell, points, box, req.seed, u, planes, point_planes);
+    poly = Inflate(ell, box, shape, ws, point_planes);
     if (trace) ++trace->inflations;
     // No point plane: the polytope is the box, and every later round gives the box again.
     if (point_planes == 0 || k == rounds) break;
@@ -180,26 +197,29 @@ std::optional<Polytope> Firi::Run(const SeedRequest& req, const CspaceMap& map, 
   }
   if (options_.repair) {
     // The repair's cuts are normal to (cube point - centre). Centred on the ellipsoid they
-    // follow the region FIRI grew; centred on the seed (the fallback, if that cuts the seed
-    // off) they trim the far end of a region that grew away from the seed.
+    // follow the region FIRI grew; centred on the seed shape (the fallback, if that cuts the
+    // shape off) they trim the far end of a region that grew away from it.
     // The midpoint is a second try: halfway, the cuts still follow the region mostly.
+    const auto keeps = [&](const Polytope& p) {
+      return p.Contains(shape.a) && p.Contains(shape.b);
+    };
     bool ok = false;
     for (const double w : {1.0, 0.5}) {
-      const Vec3 centre = req.seed + w * (ell.d - req.seed);
-      if ((centre - req.seed).norm() < 1e-9) break;
+      const Vec3 centre = shape.Mid() + w * (ell.d - shape.Mid());
+      if ((centre - shape.Mid()).norm() < 1e-9) break;
       Polytope centred = poly;
       try {
-        RepairStaticSafety(centred, centre, req.box, map, rng);
+        RepairStaticSafety(centred, SeedShape::Point(centre), ws.obstacles.cubes, map, rng);
       } catch (const Error&) {  // The centre lies in an obstacle cube.
         continue;
       }
-      if (centred.Contains(req.seed)) {
+      if (keeps(centred)) {
         poly = std::move(centred);
         ok = true;
         break;
       }
     }
-    if (!ok) RepairStaticSafety(poly, req.seed, req.box, map, rng);
+    if (!ok) RepairStaticSafety(poly, shape, ws.obstacles.cubes, map, rng);
   }
   return poly;
 }

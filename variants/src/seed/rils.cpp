@@ -1,9 +1,27 @@
 #include "dfsr/variants/rils.hpp"
 
-#include <algorithm>
-#include <numeric>
+#include "point_obstacles.hpp"
 
 namespace dfsr::variants {
+namespace {
+
+// Buffers reused across calls (generators are const and may run on several threads).
+struct Workspace {
+  detail::ObstacleSet obstacles;
+  detail::NearestFirst nearest;
+  std::vector<double> keys;
+};
+
+Workspace& LocalWorkspace() {
+  thread_local Workspace ws;
+  return ws;
+}
+
+// m: shorter segments are points for the ellipsoid (its frame would be singular); the planes
+// still keep both ends.
+constexpr double kShortSegment = 1e-9;
+
+}  // namespace
 
 std::string Rils::spec() const {
   std::string s = "rils(points=";
@@ -12,37 +30,22 @@ std::string Rils::spec() const {
   return s;
 }
 
-std::optional<Polytope> Rils::DoGenerate(const SeedRequest& req, const CspaceMap& map,
-                                         Rng& rng) const {
-  constexpr double kOnPlane = 1e-10;  // m: DecompUtil's inside-test tolerance.
-  std::vector<Vec3> points;
-  map.ObstaclePointsIn(req.box, options_.points, points);
-  // Nearest first (ties by index: deterministic).
-  std::vector<double> dist2(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) dist2[i] = (points[i] - req.seed).squaredNorm();
-  std::vector<std::uint32_t> order(points.size());
-  std::iota(order.begin(), order.end(), 0U);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return dist2[a] != dist2[b] ? dist2[a] < dist2[b] : a < b;
-  });
-  std::vector<std::uint8_t> alive(points.size(), 1);
-  Polytope poly;
-  for (std::size_t oi = 0; oi < order.size(); ++oi) {
-    const std::uint32_t i = order[oi];
-    if (!alive[i]) continue;
-    const Vec3 dir = points[i] - req.seed;
-    const double len = dir.norm();
-    if (len < 1e-12) return std::nullopt;  // The seed is an obstacle point.
-    const Halfspace plane{dir / len, dir.dot(points[i]) / len};
-    poly.AddUnitRow(plane);
-    for (std::size_t oj = oi + 1; oj < order.size(); ++oj) {
-      const std::uint32_t j = order[oj];
-      if (alive[j] && plane.SignedDistance(points[j]) >= -kOnPlane) alive[j] = 0;
-    }
+std::optional<Polytope> Rils::Decompose(const SeedShape& shape, const Aabb& box,
+                                        const CspaceMap& map, Rng& rng) const {
+  Workspace& ws = LocalWorkspace();
+  detail::GatherObstacles(map, box, options_.points, ws.obstacles);
+  // The ellipsoid: for a point any sphere at it (the tangent planes and their order do not
+  // depend on the radius); for a segment DecompUtil's ellipsoid grown along it.
+  Mat3 cinv = Mat3::Identity();
+  if ((shape.b - shape.a).norm() > kShortSegment) {
+    Mat3 c;
+    cinv = detail::SegmentEllipsoid(shape.a, shape.b, ws.obstacles.points, c);
   }
-  const Polytope box = Polytope::FromAabb(req.box);
-  for (const Halfspace& r : box.rows()) poly.AddUnitRow(r);
-  if (options_.repair) RepairStaticSafety(poly, req.seed, req.box, map, rng);
+  Polytope poly;
+  detail::TangentPlanes(cinv, shape.Mid(), ws.obstacles.points, shape, ws.nearest, ws.keys, poly);
+  const Polytope box_rows = Polytope::FromAabb(box);
+  for (const Halfspace& r : box_rows.rows()) poly.AddUnitRow(r);
+  if (options_.repair) RepairStaticSafety(poly, shape, ws.obstacles.cubes, map, rng);
   return poly;
 }
 

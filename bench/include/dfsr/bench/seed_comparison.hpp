@@ -20,8 +20,11 @@ struct SeedComparisonOptions {
   std::size_t seeds = 500;
   Vec3 box_half = Vec3::Constant(2.5);  ///< Local box half-sizes (m), clipped to the map.
   std::uint64_t rng_seed = 1;           ///< Seed draws and the generators' Rng states.
-  /// Whole-map dfsr::Polyhedronize per generator (default options).
+  /// Whole-map dfsr::Polyhedronize per generator (default options but the thread count), once
+  /// per entry of polyhedronize_threads.
   bool polyhedronize = true;
+  /// Worker threads of each whole-map run (1 and 2: the machine's cores; results must agree).
+  std::vector<int> polyhedronize_threads = {1, 2};
   /// Called with one line of progress at a time; may be empty.
   std::function<void(const std::string&)> progress;
 };
@@ -52,10 +55,20 @@ struct GeneratorComparison {
   std::size_t seeds_with_violations = 0;
   long seeds_with_violations_before_repair = -1;  ///< -1 without a repair parameter.
   double volume_ge_rils_fraction = 0.0;           ///< NaN when rils is not compared.
-  // Whole-map polyhedronization.
+  // Whole-map polyhedronization (of the first thread count; the others must agree).
   std::size_t polytopes = 0;
   double coverage = 0.0;
-  double polyhedronize_s = 0.0;
+  std::size_t polyhedronize_samples = 0;  ///< Seeds drawn (Algorithm 1's sample count).
+  double polyhedronize_s = 0.0;           ///< Wall time of the first run.
+  struct WholeMapRun {
+    int threads = 1;
+    double seconds = 0.0;  ///< Polyhedronize's own wall time.
+    std::size_t polytopes = 0;
+    double coverage = 0.0;
+  };
+  std::vector<WholeMapRun> whole_map;  ///< One per polyhedronize_threads entry.
+  /// Every run gave the same polytope count and coverage (the thread-count invariance).
+  bool whole_map_identical = true;
 };
 
 struct SeedComparisonResult {
@@ -75,10 +88,11 @@ SeedComparisonResult CompareSeedGenerators(const datasets::Scenario& sc,
 
 /// One JSON document: scenario, free_voxels, box_half, rng_seed, seeds, context{commit,
 /// compiler, flags, cpu, threads, date, host}, generators[{spec, has_repair, summary{...},
-/// polyhedronization{polytopes, coverage, seconds}, samples{...}}]. NaN is written as null.
+/// polyhedronization{polytopes, coverage, samples, seconds, identical_across_threads,
+/// runs[{threads, seconds, polytopes, coverage}]}, samples{...}}]. NaN is written as null.
 std::string SeedComparisonJson(const SeedComparisonResult& result);
 
-/// Markdown table, one row per generator.
+/// Markdown: the per-seed table (one row per generator), then the whole-map table.
 std::string SeedComparisonMarkdown(const SeedComparisonResult& result);
 
 }  // namespace dfsr::bench

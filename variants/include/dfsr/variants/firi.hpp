@@ -46,11 +46,19 @@ class Firi final : public SeedGenerator {
   /// The generator with its trace. Does not validate the request: call Generate for that.
   std::optional<Polytope> Run(const SeedRequest& request, const CspaceMap& map, Rng& rng,
                               FiriTrace* trace) const;
+  /// Either form: the polytope keeps the whole shape (restrictive inflation against [a, b]).
+  std::optional<Polytope> Grow(const SeedShape& shape, const Aabb& box, const CspaceMap& map,
+                               Rng& rng, FiriTrace* trace) const;
 
  protected:
   std::optional<Polytope> DoGenerate(const SeedRequest& request, const CspaceMap& map,
                                      Rng& rng) const override {
     return Run(request, map, rng, nullptr);
+  }
+  bool SupportsSegments() const override { return true; }
+  std::optional<Polytope> DoGenerateAlong(const SegmentSeedRequest& request, const CspaceMap& map,
+                                          Rng& rng) const override {
+    return Grow({request.p, request.q}, request.box, map, rng, nullptr);
   }
 
  private:
