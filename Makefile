@@ -33,6 +33,8 @@ configure: deps
 build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
+# Writes reports/out/paper/: paper.md, results.jsonl, results.db and report/ (the same report
+# `dfsr report reports/out/paper/results.db` gives: Markdown, LaTeX, CSV and plots).
 paper: build
 	$(BUILD_DIR)/apps/dfsr paper $(PAPER_ARGS)
 

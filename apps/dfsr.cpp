@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "dfsr/bench/seed_comparison.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/reports/paper_table.hpp"
+#include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/results_json.hpp"
 #include "dfsr/variants/registry.hpp"
 #include "commands.hpp"
@@ -150,27 +152,49 @@ Args Parse(int argc, char** argv) {
   return a;
 }
 
-int RunScenarios(const Args& a, const std::vector<std::string>& names, bool paper) {
+/// Runs every scenario under every configuration (configs × names, configs outermost), printing
+/// each run's table. Writes results.jsonl and paper.md (or run.md); `paper` also writes a fresh
+/// results.db and its report (DIR/report/, by `dfsr report`'s own code, so it is what a user
+/// gets from `dfsr report DIR/results.db` or from a matrix).
+int RunScenarios(const Args& a, const std::vector<std::string>& names,
+                 const std::vector<dfsr::bench::RunConfig>& configs, bool paper) {
   std::vector<dfsr::reports::RunRecord> records;
-  dfsr::bench::RunConfig cfg = a.run;
-  if (!a.quiet)
-    cfg.progress = [](const std::string& s) { std::cerr << "[dfsr] " << s << std::endl; };
   std::filesystem::create_directories(a.out);
-  const std::string jsonl = (std::filesystem::path(a.out) / "results.jsonl").string();
-  if (paper) std::filesystem::remove(jsonl);  // `paper` writes a fresh table set.
-  for (const std::string& name : names) {
-    if (!a.quiet)
-      std::cerr << "[dfsr] " << name << ": generating scenario (seed " << a.seed << ")"
-                << std::endl;
-    const dfsr::datasets::Scenario sc =
-        dfsr::datasets::MakeScenario(name, a.seed, a.scenario_options);
-    records.push_back(dfsr::bench::RunScenario(sc, cfg));
-    dfsr::reports::AppendJsonLine(jsonl, records.back());
-    std::cout << dfsr::reports::PaperText({records.back()}) << std::endl;
+  const std::filesystem::path dir(a.out);
+  const std::string jsonl = (dir / "results.jsonl").string();
+  const std::string db_path = (dir / "results.db").string();
+  std::unique_ptr<dfsr::reports::ResultsDb> db;
+  if (paper) {
+    // `paper` writes a fresh table set.
+    std::filesystem::remove(jsonl);
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+      std::filesystem::remove(db_path + suffix);
+    db = std::make_unique<dfsr::reports::ResultsDb>(db_path);
   }
-  const std::string md = (std::filesystem::path(a.out) / (paper ? "paper.md" : "run.md")).string();
+  for (dfsr::bench::RunConfig cfg : configs) {
+    if (!a.quiet)
+      cfg.progress = [](const std::string& s) { std::cerr << "[dfsr] " << s << std::endl; };
+    for (const std::string& name : names) {
+      if (!a.quiet)
+        std::cerr << "[dfsr] " << name << " (" << cfg.config << "): generating scenario (seed "
+                  << a.seed << ")" << std::endl;
+      const dfsr::datasets::Scenario sc =
+          dfsr::datasets::MakeScenario(name, a.seed, a.scenario_options);
+      records.push_back(dfsr::bench::RunScenario(sc, cfg));
+      dfsr::reports::AppendJsonLine(jsonl, records.back());
+      if (db) db->Insert(dfsr::reports::CellOfRecord(records.back(), "paper"));
+      std::cout << dfsr::reports::PaperText({records.back()}) << std::endl;
+    }
+  }
+  const std::string md = (dir / (paper ? "paper.md" : "run.md")).string();
   std::ofstream(md) << "# dfsr: the paper's tables\n\n" << dfsr::reports::PaperMarkdown(records);
   std::cerr << "[dfsr] wrote " << md << " and " << jsonl << std::endl;
+  if (db) {
+    db.reset();  // Closed before the report opens it read-only.
+    std::cerr << "[dfsr] wrote " << db_path << std::endl;
+    dfsr::apps::ReportCommand(
+        {db_path, "--out", (dir / "report").string(), "--title", "dfsr: the paper's tables"});
+  }
   bool ok = true;
   for (const auto& r : records) ok = ok && r.checks.ok();
   if (!ok) std::cerr << "[dfsr] ORACLE CHECKS FAILED (see the Checks lines)" << std::endl;
@@ -231,12 +255,12 @@ int main(int argc, char** argv) {
     }
     if (a.command == "paper") {
       if (a.scenarios.empty()) throw dfsr::Error("--scenarios: no scenario given");
-      return RunScenarios(a, a.scenarios, true);
+      return RunScenarios(a, a.scenarios, {a.run}, true);
     }
     if (a.command == "compare-seeds") return CompareSeeds(a);
     if (a.command == "run") {
       if (a.scenario.empty()) throw dfsr::Error("run: --scenario NAME is required");
-      return RunScenarios(a, {a.scenario}, false);
+      return RunScenarios(a, {a.scenario}, {a.run}, false);
     }
     throw dfsr::Error("unknown command '" + a.command +
                       "'; commands: paper, run, compare-seeds, bench, merge, report, list-variants, "

@@ -59,3 +59,15 @@ dfsr_cli_error(merge_missing_input "/nonexistent.db does not exist" merge /tmp/d
 dfsr_cli_error(merge_garbage_input "garbage.bt:1" merge /tmp/dfsr_cli_merge_unused.db ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/garbage.bt)
 add_test(NAME cli.bench_list COMMAND $<TARGET_FILE:dfsr> bench ${DFSR_SMOKE} --list --db /nonexistent/dfsr.db)
 set_tests_properties(cli.bench_list PROPERTIES PASS_REGULAR_EXPRESSION "27 cells in matrix smoke, 0 stored")
+
+# `dfsr report` errors; the matrix beyond one machine (GNU parallel, a single-node Slurm
+# cluster started by the test), each compared with a local run. Exit 77 = skipped.
+dfsr_cli_error(report_no_db "no such database file" report /nonexistent/results.db)
+dfsr_cli_error(report_semicolon "';' is not allowed" report /nonexistent/results.db --where "1$<SEMICOLON> DROP TABLE runs")
+dfsr_cli_error(report_bad_baseline "no variant of any seam" report /nonexistent/results.db --baseline nope)
+add_test(NAME parallel.gnu_parallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel/gnu_parallel.sh $<TARGET_FILE:dfsr> ${CMAKE_SOURCE_DIR})
+set_tests_properties(parallel.gnu_parallel PROPERTIES LABELS parallel TIMEOUT 400 SKIP_RETURN_CODE 77 PROCESSORS 2)
+add_test(NAME slurm.integration
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_integration.sh $<TARGET_FILE:dfsr> ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm.integration PROPERTIES LABELS slurm TIMEOUT 400 SKIP_RETURN_CODE 77 PROCESSORS 2)

@@ -460,7 +460,11 @@ ReportSection ScalingSection(const std::string& key, const std::vector<const Run
   t.id = Ident("scaling_" + key);
   t.caption = "Scaling: time vs " + key;
   t.label_columns = 1;
-  t.header = {"Context", key, "Runs", "Obstacles", "Polytopes", "Edges", "Polyhedronization (s)"};
+  // The obstacle count beside any other swept parameter (it is the first suspect of a time).
+  const bool obstacles_column = key != "obstacles";
+  t.header = {"Context", key, "Runs"};
+  if (obstacles_column) t.header.emplace_back("Obstacles");
+  for (const char* h : {"Polytopes", "Edges", "Polyhedronization (s)"}) t.header.emplace_back(h);
   for (const Kind& k : Kinds()) t.header.push_back(std::string(k.title) + " (ms)");
   t.header.emplace_back("OK runs");
 
@@ -476,8 +480,9 @@ ReportSection ScalingSection(const std::string& key, const std::vector<const Run
     for (const auto& [x, rs] : by_value) {
       std::vector<std::string> row = {LabelOf(*rs.front(), shown), rs.front()->parameters.at(key),
                                       std::to_string(rs.size())};
-      row.push_back(FormatNumber(
-          "%.0f", MeanOver(rs, [](const RunRecord& r) { return double(r.dynamic_obstacles); })));
+      if (obstacles_column)
+        row.push_back(FormatNumber(
+            "%.0f", MeanOver(rs, [](const RunRecord& r) { return double(r.dynamic_obstacles); })));
       row.push_back(FormatNumber(
           "%.0f", MeanOver(rs, [](const RunRecord& r) { return double(r.roadmap.polytopes); })));
       row.push_back(FormatNumber(

@@ -1,0 +1,277 @@
+// dfsr report: table renderers, the bootstrap ratio, pooling, and the report of a results
+// database (selection, errors, the paper / variant / scaling tables and their files).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dfsr/reports/paper_table.hpp"
+#include "dfsr/reports/report.hpp"
+#include "dfsr/reports/report_tables.hpp"
+#include "dfsr/reports/results_db.hpp"
+#include "dfsr/reports/table.hpp"
+#include "dfsr/types.hpp"
+
+namespace dfsr::reports {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool Contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A fresh folder per test, removed at the end.
+class TempDir {
+ public:
+  TempDir() {
+    path_ = fs::temp_directory_path() /
+            ("dfsr_report_test_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+/// A run whose times are `factor` times a base that depends on the seed, so every variant's
+/// ratio to the baseline is exactly `factor` for each seed.
+RunRecord MakeRun(const std::string& scenario, const std::string& stabbing, std::uint64_t seed,
+                  double factor, const std::string& scale = "1") {
+  RunRecord r;
+  r.scenario = scenario;
+  r.seed = seed;
+  r.variants = {{"seed", "rils"},
+                {"redundancy", "vertex"},
+                {"stabbing", stabbing},
+                {"graph_update", "prior(skip_opposite=true)"}};
+  r.map_description = scenario + " map";
+  r.dynamic_obstacles = 2;
+  r.ticks = 10;
+  r.roadmap = {100 + seed, 400, 0.9, 1.5, 300, 20, 0.1};
+  const double base = 1.0 + 0.1 * static_cast<double>(seed);
+  auto stats = [&](double ms, std::size_t n) {
+    std::vector<double> s;
+    for (std::size_t i = 0; i < n; ++i) s.push_back(ms * factor * (1.0 + 0.01 * i) / 1e3);
+    return EventStats::FromSeconds(s);
+  };
+  r.decomposition = stats(2.0 * base, 5);
+  r.restoration = stats(0.5 * base, 4);
+  r.graph_update = stats(10.0 * base, 5);
+  r.tick = stats(20.0 * base, 10);
+  for (const auto& [kind, e] : std::vector<std::pair<std::string, EventStats>>{
+           {"decomposition", r.decomposition}, {"restoration", r.restoration}}) {
+    // Samples that reproduce the summary (the order does not matter to it).
+    std::vector<double> ms;
+    for (std::size_t i = 0; i < e.count; ++i)
+      ms.push_back((kind == "decomposition" ? 2.0 : 0.5) * base * factor * (1.0 + 0.01 * i));
+    r.samples_ms[kind] = ms;
+  }
+  r.coverage_trace = {{10, 0.1, 0.5}, {100 + seed, 1.5, 0.9}};
+  r.parameters = {{"scale", scale}, {"obstacles", "2"}, {"ticks", "10"}};
+  r.checks = {10, 0, 0, 0};
+  r.context = {"abc123", "g++ 12", "-O3", "Test CPU", 1, "2026-01-01T00:00:00Z", "testhost"};
+  r.wall_s = 2.0;
+  return r;
+}
+
+fs::path MakeDb(const fs::path& dir, const std::vector<RunRecord>& runs) {
+  const fs::path db = dir / "results.db";
+  ResultsDb out(db.string());
+  for (const RunRecord& r : runs) out.Insert(CellOfRecord(r, "test"));
+  return db;
+}
+
+std::vector<RunRecord> Matrix() {
+  std::vector<RunRecord> runs;
+  for (const char* scenario : {"sparse", "cluster"})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      runs.push_back(MakeRun(scenario, "brute", seed, 1.0));
+      runs.push_back(MakeRun(scenario, "rtree", seed, 0.5));
+    }
+  return runs;
+}
+
+// ---- renderers ---------------------------------------------------------------------------
+
+TEST(ReportTable, RenderersEscapeEachFormat) {
+  Table t;
+  t.id = "t";
+  t.caption = "50% of a_b";
+  t.header = {"Name", "Value"};
+  t.rows = {{"a|b", "—"}, {"x, \"y\"", "ρ & 1"}};
+  EXPECT_EQ(RenderMarkdown(t),
+            "| Name | Value |\n|---|---:|\n| a\\|b | — |\n| x, \"y\" | ρ & 1 |\n");
+  EXPECT_EQ(RenderCsv(t), "Name,Value\na|b,\n\"x, \"\"y\"\"\",ρ & 1\n");
+  const std::string tex = RenderLatex(t);
+  EXPECT_TRUE(Contains(tex, "\\toprule")) << tex;
+  EXPECT_TRUE(Contains(tex, "\\midrule")) << tex;
+  EXPECT_TRUE(Contains(tex, "\\bottomrule")) << tex;
+  EXPECT_TRUE(Contains(tex, "\\caption{50\\% of a\\_b}")) << tex;
+  EXPECT_TRUE(Contains(tex, "\\begin{tabular}{lr}")) << tex;
+  EXPECT_TRUE(Contains(tex, "a|b & --- \\\\")) << tex;
+  EXPECT_TRUE(Contains(tex, "$\\rho$ \\& 1")) << tex;
+  t.csv_header = {"name", "lo", "hi"};
+  t.csv_rows = {{"a", "1", "2"}};
+  EXPECT_EQ(RenderCsv(t), "name,lo,hi\na,1,2\n");
+}
+
+// ---- statistics --------------------------------------------------------------------------
+
+TEST(ReportStats, BootstrapRatioIsDeterministicAndBracketsTheRatio) {
+  const std::vector<double> v = {2.0, 2.4, 1.8, 2.2, 2.1};
+  const std::vector<double> b = {1.0, 1.1, 1.0, 1.2, 0.9};
+  const RatioInterval a = BootstrapRatio(v, b, 2000, 7);
+  const RatioInterval c = BootstrapRatio(v, b, 2000, 7);
+  EXPECT_DOUBLE_EQ(a.value, 10.5 / 5.2);
+  EXPECT_EQ(a.pairs, 5U);
+  EXPECT_EQ(a.lo, c.lo);
+  EXPECT_EQ(a.hi, c.hi);
+  EXPECT_LT(a.lo, a.value);
+  EXPECT_GT(a.hi, a.value);
+  // Exactly proportional pairs: every resample has the same ratio.
+  const RatioInterval p = BootstrapRatio({2, 4, 6}, {1, 2, 3}, 500, 1);
+  EXPECT_DOUBLE_EQ(p.lo, 2.0);
+  EXPECT_DOUBLE_EQ(p.hi, 2.0);
+  const RatioInterval one = BootstrapRatio({3}, {2}, 500, 1);
+  EXPECT_DOUBLE_EQ(one.value, 1.5);
+  EXPECT_TRUE(std::isnan(one.lo));
+  EXPECT_TRUE(std::isnan(BootstrapRatio({}, {}, 500, 1).value));
+  EXPECT_THROW(BootstrapRatio({1}, {}, 500, 1), Error);
+}
+
+TEST(ReportStats, PoolingSumsCountsAndKeepsOneRunUnchanged) {
+  const RunRecord a = MakeRun("cluster", "brute", 1, 1.0);
+  const RunRecord b = MakeRun("cluster", "brute", 2, 1.0);
+  EXPECT_EQ(PaperMarkdown({PoolRuns({a})}), PaperMarkdown({a}));
+  const RunRecord p = PoolRuns({a, b});
+  EXPECT_EQ(p.decomposition.count, a.decomposition.count + b.decomposition.count);
+  EXPECT_NEAR(p.decomposition.total_s, a.decomposition.total_s + b.decomposition.total_s, 1e-12);
+  EXPECT_NEAR(p.decomposition.mean_ms, 1e3 * p.decomposition.total_s / 10.0, 1e-9);
+  EXPECT_TRUE(std::isfinite(p.decomposition.median_ms));  // From the pooled samples.
+  EXPECT_TRUE(std::isnan(p.graph_update.median_ms));      // No samples: no pooled median.
+  EXPECT_DOUBLE_EQ(p.graph_update.max_ms, std::max(a.graph_update.max_ms, b.graph_update.max_ms));
+  EXPECT_EQ(p.roadmap.polytopes, 102U);  // Mean of 101 and 102, rounded half away from zero.
+  EXPECT_EQ(p.checks.checked_events, 20U);
+}
+
+// ---- the report of a database ------------------------------------------------------------
+
+TEST(Report, SelectsWithWhereAndRejectsBadInput) {
+  TempDir tmp;
+  const fs::path db = MakeDb(tmp.path(), Matrix());
+  EXPECT_EQ(SelectRuns(db.string(), "").size(), 12U);
+  EXPECT_EQ(SelectRuns(db.string(), "scenario = 'cluster' AND seed <= 2").size(), 4U);
+  EXPECT_EQ(SelectRuns(db.string(),
+                       "id IN (SELECT run_id FROM run_parameters WHERE key = "
+                       "'scale' AND value = '1') -- all of them")
+                .size(),
+            12U);
+  auto message = [&](const std::string& path, const std::string& where) {
+    try {
+      SelectRuns(path, where);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_TRUE(Contains(message(db.string(), "1; DROP TABLE runs"), "';' is not allowed"));
+  EXPECT_TRUE(Contains(message(db.string(), "nosuchcolumn = 1"), "nosuchcolumn"));
+  EXPECT_TRUE(Contains(message(db.string(), "scenario = 'nowhere'"), "no run"));
+  EXPECT_TRUE(Contains(message((tmp.path() / "missing.db").string(), ""), "no such database"));
+  const fs::path junk = tmp.path() / "junk.db";
+  std::ofstream(junk) << "this is not a database, just text that is long enough to be read\n";
+  EXPECT_NE(message(junk.string(), ""), "no error");
+  EXPECT_EQ(SelectRuns(db.string(), "").size(), 12U);  // Nothing was dropped.
+}
+
+TEST(Report, WritesPaperVariantAndScalingTablesInEveryFormat) {
+  TempDir tmp;
+  std::vector<RunRecord> runs = Matrix();
+  for (std::uint64_t seed = 1; seed <= 2; ++seed)
+    runs.push_back(MakeRun("cluster", "brute", seed, 4.0, "2"));
+  const fs::path db = MakeDb(tmp.path(), runs);
+  ReportRequest req;
+  req.db_path = db.string();
+  req.out_dir = (tmp.path() / "out").string();
+  req.plots = false;
+  req.tables.default_baseline = {{"stabbing", "brute"}};
+  const ReportResult r = WriteReport(req);
+  EXPECT_EQ(r.runs, 14U);
+  const std::string md = Slurp(r.markdown);
+  const std::string tex = Slurp(r.latex);
+  // Paper tables: the paper's scenarios first, pooled over the baseline's seeds.
+  EXPECT_LT(md.find("cluster (default): events, 3 seeds (1, 2, 3)"),
+            md.find("sparse (default): events"))
+      << md;
+  EXPECT_TRUE(Contains(md, "| Decomposition | 15 |")) << md;
+  // Variant comparison: rtree at half brute's time, exactly, on every seed.
+  EXPECT_TRUE(Contains(md, "## Variant comparison: stabbing index")) << md;
+  EXPECT_TRUE(Contains(md, "| rtree | 3 |")) << md;
+  EXPECT_TRUE(Contains(md, "0.50 [0.50, 0.50]")) << md;
+  EXPECT_TRUE(Contains(md, "brute (baseline)")) << md;
+  // Scaling by scale, only for the scenario in which it varies.
+  EXPECT_TRUE(Contains(md, "## Scaling: scale")) << md;
+  const std::string scaling = Slurp(tmp.path() / "out" / "csv" / "scaling_scale.csv");
+  EXPECT_TRUE(Contains(scaling, "Context,scale,Runs")) << scaling;
+  EXPECT_FALSE(Contains(scaling, "sparse")) << scaling;
+  const std::string variants = Slurp(tmp.path() / "out" / "csv" / "variants_stabbing.csv");
+  EXPECT_TRUE(Contains(variants, "decomposition_ratio,decomposition_ratio_lo")) << variants;
+  EXPECT_TRUE(Contains(variants, ",rtree,0,3,")) << variants;
+  // LaTeX: a standalone booktabs document with the same tables.
+  EXPECT_TRUE(Contains(tex, "\\usepackage{booktabs}")) << tex;
+  EXPECT_TRUE(Contains(tex, "\\label{tab:variants_stabbing}")) << tex;
+  EXPECT_TRUE(Contains(tex, "\\end{document}")) << tex;
+  EXPECT_TRUE(Contains(md, "plots disabled")) << md;
+  EXPECT_GE(r.csv.size(), 6U);
+  for (const std::string& csv : r.csv) EXPECT_TRUE(fs::exists(csv)) << csv;
+}
+
+TEST(Report, ExplicitBaselineAndAMissingOne) {
+  TempDir tmp;
+  const fs::path db = MakeDb(tmp.path(), Matrix());
+  ReportRequest req;
+  req.db_path = db.string();
+  req.out_dir = (tmp.path() / "out").string();
+  req.plots = false;
+  req.tables.baseline = {{"stabbing", "rtree"}};
+  std::string md = Slurp(WriteReport(req).markdown);
+  EXPECT_TRUE(Contains(md, "rtree (baseline)")) << md;
+  EXPECT_TRUE(Contains(md, "2.00 [2.00, 2.00]")) << md;
+  req.tables.baseline = {{"stabbing", "embree_bvh"}};
+  md = Slurp(WriteReport(req).markdown);
+  EXPECT_TRUE(Contains(md, "baseline embree\\_bvh is not in the selection")) << md;
+}
+
+TEST(Report, OneRunPerScenarioGivesThePaperTablesOfPaperMarkdown) {
+  TempDir tmp;
+  const RunRecord run = MakeRun("cluster", "brute", 1, 1.0);
+  const fs::path db = MakeDb(tmp.path(), {run});
+  ReportRequest req;
+  req.db_path = db.string();
+  req.out_dir = (tmp.path() / "out").string();
+  req.plots = false;
+  const std::string md = Slurp(WriteReport(req).markdown);
+  EXPECT_TRUE(Contains(md, RenderMarkdown(PaperEventTable(run)))) << md;
+  EXPECT_TRUE(Contains(md, RenderMarkdown(PaperMapTable(run)))) << md;
+  EXPECT_FALSE(Contains(md, "Variant comparison")) << md;
+}
+
+}  // namespace
+}  // namespace dfsr::reports
