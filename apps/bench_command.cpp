@@ -292,8 +292,14 @@ int RunCells(const BenchArgs& a, const bench::Matrix& m, const std::string& db_p
   const fs::path logs = fs::path(db_path).parent_path() / "logs";
   fs::create_directories(logs);
   const std::vector<int> cpus = AllowedCpus();
+  // CPUs per pinned child: its polyhedronization threads (0 = all cores: a fair share).
   int max_threads = 1;
-  for (std::size_t i : cells) max_threads = std::max(max_threads, m.cells[i].threads);
+  for (std::size_t i : cells) {
+    const int t = m.cells[i].threads > 0
+                      ? m.cells[i].threads
+                      : static_cast<int>(std::max<std::size_t>(1, cpus.size() / a.jobs));
+    max_threads = std::max(max_threads, t);
+  }
 
   Progress progress(m.name, cells.size(), a.quiet);
   struct Child {

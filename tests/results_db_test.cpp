@@ -309,6 +309,18 @@ TEST_F(ResultsDbTest, MergeSkipsIdenticalDuplicatesAndRefusesConflicts) {
   EXPECT_NE(what.find("c.db"), std::string::npos) << what;
   EXPECT_EQ(out.ReadCell(Sample(0).cell_key).record.wall_s, Sample(0).record.wall_s);
 
+  // A conflict anywhere in an input merges nothing of it.
+  {
+    ResultsDb d(Path("d.db"));
+    d.Insert(Sample(5));
+    StoredRun rerun = Sample(1);
+    rerun.record.wall_s = 43.0;
+    d.Insert(rerun);
+  }
+  EXPECT_NE(ErrorOf([&] { MergeInto(out, {Path("d.db")}, false); }).find("conflicts"),
+            std::string::npos);
+  EXPECT_FALSE(out.HasCell(Sample(5).cell_key));
+
   const MergeStats f = MergeInto(out, {Path("c.db")}, true);
   EXPECT_EQ(f.replaced, 1U);
   EXPECT_EQ(out.ReadCell(Sample(0).cell_key).record.wall_s, 42.0);

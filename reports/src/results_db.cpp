@@ -592,26 +592,45 @@ MergeStats MergeInto(ResultsDb& out, const std::vector<std::string>& inputs, boo
         }
       }
     }
+    // Classify the whole input first, so a conflict merges nothing of it.
+    enum class Kind { kNew, kIdentical, kConflict };
+    std::vector<Kind> kinds;
+    std::map<std::string, const StoredRun*> in_input;  // cell_key -> its last run here
     const std::set<std::string> stored = out.CellKeys();
     for (const StoredRun& run : runs) {
-      if (stored.count(run.cell_key) != 0 || source_of.count(run.cell_key) != 0) {
-        const StoredRun existing = out.ReadCell(run.cell_key);
-        if (SameResult(existing, run)) {
+      const auto earlier = in_input.find(run.cell_key);
+      Kind kind = Kind::kNew;
+      if (earlier != in_input.end()) {
+        kind = SameResult(*earlier->second, run) ? Kind::kIdentical : Kind::kConflict;
+      } else if (stored.count(run.cell_key) != 0) {
+        kind = SameResult(out.ReadCell(run.cell_key), run) ? Kind::kIdentical : Kind::kConflict;
+      }
+      if (kind == Kind::kConflict && !force) {
+        const auto it = source_of.find(run.cell_key);
+        const std::string where = earlier != in_input.end() ? input
+                                  : it != source_of.end()   ? it->second
+                                                            : out.path();
+        throw Error("merge: " + Describe(run) + " in " + input +
+                    " conflicts with the result already in " + where +
+                    " (a re-run of the same cell); pass --force to keep the later one");
+      }
+      kinds.push_back(kind);
+      in_input[run.cell_key] = &run;
+    }
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const StoredRun& run = runs[i];
+      switch (kinds[i]) {
+        case Kind::kIdentical:
           ++stats.identical;
           continue;
-        }
-        if (!force) {
-          const auto it = source_of.find(run.cell_key);
-          throw Error("merge: " + Describe(run) + " in " + input +
-                      " conflicts with the result already in " +
-                      (it != source_of.end() ? it->second : out.path()) +
-                      " (a re-run of the same cell); pass --force to keep the later one");
-        }
-        out.Insert(run, true);
-        ++stats.replaced;
-      } else {
-        out.Insert(run, false);
-        ++stats.inserted;
+        case Kind::kConflict:
+          out.Insert(run, true);
+          ++stats.replaced;
+          break;
+        case Kind::kNew:
+          out.Insert(run, false);
+          ++stats.inserted;
+          break;
       }
       source_of[run.cell_key] = input;
     }

@@ -102,7 +102,8 @@ struct MergeStats {
 /// conflicting one (the same cell with another result) is an error naming the cell and both
 /// sources, unless `force`, when the later one wins. JSON lines carry their cell when written
 /// by `dfsr bench` (keys experiment, matrix, cell_key, cell_index, cell); others get
-/// CellOfRecord. Each input is merged in one transaction per cell.
+/// CellOfRecord. An input is read and checked whole before any of it is written (a bad line
+/// or a conflict merges nothing of it); then each cell is one transaction.
 MergeStats MergeInto(ResultsDb& out, const std::vector<std::string>& inputs, bool force);
 
 /// A JSON line of a stored run: ToJsonLine(record) plus its experiment and cell keys, so
