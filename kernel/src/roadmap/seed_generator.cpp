@@ -123,6 +123,18 @@ Vec3 SegmentBoxClosest(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3&
 
 int RepairStaticSafety(Polytope& poly, const SeedShape& keep, std::span<const std::uint32_t> cubes,
                        const CspaceMap& map, Rng& rng) {
+  // The cube's point nearest the shape: its tangent plane keeps the shape, drops the cube.
+  return RepairStaticSafety(poly, cubes, map, rng, [&keep](const Vec3& lo, const Vec3& hi) {
+    Vec3 s;
+    const Vec3 q = ClosestToShape(keep, lo, hi, s);
+    const Vec3 dir = q - s;
+    if (dir.norm() < 1e-12) throw Error("RepairStaticSafety: the seed touches an obstacle voxel");
+    return Halfspace{dir, dir.dot(q)};
+  });
+}
+
+int RepairStaticSafety(Polytope& poly, std::span<const std::uint32_t> cubes, const CspaceMap& map,
+                       Rng& rng, const RepairCut& cut) {
   constexpr double kMeet = 1e-9;  // m: intersections thinner than this are contact, not overlap.
   // m: a cube point this deep inside every row proves the cube meets the interior as the LP
   // would decide: the cube then holds a ball of radius depth/(1+√3) >= 3.7e-9 m > kMeet in the
@@ -163,12 +175,8 @@ int RepairStaticSafety(Polytope& poly, const SeedShape& keep, std::span<const st
       cube = Polytope::FromAabb(Aabb::Centered(c, Vec3::Constant(h)));
       if (ChebyshevOfIntersection(poly, cube, rng, ws).radius <= kMeet) continue;
     }
-    // The cube's point nearest the shape: its tangent plane keeps the shape, drops the cube.
-    Vec3 s;
-    const Vec3 q = ClosestToShape(keep, c - Vec3::Constant(h), c + Vec3::Constant(h), s);
-    const Vec3 dir = q - s;
-    if (dir.norm() < 1e-12) throw Error("RepairStaticSafety: the seed touches an obstacle voxel");
-    poly.AddRow(dir, dir.dot(q));
+    const Halfspace row = cut(c - Vec3::Constant(h), c + Vec3::Constant(h));
+    poly.AddRow(row.n, row.d);
     ++added;
   }
   return added;

@@ -3,6 +3,7 @@
 // call of the paper's path-following use).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -90,6 +91,13 @@ class SeedGenerator {
 /// that meets the polytope.
 int RepairStaticSafety(Polytope& poly, const SeedShape& keep, std::span<const std::uint32_t> cubes,
                        const CspaceMap& map, Rng& rng);
+/// The repair's cut for a cube [lo, hi] that meets the polytope: a row (any scale) with the
+/// cube on or beyond it. The overload above cuts at the cube's point nearest the seed shape.
+using RepairCut = std::function<Halfspace(const Vec3& lo, const Vec3& hi)>;
+/// The same repair loop with a caller's cut (FIRI cuts tangent to its ellipsoid's level sets;
+/// the caller then checks that the seed stayed inside).
+int RepairStaticSafety(Polytope& poly, std::span<const std::uint32_t> cubes, const CspaceMap& map,
+                       Rng& rng, const RepairCut& cut);
 /// Point seed, cubes gathered from the box.
 int RepairStaticSafety(Polytope& poly, const Vec3& seed, const Aabb& box, const CspaceMap& map,
                        Rng& rng);

@@ -3,9 +3,10 @@
 // plane per obstacle point that keeps the seed, then greedy selection nearest first among box
 // and point planes - and (2) the MVIE of the new polytope, warm-started from the last one.
 // Obstacle points are voxel centres or corners of the surface voxels in the box; since points
-// do not make the region safe for whole voxels, it ends with the exact repair, centred on the
-// last ellipsoid's centre (then halfway to the seed, then the seed) so that its cuts follow the
-// inflated region; the first centre whose result keeps the seed wins.
+// do not make the region safe for whole voxels, it ends with the exact repair, cutting each
+// offending cube by the plane tangent to the last ellipsoid's scaled level set at the cube's
+// nearest point in that metric (FIRI's own geometry); if that loses the seed, Euclidean cuts
+// about the ellipsoid centre, then halfway to the seed, then the seed shape itself.
 #pragma once
 
 #include <vector>
