@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "dfsr/bench/seed_comparison.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/reports/paper_table.hpp"
+#include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/results_json.hpp"
 #include "dfsr/variants/registry.hpp"
 
@@ -30,6 +32,12 @@ Usage:
   dfsr compare-seeds [--scenario cluster] [--seeds 500] [--generators A,B,...]
                                 every seed generator on the same seeds: time, faces, volume,
                                 safety; DIR/seed_comparison.{json,md} (default reports/out/seeds)
+  dfsr bench MATRIX [--list | --cell I | --shard K/N] [--jobs J] [--db PATH] [--force]
+                                a benchmark matrix into a results database (see
+                                bench/configs/README.md; `dfsr bench --help`)
+  dfsr merge OUT.db IN...       merges shard databases and results.jsonl files
+  dfsr report DB [--where EXPR] [--baseline SPEC] [--out DIR]
+                                tables (Markdown, LaTeX, CSV) and plots of a results database
   dfsr list-variants            every seam, variant, summary and parameter
   dfsr list-scenarios           the built-in scenarios
   dfsr --help | --version
@@ -193,14 +201,27 @@ dfsr::bench::RunConfig ConfigFor(const Args& a, const std::string& name) {
   return c;
 }
 
+/// Runs every scenario under every named configuration (scenarios outermost), printing each
+/// run's table. Writes results.jsonl and paper.md (or run.md); `paper` also writes a fresh
+/// results.db and its report (DIR/report/, by `dfsr report`'s own code, so it is what a user
+/// gets from `dfsr report DIR/results.db` or from a matrix).
 int RunScenarios(const Args& a, const std::vector<std::string>& names, bool paper) {
   std::vector<dfsr::reports::RunRecord> records;
   const std::vector<std::string> configs =
       paper || a.configs_given ? a.configs : std::vector<std::string>{"default"};
   bool ok = true;
   std::filesystem::create_directories(a.out);
-  const std::string jsonl = (std::filesystem::path(a.out) / "results.jsonl").string();
-  if (paper) std::filesystem::remove(jsonl);  // `paper` writes a fresh table set.
+  const std::filesystem::path dir(a.out);
+  const std::string jsonl = (dir / "results.jsonl").string();
+  const std::string db_path = (dir / "results.db").string();
+  std::unique_ptr<dfsr::reports::ResultsDb> db;
+  if (paper) {
+    // `paper` writes a fresh table set.
+    std::filesystem::remove(jsonl);
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+      std::filesystem::remove(db_path + suffix);
+    db = std::make_unique<dfsr::reports::ResultsDb>(db_path);
+  }
   for (const std::string& name : names) {
     if (!a.quiet)
       std::cerr << "[dfsr] " << name << ": generating scenario (seed " << a.seed << ")"
@@ -211,6 +232,7 @@ int RunScenarios(const Args& a, const std::vector<std::string>& names, bool pape
       const dfsr::bench::RunConfig cfg = ConfigFor(a, config);
       records.push_back(dfsr::bench::RunScenario(sc, cfg));
       dfsr::reports::AppendJsonLine(jsonl, records.back());
+      if (db) db->Insert(dfsr::reports::CellOfRecord(records.back(), "paper"));
       std::cout << dfsr::reports::PaperText({records.back()}) << std::endl;
       // An inexact query (the paper's points) may miss roots: its safety violations are a
       // finding the tables show; every other check must hold.
@@ -220,9 +242,15 @@ int RunScenarios(const Args& a, const std::vector<std::string>& names, bool pape
            (!exact || c.safety_violations == 0);
     }
   }
-  const std::string md = (std::filesystem::path(a.out) / (paper ? "paper.md" : "run.md")).string();
+  const std::string md = (dir / (paper ? "paper.md" : "run.md")).string();
   std::ofstream(md) << "# dfsr: the paper's tables\n\n" << dfsr::reports::PaperMarkdown(records);
   std::cerr << "[dfsr] wrote " << md << " and " << jsonl << std::endl;
+  if (db) {
+    db.reset();  // Closed before the report opens it read-only.
+    std::cerr << "[dfsr] wrote " << db_path << std::endl;
+    dfsr::apps::ReportCommand(
+        {db_path, "--out", (dir / "report").string(), "--title", "dfsr: the paper's tables"});
+  }
   if (!ok) std::cerr << "[dfsr] ORACLE CHECKS FAILED (see the Checks lines)" << std::endl;
   return ok ? 0 : 3;
 }
