@@ -68,7 +68,8 @@ TEST(Matrix, CanonicalCellJsonAndKeyArePinned) {
             R"("obstacles":1,"robot_radius":0.0,"scale":1.0,"ticks":0},"scenario":"cluster",)"
             R"("seed":1,"threads":1})");
   EXPECT_EQ(j["variants"]["stabbing"], "brute");
-  EXPECT_EQ(j["variants"].size(), 4U);
+  EXPECT_EQ(j["variants"].size(), 6U);  // seed_generator ... graph_update, query, door.
+  EXPECT_EQ(j["variants"]["query"], "box");
   EXPECT_EQ(c.key, reports::CellKeyOf(c.json));
   EXPECT_EQ(reports::CellKeyOf(R"({"scenario":"cluster"})"), "f976a9e0e0169f8b");
   EXPECT_EQ(reports::CellKeyOf(""), "cbf29ce484222325") << "FNV-1a 64 offset basis";
@@ -255,7 +256,8 @@ TEST(Matrix, AllVariantsNamesEveryRegisteredVariant) {
   const Matrix m = LoadMatrix((kConfigs / "all_variants.json").string());
   std::set<std::string> seen;
   for (const MatrixCell& c : m.cells) {
-    for (const std::string* s : {&c.seed_generator, &c.redundancy, &c.stabbing, &c.graph_update})
+    for (const std::string* s :
+         {&c.seed_generator, &c.redundancy, &c.stabbing, &c.graph_update, &c.query, &c.door})
       seen.insert(s->substr(0, s->find('(')));
   }
   auto check = [&](const std::vector<std::string>& names) {
@@ -265,6 +267,8 @@ TEST(Matrix, AllVariantsNamesEveryRegisteredVariant) {
   check(variants::RedundancyChecks().names());
   check(variants::StabbingIndexes().names());
   check(variants::GraphUpdaters().names());
+  check(variants::StabbingQueries().names());
+  check(variants::DoorPoints().names());
 }
 
 TEST(Matrix, MissingFileIsAnError) {

@@ -45,7 +45,10 @@ const std::vector<Seam>& Seams() {
          d.stabbing},
         {"graph_update",
          [](const std::string& s) { return variants::GraphUpdaters().Canonical(s); },
-         d.graph_update}};
+         d.graph_update},
+        {"query", [](const std::string& s) { return variants::StabbingQueries().Canonical(s); },
+         d.query},
+        {"door", [](const std::string& s) { return variants::DoorPoints().Canonical(s); }, d.door}};
   }();
   return seams;
 }
@@ -287,6 +290,8 @@ RunConfig MatrixCell::ToRunConfig() const {
   c.redundancy = redundancy;
   c.stabbing = stabbing;
   c.graph_update = graph_update;
+  c.query = query;
+  c.door = door;
   c.polyhedronization.target_coverage = coverage;
   c.check_every = check_every;
   c.threads = threads;
@@ -400,6 +405,8 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           c.redundancy = cfg.canonical[1];
           c.stabbing = cfg.canonical[2];
           c.graph_update = cfg.canonical[3];
+          c.query = cfg.canonical[4];
+          c.door = cfg.canonical[5];
           c.check_every = check_every;
           c.threads = threads;
           Json params = Json::object();
@@ -423,7 +430,9 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
                         {{"seed_generator", c.seed_generator},
                          {"redundancy", c.redundancy},
                          {"stabbing", c.stabbing},
-                         {"graph_update", c.graph_update}}},
+                         {"graph_update", c.graph_update},
+                         {"query", c.query},
+                         {"door", c.door}}},
                        {"parameters", params},
                        {"check_every", check_every},
                        {"threads", threads}};

@@ -505,7 +505,8 @@ ReportSection ScalingSection(const std::string& key, const std::vector<const Run
 }  // namespace
 
 const std::vector<std::string>& ReportSeams() {
-  static const std::vector<std::string> seams = {"seed", "redundancy", "stabbing", "graph_update"};
+  static const std::vector<std::string> seams = {"seed",         "redundancy", "stabbing",
+                                                 "graph_update", "query",      "door"};
   return seams;
 }
 
@@ -514,6 +515,8 @@ std::string SeamTitle(const std::string& seam) {
   if (seam == "redundancy") return "redundancy check";
   if (seam == "stabbing") return "stabbing index";
   if (seam == "graph_update") return "graph updater";
+  if (seam == "query") return "stabbing query";
+  if (seam == "door") return "door point";
   return seam;
 }
 

@@ -21,8 +21,8 @@ struct MatrixCell {
   std::uint64_t seed = 0;
   std::string config = "default";  ///< Configuration label (not part of the identity).
   /// Canonical variant specs (every parameter filled in), by seam: seed_generator,
-  /// redundancy, stabbing, graph_update.
-  std::string seed_generator, redundancy, stabbing, graph_update;
+  /// redundancy, stabbing, graph_update, query, door.
+  std::string seed_generator, redundancy, stabbing, graph_update, query, door;
   datasets::ScenarioOptions scenario_options;
   double coverage = 0.9;  ///< Polyhedronization target coverage.
   int check_every = 25;
