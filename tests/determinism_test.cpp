@@ -72,8 +72,9 @@ TEST(Determinism, SameSeedSameRoadmapAndGraph) {
   // Pinned on x86-64 / g++ 12 (Debian 12); any IEEE-754 machine must reproduce it. Re-pinned
   // when Algorithm 1 moved to batched seeds with per-seed Rngs (was 0xab6f1aece0147735), and
   // when Chebyshev LPs moved to the active-set method and `prior` began reusing doors (was
-  // 0xea3042543071fa7f).
-  EXPECT_EQ(a.hash, 0xd768acd29e8f6bcdULL) << std::hex << "0x" << a.hash << " (" << std::dec
+  // 0xea3042543071fa7f), and when door builders began answering from the root graph (was
+  // 0xd768acd29e8f6bcd).
+  EXPECT_EQ(a.hash, 0xea62bc824caea782ULL) << std::hex << "0x" << a.hash << " (" << std::dec
                                            << a.polytopes << " polytopes, " << a.edges << " edges)";
 }
 

@@ -22,14 +22,14 @@ RunConfig NamedConfig(const std::string& name) {
     c.stabbing = "segment_tree";
     c.query = "points";
     c.graph_update = "prior(reuse_doors=false)";
-    c.door = "chebyshev";
+    c.door = "chebyshev(root_graph=false)";
   } else if (name == "baseline") {
     c.seed_generator = "rils";
     c.redundancy = "vertex";
     c.stabbing = "brute";
     c.query = "points";
     c.graph_update = "local";
-    c.door = "chebyshev";
+    c.door = "chebyshev(root_graph=false)";
   } else {
     std::string valid;
     for (const auto& n : NamedConfigNames()) valid += " " + n;

@@ -96,6 +96,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   ropt.robot_radius = sc.robot_radius;
   ropt.query = query;
   ropt.doors.point = door;
+  ropt.doors.root_graph = door->root_graph();
   DynamicRoadmap roadmap(std::move(poly.polytopes), std::move(stabbing), std::move(redundancy),
                          std::move(updater), ropt);
   const auto g0 = Clock::now();
@@ -182,6 +183,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.counters = {{"door_pairs", doors1.pairs - doors0.pairs},
                   {"door_lps", doors1.lp_calls - doors0.lp_calls},
                   {"doors", doors1.doors - doors0.doors},
+                  {"doors_from_root_graph", doors1.from_roots - doors0.from_roots},
                   {"leaves_decomposed", decomposed},
                   {"pieces_kept", kept},
                   {"pieces_dropped", dropped},

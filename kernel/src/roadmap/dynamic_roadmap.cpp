@@ -54,6 +54,8 @@ void DynamicRoadmap::BuildGraph() {
     std::sort(root_edges_[r].begin(), root_edges_[r].end(),
               [](const GraphEdge& x, const GraphEdge& y) { return x.other < y.other; });
   }
+  // Roots never change: from now on their graph decides pairs of leaves where it can.
+  if (options_.doors.root_graph) doors_.UseRootGraph(&root_edges_);
 }
 
 int DynamicRoadmap::AddObstacle() {

@@ -50,6 +50,30 @@ bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edg
   const double eps = options_.edge_epsilon;
   ++counters_.pairs;
   if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
+  const NodeId ra = h[lo].root, rb = h[hi].root;
+  if (root_edges_ != nullptr && ra != rb && !(lo == ra && hi == rb)) {
+    const auto& edges = (*root_edges_)[static_cast<std::size_t>(std::min(ra, rb))];
+    const NodeId other = std::max(ra, rb);
+    const auto it = std::lower_bound(edges.begin(), edges.end(), other,
+                                     [](const GraphEdge& e, NodeId id) { return e.other < id; });
+    if (it == edges.end() || it->other != other) {
+      ++counters_.from_roots;
+      return false;  // The roots are not adjacent.
+    }
+    auto holds = [&](const Piece& p) {
+      for (const Halfspace& r : p.poly.rows())
+        if (r.SignedDistance(it->door) + it->width > 1e-12) return false;
+      return true;
+    };
+    if (holds(pa) && holds(pb)) {
+      ++counters_.from_roots;
+      ++counters_.doors;
+      ChebyshevBall ball;
+      ball.center = it->door;
+      ball.radius = it->width;
+      return Finish(h, a, b, ball, edge);
+    }
+  }
   if (!CuttingRows(pa, pb.geometry.vertices, eps, cuts_a_) ||
       !CuttingRows(pb, pa.geometry.vertices, eps, cuts_b_))
     return false;
@@ -74,12 +98,19 @@ bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edg
   const ChebyshevBall ball = ChebyshevOfHalfspaces(rows_, rng, ws_, 1e3, hint);
   if (ball.radius < options_.edge_epsilon) return false;
   ++counters_.doors;
+  return Finish(h, a, b, ball, edge);
+}
+
+bool DoorBuilder::Finish(const Hierarchy& h, NodeId a, NodeId b, const ChebyshevBall& ball,
+                         GraphEdge& edge) const {
+  const Piece& pa = h[std::min(a, b)].piece;
+  const Piece& pb = h[std::max(a, b)].piece;
   edge.other = b;
   edge.width = ball.radius;
   edge.door = options_.point ? options_.point->Compute(pa, pb, ball) : ball.center;
-  const Vec3& ra = h[a].piece.geometry.centroid;
-  const Vec3& rb = h[b].piece.geometry.centroid;
-  edge.cost = (ra - edge.door).norm() + (edge.door - rb).norm();
+  const Vec3& ca = h[a].piece.geometry.centroid;
+  const Vec3& cb = h[b].piece.geometry.centroid;
+  edge.cost = (ca - edge.door).norm() + (edge.door - cb).norm();
   return true;
 }
 

@@ -30,6 +30,10 @@ struct DoorOptions {
   double edge_epsilon = 1e-3;
   /// Where the door goes (the `door` seam); null: the largest ball's centre, the paper's door.
   std::shared_ptr<const DoorPoint> point;
+  /// After the initial graph, answer from the root graph where that is exact (see
+  /// DoorBuilder::UseRootGraph): no LP for leaves of non-adjacent roots, nor where the roots'
+  /// door ball lies in both leaves. false: every door by its own LP (the paper's way).
+  bool root_graph = true;
 };
 
 /// Computes the edge of a pair deterministically: the same pair gives bit-identical doors
@@ -43,20 +47,32 @@ class DoorBuilder {
   /// that leaves no room for a ball of radius edge_epsilon). No LP; Compute starts with it.
   bool MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const;
   const DoorOptions& options() const { return options_; }
-  /// Work counters since construction: pairs asked about, door LPs solved, doors found.
+  /// From now on, answer from the graph of the roots where it decides exactly (null: never).
+  /// Leaves a ⊆ R and b ⊆ S lie in R ∩ S, so: if R and S (R != S) are not adjacent, neither
+  /// are a and b; and if the ball of R and S's door lies in both a and b, it is a largest
+  /// ball of a ∩ b (no LP). root_edges[r] must be ascending by `other` and outlive this.
+  void UseRootGraph(const std::vector<std::vector<GraphEdge>>* root_edges) {
+    root_edges_ = root_edges;
+  }
+  /// Work counters since construction: pairs asked about, door LPs solved, doors found, and
+  /// pairs the root graph decided (no LP).
   struct Counters {
     std::size_t pairs = 0;
     std::size_t lp_calls = 0;
     std::size_t doors = 0;
+    std::size_t from_roots = 0;
   };
   const Counters& counters() const { return counters_; }
 
  private:
+  bool Finish(const Hierarchy& h, NodeId a, NodeId b, const ChebyshevBall& ball,
+              GraphEdge& edge) const;
   DoorOptions options_;
   LpWorkspace ws_;
   std::vector<Halfspace> rows_;  ///< The door LP's rows (reused: no allocation when warm).
   std::vector<std::uint8_t> cuts_a_, cuts_b_;
   Counters counters_;
+  const std::vector<std::vector<GraphEdge>>* root_edges_ = nullptr;
 };
 
 class NavigationGraph {
