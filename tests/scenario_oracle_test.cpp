@@ -12,8 +12,10 @@ struct Case {
   std::string scenario;
   double scale;
   int ticks;
+  std::string generator = "rils";
   friend void PrintTo(const Case& c, std::ostream* os) {
-    *os << c.scenario << " (scale " << c.scale << ", " << c.ticks << " ticks)";
+    *os << c.scenario << " (" << c.generator << ", scale " << c.scale << ", " << c.ticks
+        << " ticks)";
   }
 };
 
@@ -28,6 +30,7 @@ TEST_P(ScenarioOracle, EveryEventPassesTheOracles) {
   bench::RunConfig cfg;
   cfg.check_every = 1;
   cfg.graph_update = "prior";
+  cfg.seed_generator = c.generator;
   const reports::RunRecord r = bench::RunScenario(sc, cfg);
   EXPECT_GT(r.roadmap.polytopes, 5U);
   EXPECT_GT(r.roadmap.edges, 5U);
@@ -42,8 +45,14 @@ TEST_P(ScenarioOracle, EveryEventPassesTheOracles) {
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, ScenarioOracle,
                          ::testing::Values(Case{"cluster", 0.5, 60}, Case{"sparse", 0.5, 60},
-                                           Case{"real", 0.5, 200}),
-                         [](const auto& param_info) { return param_info.param.scenario; });
+                                           Case{"real", 0.5, 200},
+                                           // Other roots, other LPs: IRIS's few large faces
+                                           // once exposed an active-set LP stopping short.
+                                           Case{"real", 0.5, 200, "iris"},
+                                           Case{"cluster", 0.5, 60, "firi"}),
+                         [](const auto& param_info) {
+                           return param_info.param.scenario + "_" + param_info.param.generator;
+                         });
 
 TEST(ScenarioRunner, UnknownVariantIsAClearErrorBeforeAnyWork) {
   datasets::ScenarioOptions so;

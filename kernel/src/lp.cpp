@@ -271,11 +271,18 @@ LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const
         rhs[u] = all[work[u]].a.dot(g);
         for (int v = 0; v < k; ++v) gram(u, v) = all[work[u]].a.dot(all[work[v]].a);
       }
-      mu = gram.ldlt().solve(rhs);  // Identity padding leaves mu[u >= k] = 0.
+      const Eigen::LDLT<Eigen::Matrix<double, kLpMaxDim, kLpMaxDim>> ldlt = gram.ldlt();
+      // Nearly dependent rows: their multipliers are noise, so give up (Seidel answers).
+      const auto d = ldlt.vectorD().head(k).cwiseAbs();
+      if (!(d.minCoeff() > 1e-9 * d.maxCoeff())) return res;
+      mu = ldlt.solve(rhs);  // Identity padding leaves mu[u >= k] = 0.
       for (int u = 0; u < k; ++u) p -= mu[u] * all[work[u]].a;
     }
     const double pn = p.norm();
-    if (k == dim || pn <= 1e-10 * gnorm) {
+    // dim rows whose gradient projection is not zero are dependent (a row entered almost in
+    // their span): the multipliers mean nothing, so give up and let Seidel's method answer.
+    if (k == dim && pn > 1e-10 * gnorm) return res;
+    if (pn <= 1e-10 * gnorm) {
       // Stationary on W: optimal unless a multiplier is negative; then leave that row
       // (the lowest-index one: Bland's rule).
       int leave = -1;
@@ -315,6 +322,11 @@ LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const
     work[pos] = enter;
   }
   if (!optimal) return res;  // kInfeasible: the pivot limit; callers fall back to SolveLp.
+  auto feasible = [&](const LpVec& y) {
+    for (int i = 0; i < total; ++i)
+      if (all[i].a.dot(y) - all[i].b > options.feasibility_tol) return false;
+    return true;
+  };
   if (k == dim) {
     // A vertex: solve its rows exactly, removing the rounding the steps accumulated.
     Eigen::Matrix<double, kLpMaxDim, kLpMaxDim> a = Eigen::Matrix4d::Identity();
@@ -323,10 +335,12 @@ LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const
       a.row(u) = all[work[u]].a.transpose();
       b[u] = all[work[u]].b;
     }
-    for (int u = k; u < kLpMaxDim; ++u) b[u] = 0.0;
     const LpVec exact = a.partialPivLu().solve(b);
-    if (exact.allFinite() && (exact - x).lpNorm<Eigen::Infinity>() <= 1e-7) x = exact;
+    if (exact.allFinite() && (exact - x).lpNorm<Eigen::Infinity>() <= 1e-7 && feasible(exact))
+      x = exact;
   }
+  // The steps' rounding must not have left the feasible set; if it did, Seidel's method answers.
+  if (!feasible(x)) return res;
   res.status = LpStatus::kOptimal;
   for (int j = 0; j < dim; ++j) {
     res.x[j] = x[j];

@@ -216,10 +216,14 @@ std::vector<NavigationGraph::EdgeRecord> NavigationGraph::EdgeList() const {
 
 namespace {
 
-// Is (door, width) a largest ball of a ∩ b, given the largest width `expected`?
+// Is (door, width) a largest ball of a ∩ b, given the largest width `expected`? The widths
+// of two LP solutions of one intersection agree only to the LP's accuracy, a few 1e-9 m with
+// a feasibility tolerance of 1e-9 (the reused ball is exact; the oracle's LP may stop a few
+// 1e-9 short), so widths compare within kWidthTol; the ball must lie in both within `tol`.
+constexpr double kWidthTol = 1e-7;
 bool ValidDoor(const Hierarchy& h, NodeId a, NodeId b, const Vec3& door, double width,
                double expected, double tol) {
-  if (!(std::abs(width - expected) <= tol)) return false;
+  if (!(std::abs(width - expected) <= std::max(tol, kWidthTol))) return false;
   for (NodeId id : {a, b})
     for (const Halfspace& r : h[id].piece.poly.rows())
       if (!(r.SignedDistance(door) + width <= tol)) return false;
