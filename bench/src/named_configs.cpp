@@ -10,7 +10,9 @@ RunConfig NamedConfig(const std::string& name) {
   RunConfig c;
   c.config = name;
   if (name == "default") {
-    c.seed_generator = "rils";
+    // iris over rils: fewer, larger roots make every event cheaper on cluster and sparse and
+    // the sum of the three scenarios' mean ticks 40 % lower (docs/DESIGN.md, Configurations).
+    c.seed_generator = "iris";
     c.redundancy = "vertex";
     c.stabbing = "embree_bvh";
     c.query = "box";

@@ -4,8 +4,9 @@
 //   paper    - the paper's own choices: IRIS seeds, a segment tree asked with the obstacle's
 //              sampled points, vertex-based redundancy, the prior-knowledge updater.
 //   baseline - a paper-faithful baseline for speed-ups: brute-force stabbing asked with
-//              points, vertex redundancy, the `local` updater without prior knowledge; same
-//              seeds as default, so both run on the same roadmap.
+//              points, vertex redundancy, the `local` updater without prior knowledge, every
+//              door by its own LP; rils seeds (compare with default on the same seeds by
+//              overriding --seed-generator).
 #pragma once
 
 #include <string>
