@@ -210,11 +210,14 @@ TEST(StabbingQueryContract, EveryRegisteredQuery) {
       for (std::size_t i = 0; i < boxes.size(); ++i)
         if (boxes[i].Overlaps(box.Bounds())) all.push_back(static_cast<int>(i));
       ASSERT_TRUE(std::includes(all.begin(), all.end(), got.begin(), got.end())) << e.name;
-      if (query->exact()) ASSERT_EQ(got, all) << e.name;
+      if (query->exact()) {
+        ASSERT_EQ(got, all) << e.name;
+      }
       for (const Vec3& c : box.Corners())
         for (std::size_t i = 0; i < boxes.size(); ++i)
-          if (boxes[i].Contains(c))
+          if (boxes[i].Contains(c)) {
             ASSERT_TRUE(std::binary_search(got.begin(), got.end(), static_cast<int>(i))) << e.name;
+          }
     }
   }
 }
@@ -262,7 +265,9 @@ TEST(DoorPointContract, EveryRegisteredDoorLiesInBothPieces) {
       ++tested;
       const Vec3 p = door->Compute(a, b, ball);
       EXPECT_TRUE(a.poly.Contains(p, 1e-9) && b.poly.Contains(p, 1e-9)) << e.name;
-      if (door->is_ball_centre()) EXPECT_LE((p - ball.center).norm(), 1e-12) << e.name;
+      if (door->is_ball_centre()) {
+        EXPECT_LE((p - ball.center).norm(), 1e-12) << e.name;
+      }
     }
     EXPECT_GT(tested, 100) << e.name;
   }

@@ -184,7 +184,8 @@ LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
     std::swap(ws.order[static_cast<std::size_t>(i)], ws.order[j]);
   }
   const std::size_t need =
-      static_cast<std::size_t>(m) + static_cast<std::size_t>(dim) * (rows.size() + 2 * kLpMaxDim);
+      static_cast<std::size_t>(m) +
+      static_cast<std::size_t>(dim) * (rows.size() + std::size_t{2} * kLpMaxDim);
   if (ws.scratch.size() < need) ws.scratch.resize(need);
   LpRow* base = ws.scratch.data();
   for (int i = 0; i < m; ++i) {

@@ -10,8 +10,8 @@ DynamicRoadmap::DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<Stabbin
     : stabbing_(std::move(stabbing)),
       redundancy_(std::move(redundancy)),
       updater_(std::move(updater)),
-      options_(options),
-      doors_(options.doors) {
+      options_(std::move(options)),
+      doors_(options_.doors) {
   if (!stabbing_ || !redundancy_ || !updater_)
     throw Error(
         "DynamicRoadmap: a stabbing index, a redundancy check and a graph updater are required");

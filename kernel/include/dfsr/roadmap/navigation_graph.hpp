@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <memory>
+#include <utility>
 
 #include "dfsr/lp.hpp"
 #include "dfsr/roadmap/door_point.hpp"
@@ -40,7 +41,7 @@ struct DoorOptions {
 /// whichever updater asks (rows of the lower id first; the LP's Rng seeded from the ids).
 class DoorBuilder {
  public:
-  explicit DoorBuilder(DoorOptions options = {}) : options_(options) {}
+  explicit DoorBuilder(DoorOptions options = {}) : options_(std::move(options)) {}
   /// True and fills `edge` (other = b) if a and b are adjacent.
   bool Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge);
   /// False only if a and b are certainly not adjacent (an AABB gap, or a face of either
