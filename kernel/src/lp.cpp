@@ -167,6 +167,23 @@ bool Solve(int dim, const double* c, LpRow* rows, int m, LpRow* stack, const Lev
 
 }  // namespace
 
+namespace {
+
+// The result at optimum x (first dim entries): kUnbounded if x lies on the variable box.
+template <class X>
+LpResult Optimum(int dim, const LpVec& c, const X& x, const LpOptions& options) {
+  LpResult res;
+  res.status = LpStatus::kOptimal;
+  for (int j = 0; j < dim; ++j) {
+    res.x[j] = x[j];
+    res.value += c[j] * x[j];
+    if (std::abs(x[j]) >= options.bound * (1.0 - kOnBound)) res.status = LpStatus::kUnbounded;
+  }
+  return res;
+}
+
+}  // namespace
+
 LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng, LpWorkspace& ws,
                  const LpOptions& options) {
   if (dim < 1 || dim > kLpMaxDim) throw Error("SolveLp: dimension must be in 1..4");
@@ -205,13 +222,7 @@ LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
     res.status = LpStatus::kInfeasible;
     return res;
   }
-  res.status = LpStatus::kOptimal;
-  for (int j = 0; j < dim; ++j) {
-    res.x[j] = x[j];
-    res.value += c[j] * x[j];
-    if (std::abs(x[j]) >= options.bound * (1.0 - kOnBound)) res.status = LpStatus::kUnbounded;
-  }
-  return res;
+  return Optimum(dim, c, x, options);
 }
 
 LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
@@ -342,13 +353,7 @@ LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const
   }
   // The steps' rounding must not have left the feasible set; if it did, Seidel's method answers.
   if (!feasible(x)) return res;
-  res.status = LpStatus::kOptimal;
-  for (int j = 0; j < dim; ++j) {
-    res.x[j] = x[j];
-    res.value += c[j] * x[j];
-    if (std::abs(x[j]) >= options.bound * (1.0 - kOnBound)) res.status = LpStatus::kUnbounded;
-  }
-  return res;
+  return Optimum(dim, c, x, options);
 }
 
 namespace {
