@@ -4,40 +4,52 @@
 
 namespace dfsr::bench {
 
-std::vector<std::string> NamedConfigNames() { return {"default", "paper", "baseline"}; }
+namespace {
+
+struct Named {
+  const char* name;
+  const char* seed_generator;
+  const char* redundancy;
+  const char* stabbing;
+  const char* query;
+  const char* graph_update;
+  const char* door;
+};
+
+// default: iris over rils, because fewer, larger roots make every event cheaper on cluster
+// and sparse and the sum of the three scenarios' mean ticks 40 % lower (docs/DESIGN.md,
+// Configurations).
+constexpr Named kNamed[] = {
+    {"default", "iris", "vertex", "embree_bvh", "box", "prior", "chebyshev"},
+    {"paper", "iris", "vertex", "segment_tree", "points", "prior(reuse_doors=false)",
+     "chebyshev(root_graph=false)"},
+    {"baseline", "rils", "vertex", "brute", "points", "local", "chebyshev(root_graph=false)"},
+};
+
+}  // namespace
+
+std::vector<std::string> NamedConfigNames() {
+  std::vector<std::string> out;
+  for (const Named& n : kNamed) out.emplace_back(n.name);
+  return out;
+}
 
 RunConfig NamedConfig(const std::string& name) {
-  RunConfig c;
-  c.config = name;
-  if (name == "default") {
-    // iris over rils: fewer, larger roots make every event cheaper on cluster and sparse and
-    // the sum of the three scenarios' mean ticks 40 % lower (docs/DESIGN.md, Configurations).
-    c.seed_generator = "iris";
-    c.redundancy = "vertex";
-    c.stabbing = "embree_bvh";
-    c.query = "box";
-    c.graph_update = "prior";
-    c.door = "chebyshev";
-  } else if (name == "paper") {
-    c.seed_generator = "iris";
-    c.redundancy = "vertex";
-    c.stabbing = "segment_tree";
-    c.query = "points";
-    c.graph_update = "prior(reuse_doors=false)";
-    c.door = "chebyshev(root_graph=false)";
-  } else if (name == "baseline") {
-    c.seed_generator = "rils";
-    c.redundancy = "vertex";
-    c.stabbing = "brute";
-    c.query = "points";
-    c.graph_update = "local";
-    c.door = "chebyshev(root_graph=false)";
-  } else {
-    std::string valid;
-    for (const auto& n : NamedConfigNames()) valid += " " + n;
-    throw Error("unknown configuration '" + name + "'; valid:" + valid);
+  for (const Named& n : kNamed) {
+    if (name != n.name) continue;
+    RunConfig c;
+    c.config = name;
+    c.seed_generator = n.seed_generator;
+    c.redundancy = n.redundancy;
+    c.stabbing = n.stabbing;
+    c.query = n.query;
+    c.graph_update = n.graph_update;
+    c.door = n.door;
+    return c;
   }
-  return c;
+  std::string valid;
+  for (const auto& n : NamedConfigNames()) valid += " " + n;
+  throw Error("unknown configuration '" + name + "'; valid:" + valid);
 }
 
 bool ExpectsExactSafety(const RunConfig& cfg) {
