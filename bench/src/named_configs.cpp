@@ -16,11 +16,11 @@ struct Named {
   const char* door;
 };
 
-// default: iris over rils, because fewer, larger roots make every event cheaper on cluster
-// and sparse and the sum of the three scenarios' mean ticks 40 % lower (docs/DESIGN.md,
-// Configurations).
+// default: rils. iris roots make cluster and sparse events cheaper, but on the full real scan
+// the graph oracle still finds door mismatches with them (an open LP accuracy issue, see
+// docs/DESIGN.md, Configurations), and `default` must pass every check.
 constexpr Named kNamed[] = {
-    {"default", "iris", "vertex", "embree_bvh", "box", "prior", "chebyshev"},
+    {"default", "rils", "vertex", "embree_bvh", "box", "prior", "chebyshev"},
     {"paper", "iris", "vertex", "segment_tree", "points", "prior(reuse_doors=false)",
      "chebyshev(root_graph=false)"},
     {"baseline", "rils", "vertex", "brute", "points", "local", "chebyshev(root_graph=false)"},
