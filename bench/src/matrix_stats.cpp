@@ -1,5 +1,7 @@
 #include "dfsr/bench/matrix_stats.hpp"
 
+#include "dfsr/reports/run_record.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,12 +15,7 @@
 namespace dfsr::bench {
 namespace {
 
-double Quantile(const std::vector<double>& sorted, double q) {
-  const double h = static_cast<double>(sorted.size() - 1) * q;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
+using reports::Quantile;
 
 std::string NonDefaultParameters(const MatrixCell& c) {
   const MatrixCell d;

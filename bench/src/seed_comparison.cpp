@@ -28,14 +28,11 @@ using Json = nlohmann::ordered_json;  // Documented key order, easy to diff.
 constexpr const char* kRepairKey = "repair";
 constexpr const char* kReference = "rils";  // The volume baseline: the paper's generator.
 
-/// Median / quantile of the same kind as EventStats (type 7, linear between ranks).
+/// Quantile of unsorted data (EventStats's kind, reports::Quantile); NaN for no data.
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());
-  const double h = static_cast<double>(v.size() - 1) * q;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  return reports::Quantile(v, q);
 }
 
 bool HasRepair(const std::string& spec) {

@@ -8,19 +8,12 @@
 #include "dfsr/types.hpp"
 
 namespace dfsr::reports {
-namespace {
-
-/// Quantile q in [0, 1] of sorted, non-empty data by linear interpolation between closest
-/// ranks (Hyndman & Fan type 7, the default of NumPy and R): h = (n - 1) q. It is continuous
-/// in the data, and for the median it gives the usual mean of the two middle values.
 double Quantile(const std::vector<double>& sorted, double q) {
   const double h = static_cast<double>(sorted.size() - 1) * q;
   const auto lo = static_cast<std::size_t>(std::floor(h));
   const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
   return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
-
-}  // namespace
 
 EventStats EventStats::FromSeconds(std::vector<double> seconds) {
   EventStats s;
