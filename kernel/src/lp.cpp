@@ -294,7 +294,10 @@ LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const
     // dim rows whose gradient projection is not zero are dependent (a row entered almost in
     // their span): the multipliers mean nothing, so give up and let Seidel's method answer.
     if (k == dim && pn > 1e-10 * gnorm) return res;
-    if (pn <= 1e-10 * gnorm) {
+    // In exact arithmetic g·p = |p|^2. A projection that misses this by half is rounding noise
+    // from a badly conditioned working set (a thin wedge of nearly parallel rows): stepping
+    // along it can lower the objective, so x counts as stationary on W.
+    if (pn <= 1e-10 * gnorm || g.dot(p) < 0.5 * pn * pn) {
       // Stationary on W: optimal unless a multiplier is negative; then leave that row
       // (the lowest-index one: Bland's rule).
       int leave = -1;
