@@ -58,9 +58,12 @@ Options (paper and run):
   --check-every K         oracle checks after every K-th event; 0 = none (default 25)
   --coverage RHO          polyhedronization target coverage in (0,1] (default 0.9)
   --scale X               map footprint scale in (0,4] (default 1)
-  --threads N             polyhedronization worker threads; 0 = all cores (default 1)
+  --threads N             worker threads of the polyhedronization and the door LPs; 0 = all
+                          cores (default 1); the results are the same for any N
   --ticks N               override the scenario's duration in ticks
   --obstacles N           override the number of dynamic obstacles
+  --batch-ticks           move a tick's obstacles together: one restoration of all movers,
+                          their decompositions, one graph update (events become tick phases)
   --real-map PATH         geb079.bt for the real scenario (default: Debian's liboctomap-dev copy)
   --out DIR               output folder (default reports/out/paper)
   --quiet                 no progress lines
@@ -182,6 +185,8 @@ Args Parse(int argc, char** argv) {
       a.generators = SplitComma(value());
     else if (flag == "--quiet")
       a.quiet = true;
+    else if (flag == "--batch-ticks")
+      a.run.batch_ticks = true;
     else
       throw dfsr::Error("unknown option '" + flag + "'; see dfsr --help");
   }
@@ -195,6 +200,7 @@ dfsr::bench::RunConfig ConfigFor(const Args& a, const std::string& name) {
   c.check_static = a.run.check_static;
   c.polyhedronization = a.run.polyhedronization;
   c.threads = a.run.threads;
+  c.batch_ticks = c.batch_ticks || a.run.batch_ticks;
   c.roadmap = a.run.roadmap;
   a.seams.ApplyTo(c);
   if (!a.quiet) c.progress = [](const std::string& s) { std::cerr << "[dfsr] " << s << std::endl; };

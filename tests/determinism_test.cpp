@@ -24,8 +24,9 @@ struct Snapshot {
   std::uint64_t hash = 0xCBF29CE484222325ULL;
 };
 
-// Roots, then the graph after 20 ticks of obstacle motion.
-Snapshot RunSmallCluster() {
+// Roots, then the graph after 20 ticks of obstacle motion: per event (the paper's protocol)
+// or a tick at a time (Restore of every mover first), with `threads` door-LP threads.
+Snapshot RunSmallCluster(int threads, bool batch_ticks) {
   variants::RegisterBuiltinVariants();
   datasets::ScenarioOptions so;
   so.scale = 0.3;
@@ -42,18 +43,28 @@ Snapshot RunSmallCluster() {
       s.hash = Fnv(s.hash, r.n.data(), 3 * sizeof(double));
       s.hash = Fnv(s.hash, &r.d, sizeof(double));
     }
+  RoadmapOptions ro;
+  ro.doors.threads = threads;
   DynamicRoadmap rm(std::move(poly.polytopes), variants::StabbingIndexes().Create("brute"),
                     variants::RedundancyChecks().Create("vertex"),
-                    variants::GraphUpdaters().Create("prior"));
+                    variants::GraphUpdaters().Create("prior"), ro);
   rm.BuildGraph();
   std::vector<int> ids;
   for (std::size_t o = 0; o < sc.obstacles.size(); ++o) ids.push_back(rm.AddObstacle());
-  for (int t = 0; t < 20; ++t)
+  for (int t = 0; t < 20; ++t) {
+    if (batch_ticks) {
+      rm.Restore(ids);
+      for (std::size_t o = 0; o < ids.size(); ++o)
+        rm.Place(ids[o], sc.obstacles[o].PoseAt(t / sc.tick_hz));
+      rm.UpdateGraph();
+      continue;
+    }
     for (std::size_t o = 0; o < ids.size(); ++o) {
       rm.Restore(ids[o]);
       rm.Place(ids[o], sc.obstacles[o].PoseAt(t / sc.tick_hz));
       rm.UpdateGraph();
     }
+  }
   for (const auto& e : rm.graph().EdgeList()) {
     s.hash = Fnv(s.hash, &e.a, sizeof e.a);
     s.hash = Fnv(s.hash, &e.b, sizeof e.b);
@@ -64,8 +75,8 @@ Snapshot RunSmallCluster() {
 }
 
 TEST(Determinism, SameSeedSameRoadmapAndGraph) {
-  const Snapshot a = RunSmallCluster();
-  const Snapshot b = RunSmallCluster();
+  const Snapshot a = RunSmallCluster(1, false);
+  const Snapshot b = RunSmallCluster(2, false);  // Door LPs on two threads: the same doors.
   EXPECT_EQ(a.polytopes, b.polytopes);
   EXPECT_EQ(a.edges, b.edges);
   EXPECT_EQ(a.hash, b.hash);
@@ -73,9 +84,18 @@ TEST(Determinism, SameSeedSameRoadmapAndGraph) {
   // when Algorithm 1 moved to batched seeds with per-seed Rngs (was 0xab6f1aece0147735), and
   // when Chebyshev LPs moved to the active-set method and `prior` began reusing doors (was
   // 0xea3042543071fa7f), and when door builders began answering from the root graph (was
-  // 0xd768acd29e8f6bcd).
-  EXPECT_EQ(a.hash, 0xea62bc824caea782ULL) << std::hex << "0x" << a.hash << " (" << std::dec
+  // 0xd768acd29e8f6bcd), and when clipping began to use the pieces' own rows as face planes
+  // (was 0xea62bc824caea782).
+  EXPECT_EQ(a.hash, 0x7951e28bae492a45ULL) << std::hex << "0x" << a.hash << " (" << std::dec
                                            << a.polytopes << " polytopes, " << a.edges << " edges)";
+}
+
+TEST(Determinism, BatchedTicksAreDeterministicToo) {
+  const Snapshot a = RunSmallCluster(1, true);
+  const Snapshot b = RunSmallCluster(2, true);
+  EXPECT_EQ(a.polytopes, b.polytopes);
+  EXPECT_EQ(a.edges, b.edges);
+  EXPECT_EQ(a.hash, b.hash);
 }
 
 }  // namespace

@@ -115,6 +115,49 @@ TEST(Roadmap, DecompositionPiecesAvoidTheBoxAndCoverTheRest) {
   EXPECT_GE(static_cast<double>(covered), 0.99 * static_cast<double>(tested));
 }
 
+// Restore of several obstacles at once: two overlapping boxes share roots; withdrawing both
+// restores each shared root once and decomposes nothing again (no box is left), while the
+// one-at-a-time path re-decomposes the shared roots for the box that stays.
+TEST(Roadmap, RestoringSeveralObstaclesWithdrawsThemAllFirst) {
+  auto s = testing::BuildSmallRoadmap(3);
+  DynamicRoadmap& rm = *s.roadmap;
+  const int a = rm.AddObstacle();
+  const int b = rm.AddObstacle();
+  const int c = rm.AddObstacle();
+  rm.Place(a, Obb::FromYaw(Vec3(4, 4, 1.5), 0.3, Vec3(0.5, 0.4, 0.8)));
+  rm.Place(b, Obb::FromYaw(Vec3(4.6, 4.2, 1.4), -0.2, Vec3(0.4, 0.5, 0.7)));
+  rm.Place(c, Obb::FromYaw(Vec3(1.5, 6.5, 1.0), 0.0, Vec3(0.3, 0.3, 0.5)));
+  rm.UpdateGraph();
+  const std::size_t leaves_with_c_alone = [&] {
+    auto t = testing::BuildSmallRoadmap(3);
+    const int only = t.roadmap->AddObstacle();
+    t.roadmap->Place(only, Obb::FromYaw(Vec3(1.5, 6.5, 1.0), 0.0, Vec3(0.3, 0.3, 0.5)));
+    return t.roadmap->hierarchy().Leaves().size();
+  }();
+  {  // Precondition: the boxes share roots (one at a time, b decomposes a's restored roots).
+    auto t = testing::BuildSmallRoadmap(3);
+    const int ta = t.roadmap->AddObstacle();
+    const int tb = t.roadmap->AddObstacle();
+    t.roadmap->Place(ta, Obb::FromYaw(Vec3(4, 4, 1.5), 0.3, Vec3(0.5, 0.4, 0.8)));
+    t.roadmap->Place(tb, Obb::FromYaw(Vec3(4.6, 4.2, 1.4), -0.2, Vec3(0.4, 0.5, 0.7)));
+    t.roadmap->Restore(ta);
+    ASSERT_GT(t.roadmap->last_counters().decomposed, 0U);
+  }
+  const int both[] = {a, b, a};  // Named twice: the second is not placed any more.
+  EXPECT_GT(rm.Restore(std::span<const int>(both)), 0U);
+  EXPECT_EQ(rm.last_counters().decomposed, 0U) << "a leaving box decomposed a restored node";
+  EXPECT_FALSE(rm.InflatedPose(a).has_value());
+  EXPECT_FALSE(rm.InflatedPose(b).has_value());
+  ASSERT_TRUE(rm.InflatedPose(c).has_value());
+  rm.UpdateGraph();
+  EXPECT_EQ(rm.hierarchy().Leaves().size(), leaves_with_c_alone);
+  EXPECT_TRUE(CompareWithRebuilt(rm).empty());
+  EXPECT_EQ(DynamicSafetyViolations(rm), 0U);
+  const int bad[] = {c, 99};
+  EXPECT_THROW(rm.Restore(std::span<const int>(bad)), Error);  // Checked before any change.
+  EXPECT_TRUE(rm.InflatedPose(c).has_value());
+}
+
 TEST(Roadmap, BadInputIsAClearError) {
   auto s = testing::BuildSmallRoadmap(4);
   DynamicRoadmap& rm = *s.roadmap;

@@ -13,9 +13,12 @@ struct Case {
   double scale;
   int ticks;
   std::string generator = "rils";
+  int obstacles = -1;        ///< -1: the scenario's own.
+  bool batch_ticks = false;  ///< A tick at a time (RunConfig::batch_ticks).
+  int threads = 1;
   friend void PrintTo(const Case& c, std::ostream* os) {
-    *os << c.scenario << " (" << c.generator << ", scale " << c.scale << ", " << c.ticks
-        << " ticks)";
+    *os << c.scenario << " (" << c.generator << ", scale " << c.scale << ", " << c.ticks << " ticks"
+        << (c.batch_ticks ? ", batched" : "") << ", " << c.threads << " threads)";
   }
 };
 
@@ -26,11 +29,14 @@ TEST_P(ScenarioOracle, EveryEventPassesTheOracles) {
   datasets::ScenarioOptions so;
   so.scale = c.scale;
   so.ticks = c.ticks;
+  so.obstacles = c.obstacles;
   const datasets::Scenario sc = datasets::MakeScenario(c.scenario, 1, so);
   bench::RunConfig cfg;
   cfg.check_every = 1;
   cfg.graph_update = "prior";
   cfg.seed_generator = c.generator;
+  cfg.batch_ticks = c.batch_ticks;
+  cfg.threads = c.threads;
   const reports::RunRecord r = bench::RunScenario(sc, cfg);
   EXPECT_GT(r.roadmap.polytopes, 5U);
   EXPECT_GT(r.roadmap.edges, 5U);
@@ -43,16 +49,19 @@ TEST_P(ScenarioOracle, EveryEventPassesTheOracles) {
   EXPECT_EQ(r.checks.restore_mismatches, 0U);
 }
 
-INSTANTIATE_TEST_SUITE_P(BuiltIn, ScenarioOracle,
-                         ::testing::Values(Case{"cluster", 0.5, 60}, Case{"sparse", 0.5, 60},
-                                           Case{"real", 0.5, 200},
-                                           // Other roots, other LPs: IRIS's few large faces
-                                           // once exposed an active-set LP stopping short.
-                                           Case{"real", 0.5, 200, "iris"},
-                                           Case{"cluster", 0.5, 60, "firi"}),
-                         [](const auto& param_info) {
-                           return param_info.param.scenario + "_" + param_info.param.generator;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    BuiltIn, ScenarioOracle,
+    ::testing::Values(Case{"cluster", 0.5, 60}, Case{"sparse", 0.5, 60}, Case{"real", 0.5, 200},
+                      // Other roots, other LPs: IRIS's few large faces
+                      // once exposed an active-set LP stopping short.
+                      Case{"real", 0.5, 200, "iris"}, Case{"cluster", 0.5, 60, "firi"},
+                      // Many obstacles sharing roots, moved a tick at a
+                      // time, door LPs on two threads.
+                      Case{"cluster", 0.5, 60, "iris", 16, true, 2}),
+    [](const auto& param_info) {
+      const Case& c = param_info.param;
+      return c.scenario + "_" + c.generator + (c.batch_ticks ? "_batched" : "");
+    });
 
 TEST(ScenarioRunner, UnknownVariantIsAClearErrorBeforeAnyWork) {
   datasets::ScenarioOptions so;

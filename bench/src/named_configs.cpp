@@ -16,11 +16,11 @@ struct Named {
   const char* door;
 };
 
-// default: rils. iris roots make cluster and sparse events cheaper, but on the full real scan
-// the graph oracle still finds door mismatches with them (an open LP accuracy issue, see
-// docs/DESIGN.md, Configurations), and `default` must pass every check.
+// default: the fastest combination that passes every check, chosen by measurement (sum of
+// the three scenarios' mean ticks; docs/DESIGN.md, Configurations). iris roots are fewer and
+// larger than rils roots, so events touch fewer leaves.
 constexpr Named kNamed[] = {
-    {"default", "rils", "vertex", "embree_bvh", "box", "prior", "chebyshev"},
+    {"default", "iris", "vertex", "embree_bvh", "box", "prior", "chebyshev"},
     {"paper", "iris", "vertex", "segment_tree", "points", "prior(reuse_doors=false)",
      "chebyshev(root_graph=false)"},
     {"baseline", "rils", "vertex", "brute", "points", "local", "chebyshev(root_graph=false)"},

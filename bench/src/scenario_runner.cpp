@@ -55,6 +55,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.ticks = static_cast<std::size_t>(sc.ticks);
   rec.context = reports::CaptureContext(cfg.threads);
   rec.parameters = sc.parameters;
+  if (cfg.batch_ticks) rec.parameters["batch_ticks"] = "1";
 
   say(sc.name + ": c-space (robot radius " + std::to_string(sc.robot_radius) + " m)");
   const CspaceMap cspace = CspaceMap::Build(sc.map, sc.robot_radius);
@@ -97,6 +98,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   ropt.query = query;
   ropt.doors.point = door;
   ropt.doors.root_graph = door->root_graph();
+  ropt.doors.threads = cfg.threads;
   DynamicRoadmap roadmap(std::move(poly.polytopes), std::move(stabbing), std::move(redundancy),
                          std::move(updater), ropt);
   const auto g0 = Clock::now();
@@ -120,26 +122,31 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     if (!CompareWithRebuilt(roadmap).empty()) ++rec.checks.graph_mismatches;
   };
 
-  // One obstacle's move: restoration (old pose), decomposition (new pose, if any), graph update.
-  // Returns the time of its timed regions (s).
-  auto move = [&](int id, const std::optional<Obb>& pose) {
+  // One restoration, decomposition and graph update; each phase is timed on its own and the
+  // sum returned (s). Per event (the paper's protocol) `movers` is one obstacle; with
+  // batch_ticks it is the whole tick (Restore withdraws all of them first).
+  std::vector<int> movers;
+  std::vector<std::optional<Obb>> poses;
+  auto step = [&]() {
     double spent = 0.0;
     auto a = Clock::now();
-    const std::size_t restored = roadmap.Restore(id);
+    const std::size_t restored = roadmap.Restore(std::span<const int>(movers));
     auto b = Clock::now();
     spent += Seconds(a, b);
     if (restored > 0) tr.push_back(Seconds(a, b));
     restored_nodes += roadmap.last_counters().restored;
-    if (pose) {
-      a = Clock::now();
-      const std::size_t n = roadmap.Place(id, *pose);
-      b = Clock::now();
-      spent += Seconds(a, b);
-      if (n > 0) td.push_back(Seconds(a, b));
+    std::size_t n = 0;
+    a = Clock::now();
+    for (std::size_t i = 0; i < movers.size(); ++i) {
+      if (!poses[i]) continue;
+      n += roadmap.Place(movers[i], *poses[i]);
       decomposed += roadmap.last_counters().decomposed;
       kept += roadmap.last_counters().pieces_kept;
       dropped += roadmap.last_counters().pieces_dropped;
     }
+    b = Clock::now();
+    spent += Seconds(a, b);
+    if (n > 0) td.push_back(Seconds(a, b));
     if (roadmap.HasPendingChanges()) {
       a = Clock::now();
       roadmap.UpdateGraph();
@@ -155,10 +162,25 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   for (int t = 0; t < sc.ticks; ++t) {
     const double time = t / sc.tick_hz;
     double tick_s = 0.0;  // Sum of the timed regions: the checks are not part of a tick.
-    for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
-      tick_s += move(ids[o], sc.obstacles[o].PoseAt(time));
-      ++event;
-      check(event == 1 || event == total_events);
+    if (cfg.batch_ticks) {
+      movers = ids;
+      poses.clear();
+      for (const auto& ob : sc.obstacles) poses.push_back(ob.PoseAt(time));
+      tick_s = step();
+      // Checks at the events that end this tick's window, as often as per event.
+      const std::size_t before = event;
+      event += ids.size();
+      const bool due = cfg.check_every > 0 && before / static_cast<std::size_t>(cfg.check_every) !=
+                                                  event / static_cast<std::size_t>(cfg.check_every);
+      if (due || before == 0 || event == total_events) check(true);
+    } else {
+      for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
+        movers.assign(1, ids[o]);
+        poses.assign(1, sc.obstacles[o].PoseAt(time));
+        tick_s += step();
+        ++event;
+        check(event == 1 || event == total_events);
+      }
     }
     if (!sc.obstacles.empty()) ttick.push_back(tick_s);
     if ((t + 1) % 50 == 0 || t + 1 == sc.ticks) {
@@ -170,7 +192,17 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     }
   }
   // Every obstacle leaves: the roadmap and graph must be the initial ones again.
-  for (int id : ids) move(id, std::nullopt);
+  if (cfg.batch_ticks) {
+    movers = ids;
+    poses.assign(ids.size(), std::nullopt);
+    step();
+  } else {
+    for (int id : ids) {
+      movers.assign(1, id);
+      poses.assign(1, std::nullopt);
+      step();
+    }
+  }
   if (cfg.check_every > 0) {
     if (!IsRestoredTo(roadmap, initial)) ++rec.checks.restore_mismatches;
     ++rec.checks.checked_events;

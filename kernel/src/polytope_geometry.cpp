@@ -102,11 +102,13 @@ class Clipper {
  public:
   enum class Result { kUnchanged, kClipped, kEmpty };
 
-  explicit Clipper(const GeometryOptions& options) : opt_(options) {}
+  Clipper() = default;  // Call Use before Clip.
+  explicit Clipper(const GeometryOptions& options) : opt_(&options) {}
+  void Use(const GeometryOptions& options) { opt_ = &options; }
 
   // Clips `in` by h into `out` (untouched unless kClipped).
   Result Clip(const Shape& in, const Halfspace& h, int row, Shape& out) {
-    const double tol = opt_.plane_tol;
+    const double tol = opt_->plane_tol;
     const std::size_t nv = in.verts.size();
     dist_.resize(nv);
     int n_out = 0, n_in = 0;
@@ -237,7 +239,7 @@ class Clipper {
           (exact - pt).squaredNorm() <= 1e-12 * (1.0 + pt.squaredNorm())) {
         pt = exact;
       }
-      const double merge2 = opt_.merge_tol * opt_.merge_tol;
+      const double merge2 = opt_->merge_tol * opt_->merge_tol;
       for (int k : cut_) {
         if ((out.verts[static_cast<std::size_t>(k)] - pt).squaredNorm() <= merge2) {
           alias_[static_cast<std::size_t>(c.v)] = k;
@@ -255,7 +257,7 @@ class Clipper {
     if (!check_area) return true;
     double diameter = 0.0;
     const double twice_area = TwiceArea(out.verts, out.idx.data() + start, cnt, &diameter);
-    return twice_area > 2.0 * opt_.merge_tol * diameter;
+    return twice_area > 2.0 * opt_->merge_tol * diameter;
   }
 
   // The new face on the clip plane: the on-plane points, ordered CCW around h.n.
@@ -287,7 +289,7 @@ class Clipper {
     }
   }
 
-  const GeometryOptions& opt_;
+  const GeometryOptions* opt_ = nullptr;
   std::vector<double> dist_;
   std::vector<int> remap_;
   std::vector<int> cut_;
@@ -302,7 +304,8 @@ class Clipper {
 PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
   PolytopeGeometry g;
   if (s.faces.size() < 4) return g;
-  std::vector<int> remap(s.verts.size(), -1);
+  thread_local std::vector<int> remap;
+  remap.assign(s.verts.size(), -1);
   for (const FaceRef& f : s.faces) {
     for (int t = 0; t < f.cnt; ++t) {
       int& r = remap[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])];
@@ -351,19 +354,29 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
   if (!(volume > 0.25 * options.merge_tol * area)) return {};
   g.volume = volume;
   g.centroid = p + moment / (24.0 * volume);
-  for (const Vec3& v : g.vertices) g.aabb.Extend(v);
+  for (const Vec3& v : g.vertices) {
+    g.aabb.Extend(v);
+    g.radius = std::max(g.radius, (v - g.centroid).norm());
+  }
   return g;
 }
 
 // The clip needs each face's plane: a public geometry only has loops, so take the plane
 // through the loop's mean along its Newell normal.
-void ToShape(const PolytopeGeometry& g, Shape& s) {
+// With `rows`, face f's plane is rows[f.row].
+void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& s) {
   s.Clear();
   s.verts = g.vertices;
   for (const PolytopeFace& f : g.faces) {
     const int off = static_cast<int>(s.idx.size());
     const int cnt = static_cast<int>(f.vertices.size());
     s.idx.insert(s.idx.end(), f.vertices.begin(), f.vertices.end());
+    if (!rows.empty()) {
+      if (f.row < 0 || static_cast<std::size_t>(f.row) >= rows.size())
+        throw Error("Clip: a face's row is not among the given rows");
+      s.faces.push_back({f.row, off, cnt, rows[static_cast<std::size_t>(f.row)]});
+      continue;
+    }
     const Vec3 n = LoopNormal(s.verts, s.idx.data() + off, cnt);
     Vec3 mid = Vec3::Zero();
     for (int v : f.vertices) mid += s.verts[static_cast<std::size_t>(v)];
@@ -423,10 +436,24 @@ Polytope RemoveRedundantRows(const Polytope& p, const GeometryOptions& options) 
 
 PolytopeGeometry Clip(const PolytopeGeometry& g, const Halfspace& h, int row_index,
                       const GeometryOptions& options) {
+  return Clip(g, {}, h, row_index, options);
+}
+
+PolytopeGeometry Clip(const PolytopeGeometry& g, std::span<const Halfspace> rows,
+                      const Halfspace& h, int row_index, const GeometryOptions& options) {
   if (g.empty()) return g;
-  Shape in, out;
-  ToShape(g, in);
-  Clipper clipper(options);
+  // Per-thread buffers: decompositions clip thousands of pieces a second, and fresh shapes
+  // and clipper buffers made a quarter of their time allocation.
+  struct Scratch {
+    Shape in, out;
+    Clipper clipper;
+  };
+  thread_local Scratch scratch;
+  Shape& in = scratch.in;
+  Shape& out = scratch.out;
+  Clipper& clipper = scratch.clipper;
+  clipper.Use(options);
+  ToShape(g, rows, in);
   switch (clipper.Clip(in, h, row_index, out)) {
     case Clipper::Result::kUnchanged:
       return g;

@@ -7,6 +7,7 @@
 // and coplanar rows collapse to one face.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "dfsr/aabb.hpp"
@@ -25,6 +26,9 @@ struct PolytopeGeometry {
   Aabb aabb;                        ///< Of the vertices; empty if the polytope is empty.
   double volume = 0.0;              ///< m^3.
   Vec3 centroid = Vec3::Zero();     ///< Of the solid.
+  /// Largest distance from the centroid to a vertex (m): a bounding sphere that settles most
+  /// plane-side questions without a scan of the vertices.
+  double radius = 0.0;
   bool empty() const { return vertices.empty(); }
 };
 
@@ -52,6 +56,11 @@ Polytope RemoveRedundantRows(const Polytope& p, const GeometryOptions& options =
 /// `row_index` is recorded as the new face's row.
 PolytopeGeometry Clip(const PolytopeGeometry& g, const Halfspace& h, int row_index,
                       const GeometryOptions& options = {});
+/// The same, with the faces' planes given: face f lies on rows[f.row] (as for the geometry of
+/// a polytope with those rows). Faster, and exact to the rows rather than to a plane fitted
+/// through each face's rounded vertices.
+PolytopeGeometry Clip(const PolytopeGeometry& g, std::span<const Halfspace> rows,
+                      const Halfspace& h, int row_index, const GeometryOptions& options = {});
 
 /// Geometry of an axis-aligned box (6 faces, rows 0..5 as Polytope::FromAabb orders them).
 /// A box without positive size in every axis gives an empty geometry.

@@ -64,8 +64,7 @@ int DynamicRoadmap::AddObstacle() {
 }
 
 const std::optional<Obb>& DynamicRoadmap::InflatedPose(int obstacle) const {
-  if (obstacle < 0 || static_cast<std::size_t>(obstacle) >= obstacles_.size())
-    throw Error("DynamicRoadmap: unknown obstacle id " + std::to_string(obstacle));
+  CheckObstacleId(obstacle, "InflatedPose");
   return obstacles_[static_cast<std::size_t>(obstacle)].inflated;
 }
 
@@ -91,15 +90,24 @@ bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box) {
   if (SeparatedByARow(box.faces, piece.geometry.vertices, tol) ||
       SeparatedByARow(piece.poly.rows(), box.corners, tol))
     return false;
+  // A ball around the box's centre inside both proves they meet, with no LP (the LP's ball
+  // is at least as large).
+  const Vec3& c = box.inflated->center;
+  if (std::min(-piece.poly.MaxViolation(c), box.inflated->half.minCoeff()) > tol) return true;
   // Edge-edge configurations: the overlap LP decides.
   const ChebyshevBall ball =
       ChebyshevOfIntersection(piece.poly, box.box, rng_, ws_, 1e3, box.inflated->center);
   return ball.radius > tol;
 }
 
-std::size_t DynamicRoadmap::Place(int obstacle, const Obb& pose) {
+void DynamicRoadmap::CheckObstacleId(int obstacle, const char* caller) const {
   if (obstacle < 0 || static_cast<std::size_t>(obstacle) >= obstacles_.size())
-    throw Error("DynamicRoadmap::Place: unknown obstacle id " + std::to_string(obstacle));
+    throw Error(std::string("DynamicRoadmap::") + caller + ": unknown obstacle id " +
+                std::to_string(obstacle));
+}
+
+std::size_t DynamicRoadmap::Place(int obstacle, const Obb& pose) {
+  CheckObstacleId(obstacle, "Place");
   pose.Validate();
   ObstacleState& st = obstacles_[static_cast<std::size_t>(obstacle)];
   if (st.inflated) throw Error("DynamicRoadmap::Place: obstacle is already placed (Restore first)");
@@ -143,8 +151,11 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
         ++counters_.pieces_dropped;
         continue;
       }
-      if (Chebyshev(q.poly, rng_, ws_, 1e3, q.geometry.centroid).radius <
-          options_.pieces.min_radius) {
+      // The ball at the centroid that fits is a lower bound on the Chebyshev radius: it
+      // settles most pieces without the LP, with the LP's verdict.
+      if (-q.poly.MaxViolation(q.geometry.centroid) < options_.pieces.min_radius &&
+          Chebyshev(q.poly, rng_, ws_, 1e3, q.geometry.centroid).radius <
+              options_.pieces.min_radius) {
         ++counters_.pieces_dropped;
         continue;
       }
@@ -198,33 +209,45 @@ void DynamicRoadmap::RemoveFromCutList(NodeId node) {
 }
 
 std::size_t DynamicRoadmap::Restore(int obstacle) {
-  if (obstacle < 0 || static_cast<std::size_t>(obstacle) >= obstacles_.size())
-    throw Error("DynamicRoadmap::Restore: unknown obstacle id " + std::to_string(obstacle));
+  const int one[1] = {obstacle};
+  return Restore(std::span<const int>(one));
+}
+
+std::size_t DynamicRoadmap::Restore(std::span<const int> obstacles) {
+  for (int o : obstacles) CheckObstacleId(o, "Restore");
   counters_ = {};
-  ObstacleState& st = obstacles_[static_cast<std::size_t>(obstacle)];
-  if (!st.inflated) return 0;
-  const std::vector<NodeId> cut = std::move(st.cut);
-  st = ObstacleState{};
-  for (NodeId id : cut) {
-    Node& n = hierarchy_[id];
-    if (!n.alive || n.state != NodeState::kDecomposed || n.cut_by != obstacle) continue;
-    GraphStep step;
-    step.kind = GraphStep::Kind::kRestore;
-    step.node = id;
-    hierarchy_.DeleteDescendants(id, step.removed, [&](NodeId d) {
-      if (hierarchy_[d].cut_by >= 0 && hierarchy_[d].cut_by != obstacle) RemoveFromCutList(d);
-    });
-    Node& restored = hierarchy_[id];
-    restored.state = NodeState::kComplete;
-    restored.cut_by = -1;
-    restored.cut_slot = -1;
-    step.added.push_back(id);
-    steps_.push_back(std::move(step));
-    ++counters_.restored;
-    // Algorithm 3: decomposed again by every other obstacle that still meets it.
-    for (std::size_t o = 0; o < obstacles_.size(); ++o)
-      if (static_cast<int>(o) != obstacle && obstacles_[o].inflated)
-        DecomposeTree(id, static_cast<int>(o));
+  // Withdraw every obstacle before restoring anything: a node restored for one of them must
+  // not be decomposed again by another that is leaving too.
+  std::vector<std::pair<int, std::vector<NodeId>>> withdrawn;
+  for (int o : obstacles) {
+    ObstacleState& st = obstacles_[static_cast<std::size_t>(o)];
+    if (!st.inflated) continue;  // Not placed (or named twice).
+    withdrawn.emplace_back(o, std::move(st.cut));
+    st = ObstacleState{};
+  }
+  for (const auto& [obstacle, cut] : withdrawn) {
+    for (NodeId id : cut) {
+      // Skips nodes deleted (or restored) with a subtree restored earlier in this call; ids
+      // are not recycled before UpdateGraph.
+      Node& n = hierarchy_[id];
+      if (!n.alive || n.state != NodeState::kDecomposed || n.cut_by != obstacle) continue;
+      GraphStep step;
+      step.kind = GraphStep::Kind::kRestore;
+      step.node = id;
+      hierarchy_.DeleteDescendants(id, step.removed, [&](NodeId d) {
+        if (hierarchy_[d].cut_by >= 0 && hierarchy_[d].cut_by != obstacle) RemoveFromCutList(d);
+      });
+      Node& restored = hierarchy_[id];
+      restored.state = NodeState::kComplete;
+      restored.cut_by = -1;
+      restored.cut_slot = -1;
+      step.added.push_back(id);
+      steps_.push_back(std::move(step));
+      ++counters_.restored;
+      // Algorithm 3: decomposed again by every obstacle that is still placed and meets it.
+      for (std::size_t o = 0; o < obstacles_.size(); ++o)
+        if (obstacles_[o].inflated) DecomposeTree(id, static_cast<int>(o));
+    }
   }
   return counters_.restored;
 }

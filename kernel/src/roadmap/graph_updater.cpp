@@ -27,9 +27,7 @@ void BuildGraphFromScratch(const GraphContext& ctx, NavigationGraph& graph) {
     const double xa = h[a].piece.geometry.aabb.lo.x(), xb = h[b].piece.geometry.aabb.lo.x();
     return xa != xb ? xa < xb : a < b;
   });
-  struct Pair {
-    NodeId a, b;
-  };
+  using Pair = DoorPair;
   std::vector<Pair> pairs;
   for (std::size_t i = 0; i < order.size(); ++i) {
     const Aabb& bi = h[order[i]].piece.geometry.aabb;
@@ -43,9 +41,11 @@ void BuildGraphFromScratch(const GraphContext& ctx, NavigationGraph& graph) {
   // Edges in a canonical order, so the adjacency lists do not depend on the sweep.
   std::sort(pairs.begin(), pairs.end(),
             [](const Pair& x, const Pair& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
-  GraphEdge e;
-  for (const Pair& p : pairs)
-    if (ctx.doors->Compute(h, p.a, p.b, e)) graph.AddEdge(p.a, e);
+  std::vector<GraphEdge> edges;
+  std::vector<std::uint8_t> found;
+  ctx.doors->ComputeMany(h, pairs, edges, found);
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    if (found[i]) graph.AddEdge(pairs[i].a, edges[i]);
 }
 
 std::vector<std::vector<NodeId>> RootAdjacency(const NavigationGraph& root_graph,

@@ -18,17 +18,28 @@ bool DoorBuilder::MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const {
 
 namespace {
 
-// Rows of p that some point (a vertex of the other piece) lies outside: only these can cut the
-// other piece. Returns false if some row leaves no room for a ball of radius `margin`
-// (every point at most `margin` inside it): the pieces are then not adjacent.
-bool CuttingRows(const Piece& p, std::span<const Vec3> points, double margin,
+// Rows of p that some vertex of `other` lies outside: only these can cut the other piece.
+// Returns false if some row leaves no room for a ball of radius `margin` (every vertex at
+// most `margin` inside it): the pieces are then not adjacent. The other piece's AABB and
+// bounding sphere settle most rows without a vertex scan, with the scan's answer: a plane that
+// misses either has every vertex on one side (kSure absorbs rounding).
+bool CuttingRows(const Piece& p, const PolytopeGeometry& other, double margin,
                  std::vector<std::uint8_t>& cuts) {
+  constexpr double kSure = 1e-12;
+  const Vec3 mid = 0.5 * (other.aabb.lo + other.aabb.hi);
+  const Vec3 half = 0.5 * (other.aabb.hi - other.aabb.lo);
   cuts.assign(p.poly.size(), 0);
   for (std::size_t i = 0; i < p.poly.size(); ++i) {
     const Halfspace& r = p.poly.row(i);
+    const double sc = r.SignedDistance(other.centroid);
+    const double sm = r.SignedDistance(mid);
+    const double reach = r.n.cwiseAbs().dot(half);  // Of the AABB along the normal.
+    const bool inside = sc + other.radius < -kSure || sm + reach < -kSure;
+    if (inside && sc < -margin) continue;  // Contains the other piece, with room for a ball.
+    if (sc - other.radius > kSure || sm - reach > kSure) return false;  // Every vertex outside.
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
-    for (const Vec3& v : points) {
+    for (const Vec3& v : other.vertices) {
       const double s = r.SignedDistance(v);
       lo = std::min(lo, s);
       hi = std::max(hi, s);
@@ -42,13 +53,54 @@ bool CuttingRows(const Piece& p, std::span<const Vec3> points, double margin,
 
 }  // namespace
 
+DoorBuilder::DoorBuilder(DoorOptions options) : options_(std::move(options)) {
+  if (options_.threads < 0) throw Error("DoorOptions: threads must be >= 0 (0 = all cores)");
+  if (options_.threads != 1) pool_ = std::make_unique<WorkerPool>(options_.threads);
+  scratch_.resize(pool_ ? static_cast<std::size_t>(pool_->size()) : 1);
+}
+
+DoorBuilder::~DoorBuilder() = default;
+
+DoorBuilder::Counters DoorBuilder::counters() const {
+  Counters sum;
+  for (const Scratch& s : scratch_) {
+    sum.pairs += s.counters.pairs;
+    sum.lp_calls += s.counters.lp_calls;
+    sum.doors += s.counters.doors;
+    sum.from_roots += s.counters.from_roots;
+  }
+  return sum;
+}
+
 bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
+  return ComputeWith(scratch_[0], h, a, b, edge);
+}
+
+void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pairs,
+                              std::vector<GraphEdge>& edges, std::vector<std::uint8_t>& found) {
+  edges.resize(pairs.size());
+  found.assign(pairs.size(), 0);
+  auto one = [&](std::size_t i, int worker) {
+    found[i] =
+        ComputeWith(scratch_[static_cast<std::size_t>(worker)], h, pairs[i].a, pairs[i].b, edges[i])
+            ? 1
+            : 0;
+  };
+  if (!pool_) {
+    for (std::size_t i = 0; i < pairs.size(); ++i) one(i, 0);
+    return;
+  }
+  pool_->Run(pairs.size(), one);
+}
+
+bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b,
+                              GraphEdge& edge) const {
   const NodeId lo = std::min(a, b);
   const NodeId hi = std::max(a, b);
   const Piece& pa = h[lo].piece;
   const Piece& pb = h[hi].piece;
   const double eps = options_.edge_epsilon;
-  ++counters_.pairs;
+  ++s.counters.pairs;
   if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
   const NodeId ra = h[lo].root, rb = h[hi].root;
   if (root_edges_ != nullptr && ra != rb && !(lo == ra && hi == rb)) {
@@ -57,7 +109,7 @@ bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edg
     const auto it = std::lower_bound(edges.begin(), edges.end(), other,
                                      [](const GraphEdge& e, NodeId id) { return e.other < id; });
     if (it == edges.end() || it->other != other) {
-      ++counters_.from_roots;
+      ++s.counters.from_roots;
       return false;  // The roots are not adjacent.
     }
     auto holds = [&](const Piece& p) {
@@ -66,16 +118,15 @@ bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edg
       return true;
     };
     if (holds(pa) && holds(pb)) {
-      ++counters_.from_roots;
-      ++counters_.doors;
+      ++s.counters.from_roots;
+      ++s.counters.doors;
       ChebyshevBall ball;
       ball.center = it->door;
       ball.radius = it->width;
       return Finish(h, a, b, ball, edge);
     }
   }
-  if (!CuttingRows(pa, pb.geometry.vertices, eps, cuts_a_) ||
-      !CuttingRows(pb, pa.geometry.vertices, eps, cuts_b_))
+  if (!CuttingRows(pa, pb.geometry, eps, s.cuts_a) || !CuttingRows(pb, pa.geometry, eps, s.cuts_b))
     return false;
   // A row of one piece that contains the other piece does not change the intersection, so it
   // can be left out of the LP - from one side only (both at once would not be exact). Leave
@@ -83,21 +134,21 @@ bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edg
   auto count = [](const std::vector<std::uint8_t>& c) {
     return static_cast<std::size_t>(std::count(c.begin(), c.end(), std::uint8_t{0}));
   };
-  const bool trim_a = count(cuts_a_) >= count(cuts_b_);
-  rows_.clear();
+  const bool trim_a = count(s.cuts_a) >= count(s.cuts_b);
+  s.rows.clear();
   for (std::size_t i = 0; i < pa.poly.size(); ++i)
-    if (!trim_a || cuts_a_[i]) rows_.push_back(pa.poly.row(i));
+    if (!trim_a || s.cuts_a[i]) s.rows.push_back(pa.poly.row(i));
   for (std::size_t i = 0; i < pb.poly.size(); ++i)
-    if (trim_a || cuts_b_[i]) rows_.push_back(pb.poly.row(i));
+    if (trim_a || s.cuts_b[i]) s.rows.push_back(pb.poly.row(i));
   // Seeded from the pair, so every updater (and the oracle) gets the same door bit for bit.
   Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
-  ++counters_.lp_calls;
+  ++s.counters.lp_calls;
   // Start at the middle of the AABBs' overlap: near the intersection, and a function of the pair.
   const Vec3 hint = 0.5 * (pa.geometry.aabb.lo.cwiseMax(pb.geometry.aabb.lo) +
                            pa.geometry.aabb.hi.cwiseMin(pb.geometry.aabb.hi));
-  const ChebyshevBall ball = ChebyshevOfHalfspaces(rows_, rng, ws_, 1e3, hint);
+  const ChebyshevBall ball = ChebyshevOfHalfspaces(s.rows, rng, s.ws, 1e3, hint);
   if (ball.radius < options_.edge_epsilon) return false;
-  ++counters_.doors;
+  ++s.counters.doors;
   return Finish(h, a, b, ball, edge);
 }
 

@@ -42,7 +42,7 @@ Piece Piece::Clipped(const Halfspace& h) const {
   if (empty()) return {};
   Polytope rows = poly;
   rows.AddUnitRow(h);
-  return Compact(rows, Clip(geometry, h, static_cast<int>(poly.size())));
+  return Compact(rows, Clip(geometry, poly.rows(), h, static_cast<int>(poly.size())));
 }
 
 }  // namespace dfsr

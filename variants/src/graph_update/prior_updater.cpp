@@ -53,13 +53,15 @@ void PriorUpdater::Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t
         h[nc.parent].cut_by == h[na.parent].cut_by)
       return;
   }
-  GraphEdge e;
-  if (ctx.doors->Compute(h, c, a, e)) g.AddEdge(c, e);
+  // Both survive this update, so no later step reads their edge: its LP can wait for the
+  // end of the update, where all of them run at once (on several threads if so configured).
+  pending_.push_back({c, a});
 }
 
 void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> steps,
                             NavigationGraph& graph) {
   const Hierarchy& h = *ctx.hierarchy;
+  pending_.clear();
   removed_at_.assign(h.capacity(), -1);
   for (std::size_t i = 0; i < steps.size(); ++i)
     for (NodeId r : steps[i].removed)
@@ -106,6 +108,9 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
         if (!LinkRoots(ctx, n, a, graph)) Link(ctx, n, a, i, graph);
     }
   }
+  ctx.doors->ComputeMany(h, pending_, edges_, found_);
+  for (std::size_t i = 0; i < pending_.size(); ++i)
+    if (found_[i]) graph.AddEdge(pending_[i].a, edges_[i]);
 }
 
 }  // namespace dfsr::variants

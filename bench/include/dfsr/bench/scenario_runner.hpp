@@ -22,10 +22,15 @@ struct RunConfig {
   std::string query = "box";       ///< How the stabbing index is asked (`query` seam).
   std::string door = "chebyshev";  ///< Where doors go (`door` seam).
   PolyhedronizationOptions polyhedronization;
-  /// Worker threads of the polyhedronization (0 = all cores); overrides
-  /// polyhedronization.threads and is recorded in the run's context. The result is the same.
+  /// Worker threads of the polyhedronization and of the graph updates' door LPs (0 = all
+  /// cores); overrides polyhedronization.threads and roadmap.doors.threads and is recorded in
+  /// the run's context. The results are the same for any count.
   int threads = 1;
   RoadmapOptions roadmap;
+  /// Move all of a tick's obstacles at once: one Restore of every mover, their Place calls,
+  /// one graph update (DynamicRoadmap::Restore(span)). The event statistics are then per
+  /// tick phase; off: the paper's protocol, one restoration/decomposition/update per obstacle.
+  bool batch_ticks = false;
   /// Check the oracles after every k-th event (0: never; 1: every event). Events are counted
   /// per obstacle move. The first and last events are always checked when k > 0.
   int check_every = 25;

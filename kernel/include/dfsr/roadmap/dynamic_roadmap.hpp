@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "dfsr/obb.hpp"
@@ -73,6 +74,11 @@ class DynamicRoadmap {
   /// every other placed obstacle that meets it. The obstacle is no longer placed. Returns the
   /// number of nodes restored.
   std::size_t Restore(int obstacle);
+  /// Algorithm 3 for several obstacles at once (a tick's movers, before they are placed
+  /// again): all of them are withdrawn first, so a node restored for one is decomposed again
+  /// only by the obstacles that stay, not by another leaving box. A node that several movers
+  /// cut is then rebuilt once per tick, not once per mover. Returns the nodes restored.
+  std::size_t Restore(std::span<const int> obstacles);
   /// Applies the pending leaf changes to the graph (the graph-update event), then recycles the
   /// ids of removed nodes.
   void UpdateGraph();
@@ -109,6 +115,7 @@ class DynamicRoadmap {
   void DecomposeTree(NodeId node, int obstacle);  // Algorithm 2's recursion.
   void DecomposeLeaf(NodeId node, int obstacle);  // Algorithm 2's Decomposition().
   void RemoveFromCutList(NodeId node);
+  void CheckObstacleId(int obstacle, const char* caller) const;
 
   Hierarchy hierarchy_;
   NavigationGraph graph_;

@@ -12,6 +12,7 @@
 #include "dfsr/lp.hpp"
 #include "dfsr/roadmap/door_point.hpp"
 #include "dfsr/roadmap/hierarchy.hpp"
+#include "dfsr/worker_pool.hpp"
 
 namespace dfsr {
 
@@ -35,15 +36,31 @@ struct DoorOptions {
   /// DoorBuilder::UseRootGraph): no LP for leaves of non-adjacent roots, nor where the roots'
   /// door ball lies in both leaves. false: every door by its own LP (the paper's way).
   bool root_graph = true;
+  /// Threads for DoorBuilder::ComputeMany (the caller included; 0 = all cores). Each pair's
+  /// door is the same for any count: its LP depends only on the pair.
+  int threads = 1;
+};
+
+/// A pair of leaves whose door is wanted (ComputeMany).
+struct DoorPair {
+  NodeId a = kNoNode, b = kNoNode;
 };
 
 /// Computes the edge of a pair deterministically: the same pair gives bit-identical doors
 /// whichever updater asks (rows of the lower id first; the LP's Rng seeded from the ids).
 class DoorBuilder {
  public:
-  explicit DoorBuilder(DoorOptions options = {}) : options_(std::move(options)) {}
+  /// Throws dfsr::Error for negative options.threads.
+  explicit DoorBuilder(DoorOptions options = {});
+  ~DoorBuilder();
+  DoorBuilder(const DoorBuilder&) = delete;
+  DoorBuilder& operator=(const DoorBuilder&) = delete;
   /// True and fills `edge` (other = b) if a and b are adjacent.
   bool Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge);
+  /// Compute for every pair, on options.threads threads: found[i] = 1 and edges[i] filled if
+  /// pairs[i] is adjacent. The same edges as Compute pair by pair, for any thread count.
+  void ComputeMany(const Hierarchy& h, std::span<const DoorPair> pairs,
+                   std::vector<GraphEdge>& edges, std::vector<std::uint8_t>& found);
   /// False only if a and b are certainly not adjacent (an AABB gap, or a face of either
   /// that leaves no room for a ball of radius edge_epsilon). No LP; Compute starts with it.
   bool MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const;
@@ -63,16 +80,22 @@ class DoorBuilder {
     std::size_t doors = 0;
     std::size_t from_roots = 0;
   };
-  const Counters& counters() const { return counters_; }
+  Counters counters() const;
 
  private:
+  /// One thread's buffers (reused: no allocation when warm) and counters.
+  struct Scratch {
+    LpWorkspace ws;
+    std::vector<Halfspace> rows;  ///< The door LP's rows.
+    std::vector<std::uint8_t> cuts_a, cuts_b;
+    Counters counters;
+  };
+  bool ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) const;
   bool Finish(const Hierarchy& h, NodeId a, NodeId b, const ChebyshevBall& ball,
               GraphEdge& edge) const;
   DoorOptions options_;
-  LpWorkspace ws_;
-  std::vector<Halfspace> rows_;  ///< The door LP's rows (reused: no allocation when warm).
-  std::vector<std::uint8_t> cuts_a_, cuts_b_;
-  Counters counters_;
+  std::vector<Scratch> scratch_;      ///< One per thread; [0] serves Compute.
+  std::unique_ptr<WorkerPool> pool_;  ///< Null with one thread.
   const std::vector<std::vector<GraphEdge>>* root_edges_ = nullptr;
 };
 

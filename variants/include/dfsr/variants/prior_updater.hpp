@@ -46,7 +46,10 @@ class PriorUpdater final : public GraphUpdater {
   bool reuse_doors_;
   std::vector<GraphEdge> former_;
   std::vector<NodeId> candidates_;
-  std::vector<long> removed_at_;  ///< Last step of the current update that removes each id.
+  std::vector<long> removed_at_;   ///< Last step of the current update that removes each id.
+  std::vector<DoorPair> pending_;  ///< Pairs whose door LP runs at the end of the update.
+  std::vector<GraphEdge> edges_;
+  std::vector<std::uint8_t> found_;
 };
 
 }  // namespace dfsr::variants
