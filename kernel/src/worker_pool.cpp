@@ -1,7 +1,6 @@
 #include "dfsr/worker_pool.hpp"
 
 #include <algorithm>
-#include <chrono>
 
 #include "dfsr/types.hpp"
 
@@ -11,9 +10,14 @@ namespace {
 // Indices per claim: large enough that the shared counter is not contended, small enough to
 // balance loops of a few hundred LPs.
 constexpr std::size_t kChunk = 8;
-// How long an idle worker polls before it sleeps: longer than the gap between two events'
-// loops (a decomposition, ~0.2 ms), much shorter than the gap between ticks (100 ms).
-constexpr std::chrono::microseconds kSpin{500};
+// A polite busy-wait step for the caller's short wait at the end of a loop.
+inline void Relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
 
 }  // namespace
 
@@ -50,14 +54,11 @@ void WorkerPool::Drain(int worker) {
 }
 
 void WorkerPool::WorkerLoop(int worker) {
+  // Idle workers sleep: a graph update runs one loop, and polling between updates (a
+  // decomposition, ~0.1 ms) measurably slowed the caller's own work (2 vCPUs).
   std::uint64_t seen = 0;
   while (true) {
-    const auto idle = std::chrono::steady_clock::now();
-    while (generation_.load(std::memory_order_acquire) == seen && !stop_.load()) {
-      if (std::chrono::steady_clock::now() - idle < kSpin) {
-        std::this_thread::yield();
-        continue;
-      }
+    {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return generation_.load() != seen || stop_.load(); });
     }
@@ -85,7 +86,7 @@ void WorkerPool::Run(std::size_t n, const std::function<void(std::size_t, int)>&
   }
   wake_.notify_all();
   Drain(0);
-  while (busy_.load(std::memory_order_acquire) > 0) std::this_thread::yield();
+  while (busy_.load(std::memory_order_acquire) > 0) Relax();
   fn_ = nullptr;
   if (error_) std::rethrow_exception(error_);
 }

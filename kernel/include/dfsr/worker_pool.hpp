@@ -1,6 +1,6 @@
 // A fixed set of threads for short, frequent parallel loops (a graph update's door LPs: tens
 // to hundreds of microseconds of work, many times a tick). Threads per loop would cost more
-// than the loop; workers therefore stay alive, spin briefly for the next loop, then sleep.
+// than the loop; workers therefore stay alive and sleep between loops.
 #pragma once
 
 #include <atomic>

@@ -84,7 +84,7 @@ class DoorBuilder {
 
  private:
   /// One thread's buffers (reused: no allocation when warm) and counters.
-  struct Scratch {
+  struct alignas(64) Scratch {  // Own cache lines: threads write their counters.
     LpWorkspace ws;
     std::vector<Halfspace> rows;  ///< The door LP's rows.
     std::vector<std::uint8_t> cuts_a, cuts_b;
