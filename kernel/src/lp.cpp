@@ -225,6 +225,59 @@ LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
   return Optimum(dim, c, x, options);
 }
 
+namespace {
+
+// The multipliers mu of the projection of g on the working set's rows: G mu = M g with G the
+// rows' Gram matrix, by LDL^T with diagonal pivoting (k <= 4, written out: this runs at every
+// pivot of every door LP). False if the rows are nearly dependent (a pivot below 1e-9 of the
+// largest), when the multipliers would be noise.
+bool WorkingSetMultipliers(const LpRow* all, const int* work, int k, const LpVec& g, double* mu) {
+  double a[kLpMaxDim][kLpMaxDim];
+  double r[kLpMaxDim];
+  int perm[kLpMaxDim];
+  for (int u = 0; u < k; ++u) {
+    perm[u] = u;
+    r[u] = all[work[u]].a.dot(g);
+    for (int v = 0; v <= u; ++v) a[u][v] = a[v][u] = all[work[u]].a.dot(all[work[v]].a);
+  }
+  double dmax = 0.0;
+  double dmin = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < k; ++j) {
+    int q = j;
+    for (int i = j + 1; i < k; ++i)
+      if (a[i][i] > a[q][q]) q = i;
+    if (q != j) {  // Symmetric swap of j and q.
+      for (int i = 0; i < k; ++i) std::swap(a[i][j], a[i][q]);
+      for (int i = 0; i < k; ++i) std::swap(a[j][i], a[q][i]);
+      std::swap(r[j], r[q]);
+      std::swap(perm[j], perm[q]);
+    }
+    const double d = a[j][j];
+    if (!(d > 0.0)) return false;
+    dmax = std::max(dmax, d);
+    dmin = std::min(dmin, d);
+    for (int i = j + 1; i < k; ++i) a[i][j] /= d;  // L below the diagonal.
+    for (int i = j + 1; i < k; ++i)
+      for (int l = j + 1; l <= i; ++l) {
+        a[i][l] -= a[i][j] * a[l][j] * d;
+        a[l][i] = a[i][l];
+      }
+  }
+  if (!(dmin > 1e-9 * dmax)) return false;
+  double y[kLpMaxDim];
+  for (int i = 0; i < k; ++i) {  // L y = r.
+    y[i] = r[i];
+    for (int j = 0; j < i; ++j) y[i] -= a[i][j] * y[j];
+  }
+  for (int i = 0; i < k; ++i) y[i] /= a[i][i];
+  for (int i = k - 1; i >= 0; --i)  // L^T w = y.
+    for (int j = i + 1; j < k; ++j) y[i] -= a[j][i] * y[j];
+  for (int i = 0; i < k; ++i) mu[perm[i]] = y[i];
+  return true;
+}
+
+}  // namespace
+
 LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
                      LpWorkspace& ws, const LpOptions& options, int max_pivots) {
   if (dim < 1 || dim > kLpMaxDim) throw Error("SolveLpFrom: dimension must be in 1..4");
@@ -277,17 +330,8 @@ LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const
     LpVec p = g;
     Eigen::Matrix<double, kLpMaxDim, 1> mu = Eigen::Matrix<double, kLpMaxDim, 1>::Zero();
     if (k > 0) {
-      Eigen::Matrix<double, kLpMaxDim, kLpMaxDim> gram = Eigen::Matrix4d::Identity();
-      Eigen::Matrix<double, kLpMaxDim, 1> rhs = Eigen::Matrix<double, kLpMaxDim, 1>::Zero();
-      for (int u = 0; u < k; ++u) {
-        rhs[u] = all[work[u]].a.dot(g);
-        for (int v = 0; v < k; ++v) gram(u, v) = all[work[u]].a.dot(all[work[v]].a);
-      }
-      const Eigen::LDLT<Eigen::Matrix<double, kLpMaxDim, kLpMaxDim>> ldlt = gram.ldlt();
       // Nearly dependent rows: their multipliers are noise, so give up (Seidel answers).
-      const auto d = ldlt.vectorD().head(k).cwiseAbs();
-      if (!(d.minCoeff() > 1e-9 * d.maxCoeff())) return res;
-      mu = ldlt.solve(rhs);  // Identity padding leaves mu[u >= k] = 0.
+      if (!WorkingSetMultipliers(all, work, k, g, mu.data())) return res;
       for (int u = 0; u < k; ++u) p -= mu[u] * all[work[u]].a;
     }
     const double pn = p.norm();

@@ -126,20 +126,17 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
       return Finish(h, a, b, ball, edge);
     }
   }
-  if (!CuttingRows(pa, pb.geometry, eps, s.cuts_a) || !CuttingRows(pb, pa.geometry, eps, s.cuts_b))
-    return false;
   // A row of one piece that contains the other piece does not change the intersection, so it
-  // can be left out of the LP - from one side only (both at once would not be exact). Leave
-  // out the side with more such rows.
-  auto count = [](const std::vector<std::uint8_t>& c) {
-    return static_cast<std::size_t>(std::count(c.begin(), c.end(), std::uint8_t{0}));
-  };
-  const bool trim_a = count(s.cuts_a) >= count(s.cuts_b);
+  // can be left out of the LP - from one side only (both at once would not be exact). Trim
+  // the piece with more rows; the scan also proves some pairs not adjacent.
+  const bool trim_a = pa.poly.size() >= pb.poly.size();
+  const Piece& trimmed = trim_a ? pa : pb;
+  if (!CuttingRows(trimmed, (trim_a ? pb : pa).geometry, eps, s.cuts)) return false;
   s.rows.clear();
-  for (std::size_t i = 0; i < pa.poly.size(); ++i)
-    if (!trim_a || s.cuts_a[i]) s.rows.push_back(pa.poly.row(i));
-  for (std::size_t i = 0; i < pb.poly.size(); ++i)
-    if (trim_a || s.cuts_b[i]) s.rows.push_back(pb.poly.row(i));
+  for (const Piece* p : {&pa, &pb}) {  // Rows of the lower id first, whichever is trimmed.
+    for (std::size_t i = 0; i < p->poly.size(); ++i)
+      if (p != &trimmed || s.cuts[i]) s.rows.push_back(p->poly.row(i));
+  }
   // Seeded from the pair, so every updater (and the oracle) gets the same door bit for bit.
   Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
   ++s.counters.lp_calls;

@@ -87,7 +87,7 @@ class DoorBuilder {
   struct alignas(64) Scratch {  // Own cache lines: threads write their counters.
     LpWorkspace ws;
     std::vector<Halfspace> rows;  ///< The door LP's rows.
-    std::vector<std::uint8_t> cuts_a, cuts_b;
+    std::vector<std::uint8_t> cuts;  ///< Rows of the trimmed piece that cut the other.
     Counters counters;
   };
   bool ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) const;
