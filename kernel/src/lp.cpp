@@ -278,11 +278,12 @@ bool WorkingSetMultipliers(const LpRow* all, const int* work, int k, const LpVec
 
 }  // namespace
 
-LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
-                     LpWorkspace& ws, const LpOptions& options, int max_pivots) {
-  if (dim < 1 || dim > kLpMaxDim) throw Error("SolveLpFrom: dimension must be in 1..4");
-  if (!(options.bound > 0.0) || !std::isfinite(options.bound))
-    throw Error("SolveLpFrom: options.bound must be finite and > 0");
+namespace {
+
+// SolveLpFrom's method. `trusted_start`: the caller built the start to be feasible (the
+// Chebyshev LPs' t = the smallest slack), so the check of every row at it is skipped.
+LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
+                   LpWorkspace& ws, const LpOptions& options, int max_pivots, bool trusted_start) {
   const int m = static_cast<int>(rows.size());
   const int total = m + 2 * dim;  // The rows, then the variable box (+x_j <= B, -x_j <= B).
   if (ws.scratch.size() < static_cast<std::size_t>(total))
@@ -307,7 +308,7 @@ LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const
     g[j] = -c[j];
     x[j] = start[j];
   }
-  for (int i = 0; i < total; ++i) {
+  for (int i = 0; i < total && !trusted_start; ++i) {
     const double v = all[i].a.dot(x) - all[i].b;
     if (!(v <= options.feasibility_tol))
       throw Error("SolveLpFrom: the start violates row " + std::to_string(i) + " by " +
@@ -396,11 +397,21 @@ LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const
     }
     const LpVec exact = a.partialPivLu().solve(b);
     if (exact.allFinite() && (exact - x).lpNorm<Eigen::Infinity>() <= 1e-7 && feasible(exact))
-      x = exact;
+      return Optimum(dim, c, exact, options);
   }
   // The steps' rounding must not have left the feasible set; if it did, Seidel's method answers.
   if (!feasible(x)) return res;
   return Optimum(dim, c, x, options);
+}
+
+}  // namespace
+
+LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
+                     LpWorkspace& ws, const LpOptions& options, int max_pivots) {
+  if (dim < 1 || dim > kLpMaxDim) throw Error("SolveLpFrom: dimension must be in 1..4");
+  if (!(options.bound > 0.0) || !std::isfinite(options.bound))
+    throw Error("SolveLpFrom: options.bound must be finite and > 0");
+  return ActiveSet(dim, c, rows, start, ws, options, max_pivots, false);
 }
 
 namespace {
@@ -428,7 +439,7 @@ ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap, const 
     start[3] = std::min(start[3], r.b - r.a.head<3>().dot(start.head<3>()));
   LpResult lp;
   if (hint.allFinite() && hint.cwiseAbs().maxCoeff() < options.bound && start[3] > -options.bound)
-    lp = SolveLpFrom(4, c, ws.rows, start, ws, options);
+    lp = ActiveSet(4, c, ws.rows, start, ws, options, 0, true);  // start feasible by construction
   if (lp.status == LpStatus::kInfeasible) lp = SolveLp(4, c, ws.rows, rng, ws, options);
   ChebyshevBall ball;
   if (lp.status == LpStatus::kInfeasible) return ball;
