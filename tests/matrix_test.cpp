@@ -121,6 +121,20 @@ TEST(Matrix, RangesAndIdenticalCellsKeptOnce) {
   EXPECT_EQ(m.cells.back().config, "graph_update=local");
 }
 
+TEST(Matrix, BatchTicksIsAParameterThatKeepsOtherCellsKeys) {
+  const Matrix m = ParseMatrix(R"({"name": "b", "scenarios": ["cluster"],
+                                   "parameters": {"batch_ticks": [0, 1]}})");
+  ASSERT_EQ(m.cells.size(), 2U);
+  EXPECT_FALSE(m.cells[0].ToRunConfig().batch_ticks);
+  EXPECT_TRUE(m.cells[1].ToRunConfig().batch_ticks);
+  // Off, the cell is the one a matrix without the parameter makes (same key).
+  EXPECT_EQ(m.cells[0].key, ParseMatrix(R"({"name": "b", "scenarios": ["cluster"]})").cells[0].key);
+  EXPECT_NE(m.cells[1].json.find("\"batch_ticks\":1"), std::string::npos);
+  EXPECT_THROW(ParseMatrix(R"({"name": "b", "scenarios": ["cluster"],
+                               "parameters": {"batch_ticks": 2}})"),
+               Error);
+}
+
 TEST(Matrix, ToRunConfigCarriesEverySetting) {
   const Matrix m = ParseMatrix(R"j({
     "name": "c", "scenarios": ["cluster"], "seeds": [7],

@@ -88,7 +88,8 @@ void BM_OverlapLpSeidel(benchmark::State& state) {
   for (auto _ : state) {
     const auto& [a, b] = pairs[i++ % pairs.size()];
     rows.clear();
-    for (const Piece* p : {&roots[static_cast<std::size_t>(a)], &roots[static_cast<std::size_t>(b)]})
+    for (const Piece* p :
+         {&roots[static_cast<std::size_t>(a)], &roots[static_cast<std::size_t>(b)]})
       for (const Halfspace& h : p->poly.rows()) {
         LpRow r;
         r.a << h.n.x(), h.n.y(), h.n.z(), 1.0;
@@ -103,6 +104,24 @@ void BM_OverlapLpSeidel(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_OverlapLpSeidel);
+
+// A whole door test of two overlapping roots, as an updater asks for it: the AABB and
+// row-scan filters, the trimmed rows, the LP (DoorBuilder::Compute).
+void BM_DoorOfPair(benchmark::State& state) {
+  const auto& pairs = OverlappingPairs();
+  Hierarchy h;
+  for (const Piece& p : Roots()) h.AddRoot(p);
+  DoorBuilder doors;
+  GraphEdge e;
+  std::size_t i = 0, found = 0;
+  for (auto _ : state) {
+    const auto& [a, b] = pairs[i++ % pairs.size()];
+    found += doors.Compute(h, a, b, e) ? 1 : 0;
+  }
+  state.counters["adjacent"] =
+      benchmark::Counter(static_cast<double>(found), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_DoorOfPair);
 
 void BM_ChebyshevOfPiece(benchmark::State& state) {
   const auto& roots = Roots();
@@ -130,6 +149,33 @@ void BM_PolytopeObbMeets(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PolytopeObbMeets);
+
+// One obstacle event without its graph update: Algorithm 2 for a box near a root (stabbing,
+// Meets down the tree, decomposition of the leaves) and Algorithm 3 (restoration).
+void BM_PlaceAndRestore(benchmark::State& state) {
+  variants::RegisterBuiltinVariants();
+  std::vector<Piece> copy = Roots();
+  DynamicRoadmap rm(std::move(copy), variants::StabbingIndexes().Create("embree_bvh"),
+                    variants::RedundancyChecks().Create("vertex"),
+                    variants::GraphUpdaters().Create("prior"));
+  rm.BuildGraph();
+  const int o = rm.AddObstacle();
+  Rng rng(7);
+  std::vector<Obb> boxes;
+  for (std::size_t k = 0; k < 64; ++k)
+    boxes.push_back(BoxNear(Roots()[(k * 37) % Roots().size()], rng));
+  std::size_t i = 0, decomposed = 0;
+  for (auto _ : state) {
+    decomposed += rm.Place(o, boxes[i++ % boxes.size()]);
+    rm.Restore(o);
+    state.PauseTiming();
+    rm.UpdateGraph();  // Not timed; recycles the ids.
+    state.ResumeTiming();
+  }
+  state.counters["leaves"] =
+      benchmark::Counter(static_cast<double>(decomposed), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_PlaceAndRestore);
 
 void BM_ClipByHalfspace(benchmark::State& state) {
   const auto& roots = Roots();

@@ -72,6 +72,7 @@ const std::vector<Param>& Params() {
       {"robot_radius", false, 0.0, 2.0, true, 0.0},
       {"obstacle_speed", false, 0.0, 10.0, true, 1.0},
       {"coverage", false, 0.0, 1.0, true, 0.9},
+      {"batch_ticks", true, 0.0, 1.0, false, 0.0},
   };
   return params;
 }
@@ -295,6 +296,7 @@ RunConfig MatrixCell::ToRunConfig() const {
   c.polyhedronization.target_coverage = coverage;
   c.check_every = check_every;
   c.threads = threads;
+  c.batch_ticks = batch_ticks;
   return c;
 }
 
@@ -425,6 +427,9 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           o.robot_radius = params["robot_radius"].get<double>();
           o.obstacle_speed = params["obstacle_speed"].get<double>();
           c.coverage = params["coverage"].get<double>();
+          c.batch_ticks = params["batch_ticks"].get<int>() != 0;
+          // Only when on: cells that do not use it keep their keys (and stored results).
+          if (!c.batch_ticks) params.erase("batch_ticks");
           Json cell = {{"scenario", scenario},
                        {"variants",
                         {{"seed_generator", c.seed_generator},

@@ -31,6 +31,7 @@ std::string NonDefaultParameters(const MatrixCell& c) {
   if (o.robot_radius != od.robot_radius) add("robot_radius", o.robot_radius);
   if (o.obstacle_speed != od.obstacle_speed) add("obstacle_speed", o.obstacle_speed);
   if (c.coverage != d.coverage) add("coverage", c.coverage);
+  if (c.batch_ticks != d.batch_ticks) add("batch_ticks", 1);
   return s.str();
 }
 

@@ -24,11 +24,13 @@ struct MatrixCell {
   /// redundancy, stabbing, graph_update, query, door.
   std::string seed_generator, redundancy, stabbing, graph_update, query, door;
   datasets::ScenarioOptions scenario_options;
-  double coverage = 0.9;  ///< Polyhedronization target coverage.
+  double coverage = 0.9;     ///< Polyhedronization target coverage.
+  bool batch_ticks = false;  ///< RunConfig::batch_ticks (parameter batch_ticks: 0 or 1).
   int check_every = 25;
   int threads = 1;
   /// The cell as canonical JSON (sorted keys): scenario, seed, variants, parameters
-  /// (scale, obstacles, ticks, robot_radius, obstacle_speed, coverage), check_every, threads
+  /// (scale, obstacles, ticks, robot_radius, obstacle_speed, coverage, batch_ticks),
+  /// check_every, threads
   /// and real_map when given. Everything that determines the run, nothing else.
   std::string json;
   std::string key;  ///< reports::CellKeyOf(json).
