@@ -56,6 +56,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.context = reports::CaptureContext(cfg.threads);
   rec.parameters = sc.parameters;
   if (cfg.batch_ticks) rec.parameters["batch_ticks"] = "1";
+  if (!query->exact()) rec.parameters["inexact_query"] = "1";  // Reports: violations expected.
 
   say(sc.name + ": c-space (robot radius " + std::to_string(sc.robot_radius) + " m)");
   const CspaceMap cspace = CspaceMap::Build(sc.map, sc.robot_radius);

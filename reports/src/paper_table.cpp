@@ -61,7 +61,7 @@ std::string Section(const RunRecord& r, Style style) {
       << "); initial graph " << FormatNumber("%.3f", r.roadmap.graph_build_s) << " s; whole run "
       << FormatNumber("%.2f", r.wall_s) << " s.\n\n";
 
-  out << ChecksLine(r.checks) << "\n\n";
+  out << ChecksLine(r.checks, r.parameters.count("inexact_query") == 0) << "\n\n";
 
   out << "Variants:" << (r.variants.empty() ? " (defaults)\n" : "\n");
   if (style == Style::kMarkdown && !r.variants.empty()) out << '\n';
@@ -90,11 +90,16 @@ std::string Document(const std::vector<RunRecord>& runs, Style style) {
 
 }  // namespace
 
-std::string ChecksLine(const Checks& c) {
+std::string ChecksLine(const Checks& c, bool exact_query) {
   std::ostringstream out;
   out << "Checks: " << c.checked_events << " events checked, safety violations "
       << c.safety_violations << ", graph mismatches " << c.graph_mismatches
-      << ", restore mismatches " << c.restore_mismatches << " — " << (c.ok() ? "OK" : "FAILED");
+      << ", restore mismatches " << c.restore_mismatches << " — ";
+  if (!exact_query && c.safety_violations > 0 && c.graph_mismatches == 0 &&
+      c.restore_mismatches == 0)
+    out << "graph and restoration OK; the safety violations are the inexact query's misses";
+  else
+    out << (c.ok() ? "OK" : "FAILED");
   return out.str();
 }
 

@@ -22,7 +22,9 @@ Table PaperEventTable(const RunRecord& r);
 Table PaperMapTable(const RunRecord& r);
 
 /// "Checks: N events checked, safety violations …, … — OK" (or FAILED).
-std::string ChecksLine(const Checks& c);
+/// With an inexact stabbing query (exact_query false), safety violations alone are reported
+/// as the query's misses rather than as a failure.
+std::string ChecksLine(const Checks& c, bool exact_query = true);
 
 /// Per run: a "## <scenario> (<config>)" heading, the event table (Decomposition,
 /// Restoration, Graph Update × Times, Total, Average, Median, p95, Max, paper average, ratio),
