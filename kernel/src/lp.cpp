@@ -364,7 +364,7 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
       const double ap = all[i].a.dot(p);
       if (ap <= 1e-12) continue;
       bool in_w = false;
-      for (int u = 0; u < k; ++u) in_w = in_w || work[u] == i;
+      for (int u = 0; u < k && !in_w; ++u) in_w = work[u] == i;
       if (in_w) continue;
       const double alpha = std::max(all[i].b - all[i].a.dot(x), 0.0) / ap;
       if (alpha < step) {

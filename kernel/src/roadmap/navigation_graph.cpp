@@ -113,6 +113,11 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
       return false;  // The roots are not adjacent.
     }
     auto holds = [&](const Piece& p) {
+      // The ball must lie in the leaf's AABB first: a cheap test that rejects most leaves.
+      const Aabb& box = p.geometry.aabb;
+      if (((it->door.array() - it->width) < box.lo.array() - 1e-9).any() ||
+          ((it->door.array() + it->width) > box.hi.array() + 1e-9).any())
+        return false;
       for (const Halfspace& r : p.poly.rows())
         if (r.SignedDistance(it->door) + it->width > 1e-12) return false;
       return true;
