@@ -158,6 +158,41 @@ TEST(Roadmap, RestoringSeveralObstaclesWithdrawsThemAllFirst) {
   EXPECT_TRUE(rm.InflatedPose(c).has_value());
 }
 
+// DoorPair::via (a piece's door LP trimmed by its parent's row scan) gives the door of the
+// pair's own rows: the same adjacency, the same width, a ball inside both pieces.
+TEST(Roadmap, DoorsViaTheParentEqualDoorsOfThePair) {
+  auto s = testing::BuildSmallRoadmap(5);
+  DynamicRoadmap& rm = *s.roadmap;
+  const int o = rm.AddObstacle();
+  ASSERT_GT(rm.Place(o, Obb::FromYaw(Vec3(4, 4, 1.5), 0.4, Vec3(0.6, 0.5, 0.9))), 0U);
+  const Hierarchy& h = rm.hierarchy();
+  std::vector<DoorPair> pairs;
+  for (NodeId c : h.Leaves()) {
+    if (h[c].parent == kNoNode) continue;
+    for (NodeId n : h.Leaves())
+      if (n != c && h[c].piece.geometry.aabb.Overlaps(h[n].piece.geometry.aabb))
+        pairs.push_back({c, n, h[c].parent});
+  }
+  ASSERT_GT(pairs.size(), 50U);
+  DoorBuilder via;
+  std::vector<GraphEdge> edges;
+  std::vector<std::uint8_t> found;
+  via.ComputeMany(h, pairs, edges, found);
+  DoorBuilder plain;
+  std::size_t adjacent = 0;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    GraphEdge e;
+    const bool f = plain.Compute(h, pairs[i].a, pairs[i].b, e);
+    ASSERT_EQ(f, found[i] != 0) << "pair " << pairs[i].a << "-" << pairs[i].b;
+    if (!f) continue;
+    ++adjacent;
+    EXPECT_NEAR(edges[i].width, e.width, 1e-9);
+    for (NodeId id : {pairs[i].a, pairs[i].b})
+      EXPECT_LE(h[id].piece.poly.MaxViolation(edges[i].door) + edges[i].width, 1e-9);
+  }
+  EXPECT_GT(adjacent, 20U);
+}
+
 TEST(Roadmap, BadInputIsAClearError) {
   auto s = testing::BuildSmallRoadmap(4);
   DynamicRoadmap& rm = *s.roadmap;

@@ -73,18 +73,19 @@ DoorBuilder::Counters DoorBuilder::counters() const {
 }
 
 bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
-  return ComputeWith(scratch_[0], h, a, b, edge);
+  return ComputeWith(scratch_[0], h, a, b, kNoNode, edge);
 }
 
 void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pairs,
                               std::vector<GraphEdge>& edges, std::vector<std::uint8_t>& found) {
   edges.resize(pairs.size());
   found.assign(pairs.size(), 0);
+  for (Scratch& s : scratch_) s.via = s.via_other = kNoNode;  // Ids are recycled between calls.
   auto one = [&](std::size_t i, int worker) {
-    found[i] =
-        ComputeWith(scratch_[static_cast<std::size_t>(worker)], h, pairs[i].a, pairs[i].b, edges[i])
-            ? 1
-            : 0;
+    const DoorPair& p = pairs[i];
+    found[i] = ComputeWith(scratch_[static_cast<std::size_t>(worker)], h, p.a, p.b, p.via, edges[i])
+                   ? 1
+                   : 0;
   };
   if (!pool_) {
     for (std::size_t i = 0; i < pairs.size(); ++i) one(i, 0);
@@ -93,7 +94,7 @@ void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pair
   pool_->Run(pairs.size(), one);
 }
 
-bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b,
+bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via,
                               GraphEdge& edge) const {
   const NodeId lo = std::min(a, b);
   const NodeId hi = std::max(a, b);
@@ -134,13 +135,46 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
   // A row of one piece that contains the other piece does not change the intersection, so it
   // can be left out of the LP - from one side only (both at once would not be exact). Trim
   // the piece with more rows; the scan also proves some pairs not adjacent.
-  const bool trim_a = pa.poly.size() >= pb.poly.size();
-  const Piece& trimmed = trim_a ? pa : pb;
-  if (!CuttingRows(trimmed, (trim_a ? pb : pa).geometry, eps, s.cuts)) return false;
-  s.rows.clear();
-  for (const Piece* p : {&pa, &pb}) {  // Rows of the lower id first, whichever is trimmed.
-    for (std::size_t i = 0; i < p->poly.size(); ++i)
-      if (p != &trimmed || s.cuts[i]) s.rows.push_back(p->poly.row(i));
+  auto trim = [&](const Piece& p, const Piece& q, std::vector<Halfspace>& rows) {
+    const bool trim_p = p.poly.size() >= q.poly.size();
+    const Piece& trimmed = trim_p ? p : q;
+    if (!CuttingRows(trimmed, (trim_p ? q : p).geometry, eps, s.cuts)) return false;
+    rows.clear();
+    for (const Piece* x : {&p, &q}) {  // p's rows first, whichever is trimmed.
+      for (std::size_t i = 0; i < x->poly.size(); ++i)
+        if (x != &trimmed || s.cuts[i]) rows.push_back(x->poly.row(i));
+    }
+    return true;
+  };
+  if (via != kNoNode) {
+    const Piece& pv = h[via].piece;
+    const Piece& pc = h[a].piece;
+    const Piece& pn = h[b].piece;
+    if (s.via != via || s.via_other != b) {
+      s.via = via;
+      s.via_other = b;
+      s.via_trimmed_via = pv.poly.size() >= pn.poly.size();
+      s.via_adjacent = s.via_trimmed_via ? CuttingRows(pv, pn.geometry, eps, s.via_cuts)
+                                         : CuttingRows(pn, pv.geometry, eps, s.via_cuts);
+    }
+    if (!s.via_adjacent) return false;  // No ball fits in via ∩ b, so none in a ∩ b.
+    s.rows.clear();
+    // a's rows, then b's; the trimmed side keeps the rows that cut the other. a's rows are a
+    // subsequence of via's (then its cut, last), so one forward match finds each one's flag.
+    std::size_t j = 0;
+    for (const Halfspace& r : pc.poly.rows()) {
+      if (!s.via_trimmed_via) {
+        s.rows.push_back(r);
+        continue;
+      }
+      while (j < pv.poly.size() && !(pv.poly.row(j).n == r.n && pv.poly.row(j).d == r.d)) ++j;
+      if (j == pv.poly.size() || s.via_cuts[j]) s.rows.push_back(r);  // Not via's: the cut.
+      if (j == pv.poly.size()) j = 0;
+    }
+    for (std::size_t i = 0; i < pn.poly.size(); ++i)
+      if (s.via_trimmed_via || s.via_cuts[i]) s.rows.push_back(pn.poly.row(i));
+  } else if (!trim(pa, pb, s.rows)) {
+    return false;
   }
   // Seeded from the pair, so every updater (and the oracle) gets the same door bit for bit.
   Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));

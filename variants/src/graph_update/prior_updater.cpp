@@ -31,7 +31,7 @@ bool PriorUpdater::LinkRoots(const GraphContext& ctx, NodeId n, NodeId a,
 }
 
 void PriorUpdater::Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t step,
-                        NavigationGraph& g) {
+                        NavigationGraph& g, NodeId via) {
   const Hierarchy& h = *ctx.hierarchy;
   if (Transient(c, step) || Transient(a, step)) {
     // Removed later in this update: a candidate edge is enough to carry the relation on.
@@ -55,7 +55,7 @@ void PriorUpdater::Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t
   }
   // Both survive this update, so no later step reads their edge: its LP can wait for the
   // end of the update, where all of them run at once (on several threads if so configured).
-  pending_.push_back({c, a});
+  pending_.push_back({c, a, via});
 }
 
 void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> steps,
@@ -71,16 +71,17 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
     const GraphStep& s = steps[i];
     if (s.kind == GraphStep::Kind::kSplit) {
       // Pieces lie inside the parent: their neighbours are among its neighbours and siblings.
-      const std::vector<NodeId> former = graph.RemoveVertex(s.node, &former_);
-      for (std::size_t k = 0; k < s.added.size(); ++k) {
-        const NodeId c = s.added[k];
-        graph.AddVertex(h, c);
-        for (const GraphEdge& f : former_) {
+      graph.RemoveVertex(s.node, &former_);
+      for (NodeId c : s.added) graph.AddVertex(h, c);
+      // Neighbour by neighbour, so the pieces' door LPs with one neighbour come together and
+      // share the parent's trimmed rows (DoorPair::via).
+      for (const GraphEdge& f : former_) {
+        for (NodeId c : s.added) {
           const GraphEdge* reuse = reuse_doors_ && !Transient(c, i) && !Transient(f.other, i)
                                        ? Reusable(h, c, f)
                                        : nullptr;
           if (reuse == nullptr) {
-            Link(ctx, c, f.other, i, graph);
+            Link(ctx, c, f.other, i, graph, s.node);
             continue;
           }
           GraphEdge e = *reuse;
@@ -89,8 +90,9 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
           e.cost = (rc - e.door).norm() + (e.door - ra).norm();
           graph.AddEdge(c, e);
         }
-        for (std::size_t j = 0; j < k; ++j) Link(ctx, c, s.added[j], i, graph);
       }
+      for (std::size_t k = 0; k < s.added.size(); ++k)
+        for (std::size_t j = 0; j < k; ++j) Link(ctx, s.added[k], s.added[j], i, graph);
       continue;
     }
     // Restore: a leaf meeting N lies under N's root or under a root adjacent to it.

@@ -41,9 +41,13 @@ struct DoorOptions {
   int threads = 1;
 };
 
-/// A pair of leaves whose door is wanted (ComputeMany).
+/// A pair of leaves whose door is wanted (ComputeMany). With `via`: a is a piece of `via` (a
+/// = via ∩ a's cut half-space; a's rows are via's, less those made redundant, plus the cut).
+/// The row scan that trims the LP is then done once for via against b and serves all of via's
+/// pieces: a row of via that contains b is a row of a that contains b.
 struct DoorPair {
   NodeId a = kNoNode, b = kNoNode;
+  NodeId via = kNoNode;
 };
 
 /// Computes the edge of a pair deterministically: the same pair gives bit-identical doors
@@ -86,11 +90,18 @@ class DoorBuilder {
   /// One thread's buffers (reused: no allocation when warm) and counters.
   struct alignas(64) Scratch {  // Own cache lines: threads write their counters.
     LpWorkspace ws;
-    std::vector<Halfspace> rows;  ///< The door LP's rows.
+    std::vector<Halfspace> rows;     ///< The door LP's rows.
     std::vector<std::uint8_t> cuts;  ///< Rows of the trimmed piece that cut the other.
+    /// The row scan of the last (via, b) (DoorPair::via), reused by via's other pieces: which
+    /// side was trimmed and which of its rows cut the other side.
+    NodeId via = kNoNode, via_other = kNoNode;
+    bool via_adjacent = false;
+    bool via_trimmed_via = false;
+    std::vector<std::uint8_t> via_cuts;
     Counters counters;
   };
-  bool ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) const;
+  bool ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via,
+                   GraphEdge& edge) const;
   bool Finish(const Hierarchy& h, NodeId a, NodeId b, const ChebyshevBall& ball,
               GraphEdge& edge) const;
   DoorOptions options_;

@@ -34,7 +34,9 @@ class PriorUpdater final : public GraphUpdater {
                 NavigationGraph& graph) override;
 
  private:
-  void Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t step, NavigationGraph& g);
+  /// via: c is a piece of via, which was adjacent to a (DoorPair::via); kNoNode if not known.
+  void Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t step, NavigationGraph& g,
+            NodeId via = kNoNode);
   bool Transient(NodeId id, std::size_t step) const {
     return removed_at_[static_cast<std::size_t>(id)] > static_cast<long>(step);
   }
