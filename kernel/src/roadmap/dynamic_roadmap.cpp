@@ -225,8 +225,9 @@ std::size_t DynamicRoadmap::Restore(std::span<const int> obstacles) {
     withdrawn.emplace_back(o, std::move(st.cut));
     st = ObstacleState{};
   }
-  for (const auto& [obstacle, cut] : withdrawn) {
-    for (NodeId id : cut) {
+  for (const auto& w : withdrawn) {
+    const int obstacle = w.first;  // Not a structured binding: the lambda below captures it.
+    for (NodeId id : w.second) {
       // Skips nodes deleted (or restored) with a subtree restored earlier in this call; ids
       // are not recycled before UpdateGraph.
       Node& n = hierarchy_[id];

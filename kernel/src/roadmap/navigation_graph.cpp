@@ -119,9 +119,9 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
       if (((it->door.array() - it->width) < box.lo.array() - 1e-9).any() ||
           ((it->door.array() + it->width) > box.hi.array() + 1e-9).any())
         return false;
-      for (const Halfspace& r : p.poly.rows())
-        if (r.SignedDistance(it->door) + it->width > 1e-12) return false;
-      return true;
+      return std::ranges::all_of(p.poly.rows(), [&](const Halfspace& r) {
+        return r.SignedDistance(it->door) + it->width <= 1e-12;
+      });
     };
     if (holds(pa) && holds(pb)) {
       ++s.counters.from_roots;
