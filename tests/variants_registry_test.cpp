@@ -150,16 +150,22 @@ TEST(RedundancyCheckContract, EveryRegisteredCheckAgreesOnRandomDecompositions) 
   }
 }
 
+// n boxes with centres in [0, side]^2 x [0, 5] m and half-sizes up to 3 x 3 x 2 m.
+std::vector<Aabb> RandomBoxes(Rng& rng, int n, double side) {
+  std::vector<Aabb> boxes;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 c(rng.Uniform(0, side), rng.Uniform(0, side), rng.Uniform(0, 5));
+    boxes.push_back(
+        Aabb::Centered(c, Vec3(rng.Uniform(0.1, 3), rng.Uniform(0.1, 3), rng.Uniform(0.1, 2))));
+  }
+  return boxes;
+}
+
 // Every stabbing index agrees with a brute-force scan on random boxes.
 TEST(StabbingIndexContract, EveryRegisteredIndexAgreesWithAScan) {
   RegisterBuiltinVariants();
   Rng rng(8);
-  std::vector<Aabb> boxes;
-  for (int i = 0; i < 500; ++i) {
-    const Vec3 c(rng.Uniform(0, 50), rng.Uniform(0, 50), rng.Uniform(0, 5));
-    boxes.push_back(
-        Aabb::Centered(c, Vec3(rng.Uniform(0.1, 3), rng.Uniform(0.1, 3), rng.Uniform(0.1, 2))));
-  }
+  const std::vector<Aabb> boxes = RandomBoxes(rng, 500, 50.0);
   for (const auto& e : StabbingIndexes().entries()) {
     const auto index = StabbingIndexes().Create(e.name);
     index->Build(boxes);
@@ -190,12 +196,7 @@ TEST(StabbingIndexContract, EveryRegisteredIndexAgreesWithAScan) {
 TEST(StabbingQueryContract, EveryRegisteredQuery) {
   RegisterBuiltinVariants();
   Rng rng(9);
-  std::vector<Aabb> boxes;
-  for (int i = 0; i < 400; ++i) {
-    const Vec3 c(rng.Uniform(0, 30), rng.Uniform(0, 30), rng.Uniform(0, 5));
-    boxes.push_back(
-        Aabb::Centered(c, Vec3(rng.Uniform(0.1, 3), rng.Uniform(0.1, 3), rng.Uniform(0.1, 2))));
-  }
+  const std::vector<Aabb> boxes = RandomBoxes(rng, 400, 30.0);
   const auto index = StabbingIndexes().Create("brute");
   index->Build(boxes);
   for (const auto& e : StabbingQueries().entries()) {

@@ -8,7 +8,6 @@
 // violation at the lifted point: feasibility_tol keeps its meaning at every level.
 #include "dfsr/lp.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -275,10 +274,6 @@ bool WorkingSetMultipliers(const LpRow* all, const int* work, int k, const LpVec
   for (int i = 0; i < k; ++i) mu[perm[i]] = y[i];
   return true;
 }
-
-}  // namespace
-
-namespace {
 
 // SolveLpFrom's method. `trusted_start`: the caller built the start to be feasible (the
 // Chebyshev LPs' t = the smallest slack), so the check of every row at it is skipped.

@@ -160,23 +160,20 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
     if (!s.via_adjacent) return false;  // No ball fits in via ∩ b, so none in a ∩ b.
     s.rows.clear();
     // a's rows, then b's; the trimmed side keeps the rows that cut the other. a's rows are a
-    // subsequence of via's (then its cut, last), so one forward match finds each one's flag.
+    // subsequence of via's, then its cut, so one forward match finds each one's flag (a row
+    // not found, the cut, is kept).
     std::size_t j = 0;
     for (const Halfspace& r : pc.poly.rows()) {
-      if (!s.via_trimmed_via) {
-        s.rows.push_back(r);
-        continue;
-      }
-      while (j < pv.poly.size() && !(pv.poly.row(j).n == r.n && pv.poly.row(j).d == r.d)) ++j;
-      if (j == pv.poly.size() || s.via_cuts[j]) s.rows.push_back(r);  // Not via's: the cut.
-      if (j == pv.poly.size()) j = 0;
+      if (s.via_trimmed_via)
+        while (j < pv.poly.size() && !(pv.poly.row(j).n == r.n && pv.poly.row(j).d == r.d)) ++j;
+      if (!s.via_trimmed_via || j == pv.poly.size() || s.via_cuts[j]) s.rows.push_back(r);
     }
     for (std::size_t i = 0; i < pn.poly.size(); ++i)
       if (s.via_trimmed_via || s.via_cuts[i]) s.rows.push_back(pn.poly.row(i));
   } else if (!trim(pa, pb, s.rows)) {
     return false;
   }
-  // Seeded from the pair, so every updater (and the oracle) gets the same door bit for bit.
+  // Seeded from the pair: a pair asked the same way gets the same door bit for bit.
   Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
   ++s.counters.lp_calls;
   // Start at the middle of the AABBs' overlap: near the intersection, and a function of the pair.

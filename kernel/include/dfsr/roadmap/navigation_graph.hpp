@@ -50,8 +50,11 @@ struct DoorPair {
   NodeId via = kNoNode;
 };
 
-/// Computes the edge of a pair deterministically: the same pair gives bit-identical doors
-/// whichever updater asks (rows of the lower id first; the LP's Rng seeded from the ids).
+/// Computes the edge of a pair deterministically: a pair asked the same way (with the same
+/// DoorPair::via, or none) gives bit-identical doors whichever updater asks (rows of the lower
+/// id first, or the piece's then the other's with via; the LP's Rng seeded from the ids). With
+/// and without via the intersection is the same, so the width agrees to the LP's accuracy; the
+/// centre may be another largest-ball centre (CompareGraphs accepts it).
 class DoorBuilder {
  public:
   /// Throws dfsr::Error for negative options.threads.
