@@ -17,7 +17,7 @@ TIDY_FLAGS   ?= --quiet
 # The project's own sources (never build trees or third-party code).
 SOURCE_DIRS  := kernel variants bench datasets reports tests apps
 FORMAT_FILES  = $(shell find $(SOURCE_DIRS) -type f \( -name '*.cpp' -o -name '*.hpp' \) 2>/dev/null)
-TIDY_FILES   ?= $(wildcard kernel/src/*.cpp)
+TIDY_FILES   ?= $(wildcard kernel/*/src/*.cpp)
 
 .PHONY: all deps configure build paper test asan format tidy clean
 

@@ -1,0 +1,92 @@
+// Small fixed-dimension linear programs (dimension 1..4), Seidel's randomized incremental
+// algorithm: expected O(m) for m constraints. The random order comes from a caller-owned Rng,
+// so the solver has no static state and is thread safe.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "dfsr/geometry/polytope.hpp"
+#include "dfsr/geometry/rng.hpp"
+
+namespace dfsr {
+
+inline constexpr int kLpMaxDim = 4;
+using LpVec = Eigen::Matrix<double, kLpMaxDim, 1>;
+
+/// One constraint a·x <= b (only the first `dim` entries of a are used).
+struct LpRow {
+  LpVec a = LpVec::Zero();
+  double b = 0.0;
+};
+
+enum class LpStatus { kOptimal, kInfeasible, kUnbounded };
+
+struct LpResult {
+  LpStatus status = LpStatus::kInfeasible;
+  LpVec x = LpVec::Zero();  ///< An optimal point (first `dim` entries).
+  double value = 0.0;       ///< c·x at the optimum.
+};
+
+/// Reusable buffers, so that repeated solves do not allocate once warmed up.
+struct LpWorkspace {
+  std::vector<LpRow> rows;     ///< Input staging for the helpers below.
+  std::vector<double> slack;   ///< SolveLpFrom: b - a·x per row.
+  std::vector<LpRow> scratch;  ///< Projected constraints of the recursion levels.
+  std::vector<int> order;      ///< Random permutation.
+};
+
+struct LpOptions {
+  /// Every variable is boxed to |x_j| <= bound, so each subproblem is bounded; an optimum on
+  /// that box is reported as kUnbounded. 1e4 m is beyond any map, and small enough that the
+  /// rounding the box carries into projected rows (~bound * 1e-16 per level) stays far below
+  /// feasibility_tol: with 1e6 and 1e-10, 0.2 % of random orders of a feasible door LP were
+  /// reported infeasible (tests/lp_test.cpp pins that case).
+  double bound = 1e4;
+  /// A constraint counts as violated when a·x > b + feasibility_tol (rows are unit-scale).
+  double feasibility_tol = 1e-9;
+};
+
+/// minimise c·x subject to rows (dimension dim in 1..4).
+LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng, LpWorkspace& ws,
+                 const LpOptions& options = {});
+
+/// minimise c·x subject to rows, starting from a point `start` that satisfies every row (within
+/// options.feasibility_tol; otherwise dfsr::Error). A primal active-set method (the simplex
+/// method on the vertices of the feasible set, with Bland's lowest-index rule against cycling):
+/// deterministic for a given row order, and for LPs with a feasible point at hand - every
+/// Chebyshev LP - several times cheaper than Seidel's method (no recursion, one ratio test over
+/// the rows per pivot). Variables are boxed as in SolveLp. Returns kInfeasible only if the
+/// pivot limit (`max_pivots`) is hit, which the callers below answer with SolveLp.
+LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
+                     LpWorkspace& ws, const LpOptions& options = {}, int max_pivots = 0);
+
+/// Largest ball inside a polytope (or inside the intersection of several).
+struct ChebyshevBall {
+  Vec3 center = Vec3::Zero();
+  double radius = -1.0;  ///< < 0: the polytope is empty (radius is -distance of infeasibility
+                         ///< bound, not meaningful beyond its sign).
+  /// The LP left the centre on the variable box (|x_j| = LpOptions::bound): the set is
+  /// unbounded in a direction the solve did not pin down. radius == cap also means "at least".
+  bool unbounded = false;
+};
+
+/// Chebyshev centre of the intersection of the given polytopes: max t s.t. n·x + t <= d for
+/// every row of every part. Radius is clamped to `cap` (the solve is bounded by it).
+/// `hint`: a point near the set, where the solve starts (any point works; a near one saves
+/// pivots). Seidel's method (with `rng`) answers only if the active-set method gives up.
+ChebyshevBall Chebyshev(std::span<const Polytope* const> parts, Rng& rng, LpWorkspace& ws,
+                        double cap = 1e3, const Vec3& hint = Vec3::Zero());
+ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap = 1e3,
+                        const Vec3& hint = Vec3::Zero());
+/// The same over a list of unit rows (no polytope needed).
+ChebyshevBall ChebyshevOfHalfspaces(std::span<const Halfspace> rows, Rng& rng, LpWorkspace& ws,
+                                    double cap = 1e3, const Vec3& hint = Vec3::Zero());
+ChebyshevBall ChebyshevOfIntersection(const Polytope& a, const Polytope& b, Rng& rng,
+                                      LpWorkspace& ws, double cap = 1e3,
+                                      const Vec3& hint = Vec3::Zero());
+
+/// max n·x over the polytope (the support function). status kInfeasible if empty.
+LpResult MaximizeOver(const Polytope& p, const Vec3& n, Rng& rng, LpWorkspace& ws);
+
+}  // namespace dfsr

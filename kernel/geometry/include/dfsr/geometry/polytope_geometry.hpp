@@ -1,0 +1,69 @@
+// Vertex enumeration (H -> V), faces, volume, centroid and redundant rows of a bounded polytope.
+//
+// Method: the polytope is built by clipping a start box by every row in turn (a convex
+// polyhedron kept as face polygons). This gives vertices, the polygon of every irredundant row
+// (so redundancy falls out for free), exact-topology volume and centroid by a tetrahedron fan,
+// and costs O(m * V). A row's face is kept only if its polygon has positive area, so duplicate
+// and coplanar rows collapse to one face.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "dfsr/geometry/aabb.hpp"
+#include "dfsr/geometry/polytope.hpp"
+
+namespace dfsr {
+
+struct PolytopeFace {
+  int row = -1;               ///< Index of the polytope row this face lies on.
+  std::vector<int> vertices;  ///< Indices into PolytopeGeometry::vertices, CCW seen from outside.
+};
+
+struct PolytopeGeometry {
+  std::vector<Vec3> vertices;       ///< Deduplicated (within merge_tol).
+  std::vector<PolytopeFace> faces;  ///< One per irredundant row.
+  Aabb aabb;                        ///< Of the vertices; empty if the polytope is empty.
+  double volume = 0.0;              ///< m^3.
+  Vec3 centroid = Vec3::Zero();     ///< Of the solid.
+  /// Largest distance from the centroid to a vertex (m): a bounding sphere that settles most
+  /// plane-side questions without a scan of the vertices.
+  double radius = 0.0;
+  bool empty() const { return vertices.empty(); }
+};
+
+struct GeometryOptions {
+  /// Clipping starts from this box. A vertex left on it means the polytope is unbounded (or
+  /// larger than the box): dfsr::Error. 1e4 m contains every map.
+  double start_half_size = 1e4;
+  /// A vertex within this distance of a clip plane counts as on it (m).
+  double plane_tol = 1e-10;
+  /// Vertices closer than this are merged (m).
+  double merge_tol = 1e-9;
+};
+
+/// Vertices, faces, AABB, volume and centroid. An empty (or lower-dimensional, zero-volume)
+/// polytope gives an empty geometry. Throws dfsr::Error if unbounded.
+PolytopeGeometry ComputeGeometry(const Polytope& p, const GeometryOptions& options = {});
+
+/// The polytope without its redundant rows (those that bound no face of positive area), in
+/// their original order; of duplicate rows the first is kept. An empty polytope is returned
+/// unchanged (no rows at all would mean all of R^3). Throws dfsr::Error if unbounded.
+Polytope RemoveRedundantRows(const Polytope& p, const GeometryOptions& options = {});
+
+/// Clip a geometry by one more half-space, keeping the face structure (used by
+/// ComputeGeometry; exposed for cheap incremental use, e.g. pieces of a decomposition).
+/// `row_index` is recorded as the new face's row.
+PolytopeGeometry Clip(const PolytopeGeometry& g, const Halfspace& h, int row_index,
+                      const GeometryOptions& options = {});
+/// The same, with the faces' planes given: face f lies on rows[f.row] (as for the geometry of
+/// a polytope with those rows). Faster, and exact to the rows rather than to a plane fitted
+/// through each face's rounded vertices.
+PolytopeGeometry Clip(const PolytopeGeometry& g, std::span<const Halfspace> rows,
+                      const Halfspace& h, int row_index, const GeometryOptions& options = {});
+
+/// Geometry of an axis-aligned box (6 faces, rows 0..5 as Polytope::FromAabb orders them).
+/// A box without positive size in every axis gives an empty geometry.
+PolytopeGeometry BoxGeometry(const Aabb& box);
+
+}  // namespace dfsr

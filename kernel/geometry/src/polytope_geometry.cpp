@@ -1,0 +1,475 @@
+// H -> V by clipping: a convex polyhedron kept as face polygons (flat index buffer) is cut by
+// one row after another. See polytope_geometry.hpp for the contract.
+#include "dfsr/geometry/polytope_geometry.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace dfsr {
+
+namespace {
+
+struct FaceRef {
+  int row;          // Polytope row, or -1 - k for face k of the start box.
+  int off;          // First vertex in Shape::idx.
+  int cnt;          // Vertex count (>= 3).
+  Halfspace plane;  // The face's plane (the row itself), used to place new vertices exactly.
+};
+
+// The working polyhedron: vertices and CCW (seen from outside) face loops.
+struct Shape {
+  std::vector<Vec3> verts;
+  std::vector<FaceRef> faces;
+  std::vector<int> idx;
+
+  void Clear() {
+    verts.clear();
+    faces.clear();
+    idx.clear();
+  }
+};
+
+// Box [lo, hi] with face k (ordered +x,-x,+y,-y,+z,-z as Polytope::FromAabb) on row row0 + k*step.
+// Vertex i takes hi along axis a when bit a of i is set.
+void MakeBox(const Vec3& lo, const Vec3& hi, int row0, int step, Shape& s) {
+  static constexpr int kLoops[6][4] = {{1, 3, 7, 5}, {0, 4, 6, 2}, {2, 6, 7, 3},
+                                       {0, 1, 5, 4}, {4, 5, 7, 6}, {0, 2, 3, 1}};
+  s.Clear();
+  for (int i = 0; i < 8; ++i) {
+    s.verts.emplace_back((i & 1) != 0 ? hi.x() : lo.x(), (i & 2) != 0 ? hi.y() : lo.y(),
+                         (i & 4) != 0 ? hi.z() : lo.z());
+  }
+  for (int k = 0; k < 6; ++k) {
+    const int axis = k / 2;
+    const Halfspace plane = k % 2 == 0 ? Halfspace{Vec3::Unit(axis), hi[axis]}
+                                       : Halfspace{-Vec3::Unit(axis), -lo[axis]};
+    s.faces.push_back({row0 + k * step, static_cast<int>(s.idx.size()), 4, plane});
+    s.idx.insert(s.idx.end(), kLoops[k], kLoops[k] + 4);
+  }
+}
+
+// Twice the area of a loop (the length of its Newell vector, taken about the first vertex so
+// that far-away coordinates add no rounding) and its diameter bound max |v - v0|.
+double TwiceArea(const std::vector<Vec3>& verts, const int* loop, int cnt, double* diameter) {
+  const Vec3& o = verts[static_cast<std::size_t>(loop[0])];
+  Vec3 nw = Vec3::Zero();
+  double diam2 = 0.0;
+  Vec3 p = verts[static_cast<std::size_t>(loop[1])] - o;
+  for (int t = 2; t < cnt; ++t) {
+    const Vec3 q = verts[static_cast<std::size_t>(loop[t])] - o;
+    nw += p.cross(q);
+    diam2 = std::max(diam2, q.squaredNorm());
+    p = q;
+  }
+  *diameter =
+      std::sqrt(std::max(diam2, (verts[static_cast<std::size_t>(loop[1])] - o).squaredNorm()));
+  return nw.norm();
+}
+
+// Newell normal of a loop (unit).
+Vec3 LoopNormal(const std::vector<Vec3>& verts, const int* loop, int cnt) {
+  const Vec3& o = verts[static_cast<std::size_t>(loop[0])];
+  Vec3 nw = Vec3::Zero();
+  for (int t = 1; t + 1 < cnt; ++t) {
+    nw += (verts[static_cast<std::size_t>(loop[t])] - o)
+              .cross(verts[static_cast<std::size_t>(loop[t + 1])] - o);
+  }
+  return nw.normalized();
+}
+
+// Monotone in the angle of (x, y) over (-pi, pi], without atan2.
+double PseudoAngle(double x, double y) {
+  const double s = std::abs(x) + std::abs(y);
+  if (s == 0.0) return 0.0;
+  const double p = 1.0 - x / s;  // 0 .. 2 as the angle goes 0 .. pi.
+  return y < 0.0 ? -p : p;
+}
+
+// The common point of three planes, if they are far from degenerate (|det| of the unit
+// normals >= 1e-6); used instead of interpolation along a (possibly 1e4 m long) edge, whose
+// rounding error would grow with the start box.
+bool ThreePlanePoint(const Halfspace& a, const Halfspace& b, const Halfspace& c, Vec3* x) {
+  const Vec3 bc = b.n.cross(c.n);
+  const double det = a.n.dot(bc);
+  if (!(std::abs(det) >= 1e-6)) return false;
+  *x = (a.d * bc + b.d * c.n.cross(a.n) + c.d * a.n.cross(b.n)) / det;
+  return true;
+}
+
+class Clipper {
+ public:
+  enum class Result { kUnchanged, kClipped, kEmpty };
+
+  Clipper() = default;  // Call Use before Clip.
+  explicit Clipper(const GeometryOptions& options) : opt_(&options) {}
+  void Use(const GeometryOptions& options) { opt_ = &options; }
+
+  // Clips `in` by h into `out` (untouched unless kClipped).
+  Result Clip(const Shape& in, const Halfspace& h, int row, Shape& out) {
+    const double tol = opt_->plane_tol;
+    const std::size_t nv = in.verts.size();
+    dist_.resize(nv);
+    int n_out = 0, n_in = 0;
+    for (std::size_t v = 0; v < nv; ++v) {
+      const double s = h.n.dot(in.verts[v]) - h.d;
+      dist_[v] = s;
+      n_out += s > tol ? 1 : 0;
+      n_in += s < -tol ? 1 : 0;
+    }
+    if (n_out == 0) return Result::kUnchanged;
+    if (n_in == 0) return Result::kEmpty;
+
+    out.Clear();
+    cut_.clear();
+    cross_.clear();
+    touched_.clear();
+    remap_.resize(nv);
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (dist_[v] > tol) {
+        remap_[v] = -1;
+        continue;
+      }
+      remap_[v] = static_cast<int>(out.verts.size());
+      if (dist_[v] >= -tol) cut_.push_back(remap_[v]);
+      out.verts.push_back(in.verts[v]);
+    }
+
+    // Sutherland-Hodgman on every face, into raw loops (crossings not yet merged).
+    for (std::size_t fi = 0; fi < in.faces.size(); ++fi) {
+      const FaceRef& f = in.faces[fi];
+      const int start = static_cast<int>(out.idx.size());
+      const int* loop = in.idx.data() + f.off;
+      bool touched = false;
+      for (int t = 0; t < f.cnt; ++t) {
+        const int p = loop[t];
+        const int q = t + 1 < f.cnt ? loop[t + 1] : loop[0];
+        const double sp = dist_[static_cast<std::size_t>(p)];
+        const double sq = dist_[static_cast<std::size_t>(q)];
+        if (sp <= tol) Emit(out, start, remap_[static_cast<std::size_t>(p)]);
+        if (sp >= -tol) touched = true;
+        if ((sp < -tol && sq > tol) || (sp > tol && sq < -tol)) {
+          Emit(out, start, Crossing(in, p, q, static_cast<int>(fi), out));
+        }
+      }
+      out.faces.push_back({f.row, start, static_cast<int>(out.idx.size()) - start, f.plane});
+      touched_.push_back(touched ? 1 : 0);
+    }
+    PlaceAndMergeCrossings(in, h, out);
+
+    // Compact the loops in place through the merge map, dropping degenerate faces.
+    int write = 0;
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < out.faces.size(); ++k) {
+      const FaceRef f = out.faces[k];
+      const int start = write;
+      for (int t = 0; t < f.cnt; ++t) {
+        const int v =
+            alias_[static_cast<std::size_t>(out.idx[static_cast<std::size_t>(f.off + t)])];
+        if (write > start && out.idx[static_cast<std::size_t>(write - 1)] == v) continue;
+        out.idx[static_cast<std::size_t>(write++)] = v;
+      }
+      if (write - start >= 2 && out.idx[static_cast<std::size_t>(write - 1)] ==
+                                    out.idx[static_cast<std::size_t>(start)]) {
+        --write;
+      }
+      if (KeepFace(out, start, write - start, touched_[k] != 0)) {
+        out.faces[kept++] = {f.row, start, write - start, f.plane};
+      } else {
+        write = start;
+      }
+    }
+    out.faces.resize(kept);
+    out.idx.resize(static_cast<std::size_t>(write));
+
+    MakeCutFace(out, h, row);
+    if (out.faces.size() < 4) return Result::kEmpty;
+    return Result::kClipped;
+  }
+
+ private:
+  struct Cross {
+    int a, b;    // Edge endpoints in `in`, a < b.
+    int v;       // Vertex in `out`.
+    int f1, f2;  // The edge's faces in `in` (f2 = -1 until the second face is seen).
+  };
+
+  // Appends v to the face loop begun at start, skipping a repeat of the previous vertex.
+  static void Emit(Shape& out, int start, int v) {
+    if (static_cast<int>(out.idx.size()) > start && out.idx.back() == v) return;
+    out.idx.push_back(v);
+  }
+
+  // The vertex where edge (p, q) of face `face` crosses the plane, shared by both faces of the
+  // edge. Placed by interpolation here; PlaceAndMergeCrossings refines it.
+  int Crossing(const Shape& in, int p, int q, int face, Shape& out) {
+    const int a = std::min(p, q), b = std::max(p, q);
+    for (Cross& c : cross_) {
+      if (c.a == a && c.b == b) {
+        c.f2 = face;
+        return c.v;
+      }
+    }
+    // Interpolate from the inside endpoint, so the result does not depend on the direction.
+    const int i = dist_[static_cast<std::size_t>(a)] < 0.0 ? a : b;
+    const int o = i == a ? b : a;
+    const double si = dist_[static_cast<std::size_t>(i)];
+    const double so = dist_[static_cast<std::size_t>(o)];
+    const Vec3& vi = in.verts[static_cast<std::size_t>(i)];
+    const int v = static_cast<int>(out.verts.size());
+    out.verts.push_back(vi + (si / (si - so)) * (in.verts[static_cast<std::size_t>(o)] - vi));
+    cross_.push_back({a, b, v, face, -1});
+    return v;
+  }
+
+  // Puts every crossing on the common point of its two face planes and the clip plane (when
+  // well conditioned and consistent with the interpolation), then merges crossings within
+  // merge_tol of an on-plane vertex or of an earlier crossing. cut_ ends as the distinct
+  // on-plane vertices; alias_ maps every out vertex to its representative.
+  void PlaceAndMergeCrossings(const Shape& in, const Halfspace& h, Shape& out) {
+    alias_.resize(out.verts.size());
+    for (std::size_t v = 0; v < alias_.size(); ++v) alias_[v] = static_cast<int>(v);
+    for (const Cross& c : cross_) {
+      Vec3& pt = out.verts[static_cast<std::size_t>(c.v)];
+      Vec3 exact;
+      if (c.f2 >= 0 &&
+          ThreePlanePoint(in.faces[static_cast<std::size_t>(c.f1)].plane,
+                          in.faces[static_cast<std::size_t>(c.f2)].plane, h, &exact) &&
+          (exact - pt).squaredNorm() <= 1e-12 * (1.0 + pt.squaredNorm())) {
+        pt = exact;
+      }
+      const double merge2 = opt_->merge_tol * opt_->merge_tol;
+      for (int k : cut_) {
+        if ((out.verts[static_cast<std::size_t>(k)] - pt).squaredNorm() <= merge2) {
+          alias_[static_cast<std::size_t>(c.v)] = k;
+          break;
+        }
+      }
+      if (alias_[static_cast<std::size_t>(c.v)] == c.v) cut_.push_back(c.v);
+    }
+  }
+
+  // A face needs 3 vertices and (when the clip touched it) a width above merge_tol: area
+  // above merge_tol times its diameter.
+  bool KeepFace(const Shape& out, int start, int cnt, bool check_area) const {
+    if (cnt < 3) return false;
+    if (!check_area) return true;
+    double diameter = 0.0;
+    const double twice_area = TwiceArea(out.verts, out.idx.data() + start, cnt, &diameter);
+    return twice_area > 2.0 * opt_->merge_tol * diameter;
+  }
+
+  // The new face on the clip plane: the on-plane points, ordered CCW around h.n.
+  void MakeCutFace(Shape& out, const Halfspace& h, int row) {
+    if (cut_.size() < 3) return;
+    Vec3 mid = Vec3::Zero();
+    for (int c : cut_) mid += out.verts[static_cast<std::size_t>(c)];
+    mid /= static_cast<double>(cut_.size());
+    const Vec3 u = h.n.unitOrthogonal();
+    const Vec3 w = h.n.cross(u);  // u x w = n: increasing angle is CCW seen from outside.
+    sort_.clear();
+    for (int c : cut_) {
+      const Vec3 r = out.verts[static_cast<std::size_t>(c)] - mid;
+      sort_.emplace_back(PseudoAngle(r.dot(u), r.dot(w)), c);
+    }
+    // Insertion sort: the cut has a handful of points.
+    for (std::size_t i = 1; i < sort_.size(); ++i) {
+      const auto key = sort_[i];
+      std::size_t j = i;
+      for (; j > 0 && sort_[j - 1].first > key.first; --j) sort_[j] = sort_[j - 1];
+      sort_[j] = key;
+    }
+    const int start = static_cast<int>(out.idx.size());
+    for (const auto& [angle, c] : sort_) out.idx.push_back(c);
+    if (KeepFace(out, start, static_cast<int>(sort_.size()), true)) {
+      out.faces.push_back({row, start, static_cast<int>(sort_.size()), h});
+    } else {
+      out.idx.resize(static_cast<std::size_t>(start));
+    }
+  }
+
+  const GeometryOptions* opt_ = nullptr;
+  std::vector<double> dist_;
+  std::vector<int> remap_;
+  std::vector<int> cut_;
+  std::vector<int> alias_;
+  std::vector<char> touched_;
+  std::vector<Cross> cross_;
+  std::vector<std::pair<double, int>> sort_;
+};
+
+// Builds the public geometry from a shape: drops vertices no face uses, then AABB, volume and
+// centroid (tetrahedron fan from the vertex mean). Lower-dimensional results become empty.
+PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
+  PolytopeGeometry g;
+  if (s.faces.size() < 4) return g;
+  thread_local std::vector<int> remap;
+  remap.assign(s.verts.size(), -1);
+  for (const FaceRef& f : s.faces) {
+    for (int t = 0; t < f.cnt; ++t) {
+      int& r = remap[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])];
+      if (r == -1) r = -2;  // Used; numbered below, in vertex order.
+    }
+  }
+  g.vertices.reserve(s.verts.size());
+  for (std::size_t v = 0; v < s.verts.size(); ++v) {
+    if (remap[v] == -2) {
+      remap[v] = static_cast<int>(g.vertices.size());
+      g.vertices.push_back(s.verts[v]);
+    }
+  }
+  Vec3 p = Vec3::Zero();
+  for (const Vec3& v : g.vertices) p += v;
+  p /= static_cast<double>(g.vertices.size());
+
+  g.faces.resize(s.faces.size());
+  double volume = 0.0, area = 0.0;
+  Vec3 moment = Vec3::Zero();
+  for (std::size_t k = 0; k < s.faces.size(); ++k) {
+    const FaceRef& f = s.faces[k];
+    PolytopeFace& face = g.faces[k];
+    face.row = f.row;
+    face.vertices.resize(static_cast<std::size_t>(f.cnt));
+    for (int t = 0; t < f.cnt; ++t) {
+      face.vertices[static_cast<std::size_t>(t)] =
+          remap[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])];
+    }
+    const Vec3 a = g.vertices[static_cast<std::size_t>(face.vertices[0])] - p;
+    for (int t = 1; t + 1 < f.cnt; ++t) {
+      const Vec3 b =
+          g.vertices[static_cast<std::size_t>(face.vertices[static_cast<std::size_t>(t)])] - p;
+      const Vec3 c =
+          g.vertices[static_cast<std::size_t>(face.vertices[static_cast<std::size_t>(t + 1)])] - p;
+      const Vec3 bc = b.cross(c);
+      const double v6 = a.dot(bc);
+      volume += v6;
+      moment += v6 * (a + b + c);
+      area += (b - a).cross(c - a).norm();
+    }
+  }
+  volume /= 6.0;
+  area *= 0.5;
+  // A slab thinner than merge_tol / 2 (volume ~ thickness * area / 2) is flat: empty.
+  if (!(volume > 0.25 * options.merge_tol * area)) return {};
+  g.volume = volume;
+  g.centroid = p + moment / (24.0 * volume);
+  for (const Vec3& v : g.vertices) {
+    g.aabb.Extend(v);
+    g.radius = std::max(g.radius, (v - g.centroid).norm());
+  }
+  return g;
+}
+
+// The clip needs each face's plane: a public geometry only has loops, so take the plane
+// through the loop's mean along its Newell normal.
+// With `rows`, face f's plane is rows[f.row].
+void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& s) {
+  s.Clear();
+  s.verts = g.vertices;
+  for (const PolytopeFace& f : g.faces) {
+    const int off = static_cast<int>(s.idx.size());
+    const int cnt = static_cast<int>(f.vertices.size());
+    s.idx.insert(s.idx.end(), f.vertices.begin(), f.vertices.end());
+    if (!rows.empty()) {
+      if (f.row < 0 || static_cast<std::size_t>(f.row) >= rows.size())
+        throw Error("Clip: a face's row is not among the given rows");
+      s.faces.push_back({f.row, off, cnt, rows[static_cast<std::size_t>(f.row)]});
+      continue;
+    }
+    const Vec3 n = LoopNormal(s.verts, s.idx.data() + off, cnt);
+    Vec3 mid = Vec3::Zero();
+    for (int v : f.vertices) mid += s.verts[static_cast<std::size_t>(v)];
+    mid /= static_cast<double>(cnt);
+    s.faces.push_back({f.row, off, cnt, {n, n.dot(mid)}});
+  }
+}
+
+}  // namespace
+
+PolytopeGeometry ComputeGeometry(const Polytope& p, const GeometryOptions& options) {
+  Shape a, b;
+  a.verts.reserve(64);
+  a.faces.reserve(32);
+  a.idx.reserve(256);
+  b.verts.reserve(64);
+  b.faces.reserve(32);
+  b.idx.reserve(256);
+  const double s = options.start_half_size;
+  MakeBox(Vec3::Constant(-s), Vec3::Constant(s), -1, -1, a);
+
+  Clipper clipper(options);
+  Shape* cur = &a;
+  Shape* next = &b;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    switch (clipper.Clip(*cur, p.row(i), static_cast<int>(i), *next)) {
+      case Clipper::Result::kUnchanged:
+        break;
+      case Clipper::Result::kClipped:
+        std::swap(cur, next);
+        break;
+      case Clipper::Result::kEmpty:
+        return {};
+    }
+  }
+  PolytopeGeometry g = Finish(*cur, options);
+  for (const PolytopeFace& f : g.faces) {
+    if (f.row < 0) {
+      std::ostringstream msg;
+      msg << "ComputeGeometry: unbounded polytope (" << p.size()
+          << " rows; a face of the start box |x|_inf <= " << s << " m survives)";
+      throw Error(msg.str());
+    }
+  }
+  return g;
+}
+
+Polytope RemoveRedundantRows(const Polytope& p, const GeometryOptions& options) {
+  const PolytopeGeometry g = ComputeGeometry(p, options);
+  if (g.empty()) return p;  // Keep an empty polytope empty (no rows would mean all of R^3).
+  std::vector<int> keep;
+  keep.reserve(g.faces.size());
+  for (const PolytopeFace& f : g.faces) keep.push_back(f.row);
+  std::sort(keep.begin(), keep.end());
+  return p.Subset(keep);
+}
+
+PolytopeGeometry Clip(const PolytopeGeometry& g, const Halfspace& h, int row_index,
+                      const GeometryOptions& options) {
+  return Clip(g, {}, h, row_index, options);
+}
+
+PolytopeGeometry Clip(const PolytopeGeometry& g, std::span<const Halfspace> rows,
+                      const Halfspace& h, int row_index, const GeometryOptions& options) {
+  if (g.empty()) return g;
+  // Per-thread buffers: decompositions clip thousands of pieces a second, and fresh shapes
+  // and clipper buffers made a quarter of their time allocation.
+  struct Scratch {
+    Shape in, out;
+    Clipper clipper;
+  };
+  thread_local Scratch scratch;
+  Shape& in = scratch.in;
+  Shape& out = scratch.out;
+  Clipper& clipper = scratch.clipper;
+  clipper.Use(options);
+  ToShape(g, rows, in);
+  switch (clipper.Clip(in, h, row_index, out)) {
+    case Clipper::Result::kUnchanged:
+      return g;
+    case Clipper::Result::kEmpty:
+      return {};
+    case Clipper::Result::kClipped:
+      break;
+  }
+  return Finish(out, options);
+}
+
+PolytopeGeometry BoxGeometry(const Aabb& box) {
+  if (!(box.lo.array() < box.hi.array()).all()) return {};
+  Shape s;
+  MakeBox(box.lo, box.hi, 0, 1, s);
+  return Finish(s, GeometryOptions{});
+}
+
+}  // namespace dfsr

@@ -1,0 +1,138 @@
+// The dynamic free-space roadmap: Algorithms 2 (decomposition) and 3 (restoration) of the
+// paper over a fixed set of root polytopes, with a navigation graph kept up to date by a
+// pluggable updater.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "dfsr/geometry/obb.hpp"
+#include "dfsr/roadmap/graph_updater.hpp"
+#include "dfsr/roadmap/hierarchy.hpp"
+#include "dfsr/roadmap/redundancy_check.hpp"
+#include "dfsr/roadmap/stabbing_index.hpp"
+#include "dfsr/roadmap/stabbing_query.hpp"
+
+namespace dfsr {
+
+/// IsGoodPoly for decomposition pieces.
+struct PieceCriteria {
+  /// Minimum volume (m^3): 1/8 of a 0.2 m voxel; smaller slivers carry no useful space.
+  double min_volume = 1e-3;
+  /// Minimum Chebyshev radius (m): thinner pieces cannot hold a door of useful width.
+  double min_radius = 0.02;
+};
+
+struct RoadmapOptions {
+  /// Dynamic boxes are inflated by this (m): the robot radius of the c-space.
+  double robot_radius = 0.2;
+  PieceCriteria pieces;
+  DoorOptions doors;
+  /// How the stabbing index is asked (the `query` seam); null: one box query with the inflated
+  /// box's AABB (exact).
+  std::shared_ptr<const StabbingQuery> query;
+  /// A polytope meets a box when their intersection holds a ball of this radius (m); pieces
+  /// touching the box along a face (radius 0) do not meet it.
+  double meet_tolerance = 1e-7;
+};
+
+/// Counters of the last call, for reports and tests.
+struct EventCounters {
+  std::size_t candidates = 0;  ///< Roots returned by the stabbing index.
+  std::size_t decomposed = 0;  ///< Leaves decomposed.
+  std::size_t pieces_kept = 0;
+  std::size_t pieces_dropped = 0;  ///< Not good or redundant.
+  std::size_t restored = 0;        ///< Nodes restored.
+};
+
+class DynamicRoadmap {
+ public:
+  /// Takes the roots (Algorithm 1's polytopes, bounded and non-empty) and the seams. Throws
+  /// dfsr::Error for a combination a capability rules out (a query the index cannot answer;
+  /// an updater that reuses largest-ball doors with another door point).
+  DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<StabbingIndex> stabbing,
+                 std::unique_ptr<RedundancyCheck> redundancy, std::unique_ptr<GraphUpdater> updater,
+                 RoadmapOptions options = {});
+  ~DynamicRoadmap();
+  DynamicRoadmap(const DynamicRoadmap&) = delete;
+  DynamicRoadmap& operator=(const DynamicRoadmap&) = delete;
+
+  /// Builds the initial navigation graph (all roots) and the static root adjacency.
+  void BuildGraph();
+
+  /// Registers a dynamic obstacle (not yet placed); returns its id.
+  int AddObstacle();
+  /// Algorithm 2: the obstacle takes `pose` (inflated here by robot_radius) and every leaf
+  /// meeting it is decomposed. The obstacle must not be placed. Throws dfsr::Error on a bad
+  /// pose (non-finite, degenerate). Returns the number of leaves decomposed.
+  std::size_t Place(int obstacle, const Obb& pose);
+  /// Algorithm 3: every node the obstacle decomposed is restored, then decomposed again by
+  /// every other placed obstacle that meets it. The obstacle is no longer placed. Returns the
+  /// number of nodes restored.
+  std::size_t Restore(int obstacle);
+  /// Algorithm 3 for several obstacles at once (a tick's movers, before they are placed
+  /// again): all of them are withdrawn first, so a node restored for one is decomposed again
+  /// only by the obstacles that stay, not by another leaving box. A node that several movers
+  /// cut is then rebuilt once per tick, not once per mover. Returns the nodes restored.
+  std::size_t Restore(std::span<const int> obstacles);
+  /// Applies the pending leaf changes to the graph (the graph-update event), then recycles the
+  /// ids of removed nodes.
+  void UpdateGraph();
+  bool HasPendingChanges() const { return !steps_.empty(); }
+
+  const Hierarchy& hierarchy() const { return hierarchy_; }
+  const NavigationGraph& graph() const { return graph_; }
+  const RoadmapOptions& options() const { return options_; }
+  const EventCounters& last_counters() const { return counters_; }
+  std::size_t obstacle_count() const { return obstacles_.size(); }
+  /// The inflated box of a placed obstacle.
+  const std::optional<Obb>& InflatedPose(int obstacle) const;
+  const std::vector<std::vector<NodeId>>& root_adjacency() const { return root_adjacency_; }
+  GraphContext graph_context();
+  const StabbingIndex& stabbing() const { return *stabbing_; }
+  const RedundancyCheck& redundancy() const { return *redundancy_; }
+  const GraphUpdater& updater() const { return *updater_; }
+  const DoorBuilder& doors() const { return doors_; }
+
+  /// Does the piece's interior meet the box's (exact up to meet_tolerance)?
+  bool Meets(const Piece& piece, const Obb& box);
+
+ private:
+  struct ObstacleState {
+    std::optional<Obb> inflated;
+    Polytope box;                    ///< The inflated box as rows (for the overlap LP).
+    std::array<Halfspace, 6> faces;  ///< Its faces (k and k^1 opposite).
+    std::array<Vec3, 8> corners;
+    Aabb bounds;
+    std::vector<NodeId> cut;  ///< Nodes this obstacle decomposed.
+  };
+  static ObstacleState MakeState(const Obb& inflated);
+  bool Meets(const Piece& piece, const ObstacleState& box);
+  void DecomposeTree(NodeId node, int obstacle);  // Algorithm 2's recursion.
+  void DecomposeLeaf(NodeId node, int obstacle);  // Algorithm 2's Decomposition().
+  void RemoveFromCutList(NodeId node);
+  void CheckObstacleId(int obstacle, const char* caller) const;
+
+  Hierarchy hierarchy_;
+  NavigationGraph graph_;
+  std::unique_ptr<StabbingIndex> stabbing_;
+  std::unique_ptr<RedundancyCheck> redundancy_;
+  std::unique_ptr<GraphUpdater> updater_;
+  RoadmapOptions options_;
+  DoorBuilder doors_;
+  std::vector<std::vector<NodeId>> root_adjacency_;
+  std::vector<std::vector<GraphEdge>> root_edges_;
+  std::vector<ObstacleState> obstacles_;
+  std::vector<GraphStep> steps_;
+  EventCounters counters_;
+  Rng rng_{0xD0C0ULL};
+  LpWorkspace ws_;
+  std::vector<int> candidate_buffer_;
+  std::vector<Piece> piece_buffer_;
+};
+
+}  // namespace dfsr
