@@ -29,7 +29,7 @@
 #include "dfsr/bench/matrix_stats.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
 #include "dfsr/reports/results_db.hpp"
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::apps {
 namespace {

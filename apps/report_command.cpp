@@ -10,7 +10,7 @@
 #include "commands.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
 #include "dfsr/reports/report.hpp"
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::apps {

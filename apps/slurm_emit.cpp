@@ -12,7 +12,7 @@
 
 #include "commands.hpp"
 #include "dfsr/bench/matrix.hpp"
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,13 +1,13 @@
 // Seidel LP, Chebyshev ball and support function on hand-made cases. Exact-solver comparisons
 // on random programs are in tests/cgal/geometry_oracle_test.cpp.
-#include "dfsr/lp.hpp"
+#include "dfsr/geometry/lp.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "dfsr/obb.hpp"
+#include "dfsr/geometry/obb.hpp"
 #include "random_polytopes.hpp"
 
 namespace dfsr {

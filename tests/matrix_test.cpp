@@ -15,7 +15,7 @@
 #include "dfsr/bench/matrix_stats.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/reports/results_db.hpp"
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::bench {

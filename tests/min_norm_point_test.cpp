@@ -1,7 +1,7 @@
 // Min-norm point of a convex hull: checked against a brute force over all supports of up to
 // 4 points (the affine minimiser of each subset, kept if its weights are non-negative), and by
 // the certificate that defines the optimum: p in the hull and (v - p)·p >= 0 for every point v.
-#include "dfsr/min_norm_point.hpp"
+#include "dfsr/geometry/min_norm_point.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <limits>
 #include <vector>
 
-#include "dfsr/rng.hpp"
+#include "dfsr/geometry/rng.hpp"
 
 namespace dfsr {
 namespace {

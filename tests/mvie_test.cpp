@@ -1,7 +1,7 @@
 // Maximum-volume inscribed ellipsoid: closed-form optima (box, affine simplex), certificates on
 // random polytopes (feasibility, no better feasible neighbour, KKT residuals), hard inputs,
 // errors, warm starts, and timing.
-#include "dfsr/mvie.hpp"
+#include "dfsr/geometry/mvie.hpp"
 
 #include <gtest/gtest.h>
 

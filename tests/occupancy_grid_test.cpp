@@ -1,6 +1,6 @@
 // OccupancyGrid: indexing, geometry, FillBox, checksum, and the c-space operations against
 // brute-force references on small random grids.
-#include "dfsr/occupancy_grid.hpp"
+#include "dfsr/geometry/occupancy_grid.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <set>
 
-#include "dfsr/rng.hpp"
+#include "dfsr/geometry/rng.hpp"
 
 namespace dfsr {
 namespace {

@@ -1,14 +1,14 @@
 // Polytope rows, Obb, and the clipping vertex enumeration (geometry of boxes, degenerate and
 // random polytopes). Exact comparisons with CGAL are in tests/cgal/geometry_oracle_test.cpp.
-#include "dfsr/polytope.hpp"
+#include "dfsr/geometry/polytope.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "dfsr/obb.hpp"
-#include "dfsr/polytope_geometry.hpp"
+#include "dfsr/geometry/obb.hpp"
+#include "dfsr/geometry/polytope_geometry.hpp"
 #include "random_polytopes.hpp"
 
 namespace dfsr {

@@ -5,8 +5,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "dfsr/polytope.hpp"
-#include "dfsr/rng.hpp"
+#include "dfsr/geometry/polytope.hpp"
+#include "dfsr/geometry/rng.hpp"
 
 namespace dfsr::testing {
 

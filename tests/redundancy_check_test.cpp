@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "dfsr/obb.hpp"
+#include "dfsr/geometry/obb.hpp"
 #include "dfsr/roadmap/oracles.hpp"
 #include "support/roadmap_fixture.hpp"
 

@@ -15,7 +15,7 @@
 #include "dfsr/reports/report_tables.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/table.hpp"
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::reports {
 namespace {

@@ -13,7 +13,7 @@
 #include "dfsr/reports/paper_table.hpp"
 #include "dfsr/reports/results_json.hpp"
 #include "dfsr/reports/run_record.hpp"
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::reports {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "dfsr/rng.hpp"
+#include "dfsr/geometry/rng.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::variants {

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dfsr/reports/results_db.hpp"
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::bench {

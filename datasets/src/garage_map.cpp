@@ -6,7 +6,7 @@
 #include <string>
 
 #include "dfsr/datasets/map_dims.hpp"
-#include "dfsr/rng.hpp"
+#include "dfsr/geometry/rng.hpp"
 
 namespace dfsr::datasets {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "dfsr/occupancy_grid.hpp"
-#include "dfsr/rng.hpp"
+#include "dfsr/geometry/occupancy_grid.hpp"
+#include "dfsr/geometry/rng.hpp"
 
 namespace dfsr::datasets {
 

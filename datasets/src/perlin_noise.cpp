@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "dfsr/rng.hpp"
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/rng.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::datasets {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <thread>
 
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 #ifndef DFSR_SOURCE_DIR
 #error "DFSR_SOURCE_DIR must be defined (reports/CMakeLists.txt)"

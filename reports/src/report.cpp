@@ -14,7 +14,7 @@
 #include "dfsr/reports/report_plots.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/table.hpp"
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace fs = std::filesystem;
 

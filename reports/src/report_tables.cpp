@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "dfsr/reports/paper_table.hpp"
-#include "dfsr/rng.hpp"
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/rng.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::reports {
 namespace {

@@ -14,7 +14,7 @@
 
 #include "dfsr/reports/results_json.hpp"
 #include "dfsr/reports/schema_sql.hpp"  // Generated from reports/schema.sql (CMakeLists.txt).
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::reports {
 namespace {

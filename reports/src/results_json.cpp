@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::reports {
 namespace {

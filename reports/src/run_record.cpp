@@ -5,7 +5,7 @@
 #include <numeric>
 #include <string>
 
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::reports {
 double Quantile(const std::vector<double>& sorted, double q) {

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "../random_polytopes.hpp"
-#include "dfsr/lp.hpp"
-#include "dfsr/polytope_geometry.hpp"
+#include "dfsr/geometry/lp.hpp"
+#include "dfsr/geometry/polytope_geometry.hpp"
 #include "dfsr/variants/cgal_reference.hpp"
 
 namespace dfsr {

@@ -17,7 +17,7 @@
 #include <list>
 #include <vector>
 
-#include "dfsr/rng.hpp"
+#include "dfsr/geometry/rng.hpp"
 #include "dfsr/variants/segment_tree_stabbing.hpp"
 
 namespace dfsr {

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::variants {
 namespace {

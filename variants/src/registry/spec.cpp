@@ -2,7 +2,7 @@
 
 #include <cctype>
 
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::variants {
 namespace {

@@ -7,7 +7,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "dfsr/min_norm_point.hpp"
+#include "dfsr/geometry/min_norm_point.hpp"
 #include "point_obstacles.hpp"
 
 namespace dfsr::variants {

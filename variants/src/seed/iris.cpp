@@ -6,7 +6,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "dfsr/min_norm_point.hpp"
+#include "dfsr/geometry/min_norm_point.hpp"
 
 namespace dfsr::variants {
 

@@ -10,7 +10,7 @@
 
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/reports/run_record.hpp"
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::bench {
 

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "dfsr/occupancy_grid.hpp"
+#include "dfsr/geometry/occupancy_grid.hpp"
 
 namespace dfsr::datasets {
 

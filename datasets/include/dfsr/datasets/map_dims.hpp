@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "dfsr/types.hpp"
+#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::datasets {
 

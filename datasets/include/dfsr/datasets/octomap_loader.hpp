@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "dfsr/occupancy_grid.hpp"
+#include "dfsr/geometry/occupancy_grid.hpp"
 
 namespace dfsr::datasets {
 

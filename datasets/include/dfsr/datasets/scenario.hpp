@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "dfsr/obb.hpp"
-#include "dfsr/occupancy_grid.hpp"
+#include "dfsr/geometry/obb.hpp"
+#include "dfsr/geometry/occupancy_grid.hpp"
 
 namespace dfsr::datasets {
 

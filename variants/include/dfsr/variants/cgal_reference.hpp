@@ -5,8 +5,8 @@
 #include <span>
 #include <vector>
 
-#include "dfsr/lp.hpp"
-#include "dfsr/polytope.hpp"
+#include "dfsr/geometry/lp.hpp"
+#include "dfsr/geometry/polytope.hpp"
 
 namespace dfsr::cgal {
 

@@ -11,7 +11,7 @@
 
 #include <vector>
 
-#include "dfsr/mvie.hpp"
+#include "dfsr/geometry/mvie.hpp"
 #include "dfsr/roadmap/seed_generator.hpp"
 
 namespace dfsr::variants {

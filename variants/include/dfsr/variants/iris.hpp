@@ -8,7 +8,7 @@
 
 #include <optional>
 
-#include "dfsr/mvie.hpp"
+#include "dfsr/geometry/mvie.hpp"
 #include "dfsr/roadmap/seed_generator.hpp"
 
 namespace dfsr::variants {

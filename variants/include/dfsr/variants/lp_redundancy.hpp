@@ -2,7 +2,7 @@
 // b. One support-function LP per row, no vertex enumeration: the check needs only a's rows.
 #pragma once
 
-#include "dfsr/lp.hpp"
+#include "dfsr/geometry/lp.hpp"
 #include "dfsr/roadmap/redundancy_check.hpp"
 
 namespace dfsr::variants {
