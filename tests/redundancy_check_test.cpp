@@ -124,6 +124,22 @@ TEST(RedundancyCheck, CgalIsExactUnlessGivenATolerance) {
   EXPECT_TRUE(RedundancyChecks().Create("cgal(tol=1e-9)")->Contains(out, unit));
 }
 
+// A check's tolerance holds for the whole check, the AABB pre-test included: a piece that
+// stands 5e-5 m out of the other (inside a 1e-4 tolerance, outside the other's AABB) is
+// contained for tol=1e-4 and not for the default 1e-9.
+TEST(RedundancyCheck, PreTestUsesTheChecksTolerance) {
+  RegisterBuiltinVariants();
+  const Piece unit = BoxPiece(Vec3::Zero(), Vec3::Ones());
+  const Piece out = BoxPiece(Vec3(0.5, 0, 0), Vec3(1 + 5e-5, 1, 1));
+  for (const char* name : {"vertex", "lp", "cgal"}) {
+    const std::string tolerant = std::string(name) + "(tol=0.0001)";
+    EXPECT_TRUE(RedundancyChecks().Create(tolerant)->Contains(out, unit)) << tolerant;
+    EXPECT_FALSE(RedundancyChecks().Create(name)->Contains(out, unit)) << name;
+    EXPECT_EQ(RedundancyChecks().Create(tolerant)->tolerance(), 1e-4) << tolerant;
+  }
+  EXPECT_EQ(RedundancyChecks().Create("none")->tolerance(), 0.0);
+}
+
 // Places the same obstacles in roadmaps built with `redundancy`; returns the pieces kept.
 std::size_t PiecesKept(const std::string& redundancy) {
   auto s = testing::BuildSmallRoadmap(5, "prior", "rils", "brute", redundancy);

@@ -73,6 +73,7 @@ const std::vector<Param>& Params() {
       {"obstacle_speed", false, 0.0, 10.0, true, 1.0},
       {"coverage", false, 0.0, 1.0, true, 0.9},
       {"batch_ticks", true, 0.0, 1.0, false, 0.0},
+      {"root_graph", true, 0.0, 1.0, false, 1.0},
   };
   return params;
 }
@@ -224,12 +225,16 @@ class Parser {
 /// One configuration before expansion: a label (may be empty) and, per seam, its specs.
 struct ConfigSpec {
   std::string label;
+  Json parameters = Json::object();  ///< Its own sweeps, replacing the matrix's (same keys).
+  std::string parameters_path;
   std::vector<std::vector<std::pair<std::string, std::string>>> specs;  // per seam: (spec, path)
 };
 
 /// A resolved configuration: label and one canonical spec per seam.
 struct Config {
   std::string label;
+  Json parameters = Json::object();  ///< ConfigSpec::parameters.
+  std::string parameters_path;
   std::vector<std::string> canonical;
 };
 
@@ -260,6 +265,8 @@ std::vector<Config> ExpandConfigs(const Parser& p, const std::vector<ConfigSpec>
               (auto_label.empty() ? "" : ",") + std::string(Seams()[s].key) + "=" + written;
       }
       cfg.label = !c.label.empty() ? c.label : auto_label.empty() ? "default" : auto_label;
+      cfg.parameters = c.parameters;
+      cfg.parameters_path = c.parameters_path;
       out.push_back(std::move(cfg));
       std::size_t s = Seams().size();
       while (s > 0 && ++at[s - 1] == canon[s - 1].size()) at[--s] = 0;
@@ -297,6 +304,7 @@ RunConfig MatrixCell::ToRunConfig() const {
   c.check_every = check_every;
   c.threads = threads;
   c.batch_ticks = batch_ticks;
+  c.roadmap.doors.root_graph = root_graph;
   return c;
 }
 
@@ -356,12 +364,17 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
     if (v.empty()) p.Fail("configs", "must not be empty");
     std::vector<std::string> allowed = seam_keys;
     allowed.emplace_back("name");
+    allowed.emplace_back("parameters");
     for (std::size_t i = 0; i < v.size(); ++i) {
       const std::string path = "configs[" + std::to_string(i) + "]";
       if (!v[i].is_object()) p.Fail(path, "must be an object");
       p.OnlyKeys(v[i], path, allowed);
       ConfigSpec c = SeamSpecs(p, v[i], path);
       if (v[i].contains("name")) c.label = p.String(v[i]["name"], path + ".name");
+      if (v[i].contains("parameters")) {
+        c.parameters = v[i]["parameters"];
+        c.parameters_path = path + ".parameters";
+      }
       config_specs.push_back(std::move(c));
     }
   } else {
@@ -369,20 +382,30 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
   }
   const std::vector<Config> configs = ExpandConfigs(p, config_specs);
 
-  // Parameter sweeps, each defaulting to its single "scenario's own" value.
-  std::vector<std::vector<double>> sweeps;
-  Json parameters = j.contains("parameters") ? j["parameters"] : Json::object();
-  if (!parameters.is_object()) p.Fail("parameters", "must be an object of parameter: values");
-  {
-    std::vector<std::string> keys;
-    for (const Param& q : Params()) keys.emplace_back(q.key);
-    p.OnlyKeys(parameters, "parameters", keys);
-  }
-  for (const Param& q : Params()) {
-    sweeps.push_back(parameters.contains(q.key)
-                         ? p.Sweep(q, parameters[q.key], std::string("parameters.") + q.key)
-                         : std::vector<double>{q.fallback});
-  }
+  // Parameter sweeps per configuration: its own, else the matrix's, else the single
+  // "scenario's own" value.
+  const Json parameters = j.contains("parameters") ? j["parameters"] : Json::object();
+  std::vector<std::string> param_keys;
+  for (const Param& q : Params()) param_keys.emplace_back(q.key);
+  auto sweeps_of = [&](const Config& cfg) {
+    for (const auto& [obj, path] : {std::pair{&parameters, std::string("parameters")},
+                                    std::pair{&cfg.parameters, cfg.parameters_path}}) {
+      if (!obj->is_object()) p.Fail(path, "must be an object of parameter: values");
+      p.OnlyKeys(*obj, path, param_keys);
+    }
+    std::vector<std::vector<double>> sweeps;
+    for (const Param& q : Params()) {
+      const bool own = cfg.parameters.contains(q.key);
+      const Json* from = own ? &cfg.parameters : parameters.contains(q.key) ? &parameters : nullptr;
+      sweeps.push_back(from ? p.Sweep(q, (*from)[q.key],
+                                      (own ? cfg.parameters_path : std::string("parameters")) +
+                                          "." + q.key)
+                            : std::vector<double>{q.fallback});
+    }
+    return sweeps;
+  };
+  std::vector<std::vector<std::vector<double>>> config_sweeps;
+  for (const Config& cfg : configs) config_sweeps.push_back(sweeps_of(cfg));
 
   const int check_every =
       j.contains("check_every")
@@ -395,7 +418,9 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
   m.json = j.dump();
   std::set<std::string> keys;
   for (const std::string& scenario : scenarios) {
-    for (const Config& cfg : configs) {
+    for (std::size_t ci = 0; ci < configs.size(); ++ci) {
+      const Config& cfg = configs[ci];
+      const std::vector<std::vector<double>>& sweeps = config_sweeps[ci];
       std::vector<std::size_t> at(sweeps.size(), 0);
       while (true) {
         for (const std::uint64_t seed : seeds) {
@@ -430,6 +455,8 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           c.batch_ticks = params["batch_ticks"].get<int>() != 0;
           // Only when on: cells that do not use it keep their keys (and stored results).
           if (!c.batch_ticks) params.erase("batch_ticks");
+          c.root_graph = params["root_graph"].get<int>() != 0;
+          if (c.root_graph) params.erase("root_graph");  // Only when off, as batch_ticks.
           Json cell = {{"scenario", scenario},
                        {"variants",
                         {{"seed_generator", c.seed_generator},

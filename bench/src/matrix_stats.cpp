@@ -32,6 +32,7 @@ std::string NonDefaultParameters(const MatrixCell& c) {
   if (o.obstacle_speed != od.obstacle_speed) add("obstacle_speed", o.obstacle_speed);
   if (c.coverage != d.coverage) add("coverage", c.coverage);
   if (c.batch_ticks != d.batch_ticks) add("batch_ticks", 1);
+  if (c.root_graph != d.root_graph) add("root_graph", 0);
   return s.str();
 }
 

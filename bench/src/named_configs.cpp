@@ -14,16 +14,18 @@ struct Named {
   const char* query;
   const char* graph_update;
   const char* door;
+  bool root_graph;  ///< RoadmapOptions::doors.root_graph.
 };
 
 // default: the fastest combination that passes every check, chosen by measurement (sum of
 // the three scenarios' mean ticks; docs/DESIGN.md, Configurations). iris roots are fewer and
 // larger than rils roots, so events touch fewer leaves.
 constexpr Named kNamed[] = {
-    {"default", "iris", "vertex", "embree_bvh", "box", "prior", "chebyshev"},
-    {"paper", "iris", "vertex", "segment_tree", "points", "prior(reuse_doors=false)",
-     "chebyshev(root_graph=false)"},
-    {"baseline", "rils", "vertex", "brute", "points", "local", "chebyshev(root_graph=false)"},
+    {"default", "iris", "vertex", "embree_bvh", "box", "prior", "chebyshev", true},
+    // Every door by its own LP (no root-graph shortcut): the paper's way.
+    {"paper", "iris", "vertex", "segment_tree", "points", "prior(reuse_doors=false)", "chebyshev",
+     false},
+    {"baseline", "rils", "vertex", "brute", "points", "local", "chebyshev", false},
 };
 
 }  // namespace
@@ -45,6 +47,7 @@ RunConfig NamedConfig(const std::string& name) {
     c.query = n.query;
     c.graph_update = n.graph_update;
     c.door = n.door;
+    c.roadmap.doors.root_graph = n.root_graph;
     return c;
   }
   std::string valid;

@@ -56,6 +56,8 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.context = reports::CaptureContext(cfg.threads);
   rec.parameters = sc.parameters;
   if (cfg.batch_ticks) rec.parameters["batch_ticks"] = "1";
+  // Always: the door builder's shortcut changes counters (LPs, doors from the root graph).
+  rec.parameters["root_graph"] = cfg.roadmap.doors.root_graph ? "1" : "0";
   if (!query->exact()) rec.parameters["inexact_query"] = "1";  // Reports: violations expected.
 
   say(sc.name + ": c-space (robot radius " + std::to_string(sc.robot_radius) + " m)");
@@ -98,7 +100,6 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   ropt.robot_radius = sc.robot_radius;
   ropt.query = query;
   ropt.doors.point = door;
-  ropt.doors.root_graph = door->root_graph();
   ropt.doors.threads = cfg.threads;
   DynamicRoadmap roadmap(std::move(poly.polytopes), std::move(stabbing), std::move(redundancy),
                          std::move(updater), ropt);

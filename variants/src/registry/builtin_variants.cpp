@@ -203,21 +203,17 @@ void RegisterAll() {
          return std::make_unique<PointQuery>(v.GetDouble("spacing"));
        }});
 
-  const auto root_graph = ParamDecl::Bool(
-      "root_graph", true,
-      "decide leaf pairs from the root graph where exact: non-adjacent roots, or the roots' door "
-      "ball inside both leaves (no LP); false: an LP per pair, the paper's way");
   DoorPoints().Register({"chebyshev",
                          "the centre of the intersection's largest ball (the paper's door)",
-                         {root_graph},
-                         [](const ParamValues& v) -> std::unique_ptr<DoorPoint> {
-                           return std::make_unique<ChebyshevDoor>(v.GetBool("root_graph"));
+                         {},
+                         [](const ParamValues&) -> std::unique_ptr<DoorPoint> {
+                           return std::make_unique<ChebyshevDoor>();
                          }});
   DoorPoints().Register({"centroid",
                          "the intersection's centroid (one clip per row of the other piece)",
-                         {root_graph},
-                         [](const ParamValues& v) -> std::unique_ptr<DoorPoint> {
-                           return std::make_unique<CentroidDoor>(v.GetBool("root_graph"));
+                         {},
+                         [](const ParamValues&) -> std::unique_ptr<DoorPoint> {
+                           return std::make_unique<CentroidDoor>();
                          }});
 }
 

@@ -9,36 +9,22 @@ namespace dfsr::variants {
 
 class ChebyshevDoor final : public DoorPoint {
  public:
-  explicit ChebyshevDoor(bool root_graph = true) : root_graph_(root_graph) {}
   bool is_ball_centre() const override { return true; }
-  bool root_graph() const override { return root_graph_; }
-  std::string spec() const override {
-    return std::string("chebyshev(root_graph=") + (root_graph_ ? "true" : "false") + ")";
-  }
+  std::string spec() const override { return "chebyshev"; }
 
  protected:
   Vec3 DoCompute(const Piece&, const Piece&, const ChebyshevBall& ball) const override {
     return ball.center;
   }
-
- private:
-  bool root_graph_;
 };
 
 class CentroidDoor final : public DoorPoint {
  public:
-  explicit CentroidDoor(bool root_graph = true) : root_graph_(root_graph) {}
   bool is_ball_centre() const override { return false; }
-  bool root_graph() const override { return root_graph_; }
-  std::string spec() const override {
-    return std::string("centroid(root_graph=") + (root_graph_ ? "true" : "false") + ")";
-  }
+  std::string spec() const override { return "centroid"; }
 
  protected:
   Vec3 DoCompute(const Piece& a, const Piece& b, const ChebyshevBall& ball) const override;
-
- private:
-  bool root_graph_;
 };
 
 }  // namespace dfsr::variants

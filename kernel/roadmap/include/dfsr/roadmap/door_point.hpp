@@ -26,8 +26,6 @@ class DoorPoint {
   /// decompositions (prior(reuse_doors=true)) need it: a largest ball survives clipping that
   /// misses it, other door points do not.
   virtual bool is_ball_centre() const = 0;
-  /// Whether door builders may answer from the root graph (DoorOptions::root_graph).
-  virtual bool root_graph() const = 0;
   virtual std::string spec() const = 0;
 
  protected:

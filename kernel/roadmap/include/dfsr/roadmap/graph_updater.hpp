@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "dfsr/roadmap/door_builder.hpp"
 #include "dfsr/roadmap/navigation_graph.hpp"
 
 namespace dfsr {

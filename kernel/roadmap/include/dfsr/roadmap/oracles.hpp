@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dfsr/roadmap/dynamic_roadmap.hpp"
+#include "dfsr/roadmap/graph_compare.hpp"
 #include "dfsr/roadmap/safety.hpp"
 
 namespace dfsr {

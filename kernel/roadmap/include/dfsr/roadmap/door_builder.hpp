@@ -1,0 +1,107 @@
+// The door builder: decides whether two leaves are adjacent (their intersection holds a ball
+// of radius edge_epsilon) and computes the edge's door, by one LP per pair, deterministically,
+// on DoorOptions::threads threads for a batch of pairs.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "dfsr/geometry/lp.hpp"
+#include "dfsr/roadmap/door_point.hpp"
+#include "dfsr/roadmap/hierarchy.hpp"
+#include "dfsr/roadmap/navigation_graph.hpp"
+#include "dfsr/roadmap/worker_pool.hpp"
+
+namespace dfsr {
+
+struct DoorOptions {
+  /// Two leaves are adjacent when their intersection holds a ball of this radius (m). Small
+  /// against the 0.2 m voxels, large against float noise, and it makes adjacency robust.
+  double edge_epsilon = 1e-3;
+  /// Where the door goes (the `door` seam); null: the largest ball's centre, the paper's door.
+  std::shared_ptr<const DoorPoint> point;
+  /// After the initial graph, answer from the root graph where that is exact (see
+  /// DoorBuilder::UseRootGraph): no LP for leaves of non-adjacent roots, nor where the roots'
+  /// door ball lies in both leaves. false: every door by its own LP (the paper's way).
+  bool root_graph = true;
+  /// Threads for DoorBuilder::ComputeMany (the caller included; 0 = all cores). Each pair's
+  /// door is the same for any count: its LP depends only on the pair.
+  int threads = 1;
+};
+
+/// A pair of leaves whose door is wanted (ComputeMany). With `via`: a is a piece of `via` (a
+/// = via ∩ a's cut half-space; a's rows are via's, less those made redundant, plus the cut).
+/// The row scan that trims the LP is then done once for via against b and serves all of via's
+/// pieces: a row of via that contains b is a row of a that contains b.
+struct DoorPair {
+  NodeId a = kNoNode, b = kNoNode;
+  NodeId via = kNoNode;
+};
+
+/// Computes the edge of a pair deterministically: a pair asked the same way (with the same
+/// DoorPair::via, or none) gives bit-identical doors whichever updater asks (rows of the lower
+/// id first, or the piece's then the other's with via; the LP's Rng seeded from the ids). With
+/// and without via the intersection is the same, so the width agrees to the LP's accuracy; the
+/// centre may be another largest-ball centre (CompareGraphs accepts it).
+class DoorBuilder {
+ public:
+  /// Throws dfsr::Error for negative options.threads.
+  explicit DoorBuilder(DoorOptions options = {});
+  ~DoorBuilder();
+  DoorBuilder(const DoorBuilder&) = delete;
+  DoorBuilder& operator=(const DoorBuilder&) = delete;
+  /// True and fills `edge` (other = b) if a and b are adjacent.
+  bool Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge);
+  /// Compute for every pair, on options.threads threads: found[i] = 1 and edges[i] filled if
+  /// pairs[i] is adjacent. The same edges as Compute pair by pair, for any thread count.
+  void ComputeMany(const Hierarchy& h, std::span<const DoorPair> pairs,
+                   std::vector<GraphEdge>& edges, std::vector<std::uint8_t>& found);
+  /// False only if a and b are certainly not adjacent (an AABB gap, or a face of either
+  /// that leaves no room for a ball of radius edge_epsilon). No LP; Compute starts with it.
+  bool MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const;
+  const DoorOptions& options() const { return options_; }
+  /// From now on, answer from the graph of the roots where it decides exactly (null: never).
+  /// Leaves a ⊆ R and b ⊆ S lie in R ∩ S, so: if R and S (R != S) are not adjacent, neither
+  /// are a and b; and if the ball of R and S's door lies in both a and b, it is a largest
+  /// ball of a ∩ b (no LP). root_edges[r] must be ascending by `other` and outlive this.
+  void UseRootGraph(const std::vector<std::vector<GraphEdge>>* root_edges) {
+    root_edges_ = root_edges;
+  }
+  /// Work counters since construction: pairs asked about, door LPs solved, doors found, and
+  /// pairs the root graph decided (no LP).
+  struct Counters {
+    std::size_t pairs = 0;
+    std::size_t lp_calls = 0;
+    std::size_t doors = 0;
+    std::size_t from_roots = 0;
+  };
+  Counters counters() const;
+
+ private:
+  /// One thread's buffers (reused: no allocation when warm) and counters.
+  struct alignas(64) Scratch {  // Own cache lines: threads write their counters.
+    LpWorkspace ws;
+    std::vector<Halfspace> rows;     ///< The door LP's rows.
+    std::vector<std::uint8_t> cuts;  ///< Rows of the trimmed piece that cut the other.
+    /// The row scan of the last (via, b) (DoorPair::via), reused by via's other pieces: which
+    /// side was trimmed and which of its rows cut the other side.
+    NodeId via = kNoNode, via_other = kNoNode;
+    bool via_adjacent = false;
+    bool via_trimmed_via = false;
+    std::vector<std::uint8_t> via_cuts;
+    Counters counters;
+  };
+  bool ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via,
+                   GraphEdge& edge) const;
+  bool Finish(const Hierarchy& h, NodeId a, NodeId b, const ChebyshevBall& ball,
+              GraphEdge& edge) const;
+  DoorOptions options_;
+  std::vector<Scratch> scratch_;      ///< One per thread; [0] serves Compute.
+  std::unique_ptr<WorkerPool> pool_;  ///< Null with one thread.
+  const std::vector<std::vector<GraphEdge>>* root_edges_ = nullptr;
+};
+
+}  // namespace dfsr

@@ -1,0 +1,201 @@
+#include "dfsr/roadmap/door_builder.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+namespace dfsr {
+
+bool DoorBuilder::MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const {
+  const Piece& pa = h[a].piece;
+  const Piece& pb = h[b].piece;
+  const double eps = options_.edge_epsilon;
+  if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
+  // A face of either piece that (nearly) separates them: no ball of radius eps fits between.
+  return !SeparatedByARow(pa.poly.rows(), pb.geometry.vertices, eps) &&
+         !SeparatedByARow(pb.poly.rows(), pa.geometry.vertices, eps);
+}
+
+namespace {
+
+// Rows of p that some vertex of `other` lies outside: only these can cut the other piece.
+// Returns false if some row leaves no room for a ball of radius `margin` (every vertex at
+// most `margin` inside it): the pieces are then not adjacent. The other piece's AABB and
+// bounding sphere settle most rows without a vertex scan, with the scan's answer: a plane that
+// misses either has every vertex on one side (kSure absorbs rounding).
+bool CuttingRows(const Piece& p, const PolytopeGeometry& other, double margin,
+                 std::vector<std::uint8_t>& cuts) {
+  constexpr double kSure = 1e-12;
+  const Vec3 mid = 0.5 * (other.aabb.lo + other.aabb.hi);
+  const Vec3 half = 0.5 * (other.aabb.hi - other.aabb.lo);
+  cuts.assign(p.poly.size(), 0);
+  for (std::size_t i = 0; i < p.poly.size(); ++i) {
+    const Halfspace& r = p.poly.row(i);
+    const double sc = r.SignedDistance(other.centroid);
+    const double sm = r.SignedDistance(mid);
+    const double reach = r.n.cwiseAbs().dot(half);  // Of the AABB along the normal.
+    const bool inside = sc + other.radius < -kSure || sm + reach < -kSure;
+    if (inside && sc < -margin) continue;  // Contains the other piece, with room for a ball.
+    if (sc - other.radius > kSure || sm - reach > kSure) return false;  // Every vertex outside.
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    for (const Vec3& v : other.vertices) {
+      const double s = r.SignedDistance(v);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+      if (lo < -margin && hi > 0.0) break;  // The row cuts the points: nothing more to learn.
+    }
+    if (lo >= -margin) return false;
+    cuts[i] = hi > 0.0;
+  }
+  return true;
+}
+
+}  // namespace
+
+DoorBuilder::DoorBuilder(DoorOptions options) : options_(std::move(options)) {
+  if (options_.threads < 0) throw Error("DoorOptions: threads must be >= 0 (0 = all cores)");
+  if (options_.threads != 1) pool_ = std::make_unique<WorkerPool>(options_.threads);
+  scratch_.resize(pool_ ? static_cast<std::size_t>(pool_->size()) : 1);
+}
+
+DoorBuilder::~DoorBuilder() = default;
+
+DoorBuilder::Counters DoorBuilder::counters() const {
+  Counters sum;
+  for (const Scratch& s : scratch_) {
+    sum.pairs += s.counters.pairs;
+    sum.lp_calls += s.counters.lp_calls;
+    sum.doors += s.counters.doors;
+    sum.from_roots += s.counters.from_roots;
+  }
+  return sum;
+}
+
+bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
+  return ComputeWith(scratch_[0], h, a, b, kNoNode, edge);
+}
+
+void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pairs,
+                              std::vector<GraphEdge>& edges, std::vector<std::uint8_t>& found) {
+  edges.resize(pairs.size());
+  found.assign(pairs.size(), 0);
+  for (Scratch& s : scratch_) s.via = s.via_other = kNoNode;  // Ids are recycled between calls.
+  auto one = [&](std::size_t i, int worker) {
+    const DoorPair& p = pairs[i];
+    found[i] = ComputeWith(scratch_[static_cast<std::size_t>(worker)], h, p.a, p.b, p.via, edges[i])
+                   ? 1
+                   : 0;
+  };
+  if (!pool_) {
+    for (std::size_t i = 0; i < pairs.size(); ++i) one(i, 0);
+    return;
+  }
+  pool_->Run(pairs.size(), one);
+}
+
+bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via,
+                              GraphEdge& edge) const {
+  const NodeId lo = std::min(a, b);
+  const NodeId hi = std::max(a, b);
+  const Piece& pa = h[lo].piece;
+  const Piece& pb = h[hi].piece;
+  const double eps = options_.edge_epsilon;
+  ++s.counters.pairs;
+  if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
+  const NodeId ra = h[lo].root, rb = h[hi].root;
+  if (root_edges_ != nullptr && ra != rb && !(lo == ra && hi == rb)) {
+    const auto& edges = (*root_edges_)[static_cast<std::size_t>(std::min(ra, rb))];
+    const NodeId other = std::max(ra, rb);
+    const auto it = std::lower_bound(edges.begin(), edges.end(), other,
+                                     [](const GraphEdge& e, NodeId id) { return e.other < id; });
+    if (it == edges.end() || it->other != other) {
+      ++s.counters.from_roots;
+      return false;  // The roots are not adjacent.
+    }
+    auto holds = [&](const Piece& p) {
+      // The ball must lie in the leaf's AABB first: a cheap test that rejects most leaves.
+      const Aabb& box = p.geometry.aabb;
+      if (((it->door.array() - it->width) < box.lo.array() - 1e-9).any() ||
+          ((it->door.array() + it->width) > box.hi.array() + 1e-9).any())
+        return false;
+      return std::ranges::all_of(p.poly.rows(), [&](const Halfspace& r) {
+        return r.SignedDistance(it->door) + it->width <= 1e-12;
+      });
+    };
+    if (holds(pa) && holds(pb)) {
+      ++s.counters.from_roots;
+      ++s.counters.doors;
+      ChebyshevBall ball;
+      ball.center = it->door;
+      ball.radius = it->width;
+      return Finish(h, a, b, ball, edge);
+    }
+  }
+  // A row of one piece that contains the other piece does not change the intersection, so it
+  // can be left out of the LP - from one side only (both at once would not be exact). Trim
+  // the piece with more rows; the scan also proves some pairs not adjacent.
+  auto trim = [&](const Piece& p, const Piece& q, std::vector<Halfspace>& rows) {
+    const bool trim_p = p.poly.size() >= q.poly.size();
+    const Piece& trimmed = trim_p ? p : q;
+    if (!CuttingRows(trimmed, (trim_p ? q : p).geometry, eps, s.cuts)) return false;
+    rows.clear();
+    for (const Piece* x : {&p, &q}) {  // p's rows first, whichever is trimmed.
+      for (std::size_t i = 0; i < x->poly.size(); ++i)
+        if (x != &trimmed || s.cuts[i]) rows.push_back(x->poly.row(i));
+    }
+    return true;
+  };
+  if (via != kNoNode) {
+    const Piece& pv = h[via].piece;
+    const Piece& pc = h[a].piece;
+    const Piece& pn = h[b].piece;
+    if (s.via != via || s.via_other != b) {
+      s.via = via;
+      s.via_other = b;
+      s.via_trimmed_via = pv.poly.size() >= pn.poly.size();
+      s.via_adjacent = s.via_trimmed_via ? CuttingRows(pv, pn.geometry, eps, s.via_cuts)
+                                         : CuttingRows(pn, pv.geometry, eps, s.via_cuts);
+    }
+    if (!s.via_adjacent) return false;  // No ball fits in via ∩ b, so none in a ∩ b.
+    s.rows.clear();
+    // a's rows, then b's; the trimmed side keeps the rows that cut the other. a's rows are a
+    // subsequence of via's, then its cut, so one forward match finds each one's flag (a row
+    // not found, the cut, is kept).
+    std::size_t j = 0;
+    for (const Halfspace& r : pc.poly.rows()) {
+      if (s.via_trimmed_via)
+        while (j < pv.poly.size() && !(pv.poly.row(j).n == r.n && pv.poly.row(j).d == r.d)) ++j;
+      if (!s.via_trimmed_via || j == pv.poly.size() || s.via_cuts[j]) s.rows.push_back(r);
+    }
+    for (std::size_t i = 0; i < pn.poly.size(); ++i)
+      if (s.via_trimmed_via || s.via_cuts[i]) s.rows.push_back(pn.poly.row(i));
+  } else if (!trim(pa, pb, s.rows)) {
+    return false;
+  }
+  // Seeded from the pair: a pair asked the same way gets the same door bit for bit.
+  Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
+  ++s.counters.lp_calls;
+  // Start at the middle of the AABBs' overlap: near the intersection, and a function of the pair.
+  const Vec3 hint = 0.5 * (pa.geometry.aabb.lo.cwiseMax(pb.geometry.aabb.lo) +
+                           pa.geometry.aabb.hi.cwiseMin(pb.geometry.aabb.hi));
+  const ChebyshevBall ball = ChebyshevOfHalfspaces(s.rows, rng, s.ws, 1e3, hint);
+  if (ball.radius < options_.edge_epsilon) return false;
+  ++s.counters.doors;
+  return Finish(h, a, b, ball, edge);
+}
+
+bool DoorBuilder::Finish(const Hierarchy& h, NodeId a, NodeId b, const ChebyshevBall& ball,
+                         GraphEdge& edge) const {
+  const Piece& pa = h[std::min(a, b)].piece;
+  const Piece& pb = h[std::max(a, b)].piece;
+  edge.other = b;
+  edge.width = ball.radius;
+  edge.door = options_.point ? options_.point->Compute(pa, pb, ball) : ball.center;
+  const Vec3& ca = h[a].piece.geometry.centroid;
+  const Vec3& cb = h[b].piece.geometry.centroid;
+  edge.cost = (ca - edge.door).norm() + (edge.door - cb).norm();
+  return true;
+}
+
+}  // namespace dfsr
