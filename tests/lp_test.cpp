@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -334,7 +335,8 @@ TEST(LpFrom, AgreesWithSeidelOnRandomLps) {
     Rng order(static_cast<std::uint64_t>(trial));
     const LpResult seidel = SolveLp(dim, c, rows, order, ws);
     const LpResult from = SolveLpFrom(dim, c, rows, centre, ws2);
-    if (from.status == LpStatus::kInfeasible) {  // Gave up (its callers then use Seidel's).
+    ASSERT_NE(from.status, LpStatus::kInfeasible) << "trial " << trial << ": the start is feasible";
+    if (from.status == LpStatus::kGaveUp) {  // Its callers then use Seidel's method.
       ++gave_up;
       continue;
     }
@@ -396,6 +398,24 @@ void ExpectSeidelRadii(const std::vector<PinnedDoorLp>& cases) {
     const ChebyshevBall ball = ChebyshevOfHalfspaces(cases[i].rows, rng, ws, 1e3, cases[i].hint);
     EXPECT_NEAR(ball.radius, cases[i].radius, 1e-9) << "case " << i;
   }
+}
+
+// The active-set method alone on a pinned door LP (the Chebyshev LP as ChebyshevOfHalfspaces
+// stages it, from the same start): its status, which is kGaveUp where Seidel's method answers.
+LpStatus ActiveSetStatus(const PinnedDoorLp& p, int max_pivots = 0) {
+  constexpr double kCap = 1e3;
+  std::vector<LpRow> rows;
+  for (const Halfspace& h : p.rows) {
+    LpRow r;
+    r.a << h.n.x(), h.n.y(), h.n.z(), 1.0;
+    r.b = h.d;
+    rows.push_back(r);
+  }
+  rows.push_back(Row(0, 0, 0, 1, kCap));
+  LpVec start(p.hint.x(), p.hint.y(), p.hint.z(), kCap);
+  for (const LpRow& r : rows) start[3] = std::min(start[3], r.b - r.a.head<3>().dot(p.hint));
+  LpWorkspace ws;
+  return SolveLpFrom(4, Vec(0, 0, 0, -1), rows, start, ws, {}, max_pivots).status;
 }
 
 // Regression: door LPs of the real scan with IRIS roots where the active-set method stopped
@@ -492,6 +512,11 @@ TEST(LpFrom, DoorLpsWithADependentWorkingSet) {
         {{-1, -2.1192038640464422e-15, 2.2496421437555786e-15}, 1.2000000000000008}}},
   };
   ExpectSeidelRadii(cases);
+  // Cases 0 and 2 end on a dependent working set: the method gives up, Seidel's answers.
+  EXPECT_EQ(ActiveSetStatus(cases[0]), LpStatus::kGaveUp);
+  EXPECT_EQ(ActiveSetStatus(cases[1]), LpStatus::kOptimal);
+  EXPECT_EQ(ActiveSetStatus(cases[2]), LpStatus::kGaveUp);
+  EXPECT_EQ(ActiveSetStatus(cases[1], 1), LpStatus::kGaveUp) << "the pivot limit";
 }
 
 // Door LPs of two IRIS roots of the real scan: a thin wedge of nearly parallel rows makes the
@@ -563,6 +588,8 @@ TEST(LpFrom, DoorLpsOnAThinWedge) {
             {{-0.06879656316952354, 1.3395951268960536e-15, 0.9976307096797199},
              0.7025723865296609}})}};
   ExpectSeidelRadii(cases);
+  // Stationary on the wedge: the active-set method itself answers.
+  for (const PinnedDoorLp& c : cases) EXPECT_EQ(ActiveSetStatus(c), LpStatus::kOptimal);
 }
 
 }  // namespace

@@ -311,6 +311,7 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
   }
   const double gnorm = g.norm();
   LpResult res;
+  res.status = LpStatus::kGaveUp;  // Every early return below gives up; Seidel's method answers.
   if (gnorm == 0.0) {  // Zero objective: the start is optimal.
     res.status = LpStatus::kOptimal;
     res.x = x;
@@ -376,7 +377,7 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
     }
     work[pos] = enter;
   }
-  if (!optimal) return res;  // kInfeasible: the pivot limit; callers fall back to SolveLp.
+  if (!optimal) return res;  // The pivot limit: give up.
   auto feasible = [&](const LpVec& y) {
     for (int i = 0; i < total; ++i)
       if (all[i].a.dot(y) - all[i].b > options.feasibility_tol) return false;
@@ -420,7 +421,7 @@ void StageChebyshevRow(const Halfspace& h, LpWorkspace& ws) {
 
 // max t s.t. n·x + t <= d over the rows staged in ws.rows, and t <= cap. Starts at the hint
 // with t the smallest slack there (a feasible point of every Chebyshev LP); Seidel's method
-// answers if the active-set method hits its pivot limit.
+// answers if the active-set method gives up (LpStatus::kGaveUp).
 ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap, const Vec3& hint) {
   LpRow top;
   top.a << 0.0, 0.0, 0.0, 1.0;
@@ -433,9 +434,10 @@ ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap, const 
   for (const LpRow& r : ws.rows)
     start[3] = std::min(start[3], r.b - r.a.head<3>().dot(start.head<3>()));
   LpResult lp;
+  lp.status = LpStatus::kGaveUp;  // A hint outside the variable box: Seidel's method only.
   if (hint.allFinite() && hint.cwiseAbs().maxCoeff() < options.bound && start[3] > -options.bound)
     lp = ActiveSet(4, c, ws.rows, start, ws, options, 0, true);  // start feasible by construction
-  if (lp.status == LpStatus::kInfeasible) lp = SolveLp(4, c, ws.rows, rng, ws, options);
+  if (lp.status == LpStatus::kGaveUp) lp = SolveLp(4, c, ws.rows, rng, ws, options);
   ChebyshevBall ball;
   if (lp.status == LpStatus::kInfeasible) return ball;
   ball.center = lp.x.head<3>();

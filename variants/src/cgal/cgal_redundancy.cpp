@@ -11,7 +11,7 @@ namespace dfsr::variants {
 
 std::string CgalRedundancy::spec() const {
   std::ostringstream s;
-  s << "cgal(tol=" << tol_ << ")";
+  s << "cgal(tol=" << tolerance() << ")";
   return s.str();
 }
 
@@ -30,7 +30,7 @@ bool CgalRedundancy::DoContains(const Piece& a, const Piece& b) const {
     if (s.is_infeasible()) return true;  // a is exactly empty: contained in anything.
     if (s.is_unbounded()) return false;  // An unbounded a is in no bounded b.
     // max n·x <= d + tol  <=>  min(-n·x) >= -(d + tol).
-    const CGAL::Quotient<Exact> bound(-(Exact(h.d) + Exact(tol_)));
+    const CGAL::Quotient<Exact> bound(-(Exact(h.d) + Exact(tolerance())));
     if (s.objective_value() < bound) return false;
   }
   return true;

@@ -18,7 +18,7 @@ bool HasRow(const Polytope& p, const Halfspace& h) {
 
 std::string LpRedundancy::spec() const {
   std::ostringstream s;
-  s << "lp(tol=" << tol_ << ")";
+  s << "lp(tol=" << tolerance() << ")";
   return s.str();
 }
 
@@ -27,7 +27,7 @@ bool LpRedundancy::DoContains(const Piece& a, const Piece& b) const {
     if (HasRow(a.poly, h)) continue;
     const LpResult r = MaximizeOver(a.poly, h.n, rng_, ws_);
     // A failed solve (a numerically empty or unbounded) never claims containment.
-    if (r.status != LpStatus::kOptimal || r.value > h.d + tol_) return false;
+    if (r.status != LpStatus::kOptimal || r.value > h.d + tolerance()) return false;
   }
   return true;
 }

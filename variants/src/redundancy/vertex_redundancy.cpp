@@ -6,13 +6,13 @@ namespace dfsr::variants {
 
 std::string VertexRedundancy::spec() const {
   std::ostringstream s;
-  s << "vertex(tol=" << tol_ << ")";
+  s << "vertex(tol=" << tolerance() << ")";
   return s.str();
 }
 
 bool VertexRedundancy::DoContains(const Piece& a, const Piece& b) const {
   for (const Vec3& v : a.geometry.vertices)
-    if (!b.poly.Contains(v, tol_)) return false;
+    if (!b.poly.Contains(v, tolerance())) return false;
   return true;
 }
 

@@ -14,14 +14,12 @@ namespace dfsr::variants {
 /// not used. If a's rows are exactly infeasible, a is empty and the answer is true.
 class CgalRedundancy final : public RedundancyCheck {
  public:
-  explicit CgalRedundancy(double tol = 0.0) : tol_(tol) {}
+  /// tol (m): b's offsets relaxed to d + tol (sum taken exactly). 0: no tolerance.
+  explicit CgalRedundancy(double tol = 0.0) : RedundancyCheck(tol) {}
   std::string spec() const override;
 
  protected:
   bool DoContains(const Piece& a, const Piece& b) const override;
-
- private:
-  double tol_;  ///< m: b's offsets relaxed to d + tol (sum taken exactly). 0: no tolerance.
 };
 
 }  // namespace dfsr::variants

@@ -11,17 +11,16 @@ namespace dfsr::variants {
 /// from one thread at a time (the roadmap owns one check and calls it from its own thread).
 class LpRedundancy final : public RedundancyCheck {
  public:
-  explicit LpRedundancy(double tol = 1e-9) : tol_(tol) {}
+  /// tol (m): a's support along a row of b may exceed that row's offset by this. The LP itself
+  /// is solved within LpOptions::feasibility_tol (1e-9 m), so answers within about that of the
+  /// boundary may differ from "vertex".
+  explicit LpRedundancy(double tol = 1e-9) : RedundancyCheck(tol) {}
   std::string spec() const override;
 
  protected:
   bool DoContains(const Piece& a, const Piece& b) const override;
 
  private:
-  /// m: a's support along a row of b may exceed that row's offset by this. The LP itself is
-  /// solved within LpOptions::feasibility_tol (1e-9 m), so answers within about that of the
-  /// boundary may differ from "vertex".
-  double tol_;
   mutable Rng rng_;
   mutable LpWorkspace ws_;
 };

@@ -10,6 +10,7 @@ namespace dfsr::variants {
 /// containment, so the roadmap stays correct; it only keeps nested pieces.
 class NoRedundancy final : public RedundancyCheck {
  public:
+  NoRedundancy() : RedundancyCheck(0.0) {}
   std::string spec() const override;
   bool exact() const override { return false; }
 

@@ -8,14 +8,12 @@ namespace dfsr::variants {
 
 class VertexRedundancy final : public RedundancyCheck {
  public:
-  explicit VertexRedundancy(double tol = 1e-9) : tol_(tol) {}
+  /// tol (m): a vertex of a may stand this far outside a row of b.
+  explicit VertexRedundancy(double tol = 1e-9) : RedundancyCheck(tol) {}
   std::string spec() const override;
 
  protected:
   bool DoContains(const Piece& a, const Piece& b) const override;
-
- private:
-  double tol_;  ///< m: a vertex may stand this far outside a row of b.
 };
 
 }  // namespace dfsr::variants

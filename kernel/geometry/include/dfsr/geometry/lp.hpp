@@ -20,7 +20,15 @@ struct LpRow {
   double b = 0.0;
 };
 
-enum class LpStatus { kOptimal, kInfeasible, kUnbounded };
+enum class LpStatus {
+  kOptimal,
+  kInfeasible,
+  kUnbounded,
+  /// The method gave up without an answer (SolveLpFrom only: pivot limit, a nearly dependent
+  /// working set, or an end point that rounding left outside the feasible set). Says nothing
+  /// about the LP: solve it by SolveLp.
+  kGaveUp,
+};
 
 struct LpResult {
   LpStatus status = LpStatus::kInfeasible;
@@ -47,7 +55,7 @@ struct LpOptions {
   double feasibility_tol = 1e-9;
 };
 
-/// minimise c·x subject to rows (dimension dim in 1..4).
+/// minimise c·x subject to rows (dimension dim in 1..4). Never kGaveUp.
 LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng, LpWorkspace& ws,
                  const LpOptions& options = {});
 
@@ -56,8 +64,10 @@ LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
 /// method on the vertices of the feasible set, with Bland's lowest-index rule against cycling):
 /// deterministic for a given row order, and for LPs with a feasible point at hand - every
 /// Chebyshev LP - several times cheaper than Seidel's method (no recursion, one ratio test over
-/// the rows per pivot). Variables are boxed as in SolveLp. Returns kInfeasible only if the
-/// pivot limit (`max_pivots`) is hit, which the callers below answer with SolveLp.
+/// the rows per pivot). Variables are boxed as in SolveLp. The LP is feasible (the start is in
+/// it), so the status is kOptimal, kUnbounded or kGaveUp: the method gave up (the pivot limit
+/// `max_pivots`, 0: 64 + 4 (m + 2 dim) for m rows; a nearly dependent working set; rounding that left the
+/// end point infeasible), which the callers below answer with SolveLp.
 LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
                      LpWorkspace& ws, const LpOptions& options = {}, int max_pivots = 0);
 
@@ -86,7 +96,8 @@ ChebyshevBall ChebyshevOfIntersection(const Polytope& a, const Polytope& b, Rng&
                                       LpWorkspace& ws, double cap = 1e3,
                                       const Vec3& hint = Vec3::Zero());
 
-/// max n·x over the polytope (the support function). status kInfeasible if empty.
+/// max n·x over the polytope (the support function). status kInfeasible if empty (by SolveLp:
+/// never kGaveUp).
 LpResult MaximizeOver(const Polytope& p, const Vec3& n, Rng& rng, LpWorkspace& ws);
 
 }  // namespace dfsr

@@ -7,23 +7,21 @@
 
 namespace dfsr {
 
-/// Contract: Contains(a, b) is true iff piece a ⊆ piece b (within the kernel's containment
-/// tolerance). Both pieces are bounded and non-empty; in Algorithm 2 they are pieces of the
-/// same parent, but a check must not rely on that unless it says so.
+/// Contract: Contains(a, b) is true iff piece a ⊆ piece b within the check's tolerance() (a
+/// may stand that far out of b). Both pieces are bounded and non-empty; in Algorithm 2 they
+/// are pieces of the same parent, but a check must not rely on that unless it says so.
 class RedundancyCheck {
  public:
   virtual ~RedundancyCheck() = default;
-  RedundancyCheck() = default;
+  /// `tolerance` (m, finite, >= 0): how far a may stand out of b and still count as inside.
+  /// Throws dfsr::Error otherwise.
+  explicit RedundancyCheck(double tolerance);
   RedundancyCheck(const RedundancyCheck&) = delete;
   RedundancyCheck& operator=(const RedundancyCheck&) = delete;
 
-  bool Contains(const Piece& a, const Piece& b) const {
-    if (a.empty() || b.empty()) return false;
-    if (!b.geometry.aabb.Padded(1e-9).Contains(a.geometry.aabb.lo) ||
-        !b.geometry.aabb.Padded(1e-9).Contains(a.geometry.aabb.hi))
-      return false;  // a ⊆ b implies aabb(a) ⊆ aabb(b): a free, exact pre-test.
-    return DoContains(a, b);
-  }
+  bool Contains(const Piece& a, const Piece& b) const;
+  /// The containment tolerance (m) the check was made with.
+  double tolerance() const { return tolerance_; }
   virtual std::string spec() const = 0;
   /// Whether the check meets the contract above. A non-exact check (a baseline) may answer
   /// false when a ⊆ b, but never true when a ⊄ b: dropping an uncovered piece loses free
@@ -32,6 +30,9 @@ class RedundancyCheck {
 
  protected:
   virtual bool DoContains(const Piece& a, const Piece& b) const = 0;
+
+ private:
+  double tolerance_;
 };
 
 }  // namespace dfsr
