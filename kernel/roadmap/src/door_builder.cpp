@@ -55,8 +55,8 @@ bool CuttingRows(const Piece& p, const PolytopeGeometry& other, double margin,
 
 DoorBuilder::DoorBuilder(DoorOptions options) : options_(std::move(options)) {
   if (options_.threads < 0) throw Error("DoorOptions: threads must be >= 0 (0 = all cores)");
-  if (options_.threads != 1) pool_ = std::make_unique<WorkerPool>(options_.threads);
-  scratch_.resize(pool_ ? static_cast<std::size_t>(pool_->size()) : 1);
+  pool_ = std::make_unique<WorkerPool>(options_.threads);  // One thread: loops run inline.
+  scratch_.resize(static_cast<std::size_t>(pool_->size()));
 }
 
 DoorBuilder::~DoorBuilder() = default;
@@ -87,10 +87,6 @@ void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pair
                    ? 1
                    : 0;
   };
-  if (!pool_) {
-    for (std::size_t i = 0; i < pairs.size(); ++i) one(i, 0);
-    return;
-  }
   pool_->Run(pairs.size(), one);
 }
 

@@ -1,13 +1,12 @@
 #include "dfsr/roadmap/polyhedronization.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <exception>
 #include <optional>
-#include <thread>
 
 #include "dfsr/geometry/lp.hpp"
+#include "dfsr/roadmap/worker_pool.hpp"
 
 namespace dfsr {
 
@@ -88,10 +87,8 @@ PolyhedronizationResult Polyhedronize(const CspaceMap& map, const SeedGenerator&
       s.error = std::current_exception();
     }
   };
-  const std::size_t threads = o.threads > 0
-                                  ? static_cast<std::size_t>(o.threads)
-                                  : std::max<std::size_t>(1, std::thread::hardware_concurrency());
-  std::vector<LpWorkspace> workspaces(threads);
+  WorkerPool pool(o.threads);  // Threads for the whole call: rounds are a few ms each.
+  std::vector<LpWorkspace> workspaces(static_cast<std::size_t>(pool.size()));
   std::vector<Slot> round;
   std::uint64_t draws = 0;
 
@@ -114,22 +111,11 @@ PolyhedronizationResult Polyhedronize(const CspaceMap& map, const SeedGenerator&
       s.req.box = Aabb::Centered(s.req.seed, o.box_half).Intersection(bounds);
     }
 
-    const std::size_t workers = std::min(threads, n);
-    if (workers <= 1) {
-      for (Slot& s : round) work(s, workspaces[0]);
-    } else {
-      // Threads per round, not a pool: a round costs milliseconds, a thread start microseconds.
-      std::atomic<std::size_t> next{0};
-      auto loop = [&](std::size_t w) {
-        for (std::size_t k = next.fetch_add(1); k < n; k = next.fetch_add(1))
-          work(round[k], workspaces[w]);
-      };
-      std::vector<std::thread> pool;
-      pool.reserve(workers - 1);
-      for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(loop, w);
-      loop(0);
-      for (std::thread& t : pool) t.join();
-    }
+    // One seed at a time: generator calls vary in cost, and a round holds few of them.
+    pool.Run(
+        n,
+        [&](std::size_t k, int w) { work(round[k], workspaces[static_cast<std::size_t>(w)]); },
+        1);
 
     for (Slot& s : round) {
       if (coverage() >= o.target_coverage) break;

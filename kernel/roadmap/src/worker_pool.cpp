@@ -7,16 +7,19 @@
 namespace dfsr {
 namespace {
 
-// Indices per claim: large enough that the shared counter is not contended, small enough to
-// balance loops of a few hundred LPs.
-constexpr std::size_t kChunk = 8;
-// A polite busy-wait step for the caller's short wait at the end of a loop.
-inline void Relax() {
+// Waits until done() holds: a short polite spin (the usual wait is a worker's last chunk), then
+// yielding, so that on an oversubscribed machine the thread we wait for gets the core.
+template <class Pred>
+void WaitUntil(const Pred& done) {
+  for (int spin = 0; !done(); ++spin) {
+    if (spin < 256) {
 #if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#else
-  std::this_thread::yield();
+      __builtin_ia32_pause();
 #endif
+    } else {
+      std::this_thread::yield();
+    }
+  }
 }
 
 }  // namespace
@@ -39,9 +42,9 @@ WorkerPool::~WorkerPool() {
 
 void WorkerPool::Drain(int worker) {
   while (true) {
-    const std::size_t begin = next_.fetch_add(kChunk, std::memory_order_relaxed);
+    const std::size_t begin = next_.fetch_add(grain_, std::memory_order_relaxed);
     if (begin >= n_) return;
-    const std::size_t end = std::min(n_, begin + kChunk);
+    const std::size_t end = std::min(n_, begin + grain_);
     for (std::size_t i = begin; i < end; ++i) {
       try {
         (*fn_)(i, worker);
@@ -50,6 +53,7 @@ void WorkerPool::Drain(int worker) {
         if (!error_) error_ = std::current_exception();
       }
     }
+    done_.fetch_add(end - begin, std::memory_order_acq_rel);  // Publishes the calls' effects.
   }
 }
 
@@ -69,15 +73,39 @@ void WorkerPool::WorkerLoop(int worker) {
   }
 }
 
-void WorkerPool::Run(std::size_t n, const std::function<void(std::size_t, int)>& fn) {
+void WorkerPool::Run(std::size_t n, const std::function<void(std::size_t, int)>& fn,
+                     std::size_t grain) {
+  if (grain == 0) throw Error("WorkerPool::Run: grain must be >= 1");
+  // Refused on every path, inline ones included, so that code does not work at one thread
+  // count and fail at another.
+  if (running_.exchange(true, std::memory_order_acq_rel))
+    throw Error("WorkerPool::Run: a loop of this pool is already running (nested or concurrent "
+                "use); give the inner loop its own pool or run it serially");
+  struct Done {
+    std::atomic<bool>& running;
+    ~Done() { running.store(false, std::memory_order_release); }
+  } done{running_};
   if (n == 0) return;
-  if (workers_.empty() || n <= kChunk) {
-    for (std::size_t i = 0; i < n; ++i) fn(i, 0);
+  if (workers_.empty() || n <= grain) {  // As the workers do: every index, then the first error.
+    std::exception_ptr error;
+    for (std::size_t i = 0; i < n; ++i) {
+      try {
+        fn(i, 0);
+      } catch (...) {
+        if (!error) error = std::current_exception();
+      }
+    }
+    if (error) std::rethrow_exception(error);
     return;
   }
+  // Workers that woke late for the previous loop (it ended without them: they had nothing left
+  // to claim) must check in before its state is replaced. Usually they already have.
+  WaitUntil([&] { return busy_.load(std::memory_order_acquire) == 0; });
   n_ = n;
+  grain_ = grain;
   fn_ = &fn;
   error_ = nullptr;
+  done_.store(0, std::memory_order_relaxed);
   next_.store(0, std::memory_order_relaxed);
   busy_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
   {
@@ -86,8 +114,9 @@ void WorkerPool::Run(std::size_t n, const std::function<void(std::size_t, int)>&
   }
   wake_.notify_all();
   Drain(0);
-  while (busy_.load(std::memory_order_acquire) > 0) Relax();
-  fn_ = nullptr;
+  // Wait for the iterations, not for the workers: one that has not woken yet (a loaded
+  // machine) finds nothing to claim, and the caller need not wait for its wake-up.
+  WaitUntil([&] { return done_.load(std::memory_order_acquire) == n; });
   if (error_) std::rethrow_exception(error_);
 }
 

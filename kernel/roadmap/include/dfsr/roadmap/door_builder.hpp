@@ -100,7 +100,7 @@ class DoorBuilder {
               GraphEdge& edge) const;
   DoorOptions options_;
   std::vector<Scratch> scratch_;      ///< One per thread; [0] serves Compute.
-  std::unique_ptr<WorkerPool> pool_;  ///< Null with one thread.
+  std::unique_ptr<WorkerPool> pool_;  ///< options.threads threads (1: no thread is started).
   const std::vector<std::vector<GraphEdge>>* root_edges_ = nullptr;
 };
 

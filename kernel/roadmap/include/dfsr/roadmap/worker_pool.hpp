@@ -1,6 +1,9 @@
-// A fixed set of threads for short, frequent parallel loops (a graph update's door LPs: tens
-// to hundreds of microseconds of work, many times a tick). Threads per loop would cost more
-// than the loop; workers therefore stay alive and sleep between loops.
+// The kernel's one parallel-for: a fixed set of threads that run loops of independent
+// iterations. Used for a graph update's door LPs (short loops, tens to hundreds of
+// microseconds, many times a tick) and for polyhedronization rounds (a few milliseconds each).
+// Threads per loop would cost more than a short loop; workers therefore stay alive and sleep
+// between loops. Chosen over tbb::parallel_for by measurement (docs/DESIGN.md, Threads): as
+// fast on this 2-vCPU machine, and no dependency beyond std::thread.
 #pragma once
 
 #include <atomic>
@@ -27,10 +30,18 @@ class WorkerPool {
   /// Threads, the caller included.
   int size() const { return static_cast<int>(workers_.size()) + 1; }
   /// Calls fn(i, worker) once for every i in [0, n), worker in [0, size()), and returns when
-  /// all calls are done. Which worker takes which i is not fixed: fn's result for i must not
-  /// depend on the worker (give each worker its own scratch). The first exception thrown by
-  /// fn is rethrown here, after the loop.
-  void Run(std::size_t n, const std::function<void(std::size_t, int)>& fn);
+  /// all calls are done; the caller is worker 0. Which worker takes which i is not fixed: fn's
+  /// result for i must not depend on the worker (give each worker its own scratch). Workers
+  /// claim `grain` consecutive indices at a time (>= 1): large for short iterations (less
+  /// contention), 1 for long ones (balance); a loop of at most `grain` indices runs on the
+  /// caller alone. The first exception thrown by fn is rethrown here, after the loop (the
+  /// other iterations still run). Throws dfsr::Error, for any thread count, if called while
+  /// a loop of this pool is running (from inside fn, or from another thread).
+  void Run(std::size_t n, const std::function<void(std::size_t, int)>& fn,
+           std::size_t grain = kDefaultGrain);
+
+  /// Run's default grain: suits loops of LPs of a few microseconds each.
+  static constexpr std::size_t kDefaultGrain = 8;
 
  private:
   void WorkerLoop(int worker);
@@ -41,9 +52,12 @@ class WorkerPool {
   std::condition_variable wake_;
   std::atomic<std::uint64_t> generation_{0};
   std::atomic<bool> stop_{false};
-  std::atomic<int> busy_{0};  ///< Workers still in the current loop.
-  std::atomic<std::size_t> next_{0};
+  std::atomic<int> busy_{0};  ///< Workers that have not checked in for the last loop.
+  std::atomic<std::size_t> next_{0};  ///< The next index to claim.
+  std::atomic<std::size_t> done_{0};  ///< Iterations finished.
+  std::atomic<bool> running_{false};  ///< A loop is running: Run refuses a second one.
   std::size_t n_ = 0;
+  std::size_t grain_ = kDefaultGrain;
   const std::function<void(std::size_t, int)>* fn_ = nullptr;
   std::exception_ptr error_;
   std::mutex error_mutex_;
