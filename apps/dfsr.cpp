@@ -201,7 +201,9 @@ dfsr::bench::RunConfig ConfigFor(const Args& a, const std::string& name) {
   c.polyhedronization = a.run.polyhedronization;
   c.threads = a.run.threads;
   c.batch_ticks = c.batch_ticks || a.run.batch_ticks;
+  const bool root_graph = c.roadmap.doors.root_graph;  // The configuration's own (off in paper).
   c.roadmap = a.run.roadmap;
+  c.roadmap.doors.root_graph = root_graph;
   a.seams.ApplyTo(c);
   if (!a.quiet) c.progress = [](const std::string& s) { std::cerr << "[dfsr] " << s << std::endl; };
   return c;

@@ -13,9 +13,10 @@
 
 #include "dfsr/bench/matrix.hpp"
 #include "dfsr/bench/matrix_stats.hpp"
+#include "dfsr/bench/named_configs.hpp"
 #include "dfsr/datasets/scenario.hpp"
-#include "dfsr/reports/results_db.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/results_db.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::bench {
@@ -133,6 +134,43 @@ TEST(Matrix, BatchTicksIsAParameterThatKeepsOtherCellsKeys) {
   EXPECT_THROW(ParseMatrix(R"({"name": "b", "scenarios": ["cluster"],
                                "parameters": {"batch_ticks": 2}})"),
                Error);
+}
+
+TEST(Matrix, RootGraphIsAParameterOnByDefault) {
+  const Matrix m = ParseMatrix(R"({"name": "r", "scenarios": ["cluster"],
+                                   "parameters": {"root_graph": [0, 1]}})");
+  ASSERT_EQ(m.cells.size(), 2U);
+  EXPECT_FALSE(m.cells[0].ToRunConfig().roadmap.doors.root_graph);
+  EXPECT_TRUE(m.cells[1].ToRunConfig().roadmap.doors.root_graph);
+  EXPECT_NE(m.cells[0].json.find("\"root_graph\":0"), std::string::npos);
+  // On, the cell is the one a matrix without the parameter makes (same key).
+  EXPECT_EQ(m.cells[1].key, ParseMatrix(R"({"name": "r", "scenarios": ["cluster"]})").cells[0].key);
+  EXPECT_THROW(ParseMatrix(R"({"name": "r", "scenarios": ["cluster"],
+                               "parameters": {"root_graph": 2}})"),
+               Error);
+}
+
+// A configuration's own parameters replace the matrix's, for it alone.
+TEST(Matrix, ConfigurationsMayCarryTheirOwnParameters) {
+  const Matrix m = ParseMatrix(R"({"name": "p", "scenarios": ["cluster"],
+      "parameters": {"ticks": [5, 6]},
+      "configs": [{"name": "paper", "parameters": {"root_graph": 0, "ticks": 7}},
+                  {"name": "default"}]})");
+  ASSERT_EQ(m.cells.size(), 3U);
+  EXPECT_EQ(m.cells[0].config, "paper");
+  EXPECT_FALSE(m.cells[0].root_graph);
+  EXPECT_EQ(m.cells[0].scenario_options.ticks, 7);
+  EXPECT_TRUE(m.cells[1].root_graph);
+  EXPECT_EQ(m.cells[1].scenario_options.ticks, 5);
+  EXPECT_EQ(m.cells[2].scenario_options.ticks, 6);
+  try {
+    ParseMatrix(R"({"name": "p", "scenarios": ["cluster"],
+                    "configs": [{"name": "a", "parameters": {"nope": 1}}]})");
+    FAIL() << "an unknown parameter of a configuration must be refused";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("configs[0].parameters.nope"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Matrix, ToRunConfigCarriesEverySetting) {
@@ -379,6 +417,15 @@ TEST(ScenarioOptions, RobotRadiusAndObstacleSpeedAreRecorded) {
   o.obstacle_speed = 1.0;
   o.robot_radius = -1.0;
   EXPECT_THROW(datasets::MakeScenario("cluster", 4, o), Error);
+}
+
+// The paper's way (every door by its own LP) in `paper` and `baseline`; the shortcut in
+// `default`. The door point itself is `chebyshev` in all three.
+TEST(NamedConfigs, OnlyDefaultAnswersDoorsFromTheRootGraph) {
+  EXPECT_TRUE(NamedConfig("default").roadmap.doors.root_graph);
+  EXPECT_FALSE(NamedConfig("paper").roadmap.doors.root_graph);
+  EXPECT_FALSE(NamedConfig("baseline").roadmap.doors.root_graph);
+  for (const std::string& name : NamedConfigNames()) EXPECT_EQ(NamedConfig(name).door, "chebyshev");
 }
 
 }  // namespace

@@ -105,7 +105,9 @@ TEST(WorkerPool, ZeroMeansAllCoresAndNegativeOrZeroGrainIsRefused) {
   EXPECT_EQ(WorkerPool(0).size(), cores);
   EXPECT_THROW(WorkerPool(-1), Error);
   WorkerPool pool(2);
-  EXPECT_THROW(pool.Run(10, [](std::size_t, int) {}, 0), Error);
+  EXPECT_THROW(pool.Run(
+                   10, [](std::size_t, int) {}, 0),
+               Error);
 }
 
 }  // namespace

@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dfsr/reports/results_db.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/results_db.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::bench {
@@ -397,10 +397,10 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
     for (const Param& q : Params()) {
       const bool own = cfg.parameters.contains(q.key);
       const Json* from = own ? &cfg.parameters : parameters.contains(q.key) ? &parameters : nullptr;
-      sweeps.push_back(from ? p.Sweep(q, (*from)[q.key],
-                                      (own ? cfg.parameters_path : std::string("parameters")) +
-                                          "." + q.key)
-                            : std::vector<double>{q.fallback});
+      sweeps.push_back(
+          from ? p.Sweep(q, (*from)[q.key],
+                         (own ? cfg.parameters_path : std::string("parameters")) + "." + q.key)
+               : std::vector<double>{q.fallback});
     }
     return sweeps;
   };

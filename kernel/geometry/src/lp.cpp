@@ -312,7 +312,7 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
   const double gnorm = g.norm();
   LpResult res;
   res.status = LpStatus::kGaveUp;  // Every early return below gives up; Seidel's method answers.
-  if (gnorm == 0.0) {  // Zero objective: the start is optimal.
+  if (gnorm == 0.0) {              // Zero objective: the start is optimal.
     res.status = LpStatus::kOptimal;
     res.x = x;
     return res;

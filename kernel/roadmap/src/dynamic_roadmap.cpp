@@ -20,7 +20,8 @@ DynamicRoadmap::DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<Stabbin
       !options_.doors.point->is_ball_centre())
     throw Error("graph updater '" + updater_->spec() +
                 "' reuses largest-ball doors, which door point '" + options_.doors.point->spec() +
-                "' does not give; use door chebyshev, or prior(reuse_doors=false)");
+                "' does not give (DoorPoint::is_ball_centre); use a ball-centre door point, or "
+                "an updater that does not reuse doors");
   if (!std::isfinite(options_.robot_radius) || options_.robot_radius < 0)
     throw Error("DynamicRoadmap: robot_radius must be finite and >= 0");
   std::vector<Aabb> boxes;

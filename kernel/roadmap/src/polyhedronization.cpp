@@ -113,8 +113,7 @@ PolyhedronizationResult Polyhedronize(const CspaceMap& map, const SeedGenerator&
 
     // One seed at a time: generator calls vary in cost, and a round holds few of them.
     pool.Run(
-        n,
-        [&](std::size_t k, int w) { work(round[k], workspaces[static_cast<std::size_t>(w)]); },
+        n, [&](std::size_t k, int w) { work(round[k], workspaces[static_cast<std::size_t>(w)]); },
         1);
 
     for (Slot& s : round) {

@@ -79,8 +79,9 @@ void WorkerPool::Run(std::size_t n, const std::function<void(std::size_t, int)>&
   // Refused on every path, inline ones included, so that code does not work at one thread
   // count and fail at another.
   if (running_.exchange(true, std::memory_order_acq_rel))
-    throw Error("WorkerPool::Run: a loop of this pool is already running (nested or concurrent "
-                "use); give the inner loop its own pool or run it serially");
+    throw Error(
+        "WorkerPool::Run: a loop of this pool is already running (nested or concurrent "
+        "use); give the inner loop its own pool or run it serially");
   struct Done {
     std::atomic<bool>& running;
     ~Done() { running.store(false, std::memory_order_release); }

@@ -66,8 +66,8 @@ LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
 /// Chebyshev LP - several times cheaper than Seidel's method (no recursion, one ratio test over
 /// the rows per pivot). Variables are boxed as in SolveLp. The LP is feasible (the start is in
 /// it), so the status is kOptimal, kUnbounded or kGaveUp: the method gave up (the pivot limit
-/// `max_pivots`, 0: 64 + 4 (m + 2 dim) for m rows; a nearly dependent working set; rounding that left the
-/// end point infeasible), which the callers below answer with SolveLp.
+/// `max_pivots`, 0: 64 + 4 (m + 2 dim) for m rows; a nearly dependent working set; rounding that
+/// left the end point infeasible), which the callers below answer with SolveLp.
 LpResult SolveLpFrom(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
                      LpWorkspace& ws, const LpOptions& options = {}, int max_pivots = 0);
 

@@ -9,7 +9,7 @@
 
 namespace dfsr {
 
-/// How point-obstacle generators (rils, firi) see a surface voxel.
+/// How seed generators that work on obstacle points see a surface voxel.
 enum class ObstaclePoints {
   kCentres,  ///< Its centre: one point per voxel (fewer points, more exact repair).
   kCorners,  ///< Its 8 corners.

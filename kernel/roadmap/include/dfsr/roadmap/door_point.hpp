@@ -23,8 +23,8 @@ class DoorPoint {
     return DoCompute(a, b, ball);
   }
   /// True if the door is always the given ball's centre. Updaters that reuse doors across
-  /// decompositions (prior(reuse_doors=true)) need it: a largest ball survives clipping that
-  /// misses it, other door points do not.
+  /// decompositions (GraphUpdater::needs_ball_centre_doors) need it: a largest ball survives
+  /// clipping that misses it, other door points do not.
   virtual bool is_ball_centre() const = 0;
   virtual std::string spec() const = 0;
 

@@ -52,7 +52,7 @@ class WorkerPool {
   std::condition_variable wake_;
   std::atomic<std::uint64_t> generation_{0};
   std::atomic<bool> stop_{false};
-  std::atomic<int> busy_{0};  ///< Workers that have not checked in for the last loop.
+  std::atomic<int> busy_{0};          ///< Workers that have not checked in for the last loop.
   std::atomic<std::size_t> next_{0};  ///< The next index to claim.
   std::atomic<std::size_t> done_{0};  ///< Iterations finished.
   std::atomic<bool> running_{false};  ///< A loop is running: Run refuses a second one.
