@@ -19,6 +19,9 @@ class RedundancyCheck {
   RedundancyCheck(const RedundancyCheck&) = delete;
   RedundancyCheck& operator=(const RedundancyCheck&) = delete;
 
+  /// False for an empty piece; false if a's AABB leaves b's AABB padded by tolerance() (at
+  /// least 1e-9 m, for the rounding of the vertices the AABBs come from): a free pre-test that
+  /// rejects no a within that distance of b. Otherwise the check's own DoContains.
   bool Contains(const Piece& a, const Piece& b) const;
   /// The containment tolerance (m) the check was made with.
   double tolerance() const { return tolerance_; }
