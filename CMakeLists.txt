@@ -29,6 +29,8 @@ find_package(CGAL REQUIRED)
 find_package(octomap REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(embree 3 REQUIRED)
+# Header-only: Boost.Geometry's R-tree (variants/src/stabbing/rtree_stabbing.cpp).
+find_package(Boost 1.74 REQUIRED)
 if(DFSR_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

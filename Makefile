@@ -1,5 +1,6 @@
 # Convenience front end over CMake. `make paper` reproduces the paper's tables; `make test` is
-# what CI runs. Everything real lives in CMakeLists.txt; this file only sequences the steps.
+# what CI runs (after `make format-check`); `make check` is the quick loop while editing.
+# Everything real lives in CMakeLists.txt; this file only sequences the steps.
 
 BUILD_DIR  ?= build
 ASAN_DIR   ?= build-asan
@@ -14,12 +15,18 @@ CLANG_FORMAT ?= clang-format
 CLANG_TIDY   ?= clang-tidy
 TIDY_FLAGS   ?= --quiet
 
+# The quick loop: the unit and oracle tests that are neither slow nor integration tests (labels:
+# tests/CMakeLists.txt), and only the executables they need.
+CHECK_TARGETS ?= dfsr_unit_tests dfsr_oracle_tests dfsr_cgal_tests
+CHECK_LABELS  ?= -L 'unit|oracle' -LE 'slow|integration'
+
 # The project's own sources (never build trees or third-party code).
 SOURCE_DIRS  := kernel variants bench datasets reports tests apps
-FORMAT_FILES  = $(shell find $(SOURCE_DIRS) -type f \( -name '*.cpp' -o -name '*.hpp' \) 2>/dev/null)
-TIDY_FILES   ?= $(wildcard kernel/*/src/*.cpp)
+FORMAT_FILES  = $(shell find $(SOURCE_DIRS) -type f \( -name '*.cpp' -o -name '*.hpp' \) 2>/dev/null | sort)
+# Every translation unit (compile_commands.json has them all); headers are checked through them.
+TIDY_FILES   ?= $(shell find $(SOURCE_DIRS) -type f -name '*.cpp' 2>/dev/null | sort)
 
-.PHONY: all deps configure build paper test asan format tidy clean
+.PHONY: all deps configure build paper test check asan format format-check tidy clean
 
 all: build
 
@@ -41,6 +48,10 @@ paper: build
 test: build
 	ctest --test-dir $(BUILD_DIR) $(CTEST_ARGS)
 
+check: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target $(CHECK_TARGETS)
+	ctest --test-dir $(BUILD_DIR) $(CTEST_ARGS) $(CHECK_LABELS)
+
 # Separate tree: sanitizer objects must never mix with the Release build used for timings.
 asan: deps
 	cmake -S . -B $(ASAN_DIR) -DDFSR_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CMAKE_ARGS)
@@ -51,9 +62,14 @@ asan: deps
 format:
 	$(CLANG_FORMAT) -i $(FORMAT_FILES)
 
-# Needs compile_commands.json, which the configure step exports.
+# Fails naming every file `make format` would change (CI runs it before `make test`).
+format-check: deps
+	$(CLANG_FORMAT) --dry-run -Werror $(FORMAT_FILES)
+
+# Needs compile_commands.json, which the configure step exports. One clang-tidy per file on
+# $(JOBS) processes; the CGAL translation units take a minute each. A developer target, not CI.
 tidy: configure
-	$(if $(strip $(TIDY_FILES)),$(CLANG_TIDY) -p $(BUILD_DIR) $(TIDY_FLAGS) $(TIDY_FILES),@echo "tidy: no files")
+	$(if $(strip $(TIDY_FILES)),printf '%s\n' $(TIDY_FILES) | xargs -P$(JOBS) -n1 $(CLANG_TIDY) -p $(BUILD_DIR) $(TIDY_FLAGS),@echo "tidy: no files")
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR)

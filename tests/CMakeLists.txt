@@ -1,22 +1,91 @@
-# GoogleTest suite. Fast tests in dfsr_tests; CGAL-backed oracle tests in dfsr_cgal_tests
-# (separate, so CGAL's headers stay in few translation units).
+# The test suite. Every test carries ctest labels, so a subset runs by kind:
+#   unit         fast and isolated (one class or module, small inputs)
+#   oracle       checked against an exact reference (CGAL) or the roadmap's oracles
+#   integration  runs the dfsr binary, a whole scenario, GNU parallel or Slurm
+#   slow         takes more than about 10 s on its own
+#   slurm, parallel  need those tools (exit 77 = skipped without them)
+# `make check` runs `-L 'unit|oracle' -LE 'slow|integration'` (the quick loop); `make test` runs
+# everything. A GoogleTest file's labels are those of the executable it is listed in below.
 include(GoogleTest)
-file(GLOB DFSR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(dfsr_tests ${DFSR_TEST_SOURCES})
-target_link_libraries(dfsr_tests PRIVATE dfsr_bench GTest::gtest GTest::gtest_main)
-target_compile_definitions(dfsr_tests PRIVATE
-  DFSR_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
-  DFSR_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
-dfsr_warnings(dfsr_tests)
-gtest_discover_tests(dfsr_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
-file(GLOB DFSR_CGAL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cgal/*_test.cpp)
-if(DFSR_CGAL_TEST_SOURCES)
-  add_executable(dfsr_cgal_tests ${DFSR_CGAL_TEST_SOURCES})
-  target_link_libraries(dfsr_cgal_tests PRIVATE dfsr_cgal dfsr_variants dfsr_kernel GTest::gtest GTest::gtest_main)
-  dfsr_warnings(dfsr_cgal_tests)
-  gtest_discover_tests(dfsr_cgal_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+# Builds every test executable: `cmake --build build --target dfsr_tests`.
+add_custom_target(dfsr_tests)
+
+# dfsr_gtest(<target> LABELS <label>... SOURCES <file>... [LIBRARIES <target>...])
+# One GoogleTest executable whose discovered tests all carry LABELS.
+function(dfsr_gtest target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LABELS;SOURCES;LIBRARIES")
+  if(NOT arg_LABELS OR NOT arg_SOURCES)
+    message(FATAL_ERROR "dfsr_gtest(${target}): LABELS and SOURCES are required")
+  endif()
+  add_executable(${target} ${arg_SOURCES})
+  target_link_libraries(${target} PRIVATE ${arg_LIBRARIES} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    DFSR_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+  dfsr_warnings(${target})
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
+                       TEST_LIST ${target}_TESTS)
+  # PROPERTIES would split a list of labels into separate arguments, so the labels are set by
+  # a ctest script once the discovered names are known (GoogleTest.cmake's TEST_LIST).
+  set(script ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
+  file(WRITE ${script}
+       "if(${target}_TESTS)\n"
+       "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${arg_LABELS}\")\n"
+       "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
+  set_property(GLOBAL APPEND PROPERTY DFSR_GTEST_SOURCES ${arg_SOURCES})
+  add_dependencies(dfsr_tests ${target})
+endfunction()
+
+dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench nlohmann_json::nlohmann_json SOURCES
+  datasets_test.cpp
+  determinism_test.cpp
+  firi_test.cpp
+  iris_test.cpp
+  lp_test.cpp
+  matrix_test.cpp
+  min_norm_point_test.cpp
+  mvie_test.cpp
+  occupancy_grid_test.cpp
+  polyhedronization_test.cpp
+  polytope_test.cpp
+  redundancy_check_test.cpp
+  report_test.cpp
+  reports_test.cpp
+  results_db_test.cpp
+  roadmap_test.cpp
+  seed_generator_contract_test.cpp
+  stabbing_index_test.cpp
+  variants_registry_test.cpp)
+# Every registered variant's incremental roadmap against the rebuilt one, event by event.
+dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp)
+# CGAL exact references, apart so that CGAL's headers stay in few translation units.
+if(TARGET dfsr_cgal)
+  dfsr_gtest(dfsr_cgal_tests LABELS oracle LIBRARIES dfsr_cgal dfsr_variants CGAL::CGAL SOURCES
+    cgal/geometry_oracle_test.cpp
+    cgal/segment_tree_reference_test.cpp)
 endif()
+# The three built-in scenarios end to end with every event checked by the oracles.
+dfsr_gtest(dfsr_scenario_tests LABELS oracle integration LIBRARIES dfsr_bench SOURCES
+  scenario_oracle_test.cpp)
+dfsr_gtest(dfsr_integration_tests LABELS integration
+  LIBRARIES dfsr_bench nlohmann_json::nlohmann_json SOURCES seed_comparison_test.cpp)
+# `dfsr bench` and `dfsr merge` as processes: shards, resume, --force, --jobs (about 15 s).
+dfsr_gtest(dfsr_bench_cli_tests LABELS integration slow LIBRARIES dfsr_bench SOURCES
+  bench_cli_test.cpp)
+add_dependencies(dfsr_bench_cli_tests dfsr)
+target_compile_definitions(dfsr_bench_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
+
+# A GoogleTest file in no executable above would silently never run.
+file(GLOB_RECURSE DFSR_TEST_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+get_property(DFSR_LISTED_TESTS GLOBAL PROPERTY DFSR_GTEST_SOURCES)
+foreach(file IN LISTS DFSR_TEST_FILES)
+  if(NOT file IN_LIST DFSR_LISTED_TESTS)
+    message(FATAL_ERROR "tests/${file} is in no test executable: add it to the dfsr_gtest() "
+                        "call of its labels in tests/CMakeLists.txt")
+  endif()
+endforeach()
 
 # The command-line tool: bad input is a clear error and a non-zero exit, never a crash.
 function(dfsr_cli_error name regex)
@@ -40,15 +109,12 @@ add_test(NAME cli.help COMMAND $<TARGET_FILE:dfsr> --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "dfsr paper")
 # The seed-generator comparison: an unknown scenario names the valid ones; its test parses JSON.
 dfsr_cli_error(compare_seeds_unknown_scenario "nope.*cluster" compare-seeds --scenario nope)
-target_link_libraries(dfsr_tests PRIVATE nlohmann_json::nlohmann_json)
 # Capability refusals: a combination the seams rule out names the reason before any work.
 dfsr_cli_error(refused_door_reuse "reuses largest-ball doors.*centroid" run --scenario cluster --door centroid)
 dfsr_cli_error(unknown_config "unknown configuration 'fastest'.*default" paper --configs fastest)
 dfsr_cli_error(unknown_query "unknown query variant 'rays'.*box" run --scenario cluster --query rays)
 # Benchmark matrices (`dfsr bench`) and the results database (`dfsr merge`); the end-to-end
 # test (bench_cli_test.cpp) runs the dfsr binary on bench/configs/smoke.json.
-add_dependencies(dfsr_tests dfsr)
-target_compile_definitions(dfsr_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
 set(DFSR_SMOKE ${CMAKE_SOURCE_DIR}/bench/configs/smoke.json)
 dfsr_cli_error(bench_no_matrix "no matrix file given" bench)
 dfsr_cli_error(bench_missing_matrix "cannot open matrix file /nonexistent.json" bench /nonexistent.json)
@@ -71,7 +137,28 @@ dfsr_cli_error(report_semicolon "';' is not allowed" report /nonexistent/results
 dfsr_cli_error(report_bad_baseline "no variant of any seam" report /nonexistent/results.db --baseline nope)
 add_test(NAME parallel.gnu_parallel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel/gnu_parallel.sh $<TARGET_FILE:dfsr> ${CMAKE_SOURCE_DIR})
-set_tests_properties(parallel.gnu_parallel PROPERTIES LABELS parallel TIMEOUT 400 SKIP_RETURN_CODE 77 PROCESSORS 2)
+set_tests_properties(parallel.gnu_parallel PROPERTIES LABELS "integration;slow;parallel" TIMEOUT 400 SKIP_RETURN_CODE 77 PROCESSORS 2)
 add_test(NAME slurm.integration
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_integration.sh $<TARGET_FILE:dfsr> ${CMAKE_SOURCE_DIR})
-set_tests_properties(slurm.integration PROPERTIES LABELS slurm TIMEOUT 400 SKIP_RETURN_CODE 77 PROCESSORS 2)
+set_tests_properties(slurm.integration PROPERTIES LABELS "integration;slow;slurm" TIMEOUT 400 SKIP_RETURN_CODE 77 PROCESSORS 2)
+
+# One iteration of every micro-benchmark (Google Benchmark 1.7.1 stops after the first
+# iteration when --benchmark_min_time=0): they still build their inputs and run, in seconds.
+if(TARGET dfsr_micro)
+  add_test(NAME micro.one_iteration COMMAND $<TARGET_FILE:dfsr_micro> --benchmark_min_time=0)
+  set_tests_properties(micro.one_iteration PROPERTIES LABELS integration TIMEOUT 120
+                       FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+endif()
+
+# The command-line tests above run the dfsr binary: integration tests. Every test of this file
+# needs a label (the GoogleTest ones get theirs from dfsr_gtest).
+get_property(DFSR_SCRIPT_TESTS DIRECTORY PROPERTY TESTS)
+foreach(test IN LISTS DFSR_SCRIPT_TESTS)
+  if(test MATCHES "^cli\\.")
+    set_tests_properties(${test} PROPERTIES LABELS integration)
+  endif()
+  get_test_property(${test} LABELS labels)
+  if(NOT labels)
+    message(FATAL_ERROR "test ${test} has no ctest label (tests/CMakeLists.txt)")
+  endif()
+endforeach()

@@ -1,6 +1,6 @@
-// Oracle tests of the dynamic roadmap on small random maps: after every event the incremental
-// graph equals the rebuilt one, no leaf meets an inflated obstacle or a blocked voxel, and when
-// every obstacle has left the roadmap and graph are the initial ones.
+// The dynamic roadmap's events on small random maps: decomposition pieces, restoring several
+// obstacles, doors asked through a parent, bad input and determinism. The oracle sweep over
+// every registered variant is tests/roadmap_oracle_test.cpp.
 #include <gtest/gtest.h>
 
 #include "dfsr/roadmap/oracles.hpp"
@@ -8,78 +8,6 @@
 
 namespace dfsr {
 namespace {
-
-Obb RandomPose(Rng& rng, const Vec3& size) {
-  const Vec3 c(rng.Uniform(0, size.x()), rng.Uniform(0, size.y()), rng.Uniform(0, size.z()));
-  const Vec3 half(rng.Uniform(0.15, 0.6), rng.Uniform(0.15, 0.6), rng.Uniform(0.15, 1.0));
-  return Obb::FromYaw(c, rng.Uniform(-3.14159, 3.14159), half);
-}
-
-// One combination of seams: graph updater, stabbing index, redundancy check.
-struct Seams {
-  std::string updater = "prior", stabbing = "brute", redundancy = "vertex";
-  friend void PrintTo(const Seams& c, std::ostream* os) {
-    *os << c.updater << " + " << c.stabbing << " + " << c.redundancy;
-  }
-};
-
-class RoadmapOracle : public ::testing::TestWithParam<Seams> {};
-
-TEST_P(RoadmapOracle, IncrementalEqualsRebuiltSafeAndRestores) {
-  const Seams& c = GetParam();
-  for (std::uint64_t seed : {1, 2}) {
-    auto s = testing::BuildSmallRoadmap(seed, c.updater, "rils", c.stabbing, c.redundancy);
-    DynamicRoadmap& rm = *s.roadmap;
-    ASSERT_GT(rm.hierarchy().root_count(), 10U);
-    for (const Piece& p : s.poly.polytopes) ASSERT_EQ(StaticViolations(p, s.cspace), 0U);
-    const NavigationGraph initial = rm.graph();
-    ASSERT_GT(initial.edge_count(), 0U);
-    Rng rng(seed * 77);
-    std::vector<int> ids;
-    for (int i = 0; i < 3; ++i) ids.push_back(rm.AddObstacle());
-    std::size_t decomposed = 0, restored = 0;
-    for (int event = 0; event < 60; ++event) {
-      const int o = ids[static_cast<std::size_t>(event) % ids.size()];
-      restored += rm.Restore(o);
-      decomposed += rm.Place(o, RandomPose(rng, Vec3(8, 8, 3)));
-      rm.UpdateGraph();
-      const GraphDiff d = CompareWithRebuilt(rm);
-      ASSERT_TRUE(d.empty()) << "event " << event << ": missing " << d.missing_edges << " extra "
-                             << d.extra_edges << " doors " << d.door_mismatches << " vertices "
-                             << d.missing_vertices << "/" << d.extra_vertices;
-      ASSERT_EQ(DynamicSafetyViolations(rm), 0U) << "event " << event;
-    }
-    EXPECT_GT(decomposed, 20U);
-    EXPECT_GT(restored, 10U);
-    for (int o : ids) rm.Restore(o);
-    rm.UpdateGraph();
-    EXPECT_TRUE(IsRestoredTo(rm, initial));
-  }
-}
-
-// Every registered updater with the reference index and check; then every registered index
-// and check with `prior`. A variant is covered the moment it is registered.
-std::vector<Seams> EveryVariant() {
-  variants::RegisterBuiltinVariants();
-  std::vector<Seams> out;
-  for (const auto& u : variants::GraphUpdaters().names()) out.push_back({u, "brute", "vertex"});
-  out.push_back({"prior(skip_opposite=false)", "brute", "vertex"});
-  out.push_back({"prior(reuse_doors=false)", "brute", "vertex"});
-  for (const auto& st : variants::StabbingIndexes().names())
-    if (st != "brute") out.push_back({"prior", st, "vertex"});
-  for (const auto& r : variants::RedundancyChecks().names())
-    if (r != "vertex") out.push_back({"prior", "brute", r});
-  return out;
-}
-
-INSTANTIATE_TEST_SUITE_P(EveryVariant, RoadmapOracle, ::testing::ValuesIn(EveryVariant()),
-                         [](const auto& param_info) {
-                           const Seams& c = param_info.param;
-                           std::string n = c.updater + "_" + c.stabbing + "_" + c.redundancy;
-                           for (char& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
-                         });
 
 TEST(Roadmap, DecompositionPiecesAvoidTheBoxAndCoverTheRest) {
   auto s = testing::BuildSmallRoadmap(3);

@@ -4,7 +4,7 @@ list(FILTER DFSR_VARIANT_SOURCES EXCLUDE REGEX "/src/cgal/")
 add_library(dfsr_variants STATIC ${DFSR_VARIANT_SOURCES})
 target_include_directories(dfsr_variants PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dfsr_variants PUBLIC dfsr_kernel)
-target_link_libraries(dfsr_variants PRIVATE embree)
+target_link_libraries(dfsr_variants PRIVATE embree Boost::headers)
 dfsr_warnings(dfsr_variants)
 
 # CGAL exact references, kept in few translation units (each takes ~25 s to compile).
