@@ -41,6 +41,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench nlohmann_json::nlohm
   datasets_test.cpp
   determinism_test.cpp
   firi_test.cpp
+  fnv1a_test.cpp
   iris_test.cpp
   lp_test.cpp
   matrix_test.cpp

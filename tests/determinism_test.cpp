@@ -3,52 +3,31 @@
 // (then re-pin it in the same commit and say why).
 #include <gtest/gtest.h>
 
-#include <cstring>
-
-#include "dfsr/datasets/scenario.hpp"
-#include "dfsr/roadmap/dynamic_roadmap.hpp"
-#include "dfsr/roadmap/polyhedronization.hpp"
-#include "dfsr/variants/registry.hpp"
+#include "dfsr/geometry/fnv1a.hpp"
+#include "support/roadmap_fixture.hpp"
 
 namespace dfsr {
 namespace {
 
-std::uint64_t Fnv(std::uint64_t h, const void* data, std::size_t n) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001B3ULL;
-  return h;
-}
-
 struct Snapshot {
   std::size_t polytopes = 0, edges = 0;
-  std::uint64_t hash = 0xCBF29CE484222325ULL;
+  std::uint64_t hash = 0;
 };
 
 // Roots, then the graph after 20 ticks of obstacle motion: per event (the paper's protocol)
 // or a tick at a time (Restore of every mover first), with `threads` door-LP threads.
 Snapshot RunSmallCluster(int threads, bool batch_ticks) {
-  variants::RegisterBuiltinVariants();
-  datasets::ScenarioOptions so;
-  so.scale = 0.3;
-  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
-  const CspaceMap cs = CspaceMap::Build(sc.map, sc.robot_radius);
-  const auto gen = variants::SeedGenerators().Create("rils");
-  PolyhedronizationOptions po;
-  po.seed = 7;
-  auto poly = Polyhedronize(cs, *gen, po);
-  Snapshot s;
-  s.polytopes = poly.polytopes.size();
-  for (const Piece& p : poly.polytopes)
-    for (const Halfspace& r : p.poly.rows()) {
-      s.hash = Fnv(s.hash, r.n.data(), 3 * sizeof(double));
-      s.hash = Fnv(s.hash, &r.d, sizeof(double));
-    }
+  const datasets::Scenario sc = testing::ReducedCluster();
   RoadmapOptions ro;
   ro.doors.threads = threads;
-  DynamicRoadmap rm(std::move(poly.polytopes), variants::StabbingIndexes().Create("brute"),
-                    variants::RedundancyChecks().Create("vertex"),
-                    variants::GraphUpdaters().Create("prior"), ro);
-  rm.BuildGraph();
+  testing::SmallRoadmap s = testing::BuildClusterRoadmap(sc, ro);
+  Fnv1a hash;
+  for (const Piece& p : s.poly.polytopes)
+    for (const Halfspace& r : p.poly.rows()) {
+      hash.AddBytes(r.n.data(), 3 * sizeof(double));
+      hash.AddBytes(&r.d, sizeof(double));
+    }
+  DynamicRoadmap& rm = *s.roadmap;
   std::vector<int> ids;
   for (std::size_t o = 0; o < sc.obstacles.size(); ++o) ids.push_back(rm.AddObstacle());
   for (int t = 0; t < 20; ++t) {
@@ -66,12 +45,15 @@ Snapshot RunSmallCluster(int threads, bool batch_ticks) {
     }
   }
   for (const auto& e : rm.graph().EdgeList()) {
-    s.hash = Fnv(s.hash, &e.a, sizeof e.a);
-    s.hash = Fnv(s.hash, &e.b, sizeof e.b);
-    s.hash = Fnv(s.hash, e.door.data(), 3 * sizeof(double));
+    hash.AddBytes(&e.a, sizeof e.a);
+    hash.AddBytes(&e.b, sizeof e.b);
+    hash.AddBytes(e.door.data(), 3 * sizeof(double));
   }
-  s.edges = rm.graph().edge_count();
-  return s;
+  Snapshot out;
+  out.polytopes = s.poly.polytopes.size();
+  out.edges = rm.graph().edge_count();
+  out.hash = hash.value();
+  return out;
 }
 
 TEST(Determinism, SameSeedSameRoadmapAndGraph) {

@@ -2,7 +2,6 @@
 // threads give the same polytopes and counts for every registered seed generator.
 #include <gtest/gtest.h>
 
-#include "dfsr/datasets/scenario.hpp"
 #include "dfsr/roadmap/polyhedronization.hpp"
 #include "dfsr/variants/registry.hpp"
 #include "support/roadmap_fixture.hpp"
@@ -42,10 +41,7 @@ void ExpectSameForAnyThreadCount(const CspaceMap& map, PolyhedronizationOptions 
 
 TEST(Polyhedronization, ClusterIsTheSameOnAnyThreadCount) {
   variants::RegisterBuiltinVariants();
-  datasets::ScenarioOptions so;
-  so.scale = 0.3;
-  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
-  const CspaceMap cs = CspaceMap::Build(sc.map, sc.robot_radius);
+  const CspaceMap cs = testing::CspaceOf(testing::ReducedCluster());
   PolyhedronizationOptions o;
   o.seed = 7;
   ExpectSameForAnyThreadCount(cs, o, "cluster 0.3");

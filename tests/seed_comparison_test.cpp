@@ -7,15 +7,14 @@
 
 #include "dfsr/bench/seed_comparison.hpp"
 #include "dfsr/variants/registry.hpp"
+#include "support/roadmap_fixture.hpp"
 
 namespace dfsr {
 namespace {
 
 TEST(SeedComparison, SameSeedsContractAndJsonOnReducedCluster) {
   variants::RegisterBuiltinVariants();
-  datasets::ScenarioOptions so;
-  so.scale = 0.3;
-  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
+  const datasets::Scenario sc = testing::ReducedCluster();
   bench::SeedComparisonOptions o;
   o.seeds = 40;
   const bench::SeedComparisonResult r = bench::CompareSeedGenerators(sc, o);
@@ -77,9 +76,7 @@ TEST(SeedComparison, SameSeedsContractAndJsonOnReducedCluster) {
 
 TEST(SeedComparison, UnknownGeneratorIsAClearErrorBeforeAnyWork) {
   variants::RegisterBuiltinVariants();
-  datasets::ScenarioOptions so;
-  so.scale = 0.2;
-  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
+  const datasets::Scenario sc = testing::ReducedCluster(0.2);
   bench::SeedComparisonOptions o;
   o.generators = {"rils", "no_such_generator"};
   EXPECT_THROW(bench::CompareSeedGenerators(sc, o), Error);

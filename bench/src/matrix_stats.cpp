@@ -1,5 +1,6 @@
 #include "dfsr/bench/matrix_stats.hpp"
 
+#include "dfsr/reports/quantile.hpp"
 #include "dfsr/reports/run_record.hpp"
 
 #include <algorithm>

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dfsr/reports/context.hpp"
+#include "dfsr/reports/quantile.hpp"
 #include "dfsr/roadmap/cspace.hpp"
 #include "dfsr/roadmap/piece.hpp"
 #include "dfsr/roadmap/polyhedronization.hpp"

@@ -9,6 +9,7 @@
 #include "dfsr/datasets/cluster_map.hpp"
 #include "dfsr/datasets/garage_map.hpp"
 #include "dfsr/datasets/octomap_loader.hpp"
+#include "dfsr/geometry/fnv1a.hpp"
 #include "obstacle_paths.hpp"
 
 #ifndef DFSR_DEFAULT_GEB079
@@ -70,10 +71,7 @@ void Validate(const ScenarioOptions& o) {
 
 void AddObstacles(Scenario& sc, const std::vector<ObstacleKind>& cycle, int count,
                   double speed_factor) {
-  std::uint64_t name_hash = 0xCBF29CE484222325ULL;  // FNV-1a: scenarios get unrelated paths
-  for (const char ch : sc.name) {
-    name_hash = (name_hash ^ static_cast<unsigned char>(ch)) * 0x100000001B3ULL;
-  }
+  const std::uint64_t name_hash = Fnv1aOf(sc.name);  // Scenarios get unrelated paths.
   const std::uint64_t base = HashCombine(HashCombine(sc.seed, kObstacleStream), name_hash);
   for (int i = 0; i < count; ++i) {
     // Obstacle i depends only on (seed, i): overriding the count keeps the first ones.

@@ -11,9 +11,11 @@
 #include <utility>
 #include <vector>
 
-#include "dfsr/reports/paper_table.hpp"
+#include "dfsr/geometry/fnv1a.hpp"
 #include "dfsr/geometry/rng.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/paper_table.hpp"
+#include "dfsr/reports/quantile.hpp"
 
 namespace dfsr::reports {
 namespace {
@@ -163,15 +165,6 @@ std::string IntervalText(const RatioInterval& r) {
   if (!std::isfinite(r.value)) return kNoValue;
   if (!std::isfinite(r.lo)) return RatioText(r.value);
   return RatioText(r.value) + " [" + RatioText(r.lo) + ", " + RatioText(r.hi) + "]";
-}
-
-std::uint64_t Fnv1a(const std::string& s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
 }
 
 struct CheckSummary {
@@ -411,7 +404,7 @@ ReportSection SeamSection(const std::string& seam, const std::vector<const RunRe
         }
         const RatioInterval ri = BootstrapRatio(
             xv, xb, o.bootstrap_resamples,
-            HashCombine(o.bootstrap_seed, Fnv1a(seam + '\x1f' + label + '\x1f' + v + k.key)));
+            HashCombine(o.bootstrap_seed, Fnv1aOf(seam + '\x1f' + label + '\x1f' + v + k.key)));
         row.push_back(IntervalText(ri));
         for (double x : {ri.value, ri.lo, ri.hi}) csv.push_back(FormatNumber("%.6g", x));
         csv.push_back(std::to_string(ri.pairs));
@@ -548,15 +541,8 @@ RatioInterval BootstrapRatio(const std::vector<double>& v, const std::vector<dou
   }
   if (ratios.size() < 2) return r;
   std::sort(ratios.begin(), ratios.end());
-  // Type-7 quantiles, as EventStats uses.
-  auto quantile = [&](double q) {
-    const double h = static_cast<double>(ratios.size() - 1) * q;
-    const auto lo = static_cast<std::size_t>(std::floor(h));
-    const std::size_t hi = std::min(lo + 1, ratios.size() - 1);
-    return ratios[lo] + (h - static_cast<double>(lo)) * (ratios[hi] - ratios[lo]);
-  };
-  r.lo = quantile(0.025);
-  r.hi = quantile(0.975);
+  r.lo = Quantile(ratios, 0.025);  // Type 7, as EventStats's median and p95.
+  r.hi = Quantile(ratios, 0.975);
   return r;
 }
 

@@ -12,9 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dfsr/geometry/fnv1a.hpp"
+#include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/results_json.hpp"
 #include "dfsr/reports/schema_sql.hpp"  // Generated from reports/schema.sql (CMakeLists.txt).
-#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::reports {
 namespace {
@@ -152,10 +153,9 @@ bool IsSqliteFile(const std::string& path) {
 }  // namespace
 
 std::string CellKeyOf(const std::string& canonical_json) {
-  std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (const char c : canonical_json) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001B3ULL;
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buf, sizeof buf, "%016llx",
+                static_cast<unsigned long long>(Fnv1aOf(canonical_json)));
   return buf;
 }
 

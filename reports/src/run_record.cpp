@@ -6,15 +6,9 @@
 #include <string>
 
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/quantile.hpp"
 
 namespace dfsr::reports {
-double Quantile(const std::vector<double>& sorted, double q) {
-  const double h = static_cast<double>(sorted.size() - 1) * q;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
-
 EventStats EventStats::FromSeconds(std::vector<double> seconds) {
   EventStats s;
   if (seconds.empty()) return s;

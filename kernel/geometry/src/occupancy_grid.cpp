@@ -7,6 +7,8 @@
 #include <limits>
 #include <string>
 
+#include "dfsr/geometry/fnv1a.hpp"
+
 namespace dfsr {
 namespace {
 
@@ -70,14 +72,6 @@ void OrShiftedXy(const Mask& in, const Index3& dims, int dx, int dy, Mask& out) 
       const std::uint8_t* s = in.data() + src_row - dx;
       for (int i = i0; i < i1; ++i) o[i] |= s[i];
     }
-  }
-}
-
-void HashBytes(std::uint64_t& h, std::uint64_t word, int bytes) {
-  // Little-endian byte order, so the checksum is the same on every platform.
-  for (int b = 0; b < bytes; ++b) {
-    h ^= (word >> (8 * b)) & 0xFFU;
-    h *= 0x100000001B3ULL;
   }
 }
 
@@ -180,12 +174,13 @@ std::size_t OccupancyGrid::Count(Cell c) const {
 }
 
 std::uint64_t OccupancyGrid::Checksum() const {
-  std::uint64_t h = 0xCBF29CE484222325ULL;  // FNV-1a 64 offset basis
-  for (int a = 0; a < 3; ++a) HashBytes(h, static_cast<std::uint32_t>(dims_[a]), 4);
-  for (int a = 0; a < 3; ++a) HashBytes(h, std::bit_cast<std::uint64_t>(origin_[a]), 8);
-  HashBytes(h, std::bit_cast<std::uint64_t>(res_), 8);
-  for (const std::uint8_t c : cells_) HashBytes(h, c, 1);
-  return h;
+  // Little-endian byte order, so the checksum is the same on every platform.
+  Fnv1a h;
+  for (int a = 0; a < 3; ++a) h.AddLittleEndian(static_cast<std::uint32_t>(dims_[a]), 4);
+  for (int a = 0; a < 3; ++a) h.AddLittleEndian(std::bit_cast<std::uint64_t>(origin_[a]), 8);
+  h.AddLittleEndian(std::bit_cast<std::uint64_t>(res_), 8);
+  for (const std::uint8_t c : cells_) h.AddByte(c);
+  return h.value();
 }
 
 OccupancyGrid DilateForRobot(const OccupancyGrid& grid, double robot_radius) {

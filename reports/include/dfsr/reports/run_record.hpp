@@ -8,11 +8,6 @@
 
 namespace dfsr::reports {
 
-/// Quantile q in [0, 1] of sorted, non-empty data by linear interpolation between closest
-/// ranks (Hyndman & Fan type 7, the default of NumPy and R): h = (n - 1) q. It is continuous
-/// in the data, and for the median it gives the usual mean of the two middle values.
-double Quantile(const std::vector<double>& sorted, double q);
-
 /// Timing summary of one event kind (decomposition, restoration or graph update).
 struct EventStats {
   std::size_t count = 0;
