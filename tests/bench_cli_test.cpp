@@ -15,6 +15,7 @@
 #include "dfsr/bench/matrix.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/results_json.hpp"
+#include "support/text.hpp"
 
 namespace dfsr {
 namespace {
@@ -37,10 +38,8 @@ std::map<std::string, reports::StoredRun> Runs(const fs::path& db) {
   return out;
 }
 
-std::string Log(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+/// The output a Dfsr() call wrote.
+std::string Log(const fs::path& p) { return testing::ReadFile(p); }
 
 /// What must not depend on timing: the roadmap, event counts, checks.
 std::string Deterministic(const reports::RunRecord& r) {

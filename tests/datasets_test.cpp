@@ -6,7 +6,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -16,6 +15,7 @@
 #include "dfsr/datasets/octomap_loader.hpp"
 #include "dfsr/datasets/perlin_noise.hpp"
 #include "dfsr/datasets/scenario.hpp"
+#include "support/expect_error.hpp"
 
 namespace dfsr::datasets {
 namespace {
@@ -45,18 +45,11 @@ const Scenario& Built(const std::string& name) {
   return it->second;
 }
 
-std::string Message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no dfsr::Error thrown)";
-}
+using testing::ErrorMessage;
 
 TEST(Scenario, NamesAndUnknownNameListsThem) {
   EXPECT_EQ(ScenarioNames(), (std::vector<std::string>{"cluster", "sparse", "real"}));
-  const std::string msg = Message([] { MakeScenario("forest", 1); });
+  const std::string msg = ErrorMessage([] { MakeScenario("forest", 1); });
   EXPECT_NE(msg.find("forest"), std::string::npos) << msg;
   for (const auto& n : ScenarioNames()) EXPECT_NE(msg.find(n), std::string::npos) << msg;
 }
@@ -271,7 +264,7 @@ class BadFiles : public ::testing::Test {
 };
 
 void ExpectLoadError(const std::string& path, const std::string& problem) {
-  const std::string msg = Message([&] { LoadOctomap(path); });
+  const std::string msg = ErrorMessage([&] { LoadOctomap(path); });
   EXPECT_NE(msg.find(path), std::string::npos) << msg;
   EXPECT_NE(msg.find(problem), std::string::npos) << msg;
 }

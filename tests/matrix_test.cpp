@@ -14,9 +14,10 @@
 #include "dfsr/bench/matrix.hpp"
 #include "dfsr/bench/matrix_stats.hpp"
 #include "dfsr/datasets/scenario.hpp"
-#include "dfsr/reports/results_db.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/results_db.hpp"
 #include "dfsr/variants/registry.hpp"
+#include "support/expect_error.hpp"
 
 namespace dfsr::bench {
 namespace {
@@ -164,6 +165,8 @@ struct BadCase {
   const char* name;
   const char* text;
   const char* expected;  // Substring of the error.
+  // The case's name, not its bytes (which would change the ctest names from build to build).
+  friend void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 };
 
 class BadMatrix : public ::testing::TestWithParam<BadCase> {};
@@ -286,12 +289,8 @@ TEST(Matrix, AllVariantsNamesEveryRegisteredVariant) {
 }
 
 TEST(Matrix, MissingFileIsAnError) {
-  try {
-    LoadMatrix("/nonexistent/m.json");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/m.json"), std::string::npos);
-  }
+  EXPECT_TRUE(
+      testing::ThrowsErrorWith([] { LoadMatrix("/nonexistent/m.json"); }, "/nonexistent/m.json"));
 }
 
 TEST(MatrixStats, MedianIqrAndCv) {

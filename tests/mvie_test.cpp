@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "random_polytopes.hpp"
+#include "support/expect_error.hpp"
 
 namespace dfsr {
 namespace {
@@ -314,11 +315,8 @@ TEST(Mvie, BadInputThrows) {
   Ellipsoid bad;
   bad.d.x() = std::numeric_limits<double>::infinity();
   EXPECT_THROW(MaximumVolumeInscribedEllipsoid(unit, {}, &bad), Error);
-  try {
-    MaximumVolumeInscribedEllipsoid(flat);
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("lower-dimensional"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { MaximumVolumeInscribedEllipsoid(flat); },
+                                       "lower-dimensional"));
 }
 
 TEST(Mvie, WarmStartSavesIterations) {

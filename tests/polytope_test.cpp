@@ -10,6 +10,7 @@
 #include "dfsr/geometry/obb.hpp"
 #include "dfsr/geometry/polytope_geometry.hpp"
 #include "random_polytopes.hpp"
+#include "support/expect_error.hpp"
 
 namespace dfsr {
 namespace {
@@ -133,11 +134,7 @@ TEST(Obb, InflatedAndValidate) {
   bad = b;
   bad.half.y() = kInf;
   EXPECT_THROW(bad.Validate(), Error);
-  try {
-    bad.Validate();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("half"), std::string::npos);
-  }
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { bad.Validate(); }, "half"));
 }
 
 TEST(Geometry, BoxGeometryAndComputeAgree) {
@@ -233,12 +230,7 @@ TEST(Geometry, UnboundedThrows) {
   Polytope slab;
   slab.AddRow({0, 0, 1}, 1);
   slab.AddRow({0, 0, -1}, 1);
-  try {
-    ComputeGeometry(slab);
-    ADD_FAILURE() << "no throw";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("unbounded"), std::string::npos);
-  }
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { ComputeGeometry(slab); }, "unbounded"));
 }
 
 TEST(Geometry, ClipStep) {

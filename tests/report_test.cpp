@@ -6,32 +6,26 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/paper_table.hpp"
 #include "dfsr/reports/report.hpp"
 #include "dfsr/reports/report_tables.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/table.hpp"
-#include "dfsr/geometry/types.hpp"
+#include "support/expect_error.hpp"
+#include "support/text.hpp"
 
 namespace dfsr::reports {
 namespace {
 
 namespace fs = std::filesystem;
 
-bool Contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::Contains;
+using testing::ReadFile;
+using testing::ThrowsErrorWith;
 
 /// A fresh folder per test, removed at the end.
 class TempDir {
@@ -183,21 +177,16 @@ TEST(Report, SelectsWithWhereAndRejectsBadInput) {
                        "'scale' AND value = '1') -- all of them")
                 .size(),
             12U);
-  auto message = [&](const std::string& path, const std::string& where) {
-    try {
-      SelectRuns(path, where);
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+  auto select = [](const fs::path& path, const std::string& where) {
+    return [path, where] { SelectRuns(path.string(), where); };
   };
-  EXPECT_TRUE(Contains(message(db.string(), "1; DROP TABLE runs"), "';' is not allowed"));
-  EXPECT_TRUE(Contains(message(db.string(), "nosuchcolumn = 1"), "nosuchcolumn"));
-  EXPECT_TRUE(Contains(message(db.string(), "scenario = 'nowhere'"), "no run"));
-  EXPECT_TRUE(Contains(message((tmp.path() / "missing.db").string(), ""), "no such database"));
+  EXPECT_TRUE(ThrowsErrorWith(select(db, "1; DROP TABLE runs"), "';' is not allowed"));
+  EXPECT_TRUE(ThrowsErrorWith(select(db, "nosuchcolumn = 1"), "nosuchcolumn"));
+  EXPECT_TRUE(ThrowsErrorWith(select(db, "scenario = 'nowhere'"), "no run"));
+  EXPECT_TRUE(ThrowsErrorWith(select(tmp.path() / "missing.db", ""), "no such database"));
   const fs::path junk = tmp.path() / "junk.db";
   std::ofstream(junk) << "this is not a database, just text that is long enough to be read\n";
-  EXPECT_NE(message(junk.string(), ""), "no error");
+  EXPECT_TRUE(ThrowsErrorWith(select(junk, ""), ""));  // Any dfsr::Error.
   EXPECT_EQ(SelectRuns(db.string(), "").size(), 12U);  // Nothing was dropped.
 }
 
@@ -214,8 +203,8 @@ TEST(Report, WritesPaperVariantAndScalingTablesInEveryFormat) {
   req.tables.default_baseline = {{"stabbing", "brute"}};
   const ReportResult r = WriteReport(req);
   EXPECT_EQ(r.runs, 14U);
-  const std::string md = Slurp(r.markdown);
-  const std::string tex = Slurp(r.latex);
+  const std::string md = ReadFile(r.markdown);
+  const std::string tex = ReadFile(r.latex);
   // Paper tables: the paper's scenarios first, pooled over the baseline's seeds.
   EXPECT_LT(md.find("cluster (default): events, 3 seeds (1, 2, 3)"),
             md.find("sparse (default): events"))
@@ -228,10 +217,10 @@ TEST(Report, WritesPaperVariantAndScalingTablesInEveryFormat) {
   EXPECT_TRUE(Contains(md, "brute (baseline)")) << md;
   // Scaling by scale, only for the scenario in which it varies.
   EXPECT_TRUE(Contains(md, "## Scaling: scale")) << md;
-  const std::string scaling = Slurp(tmp.path() / "out" / "csv" / "scaling_scale.csv");
+  const std::string scaling = ReadFile(tmp.path() / "out" / "csv" / "scaling_scale.csv");
   EXPECT_TRUE(Contains(scaling, "Context,scale,Runs")) << scaling;
   EXPECT_FALSE(Contains(scaling, "sparse")) << scaling;
-  const std::string variants = Slurp(tmp.path() / "out" / "csv" / "variants_stabbing.csv");
+  const std::string variants = ReadFile(tmp.path() / "out" / "csv" / "variants_stabbing.csv");
   EXPECT_TRUE(Contains(variants, "decomposition_ratio,decomposition_ratio_lo")) << variants;
   EXPECT_TRUE(Contains(variants, ",rtree,0,3,")) << variants;
   // LaTeX: a standalone booktabs document with the same tables.
@@ -251,11 +240,11 @@ TEST(Report, ExplicitBaselineAndAMissingOne) {
   req.out_dir = (tmp.path() / "out").string();
   req.plots = false;
   req.tables.baseline = {{"stabbing", "rtree"}};
-  std::string md = Slurp(WriteReport(req).markdown);
+  std::string md = ReadFile(WriteReport(req).markdown);
   EXPECT_TRUE(Contains(md, "rtree (baseline)")) << md;
   EXPECT_TRUE(Contains(md, "2.00 [2.00, 2.00]")) << md;
   req.tables.baseline = {{"stabbing", "embree_bvh"}};
-  md = Slurp(WriteReport(req).markdown);
+  md = ReadFile(WriteReport(req).markdown);
   EXPECT_TRUE(Contains(md, "baseline embree\\_bvh is not in the selection")) << md;
 }
 
@@ -267,7 +256,7 @@ TEST(Report, OneRunPerScenarioGivesThePaperTablesOfPaperMarkdown) {
   req.db_path = db.string();
   req.out_dir = (tmp.path() / "out").string();
   req.plots = false;
-  const std::string md = Slurp(WriteReport(req).markdown);
+  const std::string md = ReadFile(WriteReport(req).markdown);
   EXPECT_TRUE(Contains(md, RenderMarkdown(PaperEventTable(run)))) << md;
   EXPECT_TRUE(Contains(md, RenderMarkdown(PaperMapTable(run)))) << md;
   EXPECT_FALSE(Contains(md, "Variant comparison")) << md;

@@ -7,20 +7,22 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/context.hpp"
 #include "dfsr/reports/paper_table.hpp"
 #include "dfsr/reports/results_json.hpp"
 #include "dfsr/reports/run_record.hpp"
-#include "dfsr/geometry/types.hpp"
+#include "support/expect_error.hpp"
+#include "support/text.hpp"
 
 namespace dfsr::reports {
 namespace {
 
-bool Contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
+using testing::Contains;
+using testing::ThrowsErrorWith;
 
 /// Replaces the only occurrence of `from` (the test fails if it is not exactly one).
 std::string ReplaceOnce(std::string s, const std::string& from, const std::string& to) {
@@ -106,14 +108,9 @@ void ExpectRecordEq(const RunRecord& a, const RunRecord& b) {
   EXPECT_DOUBLE_EQ(a.wall_s, b.wall_s);
 }
 
-std::string ErrorOf(const std::string& line) {
-  try {
-    FromJsonLine(line);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no dfsr::Error for: " << line;
-  return {};
+/// Success if reading `line` is a dfsr::Error naming `part`.
+::testing::AssertionResult LineErrorWith(const std::string& line, std::string_view part) {
+  return ThrowsErrorWith([&] { FromJsonLine(line); }, part);
 }
 
 // ---- EventStats --------------------------------------------------------------------------
@@ -204,20 +201,20 @@ TEST(ResultsJson, NonFiniteBecomesNullAndBack) {
 
 TEST(ResultsJson, MalformedInputThrowsNamingTheProblem) {
   const std::string good = ToJsonLine(SampleRecord());
-  EXPECT_TRUE(Contains(ErrorOf(""), "results JSON"));
-  EXPECT_TRUE(Contains(ErrorOf(good.substr(0, good.size() / 2)), "parse"));
-  EXPECT_TRUE(Contains(ErrorOf("[1, 2]"), "object"));
-  EXPECT_TRUE(Contains(ErrorOf(ReplaceOnce(good, ",\"wall_s\":123.456", "")), "'wall_s'"));
-  EXPECT_TRUE(Contains(ErrorOf(ReplaceOnce(good, "\"edges\":37000", "\"edges\":\"many\"")),
-                       "'roadmap.edges'"));
-  EXPECT_TRUE(Contains(ErrorOf(ReplaceOnce(good, "\"polytopes\":2600", "\"polytopes\":-1")),
-                       "'roadmap.polytopes'"));
-  EXPECT_TRUE(Contains(ErrorOf(ReplaceOnce(good, "\"p95_ms\":40.0", "\"p95_ms\":\"x\"")),
-                       "'events.graph_update.p95_ms'"));
+  EXPECT_TRUE(LineErrorWith("", "results JSON"));
+  EXPECT_TRUE(LineErrorWith(good.substr(0, good.size() / 2), "parse"));
+  EXPECT_TRUE(LineErrorWith("[1, 2]", "object"));
+  EXPECT_TRUE(LineErrorWith(ReplaceOnce(good, ",\"wall_s\":123.456", ""), "'wall_s'"));
   EXPECT_TRUE(
-      Contains(ErrorOf(ReplaceOnce(good, "\"checks\":{", "\"checks\":[],\"x\":{")), "'checks'"));
-  EXPECT_TRUE(Contains(ErrorOf(ReplaceOnce(good, "\"firi(iterations=4)\"", "4")),
-                       "'variants.seed_generator'"));
+      LineErrorWith(ReplaceOnce(good, "\"edges\":37000", "\"edges\":\"many\""), "'roadmap.edges'"));
+  EXPECT_TRUE(LineErrorWith(ReplaceOnce(good, "\"polytopes\":2600", "\"polytopes\":-1"),
+                            "'roadmap.polytopes'"));
+  EXPECT_TRUE(LineErrorWith(ReplaceOnce(good, "\"p95_ms\":40.0", "\"p95_ms\":\"x\""),
+                            "'events.graph_update.p95_ms'"));
+  EXPECT_TRUE(
+      LineErrorWith(ReplaceOnce(good, "\"checks\":{", "\"checks\":[],\"x\":{"), "'checks'"));
+  EXPECT_TRUE(
+      LineErrorWith(ReplaceOnce(good, "\"firi(iterations=4)\"", "4"), "'variants.seed_generator'"));
 }
 
 TEST(ResultsJson, AppendCreatesDirectoriesAndReadsBack) {
@@ -237,12 +234,7 @@ TEST(ResultsJson, AppendCreatesDirectoriesAndReadsBack) {
   ExpectRecordEq(back[1], second);
 
   { std::ofstream(file, std::ios::app) << "\n{\"scenario\": 1}\n"; }
-  try {
-    ReadJsonLines(file.string());
-    ADD_FAILURE() << "bad line accepted";
-  } catch (const Error& e) {
-    EXPECT_TRUE(Contains(e.what(), file.string() + ":4:")) << e.what();
-  }
+  EXPECT_TRUE(ThrowsErrorWith([&] { ReadJsonLines(file.string()); }, file.string() + ":4:"));
   EXPECT_THROW(ReadJsonLines((dir / "missing.jsonl").string()), Error);
   fs::remove_all(dir);
 }

@@ -12,9 +12,10 @@
 #include <limits>
 
 #include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/results_json.hpp"
-#include "dfsr/geometry/types.hpp"
+#include "support/expect_error.hpp"
 
 namespace dfsr::reports {
 namespace {
@@ -111,14 +112,8 @@ void Sql(const std::string& path, const char* sql) {
   sqlite3_close(db);
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing::ErrorMessage;
+using testing::ThrowsErrorWith;
 
 TEST_F(ResultsDbTest, RoundTripEqualsTheRecord) {
   const std::string path = Path("sub/dir/r.db");  // Parent folders are created.
@@ -137,7 +132,7 @@ TEST_F(ResultsDbTest, RoundTripEqualsTheRecord) {
   EXPECT_FALSE(db.HasCell("0000000000000000"));
   ExpectSameRun(db.ReadCell(Sample(2).cell_key), Sample(2));
   EXPECT_EQ(db.CellKeys().size(), 3U);
-  EXPECT_NE(ErrorOf([&] { db.ReadCell("0000000000000000"); }).find("no cell"), std::string::npos);
+  EXPECT_TRUE(ThrowsErrorWith([&] { db.ReadCell("0000000000000000"); }, "no cell"));
 }
 
 TEST_F(ResultsDbTest, RoundTripOfARealRun) {
@@ -159,7 +154,7 @@ TEST_F(ResultsDbTest, RolledBackInsertLeavesNothing) {
   const std::string path = Path("r.db");
   ResultsDb db(path);
   const std::string what =
-      ErrorOf([&] { db.InsertForTest(Sample(0), [] { throw Error("disk on fire"); }); });
+      ErrorMessage([&] { db.InsertForTest(Sample(0), [] { throw Error("disk on fire"); }); });
   EXPECT_EQ(what, "disk on fire");
   EXPECT_FALSE(db.HasCell(Sample(0).cell_key));
   EXPECT_TRUE(db.ReadRuns().empty());
@@ -197,7 +192,7 @@ TEST_F(ResultsDbTest, StoredCellIsAnErrorUnlessReplaced) {
   db.Insert(Sample(0));
   StoredRun again = Sample(0);
   again.record.wall_s = 99.0;
-  const std::string what = ErrorOf([&] { db.Insert(again); });
+  const std::string what = ErrorMessage([&] { db.Insert(again); });
   EXPECT_NE(what.find(again.cell_key), std::string::npos) << what;
   EXPECT_NE(what.find("is stored"), std::string::npos) << what;
   db.Insert(again, true);
@@ -207,7 +202,7 @@ TEST_F(ResultsDbTest, StoredCellIsAnErrorUnlessReplaced) {
   // A cell whose key is not its cell's hash is refused.
   StoredRun bad = Sample(3);
   bad.cell_key = "0123456789abcdef";
-  EXPECT_NE(ErrorOf([&] { db.Insert(bad); }).find("not the key"), std::string::npos);
+  EXPECT_TRUE(ThrowsErrorWith([&] { db.Insert(bad); }, "not the key"));
 }
 
 TEST_F(ResultsDbTest, AnotherBuildOfTheSameExperimentIsRefused) {
@@ -215,7 +210,7 @@ TEST_F(ResultsDbTest, AnotherBuildOfTheSameExperimentIsRefused) {
   db.Insert(Sample(0));
   StoredRun other = Sample(1);
   other.record.context.flags = "-O0";
-  const std::string what = ErrorOf([&] { db.Insert(other); });
+  const std::string what = ErrorMessage([&] { db.Insert(other); });
   EXPECT_NE(what.find("another build"), std::string::npos) << what;
   other.record.context.threads = 8;  // Threads may differ within one experiment.
   other.record.context.flags = Sample(0).record.context.flags;
@@ -226,32 +221,29 @@ TEST_F(ResultsDbTest, AnotherBuildOfTheSameExperimentIsRefused) {
 TEST_F(ResultsDbTest, ClearErrorsForFilesThatAreNotResultsDatabases) {
   const std::string text = Path("text.db");
   std::ofstream(text) << "this is not a database, just some text that is long enough\n";
-  EXPECT_NE(ErrorOf([&] { ResultsDb db(text); }).find("is not an SQLite database"),
-            std::string::npos);
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultsDb db(text); }, "is not an SQLite database"));
 
   const std::string foreign = Path("foreign.db");
   Sql(foreign, "CREATE TABLE t (x INTEGER)");
-  EXPECT_NE(ErrorOf([&] { ResultsDb db(foreign); }).find("not a dfsr results database"),
-            std::string::npos);
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultsDb db(foreign); }, "not a dfsr results database"));
 
   const std::string old = Path("old.db");
   { ResultsDb db(old); }
   Sql(old, "UPDATE meta SET value = '99' WHERE key = 'schema_version'");
-  const std::string what = ErrorOf([&] { ResultsDb db(old); });
+  const std::string what = ErrorMessage([&] { ResultsDb db(old); });
   EXPECT_NE(what.find("schema_version 99"), std::string::npos) << what;
 
-  EXPECT_NE(ErrorOf([&] { ResultsDb db("/proc/dfsr_no_such/r.db"); }).find("/proc/dfsr_no_such"),
-            std::string::npos);
+  EXPECT_TRUE(
+      ThrowsErrorWith([&] { ResultsDb db("/proc/dfsr_no_such/r.db"); }, "/proc/dfsr_no_such"));
   ResultsDbOptions ro;
   ro.read_only = true;
-  EXPECT_NE(ErrorOf([&] { ResultsDb db(Path("missing.db"), ro); }).find("does not exist"),
-            std::string::npos);
+  EXPECT_TRUE(ThrowsErrorWith([&] { ResultsDb db(Path("missing.db"), ro); }, "does not exist"));
   { ResultsDb(Path("ro.db")).Insert(Sample(0)); }
   ResultsDb ro_db(Path("ro.db"), ro);
-  EXPECT_NE(ErrorOf([&] { ro_db.Insert(Sample(1)); }).find("read-only"), std::string::npos);
+  EXPECT_TRUE(ThrowsErrorWith([&] { ro_db.Insert(Sample(1)); }, "read-only"));
   if (::geteuid() != 0) {  // root writes through file modes.
     fs::permissions(Path("ro.db"), fs::perms::owner_read);
-    EXPECT_NE(ErrorOf([&] { ResultsDb db(Path("ro.db")); }).find("read-only"), std::string::npos);
+    EXPECT_TRUE(ThrowsErrorWith([&] { ResultsDb db(Path("ro.db")); }, "read-only"));
   }
 }
 
@@ -303,7 +295,7 @@ TEST_F(ResultsDbTest, MergeSkipsIdenticalDuplicatesAndRefusesConflicts) {
   EXPECT_EQ(s.replaced, 0U);
   for (int i = 0; i < 3; ++i) ExpectSameRun(out.ReadCell(Sample(i).cell_key), Sample(i));
 
-  const std::string what = ErrorOf([&] { MergeInto(out, {Path("c.db")}, false); });
+  const std::string what = ErrorMessage([&] { MergeInto(out, {Path("c.db")}, false); });
   EXPECT_NE(what.find(Sample(0).cell_key), std::string::npos) << what;
   EXPECT_NE(what.find("conflicts"), std::string::npos) << what;
   EXPECT_NE(what.find("c.db"), std::string::npos) << what;
@@ -317,16 +309,14 @@ TEST_F(ResultsDbTest, MergeSkipsIdenticalDuplicatesAndRefusesConflicts) {
     rerun.record.wall_s = 43.0;
     d.Insert(rerun);
   }
-  EXPECT_NE(ErrorOf([&] { MergeInto(out, {Path("d.db")}, false); }).find("conflicts"),
-            std::string::npos);
+  EXPECT_TRUE(ThrowsErrorWith([&] { MergeInto(out, {Path("d.db")}, false); }, "conflicts"));
   EXPECT_FALSE(out.HasCell(Sample(5).cell_key));
 
   const MergeStats f = MergeInto(out, {Path("c.db")}, true);
   EXPECT_EQ(f.replaced, 1U);
   EXPECT_EQ(out.ReadCell(Sample(0).cell_key).record.wall_s, 42.0);
   EXPECT_EQ(out.CellKeys().size(), 3U);
-  EXPECT_NE(ErrorOf([&] { MergeInto(out, {Path("out.db")}, false); }).find("is the output"),
-            std::string::npos);
+  EXPECT_TRUE(ThrowsErrorWith([&] { MergeInto(out, {Path("out.db")}, false); }, "is the output"));
 }
 
 TEST_F(ResultsDbTest, MergeReadsJsonLinesWithAndWithoutCells) {
@@ -351,7 +341,7 @@ TEST_F(ResultsDbTest, MergeReadsJsonLinesWithAndWithoutCells) {
   EXPECT_EQ(MergeInto(again, {jsonl}, false).identical, 2U);
 
   std::ofstream(Path("bad.jsonl")) << ToJsonLine(Sample(2)) << "\n{\"scenario\": 1}\n";
-  const std::string what = ErrorOf([&] { MergeInto(out, {Path("bad.jsonl")}, false); });
+  const std::string what = ErrorMessage([&] { MergeInto(out, {Path("bad.jsonl")}, false); });
   EXPECT_NE(what.find("bad.jsonl:2"), std::string::npos) << what;
   EXPECT_FALSE(out.HasCell(Sample(2).cell_key)) << "a bad input merges nothing";
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dfsr/bench/scenario_runner.hpp"
+#include "support/expect_error.hpp"
 
 namespace dfsr {
 namespace {
@@ -70,12 +71,7 @@ TEST(ScenarioRunner, UnknownVariantIsAClearErrorBeforeAnyWork) {
   const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
   bench::RunConfig cfg;
   cfg.stabbing = "no_such_index";
-  try {
-    bench::RunScenario(sc, cfg);
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("brute"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { bench::RunScenario(sc, cfg); }, "brute"));
   cfg.stabbing = "brute(leaf=3)";
   EXPECT_THROW(bench::RunScenario(sc, cfg), Error);
   cfg.stabbing = "brute";

@@ -6,6 +6,7 @@
 
 #include "dfsr/roadmap/safety.hpp"
 #include "dfsr/variants/registry.hpp"
+#include "support/expect_error.hpp"
 #include "support/roadmap_fixture.hpp"
 
 namespace dfsr::variants {
@@ -25,18 +26,9 @@ TEST(VariantSpec, ParsesNamesAndParameters) {
 
 TEST(Registry, UnknownNamesAndParametersListWhatIsValid) {
   RegisterBuiltinVariants();
-  try {
-    SeedGenerators().Create("nope");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("rils"), std::string::npos);
-  }
-  try {
-    SeedGenerators().Create("rils(colour=red)");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("points"), std::string::npos);
-  }
+  EXPECT_TRUE(testing::ThrowsErrorWith([] { SeedGenerators().Create("nope"); }, "rils"));
+  EXPECT_TRUE(
+      testing::ThrowsErrorWith([] { SeedGenerators().Create("rils(colour=red)"); }, "points"));
   EXPECT_THROW(SeedGenerators().Create("rils(points=edges)"), Error);
   EXPECT_THROW(RedundancyChecks().Create("vertex(tol=-1)"), Error);
   EXPECT_THROW(RedundancyChecks().Create("vertex(tol=nan)"), Error);
@@ -238,12 +230,8 @@ TEST(StabbingQueryContract, RefusesAnIndexWithoutTheCapability) {
   };
   BoxOnly index;
   StabbingQueries().Create("box")->CheckIndex(index);
-  try {
-    StabbingQueries().Create("points")->CheckIndex(index);
-    FAIL() << "points accepted an index without point queries";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("box_only"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] { StabbingQueries().Create("points")->CheckIndex(index); }, "box_only"));
 }
 
 // Every door point lies in both pieces with the clearance the adjacency threshold promises
