@@ -133,6 +133,18 @@ GeometricKkt GeometricKktResiduals(const Polytope& p, const Ellipsoid& e) {
   return g;
 }
 
+// The MVIE at a tight gap (1e-8) meets its own KKT system (GeometricKktResiduals) to 1e-6:
+// the sharp check where the barrier multipliers carry too much rounding.
+void ExpectSharpGeometricKkt(const Polytope& p, int k) {
+  MvieOptions tight;
+  tight.gap_tolerance = 1e-8;
+  const MvieResult sharp = MaximumVolumeInscribedEllipsoid(p, tight);
+  ASSERT_TRUE(sharp.converged) << k;
+  const GeometricKkt kkt = GeometricKktResiduals(p, sharp.ellipsoid);
+  EXPECT_LT(kkt.residual, 1e-6) << k;
+  EXPECT_GT(kkt.min_mu, -1e-6) << k;
+}
+
 // No feasible point near (C, d) is better than the certificate allows: random perturbations,
 // each scaled to the largest C that fits (so it lies on the boundary of the feasible set).
 void ExpectNoBetterNeighbour(const Polytope& p, const MvieResult& res, Rng& rng) {
@@ -219,13 +231,7 @@ TEST(Mvie, RandomPolytopesAreCertified) {
     EXPECT_LT(kkt.gap_mismatch, 1e-6) << k;
     // The MVIE's own KKT system at a tighter gap (its residual is ~the gap, as C is ~gap/m
     // from the optimum along the central path).
-    MvieOptions tight;
-    tight.gap_tolerance = 1e-8;
-    const MvieResult sharp = MaximumVolumeInscribedEllipsoid(p, tight);
-    ASSERT_TRUE(sharp.converged) << k;
-    const GeometricKkt geo = GeometricKktResiduals(p, sharp.ellipsoid);
-    EXPECT_LT(geo.residual, 1e-6) << k;
-    EXPECT_GT(geo.min_mu, -1e-6) << k;
+    ExpectSharpGeometricKkt(p, k);
     if (k % 10 == 0) ExpectNoBetterNeighbour(p, res, rng);
   }
 }
@@ -253,13 +259,7 @@ TEST(Mvie, ThinSliversConverge) {
     // The barrier multipliers are not usable here: near-active slacks are ~gap/m of the 1e-3 m
     // thickness (~1e-11 m) while b_i - a_i·d and C a_i carry ~1e-15 m of rounding, which the
     // 1/ψ weights amplify. The MVIE's own KKT system is well conditioned:
-    MvieOptions tight;
-    tight.gap_tolerance = 1e-8;
-    const MvieResult sharp = MaximumVolumeInscribedEllipsoid(p, tight);
-    ASSERT_TRUE(sharp.converged) << k;
-    const GeometricKkt kkt = GeometricKktResiduals(p, sharp.ellipsoid);
-    EXPECT_LT(kkt.residual, 1e-6) << k;
-    EXPECT_GT(kkt.min_mu, -1e-6) << k;
+    ExpectSharpGeometricKkt(p, k);
     // Affine invariance: the squashed polytope's MVIE is the image of the original's.
     const MvieResult orig = MaximumVolumeInscribedEllipsoid(rp.poly);
     const Mat3 image =
@@ -281,13 +281,7 @@ TEST(Mvie, TwoHundredRows) {
     const Kkt kkt = KktResiduals(rp.poly, res);
     EXPECT_LT(kkt.stationarity_c, 1e-5) << k;
     EXPECT_LT(kkt.stationarity_d, 1e-5) << k;
-    MvieOptions tight;
-    tight.gap_tolerance = 1e-8;
-    const MvieResult sharp = MaximumVolumeInscribedEllipsoid(rp.poly, tight);
-    ASSERT_TRUE(sharp.converged) << k;
-    const GeometricKkt geo = GeometricKktResiduals(rp.poly, sharp.ellipsoid);
-    EXPECT_LT(geo.residual, 1e-6) << k;
-    EXPECT_GT(geo.min_mu, -1e-6) << k;
+    ExpectSharpGeometricKkt(rp.poly, k);
   }
 }
 
