@@ -57,6 +57,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench nlohmann_json::nlohm
   roadmap_test.cpp
   seed_generator_contract_test.cpp
   stabbing_index_test.cpp
+  test_support_test.cpp
   variants_registry_test.cpp)
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.
 dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp)
