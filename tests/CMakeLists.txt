@@ -58,7 +58,8 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench nlohmann_json::nlohm
   seed_generator_contract_test.cpp
   stabbing_index_test.cpp
   test_support_test.cpp
-  variants_registry_test.cpp)
+  variants_registry_test.cpp
+  worker_pool_test.cpp)
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.
 dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp)
 # CGAL exact references, apart so that CGAL's headers stay in few translation units.
