@@ -19,17 +19,20 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "commands.hpp"
 #include "dfsr/bench/matrix.hpp"
 #include "dfsr/bench/matrix_stats.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
-#include "dfsr/reports/results_db.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/results_db.hpp"
+#include "validators.hpp"
 
 namespace dfsr::apps {
 namespace {
@@ -37,87 +40,24 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* kBenchUsage =
-    "usage: dfsr bench MATRIX [--list | --cell I | --shard K/N] [--jobs J] [--db PATH] "
-    "[--force] [--pin] [--quiet] [--emit-slurm DIR [--shards N]]";
-
 struct BenchArgs {
   std::string matrix;
   bool list = false;
   long cell = -1;          ///< --cell I: run one cell in this process.
   std::string expect_key;  ///< --expect-key: the parent's key of that cell (matrix unchanged).
-  long shard_k = -1;       ///< --shard K/N.
-  long shard_n = 0;
-  long jobs = 1;   ///< Child processes at a time.
-  std::string db;  ///< Default reports/out/<matrix name>/results.db.
+  std::pair<long, long> shard{0, -1};  ///< --shard K/N; N = -1: not given.
+  long jobs = 1;                       ///< Child processes at a time.
+  std::string db;                      ///< Default reports/out/<matrix name>/results.db.
   bool force = false;
   bool pin = false;
   bool quiet = false;
   std::string emit_slurm;
   long shards = 0;
+
+  bool sharded() const { return shard.second >= 0; }
+  long shard_k() const { return shard.first; }
+  long shard_n() const { return shard.second; }
 };
-
-long ParseLong(const std::string& flag, const std::string& v, long lo, long hi) {
-  char* end = nullptr;
-  const long x = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || x < lo || x > hi)
-    throw Error(flag + ": expected an integer in [" + std::to_string(lo) + ", " +
-                std::to_string(hi) + "], got '" + v + "'");
-  return x;
-}
-
-BenchArgs ParseBench(const std::vector<std::string>& args) {
-  BenchArgs a;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& flag = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw Error("bench: " + flag + ": needs a value");
-      return args[++i];
-    };
-    if (flag == "--list") {
-      a.list = true;
-    } else if (flag == "--cell") {
-      a.cell = ParseLong("--cell", value(), 0, 1L << 40);
-    } else if (flag == "--expect-key") {
-      a.expect_key = value();
-    } else if (flag == "--shard") {
-      const std::string v = value();
-      const auto slash = v.find('/');
-      if (slash == std::string::npos) throw Error("--shard: expected K/N, got '" + v + "'");
-      a.shard_n = ParseLong("--shard N", v.substr(slash + 1), 1, 1L << 30);
-      a.shard_k = ParseLong("--shard K", v.substr(0, slash), 0, 1L << 30);
-      if (a.shard_k >= a.shard_n)
-        throw Error("--shard: K must be in [0, N) (shards count from 0), got '" + v + "'");
-    } else if (flag == "--jobs") {
-      a.jobs = ParseLong("--jobs", value(), 1, 4096);
-    } else if (flag == "--db") {
-      a.db = value();
-    } else if (flag == "--force") {
-      a.force = true;
-    } else if (flag == "--pin") {
-      a.pin = true;
-    } else if (flag == "--quiet") {
-      a.quiet = true;
-    } else if (flag == "--emit-slurm") {
-      a.emit_slurm = value();
-    } else if (flag == "--shards") {
-      a.shards = ParseLong("--shards", value(), 1, 1L << 20);
-    } else if (!flag.empty() && flag[0] == '-') {
-      throw Error("bench: unknown option '" + flag + "'; " + kBenchUsage);
-    } else if (a.matrix.empty()) {
-      a.matrix = flag;
-    } else {
-      throw Error("bench: one matrix file only (got '" + a.matrix + "' and '" + flag + "')");
-    }
-  }
-  if (a.matrix.empty()) throw Error(std::string("bench: no matrix file given; ") + kBenchUsage);
-  if (static_cast<int>(a.list) + static_cast<int>(a.cell >= 0) + static_cast<int>(a.shard_n > 0) +
-          static_cast<int>(!a.emit_slurm.empty()) >
-      1)
-    throw Error("bench: --list, --cell, --shard and --emit-slurm exclude each other");
-  if (a.shards > 0 && a.emit_slurm.empty()) throw Error("bench: --shards needs --emit-slurm DIR");
-  return a;
-}
 
 std::string DefaultDb(const bench::Matrix& m) {
   return (fs::path("reports") / "out" / m.name / "results.db").string();
@@ -389,9 +329,9 @@ void WarnIfNoisy(bool quiet) {
 /// The local run (all cells or one shard): skip stored cells, run the rest, print statistics.
 int RunMatrix(const BenchArgs& a, const bench::Matrix& m, const std::string& db_path) {
   std::vector<std::size_t> selection;
-  if (a.shard_n > 0) {
-    selection = bench::ShardCells(m.cells.size(), static_cast<std::size_t>(a.shard_k),
-                                  static_cast<std::size_t>(a.shard_n));
+  if (a.sharded()) {
+    selection = bench::ShardCells(m.cells.size(), static_cast<std::size_t>(a.shard_k()),
+                                  static_cast<std::size_t>(a.shard_n()));
   } else {
     for (std::size_t i = 0; i < m.cells.size(); ++i) selection.push_back(i);
   }
@@ -406,9 +346,9 @@ int RunMatrix(const BenchArgs& a, const bench::Matrix& m, const std::string& db_
   if (!todo.empty()) WarnIfNoisy(a.quiet);
   if (!a.quiet) {
     std::cerr << "[dfsr] " << m.name << ": " << selection.size() << " cells"
-              << (a.shard_n > 0
-                      ? " in shard " + std::to_string(a.shard_k) + "/" + std::to_string(a.shard_n)
-                      : std::string())
+              << (a.sharded() ? " in shard " + std::to_string(a.shard_k()) + "/" +
+                                    std::to_string(a.shard_n())
+                              : std::string())
               << ", " << (selection.size() - todo.size()) << " stored, running " << todo.size()
               << " on " << a.jobs << " process(es); database " << db_path << std::endl;
   }
@@ -418,7 +358,7 @@ int RunMatrix(const BenchArgs& a, const bench::Matrix& m, const std::string& db_
   o.read_only = true;
   const std::vector<reports::StoredRun> runs = reports::ResultsDb(db_path, o).ReadRuns();
   bench::Matrix shown = m;
-  if (a.shard_n > 0) {
+  if (a.sharded()) {
     shown.cells.clear();
     for (std::size_t i : selection) shown.cells.push_back(m.cells[i]);
   }
@@ -434,44 +374,97 @@ int RunMatrix(const BenchArgs& a, const bench::Matrix& m, const std::string& db_
   return code;
 }
 
-}  // namespace
-
-int BenchCommand(const std::vector<std::string>& args) {
-  const BenchArgs a = ParseBench(args);
-  if (!a.emit_slurm.empty()) {
-    const bench::Matrix m = bench::LoadMatrix(a.matrix);  // Fails early on a bad matrix.
-    const std::string db = a.db.empty() ? DefaultDb(m) : a.db;
-    return EmitSlurm(a.matrix, a.emit_slurm, db, static_cast<int>(a.shards));
-  }
-  const bench::Matrix m = bench::LoadMatrix(a.matrix);
+/// The bench command once its options are parsed.
+int Bench(const BenchArgs& a) {
+  if (a.sharded() && a.shard_k() >= a.shard_n())
+    throw CLI::ValidationError("--shard", "K must be in [0, N) (shards count from 0), got '" +
+                                              std::to_string(a.shard_k()) + "/" +
+                                              std::to_string(a.shard_n()) + "'");
+  const bench::Matrix m = bench::LoadMatrix(a.matrix);  // Fails early on a bad matrix.
   const std::string db = a.db.empty() ? DefaultDb(m) : a.db;
+  if (!a.emit_slurm.empty())
+    return EmitSlurm(a.matrix, a.emit_slurm, db, static_cast<int>(a.shards));
   if (a.list) return ListCells(m, db);
   if (a.cell >= 0) return RunCell(a, m, db);
   return RunMatrix(a, m, db);
 }
 
-int MergeCommand(const std::vector<std::string>& args) {
-  std::vector<std::string> paths;
-  bool force = false;
-  for (const std::string& s : args) {
-    if (s == "--force")
-      force = true;
-    else if (!s.empty() && s[0] == '-')
-      throw Error("merge: unknown option '" + s + "'; usage: dfsr merge OUT.db IN... [--force]");
-    else
-      paths.push_back(s);
-  }
-  if (paths.size() < 2)
-    throw Error("merge: usage: dfsr merge OUT.db IN... [--force] (inputs: .db or .jsonl files)");
-  const std::vector<std::string> inputs(paths.begin() + 1, paths.end());
-  for (const std::string& in : inputs)
-    if (!fs::exists(in)) throw Error("merge: input " + in + " does not exist");
-  reports::ResultsDb out(paths.front());
-  const reports::MergeStats s = reports::MergeInto(out, inputs, force);
-  std::cout << "merged " << inputs.size() << " input(s) into " << paths.front() << ": "
-            << s.inserted << " new cell(s), " << s.identical << " identical duplicate(s) skipped, "
-            << s.replaced << " replaced\n";
-  return 0;
+}  // namespace
+
+Command AddBenchCommand(CLI::App& dfsr) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* cmd = dfsr.add_subcommand(
+      "bench", "the cells of a benchmark matrix into a results database (bench/configs/README.md)");
+  cmd->footer(
+      "A local run starts a process per cell (at most --jobs at once) and skips the stored "
+      "cells.\nExit status: 0 all stored and checks passed; 3 some cell's oracle checks failed "
+      "(it is stored); 2 an error.");
+  cmd->add_option("MATRIX", a->matrix, "the matrix file (JSON)")->required();
+  CLI::Option* list =
+      cmd->add_flag("--list", a->list, "print the cells and whether they are stored");
+  CLI::Option* cell = cmd->add_option("--cell", a->cell, "run cell I in this process")
+                          ->type_name("I")
+                          ->check(IntegerIn(0, 1LL << 40));
+  cmd->add_option("--expect-key", a->expect_key,
+                  "with --cell: refuse to run unless the cell's key is KEY (the matrix file is "
+                  "unchanged since --list)")
+      ->type_name("KEY")
+      ->needs(cell);
+  CLI::Option* shard =
+      cmd->add_option("--shard", a->shard, "run the cells i with i % N == K (K counts from 0)")
+          ->type_name("K/N")
+          ->delimiter('/')
+          ->check(IntegerIn(0, 1LL << 30));
+  CLI::Option* emit = cmd->add_option("--emit-slurm", a->emit_slurm,
+                                      "write Slurm scripts into DIR that run the matrix as a job "
+                                      "array and merge its shards (nothing runs)")
+                          ->type_name("DIR");
+  cmd->add_option("--shards", a->shards,
+                  "with --emit-slurm: array tasks, each one shard; default: one task per cell")
+      ->type_name("N")
+      ->check(IntegerIn(1, 1LL << 20))
+      ->needs(emit);
+  list->excludes(cell)->excludes(shard)->excludes(emit);
+  cell->excludes(shard)->excludes(emit);
+  shard->excludes(emit);
+  cmd->add_option("--jobs", a->jobs, "child processes at a time")
+      ->type_name("J")
+      ->check(IntegerIn(1, 4096))
+      ->capture_default_str();
+  cmd->add_option("--db", a->db,
+                  "the results database; default: reports/out/<matrix name>/results.db")
+      ->type_name("PATH");
+  cmd->add_flag("--force", a->force, "rerun (and replace) the selected cells even if stored");
+  cmd->add_flag("--pin", a->pin, "pin each child process to its own CPU(s)");
+  cmd->add_flag("--quiet", a->quiet, "errors and the final table only");
+  return {cmd, [a] { return Bench(*a); }};
+}
+
+Command AddMergeCommand(CLI::App& dfsr) {
+  struct MergeArgs {
+    std::string out;
+    std::vector<std::string> inputs;
+    bool force = false;
+  };
+  auto a = std::make_shared<MergeArgs>();
+  CLI::App* cmd =
+      dfsr.add_subcommand("merge", "merges shard databases and results.jsonl files into one");
+  cmd->footer(
+      "The same cell with the same result is skipped and counted; with another result it is an "
+      "error naming the cell and both inputs, unless --force.");
+  cmd->add_option("OUT.db", a->out, "the database merged into (created if missing)")->required();
+  cmd->add_option("IN", a->inputs, "input databases (.db) and results.jsonl files")->required();
+  cmd->add_flag("--force", a->force, "a cell with another result: the later input wins");
+  return {cmd, [a] {
+            for (const std::string& in : a->inputs)
+              if (!fs::exists(in)) throw Error("merge: input " + in + " does not exist");
+            reports::ResultsDb out(a->out);
+            const reports::MergeStats s = reports::MergeInto(out, a->inputs, a->force);
+            std::cout << "merged " << a->inputs.size() << " input(s) into " << a->out << ": "
+                      << s.inserted << " new cell(s), " << s.identical
+                      << " identical duplicate(s) skipped, " << s.replaced << " replaced\n";
+            return 0;
+          }};
 }
 
 }  // namespace dfsr::apps

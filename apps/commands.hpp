@@ -1,16 +1,46 @@
-// Subcommands of `dfsr` that live in their own translation units. Each takes the arguments
-// after the subcommand name and returns the process exit code; errors are dfsr::Error.
+// The subcommands of `dfsr`. Each Add...Command adds its subcommand to the `dfsr` app, with
+// options bound to state that the returned Command's `run` owns; main() parses the command
+// line and calls the chosen command's `run`. Errors are dfsr::Error (runtime) or CLI::Error
+// (usage).
 #pragma once
 
+#include <CLI/CLI.hpp>
+
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "dfsr/reports/report.hpp"
+
 namespace dfsr::apps {
 
-/// `dfsr bench MATRIX [--list | --cell I | --shard K/N] [--jobs J] [--db PATH] [--force]
-/// [--pin] [--quiet] [--emit-slurm DIR [--shards N]]`: runs the cells of a benchmark matrix
-/// into a results database (bench/configs/README.md).
-int BenchCommand(const std::vector<std::string>& args);
+/// A subcommand: its CLI11 app and what it does once its options are parsed (the exit code).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// `dfsr paper`: the paper's timing tables on the built-in scenarios (apps/scenario_commands.cpp).
+Command AddPaperCommand(CLI::App& dfsr);
+/// `dfsr run --scenario NAME`: one scenario.
+Command AddRunCommand(CLI::App& dfsr);
+/// `dfsr compare-seeds`: every seed generator on the same seeds.
+Command AddCompareSeedsCommand(CLI::App& dfsr);
+
+/// `dfsr bench MATRIX`: runs the cells of a benchmark matrix into a results database
+/// (bench/configs/README.md; apps/bench_command.cpp).
+Command AddBenchCommand(CLI::App& dfsr);
+/// `dfsr merge OUT.db IN...`: merges shard databases and results.jsonl files into one.
+Command AddMergeCommand(CLI::App& dfsr);
+
+/// `dfsr report DB`: tables and plots of a results database (apps/report_command.cpp).
+Command AddReportCommand(CLI::App& dfsr);
+
+/// Writes the report of `request.db_path` (`dfsr report`, and `dfsr paper` for its own
+/// database): `baselines` are --baseline texts (SPEC or SEAM=SPEC), the seams not named keep
+/// dfsr's default baselines; an empty `request.out_dir` is the database's folder /report.
+/// Prints what it wrote to stderr. Errors are dfsr::Error.
+void ReportDatabase(reports::ReportRequest request, const std::vector<std::string>& baselines);
 
 /// `dfsr bench MATRIX --emit-slurm DIR [--shards N]` (apps/slurm_emit.cpp): writes Slurm
 /// scripts into `out_dir` that run the matrix as a job array of `shards` tasks (0 = one task
@@ -18,11 +48,5 @@ int BenchCommand(const std::vector<std::string>& args);
 /// `db_path`. Returns the exit code; errors are dfsr::Error.
 int EmitSlurm(const std::string& matrix_path, const std::string& out_dir,
               const std::string& db_path, int shards);
-
-/// `dfsr merge OUT.db IN...`: merges shard databases and results.jsonl files into one.
-int MergeCommand(const std::vector<std::string>& args);
-
-/// `dfsr report DB [--where ...] [--baseline SPEC] [--out DIR]`: tables and plots.
-int ReportCommand(const std::vector<std::string>& args);
 
 }  // namespace dfsr::apps

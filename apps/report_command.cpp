@@ -1,36 +1,21 @@
-// `dfsr report DB [--where SQL-EXPR] [--baseline SPEC]... [--out DIR] [--no-plots]`: the
-// report of a results database (reports/include/dfsr/reports/report.hpp).
+// `dfsr report DB`: the report of a results database (reports/include/dfsr/reports/report.hpp),
+// also written by `dfsr paper` for its own database.
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
-#include "dfsr/reports/report.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/report.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::apps {
 namespace {
-
-constexpr const char* kReportUsage = R"(Usage: dfsr report DB [options]
-
-Writes DIR/report.md (tables and plots), DIR/report.tex (LaTeX, booktabs), DIR/csv/*.csv and
-DIR/plots/*.{png,svg} from a results database.
-
-Options:
-  --where SQL-EXPR   only the runs satisfying an SQL expression over the columns of the runs
-                     table, e.g. "scenario = 'cluster' AND seed <= 3"; no ';'
-  --baseline SPEC    the baseline of a seam's comparison: a variant spec (its seam follows
-                     from its name, e.g. rebuild, segment_tree(leaf=16)) or SEAM=SPEC;
-                     repeatable; default dfsr's default variant of each seam
-  --out DIR          output folder (default: the database's folder /report)
-  --title TEXT       the report's title (default "dfsr report")
-  --no-plots         tables only (plots need python3-matplotlib)
-)";
 
 /// Canonical spec of a baseline and its seam (RunRecord::variants keys).
 std::pair<std::string, std::string> CanonicalBaseline(const std::string& text) {
@@ -80,46 +65,54 @@ std::map<std::string, std::string> DefaultBaselines() {
 
 }  // namespace
 
-int ReportCommand(const std::vector<std::string>& args) {
-  reports::ReportRequest req;
-  req.tables.default_baseline = DefaultBaselines();
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& flag = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw Error("report: " + flag + ": needs a value");
-      return args[++i];
-    };
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kReportUsage;
-      return 0;
-    }
-    if (flag == "--where") {
-      req.where = value();
-    } else if (flag == "--baseline") {
-      const auto [seam, spec] = CanonicalBaseline(value());
-      req.tables.baseline[seam] = spec;
-    } else if (flag == "--out") {
-      req.out_dir = value();
-    } else if (flag == "--title") {
-      req.title = value();
-    } else if (flag == "--no-plots") {
-      req.plots = false;
-    } else if (!flag.empty() && flag[0] == '-') {
-      throw Error("report: unknown option '" + flag + "'; see dfsr report --help");
-    } else if (req.db_path.empty()) {
-      req.db_path = flag;
-    } else {
-      throw Error("report: one database expected, got '" + req.db_path + "' and '" + flag + "'");
-    }
+void ReportDatabase(reports::ReportRequest request, const std::vector<std::string>& baselines) {
+  request.tables.default_baseline = DefaultBaselines();
+  for (const std::string& text : baselines) {
+    const auto [seam, spec] = CanonicalBaseline(text);
+    request.tables.baseline[seam] = spec;
   }
-  if (req.db_path.empty()) throw Error("report: no database given; usage: dfsr report DB");
-  if (req.out_dir.empty())
-    req.out_dir = (std::filesystem::path(req.db_path).parent_path() / "report").string();
-  const reports::ReportResult r = reports::WriteReport(req);
+  if (request.out_dir.empty())
+    request.out_dir = (std::filesystem::path(request.db_path).parent_path() / "report").string();
+  const reports::ReportResult r = reports::WriteReport(request);
   std::cerr << "[dfsr] report of " << r.runs << " runs: " << r.markdown << ", " << r.latex << ", "
             << r.csv.size() << " CSV files, " << r.plots.size() << " plots" << std::endl;
   if (!r.plot_message.empty()) std::cerr << "[dfsr] " << r.plot_message << std::endl;
-  return 0;
+}
+
+Command AddReportCommand(CLI::App& dfsr) {
+  struct State {
+    reports::ReportRequest request;
+    std::vector<std::string> baselines;
+  };
+  auto a = std::make_shared<State>();
+  CLI::App* cmd = dfsr.add_subcommand(
+      "report", "tables (Markdown, LaTeX, CSV) and plots of a results database");
+  cmd->footer(
+      "Writes DIR/report.md (tables and plots), DIR/report.tex (LaTeX, booktabs), DIR/csv/*.csv "
+      "and DIR/plots/*.{png,svg}.");
+  cmd->add_option("DB", a->request.db_path, "the results database")->required();
+  cmd->add_option("--where", a->request.where,
+                  "only the runs satisfying an SQL expression over the columns of the runs "
+                  "table, e.g. \"scenario = 'cluster' AND seed <= 3\"; no ';'")
+      ->type_name("SQL-EXPR");
+  cmd->add_option("--baseline", a->baselines,
+                  "the baseline of a seam's comparison: a variant spec (its seam follows from "
+                  "its name, e.g. rebuild, segment_tree(leaf=16)) or SEAM=SPEC; repeatable; "
+                  "default: dfsr's default variant of each seam")
+      ->type_name("SPEC");
+  cmd->add_option("--out", a->request.out_dir,
+                  "output folder; default: the database's folder /report")
+      ->type_name("DIR");
+  cmd->add_option("--title", a->request.title, "the report's title")
+      ->type_name("TEXT")
+      ->capture_default_str();
+  cmd->add_flag_callback(
+      "--no-plots", [a] { a->request.plots = false; },
+      "tables only (plots need python3-matplotlib)");
+  return {cmd, [a] {
+            ReportDatabase(a->request, a->baselines);
+            return 0;
+          }};
 }
 
 }  // namespace dfsr::apps

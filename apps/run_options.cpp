@@ -1,0 +1,165 @@
+#include "run_options.hpp"
+
+#include <sstream>
+
+#include "dfsr/bench/named_configs.hpp"
+#include "validators.hpp"
+
+namespace dfsr::apps {
+namespace {
+
+constexpr const char* kVariantsGroup = "Variants (shown: the configuration `default`'s)";
+constexpr const char* kSettingsGroup = "Run settings (shown: the configuration `default`'s)";
+constexpr const char* kScenarioGroup = "Scenario";
+
+/// The RunConfig field holding a seam's spec.
+std::string& SeamField(bench::RunConfig& cfg, variants::Seam seam) {
+  switch (seam) {
+    case variants::Seam::kSeedGenerator:
+      return cfg.seed_generator;
+    case variants::Seam::kRedundancy:
+      return cfg.redundancy;
+    case variants::Seam::kStabbing:
+      return cfg.stabbing;
+    case variants::Seam::kGraphUpdate:
+      return cfg.graph_update;
+    case variants::Seam::kQuery:
+      return cfg.query;
+    case variants::Seam::kDoor:
+      return cfg.door;
+  }
+  throw Error("SeamField: no such seam");
+}
+
+template <class T>
+std::string Text(const T& value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
+}  // namespace
+
+void ApplySeamOverrides(bench::RunConfig& cfg, const SeamOverrides& overrides) {
+  for (const auto& [seam, spec] : overrides) SeamField(cfg, seam) = spec;
+}
+
+std::string DefaultSeamSpec(variants::Seam seam) {
+  bench::RunConfig d = bench::NamedConfig("default");
+  return SeamField(d, seam);
+}
+
+bench::RunConfig ConfigFor(const std::string& name, const RunOverrides& overrides) {
+  bench::RunConfig c = bench::NamedConfig(name);
+  ApplySeamOverrides(c, overrides.seams);
+  if (overrides.check_every) c.check_every = *overrides.check_every;
+  if (overrides.coverage) c.polyhedronization.target_coverage = *overrides.coverage;
+  if (overrides.threads) c.threads = *overrides.threads;
+  if (overrides.root_graph) c.roadmap.doors.root_graph = *overrides.root_graph;
+  c.batch_ticks = c.batch_ticks || overrides.batch_ticks;
+  return c;
+}
+
+void AddRunOptions(CLI::App& command, RunOverrides& overrides) {
+  for (const variants::SeamInfo& info : variants::Seams()) {
+    const variants::Seam seam = info.seam;
+    command
+        .add_option_function<std::string>(
+            std::string("--") + info.flag,
+            [&overrides, seam](const std::string& spec) {
+              overrides.seams.emplace_back(seam, spec);
+            },
+            std::string(info.title) + ": " + info.help + "; one of " +
+                JoinComma(variants::VariantNames(seam)))
+        ->type_name("SPEC")
+        ->default_str(DefaultSeamSpec(seam))
+        ->check(AcceptedBy(
+            "", [seam](const std::string& spec) { variants::CanonicalSpec(seam, spec); }))
+        ->group(kVariantsGroup);
+  }
+  const bench::RunConfig d = bench::NamedConfig("default");
+  command
+      .add_option_function<std::string>(
+          "--root-graph",
+          [&overrides](const std::string& v) { overrides.root_graph = v == "true"; },
+          "door builder answers leaf pairs from the root graph where exact (beyond the paper); "
+          "default: the configuration's")
+      ->type_name("BOOL")
+      ->check(OneOf("value", {"true", "false"}))
+      ->group(kSettingsGroup);
+  command
+      .add_option_function<int>(
+          "--check-every", [&overrides](const int& k) { overrides.check_every = k; },
+          "oracle checks after every K-th event; 0 = none")
+      ->type_name("K")
+      ->check(IntegerIn(0, 1000000))
+      ->default_str(Text(d.check_every))
+      ->group(kSettingsGroup);
+  command
+      .add_option_function<double>(
+          "--coverage", [&overrides](const double& rho) { overrides.coverage = rho; },
+          "polyhedronization target coverage")
+      ->type_name("RHO")
+      ->check(NumberIn(0.0, 1.0, true))
+      ->default_str(Text(d.polyhedronization.target_coverage))
+      ->group(kSettingsGroup);
+  command
+      .add_option_function<int>(
+          "--threads", [&overrides](const int& n) { overrides.threads = n; },
+          "worker threads of the polyhedronization and the door LPs; 0 = all cores; the "
+          "results are the same for any N")
+      ->type_name("N")
+      ->check(IntegerIn(0, 1024))
+      ->default_str(Text(d.threads))
+      ->group(kSettingsGroup);
+  command
+      .add_flag("--batch-ticks", overrides.batch_ticks,
+                "move a tick's obstacles together: one restoration of all movers, their "
+                "decompositions, one graph update (events become tick phases)")
+      ->group(kSettingsGroup);
+}
+
+void AddConfigsOption(CLI::App& command, std::vector<std::string>& configs) {
+  command
+      .add_option("--configs,--config", configs,
+                  "named configurations, one run each: " + JoinComma(bench::NamedConfigNames()) +
+                      "; the variant and run-setting options override their choices")
+      ->type_name("A,B,...")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(AcceptedBy("", [](const std::string& name) { bench::NamedConfig(name); }));
+}
+
+void AddScenarioOptions(CLI::App& command, ScenarioChoice& choice) {
+  command.add_option("--seed", choice.seed, "scenario seed")
+      ->type_name("N")
+      ->check(IntegerIn(0, 1LL << 62))
+      ->capture_default_str()
+      ->group(kScenarioGroup);
+  command.add_option("--scale", choice.options.scale, "map footprint scale")
+      ->type_name("X")
+      ->check(NumberIn(0.0, 4.0, true))
+      ->capture_default_str()
+      ->group(kScenarioGroup);
+  command
+      .add_option("--ticks", choice.options.ticks,
+                  "the scenario's duration in ticks; default: the scenario's")
+      ->type_name("N")
+      ->check(IntegerIn(1, 1000000))
+      ->group(kScenarioGroup);
+  command
+      .add_option("--obstacles", choice.options.obstacles,
+                  "the number of dynamic obstacles; default: the scenario's")
+      ->type_name("N")
+      ->check(IntegerIn(0, 4096))
+      ->group(kScenarioGroup);
+  command
+      .add_option("--real-map", choice.options.real_map_path,
+                  "geb079.bt for the real scenario; default: Debian's liboctomap-dev copy")
+      ->type_name("PATH")
+      ->group(kScenarioGroup);
+}
+
+CLI::Validator ScenarioName() { return OneOf("scenario", datasets::ScenarioNames()); }
+
+}  // namespace dfsr::apps

@@ -1,0 +1,196 @@
+// `dfsr paper`, `dfsr run` and `dfsr compare-seeds`: the commands that run built-in scenarios.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/bench/seed_comparison.hpp"
+#include "dfsr/datasets/scenario.hpp"
+#include "dfsr/reports/paper_table.hpp"
+#include "dfsr/reports/results_db.hpp"
+#include "dfsr/reports/results_json.hpp"
+#include "run_options.hpp"
+#include "validators.hpp"
+
+namespace dfsr::apps {
+namespace {
+
+constexpr const char* kSpecFooter =
+    "A SPEC is a variant name with optional parameters, e.g. rils(points=corners); `dfsr "
+    "list-variants` lists every variant and parameter.";
+
+void PrintProgress(const std::string& line) { std::cerr << "[dfsr] " << line << std::endl; }
+
+/// The options of `paper` and `run`.
+struct ScenarioRun {
+  std::vector<std::string> scenarios;
+  std::vector<std::string> configs;  ///< Named configurations, one run each per scenario.
+  ScenarioChoice scenario;
+  RunOverrides overrides;
+  std::string out = "reports/out/paper";
+  bool quiet = false;
+};
+
+/// The options `paper` and `run` share; `writes` (the footer) says what the command writes.
+void AddScenarioRunOptions(CLI::App& command, ScenarioRun& a, const std::string& writes) {
+  AddConfigsOption(command, a.configs);
+  command.add_option("--out", a.out, "output folder")->type_name("DIR")->capture_default_str();
+  command.add_flag("--quiet", a.quiet, "no progress lines");
+  AddScenarioOptions(command, a.scenario);
+  AddRunOptions(command, a.overrides);
+  command.footer(writes + "\n" + kSpecFooter);
+}
+
+/// Runs every scenario under every named configuration (scenarios outermost), printing each
+/// run's table. Writes results.jsonl and paper.md (or run.md); `paper` also writes a fresh
+/// results.db and its report (DIR/report/, by `dfsr report`'s own code, so it is what a user
+/// gets from `dfsr report DIR/results.db` or from a matrix).
+int RunScenarios(const ScenarioRun& a, bool paper) {
+  std::vector<reports::RunRecord> records;
+  bool ok = true;
+  std::filesystem::create_directories(a.out);
+  const std::filesystem::path dir(a.out);
+  const std::string jsonl = (dir / "results.jsonl").string();
+  const std::string db_path = (dir / "results.db").string();
+  std::unique_ptr<reports::ResultsDb> db;
+  if (paper) {
+    // `paper` writes a fresh table set.
+    std::filesystem::remove(jsonl);
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+      std::filesystem::remove(db_path + suffix);
+    db = std::make_unique<reports::ResultsDb>(db_path);
+  }
+  for (const std::string& name : a.scenarios) {
+    if (!a.quiet)
+      std::cerr << "[dfsr] " << name << ": generating scenario (seed " << a.scenario.seed << ")"
+                << std::endl;
+    const datasets::Scenario sc = datasets::MakeScenario(name, a.scenario.seed, a.scenario.options);
+    for (const std::string& config : a.configs) {
+      bench::RunConfig cfg = ConfigFor(config, a.overrides);
+      if (!a.quiet) cfg.progress = PrintProgress;
+      records.push_back(bench::RunScenario(sc, cfg));
+      reports::AppendJsonLine(jsonl, records.back());
+      if (db) db->Insert(reports::CellOfRecord(records.back(), "paper"));
+      std::cout << reports::PaperText({records.back()}) << std::endl;
+      // An inexact query (the paper's points) may miss roots: its safety violations are a
+      // finding the tables show; every other check must hold.
+      const auto& c = records.back().checks;
+      const bool exact = bench::ExpectsExactSafety(cfg);
+      ok = ok && c.graph_mismatches == 0 && c.restore_mismatches == 0 &&
+           (!exact || c.safety_violations == 0);
+    }
+  }
+  const std::string md = (dir / (paper ? "paper.md" : "run.md")).string();
+  std::ofstream(md) << "# dfsr: the paper's tables\n\n" << reports::PaperMarkdown(records);
+  std::cerr << "[dfsr] wrote " << md << " and " << jsonl << std::endl;
+  if (db) {
+    db.reset();  // Closed before the report opens it read-only.
+    std::cerr << "[dfsr] wrote " << db_path << std::endl;
+    reports::ReportRequest report;
+    report.db_path = db_path;
+    report.out_dir = (dir / "report").string();
+    report.title = "dfsr: the paper's tables";
+    ReportDatabase(report, {});
+  }
+  if (!ok) std::cerr << "[dfsr] ORACLE CHECKS FAILED (see the Checks lines)" << std::endl;
+  return ok ? 0 : 3;
+}
+
+/// The options of `compare-seeds`.
+struct CompareSeedsArgs {
+  std::string scenario = "cluster";
+  ScenarioChoice choice;
+  std::size_t seeds = bench::SeedComparisonOptions{}.seeds;
+  std::vector<std::string> generators;  ///< Empty: every registered one.
+  std::string out = "reports/out/seeds";
+  bool quiet = false;
+};
+
+/// The seed generators on the same seeds (scenario and draws from --seed).
+int CompareSeeds(const CompareSeedsArgs& a) {
+  const datasets::Scenario sc = datasets::MakeScenario(a.scenario, a.choice.seed, a.choice.options);
+  bench::SeedComparisonOptions o;
+  o.seeds = a.seeds;
+  o.generators = a.generators;
+  o.rng_seed = a.choice.seed;
+  if (!a.quiet) o.progress = PrintProgress;
+  const bench::SeedComparisonResult r = bench::CompareSeedGenerators(sc, o);
+  std::filesystem::create_directories(a.out);
+  const std::string json = (std::filesystem::path(a.out) / "seed_comparison.json").string();
+  const std::string md = (std::filesystem::path(a.out) / "seed_comparison.md").string();
+  const std::string table = bench::SeedComparisonMarkdown(r);
+  std::ofstream(json) << bench::SeedComparisonJson(r) << "\n";
+  std::ofstream(md) << "# dfsr: seed generators compared\n\n" << table;
+  std::cout << table << std::endl;
+  std::cerr << "[dfsr] wrote " << md << " and " << json << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+Command AddPaperCommand(CLI::App& dfsr) {
+  auto a = std::make_shared<ScenarioRun>();
+  a->scenarios = {"cluster", "sparse", "real"};
+  a->configs = {"default", "paper"};
+  CLI::App* cmd =
+      dfsr.add_subcommand("paper", "the paper's three timing tables on the built-in scenarios");
+  cmd->add_option("--scenarios", a->scenarios, "scenarios, in order")
+      ->type_name("A,B,...")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(ScenarioName());
+  AddScenarioRunOptions(*cmd, *a,
+                        "Writes DIR/paper.md, DIR/results.jsonl, a fresh DIR/results.db and its "
+                        "report DIR/report/ (as `dfsr report` writes it).");
+  return {cmd, [a] { return RunScenarios(*a, true); }};
+}
+
+Command AddRunCommand(CLI::App& dfsr) {
+  auto a = std::make_shared<ScenarioRun>();
+  a->configs = {"default"};
+  CLI::App* cmd = dfsr.add_subcommand("run", "one scenario run: its table and a results.jsonl row");
+  cmd->add_option_function<std::string>(
+         "--scenario", [a](const std::string& name) { a->scenarios = {name}; }, "the scenario")
+      ->type_name("NAME")
+      ->required()
+      ->check(ScenarioName());
+  AddScenarioRunOptions(*cmd, *a,
+                        "Writes DIR/run.md and appends a row per configuration to "
+                        "DIR/results.jsonl.");
+  return {cmd, [a] { return RunScenarios(*a, false); }};
+}
+
+Command AddCompareSeedsCommand(CLI::App& dfsr) {
+  auto a = std::make_shared<CompareSeedsArgs>();
+  CLI::App* cmd = dfsr.add_subcommand(
+      "compare-seeds", "every seed generator on the same seeds: time, faces, volume, safety");
+  cmd->add_option("--scenario", a->scenario, "the scenario")
+      ->type_name("NAME")
+      ->capture_default_str()
+      ->check(ScenarioName());
+  cmd->add_option("--seeds", a->seeds, "seeds per generator")
+      ->type_name("N")
+      ->check(IntegerIn(1, 10000000))
+      ->capture_default_str();
+  cmd->add_option("--generators", a->generators,
+                  "seed generator specs; default: every registered one (" +
+                      JoinComma(variants::VariantNames(variants::Seam::kSeedGenerator)) + ")")
+      ->type_name("A,B,...")
+      ->delimiter(',')
+      ->check(AcceptedBy("", [](const std::string& spec) {
+        variants::CanonicalSpec(variants::Seam::kSeedGenerator, spec);
+      }));
+  cmd->add_option("--out", a->out, "output folder")->type_name("DIR")->capture_default_str();
+  cmd->add_flag("--quiet", a->quiet, "no progress lines");
+  AddScenarioOptions(*cmd, a->choice);
+  cmd->footer(
+      "Writes DIR/seed_comparison.{json,md}. --seed also seeds the draws of the seed points.");
+  return {cmd, [a] { return CompareSeeds(*a); }};
+}
+
+}  // namespace dfsr::apps

@@ -1,0 +1,188 @@
+// The `dfsr` command line (apps/): every subcommand has its own --help listing its options and
+// their true defaults, an option of another subcommand is refused naming both, and bad values
+// are usage errors (exit 2) naming the option and the valid range or names.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "dfsr/bench/named_configs.hpp"
+#include "dfsr/variants/seams.hpp"
+
+namespace dfsr {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Output {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// Runs the dfsr binary with `args` (shell words); stdout and stderr apart.
+Output Dfsr(const std::string& args) {
+  const fs::path dir = fs::temp_directory_path() / ("dfsr_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string cmd = std::string(DFSR_BINARY) + " " + args + " >" + (dir / "out").string() +
+                          " 2>" + (dir / "err").string();
+  const int status = std::system(cmd.c_str());
+  Output o;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  o.out = Slurp(dir / "out");
+  o.err = Slurp(dir / "err");
+  fs::remove_all(dir);
+  return o;
+}
+
+bool Has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+/// The seam's spec in the named configuration `default`: what help must show as the default.
+std::string DefaultSpec(variants::Seam seam) {
+  const bench::RunConfig d = bench::NamedConfig("default");
+  switch (seam) {
+    case variants::Seam::kSeedGenerator:
+      return d.seed_generator;
+    case variants::Seam::kRedundancy:
+      return d.redundancy;
+    case variants::Seam::kStabbing:
+      return d.stabbing;
+    case variants::Seam::kGraphUpdate:
+      return d.graph_update;
+    case variants::Seam::kQuery:
+      return d.query;
+    case variants::Seam::kDoor:
+      return d.door;
+  }
+  return "";
+}
+
+struct HelpCase {
+  std::string command;
+  std::vector<std::string> options;
+};
+
+TEST(DfsrCli, EverySubcommandHasItsOwnHelp) {
+  const std::vector<HelpCase> cases = {
+      {"paper", {"--scenarios", "--configs", "--seed", "--out", "--quiet", "--threads"}},
+      {"run", {"--scenario", "--configs", "--coverage", "--check-every", "--batch-ticks"}},
+      {"compare-seeds", {"--scenario", "--seeds", "--generators", "--out", "--scale"}},
+      {"bench", {"MATRIX", "--list", "--cell", "--shard", "--jobs", "--db", "--emit-slurm"}},
+      {"merge", {"OUT.db", "IN", "--force"}},
+      {"report", {"DB", "--where", "--baseline", "--out", "--title", "--no-plots"}},
+      {"list-variants", {}},
+      {"list-scenarios", {}},
+  };
+  const Output top = Dfsr("--help");
+  EXPECT_EQ(top.code, 0) << top.err;
+  for (const HelpCase& c : cases) {
+    EXPECT_TRUE(Has(top.out, "\n  " + c.command + " ")) << c.command << " not in\n" << top.out;
+    for (const std::string& form : {c.command + " --help", "help " + c.command}) {
+      const Output h = Dfsr(form);
+      EXPECT_EQ(h.code, 0) << form << ": " << h.err;
+      EXPECT_TRUE(Has(h.out, "Usage: dfsr " + c.command + " ")) << form << ":\n" << h.out;
+      for (const std::string& option : c.options)
+        EXPECT_TRUE(Has(h.out, option)) << form << " lacks " << option << ":\n" << h.out;
+    }
+  }
+  // Options of the scenario commands are not listed where they do not apply.
+  EXPECT_FALSE(Has(Dfsr("run --help").out, "--seeds"));
+  EXPECT_FALSE(Has(Dfsr("compare-seeds --help").out, "--stabbing"));
+  EXPECT_FALSE(Has(Dfsr("list-scenarios --help").out, "--seed"));
+}
+
+TEST(DfsrCli, HelpShowsTheDefaultConfigurationsChoices) {
+  for (const std::string command : {"paper", "run"}) {
+    const Output h = Dfsr(command + " --help");
+    ASSERT_EQ(h.code, 0) << h.err;
+    for (const variants::SeamInfo& info : variants::Seams()) {
+      const std::string shown = "--" + std::string(info.flag) + " SPEC=" + DefaultSpec(info.seam);
+      EXPECT_TRUE(Has(h.out, shown)) << shown << " not in\n" << h.out;
+    }
+    for (const std::string& name : bench::NamedConfigNames()) EXPECT_TRUE(Has(h.out, name)) << name;
+    EXPECT_TRUE(Has(h.out, "--check-every K:in [0, 1000000]=" +
+                               std::to_string(bench::NamedConfig("default").check_every)));
+    EXPECT_TRUE(Has(h.out, "--root-graph BOOL"));
+  }
+  EXPECT_TRUE(Has(Dfsr("paper --help").out, "=[default,paper]"));
+  EXPECT_TRUE(Has(Dfsr("run --help").out, "=[default]"));
+  EXPECT_TRUE(Has(Dfsr("compare-seeds --help").out, "--out DIR=reports/out/seeds"));
+}
+
+struct ErrorCase {
+  std::string args;
+  std::string message;  ///< Part of stderr.
+};
+
+TEST(DfsrCli, UsageErrorsNameTheOptionAndExitWith2) {
+  const std::vector<ErrorCase> cases = {
+      {"list-scenarios --seeds 5",
+       "dfsr list-scenarios: --seeds is not an option of list-scenarios (it is an option of "
+       "compare-seeds)"},
+      {"compare-seeds --threads 2",
+       "--threads is not an option of compare-seeds (it is an option of paper, run)"},
+      {"bench m.json --configs default",
+       "--configs is not an option of bench (it is an option of "
+       "paper, run)"},
+      {"paper --bogus", "dfsr paper: unknown option '--bogus'"},
+      {"list-variants extra", "dfsr list-variants: unexpected argument 'extra'"},
+      {"", "dfsr: no command given"},
+      {"fly", "unknown command 'fly'; commands: paper, run, compare-seeds, bench, merge"},
+      {"run --scenario cluster --threads x",
+       "--threads: expected an integer in [0, 1024], got 'x'"},
+      {"run --scenario cluster --threads -1", "--threads: expected an integer in [0, 1024]"},
+      {"run --scenario cluster --coverage 1.5",
+       "--coverage: expected a finite number in (0, 1], got '1.5'"},
+      {"run --scenario cluster --coverage 0", "--coverage: expected a finite number in (0, 1]"},
+      {"run --scenario cluster --scale 4.5", "--scale: expected a finite number in (0, 4]"},
+      {"run --scenario cluster --ticks 0", "--ticks: expected an integer in [1, 1000000]"},
+      {"run --scenario cluster --root-graph maybe", "--root-graph: unknown value 'maybe'"},
+      {"run --scenario cluster --seed-generator nope",
+       "--seed-generator: unknown seed variant 'nope'"},
+      {"run --scenario cluster --door \"chebyshev(nope=1)\"", "--door:"},
+      {"run", "dfsr run: --scenario is required"},
+      {"paper --scenarios cluster,mars", "--scenarios: unknown scenario 'mars'; valid: cluster"},
+      {"paper --configs default,fastest", "--configs: unknown configuration 'fastest'"},
+      {"compare-seeds --seeds 0", "--seeds: expected an integer in [1, 10000000]"},
+      {"compare-seeds --generators rils,nope", "--generators: unknown seed variant 'nope'"},
+      {"bench m.json --jobs 0", "--jobs: expected an integer in [1, 4096], got '0'"},
+      {"bench m.json --shard 1", "--shard"},
+      {"bench m.json --shards 4", "--shards requires --emit-slurm"},
+      {"bench m.json --expect-key abc", "--expect-key requires --cell"},
+      {"bench m.json --cell 1 --emit-slurm d", "excludes"},
+      {"bench", "dfsr bench: MATRIX is required"},
+      {"merge out.db", "dfsr merge: IN is required"},
+      {"report", "dfsr report: DB is required"},
+  };
+  for (const ErrorCase& c : cases) {
+    const Output o = Dfsr(c.args);
+    EXPECT_EQ(o.code, 2) << c.args << ": " << o.err;
+    EXPECT_TRUE(Has(o.err, c.message)) << c.args << ": expected '" << c.message << "' in\n"
+                                       << o.err;
+    EXPECT_TRUE(o.out.empty()) << c.args << ": " << o.out;
+  }
+}
+
+TEST(DfsrCli, VersionAndListings) {
+  const Output v = Dfsr("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_EQ(v.out.rfind("dfsr ", 0), 0U) << v.out;
+  const Output s = Dfsr("list-scenarios");
+  EXPECT_EQ(s.code, 0);
+  EXPECT_EQ(s.out, "cluster\nsparse\nreal\n");
+}
+
+}  // namespace
+}  // namespace dfsr
