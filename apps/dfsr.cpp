@@ -44,9 +44,10 @@ std::string LeftoverMessage(CLI::App& dfsr, const CLI::App& command) {
       if (sub != &command && sub->get_option_no_throw(option) != nullptr)
         owners.push_back(sub->get_name());
     if (owners.empty()) return "unknown option '" + option + "'";
-    const std::string where = &command == &dfsr ? "dfsr" : command.get_name();
-    return option + " is not an option of " + where + " (it is an option of " +
-           dfsr::apps::JoinComma(owners) + ")";
+    std::string message = option + " is not an option of ";
+    message += &command == &dfsr ? "dfsr" : command.get_name();
+    message += " (it is an option of " + dfsr::apps::JoinComma(owners) + ")";
+    return message;
   }
   if (!rest.empty()) return "unexpected argument '" + rest.front() + "'";
   return "";
@@ -65,7 +66,7 @@ int UsageError(CLI::App& dfsr, const std::string& message) {
 std::string ParseErrorMessage(CLI::App& dfsr, const CLI::ParseError& e) {
   const std::vector<CLI::App*> chosen = dfsr.get_subcommands();
   if (!chosen.empty()) {
-    const std::string leftover = LeftoverMessage(dfsr, *chosen.front());
+    std::string leftover = LeftoverMessage(dfsr, *chosen.front());
     if (!leftover.empty()) return leftover;
     return e.what();
   }
@@ -107,30 +108,24 @@ Command AddHelpCommand(CLI::App& dfsr) {
           }};
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+/// Builds the command line, parses it and runs the chosen subcommand; returns the exit code.
+/// Usage errors are handled here; runtime errors (dfsr::Error) propagate.
+int Dfsr(int argc, char** argv) {
   CLI::App dfsr("dfsr - dynamic free-space roadmaps for quadrotor motion planning", "dfsr");
   dfsr.set_version_flag("--version", std::string("dfsr ") + DFSR_VERSION);
   dfsr.require_subcommand(1);
   dfsr.allow_extras();  // Leftovers get dfsr's own messages (LeftoverMessage).
   // As before CLI11: an option given twice takes its last value.
   dfsr.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  std::vector<Command> commands;
-  try {
-    commands = {dfsr::apps::AddPaperCommand(dfsr),
-                dfsr::apps::AddRunCommand(dfsr),
-                dfsr::apps::AddCompareSeedsCommand(dfsr),
-                dfsr::apps::AddBenchCommand(dfsr),
-                dfsr::apps::AddMergeCommand(dfsr),
-                dfsr::apps::AddReportCommand(dfsr),
-                AddListVariantsCommand(dfsr),
-                AddListScenariosCommand(dfsr)};
-    commands.push_back(AddHelpCommand(dfsr));
-  } catch (const std::exception& e) {  // A bug: the options themselves are wrong.
-    std::cerr << "dfsr: error: building the command line: " << e.what() << "\n";
-    return kErrorExit;
-  }
+  std::vector<Command> commands = {dfsr::apps::AddPaperCommand(dfsr),
+                                   dfsr::apps::AddRunCommand(dfsr),
+                                   dfsr::apps::AddCompareSeedsCommand(dfsr),
+                                   dfsr::apps::AddBenchCommand(dfsr),
+                                   dfsr::apps::AddMergeCommand(dfsr),
+                                   dfsr::apps::AddReportCommand(dfsr),
+                                   AddListVariantsCommand(dfsr),
+                                   AddListScenariosCommand(dfsr)};
+  commands.push_back(AddHelpCommand(dfsr));  // Last: it validates the names of the others.
   for (const Command& c : commands) c.app->allow_extras();
   dfsr.footer("`dfsr SUB --help` lists a subcommand's options and their defaults.");
 
@@ -143,9 +138,17 @@ int main(int argc, char** argv) {
     for (const Command& c : commands)
       if (c.app->parsed()) return c.run();
     return UsageError(dfsr, "no command given");
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::ParseError& e) {  // Also from a command's own checks (bench --shard).
     if (e.get_exit_code() == 0) return dfsr.exit(e);  // --help, --version.
     return UsageError(dfsr, ParseErrorMessage(dfsr, e));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Dfsr(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "dfsr: error: " << e.what() << "\n";
     return kErrorExit;
