@@ -3,7 +3,7 @@
 include(GoogleTest)
 file(GLOB DFSR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(dfsr_tests ${DFSR_TEST_SOURCES})
-target_link_libraries(dfsr_tests PRIVATE dfsr_bench GTest::gtest GTest::gtest_main)
+target_link_libraries(dfsr_tests PRIVATE dfsr_bench dfsr_cli GTest::gtest GTest::gtest_main)
 target_compile_definitions(dfsr_tests PRIVATE
   DFSR_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
   DFSR_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")

@@ -14,6 +14,7 @@
 
 #include "dfsr/bench/named_configs.hpp"
 #include "dfsr/variants/seams.hpp"
+#include "run_options.hpp"
 
 namespace dfsr {
 namespace {
@@ -47,26 +48,6 @@ Output Dfsr(const std::string& args) {
 
 bool Has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
-}
-
-/// The seam's spec in the named configuration `default`: what help must show as the default.
-std::string DefaultSpec(variants::Seam seam) {
-  const bench::RunConfig d = bench::NamedConfig("default");
-  switch (seam) {
-    case variants::Seam::kSeedGenerator:
-      return d.seed_generator;
-    case variants::Seam::kRedundancy:
-      return d.redundancy;
-    case variants::Seam::kStabbing:
-      return d.stabbing;
-    case variants::Seam::kGraphUpdate:
-      return d.graph_update;
-    case variants::Seam::kQuery:
-      return d.query;
-    case variants::Seam::kDoor:
-      return d.door;
-  }
-  return "";
 }
 
 struct HelpCase {
@@ -108,7 +89,8 @@ TEST(DfsrCli, HelpShowsTheDefaultConfigurationsChoices) {
     const Output h = Dfsr(command + " --help");
     ASSERT_EQ(h.code, 0) << h.err;
     for (const variants::SeamInfo& info : variants::Seams()) {
-      const std::string shown = "--" + std::string(info.flag) + " SPEC=" + DefaultSpec(info.seam);
+      const std::string shown =
+          "--" + std::string(info.flag) + " SPEC=" + apps::DefaultSeamSpec(info.seam);
       EXPECT_TRUE(Has(h.out, shown)) << shown << " not in\n" << h.out;
     }
     for (const std::string& name : bench::NamedConfigNames()) EXPECT_TRUE(Has(h.out, name)) << name;

@@ -1,0 +1,136 @@
+// The options of `dfsr paper` and `dfsr run` (apps/run_options.hpp) in process: the seam
+// options come from the seam table, what the command line leaves out keeps the named
+// configuration's value, and the validators name the valid range.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "dfsr/bench/named_configs.hpp"
+#include "dfsr/variants/seams.hpp"
+#include "run_options.hpp"
+#include "validators.hpp"
+
+namespace dfsr::apps {
+namespace {
+
+/// The spec a RunConfig holds for a seam.
+// When RunConfig holds a variants::SeamSpecs, this is cfg.variants[seam].
+std::string SpecIn(const bench::RunConfig& cfg, variants::Seam seam) {
+  switch (seam) {
+    case variants::Seam::kSeedGenerator:
+      return cfg.seed_generator;
+    case variants::Seam::kRedundancy:
+      return cfg.redundancy;
+    case variants::Seam::kStabbing:
+      return cfg.stabbing;
+    case variants::Seam::kGraphUpdate:
+      return cfg.graph_update;
+    case variants::Seam::kQuery:
+      return cfg.query;
+    case variants::Seam::kDoor:
+      return cfg.door;
+  }
+  return "";
+}
+
+/// Parses `args` with the run options of a fresh command.
+RunOverrides Parse(const std::string& args) {
+  CLI::App app("test", "run");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  RunOverrides o;
+  AddRunOptions(app, o);
+  app.parse(args, false);
+  return o;
+}
+
+TEST(RunOptions, EverySeamHasItsOptionWithTheDefaultConfigurationsSpec) {
+  CLI::App app("test", "run");
+  RunOverrides o;
+  AddRunOptions(app, o);
+  const bench::RunConfig d = bench::NamedConfig("default");
+  for (const variants::SeamInfo& info : variants::Seams()) {
+    const CLI::Option* opt = app.get_option_no_throw(std::string("--") + info.flag);
+    ASSERT_NE(opt, nullptr) << info.flag;
+    EXPECT_EQ(opt->get_default_str(), SpecIn(d, info.seam)) << info.flag;
+    EXPECT_EQ(DefaultSeamSpec(info.seam), SpecIn(d, info.seam)) << info.flag;
+    EXPECT_NE(opt->get_description().find(info.help), std::string::npos) << info.flag;
+  }
+}
+
+TEST(RunOptions, NothingGivenIsTheNamedConfiguration) {
+  const RunOverrides none = Parse("");
+  EXPECT_TRUE(none.seams.empty());
+  for (const std::string& name : bench::NamedConfigNames()) {
+    const bench::RunConfig named = bench::NamedConfig(name);
+    const bench::RunConfig c = ConfigFor(name, none);
+    EXPECT_EQ(c.config, name);
+    for (const variants::SeamInfo& info : variants::Seams())
+      EXPECT_EQ(SpecIn(c, info.seam), SpecIn(named, info.seam)) << name << " " << info.flag;
+    EXPECT_EQ(c.check_every, named.check_every);
+    EXPECT_EQ(c.threads, named.threads);
+    EXPECT_EQ(c.batch_ticks, named.batch_ticks);
+    EXPECT_EQ(c.polyhedronization.target_coverage, named.polyhedronization.target_coverage);
+    EXPECT_EQ(c.roadmap.doors.root_graph, named.roadmap.doors.root_graph);
+  }
+}
+
+TEST(RunOptions, GivenOptionsOverrideOnlyTheirField) {
+  const RunOverrides o = Parse(
+      "--stabbing rtree --door centroid --stabbing brute --root-graph false --threads 2 "
+      "--check-every 0 --coverage 0.5 --batch-ticks");
+  ASSERT_EQ(o.seams.size(), 2U);  // The last --stabbing counts.
+  const bench::RunConfig c = ConfigFor("paper", o);
+  const bench::RunConfig paper = bench::NamedConfig("paper");
+  EXPECT_EQ(c.stabbing, "brute");
+  EXPECT_EQ(c.door, "centroid");
+  EXPECT_EQ(c.seed_generator, paper.seed_generator);
+  EXPECT_EQ(c.graph_update, paper.graph_update);
+  EXPECT_EQ(c.query, paper.query);
+  EXPECT_FALSE(c.roadmap.doors.root_graph);
+  EXPECT_EQ(c.threads, 2);
+  EXPECT_EQ(c.check_every, 0);
+  EXPECT_EQ(c.polyhedronization.target_coverage, 0.5);
+  EXPECT_TRUE(c.batch_ticks);
+  EXPECT_TRUE(ConfigFor("paper", Parse("--root-graph true")).roadmap.doors.root_graph);
+}
+
+TEST(RunOptions, BadValuesAreValidationErrorsNamingTheOption) {
+  auto message = [](const std::string& args) -> std::string {
+    try {
+      Parse(args);
+    } catch (const CLI::ValidationError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(message("--threads 1025"), "--threads: expected an integer in [0, 1024], got '1025'");
+  EXPECT_EQ(message("--coverage 0"), "--coverage: expected a finite number in (0, 1], got '0'");
+  EXPECT_EQ(message("--coverage inf"), "--coverage: expected a finite number in (0, 1], got 'inf'");
+  EXPECT_EQ(message("--coverage 1"), "accepted");
+  EXPECT_EQ(message("--root-graph yes"), "--root-graph: unknown value 'yes'; valid: true, false");
+  EXPECT_NE(message("--query rays").find("--query: unknown query variant 'rays'"),
+            std::string::npos);
+  EXPECT_EQ(message("--query \"points(spacing=0.2)\""), "accepted");
+}
+
+TEST(Validators, RangesAndNames) {
+  std::string text = "7";
+  EXPECT_EQ(IntegerIn(0, 7)(text), "");
+  text = "8";
+  EXPECT_EQ(IntegerIn(0, 7)(text), "expected an integer in [0, 7], got '8'");
+  text = "1.5";
+  EXPECT_EQ(IntegerIn(0, 7)(text), "expected an integer in [0, 7], got '1.5'");
+  text = "0";
+  EXPECT_EQ(NumberIn(0, 4, false)(text), "");
+  EXPECT_EQ(NumberIn(0, 4, true)(text), "expected a finite number in (0, 4], got '0'");
+  text = "nan";
+  EXPECT_EQ(NumberIn(0, 4, false)(text), "expected a finite number in [0, 4], got 'nan'");
+  text = "c";
+  EXPECT_EQ(OneOf("letter", {"a", "b"})(text), "unknown letter 'c'; valid: a, b");
+  text = "fastest";
+  EXPECT_EQ(AcceptedBy("", [](const std::string& n) { bench::NamedConfig(n); })(text),
+            "unknown configuration 'fastest'; valid: default paper baseline");
+}
+
+}  // namespace
+}  // namespace dfsr::apps
