@@ -73,8 +73,7 @@ void AddRunOptions(CLI::App& command, RunOverrides& overrides) {
                 JoinComma(variants::VariantNames(seam)))
         ->type_name("SPEC")
         ->default_str(DefaultSeamSpec(seam))
-        ->check(AcceptedBy(
-            "", [seam](const std::string& spec) { variants::CanonicalSpec(seam, spec); }))
+        ->check(SeamSpec(seam))
         ->group(kVariantsGroup);
   }
   const bench::RunConfig d = bench::NamedConfig("default");
@@ -161,5 +160,9 @@ void AddScenarioOptions(CLI::App& command, ScenarioChoice& choice) {
 }
 
 CLI::Validator ScenarioName() { return OneOf("scenario", datasets::ScenarioNames()); }
+
+CLI::Validator SeamSpec(variants::Seam seam) {
+  return AcceptedBy("", [seam](const std::string& spec) { variants::CanonicalSpec(seam, spec); });
+}
 
 }  // namespace dfsr::apps

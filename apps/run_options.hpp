@@ -62,4 +62,7 @@ void AddScenarioOptions(CLI::App& command, ScenarioChoice& choice);
 /// A CLI11 check of scenario names (datasets::ScenarioNames()).
 CLI::Validator ScenarioName();
 
+/// A CLI11 check of a seam's variant specs (variants::CanonicalSpec: name and parameters).
+CLI::Validator SeamSpec(variants::Seam seam);
+
 }  // namespace dfsr::apps

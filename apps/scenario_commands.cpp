@@ -182,9 +182,7 @@ Command AddCompareSeedsCommand(CLI::App& dfsr) {
                       JoinComma(variants::VariantNames(variants::Seam::kSeedGenerator)) + ")")
       ->type_name("A,B,...")
       ->delimiter(',')
-      ->check(AcceptedBy("", [](const std::string& spec) {
-        variants::CanonicalSpec(variants::Seam::kSeedGenerator, spec);
-      }));
+      ->check(SeamSpec(variants::Seam::kSeedGenerator));
   cmd->add_option("--out", a->out, "output folder")->type_name("DIR")->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress lines");
   AddScenarioOptions(*cmd, a->choice);

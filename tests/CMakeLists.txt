@@ -41,7 +41,7 @@ dfsr_cli_error(coverage_range "--coverage: expected a finite number in \\(0, 1\\
 add_test(NAME cli.list_variants COMMAND $<TARGET_FILE:dfsr> list-variants)
 set_tests_properties(cli.list_variants PROPERTIES PASS_REGULAR_EXPRESSION "prior.*skip_opposite")
 add_test(NAME cli.help COMMAND $<TARGET_FILE:dfsr> --help)
-set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "dfsr paper")
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: dfsr \\[OPTIONS\\] SUBCOMMAND")
 # The seed-generator comparison: an unknown scenario names the valid ones; its test parses JSON.
 dfsr_cli_error(compare_seeds_unknown_scenario "nope.*cluster" compare-seeds --scenario nope)
 target_link_libraries(dfsr_tests PRIVATE nlohmann_json::nlohmann_json)
