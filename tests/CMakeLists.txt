@@ -54,17 +54,24 @@ dfsr_cli_error(unknown_query "unknown query variant 'rays'.*box" run --scenario 
 add_dependencies(dfsr_tests dfsr)
 target_compile_definitions(dfsr_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
 set(DFSR_SMOKE ${CMAKE_SOURCE_DIR}/bench/configs/smoke.json)
+# Scratch databases in the build folder (other checkouts' builds must not share them), emptied
+# before the tests that write them.
+set(DFSR_CLI_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/cli_scratch)
+add_test(NAME cli.scratch COMMAND bash -c "rm -rf '${DFSR_CLI_SCRATCH}' && mkdir -p '${DFSR_CLI_SCRATCH}'")
+set_tests_properties(cli.scratch PROPERTIES FIXTURES_SETUP dfsr_cli_scratch)
 dfsr_cli_error(bench_no_matrix "bench: MATRIX is required" bench)
 dfsr_cli_error(bench_missing_matrix "cannot open matrix file /nonexistent.json" bench /nonexistent.json)
 dfsr_cli_error(bench_bad_matrix "bad_matrix.json: 'colour' is not a known key" bench ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad_matrix.json --list)
 dfsr_cli_error(bench_bad_shard "K must be in \\[0, N\\)" bench ${DFSR_SMOKE} --shard 3/3)
-dfsr_cli_error(bench_cell_out_of_range "--cell 99: matrix smoke has 27 cells" bench ${DFSR_SMOKE} --cell 99 --db /tmp/dfsr_cli_unused.db)
+dfsr_cli_error(bench_cell_out_of_range "--cell 99: matrix smoke has 27 cells" bench ${DFSR_SMOKE} --cell 99 --db ${DFSR_CLI_SCRATCH}/unused.db)
 dfsr_cli_error(bench_unknown_option "unknown option '--fast'" bench ${DFSR_SMOKE} --fast)
 dfsr_cli_error(bench_exclusive "--list excludes --cell" bench ${DFSR_SMOKE} --list --cell 1)
 dfsr_cli_error(bench_not_a_db "garbage.bt is not an SQLite database" bench ${DFSR_SMOKE} --cell 0 --db ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/garbage.bt)
-dfsr_cli_error(merge_usage "merge: IN is required" merge /tmp/dfsr_cli_unused.db)
-dfsr_cli_error(merge_missing_input "/nonexistent.db does not exist" merge /tmp/dfsr_cli_unused.db /nonexistent.db)
-dfsr_cli_error(merge_garbage_input "garbage.bt:1" merge /tmp/dfsr_cli_merge_unused.db ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/garbage.bt)
+dfsr_cli_error(merge_usage "merge: IN is required" merge ${DFSR_CLI_SCRATCH}/unused.db)
+dfsr_cli_error(merge_missing_input "/nonexistent.db does not exist" merge ${DFSR_CLI_SCRATCH}/unused.db /nonexistent.db)
+dfsr_cli_error(merge_garbage_input "garbage.bt:1" merge ${DFSR_CLI_SCRATCH}/merge_unused.db ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/garbage.bt)
+set_tests_properties(cli.bench_cell_out_of_range cli.merge_usage cli.merge_missing_input
+                     cli.merge_garbage_input PROPERTIES FIXTURES_REQUIRED dfsr_cli_scratch)
 add_test(NAME cli.bench_list COMMAND $<TARGET_FILE:dfsr> bench ${DFSR_SMOKE} --list --db /nonexistent/dfsr.db)
 set_tests_properties(cli.bench_list PROPERTIES PASS_REGULAR_EXPRESSION "27 cells in matrix smoke, 0 stored")
 
