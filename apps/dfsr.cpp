@@ -55,7 +55,7 @@ std::string LeftoverMessage(CLI::App& dfsr, const CLI::App& command) {
 
 /// Prints a usage error of the chosen subcommand (or of dfsr itself) and returns the exit code.
 int UsageError(CLI::App& dfsr, const std::string& message) {
-  const std::vector<CLI::App*> chosen = dfsr.get_subcommands();
+  const std::vector<CLI::App*> chosen = dfsr.get_subcommands();  // The parsed ones.
   const std::string who = chosen.empty() ? "dfsr" : "dfsr " + chosen.front()->get_name();
   std::cerr << who << ": " << message << "\nRun '" << who << " --help' for "
             << (chosen.empty() ? "the commands." : "its options.") << "\n";
@@ -70,7 +70,7 @@ std::string ParseErrorMessage(CLI::App& dfsr, const CLI::ParseError& e) {
     if (!leftover.empty()) return leftover;
     return e.what();
   }
-  // No subcommand: the first argument was none.
+  // No subcommand parsed: the first argument is not one.
   const std::vector<std::string> rest = dfsr.remaining();
   if (rest.empty()) return "no command given";
   if (rest.front().rfind('-', 0) == 0) return "unknown option '" + rest.front() + "'";
