@@ -37,7 +37,8 @@ function(dfsr_gtest target)
   add_dependencies(dfsr_tests ${target})
 endfunction()
 
-dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench nlohmann_json::nlohmann_json SOURCES
+dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_json::nlohmann_json
+  SOURCES
   datasets_test.cpp
   determinism_test.cpp
   firi_test.cpp
@@ -55,6 +56,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench nlohmann_json::nlohm
   reports_test.cpp
   results_db_test.cpp
   roadmap_test.cpp
+  run_options_test.cpp
   seed_generator_contract_test.cpp
   stabbing_index_test.cpp
   test_support_test.cpp
@@ -78,6 +80,10 @@ dfsr_gtest(dfsr_bench_cli_tests LABELS integration slow LIBRARIES dfsr_bench SOU
   bench_cli_test.cpp)
 add_dependencies(dfsr_bench_cli_tests dfsr)
 target_compile_definitions(dfsr_bench_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
+# The dfsr binary's subcommands, help and usage errors as a user meets them (a few seconds).
+dfsr_gtest(dfsr_cli_tests LABELS integration LIBRARIES dfsr_bench SOURCES dfsr_cli_test.cpp)
+add_dependencies(dfsr_cli_tests dfsr)
+target_compile_definitions(dfsr_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
 
 # A GoogleTest file in no executable above would silently never run.
 file(GLOB_RECURSE DFSR_TEST_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -106,10 +112,14 @@ dfsr_cli_error(zero_scale "scale" run --scenario cluster --scale 0)
 dfsr_cli_error(unknown_variant "unknown stabbing variant 'nope'.*brute" run --scenario cluster --stabbing nope)
 dfsr_cli_error(bad_parameter "skip_opposite" run --scenario cluster --graph-update "prior(skip_opposite=2)")
 dfsr_cli_error(bad_seed "--seed: expected an integer" run --scenario cluster --seed -4)
+# Options belong to subcommands (CLI11): one given to another is refused naming both.
+dfsr_cli_error(wrong_subcommand "--seeds is not an option of list-scenarios \\(it is an option of compare-seeds\\)" list-scenarios --seeds 5)
+dfsr_cli_error(bad_threads "--threads: expected an integer in \\[0, 1024\\], got 'two'" run --scenario cluster --threads two)
+dfsr_cli_error(coverage_range "--coverage: expected a finite number in \\(0, 1\\], got '1.5'" paper --coverage 1.5)
 add_test(NAME cli.list_variants COMMAND $<TARGET_FILE:dfsr> list-variants)
 set_tests_properties(cli.list_variants PROPERTIES PASS_REGULAR_EXPRESSION "prior.*skip_opposite")
 add_test(NAME cli.help COMMAND $<TARGET_FILE:dfsr> --help)
-set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "dfsr paper")
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: dfsr \\[OPTIONS\\] SUBCOMMAND")
 # The seed-generator comparison: an unknown scenario names the valid ones; its test parses JSON.
 dfsr_cli_error(compare_seeds_unknown_scenario "nope.*cluster" compare-seeds --scenario nope)
 # Capability refusals: a combination the seams rule out names the reason before any work.
@@ -119,21 +129,24 @@ dfsr_cli_error(unknown_query "unknown query variant 'rays'.*box" run --scenario 
 # Benchmark matrices (`dfsr bench`) and the results database (`dfsr merge`); the end-to-end
 # test (bench_cli_test.cpp) runs the dfsr binary on bench/configs/smoke.json.
 set(DFSR_SMOKE ${CMAKE_SOURCE_DIR}/bench/configs/smoke.json)
-# Scratch files of the CLI tests live in this build tree: a fixed /tmp path is shared by every
-# build on the machine, and another build's dfsr may leave a database of another schema there.
+# Scratch databases in the build folder (other checkouts' builds must not share them), emptied
+# before the tests that write them.
 set(DFSR_CLI_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/cli_scratch)
-file(MAKE_DIRECTORY ${DFSR_CLI_SCRATCH})
-dfsr_cli_error(bench_no_matrix "no matrix file given" bench)
+add_test(NAME cli.scratch COMMAND bash -c "rm -rf '${DFSR_CLI_SCRATCH}' && mkdir -p '${DFSR_CLI_SCRATCH}'")
+set_tests_properties(cli.scratch PROPERTIES FIXTURES_SETUP dfsr_cli_scratch)
+dfsr_cli_error(bench_no_matrix "bench: MATRIX is required" bench)
 dfsr_cli_error(bench_missing_matrix "cannot open matrix file /nonexistent.json" bench /nonexistent.json)
 dfsr_cli_error(bench_bad_matrix "bad_matrix.json: 'colour' is not a known key" bench ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad_matrix.json --list)
 dfsr_cli_error(bench_bad_shard "K must be in \\[0, N\\)" bench ${DFSR_SMOKE} --shard 3/3)
 dfsr_cli_error(bench_cell_out_of_range "--cell 99: matrix smoke has 27 cells" bench ${DFSR_SMOKE} --cell 99 --db ${DFSR_CLI_SCRATCH}/unused.db)
 dfsr_cli_error(bench_unknown_option "unknown option '--fast'" bench ${DFSR_SMOKE} --fast)
-dfsr_cli_error(bench_exclusive "exclude each other" bench ${DFSR_SMOKE} --list --cell 1)
+dfsr_cli_error(bench_exclusive "--list excludes --cell" bench ${DFSR_SMOKE} --list --cell 1)
 dfsr_cli_error(bench_not_a_db "garbage.bt is not an SQLite database" bench ${DFSR_SMOKE} --cell 0 --db ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/garbage.bt)
-dfsr_cli_error(merge_usage "usage: dfsr merge OUT.db IN" merge ${DFSR_CLI_SCRATCH}/unused.db)
+dfsr_cli_error(merge_usage "merge: IN is required" merge ${DFSR_CLI_SCRATCH}/unused.db)
 dfsr_cli_error(merge_missing_input "/nonexistent.db does not exist" merge ${DFSR_CLI_SCRATCH}/unused.db /nonexistent.db)
 dfsr_cli_error(merge_garbage_input "garbage.bt:1" merge ${DFSR_CLI_SCRATCH}/merge_unused.db ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/garbage.bt)
+set_tests_properties(cli.bench_cell_out_of_range cli.merge_usage cli.merge_missing_input
+                     cli.merge_garbage_input PROPERTIES FIXTURES_REQUIRED dfsr_cli_scratch)
 add_test(NAME cli.bench_list COMMAND $<TARGET_FILE:dfsr> bench ${DFSR_SMOKE} --list --db /nonexistent/dfsr.db)
 set_tests_properties(cli.bench_list PROPERTIES PASS_REGULAR_EXPRESSION "27 cells in matrix smoke, 0 stored")
 
