@@ -28,8 +28,8 @@
 #include "dfsr/bench/matrix.hpp"
 #include "dfsr/bench/matrix_stats.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
-#include "dfsr/reports/results_db.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/results_db.hpp"
 
 namespace dfsr::apps {
 namespace {

@@ -19,6 +19,7 @@
 #include "dfsr/reports/paper_table.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/results_json.hpp"
+#include "dfsr/variants/capabilities.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace {
@@ -77,12 +78,13 @@ A spec is a name with optional parameters, e.g. rils(points=corners).
 struct SeamOverrides {
   std::optional<std::string> seed_generator, redundancy, stabbing, graph_update, query, door;
   void ApplyTo(dfsr::bench::RunConfig& c) const {
-    if (seed_generator) c.seed_generator = *seed_generator;
-    if (redundancy) c.redundancy = *redundancy;
-    if (stabbing) c.stabbing = *stabbing;
-    if (graph_update) c.graph_update = *graph_update;
-    if (query) c.query = *query;
-    if (door) c.door = *door;
+    using dfsr::variants::Seam;
+    if (seed_generator) c.variants.Set(Seam::kSeedGenerator, *seed_generator);
+    if (redundancy) c.variants.Set(Seam::kRedundancy, *redundancy);
+    if (stabbing) c.variants.Set(Seam::kStabbing, *stabbing);
+    if (graph_update) c.variants.Set(Seam::kGraphUpdate, *graph_update);
+    if (query) c.variants.Set(Seam::kQuery, *query);
+    if (door) c.variants.Set(Seam::kDoor, *door);
   }
 };
 
@@ -203,6 +205,7 @@ dfsr::bench::RunConfig ConfigFor(const Args& a, const std::string& name) {
   c.batch_ticks = c.batch_ticks || a.run.batch_ticks;
   c.roadmap = a.run.roadmap;
   a.seams.ApplyTo(c);
+  dfsr::variants::RequireCompatible(c.variants);  // Refused before any configuration runs.
   if (!a.quiet) c.progress = [](const std::string& s) { std::cerr << "[dfsr] " << s << std::endl; };
   return c;
 }
@@ -215,6 +218,7 @@ int RunScenarios(const Args& a, const std::vector<std::string>& names, bool pape
   std::vector<dfsr::reports::RunRecord> records;
   const std::vector<std::string> configs =
       paper || a.configs_given ? a.configs : std::vector<std::string>{"default"};
+  for (const std::string& config : configs) ConfigFor(a, config);  // Refusals before any work.
   bool ok = true;
   std::filesystem::create_directories(a.out);
   const std::filesystem::path dir(a.out);

@@ -4,14 +4,15 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
-#include "dfsr/reports/report.hpp"
 #include "dfsr/geometry/types.hpp"
-#include "dfsr/variants/registry.hpp"
+#include "dfsr/reports/report.hpp"
+#include "dfsr/variants/seams.hpp"
 
 namespace dfsr::apps {
 namespace {
@@ -23,7 +24,8 @@ DIR/plots/*.{png,svg} from a results database.
 
 Options:
   --where SQL-EXPR   only the runs satisfying an SQL expression over the columns of the runs
-                     table, e.g. "scenario = 'cluster' AND seed <= 3"; no ';'
+                     table and one column per seam (its matrix key: seed_generator, stabbing,
+                     ...), e.g. "scenario = 'cluster' AND stabbing LIKE 'brute%'"; no ';'
   --baseline SPEC    the baseline of a seam's comparison: a variant spec (its seam follows
                      from its name, e.g. rebuild, segment_tree(leaf=16)) or SEAM=SPEC;
                      repeatable; default dfsr's default variant of each seam
@@ -32,9 +34,10 @@ Options:
   --no-plots         tables only (plots need python3-matplotlib)
 )";
 
-/// Canonical spec of a baseline and its seam (RunRecord::variants keys).
+/// Canonical spec of a baseline and its seam's record name (RunRecord::variants keys). SEAM=
+/// may be a seam's record name or matrix key; without it the seam is the one whose registry
+/// knows the name.
 std::pair<std::string, std::string> CanonicalBaseline(const std::string& text) {
-  variants::RegisterBuiltinVariants();
   std::string seam;
   std::string spec = text;
   const auto eq = text.find('=');
@@ -42,40 +45,26 @@ std::pair<std::string, std::string> CanonicalBaseline(const std::string& text) {
   if (eq != std::string::npos && (paren == std::string::npos || eq < paren)) {
     seam = text.substr(0, eq);
     spec = text.substr(eq + 1);
-    if (seam == "seed_generator") seam = "seed";
   }
   const std::string name = spec.substr(0, spec.find('('));
-  auto known = [&](const auto& registry) {
-    const auto names = registry.names();
-    return std::find(names.begin(), names.end(), name) != names.end();
-  };
-  const std::vector<std::pair<std::string, bool>> seams = {
-      {"seed", known(variants::SeedGenerators())},
-      {"redundancy", known(variants::RedundancyChecks())},
-      {"stabbing", known(variants::StabbingIndexes())},
-      {"graph_update", known(variants::GraphUpdaters())}};
-  if (seam.empty()) {
-    for (const auto& [s, k] : seams)
-      if (k) seam = s;
-    if (seam.empty())
-      throw Error("--baseline: '" + text + "' is no variant of any seam; see dfsr list-variants");
+  std::optional<variants::Seam> found;
+  std::string seams;
+  for (const variants::SeamInfo& info : variants::Seams()) {
+    seams += (seams.empty() ? "" : ", ") + std::string(info.record);
+    const auto names = variants::VariantNames(info.seam);
+    const bool known = std::find(names.begin(), names.end(), name) != names.end();
+    if (seam.empty() ? known : seam == info.record || seam == info.key) found = info.seam;
   }
-  if (seam == "seed") return {seam, variants::SeedGenerators().Canonical(spec)};
-  if (seam == "redundancy") return {seam, variants::RedundancyChecks().Canonical(spec)};
-  if (seam == "stabbing") return {seam, variants::StabbingIndexes().Canonical(spec)};
-  if (seam == "graph_update") return {seam, variants::GraphUpdaters().Canonical(spec)};
-  throw Error("--baseline: unknown seam '" + seam +
-              "'; seams: seed, redundancy, stabbing, graph_update");
+  if (!found && seam.empty())
+    throw Error("--baseline: '" + text + "' is no variant of any seam; see dfsr list-variants");
+  if (!found) throw Error("--baseline: unknown seam '" + seam + "'; seams: " + seams);
+  return {variants::InfoOf(*found).record, variants::CanonicalSpec(*found, spec)};
 }
 
-/// dfsr's default variants (bench::RunConfig), canonical: the comparison's default baselines.
+/// dfsr's default variants (the named `default` configuration): the comparison's default
+/// baselines.
 std::map<std::string, std::string> DefaultBaselines() {
-  variants::RegisterBuiltinVariants();
-  const bench::RunConfig d;
-  return {{"seed", variants::SeedGenerators().Canonical(d.seed_generator)},
-          {"redundancy", variants::RedundancyChecks().Canonical(d.redundancy)},
-          {"stabbing", variants::StabbingIndexes().Canonical(d.stabbing)},
-          {"graph_update", variants::GraphUpdaters().Canonical(d.graph_update)}};
+  return bench::DefaultVariants().ToRecordMap();
 }
 
 }  // namespace

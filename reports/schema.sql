@@ -5,12 +5,19 @@
 --
 -- Writers insert one run and all of its child rows in one transaction, so a killed process
 -- leaves either a whole cell or nothing. Readers (dfsr report, reports/plots/*.py) only read.
--- schema_version in `meta` changes whenever a column changes meaning; it is 1
--- (dfsr::reports::kSchemaVersion), written when the database is created.
+-- schema_version in `meta` changes whenever a column changes meaning; it is 2
+-- (dfsr::reports::kSchemaVersion), written when the database is created. dfsr migrates a
+-- version-1 database (the four seam columns of runs and the 'variant.<seam>' run parameters)
+-- to run_variants in one transaction when it opens it for writing.
 --
 -- A cell's identity: runs.cell is the cell's canonical JSON (sorted keys) and cell_key its
--- 64-bit FNV-1a hash in 16 hex digits. Non-finite numbers are stored as NULL. A record's
--- variant of a seam without a runs column is kept in run_parameters as 'variant.<seam>'.
+-- 64-bit FNV-1a hash in 16 hex digits. Non-finite numbers are stored as NULL.
+--
+-- Seams (variants/seams.hpp) are rows, every seam alike: run_variants holds a run's canonical
+-- spec per seam, `seams` the seam table of the dfsr that wrote the database, and the view
+-- runs_with_variants (generated from `seams` by dfsr, not in this file) the runs with one
+-- column per seam named by its matrix key: seed_generator, redundancy, stabbing, ...
+-- `dfsr report --where` selects from that view, so "stabbing = 'brute'" filters by a seam.
 
 CREATE TABLE IF NOT EXISTS meta (
   key   TEXT PRIMARY KEY,
@@ -40,10 +47,6 @@ CREATE TABLE IF NOT EXISTS runs (
   scenario      TEXT NOT NULL,
   config        TEXT NOT NULL,        -- configuration name ("default", "paper", ...)
   seed          INTEGER NOT NULL,
-  seed_generator TEXT NOT NULL,       -- canonical variant specs
-  redundancy    TEXT NOT NULL,
-  stabbing      TEXT NOT NULL,
-  graph_update  TEXT NOT NULL,
   map_description TEXT NOT NULL,
   dynamic_obstacles INTEGER NOT NULL,
   ticks         INTEGER NOT NULL,
@@ -52,6 +55,22 @@ CREATE TABLE IF NOT EXISTS runs (
   threads       INTEGER               -- worker threads of this run; NULL = experiments.threads
                                       -- (added with the writer: experiments.threads is the
                                       -- first run's, and a matrix may sweep threads)
+);
+
+-- The seams, in their canonical order (variants/seams.hpp): written by dfsr.
+CREATE TABLE IF NOT EXISTS seams (
+  name     TEXT PRIMARY KEY,      -- record name: run_variants.seam, results.jsonl "variants" key
+  key      TEXT NOT NULL UNIQUE,  -- matrix key and runs_with_variants column ("seed_generator")
+  title    TEXT NOT NULL,         -- human name ("seed generator")
+  position INTEGER NOT NULL
+);
+
+-- A run's variants: one canonical spec per seam (RunRecord::variants).
+CREATE TABLE IF NOT EXISTS run_variants (
+  run_id INTEGER NOT NULL REFERENCES runs(id),
+  seam   TEXT NOT NULL,   -- seams.name
+  spec   TEXT NOT NULL,
+  PRIMARY KEY (run_id, seam)
 );
 
 -- Swept and recorded parameters of a run (scale, obstacles, ticks, robot_radius, threads...).

@@ -1,19 +1,21 @@
 #include "dfsr/bench/matrix.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <functional>
 #include <set>
 #include <sstream>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
-#include "dfsr/reports/results_db.hpp"
+#include "dfsr/bench/named_configs.hpp"
 #include "dfsr/geometry/types.hpp"
-#include "dfsr/variants/registry.hpp"
+#include "dfsr/reports/results_db.hpp"
+#include "dfsr/variants/capabilities.hpp"
+#include "dfsr/variants/seams.hpp"
 
 namespace dfsr::bench {
 namespace {
@@ -22,36 +24,6 @@ using Json = nlohmann::json;  // Sorted keys: dump() is canonical.
 
 /// Ranges expand to at most this many values: a typo like step 0.0001 fails loudly.
 constexpr std::size_t kMaxRangeValues = 10000;
-
-/// One seam: its matrix key, registry and RunConfig default.
-struct Seam {
-  const char* key;
-  std::function<std::string(const std::string&)> canonical;
-  std::string fallback;
-};
-
-const std::vector<Seam>& Seams() {
-  static const std::vector<Seam> seams = [] {
-    variants::RegisterBuiltinVariants();
-    const RunConfig d;
-    return std::vector<Seam>{
-        {"seed_generator",
-         [](const std::string& s) { return variants::SeedGenerators().Canonical(s); },
-         d.seed_generator},
-        {"redundancy",
-         [](const std::string& s) { return variants::RedundancyChecks().Canonical(s); },
-         d.redundancy},
-        {"stabbing", [](const std::string& s) { return variants::StabbingIndexes().Canonical(s); },
-         d.stabbing},
-        {"graph_update",
-         [](const std::string& s) { return variants::GraphUpdaters().Canonical(s); },
-         d.graph_update},
-        {"query", [](const std::string& s) { return variants::StabbingQueries().Canonical(s); },
-         d.query},
-        {"door", [](const std::string& s) { return variants::DoorPoints().Canonical(s); }, d.door}};
-  }();
-  return seams;
-}
 
 /// A swept parameter: key, integer or real, valid range and default (the value that means
 /// "the scenario's own" where there is one).
@@ -221,47 +193,54 @@ class Parser {
   std::string origin_;
 };
 
-/// One configuration before expansion: a label (may be empty) and, per seam, its specs.
+/// One configuration before expansion: a label (may be empty), where it was written, and per
+/// seam its specs as written with their key paths.
 struct ConfigSpec {
   std::string label;
-  std::vector<std::vector<std::pair<std::string, std::string>>> specs;  // per seam: (spec, path)
+  std::string path;  ///< "variants" or "configs[i]".
+  std::array<std::vector<std::pair<std::string, std::string>>, variants::kSeamCount> specs;
 };
 
 /// A resolved configuration: label and one canonical spec per seam.
 struct Config {
   std::string label;
-  std::vector<std::string> canonical;
+  variants::SeamSpecs variants;
 };
 
 std::vector<Config> ExpandConfigs(const Parser& p, const std::vector<ConfigSpec>& specs) {
+  const auto& seams = variants::Seams();
   std::vector<Config> out;
   for (const ConfigSpec& c : specs) {
     // Canonical specs per seam first: a bad spec fails naming its path.
-    std::vector<std::vector<std::pair<std::string, std::string>>> canon(Seams().size());
-    for (std::size_t s = 0; s < Seams().size(); ++s) {
+    std::array<std::vector<std::pair<std::string, std::string>>, variants::kSeamCount> canon;
+    for (std::size_t s = 0; s < seams.size(); ++s) {
       for (const auto& [spec, path] : c.specs[s]) {
         try {
-          canon[s].emplace_back(Seams()[s].canonical(spec), spec);
+          canon[s].emplace_back(variants::CanonicalSpec(seams[s].seam, spec), spec);
         } catch (const Error& e) {
           p.Fail(path, e.what());
         }
       }
     }
     // Cartesian product, the last seam fastest.
-    std::vector<std::size_t> at(Seams().size(), 0);
+    std::vector<std::size_t> at(seams.size(), 0);
     while (true) {
       Config cfg;
       std::string auto_label;
-      for (std::size_t s = 0; s < Seams().size(); ++s) {
+      for (std::size_t s = 0; s < seams.size(); ++s) {
         const auto& [canonical, written] = canon[s][at[s]];
-        cfg.canonical.push_back(canonical);
-        if (canonical != Seams()[s].canonical(Seams()[s].fallback))
-          auto_label +=
-              (auto_label.empty() ? "" : ",") + std::string(Seams()[s].key) + "=" + written;
+        cfg.variants.Set(seams[s].seam, canonical);
+        if (canonical != DefaultVariants()[seams[s].seam])
+          auto_label += (auto_label.empty() ? "" : ",") + std::string(seams[s].key) + "=" + written;
       }
       cfg.label = !c.label.empty() ? c.label : auto_label.empty() ? "default" : auto_label;
+      // A combination a declared capability rules out is refused before any cell runs.
+      const std::string why = variants::Incompatibility(cfg.variants);
+      if (!why.empty())
+        p.Fail(c.path, "configuration " + (auto_label.empty() ? "default" : auto_label) +
+                           " cannot run: " + why);
       out.push_back(std::move(cfg));
-      std::size_t s = Seams().size();
+      std::size_t s = seams.size();
       while (s > 0 && ++at[s - 1] == canon[s - 1].size()) at[--s] = 0;
       if (s == 0) break;
     }
@@ -269,15 +248,18 @@ std::vector<Config> ExpandConfigs(const Parser& p, const std::vector<ConfigSpec>
   return out;
 }
 
-/// Seam specs of one object: a spec string or list per seam, the default when absent.
-ConfigSpec SeamSpecs(const Parser& p, const Json& obj, const std::string& path) {
+/// Seam specs of one object: a spec string or list per seam; an absent seam takes the named
+/// `default` configuration's spec (DefaultVariants), as RunConfig does.
+ConfigSpec ReadSeamSpecs(const Parser& p, const Json& obj, const std::string& path) {
   ConfigSpec c;
-  for (const Seam& seam : Seams()) {
+  c.path = path;
+  for (const variants::SeamInfo& seam : variants::Seams()) {
     const std::string at = path.empty() ? seam.key : path + "." + seam.key;
+    auto& specs = c.specs[static_cast<std::size_t>(seam.seam)];
     if (obj.contains(seam.key))
-      c.specs.push_back(p.Strings(obj[seam.key], at));
+      specs = p.Strings(obj[seam.key], at);
     else
-      c.specs.push_back({{seam.fallback, at}});
+      specs = {{DefaultVariants()[seam.seam], at}};
   }
   return c;
 }
@@ -287,12 +269,7 @@ ConfigSpec SeamSpecs(const Parser& p, const Json& obj, const std::string& path) 
 RunConfig MatrixCell::ToRunConfig() const {
   RunConfig c;
   c.config = config;
-  c.seed_generator = seed_generator;
-  c.redundancy = redundancy;
-  c.stabbing = stabbing;
-  c.graph_update = graph_update;
-  c.query = query;
-  c.door = door;
+  c.variants = variants;
   c.polyhedronization.target_coverage = coverage;
   c.check_every = check_every;
   c.threads = threads;
@@ -341,7 +318,7 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
       j.contains("seeds") ? p.Seeds(j["seeds"]) : std::vector<std::uint64_t>{1};
 
   std::vector<std::string> seam_keys;
-  for (const Seam& s : Seams()) seam_keys.emplace_back(s.key);
+  for (const variants::SeamInfo& s : variants::Seams()) seam_keys.emplace_back(s.key);
   std::vector<ConfigSpec> config_specs;
   if (j.contains("variants") && j.contains("configs"))
     p.Fail("configs", "cannot be combined with 'variants' (give one of them)");
@@ -349,7 +326,7 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
     const Json& v = j["variants"];
     if (!v.is_object()) p.Fail("variants", "must be an object of seam: spec or [specs]");
     p.OnlyKeys(v, "variants", seam_keys);
-    config_specs.push_back(SeamSpecs(p, v, "variants"));
+    config_specs.push_back(ReadSeamSpecs(p, v, "variants"));
   } else if (j.contains("configs")) {
     const Json& v = j["configs"];
     if (!v.is_array()) p.Fail("configs", "must be a list of configuration objects");
@@ -360,12 +337,12 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
       const std::string path = "configs[" + std::to_string(i) + "]";
       if (!v[i].is_object()) p.Fail(path, "must be an object");
       p.OnlyKeys(v[i], path, allowed);
-      ConfigSpec c = SeamSpecs(p, v[i], path);
+      ConfigSpec c = ReadSeamSpecs(p, v[i], path);
       if (v[i].contains("name")) c.label = p.String(v[i]["name"], path + ".name");
       config_specs.push_back(std::move(c));
     }
   } else {
-    config_specs.push_back(SeamSpecs(p, Json::object(), "variants"));
+    config_specs.push_back(ReadSeamSpecs(p, Json::object(), "variants"));
   }
   const std::vector<Config> configs = ExpandConfigs(p, config_specs);
 
@@ -403,12 +380,7 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           c.scenario = scenario;
           c.seed = seed;
           c.config = cfg.label;
-          c.seed_generator = cfg.canonical[0];
-          c.redundancy = cfg.canonical[1];
-          c.stabbing = cfg.canonical[2];
-          c.graph_update = cfg.canonical[3];
-          c.query = cfg.canonical[4];
-          c.door = cfg.canonical[5];
+          c.variants = cfg.variants;
           c.check_every = check_every;
           c.threads = threads;
           Json params = Json::object();
@@ -430,14 +402,11 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           c.batch_ticks = params["batch_ticks"].get<int>() != 0;
           // Only when on: cells that do not use it keep their keys (and stored results).
           if (!c.batch_ticks) params.erase("batch_ticks");
+          Json cell_variants = Json::object();
+          for (const variants::SeamInfo& seam : variants::Seams())
+            cell_variants[seam.key] = c.variants[seam.seam];
           Json cell = {{"scenario", scenario},
-                       {"variants",
-                        {{"seed_generator", c.seed_generator},
-                         {"redundancy", c.redundancy},
-                         {"stabbing", c.stabbing},
-                         {"graph_update", c.graph_update},
-                         {"query", c.query},
-                         {"door", c.door}}},
+                       {"variants", cell_variants},
                        {"parameters", params},
                        {"check_every", check_every},
                        {"threads", threads}};

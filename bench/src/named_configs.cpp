@@ -1,60 +1,87 @@
 #include "dfsr/bench/named_configs.hpp"
 
-#include "dfsr/variants/registry.hpp"
+#include <utility>
+
+#include "dfsr/variants/capabilities.hpp"
 
 namespace dfsr::bench {
 
 namespace {
 
+using variants::Seam;
+
 struct Named {
   const char* name;
-  const char* seed_generator;
-  const char* redundancy;
-  const char* stabbing;
-  const char* query;
-  const char* graph_update;
-  const char* door;
+  /// (seam, spec) for every seam; the rest of the table's order is free.
+  std::vector<std::pair<Seam, const char*>> specs;
 };
 
 // default: the fastest combination that passes every check, chosen by measurement (sum of
 // the three scenarios' mean ticks; docs/DESIGN.md, Configurations). iris roots are fewer and
 // larger than rils roots, so events touch fewer leaves.
-constexpr Named kNamed[] = {
-    {"default", "iris", "vertex", "embree_bvh", "box", "prior", "chebyshev"},
-    {"paper", "iris", "vertex", "segment_tree", "points", "prior(reuse_doors=false)",
-     "chebyshev(root_graph=false)"},
-    {"baseline", "rils", "vertex", "brute", "points", "local", "chebyshev(root_graph=false)"},
-};
+const std::vector<Named>& Table() {
+  static const std::vector<Named> table = {
+      {"default",
+       {{Seam::kSeedGenerator, "iris"},
+        {Seam::kRedundancy, "vertex"},
+        {Seam::kStabbing, "embree_bvh"},
+        {Seam::kGraphUpdate, "prior"},
+        {Seam::kQuery, "box"},
+        {Seam::kDoor, "chebyshev"}}},
+      {"paper",
+       {{Seam::kSeedGenerator, "iris"},
+        {Seam::kRedundancy, "vertex"},
+        {Seam::kStabbing, "segment_tree"},
+        {Seam::kGraphUpdate, "prior(reuse_doors=false)"},
+        {Seam::kQuery, "points"},
+        {Seam::kDoor, "chebyshev(root_graph=false)"}}},
+      {"baseline",
+       {{Seam::kSeedGenerator, "rils"},
+        {Seam::kRedundancy, "vertex"},
+        {Seam::kStabbing, "brute"},
+        {Seam::kGraphUpdate, "local"},
+        {Seam::kQuery, "points"},
+        {Seam::kDoor, "chebyshev(root_graph=false)"}}},
+  };
+  return table;
+}
 
 }  // namespace
 
 std::vector<std::string> NamedConfigNames() {
   std::vector<std::string> out;
-  for (const Named& n : kNamed) out.emplace_back(n.name);
+  for (const Named& n : Table()) out.emplace_back(n.name);
   return out;
 }
 
-RunConfig NamedConfig(const std::string& name) {
-  for (const Named& n : kNamed) {
+variants::SeamSpecs NamedVariants(const std::string& name) {
+  for (const Named& n : Table()) {
     if (name != n.name) continue;
-    RunConfig c;
-    c.config = name;
-    c.seed_generator = n.seed_generator;
-    c.redundancy = n.redundancy;
-    c.stabbing = n.stabbing;
-    c.query = n.query;
-    c.graph_update = n.graph_update;
-    c.door = n.door;
-    return c;
+    variants::SeamSpecs specs;
+    for (const auto& [seam, spec] : n.specs) specs.Set(seam, spec);
+    if (!specs.complete()) throw Error("named configuration '" + name + "' misses a seam");
+    return specs;
   }
   std::string valid;
   for (const auto& n : NamedConfigNames()) valid += " " + n;
   throw Error("unknown configuration '" + name + "'; valid:" + valid);
 }
 
+const variants::SeamSpecs& DefaultVariants() {
+  static const variants::SeamSpecs specs = NamedVariants("default");
+  return specs;
+}
+
+RunConfig NamedConfig(const std::string& name) {
+  RunConfig c;
+  c.config = name;
+  c.variants = NamedVariants(name);
+  return c;
+}
+
 bool ExpectsExactSafety(const RunConfig& cfg) {
-  variants::RegisterBuiltinVariants();
-  return variants::StabbingQueries().Create(cfg.query)->exact();
+  return variants::CapabilitiesOf(Seam::kQuery, cfg.variants[Seam::kQuery])
+      .Provides(variants::Capability::kExactQuery);
 }
 
 }  // namespace dfsr::bench

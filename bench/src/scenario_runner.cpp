@@ -6,6 +6,7 @@
 
 #include "dfsr/reports/context.hpp"
 #include "dfsr/roadmap/oracles.hpp"
+#include "dfsr/variants/capabilities.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::bench {
@@ -24,19 +25,20 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   auto say = [&](const std::string& s) {
     if (cfg.progress) cfg.progress(s);
   };
-  // Variants first: a bad spec fails before any work.
-  auto generator = variants::SeedGenerators().Create(cfg.seed_generator);
-  auto stabbing = variants::StabbingIndexes().Create(cfg.stabbing);
-  auto redundancy = variants::RedundancyChecks().Create(cfg.redundancy);
-  auto updater = variants::GraphUpdaters().Create(cfg.graph_update);
-  std::shared_ptr<const StabbingQuery> query = variants::StabbingQueries().Create(cfg.query);
-  std::shared_ptr<const DoorPoint> door = variants::DoorPoints().Create(cfg.door);
-  // Capabilities before any work: the roadmap refuses these combinations with the reason.
-  query->CheckIndex(*stabbing);
-  if (updater->needs_ball_centre_doors() && !door->is_ball_centre())
-    throw Error("graph updater '" + updater->spec() +
-                "' reuses largest-ball doors, which door point '" + door->spec() +
-                "' does not give; use --door chebyshev, or prior(reuse_doors=false)");
+  // Variants first: a missing spec or a combination a capability rules out fails before any
+  // work, with the reason.
+  using variants::Seam;
+  for (const variants::SeamInfo& info : variants::Seams())
+    if (cfg.variants[info.seam].empty())
+      throw Error("configuration '" + cfg.config + "': no " + info.title + " given");
+  variants::RequireCompatible(cfg.variants);
+  auto generator = variants::SeedGenerators().Create(cfg.variants[Seam::kSeedGenerator]);
+  auto stabbing = variants::StabbingIndexes().Create(cfg.variants[Seam::kStabbing]);
+  auto redundancy = variants::RedundancyChecks().Create(cfg.variants[Seam::kRedundancy]);
+  auto updater = variants::GraphUpdaters().Create(cfg.variants[Seam::kGraphUpdate]);
+  std::shared_ptr<const StabbingQuery> query =
+      variants::StabbingQueries().Create(cfg.variants[Seam::kQuery]);
+  std::shared_ptr<const DoorPoint> door = variants::DoorPoints().Create(cfg.variants[Seam::kDoor]);
   if (sc.tick_hz <= 0 || !std::isfinite(sc.tick_hz))
     throw Error("scenario '" + sc.name + "': tick rate must be positive");
 
@@ -44,19 +46,16 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.scenario = sc.name;
   rec.config = cfg.config;
   rec.seed = sc.seed;
-  rec.variants = {{"seed", variants::SeedGenerators().Canonical(cfg.seed_generator)},
-                  {"redundancy", variants::RedundancyChecks().Canonical(cfg.redundancy)},
-                  {"stabbing", variants::StabbingIndexes().Canonical(cfg.stabbing)},
-                  {"graph_update", variants::GraphUpdaters().Canonical(cfg.graph_update)},
-                  {"query", variants::StabbingQueries().Canonical(cfg.query)},
-                  {"door", variants::DoorPoints().Canonical(cfg.door)}};
+  rec.variants = cfg.variants.ToRecordMap();
   rec.map_description = sc.description;
   rec.dynamic_obstacles = sc.obstacles.size();
   rec.ticks = static_cast<std::size_t>(sc.ticks);
   rec.context = reports::CaptureContext(cfg.threads);
   rec.parameters = sc.parameters;
   if (cfg.batch_ticks) rec.parameters["batch_ticks"] = "1";
-  if (!query->exact()) rec.parameters["inexact_query"] = "1";  // Reports: violations expected.
+  if (!variants::CapabilitiesOf(Seam::kQuery, cfg.variants[Seam::kQuery])
+           .Provides(variants::Capability::kExactQuery))
+    rec.parameters["inexact_query"] = "1";  // Reports: safety violations expected.
 
   say(sc.name + ": c-space (robot radius " + std::to_string(sc.robot_radius) + " m)");
   const CspaceMap cspace = CspaceMap::Build(sc.map, sc.robot_radius);

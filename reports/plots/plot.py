@@ -10,7 +10,8 @@ Plots (file stems in OUT_DIR):
   time_vs_polytopes   mean per-event time vs polytope count, log-log (events, roadmap)
   coverage            polyhedronization coverage over time, one line per run (coverage_trace)
 
---where is the same SQL expression over the `runs` table as `dfsr report --where` (no ';';
+--where is the same SQL expression as `dfsr report --where`, over the view runs_with_variants
+(the `runs` columns plus one column per seam by its matrix key, e.g. stabbing) (no ';';
 the database is opened read-only). OUT_DIR/plots.json lists what was written:
 {"plots": [{"name": ..., "caption": ...}, ...]}. `dfsr report` runs this script and embeds
 the PNGs in report.md. Needs python3-matplotlib (Debian); no network, no other package.
@@ -30,8 +31,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 matplotlib.rcParams["svg.hashsalt"] = "dfsr"  # Reproducible SVG ids.
 
-SEAMS = [("seed_generator", "seed"), ("redundancy", "redundancy"), ("stabbing", "stabbing"),
-         ("graph_update", "graph update")]
 KINDS = [("decomposition", "decomposition"), ("restoration", "restoration"),
          ("graph_update", "graph update")]
 PAPER_ORDER = {"cluster": 0, "sparse": 1, "real": 2}
@@ -56,22 +55,33 @@ def connect(path):
     return con
 
 
-def select_runs(con, where):
+def seams_of(con):
+    """(matrix key, title) of every seam, in the canonical order: the database's seam table."""
+    try:
+        return list(con.execute("SELECT key, title FROM seams ORDER BY position"))
+    except sqlite3.DatabaseError as e:
+        fail("no seam table ({}): a database of schema_version 1; open it once with dfsr for "
+             "writing (e.g. dfsr merge NEW.db OLD.db) to migrate it".format(e))
+
+
+def select_runs(con, where, seams):
     """Run rows (dicts) satisfying the expression, in report order."""
     if ";" in where:
         fail("--where must be one SQL expression over the runs table; ';' is not allowed")
-    cols = ["id", "scenario", "config", "seed", "seed_generator", "redundancy", "stabbing",
-            "graph_update", "dynamic_obstacles"]
-    sql = "SELECT {} FROM runs WHERE (\n{}\n)".format(", ".join(cols), where or "1")
+    cols = ["id", "scenario", "config", "seed", "dynamic_obstacles"] + [k for k, _ in seams]
+    sql = "SELECT {} FROM runs_with_variants WHERE (\n{}\n)".format(
+        ", ".join('"{}"'.format(c) for c in cols), where or "1")
     try:
         rows = [dict(zip(cols, r)) for r in con.execute(sql)]
     except sqlite3.DatabaseError as e:
         fail("--where '{}': {}".format(where, e))
     if not rows:
         fail("no run matches --where '{}'".format(where))
+    for r in rows:
+        for k, _ in seams:
+            r[k] = r[k] or ""
     rows.sort(key=lambda r: (PAPER_ORDER.get(r["scenario"], 3), r["scenario"], r["config"],
-                             r["seed_generator"], r["redundancy"], r["stabbing"],
-                             r["graph_update"], r["seed"]))
+                             *(r[k] for k, _ in seams), r["seed"]))
     return rows
 
 
@@ -82,21 +92,21 @@ def short_spec(spec, all_specs):
     return name if len(same) == 1 else spec
 
 
-def add_labels(runs):
+def add_labels(runs, seams):
     """runs[i]["label"]: the specs of the seams that vary, the config when it varies."""
-    varying = [(col, title) for col, title in SEAMS if len({r[col] for r in runs}) > 1]
+    varying = [(col, title) for col, title in seams if len({r[col] for r in runs}) > 1]
     # The config label only when it tells apart runs of the same variants (a matrix names its
     # configurations after their variants).
     configs_of = defaultdict(set)
     for r in runs:
-        configs_of[tuple(r[col] for col, _ in SEAMS)].add(r["config"])
+        configs_of[tuple(r[col] for col, _ in seams)].add(r["config"])
     show_config = any(len(c) > 1 for c in configs_of.values())
     for r in runs:
         parts = [short_spec(r[col], {x[col] for x in runs}) for col, _ in varying]
         if show_config:
             parts.insert(0, r["config"])
-        r["label"] = " / ".join(parts) if parts else "{} / {} / {} / {}".format(
-            *(short_spec(r[col], {r[col]}) for col, _ in SEAMS))
+        r["label"] = " / ".join(parts) if parts else " / ".join(
+            short_spec(r[col], {r[col]}) for col, _ in seams)
     return [t for _, t in varying]
 
 
@@ -235,8 +245,9 @@ def main():
     ap.add_argument("--only", nargs="*", choices=PLOTS, help="plots to write (default all)")
     a = ap.parse_args()
     con = connect(a.db)
-    runs = select_runs(con, a.where)
-    add_labels(runs)
+    seams = seams_of(con)
+    runs = select_runs(con, a.where, seams)
+    add_labels(runs, seams)
     os.makedirs(a.out, exist_ok=True)
     want = set(a.only or PLOTS)
     manifest = []

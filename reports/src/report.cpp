@@ -1,7 +1,5 @@
 #include "dfsr/reports/report.hpp"
 
-#include <sqlite3.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -11,58 +9,15 @@
 #include <tuple>
 #include <vector>
 
+#include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/report_plots.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/table.hpp"
-#include "dfsr/geometry/types.hpp"
 
 namespace fs = std::filesystem;
 
 namespace dfsr::reports {
 namespace {
-
-/// cell_key of every run satisfying `where` (a separate read-only connection: the selection
-/// is the one thing ResultsDb does not offer).
-std::set<std::string> SelectedCellKeys(const std::string& db_path, const std::string& where) {
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(db_path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    const std::string msg = db != nullptr ? sqlite3_errmsg(db) : "out of memory";
-    sqlite3_close(db);
-    throw Error("report: cannot open " + db_path + ": " + msg);
-  }
-  // The newlines keep a trailing "--" comment in the expression from eating the parenthesis.
-  const std::string sql =
-      "SELECT cell_key FROM runs WHERE (\n" + (where.empty() ? "1" : where) + "\n)";
-  sqlite3_stmt* stmt = nullptr;
-  const char* tail = nullptr;
-  const int rc = sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, &tail);
-  if (rc != SQLITE_OK || stmt == nullptr) {
-    const std::string msg = sqlite3_errmsg(db);
-    sqlite3_close(db);
-    throw Error("report: --where '" + where +
-                "' is not a valid SQL expression over the runs "
-                "table: " +
-                msg);
-  }
-  const bool one_statement =
-      tail == nullptr || std::string(tail).find_first_not_of(" \t\r\n") == std::string::npos;
-  if (!one_statement || sqlite3_stmt_readonly(stmt) == 0) {
-    sqlite3_finalize(stmt);
-    sqlite3_close(db);
-    throw Error("report: --where must be one read-only SQL expression");
-  }
-  std::set<std::string> keys;
-  int step = 0;
-  while ((step = sqlite3_step(stmt)) == SQLITE_ROW) {
-    const auto* text = sqlite3_column_text(stmt, 0);
-    if (text != nullptr) keys.insert(reinterpret_cast<const char*>(text));
-  }
-  const std::string msg = sqlite3_errmsg(db);
-  sqlite3_finalize(stmt);
-  sqlite3_close(db);
-  if (step != SQLITE_DONE) throw Error("report: --where '" + where + "': " + msg);
-  return keys;
-}
 
 std::string Relative(const fs::path& p, const fs::path& base) {
   return fs::relative(p, base).generic_string();
@@ -113,7 +68,7 @@ std::vector<RunRecord> SelectRuns(const std::string& db_path, const std::string&
   const ResultsDb db(db_path, o);  // Checks that it is a dfsr results database.
   const std::vector<StoredRun> all = db.ReadRuns();
   if (all.empty()) throw Error("report: " + db_path + " holds no runs");
-  const std::set<std::string> keys = SelectedCellKeys(db_path, where);
+  const std::set<std::string> keys = db.CellKeysWhere(where);
   std::vector<RunRecord> runs;
   for (const StoredRun& s : all)
     if (keys.count(s.cell_key) > 0) runs.push_back(s.record);

@@ -11,9 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "dfsr/reports/paper_table.hpp"
 #include "dfsr/geometry/rng.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/paper_table.hpp"
+#include "dfsr/variants/seams.hpp"
 
 namespace dfsr::reports {
 namespace {
@@ -35,6 +36,21 @@ const std::vector<Kind>& Kinds() {
       {"graph_update", "Graph update", &RunRecord::graph_update},
       {"tick", "Tick", &RunRecord::tick}};
   return kinds;
+}
+
+// ---- seams: RunRecord::variants keys (record names), in the seam table's order -----------
+
+const std::vector<std::string>& ReportSeams() {
+  static const std::vector<std::string> seams = [] {
+    std::vector<std::string> out;
+    for (const variants::SeamInfo& info : variants::Seams()) out.emplace_back(info.record);
+    return out;
+  }();
+  return seams;
+}
+
+std::string SeamTitle(const std::string& record) {
+  return variants::InfoOf(variants::SeamFromRecord(record)).title;
 }
 
 // ---- factors: what identifies a run apart from its seed ----------------------------------
@@ -503,22 +519,6 @@ ReportSection ScalingSection(const std::string& key, const std::vector<const Run
 }
 
 }  // namespace
-
-const std::vector<std::string>& ReportSeams() {
-  static const std::vector<std::string> seams = {"seed",         "redundancy", "stabbing",
-                                                 "graph_update", "query",      "door"};
-  return seams;
-}
-
-std::string SeamTitle(const std::string& seam) {
-  if (seam == "seed") return "seed generator";
-  if (seam == "redundancy") return "redundancy check";
-  if (seam == "stabbing") return "stabbing index";
-  if (seam == "graph_update") return "graph updater";
-  if (seam == "query") return "stabbing query";
-  if (seam == "door") return "door point";
-  return seam;
-}
 
 RatioInterval BootstrapRatio(const std::vector<double>& v, const std::vector<double>& b,
                              int resamples, std::uint64_t seed) {

@@ -12,25 +12,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/results_json.hpp"
 #include "dfsr/reports/schema_sql.hpp"  // Generated from reports/schema.sql (CMakeLists.txt).
-#include "dfsr/geometry/types.hpp"
+#include "dfsr/variants/seams.hpp"
 
 namespace dfsr::reports {
 namespace {
 
 using Json = nlohmann::json;  // Sorted keys: dump() is the canonical text.
-
-// RunRecord::variants key of each runs column; other seams go to run_parameters.
-constexpr const char* kVariantPrefix = "variant.";
-const std::vector<std::pair<const char*, const char*>>& VariantColumns() {
-  static const std::vector<std::pair<const char*, const char*>> columns = {
-      {"seed", "seed_generator"},
-      {"redundancy", "redundancy"},
-      {"stabbing", "stabbing"},
-      {"graph_update", "graph_update"}};
-  return columns;
-}
 
 /// A prepared statement with typed binds and reads; every failure is a dfsr::Error naming the
 /// database.
@@ -149,6 +139,60 @@ bool IsSqliteFile(const std::string& path) {
   return in.gcount() == sizeof magic && std::string(magic, 15) == "SQLite format 3";
 }
 
+/// SQL text of a string literal.
+std::string Quoted(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+/// Writes the code's seam table into `seams` and (re)creates the view runs_with_variants (the
+/// runs with one column per seam, by its matrix key) when they differ from it. In a write
+/// transaction.
+void EnsureSeams(sqlite3* db, const std::string& path) {
+  std::string stored, wanted;
+  {
+    Stmt s(db, path, "SELECT name, key, title, position FROM seams ORDER BY position");
+    while (s.Step())
+      stored += s.Text(0) + "|" + s.Text(1) + "|" + s.Text(2) + "|" + s.Text(3) + "\n";
+  }
+  std::string columns;
+  for (const variants::SeamInfo& info : variants::Seams()) {
+    wanted += std::string(info.record) + "|" + info.key + "|" + info.title + "|" +
+              std::to_string(static_cast<int>(info.seam)) + "\n";
+    columns += ", (SELECT v.spec FROM run_variants v WHERE v.run_id = r.id AND v.seam = " +
+               Quoted(info.record) + ") AS \"" + info.key + "\"";
+  }
+  if (stored == wanted) return;
+  Exec(db, path, "DELETE FROM seams");
+  Stmt ins(db, path, "INSERT INTO seams (name, key, title, position) VALUES (?, ?, ?, ?)");
+  for (const variants::SeamInfo& info : variants::Seams()) {
+    ins.Bind(1, std::string(info.record)).Bind(2, std::string(info.key));
+    ins.Bind(3, std::string(info.title)).Bind(4, static_cast<long long>(info.seam)).Run();
+  }
+  Exec(db, path, "DROP VIEW IF EXISTS runs_with_variants");
+  Exec(db, path,
+       ("CREATE VIEW runs_with_variants AS SELECT r.*" + columns + " FROM runs r").c_str());
+}
+
+/// Schema version 1 -> 2: the four seam columns of runs and the 'variant.<seam>' run
+/// parameters become run_variants rows. In a write transaction; the new tables exist.
+void MigrateFromVersion1(sqlite3* db, const std::string& path) {
+  for (const char* column : {"seed_generator", "redundancy", "stabbing", "graph_update"}) {
+    const std::string record = std::string(column) == "seed_generator" ? "seed" : column;
+    Exec(db, path,
+         ("INSERT INTO run_variants (run_id, seam, spec) SELECT id, " + Quoted(record) + ", " +
+          column + " FROM runs")
+             .c_str());
+    Exec(db, path, ("ALTER TABLE runs DROP COLUMN " + std::string(column)).c_str());
+  }
+  Exec(db, path,
+       "INSERT INTO run_variants (run_id, seam, spec) SELECT run_id, substr(key, 9), value "
+       "FROM run_parameters WHERE key LIKE 'variant.%'");
+  Exec(db, path, "DELETE FROM run_parameters WHERE key LIKE 'variant.%'");
+  Exec(db, path, "UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+}
+
 }  // namespace
 
 std::string CellKeyOf(const std::string& canonical_json) {
@@ -259,11 +303,46 @@ ResultsDb::ResultsDb(const std::string& path, const ResultsDbOptions& options)
     Stmt has(db_, path_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'");
     if (!has.Step() || has.Int(0) == 0)
       throw Error(path + " is an SQLite database but not a dfsr results database (no meta table)");
-    Stmt version(db_, path_, "SELECT value FROM meta WHERE key='schema_version'");
-    const std::string v = version.Step() ? version.Text(0) : "(none)";
-    if (v != kSchemaVersion)
+    auto version = [&] {
+      Stmt s(db_, path_, "SELECT value FROM meta WHERE key='schema_version'");
+      return s.Step() ? s.Text(0) : std::string("(none)");
+    };
+    const std::string v = version();
+    if (v == "1") {
+      if (read_only_) {
+        // Read-only: the file stays as it is; its migrated copy lives in memory.
+        sqlite3* copy = nullptr;
+        if (sqlite3_open(":memory:", &copy) != SQLITE_OK) {
+          sqlite3_close(copy);
+          throw Error("results database " + path + ": cannot open an in-memory copy");
+        }
+        sqlite3_backup* b = sqlite3_backup_init(copy, "main", db_, "main");
+        const int rc = b == nullptr ? SQLITE_ERROR : sqlite3_backup_step(b, -1);
+        sqlite3_backup_finish(b);
+        if (rc != SQLITE_DONE) {
+          const std::string msg = sqlite3_errmsg(copy);
+          sqlite3_close(copy);
+          throw Error("results database " + path + ": cannot copy it for migration: " + msg);
+        }
+        sqlite3_close(db_);
+        db_ = copy;
+      }
+      Transaction t(db_, path_);
+      if (version() == "1") {  // Another writer may have migrated it meanwhile.
+        Exec(db_, path_, kSchemaSql);
+        MigrateFromVersion1(db_, path_);
+        EnsureSeams(db_, path_);
+      }
+      t.Commit();
+    } else if (v != kSchemaVersion) {
       throw Error("results database " + path + " has schema_version " + v + "; this dfsr reads " +
-                  kSchemaVersion);
+                  kSchemaVersion + " (and migrates version 1)");
+    }
+    if (!read_only_) {
+      Transaction t(db_, path_);
+      EnsureSeams(db_, path_);
+      t.Commit();
+    }
     Exec(db_, path_, "PRAGMA foreign_keys=ON");
   } catch (...) {
     sqlite3_close(db_);
@@ -339,6 +418,7 @@ void ResultsDb::InsertRows(const StoredRun& run, bool replace) {
     if (!replace) throw Error("results database " + path_ + ": " + Describe(run) + " is stored");
     for (const char* sql :
          {"DELETE FROM run_parameters WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
+          "DELETE FROM run_variants WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
           "DELETE FROM events WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
           "DELETE FROM event_samples WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
           "DELETE FROM roadmap WHERE run_id IN (SELECT id FROM runs WHERE cell_key = ?)",
@@ -350,35 +430,25 @@ void ResultsDb::InsertRows(const StoredRun& run, bool replace) {
     }
   }
 
-  std::map<std::string, std::string> parameters = r.parameters;
-  std::map<std::string, std::string> columns;
-  for (const auto& [seam, spec] : r.variants) {
-    bool known = false;
-    for (const auto& [key, column] : VariantColumns()) {
-      if (seam == key) known = true;
-    }
-    if (known)
-      columns[seam] = spec;
-    else
-      parameters[kVariantPrefix + seam] = spec;  // A seam without a column of its own.
-  }
   {
     Stmt ins(db_, path_,
              "INSERT INTO runs (experiment_id, cell_key, cell_index, cell, scenario, config, "
-             "seed, seed_generator, redundancy, stabbing, graph_update, map_description, "
-             "dynamic_obstacles, ticks, wall_s, date, threads) "
-             "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+             "seed, map_description, dynamic_obstacles, ticks, wall_s, date, threads) "
+             "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     ins.Bind(1, experiment_id).Bind(2, run.cell_key).Bind(3, run.cell_index).Bind(4, run.cell);
     ins.Bind(5, r.scenario).Bind(6, r.config).Bind(7, static_cast<long long>(r.seed));
-    ins.Bind(8, columns["seed"]).Bind(9, columns["redundancy"]).Bind(10, columns["stabbing"]);
-    ins.Bind(11, columns["graph_update"]).Bind(12, r.map_description);
-    ins.BindCount(13, r.dynamic_obstacles).BindCount(14, r.ticks).BindReal(15, r.wall_s);
-    ins.Bind(16, c.date).Bind(17, static_cast<long long>(c.threads)).Run();
+    ins.Bind(8, r.map_description);
+    ins.BindCount(9, r.dynamic_obstacles).BindCount(10, r.ticks).BindReal(11, r.wall_s);
+    ins.Bind(12, c.date).Bind(13, static_cast<long long>(c.threads)).Run();
   }
   const long long run_id = sqlite3_last_insert_rowid(db_);
 
+  Stmt variant(db_, path_, "INSERT INTO run_variants (run_id, seam, spec) VALUES (?, ?, ?)");
+  for (const auto& [seam, spec] : r.variants)
+    variant.Bind(1, run_id).Bind(2, seam).Bind(3, spec).Run();
+
   Stmt param(db_, path_, "INSERT INTO run_parameters (run_id, key, value) VALUES (?, ?, ?)");
-  for (const auto& [k, v] : parameters) param.Bind(1, run_id).Bind(2, k).Bind(3, v).Run();
+  for (const auto& [k, v] : r.parameters) param.Bind(1, run_id).Bind(2, k).Bind(3, v).Run();
 
   Stmt event(db_, path_,
              "INSERT INTO events (run_id, kind, count, total_s, mean_ms, median_ms, p95_ms, "
@@ -430,10 +500,9 @@ namespace {
 
 constexpr const char* kRunSelect =
     "SELECT r.id, e.name, e.matrix, r.cell_key, r.cell_index, r.cell, r.scenario, r.config, "
-    "r.seed, r.seed_generator, r.redundancy, r.stabbing, r.graph_update, r.map_description, "
-    "r.dynamic_obstacles, r.ticks, r.wall_s, r.date, COALESCE(r.threads, e.threads), e.commit_id, "
-    "e.compiler, "
-    "e.flags, e.cpu, e.host FROM runs r JOIN experiments e ON e.id = r.experiment_id ";
+    "r.seed, r.map_description, r.dynamic_obstacles, r.ticks, r.wall_s, r.date, "
+    "COALESCE(r.threads, e.threads), e.commit_id, e.compiler, e.flags, e.cpu, e.host "
+    "FROM runs r JOIN experiments e ON e.id = r.experiment_id ";
 
 }  // namespace
 
@@ -463,18 +532,17 @@ std::vector<StoredRun> ResultsDb::ReadRunsWhere(const std::string& cell_key) con
       r.scenario = s.Text(6);
       r.config = s.Text(7);
       r.seed = static_cast<std::uint64_t>(s.Int(8));
-      for (int i = 0; i < 4; ++i) r.variants[VariantColumns()[i].first] = s.Text(9 + i);
-      r.map_description = s.Text(13);
-      r.dynamic_obstacles = s.Count(14);
-      r.ticks = s.Count(15);
-      r.wall_s = s.Real(16);
-      r.context.date = s.Text(17);
-      r.context.threads = static_cast<int>(s.Int(18));
-      r.context.commit = s.Text(19);
-      r.context.compiler = s.Text(20);
-      r.context.flags = s.Text(21);
-      r.context.cpu = s.Text(22);
-      r.context.host = s.Text(23);
+      r.map_description = s.Text(9);
+      r.dynamic_obstacles = s.Count(10);
+      r.ticks = s.Count(11);
+      r.wall_s = s.Real(12);
+      r.context.date = s.Text(13);
+      r.context.threads = static_cast<int>(s.Int(14));
+      r.context.commit = s.Text(15);
+      r.context.compiler = s.Text(16);
+      r.context.flags = s.Text(17);
+      r.context.cpu = s.Text(18);
+      r.context.host = s.Text(19);
       by_id[s.Int(0)] = out.size();
       out.push_back(std::move(run));
     }
@@ -483,14 +551,12 @@ std::vector<StoredRun> ResultsDb::ReadRunsWhere(const std::string& cell_key) con
   {
     auto q = query("SELECT run_id, key, value FROM run_parameters" + child_filter);
     Stmt& s = *q;
-    while (s.Step()) {
-      RunRecord& r = record_of(s.Int(0));
-      const std::string key = s.Text(1);
-      if (key.rfind(kVariantPrefix, 0) == 0)
-        r.variants[key.substr(std::string(kVariantPrefix).size())] = s.Text(2);
-      else
-        r.parameters[key] = s.Text(2);
-    }
+    while (s.Step()) record_of(s.Int(0)).parameters[s.Text(1)] = s.Text(2);
+  }
+  {
+    auto q = query("SELECT run_id, seam, spec FROM run_variants" + child_filter);
+    Stmt& s = *q;
+    while (s.Step()) record_of(s.Int(0)).variants[s.Text(1)] = s.Text(2);
   }
   {
     auto q = query(
@@ -560,6 +626,37 @@ std::vector<StoredRun> ResultsDb::ReadRunsWhere(const std::string& cell_key) con
 }
 
 std::vector<StoredRun> ResultsDb::ReadRuns() const { return ReadRunsWhere(""); }
+
+std::set<std::string> ResultsDb::CellKeysWhere(const std::string& where) const {
+  if (where.empty()) return CellKeys();
+  // The newlines keep a trailing "--" comment in the expression from eating the parenthesis.
+  const std::string sql = "SELECT cell_key FROM runs_with_variants WHERE (\n" + where + "\n)";
+  sqlite3_stmt* stmt = nullptr;
+  const char* tail = nullptr;
+  if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &stmt, &tail) != SQLITE_OK || stmt == nullptr) {
+    sqlite3_finalize(stmt);
+    throw Error("report: --where '" + where +
+                "' is not a valid SQL expression over the runs and their seams "
+                "(runs_with_variants): " +
+                sqlite3_errmsg(db_));
+  }
+  const bool one_statement =
+      tail == nullptr || std::string(tail).find_first_not_of(" \t\r\n") == std::string::npos;
+  if (!one_statement || sqlite3_stmt_readonly(stmt) == 0) {
+    sqlite3_finalize(stmt);
+    throw Error("report: --where must be one read-only SQL expression");
+  }
+  std::set<std::string> keys;
+  int step = 0;
+  while ((step = sqlite3_step(stmt)) == SQLITE_ROW) {
+    const auto* text = sqlite3_column_text(stmt, 0);
+    if (text != nullptr) keys.insert(reinterpret_cast<const char*>(text));
+  }
+  const std::string msg = sqlite3_errmsg(db_);
+  sqlite3_finalize(stmt);
+  if (step != SQLITE_DONE) throw Error("report: --where '" + where + "': " + msg);
+  return keys;
+}
 
 StoredRun ResultsDb::ReadCell(const std::string& cell_key) const {
   if (cell_key.empty()) throw Error("results database " + path_ + ": empty cell key");

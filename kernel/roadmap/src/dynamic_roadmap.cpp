@@ -15,12 +15,6 @@ DynamicRoadmap::DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<Stabbin
   if (!stabbing_ || !redundancy_ || !updater_)
     throw Error(
         "DynamicRoadmap: a stabbing index, a redundancy check and a graph updater are required");
-  if (options_.query) options_.query->CheckIndex(*stabbing_);
-  if (updater_->needs_ball_centre_doors() && options_.doors.point &&
-      !options_.doors.point->is_ball_centre())
-    throw Error("graph updater '" + updater_->spec() +
-                "' reuses largest-ball doors, which door point '" + options_.doors.point->spec() +
-                "' does not give; use door chebyshev, or prior(reuse_doors=false)");
   if (!std::isfinite(options_.robot_radius) || options_.robot_radius < 0)
     throw Error("DynamicRoadmap: robot_radius must be finite and >= 0");
   std::vector<Aabb> boxes;

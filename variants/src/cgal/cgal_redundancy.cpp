@@ -9,12 +9,6 @@
 
 namespace dfsr::variants {
 
-std::string CgalRedundancy::spec() const {
-  std::ostringstream s;
-  s << "cgal(tol=" << tol_ << ")";
-  return s.str();
-}
-
 bool CgalRedundancy::DoContains(const Piece& a, const Piece& b) const {
   using Exact = CGAL::Gmpzf;  // Exact sums and products of doubles; the solver keeps quotients.
   // a's rows n·x <= d with free variables; only the objective changes between the solves.

@@ -5,11 +5,6 @@
 
 namespace dfsr::variants {
 
-std::string PriorUpdater::spec() const {
-  return std::string("prior(reuse_doors=") + (reuse_doors_ ? "true" : "false") +
-         ",skip_opposite=" + (skip_opposite_ ? "true" : "false") + ")";
-}
-
 const GraphEdge* PriorUpdater::Reusable(const Hierarchy& h, NodeId c, const GraphEdge& former) {
   if (former.candidate() || h[c].face < 0) return nullptr;
   // The ball B(door, width) lies in the piece's cut half-space: n·door + width <= d.

@@ -15,12 +15,6 @@ PointQuery::PointQuery(double spacing) : spacing_(spacing) {
     throw Error("stabbing query points: spacing must be finite and > 0");
 }
 
-std::string PointQuery::spec() const {
-  std::ostringstream s;
-  s << "points(spacing=" << spacing_ << ")";
-  return s.str();
-}
-
 void PointQuery::DoCandidates(const StabbingIndex& index, const Obb& inflated,
                               std::vector<int>& out) const {
   // A grid over the whole box, faces and corners included: n_a + 1 samples along axis a.

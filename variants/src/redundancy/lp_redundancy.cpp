@@ -16,12 +16,6 @@ bool HasRow(const Polytope& p, const Halfspace& h) {
 
 }  // namespace
 
-std::string LpRedundancy::spec() const {
-  std::ostringstream s;
-  s << "lp(tol=" << tol_ << ")";
-  return s.str();
-}
-
 bool LpRedundancy::DoContains(const Piece& a, const Piece& b) const {
   for (const Halfspace& h : b.poly.rows()) {
     if (HasRow(a.poly, h)) continue;

@@ -2,8 +2,6 @@
 
 namespace dfsr::variants {
 
-std::string NoRedundancy::spec() const { return "none"; }
-
 bool NoRedundancy::DoContains(const Piece&, const Piece&) const { return false; }
 
 }  // namespace dfsr::variants

@@ -4,12 +4,6 @@
 
 namespace dfsr::variants {
 
-std::string VertexRedundancy::spec() const {
-  std::ostringstream s;
-  s << "vertex(tol=" << tol_ << ")";
-  return s.str();
-}
-
 bool VertexRedundancy::DoContains(const Piece& a, const Piece& b) const {
   for (const Vec3& v : a.geometry.vertices)
     if (!b.poly.Contains(v, tol_)) return false;

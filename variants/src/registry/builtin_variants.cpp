@@ -23,6 +23,11 @@ namespace dfsr::variants {
 namespace {
 
 void RegisterAll() {
+  // Capability declarations shared by several entries.
+  const CapabilitiesFn exact_containment = Declares({{Capability::kExactContainment}, {}});
+  const CapabilitiesFn point_and_box_queries =
+      Declares({{Capability::kPointQueries, Capability::kBoxQueries}, {}});
+
   SeedGenerators().Register(
       {"rils",
        "RILS/DecompUtil seed decomposition: nearest obstacle points' tangent planes, then the "
@@ -96,7 +101,8 @@ void RegisterAll() {
        {ParamDecl::Double("tol", 1e-9, 0.0, 1e-3, "containment tolerance (m)")},
        [](const ParamValues& v) -> std::unique_ptr<RedundancyCheck> {
          return std::make_unique<VertexRedundancy>(v.GetDouble("tol"));
-       }});
+       },
+       exact_containment});
 
   RedundancyChecks().Register(
       {"lp",
@@ -105,7 +111,8 @@ void RegisterAll() {
        {ParamDecl::Double("tol", 1e-9, 0.0, 1e-3, "containment tolerance on each row (m)")},
        [](const ParamValues& v) -> std::unique_ptr<RedundancyCheck> {
          return std::make_unique<LpRedundancy>(v.GetDouble("tol"));
-       }});
+       },
+       exact_containment});
   RedundancyChecks().Register(
       {"cgal",
        "exact reference: the LPs of lp solved and compared exactly by CGAL (Gmpzf) on the "
@@ -114,7 +121,8 @@ void RegisterAll() {
                           "b's offsets relaxed by this, exactly (m); 0 = exact containment")},
        [](const ParamValues& v) -> std::unique_ptr<RedundancyCheck> {
          return std::make_unique<CgalRedundancy>(v.GetDouble("tol"));
-       }});
+       },
+       exact_containment});
   RedundancyChecks().Register({"none",
                                "never contained: keeps every good piece (baseline; not exact)",
                                {},
@@ -129,7 +137,8 @@ void RegisterAll() {
                               {},
                               [](const ParamValues&) -> std::unique_ptr<StabbingIndex> {
                                 return std::make_unique<BruteStabbing>();
-                              }});
+                              },
+                              point_and_box_queries});
 
   StabbingIndexes().Register(
       {"segment_tree",
@@ -139,14 +148,16 @@ void RegisterAll() {
                        "boxes (count) at or below which a y/z structure is a flat bucket")},
        [](const ParamValues& v) -> std::unique_ptr<StabbingIndex> {
          return std::make_unique<SegmentTreeStabbing>(static_cast<int>(v.GetInt("leaf")));
-       }});
+       },
+       point_and_box_queries});
   StabbingIndexes().Register(
       {"rtree",
        "Boost.Geometry R*-tree, bulk-loaded; candidates re-tested exactly",
        {ParamDecl::Int("max_elements", 16, 4, 64, "node capacity (entries per node)")},
        [](const ParamValues& v) -> std::unique_ptr<StabbingIndex> {
          return std::make_unique<RtreeStabbing>(static_cast<int>(v.GetInt("max_elements")));
-       }});
+       },
+       point_and_box_queries});
   StabbingIndexes().Register(
       {"embree_bvh",
        "Embree 3 BVH over user-geometry boxes (float, padded), rtcPointQuery for points and "
@@ -156,7 +167,8 @@ void RegisterAll() {
        [](const ParamValues& v) -> std::unique_ptr<StabbingIndex> {
          return std::make_unique<EmbreeStabbing>(
              EmbreeStabbing::ParseQuality(v.GetChoice("quality")));
-       }});
+       },
+       point_and_box_queries});
 
   // [stabbing variants: add new StabbingIndexes().Register(...) calls above this line]
 
@@ -185,6 +197,14 @@ void RegisterAll() {
        [](const ParamValues& v) -> std::unique_ptr<GraphUpdater> {
          return std::make_unique<PriorUpdater>(v.GetBool("skip_opposite"),
                                                v.GetBool("reuse_doors"));
+       },
+       [](const ParamValues& v) {
+         Capabilities c;
+         if (v.GetBool("reuse_doors"))
+           c.needs.push_back({Seam::kDoor, Capability::kBallCentreDoors,
+                              "use --door chebyshev, or prior(reuse_doors=false)",
+                              "reuses largest-ball doors"});
+         return c;
        }});
 
   StabbingQueries().Register({"box",
@@ -192,7 +212,11 @@ void RegisterAll() {
                               {},
                               [](const ParamValues&) -> std::unique_ptr<StabbingQuery> {
                                 return std::make_unique<BoxQuery>();
-                              }});
+                              },
+                              Declares({{Capability::kExactQuery},
+                                        {{Seam::kStabbing, Capability::kBoxQueries,
+                                          "use a stabbing index with box queries, or --query "
+                                          "points"}}})});
   StabbingQueries().Register(
       {"points",
        "the paper's mode: a point query per sample of the inflated box on a grid (inexact "
@@ -201,7 +225,10 @@ void RegisterAll() {
                           "largest sample distance along a box axis (m)")},
        [](const ParamValues& v) -> std::unique_ptr<StabbingQuery> {
          return std::make_unique<PointQuery>(v.GetDouble("spacing"));
-       }});
+       },
+       Declares({{},
+                 {{Seam::kStabbing, Capability::kPointQueries,
+                   "use a stabbing index with point queries, or --query box"}}})});
 
   const auto root_graph = ParamDecl::Bool(
       "root_graph", true,
@@ -212,7 +239,8 @@ void RegisterAll() {
                          {root_graph},
                          [](const ParamValues& v) -> std::unique_ptr<DoorPoint> {
                            return std::make_unique<ChebyshevDoor>(v.GetBool("root_graph"));
-                         }});
+                         },
+                         Declares({{Capability::kBallCentreDoors}, {}})});
   DoorPoints().Register({"centroid",
                          "the intersection's centroid (one clip per row of the other piece)",
                          {root_graph},

@@ -30,9 +30,13 @@ const typename Registry<Base>::Entry& Registry<Base>::Find(const std::string& na
 
 template <class Base>
 std::unique_ptr<Base> Registry<Base>::Create(const std::string& text) const {
-  const VariantSpec spec = VariantSpec::Parse(text);
+  VariantSpec spec = VariantSpec::Parse(text);
   const Entry& e = Find(spec.name);
-  return e.factory(ParamValues(spec.name, e.params, spec.params));
+  const ParamValues values(spec.name, e.params, spec.params);
+  std::unique_ptr<Base> variant = e.factory(values);
+  spec.params = values.all();
+  variant->StampSpec(spec.ToString());
+  return variant;
 }
 
 template <class Base>
@@ -43,6 +47,14 @@ std::string Registry<Base>::Canonical(const std::string& text) const {
   return spec.ToString();
 }
 
+template <class Base>
+Capabilities Registry<Base>::CapabilitiesOf(const std::string& text) const {
+  const VariantSpec spec = VariantSpec::Parse(text);
+  const Entry& e = Find(spec.name);
+  if (!e.capabilities) return {};
+  return e.capabilities(ParamValues(spec.name, e.params, spec.params));
+}
+
 template class Registry<SeedGenerator>;
 template class Registry<RedundancyCheck>;
 template class Registry<StabbingIndex>;
@@ -51,27 +63,27 @@ template class Registry<StabbingQuery>;
 template class Registry<DoorPoint>;
 
 Registry<SeedGenerator>& SeedGenerators() {
-  static Registry<SeedGenerator> r("seed");
+  static Registry<SeedGenerator> r(InfoOf(Seam::kSeedGenerator).record);
   return r;
 }
 Registry<RedundancyCheck>& RedundancyChecks() {
-  static Registry<RedundancyCheck> r("redundancy");
+  static Registry<RedundancyCheck> r(InfoOf(Seam::kRedundancy).record);
   return r;
 }
 Registry<StabbingIndex>& StabbingIndexes() {
-  static Registry<StabbingIndex> r("stabbing");
+  static Registry<StabbingIndex> r(InfoOf(Seam::kStabbing).record);
   return r;
 }
 Registry<GraphUpdater>& GraphUpdaters() {
-  static Registry<GraphUpdater> r("graph_update");
+  static Registry<GraphUpdater> r(InfoOf(Seam::kGraphUpdate).record);
   return r;
 }
 Registry<StabbingQuery>& StabbingQueries() {
-  static Registry<StabbingQuery> r("query");
+  static Registry<StabbingQuery> r(InfoOf(Seam::kQuery).record);
   return r;
 }
 Registry<DoorPoint>& DoorPoints() {
-  static Registry<DoorPoint> r("door");
+  static Registry<DoorPoint> r(InfoOf(Seam::kDoor).record);
   return r;
 }
 
@@ -89,12 +101,8 @@ void Describe(std::ostringstream& s, const Registry<Base>& r) {
 std::string DescribeVariants() {
   RegisterBuiltinVariants();
   std::ostringstream s;
-  Describe(s, SeedGenerators());
-  Describe(s, RedundancyChecks());
-  Describe(s, StabbingIndexes());
-  Describe(s, StabbingQueries());
-  Describe(s, GraphUpdaters());
-  Describe(s, DoorPoints());
+  for (const SeamInfo& info : Seams())
+    WithRegistry(info.seam, [&](const auto& r) { Describe(s, r); });
   return s.str();
 }
 

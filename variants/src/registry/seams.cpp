@@ -47,28 +47,12 @@ Seam SeamFromRecord(std::string_view record) {
 
 std::string CanonicalSpec(Seam s, const std::string& text) {
   RegisterBuiltinVariants();
-  switch (s) {
-    case Seam::kSeedGenerator: return SeedGenerators().Canonical(text);
-    case Seam::kRedundancy: return RedundancyChecks().Canonical(text);
-    case Seam::kStabbing: return StabbingIndexes().Canonical(text);
-    case Seam::kGraphUpdate: return GraphUpdaters().Canonical(text);
-    case Seam::kQuery: return StabbingQueries().Canonical(text);
-    case Seam::kDoor: return DoorPoints().Canonical(text);
-  }
-  throw Error("CanonicalSpec: no such seam");
+  return WithRegistry(s, [&](const auto& r) { return r.Canonical(text); });
 }
 
 std::vector<std::string> VariantNames(Seam s) {
   RegisterBuiltinVariants();
-  switch (s) {
-    case Seam::kSeedGenerator: return SeedGenerators().names();
-    case Seam::kRedundancy: return RedundancyChecks().names();
-    case Seam::kStabbing: return StabbingIndexes().names();
-    case Seam::kGraphUpdate: return GraphUpdaters().names();
-    case Seam::kQuery: return StabbingQueries().names();
-    case Seam::kDoor: return DoorPoints().names();
-  }
-  throw Error("VariantNames: no such seam");
+  return WithRegistry(s, [](const auto& r) { return r.names(); });
 }
 
 SeamSpecs& SeamSpecs::Set(Seam s, const std::string& text) {

@@ -158,15 +158,6 @@ Firi::Firi(FiriOptions options) : options_(options) {
   if (!(options_.volume_tol >= 0)) throw Error("firi: volume_tol must be non-negative");
 }
 
-std::string Firi::spec() const {
-  std::ostringstream s;  // Keys sorted, values as the registry prints them: the canonical spec.
-  s << "firi(iterations=" << options_.iterations << ",max_iterations=" << options_.max_iterations
-    << ",mode=" << (options_.mode == FiriOptions::Mode::kVolume ? "volume" : "fixed")
-    << ",points=" << ToString(options_.points) << ",repair=" << (options_.repair ? "true" : "false")
-    << ",volume_tol=" << options_.volume_tol << ")";
-  return s.str();
-}
-
 std::optional<Polytope> Firi::Run(const SeedRequest& req, const CspaceMap& map, Rng& rng,
                                   FiriTrace* trace) const {
   return Grow(SeedShape::Point(req.seed), req.box, map, rng, trace);

@@ -99,14 +99,6 @@ Iris::Iris(IrisOptions options) : options_(options) {
     throw Error("Iris: start_radius must be > 0, volume_tol >= 0, max_iterations >= 1");
 }
 
-std::string Iris::spec() const {
-  std::ostringstream s;
-  s << "iris(max_iterations=" << options_.max_iterations
-    << ",require_seed=" << (options_.require_seed ? "true" : "false")
-    << ",start_radius=" << options_.start_radius << ",volume_tol=" << options_.volume_tol << ")";
-  return s.str();
-}
-
 std::optional<IrisRegion> Iris::Grow(const SeedRequest& req, const CspaceMap& map) const {
   std::vector<std::uint32_t> ids;
   map.SurfaceVoxelsIn(req.box, ids);

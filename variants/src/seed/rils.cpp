@@ -23,13 +23,6 @@ constexpr double kShortSegment = 1e-9;
 
 }  // namespace
 
-std::string Rils::spec() const {
-  std::string s = "rils(points=";
-  s += ToString(options_.points);
-  s += options_.repair ? ",repair=true)" : ",repair=false)";
-  return s;
-}
-
 std::optional<Polytope> Rils::Decompose(const SeedShape& shape, const Aabb& box,
                                         const CspaceMap& map, Rng& rng) const {
   Workspace& ws = LocalWorkspace();

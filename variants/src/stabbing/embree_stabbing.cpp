@@ -134,11 +134,6 @@ EmbreeStabbing::Quality EmbreeStabbing::ParseQuality(const std::string& name) {
   throw Error("embree_bvh: quality must be low, medium or high, not '" + name + "'");
 }
 
-std::string EmbreeStabbing::spec() const {
-  const char* names[] = {"low", "medium", "high"};
-  return std::string("embree_bvh(quality=") + names[static_cast<int>(quality_)] + ")";
-}
-
 void EmbreeStabbing::DoBuild(std::span<const Aabb> boxes) {
   boxes_.assign(boxes.begin(), boxes.end());
   if (!embree_) embree_ = std::make_unique<Embree>();

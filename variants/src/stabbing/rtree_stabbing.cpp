@@ -37,10 +37,6 @@ RtreeStabbing::RtreeStabbing(int max_elements) : max_elements_(max_elements) {
 
 RtreeStabbing::~RtreeStabbing() = default;
 
-std::string RtreeStabbing::spec() const {
-  return "rtree(max_elements=" + std::to_string(max_elements_) + ")";
-}
-
 void RtreeStabbing::DoBuild(std::span<const Aabb> boxes) {
   boxes_.assign(boxes.begin(), boxes.end());
   std::vector<BgValue> values;

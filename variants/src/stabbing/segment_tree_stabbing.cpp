@@ -23,10 +23,6 @@ SegmentTreeStabbing::SegmentTreeStabbing(int leaf) : leaf_(leaf) {
   if (leaf_ < 1) throw Error("segment_tree: leaf must be at least 1");
 }
 
-std::string SegmentTreeStabbing::spec() const {
-  return "segment_tree(leaf=" + std::to_string(leaf_) + ")";
-}
-
 SegmentTreeStabbing::SlotTree SegmentTreeStabbing::MakeSlotTree(int axis,
                                                                 const std::vector<int>& ids) {
   SlotTree t;

@@ -20,9 +20,8 @@ struct MatrixCell {
   std::string scenario;
   std::uint64_t seed = 0;
   std::string config = "default";  ///< Configuration label (not part of the identity).
-  /// Canonical variant specs (every parameter filled in), by seam: seed_generator,
-  /// redundancy, stabbing, graph_update, query, door.
-  std::string seed_generator, redundancy, stabbing, graph_update, query, door;
+  /// Canonical variant specs (every parameter filled in), one per seam.
+  variants::SeamSpecs variants;
   datasets::ScenarioOptions scenario_options;
   double coverage = 0.9;     ///< Polyhedronization target coverage.
   bool batch_ticks = false;  ///< RunConfig::batch_ticks (parameter batch_ticks: 0 or 1).
@@ -52,8 +51,9 @@ struct Matrix {
 /// Parses a matrix from JSON text; `origin` (a file name) prefixes every error. Throws
 /// dfsr::Error naming the key path ("variants.stabbing[1]") for an unknown key, a wrong type,
 /// an empty list, a bad range, an unknown scenario, variant or variant parameter, or a
-/// parameter value out of range. Cells that are the same run (the same key) are kept once,
-/// at their first position.
+/// parameter value out of range, or a combination of variants a declared capability rules out
+/// (naming the configuration's path and the reason). Cells that are the same run (the same key) are
+/// kept once, at their first position.
 Matrix ParseMatrix(const std::string& text, const std::string& origin = "matrix");
 
 /// Reads and parses a matrix file.

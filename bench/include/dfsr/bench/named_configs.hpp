@@ -18,6 +18,10 @@ namespace dfsr::bench {
 
 std::vector<std::string> NamedConfigNames();
 
+/// The variants of a named configuration, one canonical spec per seam. Throws dfsr::Error for
+/// an unknown name, listing the valid ones.
+variants::SeamSpecs NamedVariants(const std::string& name);
+
 /// The named configuration (its `config` field set to the name). Throws dfsr::Error for an
 /// unknown name, listing the valid ones.
 RunConfig NamedConfig(const std::string& name);

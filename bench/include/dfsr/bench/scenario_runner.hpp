@@ -10,17 +10,18 @@
 #include "dfsr/reports/run_record.hpp"
 #include "dfsr/roadmap/dynamic_roadmap.hpp"
 #include "dfsr/roadmap/polyhedronization.hpp"
+#include "dfsr/variants/seams.hpp"
 
 namespace dfsr::bench {
 
+/// The variants of the named `default` configuration (NamedConfig("default").variants).
+const variants::SeamSpecs& DefaultVariants();
+
 struct RunConfig {
   std::string config = "default";  ///< Name of the configuration in reports.
-  std::string seed_generator = "rils";
-  std::string redundancy = "vertex";
-  std::string stabbing = "brute";
-  std::string graph_update = "prior";
-  std::string query = "box";       ///< How the stabbing index is asked (`query` seam).
-  std::string door = "chebyshev";  ///< Where doors go (`door` seam).
+  /// One canonical spec per seam (variants/seams.hpp); the default is the named `default`
+  /// configuration's (bench/named_configs.hpp), the one meaning of "default".
+  variants::SeamSpecs variants = DefaultVariants();
   PolyhedronizationOptions polyhedronization;
   /// Worker threads of the polyhedronization and of the graph updates' door LPs (0 = all
   /// cores); overrides polyhedronization.threads and roadmap.doors.threads and is recorded in
@@ -40,7 +41,8 @@ struct RunConfig {
   std::function<void(const std::string&)> progress;
 };
 
-/// Throws dfsr::Error for unknown variants or bad parameters (before any work is done).
+/// Throws dfsr::Error for unknown variants, bad parameters, a seam without a spec, or a
+/// combination a declared capability rules out (variants::RequireCompatible), before any work.
 reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cfg);
 
 }  // namespace dfsr::bench

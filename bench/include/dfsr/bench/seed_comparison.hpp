@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "dfsr/datasets/scenario.hpp"
-#include "dfsr/reports/run_record.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/run_record.hpp"
 
 namespace dfsr::bench {
 

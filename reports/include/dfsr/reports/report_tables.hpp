@@ -13,12 +13,6 @@
 
 namespace dfsr::reports {
 
-/// The seams as keys of RunRecord::variants, in report order.
-const std::vector<std::string>& ReportSeams();
-
-/// "seed generator", "redundancy check", "stabbing index", "graph updater".
-std::string SeamTitle(const std::string& seam);
-
 struct ReportTableOptions {
   /// Baselines asked for (seam -> canonical spec). A seam whose baseline is absent from the
   /// selection falls back (below) with a note.

@@ -18,7 +18,7 @@ struct sqlite3;
 namespace dfsr::reports {
 
 /// The schema_version written to and required in `meta` (reports/schema.sql).
-inline constexpr const char* kSchemaVersion = "1";
+inline constexpr const char* kSchemaVersion = "2";
 
 /// One cell of a matrix as stored: the experiment it belongs to, its identity and its record.
 struct StoredRun {
@@ -55,7 +55,8 @@ class ResultsDb {
   /// Opens `path`, creating the file and its parent directories (unless read_only) and the
   /// schema when the database is empty. Throws dfsr::Error naming the path for a file that is
   /// not an SQLite database, a database without dfsr's `meta` table, a schema_version other
-  /// than kSchemaVersion, or a path that cannot be created or written.
+  /// than kSchemaVersion (version 1 is migrated in one transaction when not read_only, and
+  /// refused read-only saying so), or a path that cannot be created or written.
   explicit ResultsDb(const std::string& path, const ResultsDbOptions& options = {});
   ~ResultsDb();
   ResultsDb(const ResultsDb&) = delete;
@@ -70,6 +71,11 @@ class ResultsDb {
   StoredRun ReadCell(const std::string& cell_key) const;
   /// Every stored run, in insertion order.
   std::vector<StoredRun> ReadRuns() const;
+  /// The cell keys of the runs satisfying `where`, one read-only SQL expression over the
+  /// view runs_with_variants: the runs table's columns plus one column per seam, named by its
+  /// matrix key ("stabbing = 'brute' AND seed <= 3"); "" selects every run. Throws
+  /// dfsr::Error for an invalid or writing expression.
+  std::set<std::string> CellKeysWhere(const std::string& where) const;
 
   /// Inserts the run and all of its child rows (and its experiment row if new) in one
   /// transaction. An existing run of the same cell_key is replaced when `replace`, else it is

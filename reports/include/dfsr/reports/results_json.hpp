@@ -18,8 +18,8 @@ namespace dfsr::reports {
 ///   context{commit, compiler, flags, cpu, threads, date, host}, wall_s,
 ///   samples_ms{kind: [ms...]}, coverage_trace[[polytopes, s, rho]...], parameters{key: value},
 ///   counters{name: count}.
-/// events.tick, samples_ms, coverage_trace, parameters and counters are optional when read (older files).
-/// A non-finite number is written as null (JSON has no NaN) and read back as NaN.
+/// events.tick, samples_ms, coverage_trace, parameters and counters are optional when read (older
+/// files). A non-finite number is written as null (JSON has no NaN) and read back as NaN.
 std::string ToJsonLine(const RunRecord& record);
 
 /// Inverse of ToJsonLine. Every key above is required and type-checked; keys it does not know

@@ -10,10 +10,6 @@
 namespace dfsr::variants {
 
 class BruteStabbing final : public StabbingIndex {
- public:
-  StabbingCapabilities capabilities() const override { return {true, true, true}; }
-  std::string spec() const override { return "brute"; }
-
  protected:
   void DoBuild(std::span<const Aabb> boxes) override { boxes_.assign(boxes.begin(), boxes.end()); }
   void DoQueryPoint(const Vec3& p, std::vector<int>& out) const override;

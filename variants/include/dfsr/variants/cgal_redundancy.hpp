@@ -15,7 +15,6 @@ namespace dfsr::variants {
 class CgalRedundancy final : public RedundancyCheck {
  public:
   explicit CgalRedundancy(double tol = 0.0) : tol_(tol) {}
-  std::string spec() const override;
 
  protected:
   bool DoContains(const Piece& a, const Piece& b) const override;

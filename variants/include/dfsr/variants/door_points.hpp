@@ -10,11 +10,7 @@ namespace dfsr::variants {
 class ChebyshevDoor final : public DoorPoint {
  public:
   explicit ChebyshevDoor(bool root_graph = true) : root_graph_(root_graph) {}
-  bool is_ball_centre() const override { return true; }
   bool root_graph() const override { return root_graph_; }
-  std::string spec() const override {
-    return std::string("chebyshev(root_graph=") + (root_graph_ ? "true" : "false") + ")";
-  }
 
  protected:
   Vec3 DoCompute(const Piece&, const Piece&, const ChebyshevBall& ball) const override {
@@ -28,11 +24,7 @@ class ChebyshevDoor final : public DoorPoint {
 class CentroidDoor final : public DoorPoint {
  public:
   explicit CentroidDoor(bool root_graph = true) : root_graph_(root_graph) {}
-  bool is_ball_centre() const override { return false; }
   bool root_graph() const override { return root_graph_; }
-  std::string spec() const override {
-    return std::string("centroid(root_graph=") + (root_graph_ ? "true" : "false") + ")";
-  }
 
  protected:
   Vec3 DoCompute(const Piece& a, const Piece& b, const ChebyshevBall& ball) const override;

@@ -20,8 +20,6 @@ class EmbreeStabbing final : public StabbingIndex {
 
   explicit EmbreeStabbing(Quality quality = Quality::kHigh);
   ~EmbreeStabbing() override;
-  StabbingCapabilities capabilities() const override { return {true, true, false}; }
-  std::string spec() const override;
 
   static Quality ParseQuality(const std::string& name);
 

@@ -42,7 +42,6 @@ struct FiriTrace {
 class Firi final : public SeedGenerator {
  public:
   explicit Firi(FiriOptions options = {});
-  std::string spec() const override;
 
   /// The generator with its trace. Does not validate the request: call Generate for that.
   std::optional<Polytope> Run(const SeedRequest& request, const CspaceMap& map, Rng& rng,

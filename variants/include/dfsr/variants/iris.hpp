@@ -36,7 +36,6 @@ struct IrisRegion {
 class Iris final : public SeedGenerator {
  public:
   explicit Iris(IrisOptions options = {});
-  std::string spec() const override;
   /// The generator with its diagnostics (no input validation: use Generate for that).
   /// nullopt if the seed lies in (or on) a surface voxel cube.
   std::optional<IrisRegion> Grow(const SeedRequest& request, const CspaceMap& map) const;

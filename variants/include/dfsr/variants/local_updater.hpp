@@ -7,9 +7,6 @@
 namespace dfsr::variants {
 
 class LocalUpdater final : public GraphUpdater {
- public:
-  std::string spec() const override { return "local"; }
-
  protected:
   void DoUpdate(const GraphContext& ctx, std::span<const GraphStep> steps,
                 NavigationGraph& graph) override;

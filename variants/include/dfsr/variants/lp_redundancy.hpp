@@ -12,7 +12,6 @@ namespace dfsr::variants {
 class LpRedundancy final : public RedundancyCheck {
  public:
   explicit LpRedundancy(double tol = 1e-9) : tol_(tol) {}
-  std::string spec() const override;
 
  protected:
   bool DoContains(const Piece& a, const Piece& b) const override;

@@ -6,13 +6,9 @@
 
 namespace dfsr::variants {
 
-/// Not exact (exact() is false): Contains is false even when a ⊆ b. It never claims a false
-/// containment, so the roadmap stays correct; it only keeps nested pieces.
+/// Not exact (registered without Capability::kExactContainment): Contains is false even when a ⊆ b.
+/// It never claims a false containment, so the roadmap stays correct; it only keeps nested pieces.
 class NoRedundancy final : public RedundancyCheck {
- public:
-  std::string spec() const override;
-  bool exact() const override { return false; }
-
  protected:
   bool DoContains(const Piece& a, const Piece& b) const override;
 };

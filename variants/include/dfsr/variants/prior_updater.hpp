@@ -26,8 +26,6 @@ class PriorUpdater final : public GraphUpdater {
  public:
   explicit PriorUpdater(bool skip_opposite = true, bool reuse_doors = true)
       : skip_opposite_(skip_opposite), reuse_doors_(reuse_doors) {}
-  std::string spec() const override;
-  bool needs_ball_centre_doors() const override { return reuse_doors_; }
 
  protected:
   void DoUpdate(const GraphContext& ctx, std::span<const GraphStep> steps,

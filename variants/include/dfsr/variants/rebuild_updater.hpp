@@ -6,9 +6,6 @@
 namespace dfsr::variants {
 
 class RebuildUpdater final : public GraphUpdater {
- public:
-  std::string spec() const override { return "rebuild"; }
-
  protected:
   void DoUpdate(const GraphContext& ctx, std::span<const GraphStep> steps,
                 NavigationGraph& graph) override;

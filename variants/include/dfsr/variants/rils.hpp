@@ -23,7 +23,6 @@ struct RilsOptions {
 class Rils final : public SeedGenerator {
  public:
   explicit Rils(RilsOptions options = {}) : options_(options) {}
-  std::string spec() const override;
 
  protected:
   std::optional<Polytope> DoGenerate(const SeedRequest& request, const CspaceMap& map,

@@ -15,8 +15,6 @@ class RtreeStabbing final : public StabbingIndex {
   /// `max_elements`: R*-tree node capacity (entries per node).
   explicit RtreeStabbing(int max_elements = 16);
   ~RtreeStabbing() override;
-  StabbingCapabilities capabilities() const override { return {true, true, false}; }
-  std::string spec() const override;
 
  protected:
   void DoBuild(std::span<const Aabb> boxes) override;

@@ -15,8 +15,6 @@ class SegmentTreeStabbing final : public StabbingIndex {
  public:
   /// `leaf`: a y- or z-structure over at most this many boxes is a flat bucket scanned exactly.
   explicit SegmentTreeStabbing(int leaf = 8);
-  StabbingCapabilities capabilities() const override { return {true, true, false}; }
-  std::string spec() const override;
 
  protected:
   void DoBuild(std::span<const Aabb> boxes) override;

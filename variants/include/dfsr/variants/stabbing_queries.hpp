@@ -8,13 +8,7 @@
 namespace dfsr::variants {
 
 class BoxQuery final : public StabbingQuery {
- public:
-  bool exact() const override { return true; }
-  std::string spec() const override { return "box"; }
-
  protected:
-  bool needs_point_queries() const override { return false; }
-  bool needs_box_queries() const override { return true; }
   void DoCandidates(const StabbingIndex& index, const Obb& inflated,
                     std::vector<int>& out) const override;
 };
@@ -23,12 +17,8 @@ class PointQuery final : public StabbingQuery {
  public:
   /// spacing (m): the largest distance between neighbouring samples along a box axis.
   explicit PointQuery(double spacing);
-  bool exact() const override { return false; }
-  std::string spec() const override;
 
  protected:
-  bool needs_point_queries() const override { return true; }
-  bool needs_box_queries() const override { return false; }
   void DoCandidates(const StabbingIndex& index, const Obb& inflated,
                     std::vector<int>& out) const override;
 

@@ -9,7 +9,6 @@ namespace dfsr::variants {
 class VertexRedundancy final : public RedundancyCheck {
  public:
   explicit VertexRedundancy(double tol = 1e-9) : tol_(tol) {}
-  std::string spec() const override;
 
  protected:
   bool DoContains(const Piece& a, const Piece& b) const override;

@@ -7,10 +7,15 @@
 
 #include "dfsr/geometry/lp.hpp"
 #include "dfsr/roadmap/piece.hpp"
+#include "dfsr/roadmap/seam_variant.hpp"
 
 namespace dfsr {
 
-class DoorPoint {
+/// Whether the door is always the ball's centre is declared in the registry entry
+/// (variants::Capability::kBallCentreDoors): updaters that reuse doors across decompositions
+/// (prior(reuse_doors=true)) need it, as a largest ball survives clipping that misses it and
+/// other door points do not.
+class DoorPoint : public SeamVariant {
  public:
   virtual ~DoorPoint() = default;
   DoorPoint() = default;
@@ -22,13 +27,8 @@ class DoorPoint {
   Vec3 Compute(const Piece& a, const Piece& b, const ChebyshevBall& ball) const {
     return DoCompute(a, b, ball);
   }
-  /// True if the door is always the given ball's centre. Updaters that reuse doors across
-  /// decompositions (prior(reuse_doors=true)) need it: a largest ball survives clipping that
-  /// misses it, other door points do not.
-  virtual bool is_ball_centre() const = 0;
   /// Whether door builders may answer from the root graph (DoorOptions::root_graph).
   virtual bool root_graph() const = 0;
-  virtual std::string spec() const = 0;
 
  protected:
   virtual Vec3 DoCompute(const Piece& a, const Piece& b, const ChebyshevBall& ball) const = 0;

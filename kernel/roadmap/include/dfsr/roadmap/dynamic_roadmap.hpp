@@ -51,9 +51,10 @@ struct EventCounters {
 
 class DynamicRoadmap {
  public:
-  /// Takes the roots (Algorithm 1's polytopes, bounded and non-empty) and the seams. Throws
-  /// dfsr::Error for a combination a capability rules out (a query the index cannot answer;
-  /// an updater that reuses largest-ball doors with another door point).
+  /// Takes the roots (Algorithm 1's polytopes, bounded and non-empty) and the seams. The seams
+  /// must be a combination their declared capabilities allow (variants::RequireCompatible, which
+  /// the scenario runner, matrices and the CLI call before any work): e.g. a points query needs
+  /// an index with point queries, prior(reuse_doors=true) needs largest-ball doors.
   DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<StabbingIndex> stabbing,
                  std::unique_ptr<RedundancyCheck> redundancy, std::unique_ptr<GraphUpdater> updater,
                  RoadmapOptions options = {});

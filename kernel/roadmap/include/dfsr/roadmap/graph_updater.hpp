@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dfsr/roadmap/navigation_graph.hpp"
+#include "dfsr/roadmap/seam_variant.hpp"
 
 namespace dfsr {
 
@@ -36,7 +37,7 @@ struct GraphContext {
 /// Contract (tested for every registered updater against `rebuild`): after Update(steps),
 /// the graph has exactly the current leaves as vertices and exactly the edges
 /// DoorBuilder::Compute finds between them.
-class GraphUpdater {
+class GraphUpdater : public SeamVariant {
  public:
   virtual ~GraphUpdater() = default;
   GraphUpdater() = default;
@@ -46,10 +47,6 @@ class GraphUpdater {
   /// Applies the steps in order. Steps must describe the hierarchy's changes since the last
   /// update; every id in `added` must be readable (alive, or deleted by a later step).
   void Update(const GraphContext& ctx, std::span<const GraphStep> steps, NavigationGraph& graph);
-
-  virtual std::string spec() const = 0;
-  /// True if the updater relies on doors being largest-ball centres (it reuses them).
-  virtual bool needs_ball_centre_doors() const { return false; }
 
  protected:
   virtual void DoUpdate(const GraphContext& ctx, std::span<const GraphStep> steps,

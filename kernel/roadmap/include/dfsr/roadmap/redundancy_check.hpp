@@ -4,13 +4,17 @@
 #include <string>
 
 #include "dfsr/roadmap/piece.hpp"
+#include "dfsr/roadmap/seam_variant.hpp"
 
 namespace dfsr {
 
 /// Contract: Contains(a, b) is true iff piece a ⊆ piece b (within the kernel's containment
 /// tolerance). Both pieces are bounded and non-empty; in Algorithm 2 they are pieces of the
-/// same parent, but a check must not rely on that unless it says so.
-class RedundancyCheck {
+/// same parent, but a check must not rely on that unless it says so. A check declared non-exact
+/// in its registry entry (a baseline; variants::Capability::kExactContainment) may answer
+/// false when a ⊆ b, but never true when a ⊄ b: dropping an uncovered piece loses free space,
+/// keeping a nested one only costs pieces and graph size.
+class RedundancyCheck : public SeamVariant {
  public:
   virtual ~RedundancyCheck() = default;
   RedundancyCheck() = default;
@@ -24,11 +28,6 @@ class RedundancyCheck {
       return false;  // a ⊆ b implies aabb(a) ⊆ aabb(b): a free, exact pre-test.
     return DoContains(a, b);
   }
-  virtual std::string spec() const = 0;
-  /// Whether the check meets the contract above. A non-exact check (a baseline) may answer
-  /// false when a ⊆ b, but never true when a ⊄ b: dropping an uncovered piece loses free
-  /// space, keeping a nested one only costs pieces and graph size.
-  virtual bool exact() const { return true; }
 
  protected:
   virtual bool DoContains(const Piece& a, const Piece& b) const = 0;

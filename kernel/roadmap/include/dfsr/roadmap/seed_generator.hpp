@@ -13,6 +13,7 @@
 #include "dfsr/geometry/polytope.hpp"
 #include "dfsr/geometry/rng.hpp"
 #include "dfsr/roadmap/cspace.hpp"
+#include "dfsr/roadmap/seam_variant.hpp"
 
 namespace dfsr {
 
@@ -42,7 +43,7 @@ struct SegmentSeedRequest {
 /// segment for GenerateAlong), lies in the box, and meets no blocked c-space voxel's interior
 /// (exact static safety); a seed in (or, for a segment, touching) an obstacle gives
 /// std::nullopt; deterministic for the same request and Rng state.
-class SeedGenerator {
+class SeedGenerator : public SeamVariant {
  public:
   virtual ~SeedGenerator() = default;
   SeedGenerator() = default;
@@ -64,8 +65,6 @@ class SeedGenerator {
 
   /// Capability flag: GenerateAlong is available.
   bool supports_segments() const { return SupportsSegments(); }
-
-  virtual std::string spec() const = 0;
 
   /// m: a segment closer than this to a blocked voxel cube has no polytope (a region must
   /// separate the segment from every cube by a plane; a touching segment leaves none with

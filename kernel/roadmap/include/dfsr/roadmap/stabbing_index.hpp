@@ -6,19 +6,15 @@
 #include <vector>
 
 #include "dfsr/geometry/aabb.hpp"
+#include "dfsr/roadmap/seam_variant.hpp"
 
 namespace dfsr {
 
-struct StabbingCapabilities {
-  bool point_queries = true;
-  bool box_queries = true;
-  bool incremental = false;  ///< Supports Insert/Erase after Build.
-};
-
 /// Contract (tested for every registered index against a brute-force scan): QueryPoint returns
 /// every box containing p (closed boxes), QueryBox every box meeting q (closed), each id once,
-/// in ascending order.
-class StabbingIndex {
+/// in ascending order. Which queries an index answers is declared in its registry entry
+/// (variants::Capability), where a combination that needs another is refused before any work.
+class StabbingIndex : public SeamVariant {
  public:
   virtual ~StabbingIndex() = default;
   StabbingIndex() = default;
@@ -29,9 +25,6 @@ class StabbingIndex {
   void QueryPoint(const Vec3& p, std::vector<int>& out) const;
   void QueryBox(const Aabb& q, std::vector<int>& out) const;
   std::size_t size() const { return size_; }
-
-  virtual StabbingCapabilities capabilities() const = 0;
-  virtual std::string spec() const = 0;
 
  protected:
   virtual void DoBuild(std::span<const Aabb> boxes) = 0;

@@ -8,29 +8,24 @@
 #include <vector>
 
 #include "dfsr/geometry/obb.hpp"
+#include "dfsr/roadmap/seam_variant.hpp"
 #include "dfsr/roadmap/stabbing_index.hpp"
 
 namespace dfsr {
 
-class StabbingQuery {
+class StabbingQuery : public SeamVariant {
  public:
   virtual ~StabbingQuery() = default;
   StabbingQuery() = default;
   StabbingQuery(const StabbingQuery&) = delete;
   StabbingQuery& operator=(const StabbingQuery&) = delete;
 
-  /// Ids of the roots to test against the inflated box, ascending, each once. Throws
-  /// dfsr::Error if the index lacks the capability this query needs (see CheckIndex).
+  /// Ids of the roots to test against the inflated box, ascending, each once. The kind of
+  /// index query it asks, and whether it is exact (every root meeting the box is returned, so
+  /// the roadmap is exactly safe), are declared in its registry entry (variants::Capability).
   void Candidates(const StabbingIndex& index, const Obb& inflated, std::vector<int>& out) const;
-  /// Throws dfsr::Error naming both specs if `index` cannot answer this query's kind.
-  void CheckIndex(const StabbingIndex& index) const;
-  /// True if every root meeting the box is returned (the roadmap is then exactly safe).
-  virtual bool exact() const = 0;
-  virtual std::string spec() const = 0;
 
  protected:
-  virtual bool needs_point_queries() const = 0;
-  virtual bool needs_box_queries() const = 0;
   /// Appends candidates (any order, duplicates allowed); the base sorts and dedups.
   virtual void DoCandidates(const StabbingIndex& index, const Obb& inflated,
                             std::vector<int>& out) const = 0;
