@@ -13,6 +13,7 @@
 
 #include "dfsr/bench/matrix.hpp"
 #include "dfsr/bench/matrix_stats.hpp"
+#include "dfsr/bench/named_configs.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/geometry/types.hpp"
@@ -29,7 +30,7 @@ constexpr const char* kSmall = R"({
   "name": "small",
   "scenarios": ["cluster", "sparse"],
   "seeds": [1, 2],
-  "variants": {"stabbing": ["brute", "rtree"]},
+  "variants": {"stabbing": ["embree_bvh", "rtree"]},
   "parameters": {"obstacles": [1, 2]}
 })";
 
@@ -39,14 +40,15 @@ TEST(Matrix, ExpandsScenariosThenConfigsThenParametersThenSeeds) {
   for (std::size_t i = 0; i < m.cells.size(); ++i) EXPECT_EQ(m.cells[i].index, i);
   auto at = [&](std::size_t i) {
     const MatrixCell& c = m.cells[i];
-    return c.scenario + "/" + c.stabbing.substr(0, c.stabbing.find('(')) + "/" +
+    const std::string& stabbing = c.variants[variants::Seam::kStabbing];
+    return c.scenario + "/" + stabbing.substr(0, stabbing.find('(')) + "/" +
            std::to_string(c.scenario_options.obstacles) + "/" + std::to_string(c.seed);
   };
-  EXPECT_EQ(at(0), "cluster/brute/1/1");
-  EXPECT_EQ(at(1), "cluster/brute/1/2");
-  EXPECT_EQ(at(2), "cluster/brute/2/1");
+  EXPECT_EQ(at(0), "cluster/embree_bvh/1/1");
+  EXPECT_EQ(at(1), "cluster/embree_bvh/1/2");
+  EXPECT_EQ(at(2), "cluster/embree_bvh/2/1");
   EXPECT_EQ(at(4), "cluster/rtree/1/1");
-  EXPECT_EQ(at(8), "sparse/brute/1/1");
+  EXPECT_EQ(at(8), "sparse/embree_bvh/1/1");
   EXPECT_EQ(at(15), "sparse/rtree/2/2");
   EXPECT_EQ(m.cells[0].config, "default");
   EXPECT_EQ(m.cells[4].config, "stabbing=rtree");
@@ -67,7 +69,7 @@ TEST(Matrix, CanonicalCellJsonAndKeyArePinned) {
             R"({"check_every":25,"parameters":{"coverage":0.9,"obstacle_speed":1.0,)"
             R"("obstacles":1,"robot_radius":0.0,"scale":1.0,"ticks":0},"scenario":"cluster",)"
             R"("seed":1,"threads":1})");
-  EXPECT_EQ(j["variants"]["stabbing"], "brute");
+  EXPECT_EQ(j["variants"]["stabbing"], "embree_bvh(quality=high)");
   EXPECT_EQ(j["variants"].size(), 6U);  // seed_generator ... graph_update, query, door.
   EXPECT_EQ(j["variants"]["query"], "box");
   EXPECT_EQ(c.key, reports::CellKeyOf(c.json));
@@ -106,7 +108,7 @@ TEST(Matrix, ParsingTwiceGivesTheSameCells) {
 TEST(Matrix, RangesAndIdenticalCellsKeptOnce) {
   const Matrix m = ParseMatrix(R"({
     "name": "r", "scenarios": ["cluster"],
-    "configs": [{"stabbing": ["brute", "rtree"]}, {"graph_update": ["prior", "local"]}],
+    "configs": [{"stabbing": ["embree_bvh", "rtree"]}, {"graph_update": ["prior", "local"]}],
     "parameters": {"obstacles": {"from": 1, "to": 64, "factor": 2},
                    "obstacle_speed": {"from": 0.1, "to": 0.3, "step": 0.1}}
   })");
@@ -135,6 +137,32 @@ TEST(Matrix, BatchTicksIsAParameterThatKeepsOtherCellsKeys) {
                Error);
 }
 
+// A combination a declared capability rules out is refused when the matrix is read, naming
+// the configuration's path, both specs and the fix; the compatible entries of the same file
+// are not enough to let it through.
+TEST(Matrix, RefusesAnIncompatibleCellAtParseTime) {
+  const std::string text = R"j({
+    "name": "c", "scenarios": ["cluster"],
+    "configs": [{"door": "chebyshev"}, {"door": ["chebyshev", "centroid"]}]
+  })j";
+  try {
+    ParseMatrix(text, "m.json");
+    FAIL() << "a centroid door with prior(reuse_doors=true) was accepted";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("m.json: 'configs[1]'"), std::string::npos) << what;
+    EXPECT_NE(what.find("door=centroid"), std::string::npos) << what;
+    EXPECT_NE(what.find("reuses largest-ball doors"), std::string::npos) << what;
+    EXPECT_NE(what.find("prior(reuse_doors=true"), std::string::npos) << what;
+    EXPECT_NE(what.find("prior(reuse_doors=false)"), std::string::npos) << what;
+  }
+  // The same door with an updater that does not reuse doors is fine.
+  EXPECT_EQ(ParseMatrix(R"j({"name": "c", "scenarios": ["cluster"],
+    "variants": {"door": "centroid", "graph_update": ["local", "prior(reuse_doors=false)"]}})j")
+                .cells.size(),
+            2U);
+}
+
 TEST(Matrix, ToRunConfigCarriesEverySetting) {
   const Matrix m = ParseMatrix(R"j({
     "name": "c", "scenarios": ["cluster"], "seeds": [7],
@@ -147,10 +175,14 @@ TEST(Matrix, ToRunConfigCarriesEverySetting) {
   const MatrixCell& c = m.cells[0];
   const RunConfig r = c.ToRunConfig();
   EXPECT_EQ(r.config, "n");
-  EXPECT_EQ(r.seed_generator.rfind("firi", 0), 0U);
-  EXPECT_EQ(r.redundancy.rfind("lp", 0), 0U);
-  EXPECT_NE(r.stabbing.find("leaf=16"), std::string::npos);
-  EXPECT_EQ(r.graph_update, "local");
+  using variants::Seam;
+  EXPECT_EQ(r.variants[Seam::kSeedGenerator].rfind("firi", 0), 0U);
+  EXPECT_EQ(r.variants[Seam::kRedundancy].rfind("lp", 0), 0U);
+  EXPECT_NE(r.variants[Seam::kStabbing].find("leaf=16"), std::string::npos);
+  EXPECT_EQ(r.variants[Seam::kGraphUpdate], "local");
+  // Absent seams are the named default configuration's, as in RunConfig{}.
+  EXPECT_EQ(r.variants[Seam::kQuery], NamedConfig("default").variants[Seam::kQuery]);
+  EXPECT_EQ(r.variants[Seam::kDoor], RunConfig{}.variants[Seam::kDoor]);
   EXPECT_EQ(r.check_every, 3);
   EXPECT_EQ(r.threads, 2);
   EXPECT_DOUBLE_EQ(r.polyhedronization.target_coverage, 0.5);
@@ -270,19 +302,14 @@ TEST(Matrix, AllVariantsNamesEveryRegisteredVariant) {
   const Matrix m = LoadMatrix((kConfigs / "all_variants.json").string());
   std::set<std::string> seen;
   for (const MatrixCell& c : m.cells) {
-    for (const std::string* s :
-         {&c.seed_generator, &c.redundancy, &c.stabbing, &c.graph_update, &c.query, &c.door})
-      seen.insert(s->substr(0, s->find('(')));
+    for (const variants::SeamInfo& info : variants::Seams()) {
+      const std::string& s = c.variants[info.seam];
+      seen.insert(std::string(info.key) + ":" + s.substr(0, s.find('(')));
+    }
   }
-  auto check = [&](const std::vector<std::string>& names) {
-    for (const std::string& n : names) EXPECT_EQ(seen.count(n), 1U) << n << " is not in the matrix";
-  };
-  check(variants::SeedGenerators().names());
-  check(variants::RedundancyChecks().names());
-  check(variants::StabbingIndexes().names());
-  check(variants::GraphUpdaters().names());
-  check(variants::StabbingQueries().names());
-  check(variants::DoorPoints().names());
+  for (const variants::SeamInfo& info : variants::Seams())
+    for (const std::string& n : variants::VariantNames(info.seam))
+      EXPECT_EQ(seen.count(std::string(info.key) + ":" + n), 1U) << n << " is not in the matrix";
 }
 
 TEST(Matrix, MissingFileIsAnError) {

@@ -50,7 +50,9 @@ TEST(RedundancyCheck, SpecsAreCanonicalAndOnlyNoneIsInexact) {
   for (const auto& e : RedundancyChecks().entries()) {
     const auto check = RedundancyChecks().Create(e.name);
     EXPECT_EQ(check->spec(), RedundancyChecks().Canonical(e.name));
-    EXPECT_EQ(check->exact(), e.name != "none") << e.name;
+    EXPECT_EQ(RedundancyChecks().CapabilitiesOf(e.name).Provides(Capability::kExactContainment),
+              e.name != "none")
+        << e.name;
   }
   EXPECT_EQ(RedundancyChecks().Create("lp(tol=0.001)")->spec(), "lp(tol=0.001)");
   EXPECT_THROW(RedundancyChecks().Create("cgal(tol=-1)"), Error);

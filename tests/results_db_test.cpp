@@ -10,6 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <set>
+#include <sstream>
 
 #include "dfsr/bench/scenario_runner.hpp"
 #include "dfsr/reports/results_db.hpp"
@@ -36,7 +39,7 @@ class ResultsDbTest : public ::testing::Test {
   fs::path dir_;
 };
 
-/// A record with every field set, a NaN, and a seam without a runs column.
+/// A record with every field set, a NaN, and a seam left out (query).
 StoredRun Sample(int i, const std::string& experiment = "matrix_a") {
   RunRecord r;
   r.scenario = i % 2 == 0 ? "cluster" : "sparse";
@@ -92,8 +95,8 @@ long long DataRows(const std::string& path) {
   sqlite3* db = nullptr;
   EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
   long long rows = 0;
-  for (const char* t : {"experiments", "runs", "run_parameters", "events", "event_samples",
-                        "roadmap", "coverage_trace", "checks", "counters"}) {
+  for (const char* t : {"experiments", "runs", "run_variants", "run_parameters", "events",
+                        "event_samples", "roadmap", "coverage_trace", "checks", "counters"}) {
     sqlite3_stmt* st = nullptr;
     const std::string sql = std::string("SELECT count(*) FROM ") + t;
     EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr), SQLITE_OK) << t;
@@ -145,7 +148,7 @@ TEST_F(ResultsDbTest, RoundTripOfARealRun) {
   so.scale = 0.2;
   so.ticks = 4;
   bench::RunConfig cfg;
-  cfg.seed_generator = "iris";
+  cfg.variants.Set(variants::Seam::kSeedGenerator, "iris");
   cfg.check_every = 1;
   StoredRun s = CellOfRecord(bench::RunScenario(datasets::MakeScenario("sparse", 2, so), cfg));
   ASSERT_GT(s.record.roadmap.polytopes, 0U);
@@ -239,6 +242,8 @@ TEST_F(ResultsDbTest, ClearErrorsForFilesThatAreNotResultsDatabases) {
   Sql(old, "UPDATE meta SET value = '99' WHERE key = 'schema_version'");
   const std::string what = ErrorOf([&] { ResultsDb db(old); });
   EXPECT_NE(what.find("schema_version 99"), std::string::npos) << what;
+  EXPECT_NE(what.find(old), std::string::npos) << what;
+  EXPECT_NE(what.find(std::string("reads ") + kSchemaVersion), std::string::npos) << what;
 
   EXPECT_NE(ErrorOf([&] { ResultsDb db("/proc/dfsr_no_such/r.db"); }).find("/proc/dfsr_no_such"),
             std::string::npos);
@@ -255,6 +260,111 @@ TEST_F(ResultsDbTest, ClearErrorsForFilesThatAreNotResultsDatabases) {
   }
 }
 
+/// A database in schema version 1 (tests/fixtures/results_db_schema_v1.sql): two runs with the
+/// four seam columns and the query and door as 'variant.<seam>' run parameters.
+void WriteVersion1Database(const std::string& path) {
+  std::ifstream in(std::string(DFSR_TEST_FIXTURES) + "/results_db_schema_v1.sql");
+  ASSERT_TRUE(in.good());
+  std::stringstream schema;
+  schema << in.rdbuf();
+  Sql(path, schema.str().c_str());
+  Sql(path, R"sql(
+    INSERT INTO meta VALUES ('schema_version', '1');
+    INSERT INTO experiments VALUES (1, 'old', '{}', 'c0', 'g++', '-O2', 'cpu', 'h', 1, 'd');
+    INSERT INTO runs (id, experiment_id, cell_key, cell_index, cell, scenario, config, seed,
+                      seed_generator, redundancy, stabbing, graph_update, map_description,
+                      dynamic_obstacles, ticks, wall_s, date, threads)
+      VALUES (1, 1, 'k1', 0, '{"c":1}', 'cluster', 'default', 1, 'rils(points=centres)',
+              'vertex(tol=1e-09)', 'brute', 'prior', 'm', 2, 5, 1.5, 'd', 1),
+             (2, 1, 'k2', 1, '{"c":2}', 'sparse', 'default', 2, 'iris', 'lp(tol=1e-09)',
+              'rtree(max_elements=16)', 'local', 'm', 2, 5, 2.5, 'd', NULL);
+    INSERT INTO run_parameters VALUES (1, 'scale', '0.2'), (1, 'variant.query', 'box'),
+                                      (1, 'variant.door', 'chebyshev(root_graph=true)'),
+                                      (2, 'variant.query', 'points(spacing=0.1)');
+    INSERT INTO checks VALUES (1, 3, 0, 0, 0, 1), (2, 3, 0, 0, 0, 1);
+  )sql");
+}
+
+std::string QueryText(const std::string& path, const char* sql) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  std::string out;
+  if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK) {
+    while (sqlite3_step(st) == SQLITE_ROW) {
+      const auto* t = sqlite3_column_text(st, 0);
+      out += (out.empty() ? "" : ",") + std::string(t ? reinterpret_cast<const char*>(t) : "");
+    }
+  } else {
+    out = std::string("error: ") + sqlite3_errmsg(db);
+  }
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  return out;
+}
+
+TEST_F(ResultsDbTest, MigratesAVersion1Database) {
+  const std::string path = Path("v1.db");
+  WriteVersion1Database(path);
+  auto check = [](const ResultsDb& db) {
+    const std::vector<StoredRun> runs = db.ReadRuns();
+    ASSERT_EQ(runs.size(), 2U);
+    const std::map<std::string, std::string> first = {
+        {"seed", "rils(points=centres)"},  {"redundancy", "vertex(tol=1e-09)"},
+        {"stabbing", "brute"},             {"graph_update", "prior"},
+        {"query", "box"},                  {"door", "chebyshev(root_graph=true)"}};
+    EXPECT_EQ(runs[0].record.variants, first);
+    EXPECT_EQ(runs[0].record.parameters, (std::map<std::string, std::string>{{"scale", "0.2"}}));
+    EXPECT_EQ(runs[1].record.variants.at("query"), "points(spacing=0.1)");
+    EXPECT_EQ(runs[1].record.variants.count("door"), 0U);
+    EXPECT_TRUE(runs[1].record.parameters.empty());
+    // Seams filter as columns of runs_with_variants.
+    EXPECT_EQ(db.CellKeysWhere("stabbing LIKE 'rtree%'"), std::set<std::string>{"k2"});
+    EXPECT_EQ(db.CellKeysWhere("seed_generator = 'rils(points=centres)' AND query = 'box'"),
+              std::set<std::string>{"k1"});
+  };
+  {
+    // Read-only: migrated in memory; the file is untouched.
+    ResultsDbOptions ro;
+    ro.read_only = true;
+    check(ResultsDb(path, ro));
+    EXPECT_EQ(QueryText(path, "SELECT value FROM meta WHERE key = 'schema_version'"), "1");
+  }
+  { check(ResultsDb(path)); }  // Read-write: migrated in the file, in one transaction.
+  EXPECT_EQ(QueryText(path, "SELECT value FROM meta WHERE key = 'schema_version'"),
+            kSchemaVersion);
+  EXPECT_NE(QueryText(path, "SELECT seed_generator FROM runs").find("no such column"),
+            std::string::npos);
+  EXPECT_EQ(QueryText(path, "SELECT count(*) FROM run_parameters WHERE key LIKE 'variant.%'"),
+            "0");
+  EXPECT_EQ(QueryText(path, "SELECT count(*) FROM run_variants"), "11");
+  EXPECT_EQ(QueryText(path, "SELECT key FROM seams ORDER BY position"),
+            "seed_generator,redundancy,stabbing,graph_update,query,door");
+  // Opening it again changes nothing; new runs go beside the migrated ones.
+  ResultsDb db(path);
+  db.Insert(Sample(0));
+  EXPECT_EQ(db.ReadRuns().size(), 3U);
+  EXPECT_EQ(db.CellKeysWhere("door IS NULL"), (std::set<std::string>{"k2"}));
+}
+
+TEST_F(ResultsDbTest, VariantsAreRowsEverySeamAlike) {
+  const std::string path = Path("r.db");
+  StoredRun s = Sample(0);
+  s.record.variants["query"] = "points(spacing=0.1)";
+  s.record.variants["some_future_seam"] = "x(y=1)";  // Stored and read back like the others.
+  {
+    ResultsDb db(path);
+    db.Insert(s);
+    ExpectSameRun(db.ReadCell(s.cell_key), s);
+    EXPECT_EQ(db.CellKeysWhere("query = 'points(spacing=0.1)' AND stabbing = 'brute'"),
+              std::set<std::string>{s.cell_key});
+    EXPECT_TRUE(db.CellKeysWhere("query = 'box'").empty());
+  }
+  EXPECT_EQ(QueryText(path, "SELECT count(*) FROM run_variants"), "7");
+  EXPECT_EQ(QueryText(path, "SELECT count(*) FROM run_parameters WHERE key LIKE 'variant.%'"),
+            "0");
+}
+
 TEST_F(ResultsDbTest, ConcurrentWritersAllLand) {
   const std::string path = Path("r.db");
   { ResultsDb db(path); }
@@ -268,7 +378,8 @@ TEST_F(ResultsDbTest, ConcurrentWritersAllLand) {
       try {
         ResultsDb db(path);
         for (int i = 0; i < kEach; ++i) db.Insert(Sample(w * kEach + i));
-      } catch (...) {
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "writer %d: %s\n", w, e.what());
         ::_exit(1);
       }
       ::_exit(0);

@@ -3,6 +3,10 @@
 // dynamic safety, and the initial roadmap back once every obstacle has left.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
+#include "dfsr/bench/named_configs.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
 
 namespace dfsr {
@@ -33,8 +37,10 @@ TEST_P(ScenarioOracle, EveryEventPassesTheOracles) {
   const datasets::Scenario sc = datasets::MakeScenario(c.scenario, 1, so);
   bench::RunConfig cfg;
   cfg.check_every = 1;
-  cfg.graph_update = "prior";
-  cfg.seed_generator = c.generator;
+  // The reference index (brute) under every generator; the other seams are the defaults.
+  cfg.variants.Set(variants::Seam::kGraphUpdate, "prior")
+      .Set(variants::Seam::kStabbing, "brute")
+      .Set(variants::Seam::kSeedGenerator, c.generator);
   cfg.batch_ticks = c.batch_ticks;
   cfg.threads = c.threads;
   const reports::RunRecord r = bench::RunScenario(sc, cfg);
@@ -64,23 +70,59 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(ScenarioRunner, UnknownVariantIsAClearErrorBeforeAnyWork) {
-  datasets::ScenarioOptions so;
-  so.scale = 0.2;
-  so.ticks = 1;
-  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
+  using variants::Seam;
   bench::RunConfig cfg;
-  cfg.stabbing = "no_such_index";
   try {
-    bench::RunScenario(sc, cfg);
+    cfg.variants.Set(Seam::kStabbing, "no_such_index");
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("brute"), std::string::npos) << e.what();
   }
-  cfg.stabbing = "brute(leaf=3)";
-  EXPECT_THROW(bench::RunScenario(sc, cfg), Error);
-  cfg.stabbing = "brute";
-  cfg.graph_update = "prior(skip_opposite=maybe)";
-  EXPECT_THROW(bench::RunScenario(sc, cfg), Error);
+  EXPECT_THROW(cfg.variants.Set(Seam::kStabbing, "brute(leaf=3)"), Error);
+  EXPECT_THROW(cfg.variants.Set(Seam::kGraphUpdate, "prior(skip_opposite=maybe)"), Error);
+}
+
+// A combination a declared capability rules out, or a seam without a spec, is refused with
+// the reason before any work (no progress line: not even the c-space is built).
+TEST(ScenarioRunner, RefusesAnIncompatibleCombinationBeforeAnyWork) {
+  using variants::Seam;
+  datasets::ScenarioOptions so;
+  so.scale = 0.2;
+  so.ticks = 1;
+  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
+  std::vector<std::string> progress;
+  bench::RunConfig cfg;
+  cfg.progress = [&](const std::string& line) { progress.push_back(line); };
+  cfg.variants.Set(Seam::kDoor, "centroid");
+  try {
+    bench::RunScenario(sc, cfg);
+    FAIL() << "prior(reuse_doors=true) ran with centroid doors";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("graph updater 'prior(reuse_doors=true,skip_opposite=true)' reuses "
+                        "largest-ball doors, which door point 'centroid(root_graph=true)' does "
+                        "not give"),
+              std::string::npos)
+        << what;
+  }
+  cfg.variants = variants::SeamSpecs();
+  cfg.variants.Set(Seam::kSeedGenerator, "rils");
+  try {
+    bench::RunScenario(sc, cfg);
+    FAIL() << "a configuration without a redundancy check ran";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no redundancy check given"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(progress.empty()) << progress.front();
+}
+
+// "default" means one thing: RunConfig{}'s variants are the named default configuration's.
+TEST(ScenarioRunner, DefaultRunConfigIsTheNamedDefaultConfiguration) {
+  EXPECT_EQ(bench::RunConfig{}.variants, bench::NamedConfig("default").variants);
+  EXPECT_EQ(bench::RunConfig{}.variants, bench::DefaultVariants());
+  EXPECT_TRUE(bench::RunConfig{}.variants.complete());
+  EXPECT_EQ(bench::RunConfig{}.variants[variants::Seam::kStabbing], "embree_bvh(quality=high)");
 }
 
 }  // namespace

@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <string>
 
 #include "dfsr/roadmap/safety.hpp"
+#include "dfsr/variants/brute_stabbing.hpp"
+#include "dfsr/variants/capabilities.hpp"
 #include "dfsr/variants/registry.hpp"
+#include "dfsr/variants/seams.hpp"
 #include "support/roadmap_fixture.hpp"
 
 namespace dfsr::variants {
@@ -138,7 +143,7 @@ TEST(RedundancyCheckContract, EveryRegisteredCheckAgreesOnRandomDecompositions) 
           bool truth = true;
           for (const Vec3& v : a.geometry.vertices) truth = truth && b.poly.Contains(v, 1e-9);
           const bool got = check->Contains(a, b);
-          if (check->exact())
+          if (RedundancyChecks().CapabilitiesOf(e.name).Provides(Capability::kExactContainment))
             EXPECT_EQ(got, truth) << e.name;
           else  // A baseline may miss a containment but never claim a false one.
             EXPECT_TRUE(!got || truth) << e.name;
@@ -211,7 +216,7 @@ TEST(StabbingQueryContract, EveryRegisteredQuery) {
       for (std::size_t i = 0; i < boxes.size(); ++i)
         if (boxes[i].Overlaps(box.Bounds())) all.push_back(static_cast<int>(i));
       ASSERT_TRUE(std::includes(all.begin(), all.end(), got.begin(), got.end())) << e.name;
-      if (query->exact()) {
+      if (StabbingQueries().CapabilitiesOf(e.name).Provides(Capability::kExactQuery)) {
         ASSERT_EQ(got, all) << e.name;
       }
       for (const Vec3& c : box.Corners())
@@ -223,27 +228,70 @@ TEST(StabbingQueryContract, EveryRegisteredQuery) {
   }
 }
 
-// A query the index cannot answer is refused naming both (a stand-in index without points).
+// A query the index cannot answer is refused naming both, with the fix (a stand-in index
+// declared without point queries: not registered, so its declaration is given).
 TEST(StabbingQueryContract, RefusesAnIndexWithoutTheCapability) {
   RegisterBuiltinVariants();
-  class BoxOnly final : public StabbingIndex {
-   public:
-    StabbingCapabilities capabilities() const override { return {false, true, false}; }
-    std::string spec() const override { return "box_only"; }
-
-   protected:
-    void DoBuild(std::span<const Aabb>) override {}
-    void DoQueryPoint(const Vec3&, std::vector<int>&) const override {}
-    void DoQueryBox(const Aabb&, std::vector<int>&) const override {}
-  };
-  BoxOnly index;
-  StabbingQueries().Create("box")->CheckIndex(index);
-  try {
-    StabbingQueries().Create("points")->CheckIndex(index);
-    FAIL() << "points accepted an index without point queries";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("box_only"), std::string::npos) << e.what();
+  SeamSpecs specs;
+  specs.Set(Seam::kStabbing, "brute").Set(Seam::kQuery, "box");
+  std::array<Capabilities, kSeamCount> declared;
+  declared[static_cast<std::size_t>(Seam::kStabbing)] = {{Capability::kBoxQueries}, {}};
+  declared[static_cast<std::size_t>(Seam::kQuery)] = CapabilitiesOf(Seam::kQuery, "box");
+  EXPECT_EQ(Incompatibility(specs, declared), "");
+  specs.Set(Seam::kQuery, "points");
+  declared[static_cast<std::size_t>(Seam::kQuery)] = CapabilitiesOf(Seam::kQuery, "points");
+  EXPECT_EQ(Incompatibility(specs, declared),
+            "stabbing query 'points(spacing=0.1)' needs point queries, which stabbing index "
+            "'brute' does not give; use a stabbing index with point queries, or --query box");
+  // Every registered index answers both kinds.
+  for (const std::string& name : StabbingIndexes().names()) {
+    specs.Set(Seam::kStabbing, name);
+    EXPECT_EQ(Incompatibility(specs), "") << name;
   }
+}
+
+// The updater that reuses doors needs largest-ball doors only with reuse_doors=true: the
+// declaration depends on parameters. Seams without a spec are not checked.
+TEST(Capabilities, DependOnParametersAndSkipMissingSeams) {
+  RegisterBuiltinVariants();
+  SeamSpecs specs;
+  specs.Set(Seam::kDoor, "centroid");
+  EXPECT_EQ(Incompatibility(specs), "");
+  specs.Set(Seam::kGraphUpdate, "prior(reuse_doors=false)");
+  EXPECT_EQ(Incompatibility(specs), "");
+  specs.Set(Seam::kGraphUpdate, "prior");
+  const std::string why = Incompatibility(specs);
+  EXPECT_NE(why.find("reuses largest-ball doors"), std::string::npos) << why;
+  EXPECT_NE(why.find("centroid(root_graph=true)"), std::string::npos) << why;
+  EXPECT_NE(why.find("use --door chebyshev, or prior(reuse_doors=false)"), std::string::npos)
+      << why;
+  try {
+    RequireCompatible(specs);
+    FAIL() << "RequireCompatible accepted it";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), why);
+  }
+  specs.Set(Seam::kDoor, "chebyshev");
+  EXPECT_NO_THROW(RequireCompatible(specs));
+  EXPECT_TRUE(CapabilitiesOf(Seam::kQuery, "box").Provides(Capability::kExactQuery));
+  EXPECT_FALSE(CapabilitiesOf(Seam::kQuery, "points").Provides(Capability::kExactQuery));
+}
+
+// The registry stamps every variant with its canonical spec: no variant writes its own.
+TEST(Registry, StampsEveryCreatedVariantWithItsCanonicalSpec) {
+  RegisterBuiltinVariants();
+  for (const SeamInfo& info : Seams()) {
+    for (const std::string& name : VariantNames(info.seam)) {
+      const std::string spec = WithRegistry(
+          info.seam, [&](const auto& r) -> std::string { return r.Create(name)->spec(); });
+      EXPECT_EQ(spec, CanonicalSpec(info.seam, name)) << info.key << " " << name;
+    }
+  }
+  EXPECT_EQ(DoorPoints().Create("centroid( root_graph = false )")->spec(),
+            "centroid(root_graph=false)");
+  EXPECT_EQ(StabbingQueries().Create("points(spacing=0.25)")->spec(), "points(spacing=0.25)");
+  const BruteStabbing direct;  // Not created by a registry.
+  EXPECT_EQ(direct.spec(), SeamVariant::kUnregistered);
 }
 
 // Every door point lies in both pieces with the clearance the adjacency threshold promises
@@ -266,7 +314,7 @@ TEST(DoorPointContract, EveryRegisteredDoorLiesInBothPieces) {
       ++tested;
       const Vec3 p = door->Compute(a, b, ball);
       EXPECT_TRUE(a.poly.Contains(p, 1e-9) && b.poly.Contains(p, 1e-9)) << e.name;
-      if (door->is_ball_centre()) {
+      if (DoorPoints().CapabilitiesOf(e.name).Provides(Capability::kBallCentreDoors)) {
         EXPECT_LE((p - ball.center).norm(), 1e-12) << e.name;
       }
     }

@@ -300,9 +300,15 @@ ResultsDb::ResultsDb(const std::string& path, const ResultsDbOptions& options)
           .Run();
       t.Commit();
     }
-    Stmt has(db_, path_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'");
-    if (!has.Step() || has.Int(0) == 0)
-      throw Error(path + " is an SQLite database but not a dfsr results database (no meta table)");
+    {
+      // Scoped: a statement left stepping keeps a read transaction open, and a write
+      // transaction begun under it fails at once when another writer committed meanwhile.
+      Stmt has(db_, path_,
+               "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'");
+      if (!has.Step() || has.Int(0) == 0)
+        throw Error(path +
+                    " is an SQLite database but not a dfsr results database (no meta table)");
+    }
     auto version = [&] {
       Stmt s(db_, path_, "SELECT value FROM meta WHERE key='schema_version'");
       return s.Step() ? s.Text(0) : std::string("(none)");
