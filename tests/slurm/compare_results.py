@@ -18,8 +18,8 @@ def load(path):
     try:
         con = sqlite3.connect("file:" + path + "?mode=ro", uri=True)
         runs = con.execute(
-            "SELECT id, cell_key, scenario, config, seed, seed_generator, redundancy, stabbing, "
-            "graph_update, map_description, dynamic_obstacles, ticks FROM runs").fetchall()
+            "SELECT id, cell_key, scenario, config, seed, map_description, dynamic_obstacles, "
+            "ticks FROM runs").fetchall()
     except sqlite3.DatabaseError as e:
         print("compare_results: {}: {}".format(path, e), file=sys.stderr)
         sys.exit(2)
@@ -30,6 +30,7 @@ def load(path):
         for row in con.execute(sql):
             cells[by_id[row[0]]].setdefault(name, []).append(tuple(row[1:]))
 
+    attach("variants", "SELECT run_id, seam, spec FROM run_variants ORDER BY run_id, seam")
     attach("parameters", "SELECT run_id, key, value FROM run_parameters ORDER BY run_id, key")
     attach("events", "SELECT run_id, kind, count FROM events ORDER BY run_id, kind")
     attach("samples", "SELECT run_id, kind, count(*) FROM event_samples "
