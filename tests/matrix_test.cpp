@@ -15,8 +15,8 @@
 #include "dfsr/bench/matrix_stats.hpp"
 #include "dfsr/bench/named_configs.hpp"
 #include "dfsr/datasets/scenario.hpp"
-#include "dfsr/reports/results_db.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/results_db.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::bench {

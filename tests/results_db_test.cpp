@@ -15,9 +15,9 @@
 #include <sstream>
 
 #include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/results_json.hpp"
-#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::reports {
 namespace {
@@ -309,10 +309,12 @@ TEST_F(ResultsDbTest, MigratesAVersion1Database) {
   auto check = [](const ResultsDb& db) {
     const std::vector<StoredRun> runs = db.ReadRuns();
     ASSERT_EQ(runs.size(), 2U);
-    const std::map<std::string, std::string> first = {
-        {"seed", "rils(points=centres)"},  {"redundancy", "vertex(tol=1e-09)"},
-        {"stabbing", "brute"},             {"graph_update", "prior"},
-        {"query", "box"},                  {"door", "chebyshev(root_graph=true)"}};
+    const std::map<std::string, std::string> first = {{"seed", "rils(points=centres)"},
+                                                      {"redundancy", "vertex(tol=1e-09)"},
+                                                      {"stabbing", "brute"},
+                                                      {"graph_update", "prior"},
+                                                      {"query", "box"},
+                                                      {"door", "chebyshev(root_graph=true)"}};
     EXPECT_EQ(runs[0].record.variants, first);
     EXPECT_EQ(runs[0].record.parameters, (std::map<std::string, std::string>{{"scale", "0.2"}}));
     EXPECT_EQ(runs[1].record.variants.at("query"), "points(spacing=0.1)");
@@ -331,12 +333,10 @@ TEST_F(ResultsDbTest, MigratesAVersion1Database) {
     EXPECT_EQ(QueryText(path, "SELECT value FROM meta WHERE key = 'schema_version'"), "1");
   }
   { check(ResultsDb(path)); }  // Read-write: migrated in the file, in one transaction.
-  EXPECT_EQ(QueryText(path, "SELECT value FROM meta WHERE key = 'schema_version'"),
-            kSchemaVersion);
+  EXPECT_EQ(QueryText(path, "SELECT value FROM meta WHERE key = 'schema_version'"), kSchemaVersion);
   EXPECT_NE(QueryText(path, "SELECT seed_generator FROM runs").find("no such column"),
             std::string::npos);
-  EXPECT_EQ(QueryText(path, "SELECT count(*) FROM run_parameters WHERE key LIKE 'variant.%'"),
-            "0");
+  EXPECT_EQ(QueryText(path, "SELECT count(*) FROM run_parameters WHERE key LIKE 'variant.%'"), "0");
   EXPECT_EQ(QueryText(path, "SELECT count(*) FROM run_variants"), "11");
   EXPECT_EQ(QueryText(path, "SELECT key FROM seams ORDER BY position"),
             "seed_generator,redundancy,stabbing,graph_update,query,door");
@@ -361,8 +361,7 @@ TEST_F(ResultsDbTest, VariantsAreRowsEverySeamAlike) {
     EXPECT_TRUE(db.CellKeysWhere("query = 'box'").empty());
   }
   EXPECT_EQ(QueryText(path, "SELECT count(*) FROM run_variants"), "7");
-  EXPECT_EQ(QueryText(path, "SELECT count(*) FROM run_parameters WHERE key LIKE 'variant.%'"),
-            "0");
+  EXPECT_EQ(QueryText(path, "SELECT count(*) FROM run_parameters WHERE key LIKE 'variant.%'"), "0");
 }
 
 TEST_F(ResultsDbTest, ConcurrentWritersAllLand) {

@@ -303,8 +303,7 @@ ResultsDb::ResultsDb(const std::string& path, const ResultsDbOptions& options)
     {
       // Scoped: a statement left stepping keeps a read transaction open, and a write
       // transaction begun under it fails at once when another writer committed meanwhile.
-      Stmt has(db_, path_,
-               "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'");
+      Stmt has(db_, path_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'");
       if (!has.Step() || has.Int(0) == 0)
         throw Error(path +
                     " is an SQLite database but not a dfsr results database (no meta table)");

@@ -5,8 +5,6 @@
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 
-#include <sstream>
-
 namespace dfsr::variants {
 
 bool CgalRedundancy::DoContains(const Piece& a, const Piece& b) const {

@@ -1,7 +1,6 @@
 #include "dfsr/variants/stabbing_queries.hpp"
 
 #include <cmath>
-#include <sstream>
 
 namespace dfsr::variants {
 

@@ -1,7 +1,6 @@
 #include "dfsr/variants/lp_redundancy.hpp"
 
 #include <algorithm>
-#include <sstream>
 
 namespace dfsr::variants {
 

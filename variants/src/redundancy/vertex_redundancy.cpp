@@ -1,7 +1,5 @@
 #include "dfsr/variants/vertex_redundancy.hpp"
 
-#include <sstream>
-
 namespace dfsr::variants {
 
 bool VertexRedundancy::DoContains(const Piece& a, const Piece& b) const {

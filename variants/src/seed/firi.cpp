@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <numeric>
-#include <sstream>
 
 #include "dfsr/geometry/min_norm_point.hpp"
 #include "point_obstacles.hpp"
