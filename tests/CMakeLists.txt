@@ -43,6 +43,8 @@ dfsr_cli_error(compare_seeds_unknown_scenario "nope.*cluster" compare-seeds --sc
 target_link_libraries(dfsr_tests PRIVATE nlohmann_json::nlohmann_json)
 # Capability refusals: a combination the seams rule out names the reason before any work.
 dfsr_cli_error(refused_door_reuse "reuses largest-ball doors.*centroid" run --scenario cluster --door centroid)
+dfsr_cli_error(refused_door_reuse_paper "reuses largest-ball doors.*centroid" paper --configs default,paper --door centroid --scenarios cluster)
+dfsr_cli_error(bench_refused_cell "incompatible_matrix.json: 'configs\\[1\\]' configuration door=centroid cannot run: graph updater .*reuses largest-ball doors" bench ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/incompatible_matrix.json --list)
 dfsr_cli_error(unknown_config "unknown configuration 'fastest'.*default" paper --configs fastest)
 dfsr_cli_error(unknown_query "unknown query variant 'rays'.*box" run --scenario cluster --query rays)
 # Benchmark matrices (`dfsr bench`) and the results database (`dfsr merge`); the end-to-end

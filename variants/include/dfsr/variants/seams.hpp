@@ -1,7 +1,11 @@
 // The seams of dfsr, in one table: the CLI (flags and help), benchmark matrices (keys and
 // expansion order), named configurations, the scenario runner, the results database and the
-// reports all read it. Adding a seam is one row here, one registry (registry.hpp), and the code
-// that consumes the created variant (RunScenario).
+// reports all read it. Adding a seam is one row here (and its enumerator), its abstract base
+// (kernel/roadmap, on SeamVariant), its registry (registry.hpp: the accessor and its
+// WithRegistry case; registry.cpp; builtin_variants.cpp), its spec in each named configuration
+// (bench/src/named_configs.cpp), and the code that consumes the created variant (RunScenario).
+// Matrices, the results database and the reports need nothing. A new seam adds a key to every
+// matrix cell's canonical JSON, so cell keys change: stored results are not found again.
 #pragma once
 
 #include <array>
