@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/paper_table.hpp"
 #include "dfsr/reports/report.hpp"
 #include "dfsr/reports/report_tables.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/table.hpp"
-#include "dfsr/geometry/types.hpp"
 
 namespace dfsr::reports {
 namespace {
@@ -178,6 +178,12 @@ TEST(Report, SelectsWithWhereAndRejectsBadInput) {
   const fs::path db = MakeDb(tmp.path(), Matrix());
   EXPECT_EQ(SelectRuns(db.string(), "").size(), 12U);
   EXPECT_EQ(SelectRuns(db.string(), "scenario = 'cluster' AND seed <= 2").size(), 4U);
+  // Seams are columns of runs_with_variants, by their matrix keys; a seam a run lacks is NULL.
+  EXPECT_EQ(SelectRuns(db.string(), "stabbing = 'rtree'").size(), 6U);
+  EXPECT_EQ(SelectRuns(db.string(), "seed_generator = 'rils' AND stabbing LIKE 'bru%'").size(), 6U);
+  EXPECT_EQ(SelectRuns(db.string(), "query IS NULL").size(), 12U);
+  for (const RunRecord& r : SelectRuns(db.string(), "stabbing = 'rtree'"))
+    EXPECT_EQ(r.variants.at("stabbing"), "rtree");
   EXPECT_EQ(SelectRuns(db.string(),
                        "id IN (SELECT run_id FROM run_parameters WHERE key = "
                        "'scale' AND value = '1') -- all of them")
@@ -241,6 +247,30 @@ TEST(Report, WritesPaperVariantAndScalingTablesInEveryFormat) {
   EXPECT_TRUE(Contains(md, "plots disabled")) << md;
   EXPECT_GE(r.csv.size(), 6U);
   for (const std::string& csv : r.csv) EXPECT_TRUE(fs::exists(csv)) << csv;
+}
+
+// Every seam alike: the door seam, which had no column of its own before schema version 2,
+// gets its variant comparison like the stabbing index.
+TEST(Report, ComparesAnySeam) {
+  TempDir tmp;
+  std::vector<RunRecord> runs;
+  for (std::uint64_t seed = 1; seed <= 2; ++seed)
+    for (const char* door : {"chebyshev", "centroid"}) {
+      RunRecord r = MakeRun("cluster", "brute", seed, std::string(door) == "centroid" ? 2.0 : 1.0);
+      r.variants["door"] = door;
+      runs.push_back(r);
+    }
+  const fs::path db = MakeDb(tmp.path(), runs);
+  ReportRequest req;
+  req.db_path = db.string();
+  req.out_dir = (tmp.path() / "out").string();
+  req.plots = false;
+  req.tables.baseline = {{"door", "chebyshev"}};
+  const std::string md = Slurp(WriteReport(req).markdown);
+  EXPECT_TRUE(Contains(md, "## Variant comparison: door point")) << md;
+  EXPECT_TRUE(Contains(md, "chebyshev (baseline)")) << md;
+  EXPECT_TRUE(Contains(md, "2.00 [2.00, 2.00]")) << md;
+  EXPECT_FALSE(Contains(md, "## Variant comparison: stabbing index")) << md;
 }
 
 TEST(Report, ExplicitBaselineAndAMissingOne) {
