@@ -4,6 +4,7 @@
 #include <optional>
 #include <sstream>
 
+#include "dfsr/bench/named_configs.hpp"
 #include "dfsr/reports/context.hpp"
 #include "dfsr/roadmap/oracles.hpp"
 #include "dfsr/variants/capabilities.hpp"
@@ -53,9 +54,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.context = reports::CaptureContext(cfg.threads);
   rec.parameters = sc.parameters;
   if (cfg.batch_ticks) rec.parameters["batch_ticks"] = "1";
-  if (!variants::CapabilitiesOf(Seam::kQuery, cfg.variants[Seam::kQuery])
-           .Provides(variants::Capability::kExactQuery))
-    rec.parameters["inexact_query"] = "1";  // Reports: safety violations expected.
+  if (!ExpectsExactSafety(cfg)) rec.parameters["inexact_query"] = "1";  // Violations expected.
 
   say(sc.name + ": c-space (robot radius " + std::to_string(sc.robot_radius) + " m)");
   const CspaceMap cspace = CspaceMap::Build(sc.map, sc.robot_radius);

@@ -27,7 +27,8 @@ variants::SeamSpecs NamedVariants(const std::string& name);
 RunConfig NamedConfig(const std::string& name);
 
 /// True if the configuration's checks must all be zero: configurations with an inexact
-/// stabbing query (points) may report safety violations, which are a finding, not a failure.
+/// stabbing query (one not declared Capability::kExactQuery: points) may report safety
+/// violations, which are a finding, not a failure.
 bool ExpectsExactSafety(const RunConfig& cfg);
 
 }  // namespace dfsr::bench
