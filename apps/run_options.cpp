@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "dfsr/bench/named_configs.hpp"
+#include "dfsr/variants/capabilities.hpp"
 #include "validators.hpp"
 
 namespace dfsr::apps {
@@ -11,25 +12,6 @@ namespace {
 constexpr const char* kVariantsGroup = "Variants (shown: the configuration `default`'s)";
 constexpr const char* kSettingsGroup = "Run settings (shown: the configuration `default`'s)";
 constexpr const char* kScenarioGroup = "Scenario";
-
-/// The RunConfig field holding a seam's spec.
-std::string& SeamField(bench::RunConfig& cfg, variants::Seam seam) {
-  switch (seam) {
-    case variants::Seam::kSeedGenerator:
-      return cfg.seed_generator;
-    case variants::Seam::kRedundancy:
-      return cfg.redundancy;
-    case variants::Seam::kStabbing:
-      return cfg.stabbing;
-    case variants::Seam::kGraphUpdate:
-      return cfg.graph_update;
-    case variants::Seam::kQuery:
-      return cfg.query;
-    case variants::Seam::kDoor:
-      return cfg.door;
-  }
-  throw Error("SeamField: no such seam");
-}
 
 template <class T>
 std::string Text(const T& value) {
@@ -41,13 +23,10 @@ std::string Text(const T& value) {
 }  // namespace
 
 void ApplySeamOverrides(bench::RunConfig& cfg, const SeamOverrides& overrides) {
-  for (const auto& [seam, spec] : overrides) SeamField(cfg, seam) = spec;
+  for (const auto& [seam, spec] : overrides) cfg.variants.Set(seam, spec);
 }
 
-std::string DefaultSeamSpec(variants::Seam seam) {
-  bench::RunConfig d = bench::NamedConfig("default");
-  return SeamField(d, seam);
-}
+std::string DefaultSeamSpec(variants::Seam seam) { return bench::DefaultVariants()[seam]; }
 
 bench::RunConfig ConfigFor(const std::string& name, const RunOverrides& overrides) {
   bench::RunConfig c = bench::NamedConfig(name);
@@ -57,6 +36,7 @@ bench::RunConfig ConfigFor(const std::string& name, const RunOverrides& override
   if (overrides.threads) c.threads = *overrides.threads;
   if (overrides.root_graph) c.roadmap.doors.root_graph = *overrides.root_graph;
   c.batch_ticks = c.batch_ticks || overrides.batch_ticks;
+  variants::RequireCompatible(c.variants);  // A combination a capability rules out: refused.
   return c;
 }
 

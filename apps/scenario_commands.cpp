@@ -65,6 +65,8 @@ int RunScenarios(const ScenarioRun& a, bool paper) {
       std::filesystem::remove(db_path + suffix);
     db = std::make_unique<reports::ResultsDb>(db_path);
   }
+  // Every configuration first: a refused combination stops the command before any work.
+  for (const std::string& config : a.configs) ConfigFor(config, a.overrides);
   for (const std::string& name : a.scenarios) {
     if (!a.quiet)
       std::cerr << "[dfsr] " << name << ": generating scenario (seed " << a.scenario.seed << ")"

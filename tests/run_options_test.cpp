@@ -14,24 +14,7 @@ namespace dfsr::apps {
 namespace {
 
 /// The spec a RunConfig holds for a seam.
-// When RunConfig holds a variants::SeamSpecs, this is cfg.variants[seam].
-std::string SpecIn(const bench::RunConfig& cfg, variants::Seam seam) {
-  switch (seam) {
-    case variants::Seam::kSeedGenerator:
-      return cfg.seed_generator;
-    case variants::Seam::kRedundancy:
-      return cfg.redundancy;
-    case variants::Seam::kStabbing:
-      return cfg.stabbing;
-    case variants::Seam::kGraphUpdate:
-      return cfg.graph_update;
-    case variants::Seam::kQuery:
-      return cfg.query;
-    case variants::Seam::kDoor:
-      return cfg.door;
-  }
-  return "";
-}
+std::string SpecIn(const bench::RunConfig& cfg, variants::Seam seam) { return cfg.variants[seam]; }
 
 /// Parses `args` with the run options of a fresh command.
 RunOverrides Parse(const std::string& args) {
@@ -81,11 +64,11 @@ TEST(RunOptions, GivenOptionsOverrideOnlyTheirField) {
   ASSERT_EQ(o.seams.size(), 2U);  // The last --stabbing counts.
   const bench::RunConfig c = ConfigFor("paper", o);
   const bench::RunConfig paper = bench::NamedConfig("paper");
-  EXPECT_EQ(c.stabbing, "brute");
-  EXPECT_EQ(c.door, "centroid");
-  EXPECT_EQ(c.seed_generator, paper.seed_generator);
-  EXPECT_EQ(c.graph_update, paper.graph_update);
-  EXPECT_EQ(c.query, paper.query);
+  EXPECT_EQ(c.variants[variants::Seam::kStabbing], "brute");
+  EXPECT_EQ(c.variants[variants::Seam::kDoor], "centroid");
+  EXPECT_EQ(c.variants[variants::Seam::kSeedGenerator], paper.variants[variants::Seam::kSeedGenerator]);
+  EXPECT_EQ(c.variants[variants::Seam::kGraphUpdate], paper.variants[variants::Seam::kGraphUpdate]);
+  EXPECT_EQ(c.variants[variants::Seam::kQuery], paper.variants[variants::Seam::kQuery]);
   EXPECT_FALSE(c.roadmap.doors.root_graph);
   EXPECT_EQ(c.threads, 2);
   EXPECT_EQ(c.check_every, 0);

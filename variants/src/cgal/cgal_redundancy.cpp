@@ -5,15 +5,7 @@
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 
-#include <sstream>
-
 namespace dfsr::variants {
-
-std::string CgalRedundancy::spec() const {
-  std::ostringstream s;
-  s << "cgal(tol=" << tolerance() << ")";
-  return s.str();
-}
 
 bool CgalRedundancy::DoContains(const Piece& a, const Piece& b) const {
   using Exact = CGAL::Gmpzf;  // Exact sums and products of doubles; the solver keeps quotients.

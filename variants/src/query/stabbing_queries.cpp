@@ -1,7 +1,6 @@
 #include "dfsr/variants/stabbing_queries.hpp"
 
 #include <cmath>
-#include <sstream>
 
 namespace dfsr::variants {
 
@@ -13,12 +12,6 @@ void BoxQuery::DoCandidates(const StabbingIndex& index, const Obb& inflated,
 PointQuery::PointQuery(double spacing) : spacing_(spacing) {
   if (!(spacing > 0.0) || !std::isfinite(spacing))
     throw Error("stabbing query points: spacing must be finite and > 0");
-}
-
-std::string PointQuery::spec() const {
-  std::ostringstream s;
-  s << "points(spacing=" << spacing_ << ")";
-  return s.str();
 }
 
 void PointQuery::DoCandidates(const StabbingIndex& index, const Obb& inflated,

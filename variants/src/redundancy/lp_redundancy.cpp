@@ -1,7 +1,6 @@
 #include "dfsr/variants/lp_redundancy.hpp"
 
 #include <algorithm>
-#include <sstream>
 
 namespace dfsr::variants {
 
@@ -15,12 +14,6 @@ bool HasRow(const Polytope& p, const Halfspace& h) {
 }
 
 }  // namespace
-
-std::string LpRedundancy::spec() const {
-  std::ostringstream s;
-  s << "lp(tol=" << tolerance() << ")";
-  return s.str();
-}
 
 bool LpRedundancy::DoContains(const Piece& a, const Piece& b) const {
   for (const Halfspace& h : b.poly.rows()) {

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <numeric>
-#include <sstream>
 
 #include "dfsr/geometry/min_norm_point.hpp"
 #include "point_obstacles.hpp"
@@ -156,15 +155,6 @@ Firi::Firi(FiriOptions options) : options_(options) {
   if (options_.max_iterations < 1 || options_.iterations < 1)
     throw Error("firi: iterations and max_iterations must be at least 1");
   if (!(options_.volume_tol >= 0)) throw Error("firi: volume_tol must be non-negative");
-}
-
-std::string Firi::spec() const {
-  std::ostringstream s;  // Keys sorted, values as the registry prints them: the canonical spec.
-  s << "firi(iterations=" << options_.iterations << ",max_iterations=" << options_.max_iterations
-    << ",mode=" << (options_.mode == FiriOptions::Mode::kVolume ? "volume" : "fixed")
-    << ",points=" << ToString(options_.points) << ",repair=" << (options_.repair ? "true" : "false")
-    << ",volume_tol=" << options_.volume_tol << ")";
-  return s.str();
 }
 
 std::optional<Polytope> Firi::Run(const SeedRequest& req, const CspaceMap& map, Rng& rng,

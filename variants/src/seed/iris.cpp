@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <numeric>
-#include <sstream>
 
 #include "dfsr/geometry/min_norm_point.hpp"
 
@@ -97,14 +96,6 @@ Iris::Iris(IrisOptions options) : options_(options) {
   if (!(options_.start_radius > 0.0) || !(options_.volume_tol >= 0.0) ||
       options_.max_iterations < 1)
     throw Error("Iris: start_radius must be > 0, volume_tol >= 0, max_iterations >= 1");
-}
-
-std::string Iris::spec() const {
-  std::ostringstream s;
-  s << "iris(max_iterations=" << options_.max_iterations
-    << ",require_seed=" << (options_.require_seed ? "true" : "false")
-    << ",start_radius=" << options_.start_radius << ",volume_tol=" << options_.volume_tol << ")";
-  return s.str();
 }
 
 std::optional<IrisRegion> Iris::Grow(const SeedRequest& req, const CspaceMap& map) const {

@@ -18,12 +18,17 @@ namespace dfsr::bench {
 
 std::vector<std::string> NamedConfigNames();
 
+/// The variants of a named configuration, one canonical spec per seam. Throws dfsr::Error for
+/// an unknown name, listing the valid ones.
+variants::SeamSpecs NamedVariants(const std::string& name);
+
 /// The named configuration (its `config` field set to the name). Throws dfsr::Error for an
 /// unknown name, listing the valid ones.
 RunConfig NamedConfig(const std::string& name);
 
 /// True if the configuration's checks must all be zero: configurations with an inexact
-/// stabbing query (points) may report safety violations, which are a finding, not a failure.
+/// stabbing query (one not declared Capability::kExactQuery: points) may report safety
+/// violations, which are a finding, not a failure.
 bool ExpectsExactSafety(const RunConfig& cfg);
 
 }  // namespace dfsr::bench

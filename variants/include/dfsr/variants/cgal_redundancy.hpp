@@ -16,7 +16,6 @@ class CgalRedundancy final : public RedundancyCheck {
  public:
   /// tol (m): b's offsets relaxed to d + tol (sum taken exactly). 0: no tolerance.
   explicit CgalRedundancy(double tol = 0.0) : RedundancyCheck(tol) {}
-  std::string spec() const override;
 
  protected:
   bool DoContains(const Piece& a, const Piece& b) const override;

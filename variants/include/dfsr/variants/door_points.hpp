@@ -8,10 +8,6 @@
 namespace dfsr::variants {
 
 class ChebyshevDoor final : public DoorPoint {
- public:
-  bool is_ball_centre() const override { return true; }
-  std::string spec() const override { return "chebyshev"; }
-
  protected:
   Vec3 DoCompute(const Piece&, const Piece&, const ChebyshevBall& ball) const override {
     return ball.center;
@@ -19,10 +15,6 @@ class ChebyshevDoor final : public DoorPoint {
 };
 
 class CentroidDoor final : public DoorPoint {
- public:
-  bool is_ball_centre() const override { return false; }
-  std::string spec() const override { return "centroid"; }
-
  protected:
   Vec3 DoCompute(const Piece& a, const Piece& b, const ChebyshevBall& ball) const override;
 };

@@ -15,7 +15,6 @@ class LpRedundancy final : public RedundancyCheck {
   /// is solved within LpOptions::feasibility_tol (1e-9 m), so answers within about that of the
   /// boundary may differ from "vertex".
   explicit LpRedundancy(double tol = 1e-9) : RedundancyCheck(tol) {}
-  std::string spec() const override;
 
  protected:
   bool DoContains(const Piece& a, const Piece& b) const override;

@@ -10,7 +10,6 @@ class VertexRedundancy final : public RedundancyCheck {
  public:
   /// tol (m): a vertex of a may stand this far outside a row of b.
   explicit VertexRedundancy(double tol = 1e-9) : RedundancyCheck(tol) {}
-  std::string spec() const override;
 
  protected:
   bool DoContains(const Piece& a, const Piece& b) const override;
