@@ -450,7 +450,8 @@ TEST(NamedConfigs, OnlyDefaultAnswersDoorsFromTheRootGraph) {
   EXPECT_TRUE(NamedConfig("default").roadmap.doors.root_graph);
   EXPECT_FALSE(NamedConfig("paper").roadmap.doors.root_graph);
   EXPECT_FALSE(NamedConfig("baseline").roadmap.doors.root_graph);
-  for (const std::string& name : NamedConfigNames()) EXPECT_EQ(NamedConfig(name).door, "chebyshev");
+  for (const std::string& name : NamedConfigNames()) 
+    EXPECT_EQ(NamedConfig(name).variants[variants::Seam::kDoor], "chebyshev");
 }
 
 }  // namespace

@@ -255,7 +255,7 @@ TEST(Report, ComparesAnySeam) {
   req.out_dir = (tmp.path() / "out").string();
   req.plots = false;
   req.tables.baseline = {{"door", "chebyshev"}};
-  const std::string md = Slurp(WriteReport(req).markdown);
+  const std::string md = ReadFile(WriteReport(req).markdown);
   EXPECT_TRUE(Contains(md, "## Variant comparison: door point")) << md;
   EXPECT_TRUE(Contains(md, "chebyshev (baseline)")) << md;
   EXPECT_TRUE(Contains(md, "2.00 [2.00, 2.00]")) << md;
