@@ -450,7 +450,7 @@ TEST(NamedConfigs, OnlyDefaultAnswersDoorsFromTheRootGraph) {
   EXPECT_TRUE(NamedConfig("default").roadmap.doors.root_graph);
   EXPECT_FALSE(NamedConfig("paper").roadmap.doors.root_graph);
   EXPECT_FALSE(NamedConfig("baseline").roadmap.doors.root_graph);
-  for (const std::string& name : NamedConfigNames()) 
+  for (const std::string& name : NamedConfigNames())
     EXPECT_EQ(NamedConfig(name).variants[variants::Seam::kDoor], "chebyshev");
 }
 

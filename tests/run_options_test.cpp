@@ -66,7 +66,8 @@ TEST(RunOptions, GivenOptionsOverrideOnlyTheirField) {
   const bench::RunConfig paper = bench::NamedConfig("paper");
   EXPECT_EQ(c.variants[variants::Seam::kStabbing], "brute");
   EXPECT_EQ(c.variants[variants::Seam::kDoor], "centroid");
-  EXPECT_EQ(c.variants[variants::Seam::kSeedGenerator], paper.variants[variants::Seam::kSeedGenerator]);
+  EXPECT_EQ(c.variants[variants::Seam::kSeedGenerator],
+            paper.variants[variants::Seam::kSeedGenerator]);
   EXPECT_EQ(c.variants[variants::Seam::kGraphUpdate], paper.variants[variants::Seam::kGraphUpdate]);
   EXPECT_EQ(c.variants[variants::Seam::kQuery], paper.variants[variants::Seam::kQuery]);
   EXPECT_FALSE(c.roadmap.doors.root_graph);

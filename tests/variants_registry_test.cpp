@@ -10,8 +10,8 @@
 #include "dfsr/variants/brute_stabbing.hpp"
 #include "dfsr/variants/capabilities.hpp"
 #include "dfsr/variants/registry.hpp"
-#include "support/expect_error.hpp"
 #include "dfsr/variants/seams.hpp"
+#include "support/expect_error.hpp"
 #include "support/roadmap_fixture.hpp"
 
 namespace dfsr::variants {
@@ -279,8 +279,7 @@ TEST(Registry, StampsEveryCreatedVariantWithItsCanonicalSpec) {
       EXPECT_EQ(spec, CanonicalSpec(info.seam, name)) << info.key << " " << name;
     }
   }
-  EXPECT_EQ(StabbingIndexes().Create("segment_tree( leaf = 16 )")->spec(),
-            "segment_tree(leaf=16)");
+  EXPECT_EQ(StabbingIndexes().Create("segment_tree( leaf = 16 )")->spec(), "segment_tree(leaf=16)");
   EXPECT_EQ(StabbingQueries().Create("points(spacing=0.25)")->spec(), "points(spacing=0.25)");
   const BruteStabbing direct;  // Not created by a registry.
   EXPECT_EQ(direct.spec(), SeamVariant::kUnregistered);

@@ -198,7 +198,7 @@ class Parser {
 /// seam its specs as written with their key paths.
 struct ConfigSpec {
   std::string label;
-  std::string path;  ///< "variants" or "configs[i]".
+  std::string path;                  ///< "variants" or "configs[i]".
   Json parameters = Json::object();  ///< Its own sweeps, replacing the matrix's (same keys).
   std::string parameters_path;
   std::array<std::vector<std::pair<std::string, std::string>>, variants::kSeamCount> specs;

@@ -18,8 +18,8 @@ struct GraphDiff {
 };
 /// Doors compare as points (within door_tol). With `hierarchy`, a door of `actual` also passes
 /// when it is another centre of a largest ball: the widths agree within 1e-7 (the LP's
-/// accuracy) and the ball lies in both pieces within door_tol. (A Chebyshev centre need not be unique; updaters that
-/// reuse doors may hold a different, equally valid one.)
+/// accuracy) and the ball lies in both pieces within door_tol. (A Chebyshev centre need not be
+/// unique; updaters that reuse doors may hold a different, equally valid one.)
 GraphDiff CompareGraphs(const NavigationGraph& expected, const NavigationGraph& actual,
                         double door_tol = 1e-9, const Hierarchy* hierarchy = nullptr);
 
