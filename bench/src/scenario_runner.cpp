@@ -8,6 +8,7 @@
 #include "dfsr/reports/context.hpp"
 #include "dfsr/roadmap/oracles.hpp"
 #include "dfsr/variants/capabilities.hpp"
+#include "dfsr/variants/exact_safety.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::bench {
@@ -87,11 +88,16 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   for (std::size_t i = 0; i < trace.size(); ++i)
     if (i % stride == 0 || i + 1 == trace.size()) rec.coverage_trace.push_back(trace[i]);
 
+  // The exact safety oracle's work (reported through progress, not recorded).
+  oracle::ExactSafetyStats oracle_stats;
+  double oracle_s = 0.0;
   if (cfg.check_static) {
     say(sc.name + ": static safety oracle over " + std::to_string(poly.polytopes.size()) +
         " polytopes");
+    const auto s0 = Clock::now();
     for (const Piece& p : poly.polytopes)
-      rec.checks.safety_violations += StaticViolations(p, cspace);
+      rec.checks.safety_violations += oracle::ExactStaticViolations(p, cspace, &oracle_stats);
+    oracle_s += Seconds(s0, Clock::now());
   }
 
   RoadmapOptions ropt = cfg.roadmap;
@@ -113,12 +119,18 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   const DoorBuilder::Counters doors0 = roadmap.doors().counters();
   std::uint64_t decomposed = 0, kept = 0, dropped = 0, restored_nodes = 0;
   std::size_t event = 0;
+  // Each obstacle's pose as the scenario placed it (not inflated): what the oracle checks
+  // against, independent of the roadmap's own copy.
+  std::vector<std::optional<Obb>> placed(sc.obstacles.size());
   const std::size_t total_events = static_cast<std::size_t>(sc.ticks) * sc.obstacles.size();
   auto check = [&](bool force) {
     if (cfg.check_every <= 0) return;
     if (!force && event % static_cast<std::size_t>(cfg.check_every) != 0) return;
     ++rec.checks.checked_events;
-    rec.checks.safety_violations += DynamicSafetyViolations(roadmap);
+    const auto s0 = Clock::now();
+    rec.checks.safety_violations +=
+        oracle::ExactDynamicViolations(roadmap, placed, sc.robot_radius, &oracle_stats);
+    oracle_s += Seconds(s0, Clock::now());
     if (!CompareWithRebuilt(roadmap).empty()) ++rec.checks.graph_mismatches;
   };
 
@@ -138,6 +150,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     std::size_t n = 0;
     a = Clock::now();
     for (std::size_t i = 0; i < movers.size(); ++i) {
+      placed.at(static_cast<std::size_t>(movers[i])) = poses[i];
       if (!poses[i]) continue;
       n += roadmap.Place(movers[i], *poses[i]);
       decomposed += roadmap.last_counters().decomposed;
@@ -230,6 +243,13 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
                     {"graph_update", ms(tg)},
                     {"tick", ms(ttick)}};
   rec.wall_s = Seconds(wall0, Clock::now());
+  {
+    std::ostringstream s;
+    s << sc.name << ": exact safety oracle " << oracle_s << " s of " << rec.wall_s << " s ("
+      << oracle_stats.pairs << " pairs, " << oracle_stats.rejected << " by the slab test, "
+      << oracle_stats.lps << " exact LPs, " << oracle_stats.unsafe << " unsafe)";
+    say(s.str());
+  }
   return rec;
 }
 

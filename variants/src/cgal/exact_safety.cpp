@@ -1,0 +1,199 @@
+// The exact safety oracle. All CGAL includes of it live in this one translation unit. Nothing
+// here calls the roadmap's LPs or clipper: the decision is an exact LP on the rows.
+#include "dfsr/variants/exact_safety.hpp"
+
+#include <CGAL/Gmpzf.h>
+#include <CGAL/QP_functions.h>
+#include <CGAL/QP_models.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace dfsr::oracle {
+namespace {
+
+using Exact = CGAL::Gmpzf;
+using ExactQuotient = CGAL::Quotient<Exact>;
+
+// Largest double l with l*l <= a·a, computed exactly: a rational lower bound on ‖a‖ within an
+// ulp or two of it. Unit axis normals give exactly 1.
+double NormLowerBound(const Vec3& a) {
+  const Exact n2 = Exact(a.x()) * Exact(a.x()) + Exact(a.y()) * Exact(a.y()) +
+                   Exact(a.z()) * Exact(a.z());
+  double l = std::sqrt(a.squaredNorm());
+  while (l > 0.0 && Exact(l) * Exact(l) > n2) l = std::nextafter(l, 0.0);
+  return l;
+}
+
+// max t s.t. a_i·x + t·l_i <= b_i over both row sets, t <= 1, x free; returns -max t, the
+// optimum of min -t, exactly. Always feasible (t can be as negative as needed).
+ExactQuotient NegatedChebyshevRadius(std::span<const Halfspace> leaf,
+                                     std::span<const Halfspace> solid) {
+  using Program = CGAL::Quadratic_program<double>;
+  Program lp(CGAL::SMALLER, false, 0.0, false, 0.0);
+  int i = 0;
+  auto add = [&](const Halfspace& h) {
+    for (int k = 0; k < 3; ++k) lp.set_a(k, i, h.n[k]);
+    lp.set_a(3, i, NormLowerBound(h.n));
+    lp.set_b(i, h.d);
+    ++i;
+  };
+  for (const Halfspace& h : leaf) add(h);
+  for (const Halfspace& h : solid) add(h);
+  lp.set_a(3, i, 1.0);  // t <= 1: bounded even if the rows are not.
+  lp.set_b(i, 1.0);
+  lp.set_c(3, -1.0);
+  const CGAL::Quadratic_program_solution<Exact> s = CGAL::solve_linear_program(lp, Exact());
+  if (s.is_infeasible() || s.is_unbounded())  // Cannot happen; a sound oracle says unsafe.
+    return ExactQuotient(Exact(-1.0));
+  return s.objective_value();
+}
+
+// The double slab test: true if some leaf row has every solid corner so close to or beyond it
+// that leaf ∩ solid lies in a slab of width <= 2·radius (no ball of radius > radius). The
+// corners' exact minimum of a·p - b is >= the computed one minus `err`, a bound on the rounding
+// of the dot product and of the corners (coordinates up to ~1e4 m).
+bool ThinSlab(std::span<const Halfspace> leaf, std::span<const Vec3> corners, double radius) {
+  double pmax = 0.0;
+  for (const Vec3& p : corners) pmax = std::max(pmax, p.cwiseAbs().maxCoeff());
+  for (const Halfspace& h : leaf) {
+    double vmin = std::numeric_limits<double>::infinity();
+    for (const Vec3& p : corners) vmin = std::min(vmin, h.n.dot(p) - h.d);
+    const double err = 1e-12 * (1.0 + h.n.lpNorm<1>() * pmax + std::abs(h.d));
+    const double norm_lo = h.n.norm() * (1.0 - 1e-12);
+    if (vmin - err >= -2.0 * radius * norm_lo) return true;
+  }
+  return false;
+}
+
+// The blocked voxel's cube [lo, hi] as rows and corners, exactly as the doubles say.
+struct Cube {
+  std::array<Halfspace, 6> rows;
+  std::array<Vec3, 8> corners;
+};
+Cube VoxelCube(const OccupancyGrid& grid, int i, int j, int k) {
+  const double r = grid.resolution();
+  const Vec3 lo = grid.origin() + r * Vec3(i, j, k);
+  const Vec3 hi = grid.origin() + r * Vec3(i + 1, j + 1, k + 1);
+  Cube c;
+  for (int a = 0; a < 3; ++a) {
+    c.rows[static_cast<std::size_t>(2 * a)] = {Vec3::Unit(a), hi[a]};
+    c.rows[static_cast<std::size_t>(2 * a + 1)] = {-Vec3::Unit(a), -lo[a]};
+  }
+  for (int b = 0; b < 8; ++b)
+    for (int a = 0; a < 3; ++a)
+      c.corners[static_cast<std::size_t>(b)][a] = ((b >> a) & 1) != 0 ? hi[a] : lo[a];
+  return c;
+}
+
+}  // namespace
+
+ExactSafetyStats& ExactSafetyStats::operator+=(const ExactSafetyStats& o) {
+  pairs += o.pairs;
+  rejected += o.rejected;
+  lps += o.lps;
+  unsafe += o.unsafe;
+  return *this;
+}
+
+bool HoldsBall(std::span<const Halfspace> leaf, std::span<const Halfspace> solid,
+               std::span<const Vec3> solid_corners, double radius, ExactSafetyStats* stats) {
+  ExactSafetyStats local;
+  ExactSafetyStats& st = stats != nullptr ? *stats : local;
+  ++st.pairs;
+  if (ThinSlab(leaf, solid_corners, radius)) {
+    ++st.rejected;
+    return false;
+  }
+  ++st.lps;
+  // Unsafe iff max t > radius, i.e. -max t < -radius (radius is an exact double).
+  const bool unsafe = NegatedChebyshevRadius(leaf, solid) < ExactQuotient(Exact(-radius));
+  if (unsafe) ++st.unsafe;
+  return unsafe;
+}
+
+double ExactDepth(std::span<const Halfspace> leaf, std::span<const Halfspace> solid) {
+  return std::max(0.0, -CGAL::to_double(NegatedChebyshevRadius(leaf, solid)));
+}
+
+std::size_t ExactStaticViolations(const Piece& piece, const CspaceMap& map,
+                                  ExactSafetyStats* stats, std::vector<SafetyViolation>* found,
+                                  std::size_t leaf) {
+  if (piece.empty()) return 0;
+  std::size_t violations = 0;
+  const OccupancyGrid& grid = map.grid;
+  const Aabb box = piece.geometry.aabb;
+  const Aabb bounds = grid.bounds().Padded(1e-9);
+  if (!bounds.Contains(box.lo) || !bounds.Contains(box.hi)) {
+    ++violations;
+    if (found != nullptr) found->push_back({leaf, -1, -1, true, 0.0});
+  }
+  // Candidate voxels: the AABB's index range grown by one voxel (the slab test drops extras).
+  Index3 lo, hi;
+  for (int a = 0; a < 3; ++a) {
+    const double r = grid.resolution();
+    lo[a] = std::max(0, static_cast<int>(std::floor((box.lo[a] - grid.origin()[a]) / r)) - 1);
+    hi[a] = std::min(grid.dims()[a] - 1,
+                     static_cast<int>(std::floor((box.hi[a] - grid.origin()[a]) / r)) + 1);
+  }
+  const std::span<const Halfspace> rows = piece.poly.rows();
+  for (int k = lo.z(); k <= hi.z(); ++k)
+    for (int j = lo.y(); j <= hi.y(); ++j)
+      for (int i = lo.x(); i <= hi.x(); ++i) {
+        if (!grid.IsBlocked(i, j, k)) continue;
+        const Cube cube = VoxelCube(grid, i, j, k);
+        if (!HoldsBall(rows, cube.rows, cube.corners, kSafetyBallRadius, stats)) continue;
+        ++violations;
+        if (found != nullptr)
+          found->push_back({leaf, static_cast<long>(grid.Index(i, j, k)), -1, false,
+                            ExactDepth(rows, cube.rows)});
+      }
+  return violations;
+}
+
+InflatedBox InflateFromPose(const Obb& pose, double robot_radius) {
+  InflatedBox b;
+  const Vec3 half = pose.half + Vec3::Constant(robot_radius);
+  for (int a = 0; a < 3; ++a) {
+    const Vec3 n = pose.rotation.col(a);
+    b.rows[static_cast<std::size_t>(2 * a)] = {n, n.dot(pose.center) + half[a]};
+    b.rows[static_cast<std::size_t>(2 * a + 1)] = {-n, -n.dot(pose.center) + half[a]};
+  }
+  b.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  b.hi = -b.lo;
+  for (int c = 0; c < 8; ++c) {
+    Vec3 local;
+    for (int a = 0; a < 3; ++a) local[a] = ((c >> a) & 1) != 0 ? half[a] : -half[a];
+    const Vec3 p = pose.center + pose.rotation * local;
+    b.corners[static_cast<std::size_t>(c)] = p;
+    b.lo = b.lo.cwiseMin(p);
+    b.hi = b.hi.cwiseMax(p);
+  }
+  return b;
+}
+
+std::size_t ExactDynamicViolations(const DynamicRoadmap& roadmap,
+                                   std::span<const std::optional<Obb>> poses, double robot_radius,
+                                   ExactSafetyStats* stats, std::vector<SafetyViolation>* found) {
+  std::size_t violations = 0;
+  const Hierarchy& h = roadmap.hierarchy();
+  const std::vector<NodeId> leaves = h.Leaves();
+  for (std::size_t o = 0; o < poses.size(); ++o) {
+    if (!poses[o]) continue;
+    const InflatedBox box = InflateFromPose(*poses[o], robot_radius);
+    // Padded well beyond the corners' rounding: a leaf outside cannot meet the box.
+    const Aabb bounds = Aabb::FromCorners(box.lo, box.hi).Padded(1e-6);
+    for (NodeId id : leaves) {
+      const Piece& piece = h[id].piece;
+      if (piece.empty() || !piece.geometry.aabb.Overlaps(bounds)) continue;
+      if (!HoldsBall(piece.poly.rows(), box.rows, box.corners, kSafetyBallRadius, stats)) continue;
+      ++violations;
+      if (found != nullptr)
+        found->push_back({static_cast<std::size_t>(id), -1, static_cast<int>(o), false,
+                          ExactDepth(piece.poly.rows(), box.rows)});
+    }
+  }
+  return violations;
+}
+
+}  // namespace dfsr::oracle
