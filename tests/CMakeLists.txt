@@ -68,6 +68,7 @@ dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_
 # CGAL exact references, apart so that CGAL's headers stay in few translation units.
 if(TARGET dfsr_cgal)
   dfsr_gtest(dfsr_cgal_tests LABELS oracle LIBRARIES dfsr_cgal dfsr_variants CGAL::CGAL SOURCES
+    cgal/exact_safety_test.cpp
     cgal/geometry_oracle_test.cpp
     cgal/segment_tree_reference_test.cpp)
 endif()

@@ -18,8 +18,8 @@ using ExactQuotient = CGAL::Quotient<Exact>;
 // Largest double l with l*l <= a·a, computed exactly: a rational lower bound on ‖a‖ within an
 // ulp or two of it. Unit axis normals give exactly 1.
 double NormLowerBound(const Vec3& a) {
-  const Exact n2 = Exact(a.x()) * Exact(a.x()) + Exact(a.y()) * Exact(a.y()) +
-                   Exact(a.z()) * Exact(a.z());
+  const Exact n2 =
+      Exact(a.x()) * Exact(a.x()) + Exact(a.y()) * Exact(a.y()) + Exact(a.z()) * Exact(a.z());
   double l = std::sqrt(a.squaredNorm());
   while (l > 0.0 && Exact(l) * Exact(l) > n2) l = std::nextafter(l, 0.0);
   return l;
@@ -116,9 +116,8 @@ double ExactDepth(std::span<const Halfspace> leaf, std::span<const Halfspace> so
   return std::max(0.0, -CGAL::to_double(NegatedChebyshevRadius(leaf, solid)));
 }
 
-std::size_t ExactStaticViolations(const Piece& piece, const CspaceMap& map,
-                                  ExactSafetyStats* stats, std::vector<SafetyViolation>* found,
-                                  std::size_t leaf) {
+std::size_t ExactStaticViolations(const Piece& piece, const CspaceMap& map, ExactSafetyStats* stats,
+                                  std::vector<SafetyViolation>* found, std::size_t leaf) {
   if (piece.empty()) return 0;
   std::size_t violations = 0;
   const OccupancyGrid& grid = map.grid;

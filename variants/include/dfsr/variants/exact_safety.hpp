@@ -5,9 +5,9 @@
 // and recomputes the inflated boxes from the scenario's obstacle poses, not from roadmap state.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <array>
 #include <optional>
 #include <span>
 #include <vector>
@@ -52,11 +52,11 @@ double ExactDepth(std::span<const Halfspace> leaf, std::span<const Halfspace> so
 
 /// One unsafe (leaf, solid) pair found by a check.
 struct SafetyViolation {
-  std::size_t leaf = 0;    ///< Index of the leaf in the checked sequence (or its NodeId).
-  long voxel = -1;         ///< Grid index of the blocked voxel, or -1.
-  int obstacle = -1;       ///< Obstacle index, or -1.
-  bool out_of_map = false; ///< The leaf leaves the map bounds (not a ball test).
-  double depth = 0.0;      ///< Chebyshev radius of the intersection (m), see ExactDepth.
+  std::size_t leaf = 0;     ///< Index of the leaf in the checked sequence (or its NodeId).
+  long voxel = -1;          ///< Grid index of the blocked voxel, or -1.
+  int obstacle = -1;        ///< Obstacle index, or -1.
+  bool out_of_map = false;  ///< The leaf leaves the map bounds (not a ball test).
+  double depth = 0.0;       ///< Chebyshev radius of the intersection (m), see ExactDepth.
 };
 
 /// Blocked c-space voxels whose cube meets `piece` in a ball of radius > 1e-7 m, plus 1 if the
