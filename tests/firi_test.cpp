@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "dfsr/roadmap/safety.hpp"
+#include "dfsr/variants/exact_safety.hpp"
 #include "dfsr/variants/firi.hpp"
 #include "dfsr/variants/registry.hpp"
 #include "support/roadmap_fixture.hpp"
@@ -99,7 +99,7 @@ TEST(FiriGenerator, SafeRegionsAtLeastAsLargeAsRilsOnMostSeeds) {
     ASSERT_TRUE(q.has_value());
     EXPECT_TRUE(p->Contains(req.seed));
     const Piece pf = Piece::FromPolytope(*p), pr = Piece::FromPolytope(*q);
-    EXPECT_EQ(StaticViolations(pf, f.map), 0U);
+    EXPECT_EQ(oracle::ExactStaticViolations(pf, f.map), 0U);
     EXPECT_TRUE(req.box.Padded(1e-9).Contains(pf.geometry.aabb.lo));
     EXPECT_TRUE(req.box.Padded(1e-9).Contains(pf.geometry.aabb.hi));
     EXPECT_GE(trace.inflations, 1);
@@ -135,7 +135,7 @@ TEST(FiriGenerator, FixedModeRunsTheStatedIterations) {
       ASSERT_TRUE(p.has_value());
       EXPECT_EQ(trace.inflations, n);  // GCOPTER's count: n inflations, n - 1 MVIEs.
       EXPECT_EQ(trace.mvies, n - 1);
-      EXPECT_EQ(StaticViolations(Piece::FromPolytope(*p), f.map), 0U);
+      EXPECT_EQ(oracle::ExactStaticViolations(Piece::FromPolytope(*p), f.map), 0U);
     }
   }
 }

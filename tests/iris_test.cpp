@@ -2,6 +2,7 @@
 // ellipsoid inscribed, termination within max_iterations, volume against rils, and the
 // seed-on-an-obstacle-face case that only the least-distance step can detect.
 #include "dfsr/variants/iris.hpp"
+#include "dfsr/variants/exact_safety.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,6 @@
 #include <cstdio>
 #include <vector>
 
-#include "dfsr/roadmap/safety.hpp"
 #include "dfsr/variants/registry.hpp"
 #include "dfsr/variants/rils.hpp"
 #include "support/roadmap_fixture.hpp"
@@ -59,7 +59,7 @@ TEST(IrisSeedGenerator, SafeHoldsTheSeedAndBeatsRilsOnMostSeeds) {
     EXPECT_GE(region->iterations, 1);
     EXPECT_TRUE(Inscribed(region->ellipsoid, region->polytope));
     const Piece a = Piece::FromPolytope(region->polytope);
-    EXPECT_EQ(StaticViolations(a, map), 0U);
+    EXPECT_EQ(oracle::ExactStaticViolations(a, map), 0U);
     const Piece b = Piece::FromPolytope(*rils.Generate(req, map, r2));
     ++total;
     larger += a.geometry.volume >= b.geometry.volume - 1e-12;
@@ -90,7 +90,8 @@ TEST(IrisSeedGenerator, EveryOptionStaysSafe) {
       const auto region = iris.Grow(req, map);
       ASSERT_TRUE(region.has_value()) << iris.spec();
       EXPECT_LE(region->iterations, o.max_iterations) << iris.spec();
-      EXPECT_EQ(StaticViolations(Piece::FromPolytope(region->polytope), map), 0U) << iris.spec();
+      EXPECT_EQ(oracle::ExactStaticViolations(Piece::FromPolytope(region->polytope), map), 0U)
+          << iris.spec();
       if (o.require_seed) {
         EXPECT_TRUE(region->polytope.Contains(req.seed)) << iris.spec();
       }

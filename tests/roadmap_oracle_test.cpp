@@ -6,6 +6,7 @@
 #include <cctype>
 
 #include "dfsr/roadmap/oracles.hpp"
+#include "dfsr/variants/exact_safety.hpp"
 #include "support/roadmap_fixture.hpp"
 
 namespace dfsr {
@@ -33,23 +34,27 @@ TEST_P(RoadmapOracle, IncrementalEqualsRebuiltSafeAndRestores) {
     auto s = testing::BuildSmallRoadmap(seed, c.updater, "rils", c.stabbing, c.redundancy);
     DynamicRoadmap& rm = *s.roadmap;
     ASSERT_GT(rm.hierarchy().root_count(), 10U);
-    for (const Piece& p : s.poly.polytopes) ASSERT_EQ(StaticViolations(p, s.cspace), 0U);
+    for (const Piece& p : s.poly.polytopes)
+      ASSERT_EQ(oracle::ExactStaticViolations(p, s.cspace), 0U);
     const NavigationGraph initial = rm.graph();
     ASSERT_GT(initial.edge_count(), 0U);
     Rng rng(seed * 77);
     std::vector<int> ids;
     for (int i = 0; i < 3; ++i) ids.push_back(rm.AddObstacle());
+    std::vector<std::optional<Obb>> placed(ids.size());  // The poses as placed, not inflated.
     std::size_t decomposed = 0, restored = 0;
     for (int event = 0; event < 60; ++event) {
       const int o = ids[static_cast<std::size_t>(event) % ids.size()];
       restored += rm.Restore(o);
-      decomposed += rm.Place(o, RandomPose(rng, Vec3(8, 8, 3)));
+      placed[static_cast<std::size_t>(o)] = RandomPose(rng, Vec3(8, 8, 3));
+      decomposed += rm.Place(o, *placed[static_cast<std::size_t>(o)]);
       rm.UpdateGraph();
       const GraphDiff d = CompareWithRebuilt(rm);
       ASSERT_TRUE(d.empty()) << "event " << event << ": missing " << d.missing_edges << " extra "
                              << d.extra_edges << " doors " << d.door_mismatches << " vertices "
                              << d.missing_vertices << "/" << d.extra_vertices;
-      ASSERT_EQ(DynamicSafetyViolations(rm), 0U) << "event " << event;
+      ASSERT_EQ(oracle::ExactDynamicViolations(rm, placed, s.cspace.robot_radius), 0U)
+          << "event " << event;
     }
     EXPECT_GT(decomposed, 20U);
     EXPECT_GT(restored, 10U);

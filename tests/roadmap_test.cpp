@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dfsr/roadmap/oracles.hpp"
+#include "dfsr/variants/exact_safety.hpp"
 #include "support/roadmap_fixture.hpp"
 
 namespace dfsr {
@@ -80,7 +81,10 @@ TEST(Roadmap, RestoringSeveralObstaclesWithdrawsThemAllFirst) {
   rm.UpdateGraph();
   EXPECT_EQ(rm.hierarchy().Leaves().size(), leaves_with_c_alone);
   EXPECT_TRUE(CompareWithRebuilt(rm).empty());
-  EXPECT_EQ(DynamicSafetyViolations(rm), 0U);
+  // Only c stays placed: the exact oracle checks the leaves against its pose as given here.
+  const std::optional<Obb> placed[] = {std::nullopt, std::nullopt,
+                                       Obb::FromYaw(Vec3(1.5, 6.5, 1.0), 0.0, Vec3(0.3, 0.3, 0.5))};
+  EXPECT_EQ(oracle::ExactDynamicViolations(rm, placed, s.cspace.robot_radius), 0U);
   const int bad[] = {c, 99};
   EXPECT_THROW(rm.Restore(std::span<const int>(bad)), Error);  // Checked before any change.
   EXPECT_TRUE(rm.InflatedPose(c).has_value());

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "dfsr/roadmap/safety.hpp"
+#include "dfsr/variants/exact_safety.hpp"
 #include "dfsr/variants/registry.hpp"
 #include "support/roadmap_fixture.hpp"
 
@@ -137,7 +137,7 @@ TEST(SeedGeneratorSegments, ContainedSafeBoundedDeterministic) {
       ASSERT_FALSE(piece.empty());
       EXPECT_TRUE(req.box.Padded(1e-9).Contains(piece.geometry.aabb.lo));
       EXPECT_TRUE(req.box.Padded(1e-9).Contains(piece.geometry.aabb.hi));
-      EXPECT_EQ(StaticViolations(piece, f.map), 0U);
+      EXPECT_EQ(oracle::ExactStaticViolations(piece, f.map), 0U);
     }
     EXPECT_GE(produced, 30) << "refused " << refused;
   }
@@ -186,7 +186,7 @@ TEST(SeedGeneratorSegments, LongSegmentGivesAnElongatedRegion) {
     const auto p = SeedGenerators().Create(name)->GenerateAlong(req, map, r);
     ASSERT_TRUE(p.has_value());
     const Piece piece = Piece::FromPolytope(*p);
-    EXPECT_EQ(StaticViolations(piece, map), 0U);
+    EXPECT_EQ(oracle::ExactStaticViolations(piece, map), 0U);
     EXPECT_GE(piece.geometry.aabb.hi.x() - piece.geometry.aabb.lo.x(), 5.8);
     for (int k = 0; k <= 20; ++k) EXPECT_TRUE(p->Contains(req.p + (req.q - req.p) * (k / 20.0)));
   }

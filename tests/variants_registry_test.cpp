@@ -6,12 +6,12 @@
 #include <array>
 #include <string>
 
-#include "dfsr/roadmap/safety.hpp"
 #include "dfsr/variants/brute_stabbing.hpp"
 #include "dfsr/variants/capabilities.hpp"
+#include "dfsr/variants/exact_safety.hpp"
 #include "dfsr/variants/registry.hpp"
-#include "support/expect_error.hpp"
 #include "dfsr/variants/seams.hpp"
+#include "support/expect_error.hpp"
 #include "support/roadmap_fixture.hpp"
 
 namespace dfsr::variants {
@@ -70,7 +70,7 @@ TEST(SeedGeneratorContract, EveryRegisteredGenerator) {
       const Piece piece = Piece::FromPolytope(*p);
       EXPECT_TRUE(req.box.Padded(1e-9).Contains(piece.geometry.aabb.lo));
       EXPECT_TRUE(req.box.Padded(1e-9).Contains(piece.geometry.aabb.hi));
-      EXPECT_EQ(StaticViolations(piece, map), 0U);
+      EXPECT_EQ(oracle::ExactStaticViolations(piece, map), 0U);
     }
     // A seed in an obstacle: no polytope.
     for (std::size_t i = 0; i < map.grid.size(); ++i)
@@ -279,8 +279,7 @@ TEST(Registry, StampsEveryCreatedVariantWithItsCanonicalSpec) {
       EXPECT_EQ(spec, CanonicalSpec(info.seam, name)) << info.key << " " << name;
     }
   }
-  EXPECT_EQ(StabbingIndexes().Create("segment_tree( leaf = 16 )")->spec(),
-            "segment_tree(leaf=16)");
+  EXPECT_EQ(StabbingIndexes().Create("segment_tree( leaf = 16 )")->spec(), "segment_tree(leaf=16)");
   EXPECT_EQ(StabbingQueries().Create("points(spacing=0.25)")->spec(), "points(spacing=0.25)");
   const BruteStabbing direct;  // Not created by a registry.
   EXPECT_EQ(direct.spec(), SeamVariant::kUnregistered);

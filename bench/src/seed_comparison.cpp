@@ -17,7 +17,7 @@
 #include "dfsr/roadmap/cspace.hpp"
 #include "dfsr/roadmap/piece.hpp"
 #include "dfsr/roadmap/polyhedronization.hpp"
-#include "dfsr/roadmap/safety.hpp"
+#include "dfsr/variants/exact_safety.hpp"
 #include "dfsr/variants/registry.hpp"
 
 namespace dfsr::bench {
@@ -167,7 +167,7 @@ SeedComparisonResult CompareSeedGenerators(const datasets::Scenario& sc,
         s.faces = piece.poly.size();
         s.volume = piece.empty() ? 0.0 : piece.geometry.volume;
         s.contains_seed = !piece.empty() && piece.poly.Contains(s.seed);
-        s.violations = piece.empty() ? 0 : StaticViolations(piece, map);
+        s.violations = piece.empty() ? 0 : oracle::ExactStaticViolations(piece, map);
       }
       if (c.unrepaired) {
         Rng twin(state);
@@ -176,7 +176,8 @@ SeedComparisonResult CompareSeedGenerators(const datasets::Scenario& sc,
         if (raw) {
           const Piece piece = Piece::FromPolytope(*raw);
           if (!piece.empty())
-            s.violations_before_repair = static_cast<long>(StaticViolations(piece, map));
+            s.violations_before_repair =
+                static_cast<long>(oracle::ExactStaticViolations(piece, map));
         }
       }
       c.row.samples.push_back(s);

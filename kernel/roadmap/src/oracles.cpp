@@ -11,22 +11,6 @@ GraphDiff CompareWithRebuilt(DynamicRoadmap& roadmap) {
   return CompareGraphs(oracle, roadmap.graph(), 1e-9, &roadmap.hierarchy());
 }
 
-std::size_t DynamicSafetyViolations(const DynamicRoadmap& roadmap, const SafetyOptions& options) {
-  std::size_t violations = 0;
-  const Hierarchy& h = roadmap.hierarchy();
-  const std::vector<NodeId> leaves = h.Leaves();
-  for (std::size_t o = 0; o < roadmap.obstacle_count(); ++o) {
-    const auto& pose = roadmap.InflatedPose(static_cast<int>(o));
-    if (!pose) continue;
-    const Polytope box = pose->AsPolytope();
-    const Aabb bounds = pose->Bounds();
-    for (NodeId id : leaves)
-      if (h[id].piece.geometry.aabb.Overlaps(bounds) && InteriorsMeet(h[id].piece, box, options))
-        ++violations;
-  }
-  return violations;
-}
-
 bool IsRestoredTo(const DynamicRoadmap& roadmap, const NavigationGraph& initial) {
   const Hierarchy& h = roadmap.hierarchy();
   if (h.alive_count() != h.root_count()) return false;

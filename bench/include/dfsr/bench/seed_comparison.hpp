@@ -37,8 +37,8 @@ struct SeedSample {
   std::size_t faces = 0;  ///< Irredundant rows (Piece::FromPolytope).
   double volume = 0.0;    ///< m^3.
   bool contains_seed = false;
-  std::size_t violations = 0;  ///< StaticViolations of the output.
-  /// StaticViolations of the same spec with repair=false; -1 if it has no repair parameter.
+  std::size_t violations = 0;  ///< oracle::ExactStaticViolations of the output.
+  /// The same count for the same spec with repair=false; -1 if it has no repair parameter.
   long violations_before_repair = -1;
 };
 

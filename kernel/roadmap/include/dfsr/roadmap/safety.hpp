@@ -1,5 +1,8 @@
-// Oracles: exact static and dynamic safety, checked by a path independent of the algorithms
-// (clipped geometry and volumes, not the LPs the roadmap uses).
+// The legacy volume rule (a clipped intersection volume above 1e-9 m^3 is a violation). It is
+// no longer the safety oracle: it passes a voxel corner pushed 1 mm into a leaf (0.87·δ^3 m^3)
+// and clips with the clipper that built the pieces. The oracle is dfsr/variants/
+// exact_safety.hpp (a ball of radius > 1e-7 m, exact LP on the rows); this stays so that
+// tests/cgal/exact_safety_test.cpp can show the weakness it replaced.
 #pragma once
 
 #include <span>
