@@ -91,13 +91,30 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   // The exact safety oracle's work (reported through progress, not recorded).
   oracle::ExactSafetyStats oracle_stats;
   double oracle_s = 0.0;
+  std::vector<oracle::SafetyViolation> found;
+  // Each violation named in the progress (leaf, voxel or obstacle, depth), so a finding can be
+  // traced; the record keeps only the count.
+  auto report = [&](const std::string& where) {
+    for (const oracle::SafetyViolation& v : found) {
+      std::ostringstream m;
+      m << sc.name << ": safety violation " << where << ": leaf " << v.leaf;
+      if (v.out_of_map) m << " leaves the map bounds";
+      if (v.voxel >= 0) m << ", blocked voxel " << v.voxel;
+      if (v.obstacle >= 0) m << ", obstacle " << v.obstacle;
+      if (!v.out_of_map) m << ", depth (Chebyshev radius) " << v.depth << " m";
+      say(m.str());
+    }
+    found.clear();
+  };
   if (cfg.check_static) {
     say(sc.name + ": static safety oracle over " + std::to_string(poly.polytopes.size()) +
         " polytopes");
     const auto s0 = Clock::now();
-    for (const Piece& p : poly.polytopes)
-      rec.checks.safety_violations += oracle::ExactStaticViolations(p, cspace, &oracle_stats);
+    for (std::size_t i = 0; i < poly.polytopes.size(); ++i)
+      rec.checks.safety_violations +=
+          oracle::ExactStaticViolations(poly.polytopes[i], cspace, &oracle_stats, &found, i);
     oracle_s += Seconds(s0, Clock::now());
+    report("(static, polytope index)");
   }
 
   RoadmapOptions ropt = cfg.roadmap;
@@ -129,8 +146,9 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     ++rec.checks.checked_events;
     const auto s0 = Clock::now();
     rec.checks.safety_violations +=
-        oracle::ExactDynamicViolations(roadmap, placed, sc.robot_radius, &oracle_stats);
+        oracle::ExactDynamicViolations(roadmap, placed, sc.robot_radius, &oracle_stats, &found);
     oracle_s += Seconds(s0, Clock::now());
+    report("after event " + std::to_string(event) + " (node id)");
     if (!CompareWithRebuilt(roadmap).empty()) ++rec.checks.graph_mismatches;
   };
 
