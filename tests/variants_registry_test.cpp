@@ -6,9 +6,9 @@
 #include <array>
 #include <string>
 
-#include "dfsr/roadmap/safety.hpp"
 #include "dfsr/variants/brute_stabbing.hpp"
 #include "dfsr/variants/capabilities.hpp"
+#include "dfsr/variants/exact_safety.hpp"
 #include "dfsr/variants/registry.hpp"
 #include "dfsr/variants/seams.hpp"
 #include "support/expect_error.hpp"
@@ -70,7 +70,7 @@ TEST(SeedGeneratorContract, EveryRegisteredGenerator) {
       const Piece piece = Piece::FromPolytope(*p);
       EXPECT_TRUE(req.box.Padded(1e-9).Contains(piece.geometry.aabb.lo));
       EXPECT_TRUE(req.box.Padded(1e-9).Contains(piece.geometry.aabb.hi));
-      EXPECT_EQ(StaticViolations(piece, map), 0U);
+      EXPECT_EQ(oracle::ExactStaticViolations(piece, map), 0U);
     }
     // A seed in an obstacle: no polytope.
     for (std::size_t i = 0; i < map.grid.size(); ++i)
