@@ -27,6 +27,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(octomap REQUIRED)
+# Point cloud and mesh files (PCD, PLY, OBJ, STL): datasets/src/open3d_reader.cpp only.
+find_package(Open3D REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(embree 3 REQUIRED)
 # Header-only: Boost.Geometry's R-tree (variants/src/stabbing/rtree_stabbing.cpp).
