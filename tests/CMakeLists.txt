@@ -63,6 +63,15 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   test_support_test.cpp
   variants_registry_test.cpp
   worker_pool_test.cpp)
+# Point clouds and meshes (Open3D writes the encodings the tests read back).
+dfsr_gtest(dfsr_point_cloud_tests LABELS unit LIBRARIES dfsr_datasets Open3D::Open3D SOURCES
+  point_cloud_map_test.cpp)
+# office1.pcd, a real Kinect scan, to an exactly safe roadmap (a few seconds). The shared data
+# folder sits beside the clone; the test skips, saying so, when it is absent.
+dfsr_gtest(dfsr_point_cloud_office_tests LABELS integration LIBRARIES dfsr_bench SOURCES
+  point_cloud_office_test.cpp)
+target_compile_definitions(dfsr_point_cloud_office_tests PRIVATE
+  DFSR_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.
 dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp)
 # CGAL exact references, apart so that CGAL's headers stay in few translation units.

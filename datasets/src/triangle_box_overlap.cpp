@@ -1,6 +1,7 @@
 // Separating-axis test, in the box's centred frame (Akenine-Möller 2001).
 #include "dfsr/datasets/triangle_box_overlap.hpp"
 
+#include <Eigen/Geometry>  // cross
 #include <algorithm>
 #include <array>
 
