@@ -318,7 +318,7 @@ TEST(PointCloudToGrid, UpAxisCropFilterGroundAndCeiling) {
   std::vector<Vec3> camera = {Vec3(0.05, -0.95, 2.05), Vec3(0.15, -0.95, 2.05),
                               Vec3(0.05, 0.05, 2.05), Vec3(0.05, 0.05, 9.0)};
   PointCloudMapOptions o = FreeOptions();
-  o.up_axis = "-y";
+  o.up_axis = UpAxis::kMinusY;
   o.crop = Aabb{Vec3(-1, -1, -1), Vec3(1, 5, 1)};  // drops the point 9 m ahead
   o.min_occupied_neighbours = 0;
   PointCloudMapInfo info;
@@ -342,12 +342,9 @@ TEST(PointCloudToGrid, UpAxisCropFilterGroundAndCeiling) {
   EXPECT_EQ(g.at(1, 0, 0), Cell::kOccupied);
   EXPECT_EQ(g.at(1, 0, 10), Cell::kOccupied);
   EXPECT_EQ(g.at(1, 0, 5), Cell::kFree);
-  EXPECT_TRUE(ThrowsErrorWith(
-      [&] {
-        o.up_axis = "up";
-        PointCloudToGrid(camera, o);
-      },
-      "up_axis 'up' is none of"));
+  EXPECT_EQ(ParseUpAxis("-y"), UpAxis::kMinusY);
+  EXPECT_EQ(ParseUpAxis("x"), UpAxis::kX);
+  EXPECT_TRUE(ThrowsErrorWith([] { ParseUpAxis("up"); }, "up axis 'up' is none of z, -z"));
 }
 
 TEST(PointCloudToGrid, UnobservedPolicy) {
@@ -368,10 +365,15 @@ TEST(PointCloudToGrid, UnobservedPolicy) {
 TEST_F(PointCloudFiles, BadInputIsAnErrorNamingTheFileAndTheProblem) {
   const std::vector<Vec3> pts = RoomCloud();
   const PointCloudMapOptions o = FreeOptions();
-  const auto fails = [&](const std::string& path, const std::string& problem) {
+  const auto fails = [&](const std::string& path,
+                         const std::string& problem) -> ::testing::AssertionResult {
     const std::string message = dfsr::testing::ErrorMessage([&] { LoadPointCloudMap(path, o); });
-    return dfsr::testing::Contains(message, "'" + path + "': ") &&
-           dfsr::testing::Contains(message, problem);
+    if (dfsr::testing::Contains(message, "'" + path + "': ") &&
+        dfsr::testing::Contains(message, problem)) {
+      return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure()
+           << "expected '" << problem << "' for " << path << ", got: " << message;
   };
   EXPECT_TRUE(fails(Path("missing.pcd"), "no such file"));
   EXPECT_TRUE(fails(Write("map.las", "x"), "unknown extension '.las'"));

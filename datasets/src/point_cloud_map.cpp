@@ -22,22 +22,27 @@ using Index3L = Eigen::Matrix<long long, 3, 1>;
 }
 
 /// The proper rotation taking the file's `up` axis to +z (a quarter or half turn about x or y).
-Eigen::Matrix3d UpAxisRotation(const std::string& up, const std::string& source) {
+Eigen::Matrix3d UpAxisRotation(UpAxis up) {
   Eigen::Matrix3d r;
-  if (up == "z") {
-    r.setIdentity();
-  } else if (up == "-z") {
-    r << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-  } else if (up == "y") {
-    r << 1, 0, 0, 0, 0, -1, 0, 1, 0;
-  } else if (up == "-y") {
-    r << 1, 0, 0, 0, 0, 1, 0, -1, 0;
-  } else if (up == "x") {
-    r << 0, 0, -1, 0, 1, 0, 1, 0, 0;
-  } else if (up == "-x") {
-    r << 0, 0, 1, 0, 1, 0, -1, 0, 0;
-  } else {
-    Fail(source, "up_axis '" + up + "' is none of z, -z, y, -y, x, -x");
+  switch (up) {
+    case UpAxis::kZ:
+      r.setIdentity();
+      break;
+    case UpAxis::kMinusZ:
+      r << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+      break;
+    case UpAxis::kY:
+      r << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+      break;
+    case UpAxis::kMinusY:
+      r << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+      break;
+    case UpAxis::kX:
+      r << 0, 0, -1, 0, 1, 0, 1, 0, 0;
+      break;
+    case UpAxis::kMinusX:
+      r << 0, 0, 1, 0, 1, 0, -1, 0, 0;
+      break;
   }
   return r;
 }
@@ -63,7 +68,7 @@ WorldFrame CheckOptions(const PointCloudMapOptions& o, const std::string& source
   if (o.crop && (o.crop->IsEmpty() || !o.crop->lo.allFinite() || !o.crop->hi.allFinite())) {
     Fail(source, "the crop box is empty or not finite");
   }
-  const Eigen::Matrix3d up = UpAxisRotation(o.up_axis, source);
+  const Eigen::Matrix3d up = UpAxisRotation(o.up_axis);
   return {o.transform.topLeftCorner<3, 3>() * up, o.transform.topRightCorner<3, 1>()};
 }
 
@@ -200,6 +205,16 @@ bool PlyHasFaces(const std::string& path) {
 }
 
 }  // namespace
+
+UpAxis ParseUpAxis(const std::string& text) {
+  static const std::pair<const char*, UpAxis> kNames[] = {
+      {"z", UpAxis::kZ},       {"-z", UpAxis::kMinusZ}, {"y", UpAxis::kY},
+      {"-y", UpAxis::kMinusY}, {"x", UpAxis::kX},       {"-x", UpAxis::kMinusX}};
+  for (const auto& [name, axis] : kNames) {
+    if (text == name) return axis;
+  }
+  throw Error("up axis '" + text + "' is none of z, -z, y, -y, x, -x");
+}
 
 const std::vector<std::string>& PointCloudMapExtensions() {
   static const std::vector<std::string> kExtensions = {".pcd", ".ply", ".xyz", ".pts",

@@ -27,15 +27,21 @@ enum class Unobserved {
   kFree,
 };
 
+/// The axis of a file's frame that points up.
+enum class UpAxis { kZ, kMinusZ, kY, kMinusY, kX, kMinusX };
+
+/// "z", "-z", "y", "-y", "x" or "-x" (for command lines); throws dfsr::Error naming them.
+UpAxis ParseUpAxis(const std::string& text);
+
 /// How a file becomes a grid; every field has a default. Steps, in order: read, drop non-finite
 /// points, rotate by `up_axis`, apply `transform`, crop, shift into the local frame,
 /// voxelise, filter outliers (point clouds only), add ground and ceiling.
 struct PointCloudMapOptions {
   /// Voxel edge (m). 0.1 m resolves a Kinect-class indoor scan without huge grids.
   double resolution = 0.1;
-  /// The file's axis that points up: "z", "-z", "y", "-y", "x" or "-x" (a proper rotation
-  /// takes it to +z). Camera-frame clouds (y down, z forward) need "-y"; most maps are "z".
-  std::string up_axis = "z";
+  /// The file's axis that points up (a proper rotation takes it to +z). Camera-frame clouds
+  /// (y down, z forward) need kMinusY; most maps are kZ.
+  UpAxis up_axis = UpAxis::kZ;
   /// Rigid or affine map applied after the up-axis rotation (homogeneous 4x4, row-major
   /// Eigen); identity by default, so a map already in its world frame needs nothing.
   Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
