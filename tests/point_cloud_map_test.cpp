@@ -347,6 +347,19 @@ TEST(PointCloudToGrid, UpAxisCropFilterGroundAndCeiling) {
   EXPECT_TRUE(ThrowsErrorWith([] { ParseUpAxis("up"); }, "up axis 'up' is none of z, -z"));
 }
 
+TEST(PointCloudToGrid, TransformMovesTheShiftNotTheGrid) {
+  const std::vector<Vec3> pts = RoomCloud();
+  PointCloudMapOptions o = FreeOptions();
+  PointCloudMapInfo plain;
+  const OccupancyGrid expected = PointCloudToGrid(pts, o, &plain);
+  o.transform(0, 3) = 10.0;  // 10 m along x
+  PointCloudMapInfo moved;
+  ExpectSameGrid(PointCloudToGrid(pts, o, &moved), expected);
+  EXPECT_NEAR(moved.shift.x() - plain.shift.x(), 10.0, 1e-9);
+  o.transform(3, 0) = 1.0;  // not affine
+  EXPECT_TRUE(ThrowsErrorWith([&] { PointCloudToGrid(pts, o); }, "last row (0, 0, 0, 1)"));
+}
+
 TEST(PointCloudToGrid, UnobservedPolicy) {
   const std::vector<Vec3> pts = RoomCloud();
   PointCloudMapOptions o;  // default: unobserved stays unknown, so a surface scan has no free voxel

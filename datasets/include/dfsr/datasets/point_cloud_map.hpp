@@ -42,8 +42,8 @@ struct PointCloudMapOptions {
   /// The file's axis that points up (a proper rotation takes it to +z). Camera-frame clouds
   /// (y down, z forward) need kMinusY; most maps are kZ.
   UpAxis up_axis = UpAxis::kZ;
-  /// Rigid or affine map applied after the up-axis rotation (homogeneous 4x4, row-major
-  /// Eigen); identity by default, so a map already in its world frame needs nothing.
+  /// Affine map [A t; 0 0 0 1] applied after the up-axis rotation (world = A p + t);
+  /// identity by default, so a map already in its world frame needs nothing.
   Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
   /// World box (after rotation and transform) to keep; points and triangle parts outside it
   /// are dropped and counted. Default: keep everything.
