@@ -85,7 +85,7 @@ struct LocalFrame {
 LocalFrame MakeLocalFrame(const Aabb& data, const PointCloudMapOptions& o,
                           const std::string& source) {
   const double res = o.resolution;
-  const long long pad = static_cast<long long>(std::ceil(o.padding / res - 1e-9));
+  const auto pad = static_cast<long long>(std::ceil(o.padding / res - 1e-9));
   LocalFrame f{Index3L::Zero(), Index3::Zero(), res};
   double voxels = 1.0;
   for (int a = 0; a < 3; ++a) {
