@@ -431,6 +431,14 @@ TEST_F(PointCloudFiles, BadInputIsAnErrorNamingTheFileAndTheProblem) {
   whole = dfsr::testing::ReadFile(WriteCloud("comp3.pcd", pts, false, true));
   for (std::size_t i = data + 8; i < whole.size(); ++i) whole[i] = static_cast<char>(0xff);
   EXPECT_TRUE(fails(Write("corrupt_comp.pcd", whole), "Open3D could not read"));
+  // PLY: a binary file cut short, an ascii header promising more vertices than it holds.
+  const std::string ply = dfsr::testing::ReadFile(WriteCloud("cloud.ply", pts, false, false));
+  EXPECT_TRUE(
+      fails(Write("cut.ply", ply.substr(0, ply.size() / 2)), "could not read the point cloud"));
+  EXPECT_TRUE(fails(Write("lying.ply",
+                          "ply\nformat ascii 1.0\nelement vertex 50\nproperty float x\n"
+                          "property float y\nproperty float z\nend_header\n0 0 0\n1 1 1\n"),
+                    "could not read the point cloud"));
   // Bad options are named too.
   PointCloudMapOptions bad = o;
   bad.resolution = 0;
