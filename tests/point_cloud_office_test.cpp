@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iostream>
 
 #include "dfsr/datasets/point_cloud_map.hpp"
 #include "dfsr/roadmap/safety.hpp"
