@@ -1,12 +1,14 @@
-// OctoMap .bt loader: validate the stream ourselves, parse with liboctomap, re-voxelise.
+// OctoMap .bt / .ot loader: validate the stream ourselves, parse with liboctomap, re-voxelise.
 #include "dfsr/datasets/octomap_loader.hpp"
 
+#include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 namespace dfsr::datasets {
@@ -30,6 +32,7 @@ std::string ReadFile(const std::string& path) {
 }
 
 struct Header {
+  bool full = false;  ///< A full-data tree (.ot): log-odds per node; else binary (.bt).
   std::string id;
   long long size = -1;
   double res = 0.0;
@@ -40,14 +43,13 @@ Header ParseHeader(const std::string& path, const std::string& bytes) {
   std::istringstream s(bytes);
   std::string line;
   std::getline(s, line);
-  if (line.rfind(kBinaryMagic, 0) != 0) {
-    if (line.rfind(kFullMagic, 0) == 0) {
-      Fail(path, "full-data OcTree (.ot) is not supported; save it as a binary tree (.bt)");
-    }
-    Fail(path,
-         "not an OctoMap binary tree (first line is not '" + std::string(kBinaryMagic) + "')");
-  }
   Header h;
+  if (line.rfind(kFullMagic, 0) == 0) {
+    h.full = true;
+  } else if (line.rfind(kBinaryMagic, 0) != 0) {
+    Fail(path, "not an OctoMap tree (first line is neither '" + std::string(kBinaryMagic) +
+                   "' (.bt) nor '" + kFullMagic + "' (.ot))");
+  }
   while (std::getline(s, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
@@ -76,8 +78,9 @@ Header ParseHeader(const std::string& path, const std::string& bytes) {
   return h;
 }
 
-/// Walks the binary stream in liboctomap's order (two bytes per inner node, 2 bits per
-/// child: 01 occupied leaf, 10 free leaf, 11 inner node, 00 absent) and counts nodes.
+/// Walks the data in liboctomap's order and counts nodes. Binary (.bt): two bytes per inner
+/// node, 2 bits per child: 01 occupied leaf, 10 free leaf, 11 inner node, 00 absent. Full
+/// (.ot): per node a float log-odds value and a child bit mask, children following in order.
 /// liboctomap reads past the end of a truncated stream and can recurse without bound on
 /// garbage, so this check comes first.
 class StreamValidator {
@@ -85,14 +88,36 @@ class StreamValidator {
   StreamValidator(const std::string& path, const std::string& bytes, std::size_t offset)
       : path_(path), bytes_(bytes), pos_(offset) {}
 
-  long long CountNodes() {
+  long long CountNodes(bool full) {
     if (pos_ == bytes_.size()) return 0;  // an empty tree is written as no data at all
     count_ = 1;
-    Node(0);
+    if (full) {
+      FullNode(0);
+    } else {
+      Node(0);
+    }
+    if (full && pos_ != bytes_.size()) Fail(path_, "trailing bytes after the tree data");
     return count_;
   }
 
  private:
+  void FullNode(int depth) {
+    if (pos_ + sizeof(float) + 1 > bytes_.size()) {
+      Fail(path_, "data truncated (ends inside the tree)");
+    }
+    float value = 0.0F;
+    std::memcpy(&value, bytes_.data() + pos_, sizeof(float));
+    if (!std::isfinite(value)) Fail(path_, "corrupt data (a node's log-odds is not finite)");
+    const auto children = static_cast<unsigned char>(bytes_[pos_ + sizeof(float)]);
+    pos_ += sizeof(float) + 1;
+    for (unsigned child = 0; child < 8; ++child) {
+      if (((children >> child) & 1U) == 0) continue;
+      ++count_;
+      if (depth + 1 >= kTreeDepth) Fail(path_, "corrupt data (tree deeper than 16 levels)");
+      FullNode(depth + 1);
+    }
+  }
+
   void Node(int depth) {
     if (pos_ + 2 > bytes_.size()) Fail(path_, "data truncated (ends inside the tree)");
     const auto lo = static_cast<unsigned char>(bytes_[pos_]);
@@ -132,16 +157,25 @@ OccupancyGrid LoadOctomap(const std::string& path, const LoadOptions& options) {
   }
   const std::string bytes = ReadFile(path);
   const Header header = ParseHeader(path, bytes);
-  const long long nodes = StreamValidator(path, bytes, header.data_offset).CountNodes();
+  const long long nodes = StreamValidator(path, bytes, header.data_offset).CountNodes(header.full);
   if (nodes != header.size) {
     Fail(path, "header says " + std::to_string(header.size) + " nodes, data holds " +
                    std::to_string(nodes));
   }
   if (nodes == 0) Fail(path, "the tree is empty");
 
-  octomap::OcTree tree(header.res);
   std::istringstream stream(bytes);
-  if (!tree.readBinary(stream)) Fail(path, "liboctomap could not parse the tree");
+  std::unique_ptr<octomap::OcTree> parsed;
+  if (header.full) {
+    std::unique_ptr<octomap::AbstractOcTree> any(octomap::AbstractOcTree::read(stream));
+    parsed.reset(dynamic_cast<octomap::OcTree*>(any.get()));
+    if (parsed == nullptr) Fail(path, "liboctomap could not parse the tree");
+    static_cast<void>(any.release());  // Now owned by `parsed`.
+  } else {
+    parsed = std::make_unique<octomap::OcTree>(header.res);
+    if (!parsed->readBinary(stream)) Fail(path, "liboctomap could not parse the tree");
+  }
+  const octomap::OcTree& tree = *parsed;
 
   // Known space and the grid box.
   Aabb known;

@@ -1,4 +1,4 @@
-// Loads an OctoMap binary tree (.bt) into a dense OccupancyGrid.
+// Loads an OctoMap tree, binary (.bt) or full-data (.ot), into a dense OccupancyGrid.
 #pragma once
 
 #include <optional>
@@ -25,7 +25,10 @@ struct LoadOptions {
 /// Re-voxelisation is conservative: a grid voxel is occupied if any occupied leaf overlaps it
 /// (with positive volume), free only if free leaves cover all of it, and `unknown_as`
 /// otherwise. Leaves come at mixed depths; each is treated as its whole cube.
-/// Throws dfsr::Error naming the file and the problem: unreadable file, not an OctoMap binary
+/// The format comes from the file's first line, not its name: a binary tree (.bt, occupied /
+/// free bits) or a full-data tree (.ot, log-odds per node, occupied above the tree's
+/// threshold). Unobserved space is what neither format stores.
+/// Throws dfsr::Error naming the file and the problem: unreadable file, not an OctoMap
 /// OcTree, malformed header, truncated or corrupt data, node-count mismatch, empty tree, an
 /// empty crop, or bad options. The data is validated before liboctomap parses it, because
 /// liboctomap does not check for a truncated stream.

@@ -1,0 +1,39 @@
+// A researcher's own map in: one entry point that picks the reader by the file's extension.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dfsr/datasets/octomap_loader.hpp"
+#include "dfsr/geometry/occupancy_grid.hpp"
+
+namespace dfsr::datasets {
+
+/// What LoadMap does with a map file.
+struct MapLoadOptions {
+  /// Voxel size of the grid (m); 0 = the file's own. Only OctoMap trees re-voxelise; a raw
+  /// voxel file must be read at its own resolution (any other is refused).
+  double resolution = 0.0;
+  /// The robot radius the map will be dilated by (m); recorded by callers, not used here.
+  double robot_radius = 0.2;
+  /// What unobserved space becomes (OctoMap trees; a raw voxel file stores its own cells,
+  /// whose kUnknown voxels this maps too).
+  Cell unknown_as = Cell::kUnknown;
+};
+
+/// A map format LoadMap reads: its file extensions (lower case, with the dot) and its name.
+struct MapFormat {
+  std::vector<std::string> extensions;
+  std::string name;
+};
+
+/// Every format LoadMap reads, in the order of its error messages.
+const std::vector<MapFormat>& MapFormats();
+
+/// Reads the map at `path` by its extension (case-insensitive): .bt and .ot (OctoMap), .voxels
+/// (the raw voxel format, docs/FORMATS.md). Throws dfsr::Error naming the file: an extension
+/// no reader takes (listing the supported ones), bad options, or the reader's own error;
+/// a map without a single free voxel is refused too (nothing to cover).
+OccupancyGrid LoadMap(const std::string& path, const MapLoadOptions& options = {});
+
+}  // namespace dfsr::datasets

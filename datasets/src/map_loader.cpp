@@ -1,0 +1,92 @@
+// LoadMap: the extension table. A new format is one row of kReaders.
+#include "dfsr/datasets/map_loader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+
+#include "dfsr/datasets/voxel_file.hpp"
+
+namespace dfsr::datasets {
+namespace {
+
+using Reader = std::function<OccupancyGrid(const std::string&, const MapLoadOptions&)>;
+
+struct MapReader {
+  MapFormat format;
+  Reader read;
+};
+
+OccupancyGrid ReadOctomap(const std::string& path, const MapLoadOptions& options) {
+  LoadOptions o;
+  o.resolution = options.resolution;
+  o.unknown_as = options.unknown_as;
+  return LoadOctomap(path, o);
+}
+
+OccupancyGrid ReadVoxels(const std::string& path, const MapLoadOptions& options) {
+  OccupancyGrid grid = ReadVoxelFile(path);
+  if (options.resolution > 0.0 && options.resolution != grid.resolution()) {
+    throw Error("voxel file '" + path + "': stored at " + std::to_string(grid.resolution()) +
+                " m; a raw voxel map is read at its own resolution (drop --res)");
+  }
+  if (options.unknown_as != Cell::kUnknown) {
+    for (std::size_t i = 0; i < grid.size(); ++i)
+      if (grid.at(i) == Cell::kUnknown) grid.set(i, options.unknown_as);
+  }
+  return grid;
+}
+
+const std::vector<MapReader>& Readers() {
+  static const std::vector<MapReader> readers = {
+      {{{".bt"}, "OctoMap binary tree"}, ReadOctomap},
+      {{{".ot"}, "OctoMap full-data tree"}, ReadOctomap},
+      {{{".voxels"}, "dfsr raw voxels"}, ReadVoxels},
+  };
+  return readers;
+}
+
+std::string SupportedList() {
+  std::string s;
+  for (const MapReader& r : Readers()) {
+    for (const std::string& e : r.format.extensions) s += (s.empty() ? "" : ", ") + e;
+    s += " (" + r.format.name + ")";
+  }
+  return s;
+}
+
+}  // namespace
+
+const std::vector<MapFormat>& MapFormats() {
+  static const std::vector<MapFormat> formats = [] {
+    std::vector<MapFormat> f;
+    for (const MapReader& r : Readers()) f.push_back(r.format);
+    return f;
+  }();
+  return formats;
+}
+
+OccupancyGrid LoadMap(const std::string& path, const MapLoadOptions& options) {
+  if (!std::isfinite(options.resolution) || options.resolution < 0.0) {
+    throw Error("map '" + path + "': resolution must be >= 0 (0 = the file's own)");
+  }
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const MapReader& r : Readers()) {
+    if (std::find(r.format.extensions.begin(), r.format.extensions.end(), ext) ==
+        r.format.extensions.end())
+      continue;
+    OccupancyGrid grid = r.read(path, options);
+    if (grid.Count(Cell::kFree) == 0) {
+      throw Error("map '" + path + "': no free voxel (nothing to build a roadmap in)");
+    }
+    return grid;
+  }
+  throw Error("map '" + path + "': unknown map format '" + ext +
+              "'; supported: " + SupportedList());
+}
+
+}  // namespace dfsr::datasets
