@@ -27,6 +27,10 @@ Command AddRunCommand(CLI::App& dfsr);
 /// `dfsr compare-seeds`: every seed generator on the same seeds.
 Command AddCompareSeedsCommand(CLI::App& dfsr);
 
+/// `dfsr roadmap --map FILE --out ROADMAP`: a map's static roadmap, its statistics and file
+/// (apps/roadmap_command.cpp).
+Command AddRoadmapCommand(CLI::App& dfsr);
+
 /// `dfsr bench MATRIX`: runs the cells of a benchmark matrix into a results database
 /// (bench/configs/README.md; apps/bench_command.cpp).
 Command AddBenchCommand(CLI::App& dfsr);

@@ -120,6 +120,7 @@ int Dfsr(int argc, char** argv) {
   std::vector<Command> commands = {dfsr::apps::AddPaperCommand(dfsr),
                                    dfsr::apps::AddRunCommand(dfsr),
                                    dfsr::apps::AddCompareSeedsCommand(dfsr),
+                                   dfsr::apps::AddRoadmapCommand(dfsr),
                                    dfsr::apps::AddBenchCommand(dfsr),
                                    dfsr::apps::AddMergeCommand(dfsr),
                                    dfsr::apps::AddReportCommand(dfsr),

@@ -40,22 +40,44 @@ bench::RunConfig ConfigFor(const std::string& name, const RunOverrides& override
   return c;
 }
 
+void AddSeamOption(CLI::App& command, RunOverrides& overrides, variants::Seam seam) {
+  const variants::SeamInfo& info = variants::InfoOf(seam);
+  command
+      .add_option_function<std::string>(
+          std::string("--") + info.flag,
+          [&overrides, seam](const std::string& spec) { overrides.seams.emplace_back(seam, spec); },
+          std::string(info.title) + ": " + info.help + "; one of " +
+              JoinComma(variants::VariantNames(seam)))
+      ->type_name("SPEC")
+      ->default_str(DefaultSeamSpec(seam))
+      ->check(SeamSpec(seam))
+      ->group(kVariantsGroup);
+}
+
+void AddBuildOptions(CLI::App& command, RunOverrides& overrides) {
+  const bench::RunConfig d = bench::NamedConfig("default");
+  command
+      .add_option_function<double>(
+          "--coverage", [&overrides](const double& rho) { overrides.coverage = rho; },
+          "polyhedronization target coverage")
+      ->type_name("RHO")
+      ->check(NumberIn(0.0, 1.0, true))
+      ->default_str(Text(d.polyhedronization.target_coverage))
+      ->group(kSettingsGroup);
+  command
+      .add_option_function<int>(
+          "--threads", [&overrides](const int& n) { overrides.threads = n; },
+          "worker threads of the polyhedronization and the door LPs; 0 = all cores; the "
+          "results are the same for any N")
+      ->type_name("N")
+      ->check(IntegerIn(0, 1024))
+      ->default_str(Text(d.threads))
+      ->group(kSettingsGroup);
+}
+
 void AddRunOptions(CLI::App& command, RunOverrides& overrides) {
-  for (const variants::SeamInfo& info : variants::Seams()) {
-    const variants::Seam seam = info.seam;
-    command
-        .add_option_function<std::string>(
-            std::string("--") + info.flag,
-            [&overrides, seam](const std::string& spec) {
-              overrides.seams.emplace_back(seam, spec);
-            },
-            std::string(info.title) + ": " + info.help + "; one of " +
-                JoinComma(variants::VariantNames(seam)))
-        ->type_name("SPEC")
-        ->default_str(DefaultSeamSpec(seam))
-        ->check(SeamSpec(seam))
-        ->group(kVariantsGroup);
-  }
+  for (const variants::SeamInfo& info : variants::Seams())
+    AddSeamOption(command, overrides, info.seam);
   const bench::RunConfig d = bench::NamedConfig("default");
   command
       .add_option_function<std::string>(
@@ -74,23 +96,7 @@ void AddRunOptions(CLI::App& command, RunOverrides& overrides) {
       ->check(IntegerIn(0, 1000000))
       ->default_str(Text(d.check_every))
       ->group(kSettingsGroup);
-  command
-      .add_option_function<double>(
-          "--coverage", [&overrides](const double& rho) { overrides.coverage = rho; },
-          "polyhedronization target coverage")
-      ->type_name("RHO")
-      ->check(NumberIn(0.0, 1.0, true))
-      ->default_str(Text(d.polyhedronization.target_coverage))
-      ->group(kSettingsGroup);
-  command
-      .add_option_function<int>(
-          "--threads", [&overrides](const int& n) { overrides.threads = n; },
-          "worker threads of the polyhedronization and the door LPs; 0 = all cores; the "
-          "results are the same for any N")
-      ->type_name("N")
-      ->check(IntegerIn(0, 1024))
-      ->default_str(Text(d.threads))
-      ->group(kSettingsGroup);
+  AddBuildOptions(command, overrides);
   command
       .add_flag("--batch-ticks", overrides.batch_ticks,
                 "move a tick's obstacles together: one restoration of all movers, their "

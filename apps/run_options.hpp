@@ -42,6 +42,13 @@ struct RunOverrides {
 /// The named configuration `name` (bench::NamedConfig) with the overrides applied.
 bench::RunConfig ConfigFor(const std::string& name, const RunOverrides& overrides);
 
+/// Adds the option of one seam (--FLAG SPEC, from its row of variants::Seams()), writing into
+/// `overrides.seams`.
+void AddSeamOption(CLI::App& command, RunOverrides& overrides, variants::Seam seam);
+
+/// Adds the polyhedronization settings --coverage and --threads, writing into `overrides`.
+void AddBuildOptions(CLI::App& command, RunOverrides& overrides);
+
 /// Adds the seam options (one per row of variants::Seams()), --root-graph, --check-every,
 /// --coverage, --threads and --batch-ticks, writing into `overrides`.
 void AddRunOptions(CLI::App& command, RunOverrides& overrides);
