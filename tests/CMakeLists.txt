@@ -45,6 +45,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   fnv1a_test.cpp
   iris_test.cpp
   lp_test.cpp
+  map_files_test.cpp
   matrix_test.cpp
   min_norm_point_test.cpp
   mvie_test.cpp
@@ -55,6 +56,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   report_test.cpp
   reports_test.cpp
   results_db_test.cpp
+  roadmap_file_test.cpp
   roadmap_test.cpp
   run_options_test.cpp
   seams_test.cpp
@@ -63,6 +65,9 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   test_support_test.cpp
   variants_registry_test.cpp
   worker_pool_test.cpp)
+# map_files_test.cpp writes OctoMap trees with liboctomap itself.
+target_include_directories(dfsr_unit_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(dfsr_unit_tests PRIVATE ${OCTOMAP_LIBRARIES})
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.
 dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp)
 # CGAL exact references, apart so that CGAL's headers stay in few translation units.

@@ -110,10 +110,13 @@ class StreamValidator {
     if (!std::isfinite(value)) Fail(path_, "corrupt data (a node's log-odds is not finite)");
     const auto children = static_cast<unsigned char>(bytes_[pos_ + sizeof(float)]);
     pos_ += sizeof(float) + 1;
+    // Leaves at the full depth are nodes of their own here (unlike the binary form's bits).
+    if (children != 0 && depth >= kTreeDepth) {
+      Fail(path_, "corrupt data (tree deeper than 16 levels)");
+    }
     for (unsigned child = 0; child < 8; ++child) {
       if (((children >> child) & 1U) == 0) continue;
       ++count_;
-      if (depth + 1 >= kTreeDepth) Fail(path_, "corrupt data (tree deeper than 16 levels)");
       FullNode(depth + 1);
     }
   }

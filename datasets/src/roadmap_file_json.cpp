@@ -13,7 +13,7 @@
 namespace dfsr::datasets {
 namespace {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 constexpr const char* kFormat = "dfsr-roadmap";
 constexpr const char* kConvention = "h0*x + h1*y + h2*z + h3 <= 0";
