@@ -87,7 +87,8 @@ dfsr_gtest(dfsr_bench_cli_tests LABELS integration slow LIBRARIES dfsr_bench SOU
 add_dependencies(dfsr_bench_cli_tests dfsr)
 target_compile_definitions(dfsr_bench_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
 # The dfsr binary's subcommands, help and usage errors as a user meets them (a few seconds).
-dfsr_gtest(dfsr_cli_tests LABELS integration LIBRARIES dfsr_bench dfsr_cli SOURCES dfsr_cli_test.cpp)
+dfsr_gtest(dfsr_cli_tests LABELS integration LIBRARIES dfsr_bench dfsr_cli SOURCES dfsr_cli_test.cpp
+  roadmap_command_test.cpp)
 add_dependencies(dfsr_cli_tests dfsr)
 target_compile_definitions(dfsr_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
 

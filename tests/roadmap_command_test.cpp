@@ -1,0 +1,122 @@
+// `dfsr roadmap` as a user runs it: Debian's real geb079.bt scan (a low coverage, so it takes
+// seconds) and a raw voxel map in, statistics out, and a roadmap file that reads back.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "dfsr/datasets/roadmap_file.hpp"
+#include "dfsr/datasets/voxel_file.hpp"
+
+namespace dfsr {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kGeb079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt";
+
+struct Output {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+class RoadmapCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("dfsr_roadmap_cmd_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  /// Runs `dfsr roadmap ARGS`.
+  Output Roadmap(const std::string& args) const {
+    const std::string cmd = std::string(DFSR_BINARY) + " roadmap " + args + " >" +
+                            (dir_ / "out").string() + " 2>" + (dir_ / "err").string();
+    const int status = std::system(cmd.c_str());
+    Output o;
+    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    o.out = Slurp(dir_ / "out");
+    o.err = Slurp(dir_ / "err");
+    return o;
+  }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+bool Has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST_F(RoadmapCommand, RealScanToJsonAndBinary) {
+  if (!fs::exists(kGeb079)) GTEST_SKIP() << kGeb079 << " not installed";
+  for (const char* name : {"geb.json", "geb.dfsrmap"}) {
+    const Output o = Roadmap("--map " + kGeb079 + " --res 0.1 --radius 0.2 --coverage 0.2 " +
+                             "--threads 2 --quiet --out " + Path(name));
+    ASSERT_EQ(o.code, 0) << o.out << o.err;
+    EXPECT_TRUE(Has(o.out, "grid 390 x 150 x 32 at 0.1 m")) << o.out;
+    EXPECT_TRUE(Has(o.out, "voxels: free ")) << o.out;
+    EXPECT_TRUE(Has(o.out, "static safety: passed")) << o.out;
+    EXPECT_TRUE(Has(o.out, "wrote " + Path(name))) << o.out;
+    const datasets::RoadmapFile f = datasets::ReadRoadmapFile(Path(name));
+    EXPECT_EQ(f.map.source, kGeb079);
+    EXPECT_EQ(f.map.resolution, 0.1);
+    EXPECT_EQ(f.map.dims, (std::array<int, 3>{390, 150, 32}));
+    EXPECT_EQ(f.map.robot_radius, 0.2);
+    EXPECT_GT(f.nodes.size(), 5U);
+    EXPECT_GT(f.edges.size(), 0U);
+    EXPECT_GE(f.statistics.at("coverage"), 0.2);
+    EXPECT_EQ(f.statistics.at("static_violations"), 0.0);
+    EXPECT_TRUE(Has(o.out, "roadmap: " + std::to_string(f.nodes.size()) + " polytopes, " +
+                               std::to_string(f.edges.size()) + " edges"))
+        << o.out;
+  }
+  // Both forms hold the same roadmap (the build is deterministic).
+  EXPECT_TRUE(datasets::ReadRoadmapFile(Path("geb.json")).nodes ==
+              datasets::ReadRoadmapFile(Path("geb.dfsrmap")).nodes);
+}
+
+TEST_F(RoadmapCommand, VoxelMapAndScenario) {
+  OccupancyGrid g(Index3(30, 20, 10), Vec3(1, 2, 0), 0.1);
+  g.FillBox(Aabb{Vec3(2, 2, 0), Vec3(2.5, 3, 1)}, Cell::kOccupied);
+  datasets::WriteVoxelFile(Path("room.voxels"), g);
+  Output o = Roadmap("--map " + Path("room.voxels") + " --quiet --out " + Path("room.json"));
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  EXPECT_EQ(datasets::ReadRoadmapFile(Path("room.json")).map.checksum, g.Checksum());
+  o = Roadmap("--scenario cluster --coverage 0.3 --quiet --out " + Path("cluster.bin"));
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  EXPECT_EQ(datasets::ReadRoadmapFile(Path("cluster.bin")).map.source, "scenario:cluster");
+}
+
+TEST_F(RoadmapCommand, BadInputIsAClearError) {
+  Output o = Roadmap("--map /nonexistent/room.bt --out " + Path("x.json"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(Has(o.err, "/nonexistent/room.bt")) << o.err;
+  std::ofstream(Path("scan.xyz")) << "1 2 3\n";
+  o = Roadmap("--map " + Path("scan.xyz") + " --out " + Path("x.json"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(Has(o.err, "supported: .bt")) << o.err;
+  o = Roadmap("--out " + Path("x.json"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(Has(o.err, "--map or --scenario")) << o.err;
+  o = Roadmap("--scenario cluster --out " + Path("x.txt"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(Has(o.err, ".dfsrmap")) << o.err;
+  o = Roadmap("--scenario cluster --res 0.1 --out " + Path("x.json"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(Has(o.err, "excludes")) << o.err;
+  EXPECT_FALSE(fs::exists(Path("x.json")));
+}
+
+}  // namespace
+}  // namespace dfsr
