@@ -197,8 +197,8 @@ Command AddRoadmapCommand(CLI::App& dfsr) {
       ->type_name("N")
       ->check(IntegerIn(0, 1LL << 62))
       ->capture_default_str();
-  for (const variants::Seam seam :
-       {variants::Seam::kSeedGenerator, variants::Seam::kStabbing, variants::Seam::kDoor})
+  for (const variants::Seam seam : {variants::Seam::kSeedGenerator, variants::Seam::kStabbing,
+                                    variants::Seam::kDoor, variants::Seam::kGraphUpdate})
     AddSeamOption(*cmd, a->overrides, seam);
   AddBuildOptions(*cmd, a->overrides);
   cmd->add_option("--out", a->out, "the roadmap file: .json or .dfsrmap / .bin (binary)")
@@ -206,7 +206,9 @@ Command AddRoadmapCommand(CLI::App& dfsr) {
       ->required();
   cmd->add_flag("--quiet", a->quiet, "no progress lines");
   cmd->footer(
-      "Give --map or --scenario. Prints the map's voxels, the roadmap's polytopes, edges, "
+      "Give --map or --scenario. The graph updater is recorded for later dynamic use (a "
+      "chebyshev-reusing updater refuses --door centroid).  Prints the map's voxels, the roadmap's "
+      "polytopes, edges, "
       "coverage and build times, and the static safety check (exit 3 if it fails); writes "
       "ROADMAP (docs/FORMATS.md).");
   return {cmd, [a] {
