@@ -135,6 +135,9 @@ dfsr_cli_error(refused_door_reuse_paper "reuses largest-ball doors.*centroid" pa
 dfsr_cli_error(bench_refused_cell "incompatible_matrix.json: 'configs\\[1\\]' configuration door=centroid cannot run: graph updater .*reuses largest-ball doors" bench ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/incompatible_matrix.json --list)
 dfsr_cli_error(unknown_config "unknown configuration 'fastest'.*default" paper --configs fastest)
 dfsr_cli_error(unknown_query "unknown query variant 'rays'.*box" run --scenario cluster --query rays)
+# `dfsr roadmap`: a map it cannot read names the file and the problem, and writes nothing.
+dfsr_cli_error(roadmap_unknown_format "bad_matrix.json': unknown map format '.json'; supported: .bt" roadmap --map ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad_matrix.json --out /tmp/dfsr_cli_unused.json)
+dfsr_cli_error(roadmap_garbage_map "garbage.bt.*not an OctoMap tree" roadmap --map ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/garbage.bt --out /tmp/dfsr_cli_unused.json)
 # Benchmark matrices (`dfsr bench`) and the results database (`dfsr merge`); the end-to-end
 # test (bench_cli_test.cpp) runs the dfsr binary on bench/configs/smoke.json.
 set(DFSR_SMOKE ${CMAKE_SOURCE_DIR}/bench/configs/smoke.json)
