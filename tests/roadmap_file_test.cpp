@@ -24,6 +24,7 @@ struct Files {
   RoadmapFile dynamic_file;
   std::size_t roots = 0;
   std::size_t edges = 0;
+  std::vector<Polytope> root_polytopes;  ///< The roadmap's own rows, root by root.
 };
 
 const Files& ClusterFiles() {
@@ -36,6 +37,8 @@ const Files& ClusterFiles() {
     out.static_file = RoadmapFileOf(*s.roadmap, info, variants);
     out.static_file.statistics = {{"coverage", s.poly.coverage}};
     out.roots = s.roadmap->hierarchy().root_count();
+    for (std::size_t r = 0; r < out.roots; ++r)
+      out.root_polytopes.push_back(s.roadmap->hierarchy()[static_cast<NodeId>(r)].piece.poly);
     out.edges = s.roadmap->graph().edge_count();
     const int id = s.roadmap->AddObstacle();
     const Vec3 centre = s.roadmap->graph().Room(0);
@@ -130,6 +133,10 @@ TEST_F(RoadmapFiles, JsonAndBinaryRoundTripBitIdentical) {
       EXPECT_TRUE(back == *file) << name;
       ExpectBitIdentical(back, *file);
     }
+    // Read back, the rows are the roadmap's own polytopes again.
+    const RoadmapFile back = ReadRoadmapFile(Path("r.json"));
+    for (std::size_t r = 0; r < f.roots; ++r)
+      EXPECT_TRUE(PolytopeOf(back.nodes[r]) == f.root_polytopes[r]) << "root " << r;
     EXPECT_LT(std::filesystem::file_size(Path("r.dfsrmap")),
               std::filesystem::file_size(Path("r.json")));
   }
