@@ -45,6 +45,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   fnv1a_test.cpp
   iris_test.cpp
   lp_test.cpp
+  map_files_test.cpp
   matrix_test.cpp
   min_norm_point_test.cpp
   mvie_test.cpp
@@ -55,6 +56,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   report_test.cpp
   reports_test.cpp
   results_db_test.cpp
+  roadmap_file_test.cpp
   roadmap_test.cpp
   run_options_test.cpp
   seams_test.cpp
@@ -72,6 +74,9 @@ dfsr_gtest(dfsr_point_cloud_office_tests LABELS integration LIBRARIES dfsr_bench
   point_cloud_office_test.cpp)
 target_compile_definitions(dfsr_point_cloud_office_tests PRIVATE
   DFSR_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+# map_files_test.cpp writes OctoMap trees with liboctomap itself.
+target_include_directories(dfsr_unit_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(dfsr_unit_tests PRIVATE ${OCTOMAP_LIBRARIES})
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.
 dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp)
 # CGAL exact references, apart so that CGAL's headers stay in few translation units.
@@ -92,7 +97,8 @@ dfsr_gtest(dfsr_bench_cli_tests LABELS integration slow LIBRARIES dfsr_bench SOU
 add_dependencies(dfsr_bench_cli_tests dfsr)
 target_compile_definitions(dfsr_bench_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
 # The dfsr binary's subcommands, help and usage errors as a user meets them (a few seconds).
-dfsr_gtest(dfsr_cli_tests LABELS integration LIBRARIES dfsr_bench dfsr_cli SOURCES dfsr_cli_test.cpp)
+dfsr_gtest(dfsr_cli_tests LABELS integration LIBRARIES dfsr_bench dfsr_cli SOURCES dfsr_cli_test.cpp
+  roadmap_command_test.cpp)
 add_dependencies(dfsr_cli_tests dfsr)
 target_compile_definitions(dfsr_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
 
@@ -139,6 +145,9 @@ dfsr_cli_error(refused_door_reuse_paper "reuses largest-ball doors.*centroid" pa
 dfsr_cli_error(bench_refused_cell "incompatible_matrix.json: 'configs\\[1\\]' configuration door=centroid cannot run: graph updater .*reuses largest-ball doors" bench ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/incompatible_matrix.json --list)
 dfsr_cli_error(unknown_config "unknown configuration 'fastest'.*default" paper --configs fastest)
 dfsr_cli_error(unknown_query "unknown query variant 'rays'.*box" run --scenario cluster --query rays)
+# `dfsr roadmap`: a map it cannot read names the file and the problem, and writes nothing.
+dfsr_cli_error(roadmap_unknown_format "bad_matrix.json': unknown map format '.json'; supported: .bt" roadmap --map ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad_matrix.json --out /tmp/dfsr_cli_unused.json)
+dfsr_cli_error(roadmap_garbage_map "garbage.bt.*not an OctoMap tree" roadmap --map ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/garbage.bt --out /tmp/dfsr_cli_unused.json)
 # Benchmark matrices (`dfsr bench`) and the results database (`dfsr merge`); the end-to-end
 # test (bench_cli_test.cpp) runs the dfsr binary on bench/configs/smoke.json.
 set(DFSR_SMOKE ${CMAKE_SOURCE_DIR}/bench/configs/smoke.json)
