@@ -154,18 +154,21 @@ TEST_F(MapFiles, BadVoxelFilesAreRefusedNamingTheProblem) {
 // A point cloud goes through the same entry point, with the loader's up axis and policy.
 TEST_F(MapFiles, LoadMapReadsPointClouds) {
   std::string pcd =
-      "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 8\nHEIGHT 1\n"
-      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 8\nDATA ascii\n";
+      "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 12\nHEIGHT 1\n"
+      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 12\nDATA ascii\n";
   for (int i = 0; i < 8; ++i)
-    pcd += std::to_string(i % 2) + " " + std::to_string((i / 2) % 2) + " " + std::to_string(i / 4) +
-           "\n";
+    pcd += std::to_string(0.1 + 0.25 * (i % 2)) + " " + std::to_string(0.1 + 0.25 * ((i / 2) % 2)) +
+           " " + std::to_string(0.1 + 0.25 * (i / 4)) + "\n";  // 8 adjacent voxels (no outliers)
+  for (int k = 2; k < 6; ++k) pcd += std::to_string(0.1 + 0.25 * k) + " 0.1 0.1\n";  // A rod.
   const std::string p = Write("corners.pcd", pcd);
   MapLoadOptions o;
   o.resolution = 0.25;
   o.unknown_as = Cell::kFree;
   const OccupancyGrid grid = LoadMap(p, o);
-  EXPECT_EQ(grid.Count(Cell::kOccupied), 8U);
-  EXPECT_GT(grid.Count(Cell::kFree), 0U);
+  // The grid spans the cloud's voxels: 6 x 2 x 2, of which the cube's 8 and the rod's 4.
+  EXPECT_EQ(grid.size(), 24U);
+  EXPECT_EQ(grid.Count(Cell::kOccupied), 12U);
+  EXPECT_EQ(grid.Count(Cell::kFree), 12U);
   EXPECT_EQ(grid.resolution(), 0.25);
   // Unobserved space stays unknown by default: a bare cloud has no free voxel to cover.
   o.unknown_as = Cell::kUnknown;

@@ -35,9 +35,10 @@ const std::vector<MapFormat>& MapFormats();
 
 /// Reads the map at `path` by its extension (case-insensitive): .bt and .ot (OctoMap), .voxels
 /// (the raw voxel format, docs/FORMATS.md), and the point clouds and meshes Open3D reads
-/// (PointCloudMapExtensions: .pcd, .ply, .obj, .stl, ...; shifted into a local frame). Throws dfsr::Error naming the file: an extension
-/// no reader takes (listing the supported ones), bad options, or the reader's own error;
-/// a map without a single free voxel is refused too (nothing to cover).
+/// (PointCloudMapExtensions: .pcd, .ply, .obj, .stl, ...; shifted into a local frame). Throws
+/// dfsr::Error naming the file: an extension no reader takes (listing the supported ones), bad
+/// options, or the reader's own error; a map without a single free voxel is refused too (nothing to
+/// cover).
 OccupancyGrid LoadMap(const std::string& path, const MapLoadOptions& options = {});
 
 }  // namespace dfsr::datasets
