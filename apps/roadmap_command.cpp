@@ -55,6 +55,7 @@ struct MapInput {
   OccupancyGrid grid;
   double robot_radius = 0.2;
   std::string source;
+  Vec3 world_offset = Vec3::Zero();  ///< World = grid frame + this (datasets::MapLoadInfo).
 };
 
 MapInput ReadInput(const RoadmapArgs& a) {
@@ -65,7 +66,9 @@ MapInput ReadInput(const RoadmapArgs& a) {
     o.robot_radius = a.radius.value_or(0.2);
     o.unknown_as = CellNamed(a.unknown_as);
     o.up_axis = datasets::ParseUpAxis(a.up_axis);
-    in.grid = datasets::LoadMap(a.map_path, o);
+    datasets::MapLoadInfo loaded;
+    in.grid = datasets::LoadMap(a.map_path, o, &loaded);
+    in.world_offset = loaded.shift;
     in.robot_radius = o.robot_radius;
     in.source = a.map_path;
     return in;
@@ -120,8 +123,10 @@ int BuildRoadmap(const RoadmapArgs& a) {
   roadmap.BuildGraph();
   const double graph_s = Seconds(g0, Clock::now());
 
-  datasets::RoadmapFile file = datasets::RoadmapFileOf(
-      roadmap, datasets::MapInfoOf(g, in.source, in.robot_radius), cfg.variants.ToRecordMap());
+  datasets::RoadmapMapInfo map_info = datasets::MapInfoOf(g, in.source, in.robot_radius);
+  for (int k = 0; k < 3; ++k) map_info.world_offset[k] = in.world_offset[k];
+  datasets::RoadmapFile file =
+      datasets::RoadmapFileOf(roadmap, std::move(map_info), cfg.variants.ToRecordMap());
   file.statistics = {{"coverage", poly.coverage},
                      {"target_coverage", popt.target_coverage},
                      {"samples", static_cast<double>(poly.samples)},
@@ -136,6 +141,11 @@ int BuildRoadmap(const RoadmapArgs& a) {
   s << "map: " << in.source << "\n"
     << "  grid " << d.x() << " x " << d.y() << " x " << d.z() << " at " << g.resolution()
     << " m, origin (" << g.origin().x() << ", " << g.origin().y() << ", " << g.origin().z() << ")\n"
+    << (in.world_offset.isZero() ? std::string()
+                                 : "  local frame: world = grid frame + (" +
+                                       std::to_string(in.world_offset.x()) + ", " +
+                                       std::to_string(in.world_offset.y()) + ", " +
+                                       std::to_string(in.world_offset.z()) + ") m\n")
     << "  voxels: free " << g.Count(Cell::kFree) << ", occupied " << g.Count(Cell::kOccupied)
     << ", unknown " << g.Count(Cell::kUnknown) << "\n"
     << "  robot radius " << in.robot_radius << " m: c-space free voxels " << poly.free_voxels

@@ -32,7 +32,8 @@ const Files& ClusterFiles() {
     Files out;
     const Scenario sc = dfsr::testing::ReducedCluster();
     dfsr::testing::SmallRoadmap s = dfsr::testing::BuildClusterRoadmap(sc);
-    const RoadmapMapInfo info = MapInfoOf(sc.map, "scenario:cluster", sc.robot_radius);
+    RoadmapMapInfo info = MapInfoOf(sc.map, "scenario:cluster", sc.robot_radius);
+    info.world_offset = {5e5 + 0.1, 4e6 - 0.3, 100.7};  // A georeferenced map's local frame.
     const std::map<std::string, std::string> variants = {{"seed", "rils"}, {"stabbing", "brute"}};
     out.static_file = RoadmapFileOf(*s.roadmap, info, variants);
     out.static_file.statistics = {{"coverage", s.poly.coverage}};

@@ -12,21 +12,22 @@
 namespace dfsr::datasets {
 namespace {
 
-using Reader = std::function<OccupancyGrid(const std::string&, const MapLoadOptions&)>;
+using Reader =
+    std::function<OccupancyGrid(const std::string&, const MapLoadOptions&, MapLoadInfo&)>;
 
 struct MapReader {
   MapFormat format;
   Reader read;
 };
 
-OccupancyGrid ReadOctomap(const std::string& path, const MapLoadOptions& options) {
+OccupancyGrid ReadOctomap(const std::string& path, const MapLoadOptions& options, MapLoadInfo&) {
   LoadOptions o;
   o.resolution = options.resolution;
   o.unknown_as = options.unknown_as;
   return LoadOctomap(path, o);
 }
 
-OccupancyGrid ReadVoxels(const std::string& path, const MapLoadOptions& options) {
+OccupancyGrid ReadVoxels(const std::string& path, const MapLoadOptions& options, MapLoadInfo&) {
   OccupancyGrid grid = ReadVoxelFile(path);
   if (options.resolution > 0.0 && options.resolution != grid.resolution()) {
     throw Error("voxel file '" + path + "': stored at " + std::to_string(grid.resolution()) +
@@ -41,14 +42,18 @@ OccupancyGrid ReadVoxels(const std::string& path, const MapLoadOptions& options)
 
 /// Point clouds and meshes (Open3D) with the loader's default preparation; a resolution of 0
 /// keeps its default (0.1 m): a cloud has no resolution of its own.
-OccupancyGrid ReadPointCloud(const std::string& path, const MapLoadOptions& options) {
+OccupancyGrid ReadPointCloud(const std::string& path, const MapLoadOptions& options,
+                             MapLoadInfo& info) {
   PointCloudMapOptions o;
   if (options.resolution > 0.0) o.resolution = options.resolution;
   o.up_axis = options.up_axis;
   o.unobserved = options.unknown_as == Cell::kFree       ? Unobserved::kFree
                  : options.unknown_as == Cell::kOccupied ? Unobserved::kOccupied
                                                          : Unobserved::kUnknown;
-  return LoadPointCloudMap(path, o);
+  PointCloudMapInfo cloud;
+  OccupancyGrid grid = LoadPointCloudMap(path, o, &cloud);
+  info.shift = cloud.shift;
+  return grid;
 }
 
 const std::vector<MapReader>& Readers() {
@@ -81,7 +86,7 @@ const std::vector<MapFormat>& MapFormats() {
   return formats;
 }
 
-OccupancyGrid LoadMap(const std::string& path, const MapLoadOptions& options) {
+OccupancyGrid LoadMap(const std::string& path, const MapLoadOptions& options, MapLoadInfo* info) {
   if (!std::isfinite(options.resolution) || options.resolution < 0.0) {
     throw Error("map '" + path + "': resolution must be >= 0 (0 = the file's own)");
   }
@@ -92,10 +97,12 @@ OccupancyGrid LoadMap(const std::string& path, const MapLoadOptions& options) {
     if (std::find(r.format.extensions.begin(), r.format.extensions.end(), ext) ==
         r.format.extensions.end())
       continue;
-    OccupancyGrid grid = r.read(path, options);
+    MapLoadInfo loaded;
+    OccupancyGrid grid = r.read(path, options, loaded);
     if (grid.Count(Cell::kFree) == 0) {
       throw Error("map '" + path + "': no free voxel (nothing to build a roadmap in)");
     }
+    if (info) *info = loaded;
     return grid;
   }
   throw Error("map '" + path + "': unknown map format '" + ext +

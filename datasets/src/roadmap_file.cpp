@@ -29,6 +29,7 @@ void ValidateRoadmapFile(const std::string& path, const RoadmapFile& file) {
   for (int a = 0; a < 3; ++a) {
     if (m.dims[a] < 1) FailRoadmap(path, "map dims must be at least 1 each");
     if (!std::isfinite(m.origin[a])) FailRoadmap(path, "map origin must be finite");
+    if (!std::isfinite(m.world_offset[a])) FailRoadmap(path, "map world_offset must be finite");
   }
   std::set<std::int32_t> ids;
   for (const RoadmapFileNode& n : file.nodes) {

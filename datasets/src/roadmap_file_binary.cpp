@@ -118,6 +118,7 @@ void WriteRoadmapBinary(const std::string& path, const RoadmapFile& file) {
   meta.F64(m.resolution);
   for (const int d : m.dims) meta.I32(d);
   for (const double o : m.origin) meta.F64(o);
+  for (const double o : m.world_offset) meta.F64(o);
   meta.F64(m.robot_radius);
   meta.U64(m.checksum);
   ByteWriter vars;
@@ -224,6 +225,7 @@ RoadmapFile ParseRoadmapBinary(const std::string& path, const std::string& bytes
       f.map.resolution = r.F64();
       for (int& d : f.map.dims) d = r.I32();
       for (double& o : f.map.origin) o = r.F64();
+      for (double& o : f.map.world_offset) o = r.F64();
       f.map.robot_radius = r.F64();
       f.map.checksum = r.U64();
       r.RequireEnd();

@@ -42,7 +42,8 @@ void WriteRoadmapJson(const std::string& path, const RoadmapFile& file) {
   const RoadmapMapInfo& m = file.map;
   j["map"] = {{"source", m.source},         {"frame", m.frame},
               {"resolution", m.resolution}, {"dims", m.dims},
-              {"origin", m.origin},         {"robot_radius", m.robot_radius},
+              {"origin", m.origin},         {"world_offset", m.world_offset},
+              {"robot_radius", m.robot_radius},
               {"checksum", Hex(m.checksum)}};
   j["variants"] = file.variants;
   j["statistics"] = file.statistics;
@@ -93,6 +94,7 @@ RoadmapFile ParseRoadmapJson(const std::string& path, const std::string& bytes) 
     f.map.resolution = At(path, m, "resolution").get<double>();
     f.map.dims = At(path, m, "dims").get<std::array<int, 3>>();
     f.map.origin = At(path, m, "origin").get<std::array<double, 3>>();
+    f.map.world_offset = At(path, m, "world_offset").get<std::array<double, 3>>();
     f.map.robot_radius = At(path, m, "robot_radius").get<double>();
     const std::string hex = At(path, m, "checksum").get<std::string>();
     std::size_t used = 0;

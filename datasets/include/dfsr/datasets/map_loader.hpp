@@ -30,6 +30,13 @@ struct MapFormat {
   std::string name;
 };
 
+/// What LoadMap did beyond the grid.
+struct MapLoadInfo {
+  /// World = grid frame + shift (m): point clouds and meshes are shifted into a local frame
+  /// (PointCloudMapInfo::shift); zero for the formats read in their own frame.
+  Vec3 shift = Vec3::Zero();
+};
+
 /// Every format LoadMap reads, in the order of its error messages.
 const std::vector<MapFormat>& MapFormats();
 
@@ -39,6 +46,7 @@ const std::vector<MapFormat>& MapFormats();
 /// dfsr::Error naming the file: an extension no reader takes (listing the supported ones), bad
 /// options, or the reader's own error; a map without a single free voxel is refused too (nothing to
 /// cover).
-OccupancyGrid LoadMap(const std::string& path, const MapLoadOptions& options = {});
+OccupancyGrid LoadMap(const std::string& path, const MapLoadOptions& options = {},
+                      MapLoadInfo* info = nullptr);
 
 }  // namespace dfsr::datasets

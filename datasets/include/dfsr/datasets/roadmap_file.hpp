@@ -25,6 +25,9 @@ struct RoadmapMapInfo {
   double resolution = 0.0;         ///< m.
   std::array<int, 3> dims{};       ///< Voxels along x, y, z.
   std::array<double, 3> origin{};  ///< The grid's low corner in `frame` (m).
+  /// World = frame + this (m): the shift a loader applied to bring a map far from the origin
+  /// (a georeferenced cloud) into a local frame; zero for a map read in its own frame.
+  std::array<double, 3> world_offset{};
   double robot_radius = 0.0;       ///< The c-space's dilation (m).
   std::uint64_t checksum = 0;      ///< OccupancyGrid::Checksum() of the map before dilation.
   bool operator==(const RoadmapMapInfo&) const = default;
