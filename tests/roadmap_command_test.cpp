@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -96,6 +97,44 @@ TEST_F(RoadmapCommand, VoxelMapAndScenario) {
   o = Roadmap("--scenario cluster --coverage 0.3 --quiet --out " + Path("cluster.bin"));
   ASSERT_EQ(o.code, 0) << o.out << o.err;
   EXPECT_EQ(datasets::ReadRoadmapFile(Path("cluster.bin")).map.source, "scenario:cluster");
+}
+
+// A georeferenced point cloud: the roadmap is built in a local frame, and the file records the
+// world offset (world = file frame + offset), which the command also prints.
+TEST_F(RoadmapCommand, GeoreferencedCloudRecordsItsWorldOffset) {
+  std::string body;
+  int points = 0;
+  for (int i = 0; i < 20; ++i)      // A wall 2 m long, 1 m high, at 0.1 m spacing,
+    for (int k = 0; k < 10; ++k) {  // 5e5 m east and 4e6 m north of the origin.
+      body += std::to_string(5e5 + 0.05 + 0.1 * i) + " 4000000.05 " +
+              std::to_string(100.05 + 0.1 * k) + "\n";
+      ++points;
+    }
+  for (int i = 0; i < 20; ++i) {  // and a second wall 1.5 m away, so there is room between.
+    for (int k = 0; k < 10; ++k) {
+      body += std::to_string(5e5 + 0.05 + 0.1 * i) + " 4000001.55 " +
+              std::to_string(100.05 + 0.1 * k) + "\n";
+      ++points;
+    }
+  }
+  const std::string n = std::to_string(points);
+  std::ofstream(Path("far.pcd")) << "VERSION .7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\n"
+                                    "COUNT 1 1 1\nWIDTH "
+                                 << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n
+                                 << "\nDATA ascii\n"
+                                 << body;
+  const Output o = Roadmap("--map " + Path("far.pcd") +
+                           " --unknown-as free --res 0.1 --radius 0.1 --coverage 0.5 --out " +
+                           Path("far.json"));
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  EXPECT_TRUE(Has(o.out, "local frame: world = grid frame + (")) << o.out;
+  const datasets::RoadmapFile f = datasets::ReadRoadmapFile(Path("far.json"));
+  // The shift is a whole number of voxels that brings the cloud near the origin.
+  EXPECT_NEAR(f.map.world_offset[0], 5e5, 1.0);
+  EXPECT_NEAR(f.map.world_offset[1], 4e6, 1.0);
+  EXPECT_NEAR(f.map.world_offset[2], 100.0, 1.0);
+  for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(f.map.origin[a]), 10.0) << a;
+  EXPECT_GT(f.nodes.size(), 0U);
 }
 
 TEST_F(RoadmapCommand, BadInputIsAClearError) {
