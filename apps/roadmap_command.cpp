@@ -141,11 +141,11 @@ int BuildRoadmap(const RoadmapArgs& a) {
   s << "map: " << in.source << "\n"
     << "  grid " << d.x() << " x " << d.y() << " x " << d.z() << " at " << g.resolution()
     << " m, origin (" << g.origin().x() << ", " << g.origin().y() << ", " << g.origin().z() << ")\n"
-    << (in.world_offset.isZero() ? std::string()
-                                 : "  local frame: world = grid frame + (" +
-                                       std::to_string(in.world_offset.x()) + ", " +
-                                       std::to_string(in.world_offset.y()) + ", " +
-                                       std::to_string(in.world_offset.z()) + ") m\n")
+    << (in.world_offset.isZero()
+            ? std::string()
+            : "  local frame: world = grid frame + (" + std::to_string(in.world_offset.x()) + ", " +
+                  std::to_string(in.world_offset.y()) + ", " + std::to_string(in.world_offset.z()) +
+                  ") m\n")
     << "  voxels: free " << g.Count(Cell::kFree) << ", occupied " << g.Count(Cell::kOccupied)
     << ", unknown " << g.Count(Cell::kUnknown) << "\n"
     << "  robot radius " << in.robot_radius << " m: c-space free voxels " << poly.free_voxels

@@ -123,9 +123,9 @@ TEST_F(RoadmapCommand, GeoreferencedCloudRecordsItsWorldOffset) {
                                  << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n
                                  << "\nDATA ascii\n"
                                  << body;
-  const Output o = Roadmap("--map " + Path("far.pcd") +
-                           " --unknown-as free --res 0.1 --radius 0.1 --coverage 0.5 --out " +
-                           Path("far.json"));
+  const Output o =
+      Roadmap("--map " + Path("far.pcd") +
+              " --unknown-as free --res 0.1 --radius 0.1 --coverage 0.5 --out " + Path("far.json"));
   ASSERT_EQ(o.code, 0) << o.out << o.err;
   EXPECT_TRUE(Has(o.out, "local frame: world = grid frame + (")) << o.out;
   const datasets::RoadmapFile f = datasets::ReadRoadmapFile(Path("far.json"));

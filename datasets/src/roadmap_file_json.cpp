@@ -40,9 +40,12 @@ void WriteRoadmapJson(const std::string& path, const RoadmapFile& file) {
   j["format"] = kFormat;
   j["version"] = file.version;
   const RoadmapMapInfo& m = file.map;
-  j["map"] = {{"source", m.source},         {"frame", m.frame},
-              {"resolution", m.resolution}, {"dims", m.dims},
-              {"origin", m.origin},         {"world_offset", m.world_offset},
+  j["map"] = {{"source", m.source},
+              {"frame", m.frame},
+              {"resolution", m.resolution},
+              {"dims", m.dims},
+              {"origin", m.origin},
+              {"world_offset", m.world_offset},
               {"robot_radius", m.robot_radius},
               {"checksum", Hex(m.checksum)}};
   j["variants"] = file.variants;

@@ -28,8 +28,8 @@ struct RoadmapMapInfo {
   /// World = frame + this (m): the shift a loader applied to bring a map far from the origin
   /// (a georeferenced cloud) into a local frame; zero for a map read in its own frame.
   std::array<double, 3> world_offset{};
-  double robot_radius = 0.0;       ///< The c-space's dilation (m).
-  std::uint64_t checksum = 0;      ///< OccupancyGrid::Checksum() of the map before dilation.
+  double robot_radius = 0.0;   ///< The c-space's dilation (m).
+  std::uint64_t checksum = 0;  ///< OccupancyGrid::Checksum() of the map before dilation.
   bool operator==(const RoadmapMapInfo&) const = default;
 };
 
