@@ -15,39 +15,21 @@
 #include "dfsr/bench/named_configs.hpp"
 #include "dfsr/variants/seams.hpp"
 #include "run_options.hpp"
+#include "support/run_dfsr.hpp"
 
 namespace dfsr {
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Output {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using testing::Contains;
+using Output = testing::DfsrOutput;
 
 /// Runs the dfsr binary with `args` (shell words); stdout and stderr apart.
 Output Dfsr(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("dfsr_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string cmd = std::string(DFSR_BINARY) + " " + args + " >" + (dir / "out").string() +
-                          " 2>" + (dir / "err").string();
-  const int status = std::system(cmd.c_str());
-  Output o;
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  o.out = Slurp(dir / "out");
-  o.err = Slurp(dir / "err");
-  fs::remove_all(dir);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("dfsr_cli_" + std::to_string(::getpid()));
+  const Output o = testing::RunDfsr(args, dir);
+  std::filesystem::remove_all(dir);
   return o;
-}
-
-bool Has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 struct HelpCase {
@@ -71,19 +53,19 @@ TEST(DfsrCli, EverySubcommandHasItsOwnHelp) {
   const Output top = Dfsr("--help");
   EXPECT_EQ(top.code, 0) << top.err;
   for (const HelpCase& c : cases) {
-    EXPECT_TRUE(Has(top.out, "\n  " + c.command + " ")) << c.command << " not in\n" << top.out;
+    EXPECT_TRUE(Contains(top.out, "\n  " + c.command + " ")) << c.command << " not in\n" << top.out;
     for (const std::string& form : {c.command + " --help", "help " + c.command}) {
       const Output h = Dfsr(form);
       EXPECT_EQ(h.code, 0) << form << ": " << h.err;
-      EXPECT_TRUE(Has(h.out, "Usage: dfsr " + c.command + " ")) << form << ":\n" << h.out;
+      EXPECT_TRUE(Contains(h.out, "Usage: dfsr " + c.command + " ")) << form << ":\n" << h.out;
       for (const std::string& option : c.options)
-        EXPECT_TRUE(Has(h.out, option)) << form << " lacks " << option << ":\n" << h.out;
+        EXPECT_TRUE(Contains(h.out, option)) << form << " lacks " << option << ":\n" << h.out;
     }
   }
   // Options of the scenario commands are not listed where they do not apply.
-  EXPECT_FALSE(Has(Dfsr("run --help").out, "--seeds"));
-  EXPECT_FALSE(Has(Dfsr("compare-seeds --help").out, "--stabbing"));
-  EXPECT_FALSE(Has(Dfsr("list-scenarios --help").out, "--seed"));
+  EXPECT_FALSE(Contains(Dfsr("run --help").out, "--seeds"));
+  EXPECT_FALSE(Contains(Dfsr("compare-seeds --help").out, "--stabbing"));
+  EXPECT_FALSE(Contains(Dfsr("list-scenarios --help").out, "--seed"));
 }
 
 TEST(DfsrCli, HelpShowsTheDefaultConfigurationsChoices) {
@@ -93,16 +75,17 @@ TEST(DfsrCli, HelpShowsTheDefaultConfigurationsChoices) {
     for (const variants::SeamInfo& info : variants::Seams()) {
       const std::string shown =
           "--" + std::string(info.flag) + " SPEC=" + apps::DefaultSeamSpec(info.seam);
-      EXPECT_TRUE(Has(h.out, shown)) << shown << " not in\n" << h.out;
+      EXPECT_TRUE(Contains(h.out, shown)) << shown << " not in\n" << h.out;
     }
-    for (const std::string& name : bench::NamedConfigNames()) EXPECT_TRUE(Has(h.out, name)) << name;
-    EXPECT_TRUE(Has(h.out, "--check-every K:in [0, 1000000]=" +
-                               std::to_string(bench::NamedConfig("default").check_every)));
-    EXPECT_TRUE(Has(h.out, "--root-graph BOOL"));
+    for (const std::string& name : bench::NamedConfigNames())
+      EXPECT_TRUE(Contains(h.out, name)) << name;
+    EXPECT_TRUE(Contains(h.out, "--check-every K:in [0, 1000000]=" +
+                                    std::to_string(bench::NamedConfig("default").check_every)));
+    EXPECT_TRUE(Contains(h.out, "--root-graph BOOL"));
   }
-  EXPECT_TRUE(Has(Dfsr("paper --help").out, "=[default,paper]"));
-  EXPECT_TRUE(Has(Dfsr("run --help").out, "=[default]"));
-  EXPECT_TRUE(Has(Dfsr("compare-seeds --help").out, "--out DIR=reports/out/seeds"));
+  EXPECT_TRUE(Contains(Dfsr("paper --help").out, "=[default,paper]"));
+  EXPECT_TRUE(Contains(Dfsr("run --help").out, "=[default]"));
+  EXPECT_TRUE(Contains(Dfsr("compare-seeds --help").out, "--out DIR=reports/out/seeds"));
 }
 
 struct ErrorCase {
@@ -153,8 +136,8 @@ TEST(DfsrCli, UsageErrorsNameTheOptionAndExitWith2) {
   for (const ErrorCase& c : cases) {
     const Output o = Dfsr(c.args);
     EXPECT_EQ(o.code, 2) << c.args << ": " << o.err;
-    EXPECT_TRUE(Has(o.err, c.message)) << c.args << ": expected '" << c.message << "' in\n"
-                                       << o.err;
+    EXPECT_TRUE(Contains(o.err, c.message)) << c.args << ": expected '" << c.message << "' in\n"
+                                            << o.err;
     EXPECT_TRUE(o.out.empty()) << c.args << ": " << o.out;
   }
 }

@@ -13,32 +13,16 @@
 #include "dfsr/datasets/octomap_loader.hpp"
 #include "dfsr/datasets/voxel_file.hpp"
 #include "support/expect_error.hpp"
+#include "support/scratch_dir.hpp"
+#include "support/text.hpp"
 
 namespace dfsr::datasets {
 namespace {
 
 using dfsr::testing::ErrorMessage;
 
-class MapFiles : public ::testing::Test {
+class MapFiles : public dfsr::testing::ScratchDir {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("dfsr_map_files_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string Write(const std::string& name, const std::string& bytes) const {
-    std::ofstream(Path(name), std::ios::binary) << bytes;
-    return Path(name);
-  }
-  static std::string Slurp(const std::string& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
   /// A 0.1 m tree: free box x in [0, 1), y, z in [0, 0.4), an occupied column at x in [1, 1.2);
   /// the rest unknown.
   static void FillTree(octomap::OcTree& tree) {
@@ -46,7 +30,6 @@ class MapFiles : public ::testing::Test {
       for (double y = 0.05; y < 0.4; y += 0.1)
         for (double z = 0.05; z < 0.4; z += 0.1) tree.updateNode(x, y, z, x > 1.0);
   }
-  std::filesystem::path dir_;
 };
 
 void ExpectError(const std::string& path, const std::string& problem,
@@ -119,7 +102,7 @@ TEST_F(MapFiles, VoxelFileRoundTrips) {
   EXPECT_EQ(r.raw(), g.raw());
   EXPECT_EQ(r.Checksum(), g.Checksum());
   EXPECT_EQ(LoadMap(p).Checksum(), g.Checksum());
-  EXPECT_EQ(Slurp(p).substr(0, 14), "dfsr-voxels 1\n");
+  EXPECT_EQ(dfsr::testing::ReadFile(p).substr(0, 14), "dfsr-voxels 1\n");
 }
 
 TEST_F(MapFiles, BadVoxelFilesAreRefusedNamingTheProblem) {

@@ -1,18 +1,15 @@
 // `dfsr roadmap` as a user runs it: Debian's real geb079.bt scan (a low coverage, so it takes
 // seconds) and a raw voxel map in, statistics out, and a roadmap file that reads back.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 
 #include "dfsr/datasets/roadmap_file.hpp"
 #include "dfsr/datasets/voxel_file.hpp"
+#include "support/run_dfsr.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace dfsr {
 namespace {
@@ -21,43 +18,16 @@ namespace fs = std::filesystem;
 
 const std::string kGeb079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt";
 
-struct Output {
-  int code = -1;
-  std::string out, err;
-};
+using Output = testing::DfsrOutput;
+using testing::Contains;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-class RoadmapCommand : public ::testing::Test {
+class RoadmapCommand : public testing::ScratchDir {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("dfsr_roadmap_cmd_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   /// Runs `dfsr roadmap ARGS`.
   Output Roadmap(const std::string& args) const {
-    const std::string cmd = std::string(DFSR_BINARY) + " roadmap " + args + " >" +
-                            (dir_ / "out").string() + " 2>" + (dir_ / "err").string();
-    const int status = std::system(cmd.c_str());
-    Output o;
-    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    o.out = Slurp(dir_ / "out");
-    o.err = Slurp(dir_ / "err");
-    return o;
+    return testing::RunDfsr("roadmap " + args, dir_ / "run");
   }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
 };
-
-bool Has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 TEST_F(RoadmapCommand, RealScanToJsonAndBinary) {
   if (!fs::exists(kGeb079)) GTEST_SKIP() << kGeb079 << " not installed";
@@ -65,10 +35,10 @@ TEST_F(RoadmapCommand, RealScanToJsonAndBinary) {
     const Output o = Roadmap("--map " + kGeb079 + " --res 0.1 --radius 0.2 --coverage 0.2 " +
                              "--threads 2 --quiet --out " + Path(name));
     ASSERT_EQ(o.code, 0) << o.out << o.err;
-    EXPECT_TRUE(Has(o.out, "grid 390 x 150 x 32 at 0.1 m")) << o.out;
-    EXPECT_TRUE(Has(o.out, "voxels: free ")) << o.out;
-    EXPECT_TRUE(Has(o.out, "static safety: passed")) << o.out;
-    EXPECT_TRUE(Has(o.out, "wrote " + Path(name))) << o.out;
+    EXPECT_TRUE(Contains(o.out, "grid 390 x 150 x 32 at 0.1 m")) << o.out;
+    EXPECT_TRUE(Contains(o.out, "voxels: free ")) << o.out;
+    EXPECT_TRUE(Contains(o.out, "static safety: passed")) << o.out;
+    EXPECT_TRUE(Contains(o.out, "wrote " + Path(name))) << o.out;
     const datasets::RoadmapFile f = datasets::ReadRoadmapFile(Path(name));
     EXPECT_EQ(f.map.source, kGeb079);
     EXPECT_EQ(f.map.resolution, 0.1);
@@ -78,8 +48,8 @@ TEST_F(RoadmapCommand, RealScanToJsonAndBinary) {
     EXPECT_GT(f.edges.size(), 0U);
     EXPECT_GE(f.statistics.at("coverage"), 0.2);
     EXPECT_EQ(f.statistics.at("static_violations"), 0.0);
-    EXPECT_TRUE(Has(o.out, "roadmap: " + std::to_string(f.nodes.size()) + " polytopes, " +
-                               std::to_string(f.edges.size()) + " edges"))
+    EXPECT_TRUE(Contains(o.out, "roadmap: " + std::to_string(f.nodes.size()) + " polytopes, " +
+                                    std::to_string(f.edges.size()) + " edges"))
         << o.out;
   }
   // Both forms hold the same roadmap (the build is deterministic).
@@ -127,7 +97,7 @@ TEST_F(RoadmapCommand, GeoreferencedCloudRecordsItsWorldOffset) {
       Roadmap("--map " + Path("far.pcd") +
               " --unknown-as free --res 0.1 --radius 0.1 --coverage 0.5 --out " + Path("far.json"));
   ASSERT_EQ(o.code, 0) << o.out << o.err;
-  EXPECT_TRUE(Has(o.out, "local frame: world = grid frame + (")) << o.out;
+  EXPECT_TRUE(Contains(o.out, "local frame: world = grid frame + (")) << o.out;
   const datasets::RoadmapFile f = datasets::ReadRoadmapFile(Path("far.json"));
   // The shift is a whole number of voxels that brings the cloud near the origin.
   EXPECT_NEAR(f.map.world_offset[0], 5e5, 1.0);
@@ -140,20 +110,20 @@ TEST_F(RoadmapCommand, GeoreferencedCloudRecordsItsWorldOffset) {
 TEST_F(RoadmapCommand, BadInputIsAClearError) {
   Output o = Roadmap("--map /nonexistent/room.bt --out " + Path("x.json"));
   EXPECT_EQ(o.code, 2);
-  EXPECT_TRUE(Has(o.err, "/nonexistent/room.bt")) << o.err;
+  EXPECT_TRUE(Contains(o.err, "/nonexistent/room.bt")) << o.err;
   std::ofstream(Path("scan.abc")) << "1 2 3\n";
   o = Roadmap("--map " + Path("scan.abc") + " --out " + Path("x.json"));
   EXPECT_EQ(o.code, 2);
-  EXPECT_TRUE(Has(o.err, "supported: .bt")) << o.err;
+  EXPECT_TRUE(Contains(o.err, "supported: .bt")) << o.err;
   o = Roadmap("--out " + Path("x.json"));
   EXPECT_EQ(o.code, 2);
-  EXPECT_TRUE(Has(o.err, "--map or --scenario")) << o.err;
+  EXPECT_TRUE(Contains(o.err, "--map or --scenario")) << o.err;
   o = Roadmap("--scenario cluster --out " + Path("x.txt"));
   EXPECT_EQ(o.code, 2);
-  EXPECT_TRUE(Has(o.err, ".dfsrmap")) << o.err;
+  EXPECT_TRUE(Contains(o.err, ".dfsrmap")) << o.err;
   o = Roadmap("--scenario cluster --res 0.1 --out " + Path("x.json"));
   EXPECT_EQ(o.code, 2);
-  EXPECT_TRUE(Has(o.err, "excludes")) << o.err;
+  EXPECT_TRUE(Contains(o.err, "excludes")) << o.err;
   EXPECT_FALSE(fs::exists(Path("x.json")));
 }
 

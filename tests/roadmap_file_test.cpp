@@ -12,6 +12,8 @@
 #include "dfsr/datasets/roadmap_file.hpp"
 #include "support/expect_error.hpp"
 #include "support/roadmap_fixture.hpp"
+#include "support/scratch_dir.hpp"
+#include "support/text.hpp"
 
 namespace dfsr::datasets {
 namespace {
@@ -51,28 +53,7 @@ const Files& ClusterFiles() {
   return f;
 }
 
-class RoadmapFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("dfsr_roadmap_files_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string Slurp(const std::string& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  std::string Write(const std::string& name, const std::string& bytes) const {
-    std::ofstream(Path(name), std::ios::binary) << bytes;
-    return Path(name);
-  }
-  std::filesystem::path dir_;
-};
+class RoadmapFiles : public dfsr::testing::ScratchDir {};
 
 void ExpectRefused(const std::string& path, const std::string& problem) {
   const std::string msg = ErrorMessage([&] { ReadRoadmapFile(path); });
@@ -141,8 +122,9 @@ TEST_F(RoadmapFiles, JsonAndBinaryRoundTripBitIdentical) {
     EXPECT_LT(std::filesystem::file_size(Path("r.dfsrmap")),
               std::filesystem::file_size(Path("r.json")));
   }
-  EXPECT_NE(Slurp(Path("r.json")).find("\"hrep\": \"h0*x + h1*y + h2*z + h3 <= 0\""),
-            std::string::npos);
+  EXPECT_NE(
+      dfsr::testing::ReadFile(Path("r.json")).find("\"hrep\": \"h0*x + h1*y + h2*z + h3 <= 0\""),
+      std::string::npos);
   const std::string msg = ErrorMessage([&] { WriteRoadmapFile(Path("r.txt"), f.static_file); });
   EXPECT_NE(msg.find(".json"), std::string::npos) << msg;
 }
@@ -150,7 +132,7 @@ TEST_F(RoadmapFiles, JsonAndBinaryRoundTripBitIdentical) {
 TEST_F(RoadmapFiles, DamagedBinaryFilesAreRefused) {
   const Files& f = ClusterFiles();
   WriteRoadmapBinary(Path("good.dfsrmap"), f.static_file);
-  const std::string good = Slurp(Path("good.dfsrmap"));
+  const std::string good = dfsr::testing::ReadFile(Path("good.dfsrmap"));
   ExpectRefused(Path("missing.dfsrmap"), "cannot open");
   ExpectRefused(Write("empty.dfsrmap", ""), "empty");
   for (const std::size_t cut : {std::size_t{10}, std::size_t{40}, good.size() / 2, good.size() - 1})
@@ -173,7 +155,7 @@ TEST_F(RoadmapFiles, DamagedBinaryFilesAreRefused) {
 TEST_F(RoadmapFiles, DamagedJsonFilesAreRefused) {
   const Files& f = ClusterFiles();
   WriteRoadmapJson(Path("good.json"), f.static_file);
-  const std::string good = Slurp(Path("good.json"));
+  const std::string good = dfsr::testing::ReadFile(Path("good.json"));
   ExpectRefused(Write("cut.json", good.substr(0, good.size() / 2)), "not valid JSON");
   ExpectRefused(Write("garbage.json", "hello"), "neither a binary roadmap");
   auto edited = [&](const std::string& from, const std::string& to) {
