@@ -79,12 +79,9 @@ int RunScenarios(const ScenarioRun& a, bool paper) {
       reports::AppendJsonLine(jsonl, records.back());
       if (db) db->Insert(reports::CellOfRecord(records.back(), "paper"));
       std::cout << reports::PaperText({records.back()}) << std::endl;
-      // An inexact query (the paper's points) may miss roots: its safety violations are a
-      // finding the tables show; every other check must hold.
-      const auto& c = records.back().checks;
-      const bool exact = bench::ExpectsExactSafety(cfg);
-      ok = ok && c.graph_mismatches == 0 && c.restore_mismatches == 0 &&
-           (!exact || c.safety_violations == 0);
+      // An inexact query (the paper's points) may miss roots: its checked known misses are a
+      // finding the tables show; every other violation and every other check must hold.
+      ok = ok && records.back().checks.passed();
     }
   }
   const std::string md = (dir / (paper ? "paper.md" : "run.md")).string();

@@ -78,17 +78,23 @@ target_compile_definitions(dfsr_point_cloud_office_tests PRIVATE
 target_include_directories(dfsr_unit_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(dfsr_unit_tests PRIVATE ${OCTOMAP_LIBRARIES})
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.
-dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp)
+# The independent graph oracle and the safety oracle's candidates, with planted bugs.
+dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp
+  graph_oracle_test.cpp)
 # CGAL exact references, apart so that CGAL's headers stay in few translation units.
 if(TARGET dfsr_cgal)
   dfsr_gtest(dfsr_cgal_tests LABELS oracle LIBRARIES dfsr_cgal dfsr_variants CGAL::CGAL SOURCES
     cgal/exact_safety_test.cpp
     cgal/geometry_oracle_test.cpp
+    cgal/pinned_lp_exact_test.cpp
     cgal/segment_tree_reference_test.cpp)
 endif()
 # The three built-in scenarios end to end with every event checked by the oracles.
 dfsr_gtest(dfsr_scenario_tests LABELS oracle integration LIBRARIES dfsr_bench SOURCES
   scenario_oracle_test.cpp)
+# The full scenarios under every named configuration with every event checked (minutes).
+dfsr_gtest(dfsr_full_scenario_tests LABELS oracle integration slow LIBRARIES dfsr_bench SOURCES
+  full_scenario_oracle_test.cpp)
 dfsr_gtest(dfsr_integration_tests LABELS integration
   LIBRARIES dfsr_bench nlohmann_json::nlohmann_json SOURCES seed_comparison_test.cpp)
 # `dfsr bench` and `dfsr merge` as processes: shards, resume, --force, --jobs (about 15 s).

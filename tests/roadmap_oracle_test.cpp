@@ -1,12 +1,14 @@
 // Oracle tests of the dynamic roadmap on small random maps: after every event the incremental
-// graph equals the rebuilt one, no leaf meets an inflated obstacle or a blocked voxel, and when
-// every obstacle has left the roadmap and graph are the initial ones.
+// graph equals the rebuilt one and passes the independent graph oracle, no leaf meets an
+// inflated obstacle or a blocked voxel, and when every obstacle has left the roadmap and graph
+// are the initial ones.
 #include <gtest/gtest.h>
 
 #include <cctype>
 
 #include "dfsr/roadmap/oracles.hpp"
 #include "dfsr/variants/exact_safety.hpp"
+#include "dfsr/variants/graph_oracle.hpp"
 #include "support/roadmap_fixture.hpp"
 
 namespace dfsr {
@@ -53,6 +55,8 @@ TEST_P(RoadmapOracle, IncrementalEqualsRebuiltSafeAndRestores) {
       ASSERT_TRUE(d.empty()) << "event " << event << ": missing " << d.missing_edges << " extra "
                              << d.extra_edges << " doors " << d.door_mismatches << " vertices "
                              << d.missing_vertices << "/" << d.extra_vertices;
+      const oracle::GraphOracleReport g = oracle::CheckGraph(rm.hierarchy(), rm.graph());
+      ASSERT_TRUE(g.ok()) << "event " << event << ": " << g.Describe();
       ASSERT_EQ(oracle::ExactDynamicViolations(rm, placed, s.cspace.robot_radius), 0U)
           << "event " << event;
     }

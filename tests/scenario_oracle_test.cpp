@@ -8,6 +8,8 @@
 
 #include "dfsr/bench/named_configs.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/variants/brute_stabbing.hpp"
+#include "dfsr/variants/registry.hpp"
 #include "support/expect_error.hpp"
 
 namespace dfsr {
@@ -69,6 +71,81 @@ INSTANTIATE_TEST_SUITE_P(
       const Case& c = param_info.param;
       return c.scenario + "_" + c.generator + (c.batch_ticks ? "_batched" : "");
     });
+
+// Every named configuration (whatever NamedConfigNames() holds, so one added later is covered
+// the moment it is named) on reduced maps, every event checked: the run passes (only checked
+// known misses, under an inexact query), and with an exact query no violation at all.
+class NamedConfigOracle : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(NamedConfigOracle, EveryEventPassesTheOracles) {
+  for (const char* scenario : {"cluster", "real"}) {
+    SCOPED_TRACE(scenario);
+    datasets::ScenarioOptions so;
+    so.scale = 0.4;
+    so.ticks = std::string(scenario) == "real" ? 120 : 40;
+    const datasets::Scenario sc = datasets::MakeScenario(scenario, 1, so);
+    bench::RunConfig cfg = bench::NamedConfig(GetParam());
+    cfg.check_every = 1;
+    const reports::RunRecord r = bench::RunScenario(sc, cfg);
+    EXPECT_GT(r.graph_update.count, 30U) << "too few events to mean anything";
+    EXPECT_GE(r.checks.checked_events, r.graph_update.count);
+    EXPECT_TRUE(r.checks.passed())
+        << r.checks.unexplained_violations() << " unexplained violations, "
+        << r.checks.graph_mismatches << " graph, " << r.checks.restore_mismatches << " restore";
+    if (bench::ExpectsExactSafety(cfg)) EXPECT_EQ(r.checks.safety_violations, 0U);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Named, NamedConfigOracle, ::testing::ValuesIn(bench::NamedConfigNames()),
+                         [](const auto& info) { return info.param; });
+
+// A planted bug under the paper's points query: an index that loses every other root. The
+// leaves of a lost root that the points do reach stay unsafe; the oracle must not label them
+// the query's misses, and the run must fail.
+class LossyStabbing final : public StabbingIndex {
+ protected:
+  void DoBuild(std::span<const Aabb> boxes) override { boxes_.assign(boxes.begin(), boxes.end()); }
+  void DoQueryPoint(const Vec3& p, std::vector<int>& out) const override {
+    for (std::size_t i = 1; i < boxes_.size(); i += 2)
+      if (boxes_[i].Contains(p)) out.push_back(static_cast<int>(i));
+  }
+  void DoQueryBox(const Aabb& q, std::vector<int>& out) const override {
+    for (std::size_t i = 1; i < boxes_.size(); i += 2)
+      if (boxes_[i].Overlaps(q)) out.push_back(static_cast<int>(i));
+  }
+
+ private:
+  std::vector<Aabb> boxes_;
+};
+
+TEST(ScenarioRunner, APlantedBugUnderPointsFailsTheRunRatherThanCountingAsAMiss) {
+  variants::RegisterBuiltinVariants();
+  static const bool registered = [] {
+    variants::StabbingIndexes().Register(
+        {"test_lossy",
+         "a planted bug: loses every other root (tests only)",
+         {},
+         [](const variants::ParamValues&) -> std::unique_ptr<StabbingIndex> {
+           return std::make_unique<LossyStabbing>();
+         },
+         variants::Declares(
+             {{variants::Capability::kPointQueries, variants::Capability::kBoxQueries}, {}})});
+    return true;
+  }();
+  ASSERT_TRUE(registered);
+  datasets::ScenarioOptions so;
+  so.scale = 0.4;
+  so.ticks = 40;
+  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
+  bench::RunConfig cfg = bench::NamedConfig("paper");
+  cfg.check_every = 1;
+  const reports::RunRecord good = bench::RunScenario(sc, cfg);
+  EXPECT_TRUE(good.checks.passed());
+  cfg.variants.Set(variants::Seam::kStabbing, "test_lossy");
+  const reports::RunRecord bad = bench::RunScenario(sc, cfg);
+  EXPECT_GT(bad.checks.unexplained_violations(), 0U);
+  EXPECT_FALSE(bad.checks.passed());
+}
 
 TEST(ScenarioRunner, UnknownVariantIsAClearErrorBeforeAnyWork) {
   using variants::Seam;

@@ -9,7 +9,9 @@
 #include "dfsr/roadmap/oracles.hpp"
 #include "dfsr/variants/capabilities.hpp"
 #include "dfsr/variants/exact_safety.hpp"
+#include "dfsr/variants/graph_oracle.hpp"
 #include "dfsr/variants/registry.hpp"
+#include "dfsr/variants/spec.hpp"
 
 namespace dfsr::bench {
 namespace {
@@ -140,6 +142,20 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   // against, independent of the roadmap's own copy.
   std::vector<std::optional<Obb>> placed(sc.obstacles.size());
   const std::size_t total_events = static_cast<std::size_t>(sc.ticks) * sc.obstacles.size();
+  // Under the paper's points query a violation may be a known miss, checked by the oracle's
+  // own model of the query; under any other inexact query none is.
+  std::optional<oracle::PointQueryModel> points;
+  if (!ExpectsExactSafety(cfg)) {
+    const variants::VariantSpec q = variants::VariantSpec::Parse(
+        variants::StabbingQueries().Canonical(cfg.variants[Seam::kQuery]));
+    if (q.name == "points") points = oracle::PointQueryModel{std::stod(q.params.at("spacing"))};
+  }
+  oracle::GraphOracleOptions gopt;
+  gopt.edge_epsilon = ropt.doors.edge_epsilon;
+  gopt.ball_centre_doors = variants::CapabilitiesOf(Seam::kDoor, cfg.variants[Seam::kDoor])
+                               .Provides(variants::Capability::kBallCentreDoors);
+  oracle::GraphOracleReport graph_stats;
+  double graph_oracle_s = 0.0;
   auto check = [&](bool force) {
     if (cfg.check_every <= 0) return;
     if (!force && event % static_cast<std::size_t>(cfg.check_every) != 0) return;
@@ -147,9 +163,31 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     const auto s0 = Clock::now();
     rec.checks.safety_violations +=
         oracle::ExactDynamicViolations(roadmap, placed, sc.robot_radius, &oracle_stats, &found);
-    oracle_s += Seconds(s0, Clock::now());
+    for (const oracle::SafetyViolation& v : found)
+      if (points && oracle::IsKnownPointQueryMiss(roadmap.hierarchy(), static_cast<NodeId>(v.leaf),
+                                                  *placed.at(static_cast<std::size_t>(v.obstacle)),
+                                                  sc.robot_radius, *points))
+        ++rec.checks.known_misses;
+    const auto s1 = Clock::now();
+    oracle_s += Seconds(s0, s1);
     report("after event " + std::to_string(event) + " (node id)");
-    if (!CompareWithRebuilt(roadmap).empty()) ++rec.checks.graph_mismatches;
+    // The graph: the independent oracle (rows only, its own and the exact LP), then the
+    // rebuild through a fresh door builder; an event fails if either finds a difference.
+    const oracle::GraphOracleReport g =
+        oracle::CheckGraph(roadmap.hierarchy(), roadmap.graph(), gopt);
+    graph_oracle_s += Seconds(s1, Clock::now());
+    graph_stats.pairs += g.pairs;
+    graph_stats.exact_lps += g.exact_lps;
+    graph_stats.near_threshold += g.near_threshold;
+    const GraphDiff d = CompareWithRebuilt(roadmap);
+    if (!g.ok() || !d.empty()) {
+      ++rec.checks.graph_mismatches;
+      std::ostringstream m;
+      m << sc.name << ": graph mismatch after event " << event << ": independent oracle "
+        << g.Describe() << "; rebuilt graph: " << d.missing_edges << " missing, " << d.extra_edges
+        << " extra edges, " << d.door_mismatches << " doors";
+      say(m.str());
+    }
   };
 
   // One restoration, decomposition and graph update; each phase is timed on its own and the
@@ -265,7 +303,11 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     std::ostringstream s;
     s << sc.name << ": exact safety oracle " << oracle_s << " s of " << rec.wall_s << " s ("
       << oracle_stats.pairs << " pairs, " << oracle_stats.rejected << " by the slab test, "
-      << oracle_stats.lps << " exact LPs, " << oracle_stats.unsafe << " unsafe)";
+      << oracle_stats.lps << " exact LPs, " << oracle_stats.unsafe << " unsafe, "
+      << rec.checks.known_misses << " known misses of the points query); independent graph "
+      << "oracle " << graph_oracle_s << " s (" << graph_stats.pairs << " pairs, "
+      << graph_stats.exact_lps << " exact LPs, " << graph_stats.near_threshold
+      << " near the threshold)";
     say(s.str());
   }
   return rec;

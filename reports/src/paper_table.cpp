@@ -93,11 +93,15 @@ std::string Document(const std::vector<RunRecord>& runs, Style style) {
 std::string ChecksLine(const Checks& c, bool exact_query) {
   std::ostringstream out;
   out << "Checks: " << c.checked_events << " events checked, safety violations "
-      << c.safety_violations << ", graph mismatches " << c.graph_mismatches
-      << ", restore mismatches " << c.restore_mismatches << " — ";
-  if (!exact_query && c.safety_violations > 0 && c.graph_mismatches == 0 &&
-      c.restore_mismatches == 0)
-    out << "graph and restoration OK; the safety violations are the inexact query's misses";
+      << c.safety_violations;
+  if (!exact_query)
+    out << " (" << c.known_misses << " known misses of the inexact query, "
+        << c.unexplained_violations() << " unexplained)";
+  out << ", graph mismatches " << c.graph_mismatches << ", restore mismatches "
+      << c.restore_mismatches << " — ";
+  if (!c.ok() && c.passed())
+    out << "graph and restoration OK; every safety violation is a checked miss of the inexact "
+           "query";
   else
     out << (c.ok() ? "OK" : "FAILED");
   return out.str();

@@ -588,6 +588,7 @@ RunRecord PoolRuns(const std::vector<RunRecord>& runs) {
     m.graph_build_s += r.roadmap.graph_build_s / n;
     p.checks.checked_events += r.checks.checked_events;
     p.checks.safety_violations += r.checks.safety_violations;
+    p.checks.known_misses += r.checks.known_misses;
     p.checks.graph_mismatches += r.checks.graph_mismatches;
     p.checks.restore_mismatches += r.checks.restore_mismatches;
     p.wall_s += r.wall_s / n;

@@ -172,6 +172,7 @@ std::string ToJsonLine(const RunRecord& r) {
       {"checks",
        {{"checked_events", r.checks.checked_events},
         {"safety_violations", r.checks.safety_violations},
+        {"known_misses", r.checks.known_misses},
         {"graph_mismatches", r.checks.graph_mismatches},
         {"restore_mismatches", r.checks.restore_mismatches}}},
       {"context",
@@ -254,6 +255,9 @@ RunRecord FromJsonLine(const std::string& line) {
   const Reader checks = top.Object("checks");
   r.checks.checked_events = checks.Count("checked_events");
   r.checks.safety_violations = checks.Count("safety_violations");
+  if (checks.Has("known_misses")) r.checks.known_misses = checks.Count("known_misses");
+  if (r.checks.known_misses > r.checks.safety_violations)
+    throw Error("results JSON: 'checks.known_misses' exceeds 'checks.safety_violations'");
   r.checks.graph_mismatches = checks.Count("graph_mismatches");
   r.checks.restore_mismatches = checks.Count("restore_mismatches");
 

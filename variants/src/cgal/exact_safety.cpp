@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dfsr/variants/oracle_lp.hpp"
+
 namespace dfsr::oracle {
 namespace {
 
@@ -25,10 +27,10 @@ double NormLowerBound(const Vec3& a) {
   return l;
 }
 
-// max t s.t. a_i·x + t·l_i <= b_i over both row sets, t <= 1, x free; returns -max t, the
+// max t s.t. a_i·x + t·l_i <= b_i over both row sets, t <= cap, x free; returns -max t, the
 // optimum of min -t, exactly. Always feasible (t can be as negative as needed).
 ExactQuotient NegatedChebyshevRadius(std::span<const Halfspace> leaf,
-                                     std::span<const Halfspace> solid) {
+                                     std::span<const Halfspace> solid, double cap = 1.0) {
   using Program = CGAL::Quadratic_program<double>;
   Program lp(CGAL::SMALLER, false, 0.0, false, 0.0);
   int i = 0;
@@ -40,8 +42,8 @@ ExactQuotient NegatedChebyshevRadius(std::span<const Halfspace> leaf,
   };
   for (const Halfspace& h : leaf) add(h);
   for (const Halfspace& h : solid) add(h);
-  lp.set_a(3, i, 1.0);  // t <= 1: bounded even if the rows are not.
-  lp.set_b(i, 1.0);
+  lp.set_a(3, i, 1.0);  // t <= cap: bounded even if the rows are not.
+  lp.set_b(i, cap);
   lp.set_c(3, -1.0);
   const CGAL::Quadratic_program_solution<Exact> s = CGAL::solve_linear_program(lp, Exact());
   if (s.is_infeasible() || s.is_unbounded())  // Cannot happen; a sound oracle says unsafe.
@@ -116,12 +118,18 @@ double ExactDepth(std::span<const Halfspace> leaf, std::span<const Halfspace> so
   return std::max(0.0, -CGAL::to_double(NegatedChebyshevRadius(leaf, solid)));
 }
 
+double ExactChebyshevRadius(std::span<const Halfspace> a, std::span<const Halfspace> b,
+                            double cap) {
+  return -CGAL::to_double(NegatedChebyshevRadius(a, b, cap));
+}
+
 std::size_t ExactStaticViolations(const Piece& piece, const CspaceMap& map, ExactSafetyStats* stats,
                                   std::vector<SafetyViolation>* found, std::size_t leaf) {
-  if (piece.empty()) return 0;
+  // The bounds from the rows (not the cached geometry's box): a wrong cache cannot hide a voxel.
+  const Aabb box = BoundsOfRows(piece.poly.rows());
+  if (box.IsEmpty()) return 0;
   std::size_t violations = 0;
   const OccupancyGrid& grid = map.grid;
-  const Aabb box = piece.geometry.aabb;
   const Aabb bounds = grid.bounds().Padded(1e-9);
   if (!bounds.Contains(box.lo) || !bounds.Contains(box.hi)) {
     ++violations;
@@ -177,14 +185,23 @@ std::size_t ExactDynamicViolations(const DynamicRoadmap& roadmap,
   std::size_t violations = 0;
   const Hierarchy& h = roadmap.hierarchy();
   const std::vector<NodeId> leaves = h.Leaves();
+  // Candidates from each leaf's bounds computed from its rows by the oracles' own LP (not the
+  // cached geometry's box, which a bug could shrink), once per check.
+  std::vector<Aabb> leaf_bounds;
+  leaf_bounds.reserve(leaves.size());
+  bool any = false;
+  for (const auto& p : poses) any = any || p.has_value();
+  if (any)
+    for (NodeId id : leaves) leaf_bounds.push_back(BoundsOfRows(h[id].piece.poly.rows()));
   for (std::size_t o = 0; o < poses.size(); ++o) {
     if (!poses[o]) continue;
     const InflatedBox box = InflateFromPose(*poses[o], robot_radius);
-    // Padded well beyond the corners' rounding: a leaf outside cannot meet the box.
+    // Padded well beyond the corners' and the bounds' rounding: a leaf outside cannot meet it.
     const Aabb bounds = Aabb::FromCorners(box.lo, box.hi).Padded(1e-6);
-    for (NodeId id : leaves) {
+    for (std::size_t l = 0; l < leaves.size(); ++l) {
+      const NodeId id = leaves[l];
       const Piece& piece = h[id].piece;
-      if (piece.empty() || !piece.geometry.aabb.Overlaps(bounds)) continue;
+      if (leaf_bounds[l].IsEmpty() || !leaf_bounds[l].Overlaps(bounds)) continue;
       if (!HoldsBall(piece.poly.rows(), box.rows, box.corners, kSafetyBallRadius, stats)) continue;
       ++violations;
       if (found != nullptr)
@@ -193,6 +210,28 @@ std::size_t ExactDynamicViolations(const DynamicRoadmap& roadmap,
     }
   }
   return violations;
+}
+
+bool IsKnownPointQueryMiss(const Hierarchy& h, NodeId leaf, const Obb& pose, double robot_radius,
+                           const PointQueryModel& query) {
+  if (!(query.spacing > 0.0)) throw Error("IsKnownPointQueryMiss: spacing must be positive");
+  const NodeId root = h[leaf].root;
+  const std::span<const Halfspace> rows = h[root].piece.poly.rows();
+  const InflatedBox box = InflateFromPose(pose, robot_radius);
+  if (!HoldsBall(rows, box.rows, box.corners)) return false;  // The exact query misses it too.
+  const Aabb bounds = BoundsOfRows(rows).Padded(1e-9);
+  const Vec3 half = pose.half + Vec3::Constant(robot_radius);
+  int n[3];
+  for (int a = 0; a < 3; ++a)
+    n[a] = std::max(1, static_cast<int>(std::ceil(2.0 * half[a] / query.spacing)));
+  for (int i = 0; i <= n[0]; ++i)
+    for (int j = 0; j <= n[1]; ++j)
+      for (int k = 0; k <= n[2]; ++k) {
+        const Vec3 u(-1.0 + 2.0 * i / n[0], -1.0 + 2.0 * j / n[1], -1.0 + 2.0 * k / n[2]);
+        if (bounds.Contains(pose.center + pose.rotation * u.cwiseProduct(half)))
+          return false;  // The points found the root: the violation is not explained.
+      }
+  return true;
 }
 
 }  // namespace dfsr::oracle

@@ -22,8 +22,9 @@ Table PaperEventTable(const RunRecord& r);
 Table PaperMapTable(const RunRecord& r);
 
 /// "Checks: N events checked, safety violations …, … — OK" (or FAILED).
-/// With an inexact stabbing query (exact_query false), safety violations alone are reported
-/// as the query's misses rather than as a failure.
+/// With an inexact stabbing query (exact_query false) the safety violations are split into the
+/// query's known misses (checked claims) and unexplained ones; a run whose only violations
+/// are known misses is reported as such rather than as FAILED.
 std::string ChecksLine(const Checks& c, bool exact_query = true);
 
 /// Per run: a "## <scenario> (<config>)" heading, the event table (Decomposition,

@@ -14,7 +14,8 @@ namespace dfsr::reports {
 ///   roadmap{polytopes, edges, coverage, build_s, samples, rejected, graph_build_s},
 ///   events{decomposition, restoration, graph_update:
 ///          tick: {count, total_s, mean_ms, median_ms, p95_ms, max_ms}},
-///   checks{checked_events, safety_violations, graph_mismatches, restore_mismatches},
+///   checks{checked_events, safety_violations, known_misses (optional), graph_mismatches,
+///          restore_mismatches},
 ///   context{commit, compiler, flags, cpu, threads, date, host}, wall_s,
 ///   samples_ms{kind: [ms...]}, coverage_trace[[polytopes, s, rho]...], parameters{key: value},
 ///   counters{name: count}.

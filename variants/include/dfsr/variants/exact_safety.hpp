@@ -50,6 +50,12 @@ bool HoldsBall(std::span<const Halfspace> leaf, std::span<const Halfspace> solid
 /// bound to within 1e-15 relative); 0 if empty or lower-dimensional. For reporting depths.
 double ExactDepth(std::span<const Halfspace> leaf, std::span<const Halfspace> solid);
 
+/// The Chebyshev radius of a ∩ b by the same exact LP with t <= cap (the graph oracle's
+/// reference width), rounded to double; negative if the intersection is empty (its magnitude
+/// then means nothing).
+double ExactChebyshevRadius(std::span<const Halfspace> a, std::span<const Halfspace> b,
+                            double cap = 1e3);
+
 /// One unsafe (leaf, solid) pair found by a check.
 struct SafetyViolation {
   std::size_t leaf = 0;     ///< Index of the leaf in the checked sequence (or its NodeId).
@@ -61,7 +67,8 @@ struct SafetyViolation {
 
 /// Blocked c-space voxels whose cube meets `piece` in a ball of radius > 1e-7 m, plus 1 if the
 /// piece leaves the map bounds (as the volume oracle counted). Candidates are the blocked
-/// voxels in the piece's AABB padded by 1e-6 m; each is decided on the piece's rows by
+/// voxels in the piece's bounding box computed from its rows (BoundsOfRows, oracle_lp.hpp; not
+/// the cached geometry's box) grown by one voxel; each is decided on the piece's rows by
 /// HoldsBall. Appends to `found` (with leaf index `leaf`) if given.
 std::size_t ExactStaticViolations(const Piece& piece, const CspaceMap& map,
                                   ExactSafetyStats* stats = nullptr,
@@ -79,10 +86,29 @@ InflatedBox InflateFromPose(const Obb& pose, double robot_radius);
 
 /// (leaf, obstacle) pairs where a roadmap leaf meets an obstacle's box inflated by
 /// `robot_radius` in a ball of radius > 1e-7 m. `poses[o]` is obstacle o's pose as the scenario
-/// gives it (not inflated; nullopt: not placed). Reads only the leaves' pieces from `roadmap`.
+/// gives it (not inflated; nullopt: not placed). Reads only the leaves' rows from `roadmap`:
+/// candidates are the leaves whose bounding box computed from the rows (BoundsOfRows) meets
+/// the box's, so a wrong cached box cannot hide a violation.
 std::size_t ExactDynamicViolations(const DynamicRoadmap& roadmap,
                                    std::span<const std::optional<Obb>> poses, double robot_radius,
                                    ExactSafetyStats* stats = nullptr,
                                    std::vector<SafetyViolation>* found = nullptr);
+
+/// The paper's `points` query as the oracle models it, from its definition (not its code):
+/// samples on a grid over the inflated box, faces and corners included, n_a + 1 per axis with
+/// n_a = max(1, ceil(2 half_a / spacing)); a root is found when a sample lies in its bounding
+/// box. The inflated box is recomputed from the scenario's pose.
+struct PointQueryModel {
+  double spacing = 0.1;  ///< m, the query's `spacing` parameter.
+};
+
+/// Whether a dynamic violation of `leaf` against obstacle pose `pose` is a known miss of the
+/// inexact point query, a checked claim: true only if the exact box query finds the leaf's
+/// root (the root's rows meet the inflated box in a ball of radius > 1e-7 m, by HoldsBall) and
+/// no sample of the query lies in the root's bounding box computed from its rows (padded by
+/// 1e-9 m: a sample on the boundary counts as found). Anything else - the points found the
+/// root and a leaf still meets the box - is a decomposition, index or query bug.
+bool IsKnownPointQueryMiss(const Hierarchy& h, NodeId leaf, const Obb& pose, double robot_radius,
+                           const PointQueryModel& query);
 
 }  // namespace dfsr::oracle

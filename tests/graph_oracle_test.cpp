@@ -1,0 +1,260 @@
+// The independent graph oracle (variants/graph_oracle.hpp) and its LP (oracle_lp.hpp): it
+// passes the roadmap's graph and catches a planted missing edge, extra edge, wrong cost, wrong
+// width and a door outside a leaf; its double LP agrees with CGAL's exact one; a wrong cached
+// box cannot hide an unsafe leaf from the safety oracle.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <functional>
+
+#include "dfsr/roadmap/oracles.hpp"
+#include "dfsr/variants/exact_safety.hpp"
+#include "dfsr/variants/graph_oracle.hpp"
+#include "dfsr/variants/oracle_lp.hpp"
+#include "support/roadmap_fixture.hpp"
+
+namespace dfsr {
+namespace {
+
+using oracle::CheckGraph;
+using oracle::GraphOracleReport;
+
+// A copy of `g` on the leaves of `h`, with `edit` applied to every edge record (a < b) before
+// it is added; edit returns false to leave the edge out.
+NavigationGraph Edited(const Hierarchy& h, const NavigationGraph& g,
+                       const std::function<bool(NodeId, GraphEdge&)>& edit) {
+  NavigationGraph out;
+  out.Reset(h.root_count());
+  for (NodeId id : g.Vertices()) out.AddVertex(h, id);
+  for (NodeId a : g.Vertices())
+    for (GraphEdge e : g.Neighbors(a)) {
+      if (a > e.other) continue;
+      if (edit(a, e)) out.AddEdge(a, e);
+    }
+  return out;
+}
+
+struct Planted : ::testing::Test {
+  void SetUp() override {
+    s = testing::BuildSmallRoadmap(3);
+    DynamicRoadmap& rm = *s.roadmap;
+    const int o = rm.AddObstacle();
+    rm.Place(o, Obb::FromYaw(Vec3(4, 4, 1.5), 0.4, Vec3(0.5, 0.4, 0.8)));
+    rm.UpdateGraph();
+    ASSERT_GT(rm.graph().edge_count(), 20U);
+  }
+  const Hierarchy& h() const { return s.roadmap->hierarchy(); }
+  const NavigationGraph& g() const { return s.roadmap->graph(); }
+  // The first edge (a < b) of the graph, to plant a bug on.
+  std::pair<NodeId, NodeId> FirstEdge() const {
+    for (NodeId a : g().Vertices())
+      for (const GraphEdge& e : g().Neighbors(a))
+        if (a < e.other) return {a, e.other};
+    return {kNoNode, kNoNode};
+  }
+  testing::SmallRoadmap s;
+};
+
+TEST_F(Planted, TheRoadmapsGraphPasses) {
+  oracle::GraphOracleOptions o;
+  o.exact_sample = 1;  // Every pair by the exact LP as well.
+  const GraphOracleReport r = CheckGraph(h(), g(), o);
+  EXPECT_TRUE(r.ok()) << r.Describe();
+  EXPECT_EQ(r.exact_lps, r.pairs);
+  EXPECT_GT(r.pairs, g().edge_count());
+}
+
+TEST_F(Planted, AMissingEdgeIsCaught) {
+  const auto [a0, b0] = FirstEdge();
+  const NavigationGraph bad =
+      Edited(h(), g(), [&](NodeId a, GraphEdge& e) { return !(a == a0 && e.other == b0); });
+  const GraphOracleReport r = CheckGraph(h(), bad);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.missing_edges, 1U) << r.Describe();
+  EXPECT_EQ(r.extra_edges, 0U);
+}
+
+TEST_F(Planted, AnExtraEdgeIsCaught) {
+  // Two leaves far apart (not adjacent), joined by an edge with a door between their rooms.
+  const std::vector<NodeId> leaves = h().Leaves();
+  NodeId a0 = leaves.front(), b0 = kNoNode;
+  for (NodeId b : leaves)
+    if ((g().Room(b) - g().Room(a0)).norm() > 4.0) b0 = b;
+  ASSERT_NE(b0, kNoNode);
+  NavigationGraph bad = Edited(h(), g(), [](NodeId, GraphEdge&) { return true; });
+  GraphEdge e;
+  e.other = b0;
+  e.door = 0.5 * (g().Room(a0) + g().Room(b0));
+  e.width = 0.1;
+  e.cost = (g().Room(a0) - e.door).norm() + (e.door - g().Room(b0)).norm();
+  bad.AddEdge(a0, e);
+  const GraphOracleReport r = CheckGraph(h(), bad);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.extra_edges, 1U) << r.Describe();
+}
+
+TEST_F(Planted, AWrongCostIsCaughtWhereTheOldComparisonSeesNothing) {
+  const auto [a0, b0] = FirstEdge();
+  const NavigationGraph bad = Edited(h(), g(), [&](NodeId a, GraphEdge& e) {
+    if (a == a0 && e.other == b0) e.cost += 1e-3;
+    return true;
+  });
+  const GraphOracleReport r = CheckGraph(h(), bad);
+  EXPECT_EQ(r.cost_mismatches, 1U) << r.Describe();
+  EXPECT_FALSE(r.ok());
+  // CompareGraphs never looked at costs.
+  EXPECT_TRUE(CompareGraphs(g(), bad, 1e-9, &h()).empty());
+}
+
+TEST_F(Planted, AWrongWidthIsCaught) {
+  const auto [a0, b0] = FirstEdge();
+  const NavigationGraph bad = Edited(h(), g(), [&](NodeId a, GraphEdge& e) {
+    if (a == a0 && e.other == b0) e.width *= 0.999;  // The door stays valid for a smaller ball.
+    return true;
+  });
+  const GraphOracleReport r = CheckGraph(h(), bad);
+  EXPECT_EQ(r.width_mismatches, 1U) << r.Describe();
+  EXPECT_EQ(r.doors_outside, 0U);
+  EXPECT_FALSE(r.ok());
+}
+
+TEST_F(Planted, ADoorOutsideALeafIsCaught) {
+  const auto [a0, b0] = FirstEdge();
+  const NavigationGraph bad = Edited(h(), g(), [&](NodeId a, GraphEdge& e) {
+    if (a != a0 || e.other != b0) return true;
+    // Just outside leaf a across one of its rows; the cost follows the door, so only the door
+    // is wrong.
+    const Halfspace& r = h()[a].piece.poly.row(0);
+    e.door += (r.d - r.n.dot(e.door) + 1e-6) * r.n;
+    e.cost = (g().Room(a) - e.door).norm() + (e.door - g().Room(e.other)).norm();
+    return true;
+  });
+  oracle::GraphOracleOptions o;
+  o.ball_centre_doors = false;  // Only the point itself must be inside.
+  const GraphOracleReport r = CheckGraph(h(), bad, o);
+  EXPECT_EQ(r.doors_outside, 1U) << r.Describe();
+  EXPECT_EQ(r.cost_mismatches, 0U);
+  EXPECT_FALSE(r.ok());
+}
+
+TEST_F(Planted, AMissingVertexIsCaught) {
+  NavigationGraph bad = g();
+  bad.RemoveVertex(h().Leaves().back());
+  const GraphOracleReport r = CheckGraph(h(), bad);
+  EXPECT_EQ(r.missing_vertices, 1U);
+  EXPECT_GT(r.missing_edges, 0U);
+  EXPECT_FALSE(r.ok());
+}
+
+// The oracles' double LP against CGAL's exact one on every candidate pair of a small roadmap,
+// and its bounding boxes against the clipper's.
+TEST(OracleLp, AgreesWithTheExactLpAndTheGeometry) {
+  const auto s = testing::BuildSmallRoadmap(5);
+  const Hierarchy& h = s.roadmap->hierarchy();
+  const std::vector<NodeId> leaves = h.Leaves();
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    const Piece& a = h[leaves[i]].piece;
+    const Aabb box = oracle::BoundsOfRows(a.poly.rows());
+    ASSERT_LE((box.lo - a.geometry.aabb.lo).cwiseAbs().maxCoeff(), 1e-9);
+    ASSERT_LE((box.hi - a.geometry.aabb.hi).cwiseAbs().maxCoeff(), 1e-9);
+    for (std::size_t j = i + 1; j < leaves.size() && pairs < 400; ++j) {
+      const Piece& b = h[leaves[j]].piece;
+      if (!a.geometry.aabb.Overlaps(b.geometry.aabb)) continue;
+      ++pairs;
+      const oracle::OracleBall ball = oracle::LargestBall(a.poly.rows(), b.poly.rows());
+      ASSERT_TRUE(ball.ok);
+      const double exact = oracle::ExactChebyshevRadius(a.poly.rows(), b.poly.rows());
+      if (exact < 0.0) {
+        EXPECT_LT(ball.radius, 1e-9);
+        continue;
+      }
+      EXPECT_NEAR(ball.radius, exact, 1e-9) << leaves[i] << "-" << leaves[j];
+      for (const Piece* p : {&a, &b})
+        for (const Halfspace& r : p->poly.rows())
+          EXPECT_LE(r.SignedDistance(ball.center) + ball.radius, 1e-9);
+    }
+  }
+  EXPECT_GT(pairs, 100U);
+  // Infeasible and lower-dimensional inputs.
+  Polytope unit = Polytope::FromAabb(Aabb::FromCorners(Vec3::Zero(), Vec3::Ones()));
+  Polytope far = Polytope::FromAabb(Aabb::FromCorners(Vec3::Constant(2), Vec3::Constant(3)));
+  EXPECT_LT(oracle::LargestBall(unit.rows(), far.rows()).radius, 0.0);
+  EXPECT_TRUE(oracle::BoundsOfRows(Polytope::Intersection(unit, far).rows()).IsEmpty());
+  EXPECT_NEAR(oracle::LargestBall(unit.rows(), {}).radius, 0.5, 1e-12);
+  Polytope half;
+  half.AddRow(Vec3::UnitX(), 1.0);
+  EXPECT_THROW(oracle::BoundsOfRows(half.rows()), Error);
+}
+
+// A leaf whose cached bounding box is wrong (moved away from the leaf) and that meets an
+// obstacle the roadmap was never told about: the old candidate rule (cached box) hides it;
+// the oracle computes the box from the rows and finds it.
+TEST(SafetyCandidates, AWrongCachedBoxCannotHideAViolation) {
+  auto s = testing::BuildSmallRoadmap(2);
+  std::vector<Piece> roots = s.poly.polytopes;
+  const Vec3 c = roots[0].geometry.centroid;
+  const Aabb true_box = roots[0].geometry.aabb;
+  roots[0].geometry.aabb = Aabb::FromCorners(Vec3::Constant(50), Vec3::Constant(51));  // Bad.
+  variants::RegisterBuiltinVariants();
+  DynamicRoadmap rm(std::move(roots), variants::StabbingIndexes().Create("brute"),
+                    variants::RedundancyChecks().Create("vertex"),
+                    variants::GraphUpdaters().Create("prior"));
+  const Obb pose = Obb::FromYaw(c, 0.3, Vec3(0.05, 0.05, 0.05));
+  const std::vector<std::optional<Obb>> placed = {pose};  // Never Placed: the leaf is unsafe.
+  std::vector<oracle::SafetyViolation> found;
+  EXPECT_GE(oracle::ExactDynamicViolations(rm, placed, 0.2, nullptr, &found), 1U);
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found[0].leaf, 0U);
+  // What the old rule read: the cached box misses the obstacle's.
+  const oracle::InflatedBox box = oracle::InflateFromPose(pose, 0.2);
+  EXPECT_FALSE(rm.hierarchy()[0].piece.geometry.aabb.Overlaps(
+      Aabb::FromCorners(box.lo, box.hi).Padded(1e-6)));
+  EXPECT_TRUE(true_box.Overlaps(Aabb::FromCorners(box.lo, box.hi)));
+  // The same for the static check: a blocked voxel in the leaf, a cached box elsewhere.
+  CspaceMap map = s.cspace;
+  const Index3 v = map.grid.VoxelOf(c);
+  map.grid.set(v.x(), v.y(), v.z(), Cell::kOccupied);
+  EXPECT_GE(oracle::ExactStaticViolations(rm.hierarchy()[0].piece, map), 1U);
+}
+
+// The oracle's cost on the reduced cluster's graph: double LPs on every pair, exact on a
+// sample (printed, not asserted: a measurement).
+TEST(GraphOracle, CostOnTheReducedCluster) {
+  const datasets::Scenario sc = testing::ReducedCluster(0.5);
+  auto s = testing::BuildClusterRoadmap(sc);
+  for (std::uint64_t sample : {std::uint64_t{0}, std::uint64_t{16}, std::uint64_t{1}}) {
+    oracle::GraphOracleOptions o;
+    o.exact_sample = sample;
+    const auto t0 = std::chrono::steady_clock::now();
+    const GraphOracleReport r = CheckGraph(s.roadmap->hierarchy(), s.roadmap->graph(), o);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_TRUE(r.ok()) << r.Describe();
+    std::printf("exact_sample %llu: %.1f ms, %s\n", static_cast<unsigned long long>(sample), ms,
+                r.Describe().c_str());
+  }
+}
+
+// The points query's known misses are a checked claim: a root whose box no sample of the query
+// reaches is a miss; a root a sample lies in, or one the box does not meet, is not.
+TEST(PointQueryAttribution, AMissOnlyWhereNoSampleReachesTheRoot) {
+  Hierarchy h;
+  auto root = [&](const Vec3& lo, const Vec3& hi) {
+    return h.AddRoot(Piece::FromPolytope(Polytope::FromAabb(Aabb::FromCorners(lo, hi))));
+  };
+  // Samples of the box (half 1 after inflation, spacing 0.5) at -1, -0.5, 0, 0.5, 1 per axis.
+  const NodeId between = root(Vec3::Constant(0.1), Vec3::Constant(0.4));
+  const NodeId on_a_sample = root(Vec3::Constant(-0.1), Vec3::Constant(0.4));
+  const NodeId elsewhere = root(Vec3::Constant(3.0), Vec3::Constant(4.0));
+  const Obb pose = Obb::FromYaw(Vec3::Zero(), 0.0, Vec3::Constant(0.8));
+  const oracle::PointQueryModel points{0.5};
+  EXPECT_TRUE(oracle::IsKnownPointQueryMiss(h, between, pose, 0.2, points));
+  EXPECT_FALSE(oracle::IsKnownPointQueryMiss(h, on_a_sample, pose, 0.2, points));
+  EXPECT_FALSE(oracle::IsKnownPointQueryMiss(h, elsewhere, pose, 0.2, points));
+  // A finer grid reaches the first root too.
+  EXPECT_FALSE(oracle::IsKnownPointQueryMiss(h, between, pose, 0.2, oracle::PointQueryModel{0.1}));
+}
+
+}  // namespace
+}  // namespace dfsr

@@ -1,0 +1,71 @@
+// The independent graph oracle: the navigation graph the leaves should have, rebuilt from the
+// leaves' rows alone and compared with the roadmap's graph edge by edge. It shares no code with
+// the door builder (dfsr/roadmap/door_builder.hpp): no cached boxes, vertices or centroids, no
+// pre-filters, no one-sided trimming, no via reuse, no root graph, no kernel LP. Candidate pairs
+// are every pair of leaves whose bounding boxes (computed here from the rows by the oracles' own
+// LP, oracle_lp.hpp) overlap; each pair's largest ball is solved on the two leaves' full rows by
+// that LP, and by CGAL's exact LP (exact_safety.hpp) where the answer matters most.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "dfsr/roadmap/hierarchy.hpp"
+#include "dfsr/roadmap/navigation_graph.hpp"
+
+namespace dfsr::oracle {
+
+struct GraphOracleOptions {
+  /// Adjacency threshold (m): the roadmap's DoorOptions::edge_epsilon.
+  double edge_epsilon = 1e-3;
+  /// The door is the centre of the largest ball (the `door` seam provides
+  /// Capability::kBallCentreDoors): the ball (door, width) must then lie in both leaves.
+  /// false: only the door point must.
+  bool ball_centre_doors = true;
+  /// Widths agree within this (m): the door builder's LP stops within its feasibility
+  /// tolerance (1e-9) of the optimum, and a reused door is exact; 1e-7 leaves room for both
+  /// and is 1e-4 of the adjacency threshold. Also the band around edge_epsilon in which a pair
+  /// counts as near the threshold (see near_threshold).
+  double width_tol = 1e-7;
+  /// The door (or its ball) lies in a leaf when every row holds within this (m): the LP's
+  /// feasibility tolerance plus rounding.
+  double door_tol = 1e-8;
+  /// The edge cost equals |room_a - door| + |door - room_b| within this, relative (rounding).
+  double cost_tol = 1e-9;
+  /// 1 in `exact_sample` candidate pairs (by a hash of the ids) is decided by the exact LP as
+  /// well; 1: every pair; 0: none. Near-threshold pairs, pairs where the double LP and the
+  /// graph disagree, and pairs the double LP gave up on are always decided exactly.
+  std::uint64_t exact_sample = 16;
+};
+
+/// What the oracle found; ok() means the graph is the graph of the leaves.
+struct GraphOracleReport {
+  std::uint64_t leaves = 0, pairs = 0;  ///< Leaves and candidate pairs looked at.
+  std::uint64_t double_lps = 0;         ///< Pairs solved by the oracles' double LP.
+  std::uint64_t exact_lps = 0;          ///< Pairs solved by the exact LP.
+  /// Pairs whose exact radius is within width_tol of edge_epsilon: the door builder's double
+  /// LP may decide them either way, so the graph's choice is accepted (and counted).
+  std::uint64_t near_threshold = 0;
+  std::uint64_t missing_vertices = 0, extra_vertices = 0;
+  std::uint64_t missing_edges = 0, extra_edges = 0;
+  std::uint64_t width_mismatches = 0;  ///< |width - radius| > width_tol.
+  std::uint64_t doors_outside = 0;     ///< The door (or its ball) leaves a leaf.
+  std::uint64_t cost_mismatches = 0;   ///< Cost != |room_a - door| + |door - room_b|.
+  std::uint64_t rooms_outside = 0;     ///< A vertex's room is not inside its leaf.
+  std::uint64_t asymmetric = 0;        ///< The edge b->a differs from a->b or is absent.
+  bool ok() const {
+    return missing_vertices + extra_vertices + missing_edges + extra_edges + width_mismatches +
+               doors_outside + cost_mismatches + rooms_outside + asymmetric ==
+           0;
+  }
+  /// One line: every non-zero count.
+  std::string Describe() const;
+};
+
+/// Checks `graph` against the leaves of `h` (Hierarchy::Leaves()): vertices, every edge's
+/// presence, width, door and cost, and every adjacent pair's edge. Throws dfsr::Error if a
+/// leaf's rows are unbounded.
+GraphOracleReport CheckGraph(const Hierarchy& h, const NavigationGraph& graph,
+                             const GraphOracleOptions& options = {});
+
+}  // namespace dfsr::oracle
