@@ -171,6 +171,12 @@ set_tests_properties(cli.bench_cell_out_of_range cli.merge_usage cli.merge_missi
                      cli.merge_garbage_input PROPERTIES FIXTURES_REQUIRED dfsr_cli_scratch)
 add_test(NAME cli.bench_list COMMAND $<TARGET_FILE:dfsr> bench ${DFSR_SMOKE} --list --db /nonexistent/dfsr.db)
 set_tests_properties(cli.bench_list PROPERTIES PASS_REGULAR_EXPRESSION "27 cells in matrix smoke, 0 stored")
+# Child processes with 4 threads each (polyhedronization and door LPs) on however many cores:
+# the ThreadSanitizer job (`make tsan`) runs this one with the threaded unit tests.
+add_test(NAME cli.bench_threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_jobs.sh
+         $<TARGET_FILE:dfsr> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/threads_matrix.json
+         ${DFSR_CLI_SCRATCH}/threads/results.db)
+set_tests_properties(cli.bench_threads PROPERTIES FIXTURES_REQUIRED dfsr_cli_scratch TIMEOUT 600)
 
 # `dfsr report` errors; the matrix beyond one machine (GNU parallel, a single-node Slurm
 # cluster started by the test), each compared with a local run. Exit 77 = skipped.

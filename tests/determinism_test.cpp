@@ -58,7 +58,8 @@ Snapshot RunSmallCluster(int threads, bool batch_ticks) {
 
 TEST(Determinism, SameSeedSameRoadmapAndGraph) {
   const Snapshot a = RunSmallCluster(1, false);
-  const Snapshot b = RunSmallCluster(2, false);  // Door LPs on two threads: the same doors.
+  // Door LPs on four threads, more than CI's two cores, so workers interleave: the same doors.
+  const Snapshot b = RunSmallCluster(4, false);
   EXPECT_EQ(a.polytopes, b.polytopes);
   EXPECT_EQ(a.edges, b.edges);
   EXPECT_EQ(a.hash, b.hash);
@@ -76,7 +77,7 @@ TEST(Determinism, SameSeedSameRoadmapAndGraph) {
 
 TEST(Determinism, BatchedTicksAreDeterministicToo) {
   const Snapshot a = RunSmallCluster(1, true);
-  const Snapshot b = RunSmallCluster(2, true);
+  const Snapshot b = RunSmallCluster(4, true);
   EXPECT_EQ(a.polytopes, b.polytopes);
   EXPECT_EQ(a.edges, b.edges);
   EXPECT_EQ(a.hash, b.hash);

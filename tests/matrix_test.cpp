@@ -307,6 +307,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "exactly one of 'step' or 'factor'"},
         BadCase{"bad_threads", R"({"name":"a","scenarios":["cluster"],"threads":-2})",
                 "'threads' must be in [0, 1024]"},
+        // A hundred bytes of ranges that would expand to 9e8 cells (memory) before any run.
+        BadCase{
+            "too_many_cells",
+            R"({"name":"a","scenarios":["cluster"],"seeds":{"from":0,"count":100000},"parameters":{"scale":{"from":0.1,"to":1,"step":0.0001}}})",
+            "cells, more than the limit of 100000: split it"},
         BadCase{"empty_spec_list",
                 R"({"name":"a","scenarios":["cluster"],"configs":[{"redundancy":[]}]})",
                 "'configs[0].redundancy' must not be empty"}),

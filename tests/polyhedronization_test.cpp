@@ -1,5 +1,5 @@
-// Polyhedronization (Algorithm 1) on worker threads: the batch fixes the result, so 1, 2 and 3
-// threads give the same polytopes and counts for every registered seed generator.
+// Polyhedronization (Algorithm 1) on worker threads: the batch fixes the result, so 1 to 4
+// threads (4: more than CI's two cores, so workers interleave) give the same polytopes and counts for every registered seed generator.
 #include <gtest/gtest.h>
 
 #include "dfsr/roadmap/polyhedronization.hpp"
@@ -19,7 +19,7 @@ void ExpectSameForAnyThreadCount(const CspaceMap& map, PolyhedronizationOptions 
     EXPECT_GE(serial.coverage, o.target_coverage);
     EXPECT_EQ(serial.samples, serial.polytopes.size() + serial.rejected);
     EXPECT_EQ(serial.polytope_seconds.size(), serial.samples);
-    for (int threads : {2, 3}) {
+    for (int threads : {2, 3, 4}) {
       SCOPED_TRACE("threads " + std::to_string(threads));
       o.threads = threads;
       std::size_t progress_calls = 0;

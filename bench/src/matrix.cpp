@@ -24,6 +24,9 @@ using Json = nlohmann::json;  // Sorted keys: dump() is canonical.
 
 /// Ranges expand to at most this many values: a typo like step 0.0001 fails loudly.
 constexpr std::size_t kMaxRangeValues = 10000;
+/// A matrix expands to at most this many cells (as many as the largest seed list): a few bytes
+/// of ranges multiply to billions of cells, which would exhaust memory before running any.
+constexpr double kMaxCells = 100000;
 
 /// A swept parameter: key, integer or real, valid range and default (the value that means
 /// "the scenario's own" where there is one).
@@ -383,6 +386,17 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
   };
   std::vector<std::vector<std::vector<double>>> config_sweeps;
   for (const Config& cfg : configs) config_sweeps.push_back(sweeps_of(cfg));
+  double cell_count = 0;  // Before duplicates are merged; a double cannot overflow here.
+  for (const auto& sweeps : config_sweeps) {
+    double n = static_cast<double>(scenarios.size() * seeds.size());
+    for (const std::vector<double>& values : sweeps) n *= static_cast<double>(values.size());
+    cell_count += n;
+  }
+  if (cell_count > kMaxCells)
+    p.Fail("", "expands to " + std::to_string(static_cast<long long>(cell_count)) +
+                   " cells, more than the limit of " +
+                   std::to_string(static_cast<long long>(kMaxCells)) +
+                   ": split it into smaller matrices");
 
   const int check_every =
       j.contains("check_every")
