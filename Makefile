@@ -5,7 +5,6 @@
 BUILD_DIR  ?= build
 ASAN_DIR   ?= build-asan
 TSAN_DIR   ?= build-tsan
-FUZZ_DIR   ?= build-fuzz
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
@@ -22,25 +21,28 @@ TIDY_FLAGS   ?= --quiet
 CHECK_TARGETS ?= dfsr_unit_tests dfsr_oracle_tests dfsr_cgal_tests
 CHECK_LABELS  ?= -L 'unit|oracle' -LE 'slow|integration'
 
-# Sanitizer builds (cmake/DfsrSanitizers.cmake), each in its own tree and building only what it
-# runs. Sanitized code runs 2-15x slower, so optimisation stays on (-O1: most of -O2's run speed
-# at much less compile time); -g1 gives file:line in reports at a fraction of -g's cost.
+# Sanitizer builds (cmake/DfsrSanitizers.cmake), each building only what it runs. Sanitized
+# code runs 2-15x slower, so optimisation stays on (-O1: most of -O2's run speed at much less
+# compile time); -g1 gives file:line in reports at a fraction of -g's cost.
 SAN_BUILD_ARGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO='-O1 -g1 -DNDEBUG' \
                   -DDFSR_BUILD_BENCH=OFF
-# ASan + UBSan: the quick loop's tests plus the point-cloud ones (all of `unit` and `oracle`
-# that are neither slow nor integration tests).
+# One tree serves `make asan` and `make fuzz`: clang with ASan + UBSan and libFuzzer's coverage
+# instrumentation (DFSR_FUZZ), so CI compiles the libraries under ASan once, not twice.
+ASAN_CONFIGURE = cmake -S . -B $(ASAN_DIR) -DDFSR_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ $(SAN_BUILD_ARGS) $(CMAKE_ARGS)
+# ASan + UBSan + LeakSanitizer: the quick loop's tests plus the point-cloud ones (all of `unit`
+# and `oracle` that are neither slow nor integration tests).
 ASAN_TARGETS ?= $(CHECK_TARGETS) dfsr_point_cloud_tests
 ASAN_LABELS  ?= $(CHECK_LABELS)
 ASAN_ENV     ?= ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
                 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
                 LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitizers/lsan.supp:print_suppressions=0
-# TSan: the threaded code. The worker pool, the parallel polyhedronization and the parallel
-# door LPs (gtest suites below, at up to 4 threads on however many cores), and `dfsr bench
-# --jobs 2` whose children run 4 threads each (cli.bench_threads).
+# TSan (g++; its own tree): the threaded code. The worker pool, the parallel polyhedronization
+# and the parallel door LPs (the gtest suites below, at up to 4 threads on however many cores),
+# and `dfsr bench --jobs 2` whose children run 4 threads each (cli.bench_threads).
 TSAN_TARGETS ?= dfsr_unit_tests dfsr
 TSAN_TESTS   ?= ^(WorkerPool|Polyhedronization|Determinism|DoorBuilder)\.|^cli\.bench_threads$$
 TSAN_ENV     ?= TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/scripts/sanitizers/tsan.supp
-# Fuzzing (fuzz/): every target for FUZZ_SECONDS, a crash fails (fuzz/run.sh).
+# Fuzzing (fuzz/README.md): every target for FUZZ_SECONDS; a crash fails.
 FUZZ_SECONDS ?= 8
 
 # The project's own sources (never build trees or third-party code).
@@ -77,7 +79,7 @@ check: configure
 
 # Separate trees: sanitizer objects must never mix with the Release build used for timings.
 asan: deps
-	cmake -S . -B $(ASAN_DIR) -DDFSR_SANITIZE=ON $(SAN_BUILD_ARGS) $(CMAKE_ARGS)
+	$(ASAN_CONFIGURE)
 	cmake --build $(ASAN_DIR) -j$(JOBS) --target $(ASAN_TARGETS)
 	$(ASAN_ENV) ctest --test-dir $(ASAN_DIR) $(CTEST_ARGS) $(ASAN_LABELS)
 
@@ -88,10 +90,9 @@ tsan: deps
 
 # libFuzzer ships with clang (libclang-rt-14-dev); only the fuzz targets and their libraries.
 fuzz: deps
-	cmake -S . -B $(FUZZ_DIR) -DDFSR_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ -DDFSR_BUILD_TESTS=OFF \
-	  $(SAN_BUILD_ARGS) $(CMAKE_ARGS)
-	cmake --build $(FUZZ_DIR) -j$(JOBS) --target dfsr_fuzzers
-	fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+	$(ASAN_CONFIGURE)
+	cmake --build $(ASAN_DIR) -j$(JOBS) --target dfsr_fuzzers
+	fuzz/run.sh $(ASAN_DIR) $(FUZZ_SECONDS)
 
 format:
 	$(CLANG_FORMAT) -i $(FORMAT_FILES)
@@ -106,4 +107,4 @@ tidy: configure
 	$(if $(strip $(TIDY_FILES)),printf '%s\n' $(TIDY_FILES) | xargs -P$(JOBS) -n1 $(CLANG_TIDY) -p $(BUILD_DIR) $(TIDY_FLAGS),@echo "tidy: no files")
 
 clean:
-	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(TSAN_DIR) $(FUZZ_DIR)
+	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(TSAN_DIR)

@@ -1,12 +1,14 @@
-# Sanitizer and fuzzing builds (Makefile: `make asan`, `make tsan`, `make fuzz`), each in its own
-# build tree: instrumented objects must never mix with the Release build used for timings.
+# Sanitizer and fuzzing builds (Makefile: `make asan`, `make tsan`, `make fuzz`), each in a build
+# tree of its own: instrumented objects must never mix with the Release build used for timings.
 #   DFSR_SANITIZE  AddressSanitizer + UndefinedBehaviorSanitizer (gcc or clang)
+#   DFSR_FUZZ      the same, plus libFuzzer's coverage instrumentation and the fuzz/ targets
+#                  (clang only). The tests build in such a tree too: `make asan` and `make fuzz`
+#                  share one (build-asan), so the libraries are compiled under ASan once.
 #   DFSR_TSAN      ThreadSanitizer (gcc or clang; excludes the other two)
-#   DFSR_FUZZ      libFuzzer targets in fuzz/ with ASan + UBSan (clang only)
 # DFSR_SANITIZER_FLAGS is what the build records in every result's context.
 option(DFSR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DFSR_TSAN "Build with ThreadSanitizer (make tsan)" OFF)
-option(DFSR_FUZZ "Build the libFuzzer targets of fuzz/ with ASan + UBSan (clang; make fuzz)" OFF)
+option(DFSR_FUZZ "ASan + UBSan + libFuzzer coverage, and the fuzz/ targets (clang; make fuzz)" OFF)
 
 set(DFSR_SANITIZER_FLAGS "")
 set(DFSR_SANITIZER_LINK "")

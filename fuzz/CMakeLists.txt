@@ -1,4 +1,4 @@
-# libFuzzer targets (DFSR_FUZZ=ON, clang; `make fuzz` builds and runs them in build-fuzz/).
+# libFuzzer targets (DFSR_FUZZ=ON, clang; `make fuzz` builds and runs them in build-asan/).
 # One target per reader or parser dfsr owns; each links only the library it fuzzes. The run
 # script fuzz/run.sh gives each a time budget, seeds and dictionary, and fails on a crash.
 add_custom_target(dfsr_fuzzers)

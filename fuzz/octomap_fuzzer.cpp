@@ -7,8 +7,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // The format comes from the first line, not the name: one extension reaches both readers.
   const std::string path = dfsr::fuzz::WriteScratchFile(data, size, ".bt");
+  dfsr::datasets::MapLoadOptions options;
+  options.max_voxels = std::size_t{1} << 22;  // Each input fast; a bigger grid is the same code.
   try {
-    dfsr::datasets::LoadMap(path);
+    dfsr::datasets::LoadMap(path, options);
   } catch (const dfsr::Error&) {
     // A refusal naming the problem: the contract for bad input.
   }

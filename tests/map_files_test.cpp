@@ -89,6 +89,27 @@ TEST_F(MapFiles, BadFullDataTreesAreRefusedNamingTheFile) {
   ExpectError(e, "not an OctoMap", [&] { LoadMap(e); });
 }
 
+// Three leaves at corners of liboctomap's key space: a 100-byte file whose dense grid would be
+// 65536 x 32767 voxels (2 GB of cells, 16 GB of free-volume sums while loading).
+TEST_F(MapFiles, TreesSpanningTheKeySpaceAreRefusedBeforeAllocating) {
+  octomap::OcTree tree(1.0);
+  tree.updateNode(-32767.5, -32767.5, 0.5, true);
+  tree.updateNode(32767.5, -32767.5, 0.5, true);
+  tree.updateNode(-32767.5, 32765.5, 0.5, false);
+  const std::string bt = Path("corners.bt");
+  ASSERT_TRUE(tree.writeBinary(bt));
+  EXPECT_LT(std::filesystem::file_size(bt), 1000U);
+  ExpectError(bt, "more than max_voxels", [&] { LoadMap(bt); });
+  octomap::OcTree room(0.1);
+  FillTree(room);
+  const std::string room_bt = Path("room.bt");
+  ASSERT_TRUE(room.writeBinary(room_bt));
+  EXPECT_EQ(LoadMap(room_bt).size(), 12U * 4 * 4);  // Within the default limit, not within 100.
+  MapLoadOptions small;
+  small.max_voxels = 100;
+  ExpectError(room_bt, "more than max_voxels (100)", [&] { LoadMap(room_bt, small); });
+}
+
 TEST_F(MapFiles, VoxelFileRoundTrips) {
   OccupancyGrid g(Index3(5, 3, 2), Vec3(-1.25, 0.5, 1e-3), 0.05);
   g.set(0, 1, 1, Cell::kOccupied);

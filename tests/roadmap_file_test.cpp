@@ -6,6 +6,7 @@
 #include <bit>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -150,6 +151,17 @@ TEST_F(RoadmapFiles, DamagedBinaryFilesAreRefused) {
   sum.back() = static_cast<char>(sum.back() ^ 1);
   ExpectRefused(Write("sum.dfsrmap", sum), "checksum mismatch");
   ExpectRefused(Write("long.dfsrmap", good + "x"), "corrupt");
+}
+
+// Both forms hold the same model: a binary file may not carry a statistic that JSON, which has
+// no NaN, cannot (the reader refuses it; the JSON writer writes null, which its reader refuses).
+TEST_F(RoadmapFiles, NonFiniteStatisticsAreRefusedInEitherForm) {
+  RoadmapFile file = ClusterFiles().static_file;
+  file.statistics["build_s"] = std::numeric_limits<double>::quiet_NaN();
+  WriteRoadmapBinary(Path("nan.dfsrmap"), file);
+  ExpectRefused(Path("nan.dfsrmap"), "statistic 'build_s' is not finite");
+  WriteRoadmapJson(Path("nan.json"), file);
+  ExpectRefused(Path("nan.json"), "wrong type");
 }
 
 TEST_F(RoadmapFiles, DamagedJsonFilesAreRefused) {

@@ -24,6 +24,7 @@ OccupancyGrid ReadOctomap(const std::string& path, const MapLoadOptions& options
   LoadOptions o;
   o.resolution = options.resolution;
   o.unknown_as = options.unknown_as;
+  o.max_voxels = options.max_voxels;
   return LoadOctomap(path, o);
 }
 
@@ -47,6 +48,7 @@ OccupancyGrid ReadPointCloud(const std::string& path, const MapLoadOptions& opti
   PointCloudMapOptions o;
   if (options.resolution > 0.0) o.resolution = options.resolution;
   o.up_axis = options.up_axis;
+  o.max_voxels = options.max_voxels;
   o.unobserved = options.unknown_as == Cell::kFree       ? Unobserved::kFree
                  : options.unknown_as == Cell::kOccupied ? Unobserved::kOccupied
                                                          : Unobserved::kUnknown;

@@ -199,6 +199,12 @@ OccupancyGrid LoadOctomap(const std::string& path, const LoadOptions& options) {
     if (!(n <= 2147483647.0)) Fail(path, "grid too large for the crop box and resolution");
     dims[a] = std::max(1, static_cast<int>(n));
   }
+  const double voxels = static_cast<double>(dims.x()) * dims.y() * dims.z();
+  if (voxels > static_cast<double>(options.max_voxels)) {
+    Fail(path, "the grid would have " + std::to_string(static_cast<long long>(voxels)) +
+                   " voxels, more than max_voxels (" + std::to_string(options.max_voxels) +
+                   "): crop the tree or choose a coarser resolution");
+  }
   OccupancyGrid grid(dims, origin, res, options.unknown_as);
 
   // Per voxel: free volume covered by free leaves, and whether an occupied leaf overlaps it.

@@ -31,6 +31,9 @@ void ValidateRoadmapFile(const std::string& path, const RoadmapFile& file) {
     if (!std::isfinite(m.origin[a])) FailRoadmap(path, "map origin must be finite");
     if (!std::isfinite(m.world_offset[a])) FailRoadmap(path, "map world_offset must be finite");
   }
+  // JSON has no NaN: a non-finite statistic in a binary file could not be written as JSON.
+  for (const auto& [key, value] : file.statistics)
+    if (!std::isfinite(value)) FailRoadmap(path, "statistic '" + key + "' is not finite");
   std::set<std::int32_t> ids;
   for (const RoadmapFileNode& n : file.nodes) {
     if (n.id < 0) FailRoadmap(path, "node id " + std::to_string(n.id) + " is negative");

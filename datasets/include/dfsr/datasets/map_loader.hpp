@@ -22,6 +22,9 @@ struct MapLoadOptions {
   Cell unknown_as = Cell::kUnknown;
   /// Point clouds and meshes: the file's axis that points up (a camera-frame scan: -y).
   UpAxis up_axis = UpAxis::kZ;
+  /// Refuse a grid of more voxels than this (OctoMap trees, point clouds and meshes; a raw
+  /// voxel file holds its voxels, so its size bounds it): memory, not a silent exhaustion.
+  std::size_t max_voxels = std::size_t{1} << 28;
 };
 
 /// A map format LoadMap reads: its file extensions (lower case, with the dot) and its name.

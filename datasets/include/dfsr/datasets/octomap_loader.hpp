@@ -1,6 +1,7 @@
 // Loads an OctoMap tree, binary (.bt) or full-data (.ot), into a dense OccupancyGrid.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -20,6 +21,10 @@ struct LoadOptions {
   /// all the same, the design's rule); kOccupied merges it; kFree is the optimistic rule
   /// (unsafe, for experiments only).
   Cell unknown_as = Cell::kUnknown;
+  /// Refuse grids of more voxels than this (about 10 bytes each while loading): a tree of a
+  /// few nodes at opposite corners of the key space spans 65536 voxels per axis. The point
+  /// cloud loader's limit (PointCloudMapOptions::max_voxels).
+  std::size_t max_voxels = std::size_t{1} << 28;
 };
 
 /// Re-voxelisation is conservative: a grid voxel is occupied if any occupied leaf overlaps it
@@ -30,7 +35,7 @@ struct LoadOptions {
 /// threshold). Unobserved space is what neither format stores.
 /// Throws dfsr::Error naming the file and the problem: unreadable file, not an OctoMap
 /// OcTree, malformed header, truncated or corrupt data, node-count mismatch, empty tree, an
-/// empty crop, or bad options. The data is validated before liboctomap parses it, because
+/// empty crop, a grid over `max_voxels`, or bad options. The data is validated before liboctomap parses it, because
 /// liboctomap does not check for a truncated stream.
 OccupancyGrid LoadOctomap(const std::string& path, const LoadOptions& options = {});
 

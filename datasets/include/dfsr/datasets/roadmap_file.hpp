@@ -61,7 +61,7 @@ struct RoadmapFile {
   int version = kRoadmapFileVersion;
   RoadmapMapInfo map;
   std::map<std::string, std::string> variants;  ///< Seam -> spec (SeamSpecs::ToRecordMap()).
-  std::map<std::string, double> statistics;     ///< E.g. coverage, build_s; informative.
+  std::map<std::string, double> statistics;     ///< E.g. coverage, build_s; informative, finite.
   std::vector<RoadmapFileNode> nodes;           ///< Ascending id.
   std::vector<RoadmapFileEdge> edges;           ///< Ascending (a, b).
 
