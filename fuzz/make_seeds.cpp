@@ -55,8 +55,8 @@ void WriteRoadmapSeeds(const fs::path& dir) {
   po.seed = 3;
   po.target_coverage = 0.6;
   const dfsr::OccupancyGrid map = dfsr::testing::RandomBlockMap(3, dfsr::Vec3(3, 3, 1.2), 3);
-  dfsr::testing::SmallRoadmap s = dfsr::testing::BuildRoadmap(
-      dfsr::CspaceMap::Build(map, 0.2), po, "prior", "rils", "brute", "vertex");
+  dfsr::testing::SmallRoadmap s = dfsr::testing::BuildRoadmap(dfsr::CspaceMap::Build(map, 0.2), po,
+                                                              "prior", "rils", "brute", "vertex");
   const dfsr::datasets::RoadmapFile file =
       dfsr::datasets::RoadmapFileOf(*s.roadmap, dfsr::datasets::MapInfoOf(map, "fuzz seed", 0.2),
                                     {{"seed", "rils"}, {"stabbing", "brute"}});

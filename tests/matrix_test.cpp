@@ -317,6 +317,18 @@ INSTANTIATE_TEST_SUITE_P(
                 "'configs[0].redundancy' must not be empty"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
+// A range through subnormal numbers is read like any other (it threw std::out_of_range from
+// the rounding's std::stod, not a dfsr::Error).
+TEST(Matrix, SubnormalRangesAreRead) {
+  const Matrix m = ParseMatrix(
+      R"({"name":"a","scenarios":["cluster"],"parameters":{"robot_radius":{"from":1e-320,"to":3e-320,"step":1e-320}}})");
+  ASSERT_FALSE(m.cells.empty());
+  for (const MatrixCell& c : m.cells) {
+    EXPECT_GT(c.scenario_options.robot_radius, 0.0);
+    EXPECT_LT(c.scenario_options.robot_radius, 1e-319);
+  }
+}
+
 TEST(Matrix, ShardsPartitionTheCellsExactly) {
   for (std::size_t n = 1; n <= 6; ++n) {
     std::vector<int> seen(23, 0);

@@ -413,6 +413,15 @@ TEST_F(PointCloudFiles, BadInputIsAnErrorNamingTheFileAndTheProblem) {
                           "VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nCOUNT 1 1\n"
                           "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2\n"),
                     "FIELDS has no 'z'"));
+  // Header numbers whose products overflow a 64-bit integer (undefined behaviour before).
+  EXPECT_TRUE(fails(Write("huge.pcd",
+                          "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                          "WIDTH 4611686018427387904\nHEIGHT 4\nDATA binary\n"),
+                    "WIDTH x HEIGHT is too large"));
+  EXPECT_TRUE(fails(Write("wide.pcd",
+                          "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                          "COUNT 1 1 4611686018427387904\nWIDTH 1\nHEIGHT 1\nDATA binary\n"),
+                    "SIZE x COUNT is too large"));
   // Binary and compressed files cut short, and a compressed block whose size words lie.
   for (const auto& [name, compressed] :
        {std::pair{"binary.pcd", false}, std::pair{"comp.pcd", true}}) {

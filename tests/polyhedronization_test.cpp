@@ -1,5 +1,6 @@
 // Polyhedronization (Algorithm 1) on worker threads: the batch fixes the result, so 1 to 4
-// threads (4: more than CI's two cores, so workers interleave) give the same polytopes and counts for every registered seed generator.
+// threads (4: more than CI's two cores, so workers interleave) give the same polytopes and counts
+// for every registered seed generator.
 #include <gtest/gtest.h>
 
 #include "dfsr/roadmap/polyhedronization.hpp"

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -187,10 +188,11 @@ class Parser {
   }
 
   /// 12 significant digits: 0.1 + 2 * 0.1 is 0.3 in a cell, not 0.30000000000000004.
+  /// strtod, not stod: stod throws std::out_of_range for a subnormal such as 1e-320.
   static double Round(double x) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.12g", x);
-    return std::stod(buf);
+    return std::strtod(buf, nullptr);
   }
 
  private:

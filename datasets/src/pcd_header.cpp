@@ -34,6 +34,13 @@ long long ToCount(const std::string& path, const std::string& key, const std::st
   Fail(path, "header field " + key + " '" + word + "' is not a non-negative integer");
 }
 
+/// a * b, or an error naming `what` when it overflows (header numbers are the file's own).
+long long Product(const std::string& path, long long a, long long b, const std::string& what) {
+  long long out = 0;
+  if (__builtin_mul_overflow(a, b, &out)) Fail(path, what + " is too large");
+  return out;
+}
+
 std::uint32_t ReadU32(const std::string& bytes, std::size_t at) {
   std::uint32_t v = 0;
   std::memcpy(&v, bytes.data() + at, sizeof v);  // PCD binary data is little-endian
@@ -100,16 +107,21 @@ long long CheckPcdHeader(const std::string& path) {
     Fail(path, "SIZE, TYPE and COUNT must have one entry per FIELDS entry (" +
                    std::to_string(fields.size()) + ")");
   }
+  const long long grid = Product(path, width, std::max(1LL, height), "WIDTH x HEIGHT");
   if (points < 0) {
     if (width < 0) Fail(path, "header has neither POINTS nor WIDTH");
-    points = width * std::max(1LL, height);
+    points = grid;
   }
-  if (width >= 0 && width * std::max(1LL, height) != points) {
+  if (width >= 0 && grid != points) {
     Fail(path, "header says POINTS " + std::to_string(points) +
-                   " but WIDTH x HEIGHT = " + std::to_string(width * std::max(1LL, height)));
+                   " but WIDTH x HEIGHT = " + std::to_string(grid));
   }
   long long point_bytes = 0;
-  for (std::size_t f = 0; f < fields.size(); ++f) point_bytes += sizes[f] * counts[f];
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    const long long field_bytes = Product(path, sizes[f], counts[f], "SIZE x COUNT");
+    if (__builtin_add_overflow(point_bytes, field_bytes, &point_bytes))
+      Fail(path, "the bytes per point are too many");
+  }
   const std::size_t available = bytes.size() - pos;
   const auto held = [&](long long n) {
     return "header says " + std::to_string(points) + " points, the data holds " +
@@ -130,7 +142,8 @@ long long CheckPcdHeader(const std::string& path) {
     if (available < 8) Fail(path, "binary_compressed data truncated (no size words)");
     const std::uint32_t compressed = ReadU32(bytes, pos);
     const std::uint32_t uncompressed = ReadU32(bytes, pos + 4);
-    if (static_cast<long long>(uncompressed) != points * point_bytes) {
+    if (static_cast<long long>(uncompressed) !=
+        Product(path, points, point_bytes, "POINTS x bytes per point")) {
       Fail(path, "header says " + std::to_string(points) + " points of " +
                      std::to_string(point_bytes) + " bytes, the compressed block unpacks to " +
                      std::to_string(uncompressed) + " bytes (corrupt file or lying header)");

@@ -35,8 +35,8 @@ struct LoadOptions {
 /// threshold). Unobserved space is what neither format stores.
 /// Throws dfsr::Error naming the file and the problem: unreadable file, not an OctoMap
 /// OcTree, malformed header, truncated or corrupt data, node-count mismatch, empty tree, an
-/// empty crop, a grid over `max_voxels`, or bad options. The data is validated before liboctomap parses it, because
-/// liboctomap does not check for a truncated stream.
+/// empty crop, a grid over `max_voxels`, or bad options. The data is validated before liboctomap
+/// parses it, because liboctomap does not check for a truncated stream.
 OccupancyGrid LoadOctomap(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace dfsr::datasets
