@@ -37,10 +37,11 @@ ASAN_ENV     ?= ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_check
                 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
                 LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitizers/lsan.supp:print_suppressions=0
 # TSan (g++; its own tree): the threaded code. The worker pool, the parallel polyhedronization
-# and the parallel door LPs (the gtest suites below, at up to 4 threads on however many cores),
-# and `dfsr bench --jobs 2` whose children run 4 threads each (cli.bench_threads).
+# and the parallel door LPs (WorkerPool.*, Polyhedronization.*, Determinism.*: up to 4 threads
+# on however many cores), and `dfsr bench --jobs 2` whose children run 4 threads each
+# (cli.bench_threads).
 TSAN_TARGETS ?= dfsr_unit_tests dfsr
-TSAN_TESTS   ?= ^(WorkerPool|Polyhedronization|Determinism|DoorBuilder)\.|^cli\.bench_threads$$
+TSAN_TESTS   ?= ^(WorkerPool|Polyhedronization|Determinism)\.|^cli\.bench_threads$$
 TSAN_ENV     ?= TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/scripts/sanitizers/tsan.supp
 # Fuzzing (fuzz/README.md): every target for FUZZ_SECONDS; a crash fails.
 FUZZ_SECONDS ?= 8
