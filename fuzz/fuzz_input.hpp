@@ -10,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include "dfsr/geometry/types.hpp"  // dfsr::Error, the one refusal a target accepts
+
 namespace dfsr::fuzz {
 
 /// Writes `data` to this process's scratch file (in $TMPDIR, else /tmp) named with `extension`

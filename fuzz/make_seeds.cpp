@@ -1,5 +1,5 @@
-// dfsr_fuzz_seeds OUT: writes the generated seed corpora, one folder per fuzz target, with
-// dfsr's own writers and liboctomap, so the seeds follow the formats as they change and no
+// dfsr_fuzz_seeds OUT [SCAN.bt]: writes the generated seed corpora, one folder per fuzz target,
+// with dfsr's own writers and liboctomap, so the seeds follow the formats as they change and no
 // binary file is committed. The committed seeds (fuzz/corpus/) and the real files the run
 // script adds (geb079.bt, bench/configs, tests/fixtures) complete them.
 #include <octomap/OcTree.h>
@@ -23,6 +23,24 @@ void WriteText(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
   if (!out) throw dfsr::Error("dfsr_fuzz_seeds: cannot write " + path.string());
+}
+
+// A 2 x 2 x 1.5 m piece of a real scan (geb079.bt, if given): its leaves in that box, re-inserted
+// at the finest depth. The whole scan is 200 KB and takes seconds per input under ASan.
+void WriteRealOctomapSeeds(const fs::path& dir, const std::string& scan) {
+  octomap::OcTree real(0.1);
+  if (!real.readBinary(scan)) throw dfsr::Error("dfsr_fuzz_seeds: cannot read " + scan);
+  double x0, y0, z0, x1, y1, z1;
+  real.getMetricMin(x0, y0, z0);
+  real.getMetricMax(x1, y1, z1);
+  const octomap::point3d lo(static_cast<float>(x0 + 0.4 * (x1 - x0)),
+                            static_cast<float>(y0 + 0.4 * (y1 - y0)), static_cast<float>(z0));
+  const octomap::point3d hi = lo + octomap::point3d(2.0F, 2.0F, 1.5F);
+  octomap::OcTree piece(real.getResolution());
+  for (auto it = real.begin_leafs_bbx(lo, hi); it != real.end_leafs_bbx(); ++it)
+    piece.updateNode(it.getCoordinate(), real.isNodeOccupied(*it));
+  piece.writeBinary((dir / "geb079-piece.bt").string());
+  piece.write((dir / "geb079-piece.ot").string());
 }
 
 // A 2 m tree at 0.25 m: a floor of occupied leaves, free space above, a pruned free block.
@@ -91,8 +109,8 @@ void WritePcdSeeds(const fs::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: dfsr_fuzz_seeds OUT_DIR\n";
+  if (argc != 2 && argc != 3) {
+    std::cerr << "usage: dfsr_fuzz_seeds OUT_DIR [SCAN.bt]\n";
     return 2;
   }
   const fs::path out(argv[1]);
@@ -100,6 +118,7 @@ int main(int argc, char** argv) {
     for (const char* t : {"octomap", "voxel_file", "roadmap_file", "variant_spec", "pcd_header"})
       fs::create_directories(out / t);
     WriteOctomapSeeds(out / "octomap");
+    if (argc == 3) WriteRealOctomapSeeds(out / "octomap", argv[2]);
     WriteVoxelSeeds(out / "voxel_file");
     WriteRoadmapSeeds(out / "roadmap_file");
     WriteVariantSpecSeeds(out / "variant_spec");

@@ -23,16 +23,20 @@ fi
 # Generated seeds (fuzz/make_seeds.cpp), rewritten every run so they follow the formats.
 seeds="$build/fuzz-seeds"
 rm -rf "$seeds"
-"$build/fuzz/dfsr_fuzz_seeds" "$seeds"
+# geb079.bt (BSD, liboctomap-dev's example scan) gives a piece of a real tree: the whole scan
+# takes seconds per input under ASan.
+geb=/usr/share/doc/liboctomap-dev/examples/data/geb079.bt
+if [[ -r "$geb" ]]; then
+  "$build/fuzz/dfsr_fuzz_seeds" "$seeds" "$geb"
+else
+  "$build/fuzz/dfsr_fuzz_seeds" "$seeds"
+fi
 
 # The real files each target starts from, beside the generated and committed seeds.
 real_seeds() {
   case "$1" in
     octomap)
-      # geb079.bt (BSD, liboctomap-dev's example scan) and a file that is not a tree.
-      local geb=/usr/share/doc/liboctomap-dev/examples/data/geb079.bt
-      [[ -r "$geb" ]] && echo "$geb"
-      echo "$root/tests/fixtures/garbage.bt" ;;
+      echo "$root/tests/fixtures/garbage.bt" ;;  # a file that is not a tree
     matrix)
       ls "$root"/bench/configs/*.json "$root"/tests/fixtures/*matrix*.json ;;
   esac
@@ -56,6 +60,8 @@ for t in "${targets[@]}"; do
   dirs=("$corpus" "$real")
   [[ -d "$seeds/$t" ]] && dirs+=("$seeds/$t")
   [[ -d "$here/corpus/$t" ]] && dirs+=("$here/corpus/$t")
+  # Inputs that once failed (fuzz/README.md): every run replays them first.
+  [[ -d "$here/regressions/$t" ]] && dirs+=("$here/regressions/$t")
   args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -print_final_stats=1
         -artifact_prefix="$artifacts/")
   [[ -r "$here/dicts/$t.dict" ]] && args+=(-dict="$here/dicts/$t.dict")

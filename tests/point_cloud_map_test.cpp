@@ -452,6 +452,13 @@ TEST_F(PointCloudFiles, BadInputIsAnErrorNamingTheFileAndTheProblem) {
   PointCloudMapOptions bad = o;
   bad.resolution = 0;
   EXPECT_TRUE(ThrowsErrorWith([&] { PointCloudToGrid(pts, bad); }, "resolution must be"));
+  // Found by fuzz/point_cloud_fuzzer.cpp (fuzz/regressions/point_cloud/): a padding whose voxel
+  // count is no 64-bit integer was converted anyway (undefined behaviour).
+  for (const double padding : {1e300, 1e30}) {
+    PointCloudMapOptions far = o;
+    far.padding = padding;
+    EXPECT_TRUE(ThrowsErrorWith([&] { PointCloudToGrid(pts, far); }, "padding too large"));
+  }
   bad = o;
   bad.max_voxels = 1000;
   EXPECT_TRUE(ThrowsErrorWith([&] { PointCloudToGrid(pts, bad); }, "more than max_voxels"));

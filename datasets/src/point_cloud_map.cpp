@@ -85,7 +85,10 @@ struct LocalFrame {
 LocalFrame MakeLocalFrame(const Aabb& data, const PointCloudMapOptions& o,
                           const std::string& source) {
   const double res = o.resolution;
-  const auto pad = static_cast<long long>(std::ceil(o.padding / res - 1e-9));
+  // In voxels, as the coordinates below: 1e300 m of padding is no integer (found by fuzzing).
+  const double pad_voxels = std::ceil(o.padding / res - 1e-9);
+  if (!(pad_voxels < 1e15)) Fail(source, "padding too large for the resolution");
+  const auto pad = static_cast<long long>(pad_voxels);
   LocalFrame f{Index3L::Zero(), Index3::Zero(), res};
   double voxels = 1.0;
   for (int a = 0; a < 3; ++a) {
