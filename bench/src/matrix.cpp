@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -24,6 +25,9 @@ using Json = nlohmann::json;  // Sorted keys: dump() is canonical.
 
 /// Ranges expand to at most this many values: a typo like step 0.0001 fails loudly.
 constexpr std::size_t kMaxRangeValues = 10000;
+/// A matrix expands to at most this many cells (as many as the largest seed list): a few bytes
+/// of ranges multiply to billions of cells, which would exhaust memory before running any.
+constexpr double kMaxCells = 100000;
 
 /// A swept parameter: key, integer or real, valid range and default (the value that means
 /// "the scenario's own" where there is one).
@@ -184,10 +188,11 @@ class Parser {
   }
 
   /// 12 significant digits: 0.1 + 2 * 0.1 is 0.3 in a cell, not 0.30000000000000004.
+  /// strtod, not stod: stod throws std::out_of_range for a subnormal such as 1e-320.
   static double Round(double x) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.12g", x);
-    return std::stod(buf);
+    return std::strtod(buf, nullptr);
   }
 
  private:
@@ -383,6 +388,17 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
   };
   std::vector<std::vector<std::vector<double>>> config_sweeps;
   for (const Config& cfg : configs) config_sweeps.push_back(sweeps_of(cfg));
+  double cell_count = 0;  // Before duplicates are merged; a double cannot overflow here.
+  for (const auto& sweeps : config_sweeps) {
+    double n = static_cast<double>(scenarios.size() * seeds.size());
+    for (const std::vector<double>& values : sweeps) n *= static_cast<double>(values.size());
+    cell_count += n;
+  }
+  if (cell_count > kMaxCells)
+    p.Fail("", "expands to " + std::to_string(static_cast<long long>(cell_count)) +
+                   " cells, more than the limit of " +
+                   std::to_string(static_cast<long long>(kMaxCells)) +
+                   ": split it into smaller matrices");
 
   const int check_every =
       j.contains("check_every")
