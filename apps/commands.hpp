@@ -30,6 +30,9 @@ Command AddCompareSeedsCommand(CLI::App& dfsr);
 /// `dfsr roadmap --map FILE --out ROADMAP`: a map's static roadmap, its statistics and file
 /// (apps/roadmap_command.cpp).
 Command AddRoadmapCommand(CLI::App& dfsr);
+/// `dfsr render --map FILE --figure NAME --out X.png|DIR|X.html`: figures of a map's static
+/// roadmap and the HTML viewer (apps/render_command.cpp).
+Command AddRenderCommand(CLI::App& dfsr);
 
 /// `dfsr bench MATRIX`: runs the cells of a benchmark matrix into a results database
 /// (bench/configs/README.md; apps/bench_command.cpp).

@@ -121,6 +121,7 @@ int Dfsr(int argc, char** argv) {
                                    dfsr::apps::AddRunCommand(dfsr),
                                    dfsr::apps::AddCompareSeedsCommand(dfsr),
                                    dfsr::apps::AddRoadmapCommand(dfsr),
+                                   dfsr::apps::AddRenderCommand(dfsr),
                                    dfsr::apps::AddBenchCommand(dfsr),
                                    dfsr::apps::AddMergeCommand(dfsr),
                                    dfsr::apps::AddReportCommand(dfsr),

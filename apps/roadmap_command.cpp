@@ -18,27 +18,23 @@
 #include "dfsr/geometry/rng.hpp"
 #include "dfsr/variants/exact_safety.hpp"
 #include "dfsr/variants/registry.hpp"
+#include "dfsr/viz/mesh_files.hpp"
+#include "dfsr/viz/scene.hpp"
 #include "run_options.hpp"
+#include "static_roadmap.hpp"
 #include "validators.hpp"
 
 namespace dfsr::apps {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 /// The options of `roadmap`.
 struct RoadmapArgs {
-  std::string map_path;  ///< --map; empty: --scenario.
-  std::string scenario;
-  double resolution = 0.0;
-  std::optional<double> radius;
-  std::string unknown_as = "unknown";
-  std::string up_axis = "z";
-  std::uint64_t seed = 1;
-  RunOverrides overrides;
+  StaticRoadmapArgs map;
   std::string out;
   bool quiet = false;
 };
+
+using Clock = std::chrono::steady_clock;
 
 Cell CellNamed(const std::string& name) {
   if (name == "occupied") return Cell::kOccupied;
@@ -50,15 +46,9 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-/// The map and robot radius the command works on, and what it is called in the file.
-struct MapInput {
-  OccupancyGrid grid;
-  double robot_radius = 0.2;
-  std::string source;
-  Vec3 world_offset = Vec3::Zero();  ///< World = grid frame + this (datasets::MapLoadInfo).
-};
+}  // namespace
 
-MapInput ReadInput(const RoadmapArgs& a) {
+MapInput ReadInput(const StaticRoadmapArgs& a) {
   MapInput in;
   if (!a.map_path.empty()) {
     datasets::MapLoadOptions o;
@@ -82,21 +72,16 @@ MapInput ReadInput(const RoadmapArgs& a) {
   return in;
 }
 
-int BuildRoadmap(const RoadmapArgs& a) {
+StaticRoadmap BuildStaticRoadmap(const StaticRoadmapArgs& a,
+                                 const std::function<void(const std::string&)>& say) {
+  StaticRoadmap r;
   bench::RunConfig cfg = ConfigFor("default", a.overrides);
-  auto say = [&a](const std::string& line) {
-    if (!a.quiet) std::cerr << "[dfsr] " << line << std::endl;
-  };
-  const std::string ext = std::filesystem::path(a.out).extension().string();
-  if (ext != ".json" && ext != ".dfsrmap" && ext != ".bin") {
-    throw Error("--out " + a.out + ": use .json (JSON) or .dfsrmap / .bin (binary)");
-  }
   say("reading " + (a.map_path.empty() ? "scenario " + a.scenario : a.map_path));
-  const MapInput in = ReadInput(a);
-  const OccupancyGrid& g = in.grid;
+  r.input = ReadInput(a);
+  const OccupancyGrid& g = r.input.grid;
   const auto t0 = Clock::now();
-  const CspaceMap cspace = CspaceMap::Build(g, in.robot_radius);
-  const auto t1 = Clock::now();
+  const CspaceMap cspace = CspaceMap::Build(g, r.input.robot_radius);
+  r.dilation_s = Seconds(t0, Clock::now());
 
   variants::RegisterBuiltinVariants();
   using variants::Seam;
@@ -106,34 +91,62 @@ int BuildRoadmap(const RoadmapArgs& a) {
   popt.threads = cfg.threads;
   say("polyhedronization to coverage " + std::to_string(popt.target_coverage));
   PolyhedronizationResult poly = Polyhedronize(cspace, *generator, popt);
-  std::size_t violations = 0;
-  for (const Piece& p : poly.polytopes) violations += oracle::ExactStaticViolations(p, cspace);
+  for (const Piece& p : poly.polytopes) r.violations += oracle::ExactStaticViolations(p, cspace);
 
   RoadmapOptions ropt = cfg.roadmap;
-  ropt.robot_radius = in.robot_radius;
+  ropt.robot_radius = r.input.robot_radius;
   ropt.query = variants::StabbingQueries().Create(cfg.variants[Seam::kQuery]);
   ropt.doors.point = variants::DoorPoints().Create(cfg.variants[Seam::kDoor]);
   ropt.doors.threads = cfg.threads;
-  const std::size_t polytopes = poly.polytopes.size();
-  DynamicRoadmap roadmap(std::move(poly.polytopes),
-                         variants::StabbingIndexes().Create(cfg.variants[Seam::kStabbing]),
-                         variants::RedundancyChecks().Create(cfg.variants[Seam::kRedundancy]),
-                         variants::GraphUpdaters().Create(cfg.variants[Seam::kGraphUpdate]), ropt);
+  r.polytopes = poly.polytopes.size();
+  r.roadmap = std::make_unique<DynamicRoadmap>(
+      std::move(poly.polytopes), variants::StabbingIndexes().Create(cfg.variants[Seam::kStabbing]),
+      variants::RedundancyChecks().Create(cfg.variants[Seam::kRedundancy]),
+      variants::GraphUpdaters().Create(cfg.variants[Seam::kGraphUpdate]), ropt);
   const auto g0 = Clock::now();
-  roadmap.BuildGraph();
-  const double graph_s = Seconds(g0, Clock::now());
+  r.roadmap->BuildGraph();
+  r.graph_s = Seconds(g0, Clock::now());
 
-  datasets::RoadmapMapInfo map_info = datasets::MapInfoOf(g, in.source, in.robot_radius);
-  for (int k = 0; k < 3; ++k) map_info.world_offset[k] = in.world_offset[k];
-  datasets::RoadmapFile file =
-      datasets::RoadmapFileOf(roadmap, std::move(map_info), cfg.variants.ToRecordMap());
-  file.statistics = {{"coverage", poly.coverage},
-                     {"target_coverage", popt.target_coverage},
-                     {"samples", static_cast<double>(poly.samples)},
-                     {"polyhedronization_s", poly.seconds},
-                     {"graph_s", graph_s},
-                     {"static_violations", static_cast<double>(violations)}};
-  datasets::WriteRoadmapFile(a.out, file);
+  datasets::RoadmapMapInfo map_info = datasets::MapInfoOf(g, r.input.source, r.input.robot_radius);
+  for (int k = 0; k < 3; ++k) map_info.world_offset[k] = r.input.world_offset[k];
+  r.file = datasets::RoadmapFileOf(*r.roadmap, std::move(map_info), cfg.variants.ToRecordMap());
+  r.file.statistics = {{"coverage", poly.coverage},
+                       {"target_coverage", popt.target_coverage},
+                       {"samples", static_cast<double>(poly.samples)},
+                       {"polyhedronization_s", poly.seconds},
+                       {"graph_s", r.graph_s},
+                       {"static_violations", static_cast<double>(r.violations)}};
+  r.poly_stats = std::move(poly);
+  r.target_coverage = popt.target_coverage;
+  return r;
+}
+
+namespace {
+
+int BuildRoadmap(const RoadmapArgs& args) {
+  const StaticRoadmapArgs& a = args.map;
+  auto say = [&args](const std::string& line) {
+    if (!args.quiet) std::cerr << "[dfsr] " << line << std::endl;
+  };
+  const std::string ext = std::filesystem::path(args.out).extension().string();
+  const bool mesh = viz::IsMeshFile(args.out);
+  if (ext != ".json" && ext != ".dfsrmap" && ext != ".bin" && !mesh) {
+    throw Error("--out " + args.out +
+                ": use .json (JSON), .dfsrmap / .bin (binary), or .ply / .obj (a mesh export)");
+  }
+  const StaticRoadmap r = BuildStaticRoadmap(a, say);
+  const MapInput& in = r.input;
+  const OccupancyGrid& g = in.grid;
+  const PolyhedronizationResult& poly = r.poly_stats;
+  const std::size_t violations = r.violations;
+  const std::size_t polytopes = r.polytopes;
+  const double graph_s = r.graph_s;
+  const DynamicRoadmap& roadmap = *r.roadmap;
+  const datasets::RoadmapFile& file = r.file;
+  if (mesh)
+    viz::WriteMeshFile(args.out, viz::SceneOf(file));
+  else
+    datasets::WriteRoadmapFile(args.out, file);
 
   const Index3& d = g.dims();
   std::ostringstream s;
@@ -149,10 +162,10 @@ int BuildRoadmap(const RoadmapArgs& a) {
     << "  voxels: free " << g.Count(Cell::kFree) << ", occupied " << g.Count(Cell::kOccupied)
     << ", unknown " << g.Count(Cell::kUnknown) << "\n"
     << "  robot radius " << in.robot_radius << " m: c-space free voxels " << poly.free_voxels
-    << " (dilation " << Seconds(t0, t1) << " s)\n"
+    << " (dilation " << r.dilation_s << " s)\n"
     << "roadmap: " << polytopes << " polytopes, " << roadmap.graph().edge_count() << " edges\n"
-    << "  coverage " << poly.coverage << " (target " << popt.target_coverage << "), "
-    << poly.samples << " samples, " << poly.rejected << " rejected\n"
+    << "  coverage " << poly.coverage << " (target " << r.target_coverage << "), " << poly.samples
+    << " samples, " << poly.rejected << " rejected\n"
     << "  build: polyhedronization " << poly.seconds << " s, graph " << graph_s << " s\n"
     << "  variants:";
   for (const auto& [seam, spec] : file.variants) s << " " << seam << "=" << spec;
@@ -161,20 +174,20 @@ int BuildRoadmap(const RoadmapArgs& a) {
     << (violations == 0 ? "passed (no blocked c-space voxel inside any polytope)"
                         : "FAILED (" + std::to_string(violations) + " violations)")
     << "\n"
-    << "wrote " << a.out << " (" << (ext == ".json" ? "JSON" : "binary") << ", "
-    << std::filesystem::file_size(a.out) << " bytes)\n";
+    << "wrote " << args.out << " ("
+    << (mesh             ? "mesh"
+        : ext == ".json" ? "JSON"
+                         : "binary")
+    << ", " << std::filesystem::file_size(args.out) << " bytes)\n";
   std::cout << s.str();
   return violations == 0 ? 0 : 3;
 }
 
 }  // namespace
 
-Command AddRoadmapCommand(CLI::App& dfsr) {
-  auto a = std::make_shared<RoadmapArgs>();
-  CLI::App* cmd = dfsr.add_subcommand(
-      "roadmap", "the static roadmap of a map file or a scenario: statistics and a roadmap file");
-  CLI::Option* map = cmd->add_option(
-                            "--map", a->map_path,
+void AddStaticRoadmapOptions(CLI::App& cmd, StaticRoadmapArgs& a) {
+  CLI::Option* map = cmd.add_option(
+                            "--map", a.map_path,
                             "a map file: " +
                                 [] {
                                   std::string s;
@@ -184,43 +197,56 @@ Command AddRoadmapCommand(CLI::App& dfsr) {
                                   return s;
                                 }())
                          ->type_name("FILE");
-  CLI::Option* scenario = cmd->add_option("--scenario", a->scenario, "a built-in scenario's map")
+  CLI::Option* scenario = cmd.add_option("--scenario", a.scenario, "a built-in scenario's map")
                               ->type_name("NAME")
                               ->check(ScenarioName());
   map->excludes(scenario);
   CLI::Option* res =
-      cmd->add_option("--res", a->resolution, "grid voxel size of the map file (m); 0 = its own")
+      cmd.add_option("--res", a.resolution, "grid voxel size of the map file (m); 0 = its own")
           ->type_name("R")
           ->check(NumberIn(0.0, 10.0, false))
           ->capture_default_str();
   res->excludes(scenario);
-  cmd->add_option("--radius", a->radius,
-                  "robot radius (m) the c-space is dilated by; default 0.2 (a scenario: its own)")
+  cmd.add_option("--radius", a.radius,
+                 "robot radius (m) the c-space is dilated by; default 0.2 (a scenario: its own)")
       ->type_name("r")
       ->check(NumberIn(0.0, 2.0, false));
-  cmd->add_option("--unknown-as", a->unknown_as,
-                  "what unobserved space of a map file becomes (unknown is blocked like occupied; "
-                  "free is unsafe)")
+  cmd.add_option("--unknown-as", a.unknown_as,
+                 "what unobserved space of a map file becomes (unknown is blocked like occupied; "
+                 "free is unsafe)")
       ->type_name("CELL")
       ->check(OneOf("cell", {"unknown", "occupied", "free"}))
       ->capture_default_str()
       ->excludes(scenario);
-  cmd->add_option("--up-axis", a->up_axis,
-                  "point clouds and meshes: the file's axis that points up (a camera-frame "
-                  "scan: -y)")
+  cmd.add_option("--up-axis", a.up_axis,
+                 "point clouds and meshes: the file's axis that points up (a camera-frame "
+                 "scan: -y)")
       ->type_name("AXIS")
       ->check(OneOf("axis", {"z", "-z", "y", "-y", "x", "-x"}))
       ->capture_default_str()
       ->excludes(scenario);
-  cmd->add_option("--seed", a->seed, "polyhedronization seed (and a scenario's)")
+  cmd.add_option("--seed", a.seed, "polyhedronization seed (and a scenario's)")
       ->type_name("N")
       ->check(IntegerIn(0, 1LL << 62))
       ->capture_default_str();
   for (const variants::Seam seam : {variants::Seam::kSeedGenerator, variants::Seam::kStabbing,
                                     variants::Seam::kDoor, variants::Seam::kGraphUpdate})
-    AddSeamOption(*cmd, a->overrides, seam);
-  AddBuildOptions(*cmd, a->overrides);
-  cmd->add_option("--out", a->out, "the roadmap file: .json or .dfsrmap / .bin (binary)")
+    AddSeamOption(cmd, a.overrides, seam);
+  AddBuildOptions(cmd, a.overrides);
+}
+
+void RequireMapOrScenario(const StaticRoadmapArgs& a) {
+  if (a.map_path.empty() && a.scenario.empty()) throw CLI::RequiredError("--map or --scenario");
+}
+
+Command AddRoadmapCommand(CLI::App& dfsr) {
+  auto a = std::make_shared<RoadmapArgs>();
+  CLI::App* cmd = dfsr.add_subcommand(
+      "roadmap", "the static roadmap of a map file or a scenario: statistics and a roadmap file");
+  AddStaticRoadmapOptions(*cmd, a->map);
+  cmd->add_option("--out", a->out,
+                  "the roadmap file: .json or .dfsrmap / .bin (binary); or a mesh of it: .ply or "
+                  ".obj (+ .mtl)")
       ->type_name("ROADMAP")
       ->required();
   cmd->add_flag("--quiet", a->quiet, "no progress lines");
@@ -229,10 +255,10 @@ Command AddRoadmapCommand(CLI::App& dfsr) {
       "chebyshev-reusing updater refuses --door centroid).  Prints the map's voxels, the roadmap's "
       "polytopes, edges, "
       "coverage and build times, and the static safety check (exit 3 if it fails); writes "
-      "ROADMAP (docs/FORMATS.md).");
+      "ROADMAP (docs/FORMATS.md): a roadmap file, or a PLY / OBJ mesh of its polytopes coloured "
+      "by state with the graph as line segments.");
   return {cmd, [a] {
-            if (a->map_path.empty() && a->scenario.empty())
-              throw CLI::RequiredError("--map or --scenario");
+            RequireMapOrScenario(a->map);
             return BuildRoadmap(*a);
           }};
 }

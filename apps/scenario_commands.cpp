@@ -14,6 +14,9 @@
 #include "dfsr/reports/paper_table.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/results_json.hpp"
+#include "dfsr/viz/html_viewer.hpp"
+#include "dfsr/viz/scene.hpp"
+#include "dfsr/viz/vtk_series.hpp"
 #include "run_options.hpp"
 #include "validators.hpp"
 
@@ -34,7 +37,51 @@ struct ScenarioRun {
   RunOverrides overrides;
   std::string out = "reports/out/paper";
   bool quiet = false;
+  std::string export_vtk;   ///< `run`: a VTK time series per run into this folder.
+  std::string export_html;  ///< `run`: an HTML viewer per run into this folder.
+  int export_every = 1;     ///< Record every k-th tick.
 };
+
+/// Records a run's ticks as a VTK series and/or viewer frames (`run --export-vtk/--export-html`).
+struct RunExport {
+  std::unique_ptr<viz::VtkSeriesWriter> vtk;
+  std::unique_ptr<viz::ViewerData> viewer;
+  std::string html;
+};
+
+/// Sets cfg.on_tick to record into `e`, named `stem` (scenario-config), as `a` asks.
+void AttachExport(const ScenarioRun& a, const std::string& stem, bench::RunConfig& cfg,
+                  RunExport& e) {
+  if (a.export_vtk.empty() && a.export_html.empty()) return;
+  if (!a.export_vtk.empty()) e.vtk = std::make_unique<viz::VtkSeriesWriter>(a.export_vtk, stem);
+  if (!a.export_html.empty()) {
+    std::filesystem::create_directories(a.export_html);
+    e.viewer = std::make_unique<viz::ViewerData>();
+    e.html = (std::filesystem::path(a.export_html) / (stem + ".html")).string();
+  }
+  const int every = a.export_every;
+  cfg.on_tick = [&e, every](int tick, double time, const DynamicRoadmap& roadmap,
+                            std::span<const std::optional<Obb>> placed) {
+    if (tick % every != 0) return;
+    viz::Scene scene = viz::SceneOf(roadmap, placed);
+    scene.time = time;
+    if (e.vtk) e.vtk->Add(scene);
+    if (e.viewer) e.viewer->Add(scene);
+  };
+}
+
+/// Writes what `e` recorded; prints what it wrote.
+void FinishExport(RunExport& e, const std::string& title) {
+  if (e.vtk)
+    std::cerr << "[dfsr] wrote " << e.vtk->Finish() << " (" << e.vtk->frames() << " frames)"
+              << std::endl;
+  if (e.viewer) {
+    viz::HtmlViewerOptions vo;
+    vo.title = title;
+    viz::WriteHtmlViewer(e.html, *e.viewer, vo);
+    std::cerr << "[dfsr] wrote " << e.html << " (" << e.viewer->frames() << " frames)" << std::endl;
+  }
+}
 
 /// The options `paper` and `run` share; `writes` (the footer) says what the command writes.
 void AddScenarioRunOptions(CLI::App& command, ScenarioRun& a, const std::string& writes) {
@@ -75,7 +122,10 @@ int RunScenarios(const ScenarioRun& a, bool paper) {
     for (const std::string& config : a.configs) {
       bench::RunConfig cfg = ConfigFor(config, a.overrides);
       if (!a.quiet) cfg.progress = PrintProgress;
+      RunExport exported;
+      AttachExport(a, name + "-" + config, cfg, exported);
       records.push_back(bench::RunScenario(sc, cfg));
+      FinishExport(exported, "dfsr run: " + name + ", " + config);
       reports::AppendJsonLine(jsonl, records.back());
       if (db) db->Insert(reports::CellOfRecord(records.back(), "paper"));
       std::cout << reports::PaperText({records.back()}) << std::endl;
@@ -161,6 +211,17 @@ Command AddRunCommand(CLI::App& dfsr) {
       ->type_name("NAME")
       ->required()
       ->check(ScenarioName());
+  cmd->add_option("--export-vtk", a->export_vtk,
+                  "also write each run as a VTK time series for ParaView: "
+                  "VTKDIR/SCENARIO-CONFIG.pvd and one .vtp per recorded tick")
+      ->type_name("VTKDIR");
+  cmd->add_option("--export-html", a->export_html,
+                  "also write each run as an HTML viewer: HTMLDIR/SCENARIO-CONFIG.html")
+      ->type_name("HTMLDIR");
+  cmd->add_option("--export-every", a->export_every, "record every k-th tick for the exports")
+      ->type_name("K")
+      ->check(IntegerIn(1, 1000000))
+      ->capture_default_str();
   AddScenarioRunOptions(*cmd, *a,
                         "Writes DIR/run.md and appends a row per configuration to "
                         "DIR/results.jsonl.");

@@ -77,6 +77,9 @@ target_compile_definitions(dfsr_point_cloud_office_tests PRIVATE
 # map_files_test.cpp writes OctoMap trees with liboctomap itself.
 target_include_directories(dfsr_unit_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(dfsr_unit_tests PRIVATE ${OCTOMAP_LIBRARIES})
+# Pictures and exports (dfsr/viz): meshes read back by Open3D, VTK as text, figures by pixels.
+dfsr_gtest(dfsr_viz_tests LABELS unit LIBRARIES dfsr_viz dfsr_bench Open3D::Open3D SOURCES
+  viz_test.cpp)
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.
 dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp)
 # CGAL exact references, apart so that CGAL's headers stay in few translation units.
@@ -101,6 +104,17 @@ dfsr_gtest(dfsr_cli_tests LABELS integration LIBRARIES dfsr_bench dfsr_cli SOURC
   roadmap_command_test.cpp)
 add_dependencies(dfsr_cli_tests dfsr)
 target_compile_definitions(dfsr_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
+# `dfsr render`, mesh exports and run exports on geb079.bt and office1.pcd (about 15 s).
+dfsr_gtest(dfsr_render_cli_tests LABELS integration slow LIBRARIES dfsr_bench Open3D::Open3D
+  SOURCES render_command_test.cpp)
+add_dependencies(dfsr_render_cli_tests dfsr dfsr_threejs)
+target_compile_definitions(dfsr_render_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>"
+  DFSR_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+# The HTML viewer in headless Chromium (skips without chromium unless CI is set).
+dfsr_gtest(dfsr_viewer_tests LABELS integration LIBRARIES dfsr_bench Open3D::Open3D SOURCES
+  viewer_chromium_test.cpp)
+add_dependencies(dfsr_viewer_tests dfsr dfsr_threejs)
+target_compile_definitions(dfsr_viewer_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
 
 # A GoogleTest file in no executable above would silently never run.
 file(GLOB_RECURSE DFSR_TEST_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}

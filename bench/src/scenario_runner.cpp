@@ -214,6 +214,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
       }
     }
     if (!sc.obstacles.empty()) ttick.push_back(tick_s);
+    if (cfg.on_tick) cfg.on_tick(t, time, roadmap, placed);
     if ((t + 1) % 50 == 0 || t + 1 == sc.ticks) {
       std::ostringstream s;
       s << sc.name << ": tick " << (t + 1) << "/" << sc.ticks << ", "

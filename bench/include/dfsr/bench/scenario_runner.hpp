@@ -4,6 +4,8 @@
 #pragma once
 
 #include <functional>
+#include <optional>
+#include <span>
 #include <string>
 
 #include "dfsr/datasets/scenario.hpp"
@@ -39,6 +41,13 @@ struct RunConfig {
   bool check_static = true;
   /// Called with one line of progress at a time; may be empty.
   std::function<void(const std::string&)> progress;
+  /// Called after each tick (outside the timed regions) with the tick index, its time (s), the
+  /// roadmap and the obstacles as the scenario placed them (nullopt: not placed); may be
+  /// empty. Exports (`dfsr run --export-vtk`) record the run through it; it must not change
+  /// the roadmap.
+  std::function<void(int tick, double time, const DynamicRoadmap& roadmap,
+                     std::span<const std::optional<Obb>> placed)>
+      on_tick;
 };
 
 /// Throws dfsr::Error for unknown variants, bad parameters, a seam without a spec, or a

@@ -1,0 +1,124 @@
+// `dfsr roadmap --out X.ply|X.obj`, `dfsr render` and `dfsr run --export-vtk/--export-html` as a
+// user runs them, on the real geb079.bt scan and office1.pcd, and on a built-in scenario.
+#include <gtest/gtest.h>
+#include <open3d/io/ImageIO.h>
+#include <open3d/io/TriangleMeshIO.h>
+
+#include <filesystem>
+#include <regex>
+#include <string>
+
+#include "support/run_dfsr.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace dfsr {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kGeb079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt";
+const fs::path kOffice1 = fs::path(DFSR_SHARED_DATA) / "office1.pcd";
+
+using Output = testing::DfsrOutput;
+using testing::Contains;
+
+class RenderCommand : public testing::ScratchDir {
+ protected:
+  Output Dfsr(const std::string& args) const { return testing::RunDfsr(args, dir_ / "run"); }
+};
+
+/// Pixels that are not the white background.
+std::size_t Drawn(const open3d::geometry::Image& image) {
+  std::size_t n = 0;
+  for (int y = 0; y < image.height_; ++y)
+    for (int x = 0; x < image.width_; ++x) {
+      const std::uint8_t* p = image.PointerAt<std::uint8_t>(x, y, 0);
+      n += (p[0] != 255 || p[1] != 255 || p[2] != 255) ? 1 : 0;
+    }
+  return n;
+}
+
+TEST_F(RenderCommand, RealScanToPlyAndObjMeshes) {
+  if (!fs::exists(kGeb079)) GTEST_SKIP() << kGeb079 << " not installed";
+  for (const char* name : {"geb.ply", "geb.obj"}) {
+    const Output o = Dfsr("roadmap --map " + kGeb079 + " --res 0.1 --coverage 0.2 --threads 2 " +
+                          "--quiet --out " + Path(name));
+    ASSERT_EQ(o.code, 0) << o.out << o.err;
+    EXPECT_TRUE(Contains(o.out, "(mesh, ")) << o.out;
+    open3d::geometry::TriangleMesh mesh;
+    ASSERT_TRUE(open3d::io::ReadTriangleMesh(Path(name), mesh));
+    EXPECT_GT(mesh.triangles_.size(), 100U);
+    // geb079's corridor at 0.1 m: 39 x 15 x 3.2 m.
+    const Eigen::Vector3d size = mesh.GetMaxBound() - mesh.GetMinBound();
+    EXPECT_LT(size.x(), 39.1);
+    EXPECT_GT(size.x(), 5.0);
+  }
+  EXPECT_TRUE(fs::exists(Path("geb.mtl")));
+}
+
+TEST_F(RenderCommand, EveryFigureOfTheRealScan) {
+  if (!fs::exists(kGeb079)) GTEST_SKIP() << kGeb079 << " not installed";
+  const Output o = Dfsr("render --map " + kGeb079 + " --res 0.1 --coverage 0.3 --threads 2 " +
+                        "--quiet --size 480x320 --out " + Path("fig"));
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  for (const char* f : {"map", "slice", "roadmap", "graph", "decomposition"}) {
+    open3d::geometry::Image image;
+    ASSERT_TRUE(open3d::io::ReadImage(Path(std::string("fig/") + f + ".png"), image)) << f;
+    EXPECT_EQ(image.width_, 480) << f;
+    EXPECT_EQ(image.height_, 320) << f;
+    EXPECT_GT(Drawn(image), 480U * 320U / 20) << f;  // Not a blank picture.
+  }
+}
+
+TEST_F(RenderCommand, Office1ScanSlice) {
+  if (!fs::exists(kOffice1)) GTEST_SKIP() << kOffice1 << " is absent";
+  const Output o = Dfsr("render --map " + kOffice1.string() +
+                        " --up-axis -y --unknown-as free --res 0.1 --radius 0.15 --coverage 0.5 "
+                        "--threads 2 --quiet --figure slice --size 300x300 --out " +
+                        Path("office.png"));
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  open3d::geometry::Image image;
+  ASSERT_TRUE(open3d::io::ReadImage(Path("office.png"), image));
+  std::size_t blue = 0;  // The complete polytopes' colour, unshaded in a slice.
+  for (int y = 0; y < image.height_; ++y)
+    for (int x = 0; x < image.width_; ++x) {
+      const std::uint8_t* p = image.PointerAt<std::uint8_t>(x, y, 0);
+      blue += (p[0] == 66 && p[1] == 133 && p[2] == 244) ? 1 : 0;
+    }
+  EXPECT_GT(blue, 300U * 300U / 50) << o.out;
+}
+
+TEST_F(RenderCommand, RunExportsAVtkSeriesAndAViewer) {
+  const Output o = Dfsr(
+      "run --scenario cluster --scale 0.5 --ticks 6 --export-every 2 --quiet "
+      "--out " +
+      Path("out") + " --export-vtk " + Path("vtk") + " --export-html " + Path("html"));
+  if (o.code != 0 && Contains(o.err, "three.js")) GTEST_SKIP() << o.err;
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  const std::string pvd = testing::ReadFile(Path("vtk/cluster-default.pvd"));
+  const auto frames =
+      std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), std::regex("<DataSet ")),
+                    std::sregex_iterator());
+  EXPECT_EQ(frames, 3);  // Ticks 0, 2 and 4.
+  const std::string vtp = testing::ReadFile(Path("vtk/cluster-default_000002.vtp"));
+  EXPECT_TRUE(Contains(vtp, "<VTKFile type=\"PolyData\"")) << vtp.substr(0, 300);
+  // The obstacles show as state-3 cells, and the run's pieces as state 2.
+  EXPECT_TRUE(std::regex_search(vtp, std::regex("Name=\"state\"[^<]* 3 ")));
+  EXPECT_TRUE(fs::exists(Path("html/cluster-default.html")));
+  EXPECT_TRUE(Contains(testing::ReadFile(Path("html/cluster-default.html")), "\"frames\":[{"));
+}
+
+TEST_F(RenderCommand, RefusesWhatItCannotWrite) {
+  Output o = Dfsr("render --scenario cluster --figure slice --quiet --out " + Path("x.jpg"));
+  EXPECT_NE(o.code, 0);
+  EXPECT_TRUE(Contains(o.err, "one figure is a .png")) << o.err;
+  o = Dfsr("render --scenario cluster --quiet --size 10x10 --out " + Path("d"));
+  EXPECT_NE(o.code, 0);
+  EXPECT_TRUE(Contains(o.err, "--size 10x10")) << o.err;
+  o = Dfsr("roadmap --scenario cluster --quiet --out " + Path("x.stl"));
+  EXPECT_NE(o.code, 0);
+  EXPECT_TRUE(Contains(o.err, ".ply / .obj")) << o.err;
+}
+
+}  // namespace
+}  // namespace dfsr
