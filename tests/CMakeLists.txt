@@ -110,8 +110,8 @@ dfsr_gtest(dfsr_render_cli_tests LABELS integration slow LIBRARIES dfsr_bench Op
 add_dependencies(dfsr_render_cli_tests dfsr dfsr_threejs)
 target_compile_definitions(dfsr_render_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>"
   DFSR_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
-# The HTML viewer in headless Chromium (skips without chromium unless CI is set).
-dfsr_gtest(dfsr_viewer_tests LABELS integration LIBRARIES dfsr_bench Open3D::Open3D SOURCES
+# The HTML viewer in headless Chromium (skips without chromium unless CI is set; about 40 s).
+dfsr_gtest(dfsr_viewer_tests LABELS integration slow LIBRARIES dfsr_bench Open3D::Open3D SOURCES
   viewer_chromium_test.cpp)
 add_dependencies(dfsr_viewer_tests dfsr dfsr_threejs)
 target_compile_definitions(dfsr_viewer_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")

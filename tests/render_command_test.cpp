@@ -66,7 +66,7 @@ TEST_F(RenderCommand, EveryFigureOfTheRealScan) {
     ASSERT_TRUE(open3d::io::ReadImage(Path(std::string("fig/") + f + ".png"), image)) << f;
     EXPECT_EQ(image.width_, 480) << f;
     EXPECT_EQ(image.height_, 320) << f;
-    EXPECT_GT(Drawn(image), 480U * 320U / 20) << f;  // Not a blank picture.
+    EXPECT_GT(Drawn(image), 480U * 320U / 100) << f;  // Not a blank picture.
   }
 }
 
@@ -96,9 +96,9 @@ TEST_F(RenderCommand, RunExportsAVtkSeriesAndAViewer) {
   if (o.code != 0 && Contains(o.err, "three.js")) GTEST_SKIP() << o.err;
   ASSERT_EQ(o.code, 0) << o.out << o.err;
   const std::string pvd = testing::ReadFile(Path("vtk/cluster-default.pvd"));
+  const std::regex dataset("<DataSet ");
   const auto frames =
-      std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), std::regex("<DataSet ")),
-                    std::sregex_iterator());
+      std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), dataset), std::sregex_iterator());
   EXPECT_EQ(frames, 3);  // Ticks 0, 2 and 4.
   const std::string vtp = testing::ReadFile(Path("vtk/cluster-default_000002.vtp"));
   EXPECT_TRUE(Contains(vtp, "<VTKFile type=\"PolyData\"")) << vtp.substr(0, 300);

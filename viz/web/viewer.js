@@ -29,7 +29,7 @@
                                           depthWrite: false, side: THREE.DoubleSide}),
     obstacle: new THREE.MeshLambertMaterial({color: P.obstacle}),
     map: new THREE.MeshLambertMaterial({color: P.map}),
-    graph: new THREE.LineBasicMaterial({color: P.graph}),
+    graph: new THREE.LineBasicMaterial({color: P.graph, depthTest: false}),
   };
   const edgeMat = {};
   for (const s of ['complete', 'decomposed', 'piece'])
@@ -105,6 +105,7 @@
       const geo = new THREE.BufferGeometry();
       geo.setAttribute('position', new THREE.Float32BufferAttribute(f.g, 3));
       const lines = new THREE.LineSegments(geo, mat.graph);
+      lines.renderOrder = 1;  // Over the transparent polytopes.
       lines.userData.own = true;
       groups.graph.add(lines);
     }
