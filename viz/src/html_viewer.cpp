@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -32,10 +33,11 @@ std::string ScriptSafe(std::string text) {
   return text;
 }
 
+/// Coordinates rounded to 0.1 mm: plenty for a viewer, and a third of the digits of a double.
 nlohmann::json Flat(const std::vector<Vec3>& points) {
   nlohmann::json a = nlohmann::json::array();
   for (const Vec3& p : points)
-    for (int k = 0; k < 3; ++k) a.push_back(static_cast<float>(p[k]));
+    for (int k = 0; k < 3; ++k) a.push_back(std::round(p[k] * 1e4) / 1e4);
   return a;
 }
 

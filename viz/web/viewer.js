@@ -156,7 +156,9 @@
   controls.target.copy(c);
   camera.position.set(c.x - 1.2 * r, c.y - 1.6 * r, c.z + 1.4 * r);
   controls.update();
-  showFrame(0);
+  // file://...html#frame=K opens at frame K (0-based; clamped).
+  const asked = /frame=(\d+)/.exec(window.location.hash);
+  showFrame(asked ? Math.min(parseInt(asked[1], 10), D.frames.length - 1) : 0);
   function animate() {
     requestAnimationFrame(animate);
     controls.update();

@@ -1,7 +1,8 @@
 // A self-contained HTML viewer of a roadmap or a dynamic run: one file with three.js inlined
 // and the scenes embedded as JSON, so that it opens offline from file://. A person orbits
 // (drag), zooms (wheel), toggles layers (polytopes by state, graph, obstacles, map voxels) and
-// scrubs time (a slider over the recorded frames). Data layout in docs/FORMATS.md.
+// scrubs time (a slider over the recorded frames). Data layout in docs/FORMATS.md; coordinates
+// are rounded to 0.1 mm.
 #pragma once
 
 #include <memory>
