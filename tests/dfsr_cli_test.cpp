@@ -44,6 +44,7 @@ TEST(DfsrCli, EverySubcommandHasItsOwnHelp) {
       {"compare-seeds", {"--scenario", "--seeds", "--generators", "--out", "--scale"}},
       {"roadmap",
        {"--map", "--scenario", "--res", "--radius", "--seed-generator", "--door", "--out"}},
+      {"render", {"--map", "--scenario", "--figure", "--size", "--slice-z", "--out"}},
       {"bench", {"MATRIX", "--list", "--cell", "--shard", "--jobs", "--db", "--emit-slurm"}},
       {"merge", {"OUT.db", "IN", "--force"}},
       {"report", {"DB", "--where", "--baseline", "--out", "--title", "--no-plots"}},
@@ -99,14 +100,17 @@ TEST(DfsrCli, UsageErrorsNameTheOptionAndExitWith2) {
        "dfsr list-scenarios: --seeds is not an option of list-scenarios (it is an option of "
        "compare-seeds)"},
       {"compare-seeds --threads 2",
-       "--threads is not an option of compare-seeds (it is an option of paper, run, roadmap)"},
+       "--threads is not an option of compare-seeds (it is an option of paper, run, roadmap, "
+       "render)"},
       {"bench m.json --configs default",
        "--configs is not an option of bench (it is an option of "
        "paper, run)"},
       {"paper --bogus", "dfsr paper: unknown option '--bogus'"},
       {"list-variants extra", "dfsr list-variants: unexpected argument 'extra'"},
       {"", "dfsr: no command given"},
-      {"fly", "unknown command 'fly'; commands: paper, run, compare-seeds, roadmap, bench, merge"},
+      {"fly",
+       "unknown command 'fly'; commands: paper, run, compare-seeds, roadmap, render, bench, "
+       "merge"},
       {"run --scenario cluster --threads x",
        "--threads: expected an integer in [0, 1024], got 'x'"},
       {"run --scenario cluster --threads -1", "--threads: expected an integer in [0, 1024]"},
