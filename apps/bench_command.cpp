@@ -149,7 +149,7 @@ int RunCell(const BenchArgs& a, const bench::Matrix& m, const std::string& db_pa
     };
     std::cerr << "[dfsr] cell " << c.index << " (" << Describe(c) << "): " << c.json << std::endl;
   }
-  const datasets::Scenario sc = datasets::MakeScenario(c.scenario, c.seed, c.scenario_options);
+  const datasets::Scenario sc = c.MakeScenario();
   reports::StoredRun run;
   run.experiment = m.name;
   run.matrix = m.json;

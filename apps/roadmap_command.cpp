@@ -18,6 +18,7 @@
 #include "dfsr/geometry/rng.hpp"
 #include "dfsr/variants/exact_safety.hpp"
 #include "dfsr/variants/registry.hpp"
+#include "map_options.hpp"
 #include "run_options.hpp"
 #include "validators.hpp"
 
@@ -28,23 +29,13 @@ using Clock = std::chrono::steady_clock;
 
 /// The options of `roadmap`.
 struct RoadmapArgs {
-  std::string map_path;  ///< --map; empty: --scenario.
+  MapChoice map;  ///< --map and how to read it; an empty path: --scenario.
   std::string scenario;
-  double resolution = 0.0;
-  std::optional<double> radius;
-  std::string unknown_as = "unknown";
-  std::string up_axis = "z";
   std::uint64_t seed = 1;
   RunOverrides overrides;
   std::string out;
   bool quiet = false;
 };
-
-Cell CellNamed(const std::string& name) {
-  if (name == "occupied") return Cell::kOccupied;
-  if (name == "free") return Cell::kFree;
-  return Cell::kUnknown;
-}
 
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -60,21 +51,17 @@ struct MapInput {
 
 MapInput ReadInput(const RoadmapArgs& a) {
   MapInput in;
-  if (!a.map_path.empty()) {
-    datasets::MapLoadOptions o;
-    o.resolution = a.resolution;
-    o.robot_radius = a.radius.value_or(0.2);
-    o.unknown_as = CellNamed(a.unknown_as);
-    o.up_axis = datasets::ParseUpAxis(a.up_axis);
+  if (!a.map.path.empty()) {
+    const datasets::MapLoadOptions o = a.map.LoadOptions();
     datasets::MapLoadInfo loaded;
-    in.grid = datasets::LoadMap(a.map_path, o, &loaded);
+    in.grid = datasets::LoadMap(a.map.path, o, &loaded);
     in.world_offset = loaded.shift;
     in.robot_radius = o.robot_radius;
-    in.source = a.map_path;
+    in.source = a.map.path;
     return in;
   }
   datasets::ScenarioOptions so;
-  if (a.radius) so.robot_radius = *a.radius;
+  if (a.map.radius) so.robot_radius = *a.map.radius;
   datasets::Scenario sc = datasets::MakeScenario(a.scenario, a.seed, so);
   in.grid = std::move(sc.map);
   in.robot_radius = sc.robot_radius;
@@ -91,7 +78,7 @@ int BuildRoadmap(const RoadmapArgs& a) {
   if (ext != ".json" && ext != ".dfsrmap" && ext != ".bin") {
     throw Error("--out " + a.out + ": use .json (JSON) or .dfsrmap / .bin (binary)");
   }
-  say("reading " + (a.map_path.empty() ? "scenario " + a.scenario : a.map_path));
+  say("reading " + (a.map.path.empty() ? "scenario " + a.scenario : a.map.path));
   const MapInput in = ReadInput(a);
   const OccupancyGrid& g = in.grid;
   const auto t0 = Clock::now();
@@ -173,45 +160,10 @@ Command AddRoadmapCommand(CLI::App& dfsr) {
   auto a = std::make_shared<RoadmapArgs>();
   CLI::App* cmd = dfsr.add_subcommand(
       "roadmap", "the static roadmap of a map file or a scenario: statistics and a roadmap file");
-  CLI::Option* map = cmd->add_option(
-                            "--map", a->map_path,
-                            "a map file: " +
-                                [] {
-                                  std::string s;
-                                  for (const datasets::MapFormat& f : datasets::MapFormats())
-                                    for (const std::string& e : f.extensions)
-                                      s += (s.empty() ? "" : ", ") + e;
-                                  return s;
-                                }())
-                         ->type_name("FILE");
   CLI::Option* scenario = cmd->add_option("--scenario", a->scenario, "a built-in scenario's map")
                               ->type_name("NAME")
                               ->check(ScenarioName());
-  map->excludes(scenario);
-  CLI::Option* res =
-      cmd->add_option("--res", a->resolution, "grid voxel size of the map file (m); 0 = its own")
-          ->type_name("R")
-          ->check(NumberIn(0.0, 10.0, false))
-          ->capture_default_str();
-  res->excludes(scenario);
-  cmd->add_option("--radius", a->radius,
-                  "robot radius (m) the c-space is dilated by; default 0.2 (a scenario: its own)")
-      ->type_name("r")
-      ->check(NumberIn(0.0, 2.0, false));
-  cmd->add_option("--unknown-as", a->unknown_as,
-                  "what unobserved space of a map file becomes (unknown is blocked like occupied; "
-                  "free is unsafe)")
-      ->type_name("CELL")
-      ->check(OneOf("cell", {"unknown", "occupied", "free"}))
-      ->capture_default_str()
-      ->excludes(scenario);
-  cmd->add_option("--up-axis", a->up_axis,
-                  "point clouds and meshes: the file's axis that points up (a camera-frame "
-                  "scan: -y)")
-      ->type_name("AXIS")
-      ->check(OneOf("axis", {"z", "-z", "y", "-y", "x", "-x"}))
-      ->capture_default_str()
-      ->excludes(scenario);
+  AddMapOptions(*cmd, a->map, scenario);
   cmd->add_option("--seed", a->seed, "polyhedronization seed (and a scenario's)")
       ->type_name("N")
       ->check(IntegerIn(0, 1LL << 62))
@@ -231,7 +183,7 @@ Command AddRoadmapCommand(CLI::App& dfsr) {
       "coverage and build times, and the static safety check (exit 3 if it fails); writes "
       "ROADMAP (docs/FORMATS.md).");
   return {cmd, [a] {
-            if (a->map_path.empty() && a->scenario.empty())
+            if (a->map.path.empty() && a->scenario.empty())
               throw CLI::RequiredError("--map or --scenario");
             return BuildRoadmap(*a);
           }};

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,10 +11,12 @@
 #include "dfsr/bench/named_configs.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
 #include "dfsr/bench/seed_comparison.hpp"
+#include "dfsr/datasets/map_scenario.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/reports/paper_table.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/results_json.hpp"
+#include "map_options.hpp"
 #include "run_options.hpp"
 #include "validators.hpp"
 
@@ -29,6 +32,8 @@ void PrintProgress(const std::string& line) { std::cerr << "[dfsr] " << line << 
 /// The options of `paper` and `run`.
 struct ScenarioRun {
   std::vector<std::string> scenarios;
+  MapChoice map;  ///< `run --map FILE`: the map file instead of a scenario.
+  MapObstacleChoice map_obstacles;
   std::vector<std::string> configs;  ///< Named configurations, one run each per scenario.
   ScenarioChoice scenario;
   RunOverrides overrides;
@@ -67,11 +72,20 @@ int RunScenarios(const ScenarioRun& a, bool paper) {
   }
   // Every configuration first: a refused combination stops the command before any work.
   for (const std::string& config : a.configs) ConfigFor(config, a.overrides);
-  for (const std::string& name : a.scenarios) {
+  // A map file is one scenario; its radius is --radius, as for a built-in one.
+  datasets::ScenarioOptions options = a.scenario.options;
+  if (a.map.radius) options.robot_radius = *a.map.radius;
+  std::optional<datasets::MapScenarioSpec> map;
+  if (!a.map.path.empty()) map = MapScenarioOf(a.map, a.map_obstacles);
+  const std::vector<std::string> names =
+      map ? std::vector<std::string>{datasets::MapScenarioName(*map)} : a.scenarios;
+  for (const std::string& name : names) {
     if (!a.quiet)
       std::cerr << "[dfsr] " << name << ": generating scenario (seed " << a.scenario.seed << ")"
                 << std::endl;
-    const datasets::Scenario sc = datasets::MakeScenario(name, a.scenario.seed, a.scenario.options);
+    const datasets::Scenario sc = map ? datasets::MakeMapScenario(*map, a.scenario.seed, options)
+                                      : datasets::MakeScenario(name, a.scenario.seed, options);
+    if (!a.quiet && map) std::cerr << "[dfsr] " << sc.description << std::endl;
     for (const std::string& config : a.configs) {
       bench::RunConfig cfg = ConfigFor(config, a.overrides);
       if (!a.quiet) cfg.progress = PrintProgress;
@@ -155,16 +169,28 @@ Command AddPaperCommand(CLI::App& dfsr) {
 Command AddRunCommand(CLI::App& dfsr) {
   auto a = std::make_shared<ScenarioRun>();
   a->configs = {"default"};
-  CLI::App* cmd = dfsr.add_subcommand("run", "one scenario run: its table and a results.jsonl row");
-  cmd->add_option_function<std::string>(
-         "--scenario", [a](const std::string& name) { a->scenarios = {name}; }, "the scenario")
-      ->type_name("NAME")
-      ->required()
-      ->check(ScenarioName());
+  CLI::App* cmd =
+      dfsr.add_subcommand("run", "one scenario or map-file run: its table and a results.jsonl row");
+  CLI::Option* scenario =
+      cmd->add_option_function<std::string>(
+             "--scenario", [a](const std::string& name) { a->scenarios = {name}; },
+             "a built-in scenario")
+          ->type_name("NAME")
+          ->check(ScenarioName());
+  CLI::Option* map = AddMapOptions(*cmd, a->map, scenario);
+  AddMapObstacleOptions(*cmd, a->map_obstacles, map);
   AddScenarioRunOptions(*cmd, *a,
+                        "Give --scenario or --map. On a map file the dynamic obstacles "
+                        "(--obstacles of --obstacle-size at --obstacle-speed) are placed on "
+                        "seeded loops free of the map's occupied and unknown voxels, or "
+                        "replayed from --obstacle-csv; the scenario is map:<file stem>.\n"
                         "Writes DIR/run.md and appends a row per configuration to "
                         "DIR/results.jsonl.");
-  return {cmd, [a] { return RunScenarios(*a, false); }};
+  return {cmd, [a] {
+            if (a->map.path.empty() && a->scenarios.empty())
+              throw CLI::RequiredError("--scenario or --map");
+            return RunScenarios(*a, false);
+          }};
 }
 
 Command AddCompareSeedsCommand(CLI::App& dfsr) {

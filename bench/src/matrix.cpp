@@ -4,7 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -255,6 +257,167 @@ std::vector<Config> ExpandConfigs(const Parser& p, const std::vector<ConfigSpec>
   return out;
 }
 
+/// One entry of "scenarios": a built-in scenario or a map file, and what of a map enters the
+/// cell's identity.
+struct ScenarioEntry {
+  std::string name;  ///< The built-in's name or "map:<name>".
+  std::string path;  ///< Its key path, for errors.
+  std::optional<datasets::MapScenarioSpec> map;
+  Json cell_map;  ///< The map's part of the cell JSON (content hashes, not paths).
+};
+
+const std::vector<std::string>& MapKeys() {
+  static const std::vector<std::string> keys = {"map",     "name",      "res",         "unknown_as",
+                                                "up_axis", "obstacles", "obstacle_csv"};
+  return keys;
+}
+
+/// A map file's path as written, resolved against the matrix file's folder if relative.
+std::string Resolve(const std::string& path, const std::string& origin) {
+  const std::filesystem::path p(path);
+  const std::filesystem::path base = std::filesystem::path(origin).parent_path();
+  return p.is_absolute() || base.empty() ? path : (base / p).string();
+}
+
+/// A map scenario from "map:FILE" (a string) or {"map": FILE, ...}.
+ScenarioEntry ReadMapEntry(const Parser& p, const Json& v, const std::string& path,
+                           const std::string& origin) {
+  datasets::MapScenarioSpec spec;
+  std::string unknown_as = "unknown";
+  std::string up_axis = "z";
+  if (v.is_string()) {
+    spec.path = v.get<std::string>().substr(4);
+    if (spec.path.empty()) p.Fail(path, "names no map file (write \"map:FILE\")");
+  } else {
+    p.OnlyKeys(v, path, MapKeys());
+    if (!v.contains("map")) p.Fail(path + ".map", "is missing (the map file)");
+    spec.path = p.String(v["map"], path + ".map");
+    if (spec.path.empty()) p.Fail(path + ".map", "must not be empty");
+    if (v.contains("name")) {
+      spec.name = p.String(v["name"], path + ".name");
+      if (spec.name.empty() || spec.name.find_first_of(" \t\n/\\") != std::string::npos)
+        p.Fail(path + ".name", "must be a non-empty name without spaces or slashes");
+    }
+    if (v.contains("res")) {
+      spec.load.resolution = p.Number(v["res"], path + ".res");
+      if (spec.load.resolution < 0 || spec.load.resolution > 10)
+        p.Fail(path + ".res", "must be in [0, 10] m (0 = the file's own)");
+    }
+    if (v.contains("unknown_as")) {
+      unknown_as = p.String(v["unknown_as"], path + ".unknown_as");
+      if (unknown_as != "unknown" && unknown_as != "occupied" && unknown_as != "free")
+        p.Fail(path + ".unknown_as", "must be unknown, occupied or free, got '" + unknown_as + "'");
+    }
+    if (v.contains("up_axis")) {
+      up_axis = p.String(v["up_axis"], path + ".up_axis");
+      try {
+        spec.load.up_axis = datasets::ParseUpAxis(up_axis);
+      } catch (const Error& e) {
+        p.Fail(path + ".up_axis", e.what());
+      }
+    }
+    if (v.contains("obstacles")) {
+      const Json& o = v["obstacles"];
+      const std::string at = path + ".obstacles";
+      if (!o.is_object()) p.Fail(at, "must be an object {count, size, speed, motion}");
+      p.OnlyKeys(o, at, {"count", "size", "speed", "motion"});
+      datasets::MapObstacleSpec& ob = spec.obstacles;
+      if (o.contains("count"))
+        ob.count = static_cast<int>(p.Integer(o["count"], at + ".count", 0, 4096));
+      if (o.contains("size")) {
+        const Json& z = o["size"];
+        if (!z.is_array() || z.size() != 3) p.Fail(at + ".size", "must be [x, y, z] in m");
+        for (int k = 0; k < 3; ++k) {
+          ob.size[k] =
+              p.Number(z[static_cast<std::size_t>(k)], at + ".size[" + std::to_string(k) + "]");
+          if (ob.size[k] <= 0) p.Fail(at + ".size[" + std::to_string(k) + "]", "must be > 0");
+        }
+      }
+      if (o.contains("speed")) {
+        ob.speed = p.Number(o["speed"], at + ".speed");
+        if (ob.speed <= 0 || ob.speed > 100) p.Fail(at + ".speed", "must be in (0, 100] m/s");
+      }
+      if (o.contains("motion")) {
+        const std::string motion = p.String(o["motion"], at + ".motion");
+        if (motion != "ground" && motion != "flying")
+          p.Fail(at + ".motion", "must be ground or flying, got '" + motion + "'");
+        ob.on_ground = motion == "ground";
+      }
+    }
+    if (v.contains("obstacle_csv"))
+      spec.obstacle_csv = Resolve(p.String(v["obstacle_csv"], path + ".obstacle_csv"), origin);
+  }
+  spec.load.unknown_as = unknown_as == "free"       ? Cell::kFree
+                         : unknown_as == "occupied" ? Cell::kOccupied
+                                                    : Cell::kUnknown;
+  spec.path = Resolve(spec.path, origin);
+  ScenarioEntry e;
+  e.name = datasets::MapScenarioName(spec);
+  e.path = path;
+  // The content, not the path, is the map's identity: a changed file is a new cell, a moved
+  // one is not.
+  auto hash = [&](const std::string& file, const std::string& key) {
+    try {
+      return datasets::FileHash(file);
+    } catch (const Error& err) {
+      p.Fail(key, err.what());
+    }
+  };
+  const datasets::MapObstacleSpec& ob = spec.obstacles;
+  e.cell_map = {{"hash", hash(spec.path, path)},
+                {"res", spec.load.resolution},
+                {"unknown_as", unknown_as},
+                {"up_axis", up_axis},
+                {"obstacles",
+                 {{"count", ob.count},
+                  {"size", {ob.size.x(), ob.size.y(), ob.size.z()}},
+                  {"speed", ob.speed},
+                  {"motion", ob.on_ground ? "ground" : "flying"}}}};
+  if (!spec.obstacle_csv.empty())
+    e.cell_map["obstacle_csv"] = hash(spec.obstacle_csv, path + ".obstacle_csv");
+  e.map = std::move(spec);
+  return e;
+}
+
+/// "scenarios": a built-in name, "map:FILE" or a map object, or a non-empty list of them.
+std::vector<ScenarioEntry> ReadScenarios(const Parser& p, const Json& v,
+                                         const std::string& origin) {
+  std::vector<std::pair<const Json*, std::string>> items;
+  if (v.is_array()) {
+    if (v.empty()) p.Fail("scenarios", "must not be empty");
+    for (std::size_t i = 0; i < v.size(); ++i)
+      items.emplace_back(&v[i], "scenarios[" + std::to_string(i) + "]");
+  } else {
+    items.emplace_back(&v, "scenarios");
+  }
+  std::vector<ScenarioEntry> out;
+  for (const auto& [item, path] : items) {
+    ScenarioEntry e;
+    if (item->is_object() ||
+        (item->is_string() && item->get<std::string>().rfind("map:", 0) == 0)) {
+      e = ReadMapEntry(p, *item, path, origin);
+    } else if (item->is_string()) {
+      e.name = item->get<std::string>();
+      e.path = path;
+      const auto names = datasets::ScenarioNames();
+      if (std::find(names.begin(), names.end(), e.name) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += " " + n;
+        p.Fail(path, "unknown scenario '" + e.name + "'; valid:" + list +
+                         " (or a map file: \"map:FILE\" or {\"map\": FILE, ...})");
+      }
+    } else {
+      p.Fail(path, "must be a scenario name, \"map:FILE\" or {\"map\": FILE, ...}");
+    }
+    for (const ScenarioEntry& seen : out)
+      if (seen.name == e.name)
+        p.Fail(path, "repeats scenario '" + e.name + "'" +
+                         (e.map ? " (give each map its own \"name\")" : ""));
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
 /// Seam specs of one object: a spec string or list per seam; an absent seam takes the named
 /// `default` configuration's spec (DefaultVariants), as RunConfig does.
 ConfigSpec ReadSeamSpecs(const Parser& p, const Json& obj, const std::string& path) {
@@ -272,6 +435,11 @@ ConfigSpec ReadSeamSpecs(const Parser& p, const Json& obj, const std::string& pa
 }
 
 }  // namespace
+
+datasets::Scenario MatrixCell::MakeScenario() const {
+  if (map) return datasets::MakeMapScenario(*map, seed, scenario_options);
+  return datasets::MakeScenario(scenario, seed, scenario_options);
+}
 
 RunConfig MatrixCell::ToRunConfig() const {
   RunConfig c;
@@ -309,18 +477,7 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
   if (j.contains("description")) m.description = p.String(j["description"], "description");
 
   if (!j.contains("scenarios")) p.Fail("scenarios", "is missing");
-  std::vector<std::string> scenarios;
-  for (const auto& [name, path] : p.Strings(j["scenarios"], "scenarios")) {
-    const auto names = datasets::ScenarioNames();
-    if (std::find(names.begin(), names.end(), name) == names.end()) {
-      std::string list;
-      for (const auto& n : names) list += " " + n;
-      p.Fail(path, "unknown scenario '" + name + "'; valid:" + list);
-    }
-    if (std::find(scenarios.begin(), scenarios.end(), name) != scenarios.end())
-      p.Fail(path, "repeats scenario '" + name + "'");
-    scenarios.push_back(name);
-  }
+  const std::vector<ScenarioEntry> scenarios = ReadScenarios(p, j["scenarios"], origin);
 
   const std::vector<std::uint64_t> seeds =
       j.contains("seeds") ? p.Seeds(j["seeds"]) : std::vector<std::uint64_t>{1};
@@ -394,7 +551,8 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
 
   m.json = j.dump();
   std::set<std::string> keys;
-  for (const std::string& scenario : scenarios) {
+  for (const ScenarioEntry& entry : scenarios) {
+    const std::string& scenario = entry.name;
     for (std::size_t ci = 0; ci < configs.size(); ++ci) {
       const Config& cfg = configs[ci];
       const std::vector<std::vector<double>>& sweeps = config_sweeps[ci];
@@ -440,6 +598,16 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           if (scenario == "real" && !real_map.empty()) {
             cell["real_map"] = real_map;
             o.real_map_path = real_map;
+          }
+          if (entry.map) {
+            // Refused here, not when the cell runs: a map file is used whole, and a replayed
+            // track keeps its own timing.
+            if (o.scale != 1.0)
+              p.Fail(entry.path, "is a map: parameter scale must be 1 (a map file is used whole)");
+            if (!entry.map->obstacle_csv.empty() && o.obstacle_speed != 1.0)
+              p.Fail(entry.path, "replays an obstacle CSV: parameter obstacle_speed must be 1");
+            cell["map"] = entry.cell_map;
+            c.map = entry.map;
           }
           c.group = reports::CellKeyOf(cell.dump());
           cell["seed"] = seed;

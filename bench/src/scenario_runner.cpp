@@ -196,7 +196,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     if (cfg.batch_ticks) {
       movers = ids;
       poses.clear();
-      for (const auto& ob : sc.obstacles) poses.push_back(ob.PoseAt(time));
+      for (const auto& ob : sc.obstacles) poses.push_back(ob.PlacedAt(time));
       tick_s = step();
       // Checks at the events that end this tick's window, as often as per event.
       const std::size_t before = event;
@@ -207,7 +207,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     } else {
       for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
         movers.assign(1, ids[o]);
-        poses.assign(1, sc.obstacles[o].PoseAt(time));
+        poses.assign(1, sc.obstacles[o].PlacedAt(time));
         tick_s += step();
         ++event;
         check(event == 1 || event == total_events);

@@ -1,15 +1,46 @@
-// DynamicObstacle::PoseAt: constant speed along the closed waypoint polygon.
+// DynamicObstacle::PoseAt: constant speed along the closed waypoint polygon, or a replayed
+// track interpolated between its timed poses.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "dfsr/datasets/scenario.hpp"
 
 namespace dfsr::datasets {
+namespace {
+
+/// The track's pose at t, clamped to its time span.
+Obb TrackPoseAt(const std::vector<TrackPose>& track, double t) {
+  // The first pose after t; the pose before it and this one bracket t.
+  const auto next = std::upper_bound(track.begin(), track.end(), t,
+                                     [](double time, const TrackPose& p) { return time < p.t; });
+  const TrackPose& a = next == track.begin() ? *next : *(next - 1);
+  const TrackPose& b = next == track.end() ? track.back() : *next;
+  const double u = b.t > a.t ? std::clamp((t - a.t) / (b.t - a.t), 0.0, 1.0) : 0.0;
+  // Normalised lerp along the shorter arc (q and -q are the same rotation).
+  const double sign = a.rotation.dot(b.rotation) < 0.0 ? -1.0 : 1.0;
+  Eigen::Quaterniond q(a.rotation.coeffs() * (1.0 - u) + sign * b.rotation.coeffs() * u);
+  q.normalize();
+  Obb pose;
+  pose.center = a.center + u * (b.center - a.center);
+  pose.half = a.half + u * (b.half - a.half);
+  pose.rotation = q.toRotationMatrix();
+  return pose;
+}
+
+}  // namespace
+
+std::optional<Obb> DynamicObstacle::PlacedAt(double t) const {
+  if (!track.empty() && std::isfinite(t) && (t < track.front().t || t > track.back().t))
+    return std::nullopt;
+  return PoseAt(t);
+}
 
 Obb DynamicObstacle::PoseAt(double t) const {
   if (!std::isfinite(t) || t < 0.0) {
     throw Error("DynamicObstacle::PoseAt: time must be finite and >= 0, got " + std::to_string(t));
   }
+  if (!track.empty()) return TrackPoseAt(track, t);
   if (waypoints.empty()) throw Error("DynamicObstacle::PoseAt: no waypoints");
   Obb pose;
   pose.half = half;

@@ -53,6 +53,7 @@ OccupancyGrid ReadPointCloud(const std::string& path, const MapLoadOptions& opti
   PointCloudMapInfo cloud;
   OccupancyGrid grid = LoadPointCloudMap(path, o, &cloud);
   info.shift = cloud.shift;
+  info.rotation = UpAxisRotation(o.up_axis);  // o.transform is the identity here.
   return grid;
 }
 

@@ -21,32 +21,6 @@ using Index3L = Eigen::Matrix<long long, 3, 1>;
   throw Error("LoadPointCloudMap: '" + source + "': " + problem);
 }
 
-/// The proper rotation taking the file's `up` axis to +z (a quarter or half turn about x or y).
-Eigen::Matrix3d UpAxisRotation(UpAxis up) {
-  Eigen::Matrix3d r;
-  switch (up) {
-    case UpAxis::kZ:
-      r.setIdentity();
-      break;
-    case UpAxis::kMinusZ:
-      r << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-      break;
-    case UpAxis::kY:
-      r << 1, 0, 0, 0, 0, -1, 0, 1, 0;
-      break;
-    case UpAxis::kMinusY:
-      r << 1, 0, 0, 0, 0, 1, 0, -1, 0;
-      break;
-    case UpAxis::kX:
-      r << 0, 0, -1, 0, 1, 0, 1, 0, 0;
-      break;
-    case UpAxis::kMinusX:
-      r << 0, 0, 1, 0, 1, 0, -1, 0, 0;
-      break;
-  }
-  return r;
-}
-
 /// File coordinates to world coordinates: the up-axis rotation, then `transform`.
 struct WorldFrame {
   Eigen::Matrix3d linear;
@@ -205,6 +179,31 @@ bool PlyHasFaces(const std::string& path) {
 }
 
 }  // namespace
+
+Eigen::Matrix3d UpAxisRotation(UpAxis up) {
+  Eigen::Matrix3d r;
+  switch (up) {
+    case UpAxis::kZ:
+      r.setIdentity();
+      break;
+    case UpAxis::kMinusZ:
+      r << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+      break;
+    case UpAxis::kY:
+      r << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+      break;
+    case UpAxis::kMinusY:
+      r << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+      break;
+    case UpAxis::kX:
+      r << 0, 0, -1, 0, 1, 0, 1, 0, 0;
+      break;
+    case UpAxis::kMinusX:
+      r << 0, 0, 1, 0, 1, 0, -1, 0, 0;
+      break;
+  }
+  return r;
+}
 
 UpAxis ParseUpAxis(const std::string& text) {
   static const std::pair<const char*, UpAxis> kNames[] = {

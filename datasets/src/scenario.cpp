@@ -11,6 +11,7 @@
 #include "dfsr/datasets/octomap_loader.hpp"
 #include "dfsr/geometry/fnv1a.hpp"
 #include "obstacle_paths.hpp"
+#include "scenario_internal.hpp"
 
 #ifndef DFSR_DEFAULT_GEB079
 #define DFSR_DEFAULT_GEB079 "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt"
@@ -47,7 +48,9 @@ const ObstacleKind kFlyer{"vehicle", Vec3(0.3, 0.25, 0.2), false, 0.5, 2.0};
 const ObstacleKind kGroundRobot{"vehicle", Vec3(0.3, 0.25, 0.2), true, 0.5, 2.0};
 const ObstacleKind kPerson{"person", Vec3(0.25, 0.25, 0.9), true, 0.5, 1.5};
 
-void Validate(const ScenarioOptions& o) {
+}  // namespace
+
+void ValidateScenarioOptions(const ScenarioOptions& o) {
   if (!std::isfinite(o.scale) || o.scale <= 0.0 || o.scale > 4.0) {
     throw Error("scenario option scale must be finite and in (0, 4], got " +
                 std::to_string(o.scale));
@@ -69,14 +72,37 @@ void Validate(const ScenarioOptions& o) {
   }
 }
 
-void AddObstacles(Scenario& sc, const std::vector<ObstacleKind>& cycle, int count,
-                  double speed_factor) {
+Rng ObstacleRng(const Scenario& sc, int i) {
   const std::uint64_t name_hash = Fnv1aOf(sc.name);  // Scenarios get unrelated paths.
   const std::uint64_t base = HashCombine(HashCombine(sc.seed, kObstacleStream), name_hash);
+  return Rng(HashCombine(base, static_cast<std::uint64_t>(i)));
+}
+
+std::map<std::string, std::string> ScenarioParameters(const Scenario& sc,
+                                                      const ScenarioOptions& options) {
+  std::map<std::string, std::string> p = {{"scale", NumberText(options.scale)},
+                                          {"obstacles", std::to_string(sc.obstacles.size())},
+                                          {"ticks", std::to_string(sc.ticks)},
+                                          {"tick_hz", NumberText(sc.tick_hz)},
+                                          {"robot_radius", NumberText(sc.robot_radius)}};
+  p["obstacle_speed"] = NumberText(options.obstacle_speed);
+  return p;
+}
+
+std::string NumberText(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+namespace {
+
+void AddObstacles(Scenario& sc, const std::vector<ObstacleKind>& cycle, int count,
+                  double speed_factor, const std::string& where) {
   for (int i = 0; i < count; ++i) {
     // Obstacle i depends only on (seed, i): overriding the count keeps the first ones.
     const ObstacleKind& k = cycle[static_cast<std::size_t>(i) % cycle.size()];
-    Rng rng(HashCombine(base, static_cast<std::uint64_t>(i)));
+    Rng rng = ObstacleRng(sc, i);
     DynamicObstacle ob;
     ob.kind = k.kind;
     ob.half = k.half;
@@ -85,6 +111,7 @@ void AddObstacles(Scenario& sc, const std::vector<ObstacleKind>& cycle, int coun
     PathSpec spec;
     spec.half = k.half;
     spec.on_ground = k.on_ground;
+    spec.where = where;
     ob.waypoints = PickWaypoints(sc.map, spec, rng);
     sc.obstacles.push_back(std::move(ob));
   }
@@ -118,11 +145,14 @@ OccupancyGrid GarageMap(std::uint64_t seed, const ScenarioOptions& o) {
   return MakeGarageMap(m, seed);
 }
 
+std::string RealMapPath(const ScenarioOptions& o) {
+  return o.real_map_path.empty() ? DFSR_DEFAULT_GEB079 : o.real_map_path;
+}
+
 OccupancyGrid RealMap(std::uint64_t /*seed: a scan has none*/, const ScenarioOptions& o) {
   LoadOptions load;
   load.resolution = kRealResolution;
-  const std::string path = o.real_map_path.empty() ? DFSR_DEFAULT_GEB079 : o.real_map_path;
-  return CropFootprint(LoadOctomap(path, load), o.scale);
+  return CropFootprint(LoadOctomap(RealMapPath(o), load), o.scale);
 }
 
 struct ScenarioDef {
@@ -169,7 +199,7 @@ std::vector<std::string> ScenarioNames() {
 }
 
 Scenario MakeScenario(const std::string& name, std::uint64_t seed, const ScenarioOptions& options) {
-  Validate(options);
+  ValidateScenarioOptions(options);
   for (const auto& d : Defs()) {
     if (name != d.name) continue;
     Scenario sc;
@@ -179,19 +209,11 @@ Scenario MakeScenario(const std::string& name, std::uint64_t seed, const Scenari
     sc.ticks = options.ticks > 0 ? options.ticks : d.ticks;
     sc.description = d.description;
     if (options.robot_radius > 0.0) sc.robot_radius = options.robot_radius;
+    const std::string where =
+        name == "real" ? "map " + RealMapPath(options) : "the " + name + " map";
     AddObstacles(sc, d.cycle, options.obstacles >= 0 ? options.obstacles : d.obstacles,
-                 options.obstacle_speed);
-    auto text = [](double v) {
-      std::ostringstream s;
-      s << v;
-      return s.str();
-    };
-    sc.parameters = {{"scale", text(options.scale)},
-                     {"obstacles", std::to_string(sc.obstacles.size())},
-                     {"ticks", std::to_string(sc.ticks)},
-                     {"tick_hz", text(sc.tick_hz)},
-                     {"robot_radius", text(sc.robot_radius)}};
-    sc.parameters["obstacle_speed"] = text(options.obstacle_speed);
+                 options.obstacle_speed, where);
+    sc.parameters = ScenarioParameters(sc, options);
     return sc;
   }
   std::ostringstream msg;

@@ -6,10 +6,12 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/datasets/map_scenario.hpp"
 #include "dfsr/datasets/scenario.hpp"
 
 namespace dfsr::bench {
@@ -17,7 +19,9 @@ namespace dfsr::bench {
 /// One cell: everything a run needs, plus its identity.
 struct MatrixCell {
   std::size_t index = 0;  ///< Position in the matrix's deterministic order.
-  std::string scenario;
+  std::string scenario;   ///< A built-in scenario's name, or "map:<name>" for a map file.
+  /// The map file's run (paths resolved against the matrix file's folder); none: built-in.
+  std::optional<datasets::MapScenarioSpec> map;
   std::uint64_t seed = 0;
   std::string config = "default";  ///< Configuration label (not part of the identity).
   /// Canonical variant specs (every parameter filled in), one per seam.
@@ -33,7 +37,9 @@ struct MatrixCell {
   /// (scale, obstacles, ticks, robot_radius, obstacle_speed, coverage, batch_ticks,
   /// root_graph; the last two only when not at their default),
   /// check_every, threads
-  /// and real_map when given. Everything that determines the run, nothing else.
+  /// and real_map when given; for a map scenario, "map": the file's content hash (not its
+  /// path), how it is read and its obstacles (or the CSV's hash). Everything that determines
+  /// the run, nothing else.
   std::string json;
   std::string key;  ///< reports::CellKeyOf(json).
   /// Key of the cell's seed group: the same JSON without the seed. Cells of one group are
@@ -42,6 +48,8 @@ struct MatrixCell {
 
   /// The scenario-runner configuration of this cell (no progress callback).
   RunConfig ToRunConfig() const;
+  /// The cell's scenario: datasets::MakeScenario, or MakeMapScenario for a map.
+  datasets::Scenario MakeScenario() const;
 };
 
 struct Matrix {
@@ -51,9 +59,11 @@ struct Matrix {
   std::vector<MatrixCell> cells;
 };
 
-/// Parses a matrix from JSON text; `origin` (a file name) prefixes every error. Throws
+/// Parses a matrix from JSON text; `origin` (a file name) prefixes every error, and relative map
+/// and obstacle-CSV paths of map scenarios are resolved against its folder. Throws
 /// dfsr::Error naming the key path ("variants.stabbing[1]") for an unknown key, a wrong type,
-/// an empty list, a bad range, an unknown scenario, variant or variant parameter, or a
+/// an empty list, a bad range, an unknown scenario, variant or variant parameter, a map
+/// scenario whose file cannot be read or that repeats another's name, or a
 /// parameter value out of range, or a combination of variants a declared capability rules out
 /// (naming the configuration's path and the reason). Cells that are the same run (the same key) are
 /// kept once, at their first position.

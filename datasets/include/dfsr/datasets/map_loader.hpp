@@ -35,6 +35,9 @@ struct MapLoadInfo {
   /// World = grid frame + shift (m): point clouds and meshes are shifted into a local frame
   /// (PointCloudMapInfo::shift); zero for the formats read in their own frame.
   Vec3 shift = Vec3::Zero();
+  /// The file's frame to the world frame (before the shift): grid = rotation * file - shift.
+  /// The up-axis rotation for point clouds and meshes; identity for the other formats.
+  Mat3 rotation = Mat3::Identity();
 };
 
 /// Every format LoadMap reads, in the order of its error messages.

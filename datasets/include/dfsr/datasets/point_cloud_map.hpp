@@ -33,6 +33,9 @@ enum class UpAxis { kZ, kMinusZ, kY, kMinusY, kX, kMinusX };
 /// "z", "-z", "y", "-y", "x" or "-x" (for command lines); throws dfsr::Error naming them.
 UpAxis ParseUpAxis(const std::string& text);
 
+/// The proper rotation taking the file's `up` axis to +z (a quarter or half turn about x or y).
+Mat3 UpAxisRotation(UpAxis up);
+
 /// How a file becomes a grid; every field has a default. Steps, in order: read, drop non-finite
 /// points, rotate by `up_axis`, apply `transform`, crop, shift into the local frame,
 /// voxelise, filter outliers (point clouds only), add ground and ceiling.

@@ -4,23 +4,44 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "dfsr/geometry/obb.hpp"
 #include "dfsr/geometry/occupancy_grid.hpp"
 
 namespace dfsr::datasets {
 
+/// One pose of a replayed track (a row of an obstacle CSV, docs/FORMATS.md), in the grid frame.
+struct TrackPose {
+  double t = 0.0;  ///< s from the start of the run.
+  Vec3 center = Vec3::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  ///< Unit.
+  Vec3 half = Vec3::Constant(0.5);                               ///< Half-extents (m), > 0.
+};
+
 /// One dynamic obstacle: a box that moves between waypoints at constant speed, yaw along the
-/// motion. PoseAt(t) is a pure function of time, so motion is reproducible.
+/// motion, or (when `track` is given) replays timed poses. PoseAt(t) is a pure function of
+/// time, so motion is reproducible.
 struct DynamicObstacle {
-  std::string kind;  ///< "pillar", "vehicle", "person".
+  std::string kind;  ///< "pillar", "vehicle", "person", "box" (map runs), "track" (replayed).
   Vec3 half = Vec3::Constant(0.5);
   std::vector<Vec3> waypoints;  ///< Visited in order, then looped back to the first.
   double speed = 1.0;           ///< m/s.
-  /// Pose at time t >= 0 (s), not inflated.
+  /// Replayed motion, in time order (strictly increasing t, at least two poses): the obstacle
+  /// is in the scene from the first pose's time to the last's, its centre and half-extents
+  /// interpolated linearly and its rotation by normalised linear interpolation of the
+  /// quaternions (no trig, so every platform gets the same poses). Empty: waypoints.
+  std::vector<TrackPose> track;
+  /// Pose at time t >= 0 (s), not inflated; a track holds its first / last pose outside its
+  /// time span.
   Obb PoseAt(double t) const;
+  /// The pose at t, or none while the obstacle is not in the scene (a track outside its time
+  /// span); waypoint obstacles are always in it.
+  std::optional<Obb> PlacedAt(double t) const;
 };
 
 struct Scenario {
