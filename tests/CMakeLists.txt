@@ -46,9 +46,12 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   iris_test.cpp
   lp_test.cpp
   map_files_test.cpp
+  map_scenario_test.cpp
+  matrix_map_test.cpp
   matrix_test.cpp
   min_norm_point_test.cpp
   mvie_test.cpp
+  obstacle_csv_test.cpp
   occupancy_grid_test.cpp
   polyhedronization_test.cpp
   polytope_test.cpp
@@ -74,7 +77,14 @@ dfsr_gtest(dfsr_point_cloud_office_tests LABELS integration LIBRARIES dfsr_bench
   point_cloud_office_test.cpp)
 target_compile_definitions(dfsr_point_cloud_office_tests PRIVATE
   DFSR_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
-# map_files_test.cpp writes OctoMap trees with liboctomap itself.
+# The dynamic benchmark on geb079.bt and office1.pcd with every event checked, and `dfsr run
+# --map` / a matrix naming a map file through the binary (seconds; skips without the data).
+dfsr_gtest(dfsr_map_run_tests LABELS integration oracle LIBRARIES dfsr_bench
+  nlohmann_json::nlohmann_json SOURCES map_run_test.cpp)
+add_dependencies(dfsr_map_run_tests dfsr)
+target_compile_definitions(dfsr_map_run_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>"
+  DFSR_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+# map_files_test.cpp and map_scenario_test.cpp write OctoMap trees with liboctomap itself.
 target_include_directories(dfsr_unit_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(dfsr_unit_tests PRIVATE ${OCTOMAP_LIBRARIES})
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.

@@ -48,8 +48,10 @@ class PathPicker {
     if (found_place_) {
       s << ": the box fits, but no leg of " << spec_.min_leg << " m or more is free of "
         << "occupied and unknown voxels after " << attempts_ << " candidates";
-    } else {
+    } else if (attempts_ > 0) {
       s << " after " << attempts_ << " tries";
+    } else {
+      s << " (it is taller than the map above each of them)";
     }
     s << " (a smaller or fewer obstacles, flying ones, or a larger map may fit)";
     throw Error(s.str());
