@@ -36,12 +36,6 @@ struct RoadmapArgs {
 
 using Clock = std::chrono::steady_clock;
 
-Cell CellNamed(const std::string& name) {
-  if (name == "occupied") return Cell::kOccupied;
-  if (name == "free") return Cell::kFree;
-  return Cell::kUnknown;
-}
-
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -50,21 +44,17 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 
 MapInput ReadInput(const StaticRoadmapArgs& a) {
   MapInput in;
-  if (!a.map_path.empty()) {
-    datasets::MapLoadOptions o;
-    o.resolution = a.resolution;
-    o.robot_radius = a.radius.value_or(0.2);
-    o.unknown_as = CellNamed(a.unknown_as);
-    o.up_axis = datasets::ParseUpAxis(a.up_axis);
+  if (!a.map_file.path.empty()) {
+    const datasets::MapLoadOptions o = a.map_file.LoadOptions();
     datasets::MapLoadInfo loaded;
-    in.grid = datasets::LoadMap(a.map_path, o, &loaded);
+    in.grid = datasets::LoadMap(a.map_file.path, o, &loaded);
     in.world_offset = loaded.shift;
     in.robot_radius = o.robot_radius;
-    in.source = a.map_path;
+    in.source = a.map_file.path;
     return in;
   }
   datasets::ScenarioOptions so;
-  if (a.radius) so.robot_radius = *a.radius;
+  if (a.map_file.radius) so.robot_radius = *a.map_file.radius;
   datasets::Scenario sc = datasets::MakeScenario(a.scenario, a.seed, so);
   in.grid = std::move(sc.map);
   in.robot_radius = sc.robot_radius;
@@ -76,7 +66,7 @@ StaticRoadmap BuildStaticRoadmap(const StaticRoadmapArgs& a,
                                  const std::function<void(const std::string&)>& say) {
   StaticRoadmap r;
   bench::RunConfig cfg = ConfigFor("default", a.overrides);
-  say("reading " + (a.map_path.empty() ? "scenario " + a.scenario : a.map_path));
+  say("reading " + (a.map_file.path.empty() ? "scenario " + a.scenario : a.map_file.path));
   r.input = ReadInput(a);
   const OccupancyGrid& g = r.input.grid;
   const auto t0 = Clock::now();
@@ -186,45 +176,10 @@ int BuildRoadmap(const RoadmapArgs& args) {
 }  // namespace
 
 void AddStaticRoadmapOptions(CLI::App& cmd, StaticRoadmapArgs& a) {
-  CLI::Option* map = cmd.add_option(
-                            "--map", a.map_path,
-                            "a map file: " +
-                                [] {
-                                  std::string s;
-                                  for (const datasets::MapFormat& f : datasets::MapFormats())
-                                    for (const std::string& e : f.extensions)
-                                      s += (s.empty() ? "" : ", ") + e;
-                                  return s;
-                                }())
-                         ->type_name("FILE");
   CLI::Option* scenario = cmd.add_option("--scenario", a.scenario, "a built-in scenario's map")
                               ->type_name("NAME")
                               ->check(ScenarioName());
-  map->excludes(scenario);
-  CLI::Option* res =
-      cmd.add_option("--res", a.resolution, "grid voxel size of the map file (m); 0 = its own")
-          ->type_name("R")
-          ->check(NumberIn(0.0, 10.0, false))
-          ->capture_default_str();
-  res->excludes(scenario);
-  cmd.add_option("--radius", a.radius,
-                 "robot radius (m) the c-space is dilated by; default 0.2 (a scenario: its own)")
-      ->type_name("r")
-      ->check(NumberIn(0.0, 2.0, false));
-  cmd.add_option("--unknown-as", a.unknown_as,
-                 "what unobserved space of a map file becomes (unknown is blocked like occupied; "
-                 "free is unsafe)")
-      ->type_name("CELL")
-      ->check(OneOf("cell", {"unknown", "occupied", "free"}))
-      ->capture_default_str()
-      ->excludes(scenario);
-  cmd.add_option("--up-axis", a.up_axis,
-                 "point clouds and meshes: the file's axis that points up (a camera-frame "
-                 "scan: -y)")
-      ->type_name("AXIS")
-      ->check(OneOf("axis", {"z", "-z", "y", "-y", "x", "-x"}))
-      ->capture_default_str()
-      ->excludes(scenario);
+  AddMapOptions(cmd, a.map_file, scenario);
   cmd.add_option("--seed", a.seed, "polyhedronization seed (and a scenario's)")
       ->type_name("N")
       ->check(IntegerIn(0, 1LL << 62))
@@ -236,7 +191,7 @@ void AddStaticRoadmapOptions(CLI::App& cmd, StaticRoadmapArgs& a) {
 }
 
 void RequireMapOrScenario(const StaticRoadmapArgs& a) {
-  if (a.map_path.empty() && a.scenario.empty()) throw CLI::RequiredError("--map or --scenario");
+  if (a.map_file.path.empty() && a.scenario.empty()) throw CLI::RequiredError("--map or --scenario");
 }
 
 Command AddRoadmapCommand(CLI::App& dfsr) {

@@ -13,18 +13,15 @@
 #include "dfsr/datasets/roadmap_file.hpp"
 #include "dfsr/roadmap/dynamic_roadmap.hpp"
 #include "dfsr/roadmap/polyhedronization.hpp"
+#include "map_options.hpp"
 #include "run_options.hpp"
 
 namespace dfsr::apps {
 
 /// The map and how its roadmap is built.
 struct StaticRoadmapArgs {
-  std::string map_path;  ///< --map; empty: --scenario.
+  MapChoice map_file;  ///< --map and how to read it; an empty path: --scenario.
   std::string scenario;
-  double resolution = 0.0;
-  std::optional<double> radius;
-  std::string unknown_as = "unknown";
-  std::string up_axis = "z";
   std::uint64_t seed = 1;
   RunOverrides overrides;
 };
