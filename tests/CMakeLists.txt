@@ -65,6 +65,12 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   test_support_test.cpp
   variants_registry_test.cpp
   worker_pool_test.cpp)
+# Navigation (planning/): search against Floyd-Warshall, the QP solver against a brute-force
+# reference on both linear solvers, corridor trajectories on random corridors.
+dfsr_gtest(dfsr_planning_tests LABELS unit oracle LIBRARIES dfsr_planning dfsr_bench SOURCES
+  path_search_test.cpp
+  qp_solver_test.cpp
+  corridor_trajectory_test.cpp)
 # Point clouds and meshes (Open3D writes the encodings the tests read back).
 dfsr_gtest(dfsr_point_cloud_tests LABELS unit LIBRARIES dfsr_datasets Open3D::Open3D SOURCES
   point_cloud_map_test.cpp)

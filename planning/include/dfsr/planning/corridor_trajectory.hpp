@@ -1,0 +1,91 @@
+// A smooth trajectory through a corridor of convex polytopes: one Bézier piece per polytope,
+// minimum jerk (or snap), rest to rest, with velocity and acceleration limits, solved as one
+// QP (qp_solver.hpp) and certified exactly.
+//
+// Constraints are exact, not sampled: every control point of piece i must satisfy the rows of
+// polytope i (shrunk by `margin`, so the QP's residual cannot leave it), and every control
+// point of the velocity and acceleration curves must lie in a polytope inscribed in the ball
+// of the limit (26 directions: faces, edges and corners of the cube). By the convex-hull
+// property of Bézier curves the whole piece then lies in its polytope and its speed and
+// acceleration norms stay within their limits, at every instant. The certificate re-checks
+// exactly that on the solution (true rows, no margin): control points inside the rows within
+// Tolerance::kContain, derivative control points' norms within the limits. If the QP fails or
+// the certificate does, the pieces' durations are stretched and the QP solved again; after
+// `max_retimes` the door polyline flown rest to rest is returned (certified the same way).
+#pragma once
+
+#include <span>
+#include <string>
+
+#include "dfsr/geometry/polytope.hpp"
+#include "dfsr/planning/bezier.hpp"
+#include "dfsr/planning/linear_solver.hpp"
+#include "dfsr/planning/qp_solver.hpp"
+
+namespace dfsr::planning {
+
+struct TrajectoryOptions {
+  double max_velocity = 1.0;      ///< m/s: the paper's slow experiment (6.5 m/s the fast one).
+  double max_acceleration = 3.0;  ///< m/s²: ours; a small quadrotor's comfortable limit.
+  /// The derivative whose squared integral is minimised: 3 = jerk, 4 = snap. Pieces join with
+  /// continuous derivatives up to order - 1.
+  int order = 3;
+  /// Bézier degree; 0 = 2·order - 1 (the smallest that solves the rest-to-rest problem). A
+  /// higher degree gives the control polygon more freedom inside a polytope.
+  int degree = 0;
+  /// The QP keeps control points this far inside each row (m); certification uses the true
+  /// rows. Capped per piece at half the depth of its two waypoints.
+  double margin = 0.01;
+  /// Initial durations: segment length / (cruise · max_velocity), plus max_velocity /
+  /// max_acceleration on the first and last piece to speed up and slow down.
+  double cruise = 0.7;
+  double min_duration = 0.05;  ///< s: no piece is shorter (a zero-length segment).
+  int max_retimes = 4;         ///< Retries with stretched durations before the fallback.
+  double retime_factor = 1.5;  ///< Every duration is multiplied by this per retry.
+  QpOptions qp;
+};
+
+struct Certificate {
+  bool ok = false;
+  double max_violation = 0.0;  ///< Largest row violation of a control point (m); <= 0 inside.
+  double speed_bound = 0.0;    ///< Largest velocity control-point norm (m/s).
+  double accel_bound = 0.0;    ///< Largest acceleration control-point norm (m/s²).
+  /// Largest jump of a derivative of order 1..order-1 at a junction (units of that derivative);
+  /// positions join exactly.
+  double continuity_defect = 0.0;
+  std::string why;  ///< Empty if ok.
+};
+
+/// Checks a trajectory against its corridor (piece i in polytope i) and limits as the header
+/// describes.
+Certificate CertifyTrajectory(const PiecewiseBezier& trajectory, std::span<const Polytope> corridor,
+                              const TrajectoryOptions& options);
+
+enum class TrajectorySource { kOptimised, kPolyline };
+const char* ToString(TrajectorySource s);
+
+struct TrajectoryResult {
+  PiecewiseBezier trajectory;
+  TrajectorySource source = TrajectorySource::kOptimised;
+  Certificate certificate;
+  int attempts = 0;       ///< QP solves.
+  int qp_iterations = 0;  ///< Sum over the attempts.
+  std::size_t factorizations = 0;
+  std::string note;  ///< Why the fallback was taken (empty for kOptimised).
+};
+
+/// The trajectory from waypoints.front() to waypoints.back() (at rest at both) through the
+/// corridor: waypoints has corridor.size() + 1 points and waypoints i, i+1 lie in polytope i
+/// (a Corridor's leaves and waypoints). Throws dfsr::Error on inconsistent sizes, non-finite
+/// points, bad options, or a waypoint outside its polytopes.
+TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor,
+                                        std::span<const Vec3> waypoints, LinearSolver& solver,
+                                        const TrajectoryOptions& options = {});
+
+/// The door polyline flown rest to rest, one piece per segment with every derivative up to
+/// order - 1 zero at the waypoints, each piece as short as its control points allow within
+/// the limits.
+PiecewiseBezier PolylineTrajectory(std::span<const Vec3> waypoints,
+                                   const TrajectoryOptions& options);
+
+}  // namespace dfsr::planning

@@ -1,0 +1,75 @@
+// A small convex QP solver: ADMM in the form of OSQP (Stellato et al., "OSQP: an operator
+// splitting solver for quadratic programs", 2020), written here because Debian 12 packages no
+// QP solver (no OSQP, MOSEK, ECOS or Clarabel).
+//
+//   minimise 1/2 x'Px + q'x   subject to   l <= Ax <= u      (P symmetric PSD; l_i may be -inf,
+//                                                             u_i +inf; l_i = u_i: an equality)
+//
+// Each iteration solves (P + σI + A'RA) x = rhs, with R the diagonal of per-row step sizes ρ_i
+// (ρ for inequalities, eq_rho_scale·ρ for equalities). That matrix is symmetric positive
+// definite for σ > 0, so it is factored by Cholesky (the `linear_solver` seam: CHOLMOD or
+// Eigen's LDLT) once per value of ρ and reused by every iteration with that ρ. The problem is
+// equilibrated first (modified Ruiz scaling of the KKT matrix, then a cost scale), and ρ adapts
+// to the ratio of the primal and dual residuals (refactoring only when it changes by more than
+// adaptive_rho_tolerance). Termination and infeasibility tests are OSQP's, on the unscaled
+// residuals.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+
+#include "dfsr/planning/linear_solver.hpp"
+
+namespace dfsr::planning {
+
+struct QpProblem {
+  SparseMatrix p;  ///< n x n, symmetric (both triangles stored), PSD.
+  Eigen::VectorXd q;
+  SparseMatrix a;  ///< m x n.
+  Eigen::VectorXd l, u;
+};
+
+struct QpOptions {
+  /// Initial ADMM step size ρ; OSQP's default.
+  double rho = 0.1;
+  /// Proximal term σ: keeps the linear system SPD when P is only semidefinite.
+  double sigma = 1e-6;
+  /// Over-relaxation α in (0, 2): 1.6 speeds ADMM up on most problems (OSQP's default).
+  double alpha = 1.6;
+  /// Absolute and relative tolerances of the primal and dual residuals (problem units).
+  double eps_abs = 1e-6;
+  double eps_rel = 1e-6;
+  /// Tolerance of the primal infeasibility certificate.
+  double eps_primal_infeasible = 1e-7;
+  int max_iterations = 20000;
+  /// Check termination every k iterations (a check costs two sparse products).
+  int check_every = 10;
+  /// Adapt ρ every this many iterations (0: never).
+  int adaptive_rho_interval = 50;
+  /// Refactor only when the proposed ρ differs by more than this factor.
+  double adaptive_rho_tolerance = 5.0;
+  /// Step size of equality rows relative to ρ (OSQP: 1e3).
+  double eq_rho_scale = 1e3;
+  /// Ruiz equilibration passes (0: no scaling).
+  int scaling_iterations = 10;
+};
+
+enum class QpStatus { kSolved, kPrimalInfeasible, kMaxIterations };
+const char* ToString(QpStatus s);
+
+struct QpResult {
+  QpStatus status = QpStatus::kMaxIterations;
+  Eigen::VectorXd x, y;  ///< Primal and dual solution (unscaled).
+  int iterations = 0;
+  double primal_residual = 0.0;  ///< ||Ax - z||_inf.
+  double dual_residual = 0.0;    ///< ||Px + q + A'y||_inf.
+  double objective = 0.0;
+  std::size_t factorizations = 0;
+};
+
+/// Solves the QP with `solver` for its linear systems, from x0 (warm start; empty: zero).
+/// Throws dfsr::Error on inconsistent sizes, non-finite data or l > u.
+QpResult SolveQp(const QpProblem& qp, LinearSolver& solver, const QpOptions& options = {},
+                 const Eigen::VectorXd& x0 = {});
+
+}  // namespace dfsr::planning

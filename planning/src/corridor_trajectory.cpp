@@ -1,0 +1,353 @@
+#include "dfsr/planning/corridor_trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "dfsr/roadmap/piece.hpp"
+
+namespace dfsr::planning {
+namespace {
+
+using Eigen::VectorXd;
+using Triplet = Eigen::Triplet<double>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+int DegreeOf(const TrajectoryOptions& o) { return o.degree > 0 ? o.degree : 2 * o.order - 1; }
+
+void CheckOptions(const TrajectoryOptions& o) {
+  if (!(o.max_velocity > 0) || !std::isfinite(o.max_velocity) || !(o.max_acceleration > 0) ||
+      !std::isfinite(o.max_acceleration))
+    throw Error("trajectory: max_velocity and max_acceleration must be positive and finite");
+  if (o.order < 2 || o.order > 4)
+    throw Error("trajectory: order must be 2 (acceleration), 3 (jerk) or 4 (snap)");
+  if (o.degree != 0 && (o.degree < 2 * o.order - 1 || o.degree > 12))
+    throw Error("trajectory: degree must be 0 or in [2·order - 1, 12]");
+  if (!(o.margin >= 0) || !(o.cruise > 0 && o.cruise <= 1) || !(o.min_duration > 0) ||
+      o.max_retimes < 0 || !(o.retime_factor > 1))
+    throw Error(
+        "trajectory: need margin >= 0, cruise in (0, 1], min_duration > 0, "
+        "max_retimes >= 0, retime_factor > 1");
+}
+
+// The 26 directions of the cube's faces, edges and corners, and the radius R of the polytope
+// {v : d·v <= 1 for every d}: a vector that satisfies d·v <= limit / R for all d has |v| <= limit.
+struct Directions {
+  std::vector<Vec3> d;
+  double vertex_radius = 0.0;
+};
+const Directions& LimitDirections() {
+  static const Directions dirs = [] {
+    Directions out;
+    Polytope p;
+    for (int x = -1; x <= 1; ++x)
+      for (int y = -1; y <= 1; ++y)
+        for (int z = -1; z <= 1; ++z) {
+          if (x == 0 && y == 0 && z == 0) continue;
+          const Vec3 n = Vec3(x, y, z).normalized();
+          out.d.push_back(n);
+          p.AddRow(n, 1.0);
+        }
+    const Piece piece = Piece::FromPolytope(p);
+    for (const Vec3& v : piece.geometry.vertices)
+      out.vertex_radius = std::max(out.vertex_radius, v.norm());
+    // Rounding of the vertex enumeration: a hair of slack so the bound stays a bound.
+    out.vertex_radius *= 1.0 + 1e-9;
+    return out;
+  }();
+  return dirs;
+}
+
+double Binomial(int n, int k) {
+  double r = 1.0;
+  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+  return r;
+}
+
+// ∫_0^1 B_i^m B_j^m du.
+double BernsteinGram(int m, int i, int j) {
+  return Binomial(m, i) * Binomial(m, j) / (Binomial(2 * m, i + j) * (2 * m + 1));
+}
+
+// The control points that fly segment a-b rest to rest on a degree-n piece with derivatives up
+// to r-1 zero at both ends: r copies of a, r copies of b, a straight ramp in between.
+std::vector<Vec3> RestToRest(const Vec3& a, const Vec3& b, int n, int r) {
+  std::vector<Vec3> c(static_cast<std::size_t>(n + 1));
+  const int ramp = n - 2 * r + 2;  // Steps from the last a (index r-1) to the first b (n-r+1).
+  for (int k = 0; k <= n; ++k) {
+    const double s = std::clamp(static_cast<double>(k - r + 1) / ramp, 0.0, 1.0);
+    c[static_cast<std::size_t>(k)] = a + s * (b - a);
+  }
+  return c;
+}
+
+// Row depth of a point: how far inside every row (m), negative outside.
+double Depth(const Polytope& p, const Vec3& x) { return -p.MaxViolation(x); }
+
+struct QpBuild {
+  QpProblem qp;
+  VectorXd warm;
+};
+
+QpBuild BuildQp(std::span<const Polytope> corridor, std::span<const Vec3> w,
+                const std::vector<double>& t, const TrajectoryOptions& o) {
+  const int n = DegreeOf(o), r = o.order;
+  const auto pieces = static_cast<int>(corridor.size());
+  const int per = (n + 1) * 3;
+  const int nv = pieces * per;
+  auto var = [&](int i, int k, int a) { return i * per + k * 3 + a; };
+
+  // Cost: Σ_i ∫ |p^(r)|² dt = Σ_i T_i^(1-2r) (n!/(n-r)!)² (Δ^r c)' G (Δ^r c), per axis.
+  const int m = n - r;
+  double falling = 1.0;
+  for (int k = 0; k < r; ++k) falling *= n - k;
+  // Δ^r as an (m+1) x (n+1) matrix.
+  Eigen::MatrixXd diff = Eigen::MatrixXd::Zero(m + 1, n + 1);
+  for (int row = 0; row <= m; ++row)
+    for (int j = 0; j <= r; ++j)
+      diff(row, row + j) = ((r - j) % 2 == 0 ? 1.0 : -1.0) * Binomial(r, j);
+  Eigen::MatrixXd gram(m + 1, m + 1);
+  for (int i = 0; i <= m; ++i)
+    for (int j = 0; j <= m; ++j) gram(i, j) = BernsteinGram(m, i, j);
+  const Eigen::MatrixXd hess = diff.transpose() * gram * diff;
+  std::vector<Triplet> pt;
+  for (int i = 0; i < pieces; ++i) {
+    const double s = falling * falling * std::pow(t[static_cast<std::size_t>(i)], 1 - 2 * r);
+    for (int k = 0; k <= n; ++k)
+      for (int l = 0; l <= n; ++l)
+        if (hess(k, l) != 0.0)
+          for (int a = 0; a < 3; ++a) pt.emplace_back(var(i, k, a), var(i, l, a), s * hess(k, l));
+  }
+
+  std::vector<Triplet> at;
+  std::vector<double> lo, hi;
+  int row = 0;
+  auto add_row = [&](double l, double u) {
+    lo.push_back(l);
+    hi.push_back(u);
+    return row++;
+  };
+  // Containment of every control point in its (shrunk) polytope.
+  for (int i = 0; i < pieces; ++i) {
+    const Polytope& p = corridor[static_cast<std::size_t>(i)];
+    const double depth = std::min(Depth(p, w[static_cast<std::size_t>(i)]),
+                                  Depth(p, w[static_cast<std::size_t>(i) + 1]));
+    const double margin = std::clamp(0.5 * depth, 0.0, o.margin);
+    for (int k = 0; k <= n; ++k)
+      for (const Halfspace& h : p.rows()) {
+        const int rr = add_row(-kInf, h.d - margin);
+        for (int a = 0; a < 3; ++a)
+          if (h.n[a] != 0.0) at.emplace_back(rr, var(i, k, a), h.n[a]);
+      }
+  }
+  // Velocity and acceleration control points inside the inscribed direction polytopes, each row
+  // divided by its derivative's factor n/T (resp. n(n-1)/T²) to keep coefficients O(1).
+  const Directions& dirs = LimitDirections();
+  const double rv = o.max_velocity / dirs.vertex_radius;
+  const double ra = o.max_acceleration / dirs.vertex_radius;
+  for (int i = 0; i < pieces; ++i) {
+    const double ti = t[static_cast<std::size_t>(i)];
+    for (int k = 0; k < n; ++k)
+      for (const Vec3& d : dirs.d) {
+        const int rr = add_row(-kInf, rv * ti / n);
+        for (int a = 0; a < 3; ++a)
+          if (d[a] != 0.0) {
+            at.emplace_back(rr, var(i, k + 1, a), d[a]);
+            at.emplace_back(rr, var(i, k, a), -d[a]);
+          }
+      }
+    for (int k = 0; k + 1 < n; ++k)
+      for (const Vec3& d : dirs.d) {
+        const int rr = add_row(-kInf, ra * ti * ti / (n * (n - 1)));
+        for (int a = 0; a < 3; ++a)
+          if (d[a] != 0.0) {
+            at.emplace_back(rr, var(i, k + 2, a), d[a]);
+            at.emplace_back(rr, var(i, k + 1, a), -2.0 * d[a]);
+            at.emplace_back(rr, var(i, k, a), d[a]);
+          }
+      }
+  }
+  // j-th difference at the start (control points 0..j) or the end (n-j..n) of piece i, scaled.
+  auto add_diff = [&](int rr, int i, int j, bool at_end, int a, double scale) {
+    for (int q = 0; q <= j; ++q) {
+      const double coef = ((j - q) % 2 == 0 ? 1.0 : -1.0) * Binomial(j, q) * scale;
+      at.emplace_back(rr, var(i, at_end ? n - j + q : q, a), coef);
+    }
+  };
+  for (int a = 0; a < 3; ++a) {
+    // Rest at both ends.
+    const double s0 = w.front()[a], s1 = w.back()[a];
+    at.emplace_back(add_row(s0, s0), var(0, 0, a), 1.0);
+    at.emplace_back(add_row(s1, s1), var(pieces - 1, n, a), 1.0);
+    for (int j = 1; j < r; ++j) {
+      add_diff(add_row(0.0, 0.0), 0, j, false, a, 1.0);
+      add_diff(add_row(0.0, 0.0), pieces - 1, j, true, a, 1.0);
+    }
+    // Continuity of derivatives 0..r-1 at the junctions: Δ^j c_i(end)/T_i^j = Δ^j
+    // c_{i+1}(start)/T_{i+1}^j, the row multiplied by min(T_i, T_{i+1})^j.
+    for (int i = 0; i + 1 < pieces; ++i) {
+      const double ta = t[static_cast<std::size_t>(i)], tb = t[static_cast<std::size_t>(i) + 1];
+      const double tm = std::min(ta, tb);
+      for (int j = 0; j < r; ++j) {
+        const int rr = add_row(0.0, 0.0);
+        add_diff(rr, i, j, true, a, std::pow(tm / ta, j));
+        add_diff(rr, i + 1, j, false, a, -std::pow(tm / tb, j));
+      }
+    }
+  }
+  QpBuild b;
+  b.qp.p.resize(nv, nv);
+  b.qp.p.setFromTriplets(pt.begin(), pt.end());
+  b.qp.q = VectorXd::Zero(nv);
+  b.qp.a.resize(row, nv);
+  b.qp.a.setFromTriplets(at.begin(), at.end());
+  b.qp.l = Eigen::Map<VectorXd>(lo.data(), row);
+  b.qp.u = Eigen::Map<VectorXd>(hi.data(), row);
+  b.warm = VectorXd::Zero(nv);
+  for (int i = 0; i < pieces; ++i) {
+    const auto c =
+        RestToRest(w[static_cast<std::size_t>(i)], w[static_cast<std::size_t>(i) + 1], n, r);
+    for (int k = 0; k <= n; ++k)
+      for (int a = 0; a < 3; ++a) b.warm[var(i, k, a)] = c[static_cast<std::size_t>(k)][a];
+  }
+  return b;
+}
+
+PiecewiseBezier FromSolution(const VectorXd& x, std::span<const Vec3> w,
+                             const std::vector<double>& t, int n, int r) {
+  const std::size_t pieces = t.size();
+  std::vector<BezierPiece> out(pieces);
+  for (std::size_t i = 0; i < pieces; ++i) {
+    out[i].duration = t[i];
+    for (int k = 0; k <= n; ++k) {
+      const auto base = static_cast<Eigen::Index>(
+          (i * static_cast<std::size_t>(n + 1) + static_cast<std::size_t>(k)) * 3);
+      out[i].control.emplace_back(x[base], x[base + 1], x[base + 2]);
+    }
+  }
+  // Rest at both ends exactly (the QP's equality residual is ~1e-6): the first and last r
+  // control points are the end points.
+  for (int k = 0; k < r; ++k) {
+    out.front().control[static_cast<std::size_t>(k)] = w.front();
+    out.back().control[static_cast<std::size_t>(n - k)] = w.back();
+  }
+  // Positions join exactly: each junction is the mean of the two pieces' end points.
+  for (std::size_t i = 0; i + 1 < pieces; ++i) {
+    const Vec3 mid = 0.5 * (out[i].control.back() + out[i + 1].control.front());
+    out[i].control.back() = mid;
+    out[i + 1].control.front() = mid;
+  }
+  return PiecewiseBezier(std::move(out));
+}
+
+}  // namespace
+
+const char* ToString(TrajectorySource s) {
+  return s == TrajectorySource::kOptimised ? "optimised" : "polyline";
+}
+
+Certificate CertifyTrajectory(const PiecewiseBezier& traj, std::span<const Polytope> corridor,
+                              const TrajectoryOptions& o) {
+  Certificate c;
+  c.max_violation = -kInf;
+  if (traj.pieces().size() != corridor.size()) {
+    c.why = "the trajectory has " + std::to_string(traj.pieces().size()) + " pieces for " +
+            std::to_string(corridor.size()) + " polytopes";
+    return c;
+  }
+  for (std::size_t i = 0; i < corridor.size(); ++i) {
+    const BezierPiece& p = traj.pieces()[i];
+    for (const Vec3& q : p.control)
+      c.max_violation = std::max(c.max_violation, corridor[i].MaxViolation(q));
+    for (const Vec3& v : p.DerivativeControl(1)) c.speed_bound = std::max(c.speed_bound, v.norm());
+    for (const Vec3& v : p.DerivativeControl(2)) c.accel_bound = std::max(c.accel_bound, v.norm());
+    if (i + 1 < corridor.size()) {
+      const BezierPiece& next = traj.pieces()[i + 1];
+      if (p.control.back() != next.control.front()) c.continuity_defect = kInf;
+      for (int j = 1; j < o.order; ++j)
+        c.continuity_defect = std::max(c.continuity_defect,
+                                       (p.Evaluate(p.duration, j) - next.Evaluate(0.0, j)).norm());
+    }
+  }
+  const double slack = 1.0 + 1e-9;
+  if (c.max_violation > Tolerance::kContain)
+    c.why = "a control point is " + std::to_string(c.max_violation) + " m outside its polytope";
+  else if (c.speed_bound > o.max_velocity * slack)
+    c.why = "speed bound " + std::to_string(c.speed_bound) + " m/s over the limit";
+  else if (c.accel_bound > o.max_acceleration * slack)
+    c.why = "acceleration bound " + std::to_string(c.accel_bound) + " m/s² over the limit";
+  else if (!(c.continuity_defect <= 1e-3))
+    c.why = "derivatives jump by " + std::to_string(c.continuity_defect) + " at a junction";
+  c.ok = c.why.empty();
+  return c;
+}
+
+PiecewiseBezier PolylineTrajectory(std::span<const Vec3> w, const TrajectoryOptions& o) {
+  CheckOptions(o);
+  if (w.size() < 2) throw Error("PolylineTrajectory: needs at least two waypoints");
+  const int n = DegreeOf(o), r = o.order;
+  const int ramp = n - 2 * r + 2;  // As in RestToRest.
+  std::vector<BezierPiece> pieces;
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    const double len = (w[i + 1] - w[i]).norm();
+    // Velocity control points: n/T · len/ramp; acceleration ones: n(n-1)/T² · len/ramp at most.
+    const double step = len / ramp;
+    const double t = std::max({o.min_duration, n * step / o.max_velocity,
+                               std::sqrt(n * (n - 1) * step / o.max_acceleration)});
+    pieces.push_back({t, RestToRest(w[i], w[i + 1], n, r)});
+  }
+  return PiecewiseBezier(std::move(pieces));
+}
+
+TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor, std::span<const Vec3> w,
+                                        LinearSolver& solver, const TrajectoryOptions& o) {
+  CheckOptions(o);
+  if (corridor.empty() || w.size() != corridor.size() + 1)
+    throw Error("trajectory: " + std::to_string(w.size()) + " waypoints for " +
+                std::to_string(corridor.size()) + " polytopes (need one more waypoint)");
+  for (std::size_t i = 0; i < w.size(); ++i)
+    if (!w[i].allFinite())
+      throw Error("trajectory: waypoint " + std::to_string(i) + " is not finite");
+  for (std::size_t i = 0; i < corridor.size(); ++i)
+    if (!corridor[i].Contains(w[i], 1e-6) || !corridor[i].Contains(w[i + 1], 1e-6))
+      throw Error("trajectory: waypoints " + std::to_string(i) + " and " + std::to_string(i + 1) +
+                  " must lie in polytope " + std::to_string(i));
+  const int n = DegreeOf(o);
+  std::vector<double> t(corridor.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    t[i] = (w[i + 1] - w[i]).norm() / (o.cruise * o.max_velocity);
+    if (i == 0 || i + 1 == t.size()) t[i] += o.max_velocity / o.max_acceleration;
+    t[i] = std::max(t[i], o.min_duration);
+  }
+  TrajectoryResult res;
+  std::string last;
+  for (int attempt = 0; attempt <= o.max_retimes; ++attempt) {
+    const QpBuild b = BuildQp(corridor, w, t, o);
+    const QpResult qr = SolveQp(b.qp, solver, o.qp, b.warm);
+    ++res.attempts;
+    res.qp_iterations += qr.iterations;
+    res.factorizations += qr.factorizations;
+    if (qr.status == QpStatus::kSolved) {
+      PiecewiseBezier traj = FromSolution(qr.x, w, t, n, o.order);
+      Certificate c = CertifyTrajectory(traj, corridor, o);
+      if (c.ok) {
+        res.trajectory = std::move(traj);
+        res.certificate = c;
+        res.source = TrajectorySource::kOptimised;
+        return res;
+      }
+      last = "not certified: " + c.why;
+    } else {
+      last = std::string("QP ") + ToString(qr.status);
+    }
+    for (double& ti : t) ti *= o.retime_factor;
+  }
+  res.source = TrajectorySource::kPolyline;
+  res.note = last;
+  res.trajectory = PolylineTrajectory(w, o);
+  res.certificate = CertifyTrajectory(res.trajectory, corridor, o);
+  return res;
+}
+
+}  // namespace dfsr::planning

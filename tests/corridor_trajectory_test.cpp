@@ -1,0 +1,167 @@
+// Corridor trajectories on random corridors: the certificate's claims re-checked by dense
+// sampling and at the extreme points of every row (an independent check), the limits, both
+// linear solvers alike, the comparison with the door polyline, and bad input.
+#include <gtest/gtest.h>
+
+#include "dfsr/geometry/rng.hpp"
+#include "dfsr/planning/corridor_trajectory.hpp"
+#include "dfsr/planning/nav_seams.hpp"
+#include "support/expect_error.hpp"
+
+namespace dfsr::planning {
+namespace {
+
+struct RandomCorridor {
+  std::vector<Polytope> polys;
+  std::vector<Vec3> waypoints;
+};
+
+// A random walk of waypoints; polytope i is the padded box of segment i cut by random planes
+// that keep both of its waypoints at least 5 cm inside.
+RandomCorridor MakeCorridor(Rng& rng, int pieces) {
+  RandomCorridor c;
+  c.waypoints.push_back(Vec3::Zero());
+  for (int i = 0; i < pieces; ++i)
+    c.waypoints.push_back(c.waypoints.back() +
+                          Vec3(rng.Uniform(-2, 2), rng.Uniform(-2, 2), rng.Uniform(-1, 1)));
+  for (int i = 0; i < pieces; ++i) {
+    const Vec3& a = c.waypoints[static_cast<std::size_t>(i)];
+    const Vec3& b = c.waypoints[static_cast<std::size_t>(i) + 1];
+    Aabb box;
+    box.Extend(a);
+    box.Extend(b);
+    const Vec3 pad(rng.Uniform(0.1, 0.6), rng.Uniform(0.1, 0.6), rng.Uniform(0.1, 0.6));
+    Polytope p = Polytope::FromAabb({box.lo - pad, box.hi + pad});
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 n = Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1)).normalized();
+      p.AddRow(n, std::max(n.dot(a), n.dot(b)) + rng.Uniform(0.05, 0.4));
+    }
+    c.polys.push_back(p);
+  }
+  return c;
+}
+
+// The largest row violation and the largest speed and acceleration of a piece, from 400
+// samples refined by ternary search around the worst sample of each row (the extreme points).
+struct Sampled {
+  double violation = -1e300, speed = 0.0, accel = 0.0;
+};
+Sampled Sample(const BezierPiece& piece, const Polytope& poly) {
+  Sampled s;
+  const int k = 400;
+  for (const Halfspace& h : poly.rows()) {
+    auto f = [&](double t) { return h.SignedDistance(piece.Evaluate(t)); };
+    int worst = 0;
+    for (int i = 0; i <= k; ++i)
+      if (f(piece.duration * i / k) > f(piece.duration * worst / k)) worst = i;
+    double lo = piece.duration * std::max(0, worst - 1) / k;
+    double hi = piece.duration * std::min(k, worst + 1) / k;
+    for (int it = 0; it < 60; ++it) {
+      const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+      (f(m1) < f(m2) ? lo : hi) = f(m1) < f(m2) ? m1 : m2;
+    }
+    s.violation = std::max({s.violation, f(lo), f(piece.duration * worst / k)});
+  }
+  for (int i = 0; i <= k; ++i) {
+    const double t = piece.duration * i / k;
+    s.speed = std::max(s.speed, piece.Evaluate(t, 1).norm());
+    s.accel = std::max(s.accel, piece.Evaluate(t, 2).norm());
+  }
+  return s;
+}
+
+TEST(CorridorTrajectory, RandomCorridorsStayInsideAndWithinLimits) {
+  RegisterNavigationVariants();
+  Rng rng(21);
+  for (const std::string& solver_name : LinearSolvers().names()) {
+    const auto solver = LinearSolvers().Create(solver_name);
+    int optimised = 0;
+    for (int trial = 0; trial < 8; ++trial) {
+      const RandomCorridor c = MakeCorridor(rng, 2 + static_cast<int>(rng.Below(5)));
+      TrajectoryOptions o;
+      o.max_velocity = trial % 2 == 0 ? 1.0 : 6.5;
+      o.max_acceleration = trial % 2 == 0 ? 3.0 : 10.0;
+      const TrajectoryResult r = PlanCorridorTrajectory(c.polys, c.waypoints, *solver, o);
+      ASSERT_TRUE(r.certificate.ok) << r.certificate.why;
+      optimised += r.source == TrajectorySource::kOptimised;
+      const PiecewiseBezier& traj = r.trajectory;
+      ASSERT_EQ(traj.pieces().size(), c.polys.size());
+      EXPECT_LT((traj.Evaluate(0.0) - c.waypoints.front()).norm(), 1e-12);
+      EXPECT_LT((traj.Evaluate(traj.duration()) - c.waypoints.back()).norm(), 1e-12);
+      EXPECT_LT(traj.Evaluate(0.0, 1).norm(), 1e-5);
+      EXPECT_LT(traj.Evaluate(traj.duration(), 1).norm(), 1e-5);
+      for (std::size_t i = 0; i < c.polys.size(); ++i) {
+        const Sampled s = Sample(traj.pieces()[i], c.polys[i]);
+        EXPECT_LE(s.violation, 1e-9) << solver_name << " trial " << trial << " piece " << i;
+        EXPECT_LE(s.speed, o.max_velocity * (1 + 1e-9));
+        EXPECT_LE(s.accel, o.max_acceleration * (1 + 1e-9));
+      }
+      // Against the door polyline flown rest to rest: never slower, never shorter than it
+      // can be (the straight line).
+      const PiecewiseBezier line = PolylineTrajectory(c.waypoints, o);
+      EXPECT_LE(traj.duration(), line.duration() + 1e-9);
+      EXPECT_GE(traj.Length(), (c.waypoints.back() - c.waypoints.front()).norm() - 1e-9);
+    }
+    EXPECT_GE(optimised, 6) << solver_name << ": the QP should solve most random corridors";
+  }
+}
+
+TEST(CorridorTrajectory, BothSolversGiveTheSameTrajectory) {
+  RegisterNavigationVariants();
+  Rng rng(4);
+  const RandomCorridor c = MakeCorridor(rng, 4);
+  const auto a = LinearSolvers().Create("cholmod");
+  const auto b = LinearSolvers().Create("eigen_ldlt");
+  TrajectoryOptions o;
+  const TrajectoryResult ra = PlanCorridorTrajectory(c.polys, c.waypoints, *a, o);
+  const TrajectoryResult rb = PlanCorridorTrajectory(c.polys, c.waypoints, *b, o);
+  ASSERT_EQ(ra.source, TrajectorySource::kOptimised);
+  ASSERT_EQ(rb.source, TrajectorySource::kOptimised);
+  ASSERT_NEAR(ra.trajectory.duration(), rb.trajectory.duration(), 1e-12);
+  for (int i = 0; i <= 100; ++i) {
+    const double t = ra.trajectory.duration() * i / 100;
+    EXPECT_LT((ra.trajectory.Evaluate(t) - rb.trajectory.Evaluate(t)).norm(), 1e-3);
+  }
+}
+
+TEST(CorridorTrajectory, TheCertificateCatchesAViolation) {
+  Rng rng(6);
+  const RandomCorridor c = MakeCorridor(rng, 3);
+  TrajectoryOptions o;
+  PiecewiseBezier line = PolylineTrajectory(c.waypoints, o);
+  EXPECT_TRUE(CertifyTrajectory(line, c.polys, o).ok);
+  std::vector<BezierPiece> pieces = line.pieces();
+  pieces[1].control[2] += Vec3(5, 5, 5);  // Far outside polytope 1.
+  const Certificate bad = CertifyTrajectory(PiecewiseBezier(pieces), c.polys, o);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.why.find("outside"), std::string::npos);
+  o.max_velocity = 1e-3;  // The same polyline is now far too fast.
+  EXPECT_FALSE(CertifyTrajectory(line, c.polys, o).ok);
+}
+
+TEST(CorridorTrajectory, BadInputIsAnError) {
+  RegisterNavigationVariants();
+  Rng rng(7);
+  RandomCorridor c = MakeCorridor(rng, 2);
+  const auto solver = LinearSolvers().Create("eigen_ldlt");
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] {
+        PlanCorridorTrajectory(c.polys, std::span<const Vec3>(c.waypoints).first(2), *solver);
+      },
+      "waypoints"));
+  std::vector<Vec3> w = c.waypoints;
+  w[1] = Vec3(std::nan(""), 0, 0);
+  EXPECT_TRUE(
+      testing::ThrowsErrorWith([&] { PlanCorridorTrajectory(c.polys, w, *solver); }, "not finite"));
+  w = c.waypoints;
+  w[1] += Vec3(50, 0, 0);
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { PlanCorridorTrajectory(c.polys, w, *solver); },
+                                       "must lie in polytope"));
+  TrajectoryOptions o;
+  o.order = 7;
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] { PlanCorridorTrajectory(c.polys, c.waypoints, *solver, o); }, "order"));
+}
+
+}  // namespace
+}  // namespace dfsr::planning
