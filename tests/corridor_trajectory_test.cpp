@@ -2,6 +2,7 @@
 // sampling and at the extreme points of every row (an independent check), the limits, both
 // linear solvers alike, the comparison with the door polyline, and bad input.
 #include <gtest/gtest.h>
+#include <iostream>
 
 #include "dfsr/geometry/rng.hpp"
 #include "dfsr/planning/corridor_trajectory.hpp"
@@ -83,6 +84,7 @@ TEST(CorridorTrajectory, RandomCorridorsStayInsideAndWithinLimits) {
       o.max_acceleration = trial % 2 == 0 ? 3.0 : 10.0;
       const TrajectoryResult r = PlanCorridorTrajectory(c.polys, c.waypoints, *solver, o);
       ASSERT_TRUE(r.certificate.ok) << r.certificate.why;
+      std::cerr << "PROBE " << solver_name << " pieces " << c.polys.size() << " attempts " << r.attempts << " it " << r.qp_iterations << " fact " << r.factorizations << " src " << ToString(r.source) << " note " << r.note << "\n";
       optimised += r.source == TrajectorySource::kOptimised;
       const PiecewiseBezier& traj = r.trajectory;
       ASSERT_EQ(traj.pieces().size(), c.polys.size());

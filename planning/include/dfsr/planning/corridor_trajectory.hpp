@@ -42,7 +42,14 @@ struct TrajectoryOptions {
   double min_duration = 0.05;  ///< s: no piece is shorter (a zero-length segment).
   int max_retimes = 4;         ///< Retries with stretched durations before the fallback.
   double retime_factor = 1.5;  ///< Every duration is multiplied by this per retry.
-  QpOptions qp;
+  /// The QP's options; its tolerances are looser than SolveQp's defaults because the result is
+  /// certified exactly afterwards (and the margin absorbs the residual): 1e-5 m.
+  QpOptions qp = LooseQp();
+  static QpOptions LooseQp() {
+    QpOptions o;
+    o.eps_abs = o.eps_rel = 1e-5;
+    return o;
+  }
 };
 
 struct Certificate {
