@@ -2,7 +2,7 @@
 file(GLOB_RECURSE DFSR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(dfsr_bench STATIC ${DFSR_BENCH_SOURCES})
 target_include_directories(dfsr_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dfsr_bench PUBLIC dfsr_variants dfsr_datasets dfsr_reports)
+target_link_libraries(dfsr_bench PUBLIC dfsr_variants dfsr_datasets dfsr_reports dfsr_planning)
 target_link_libraries(dfsr_bench PRIVATE nlohmann_json::nlohmann_json)
 dfsr_warnings(dfsr_bench)
 

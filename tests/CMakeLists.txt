@@ -70,7 +70,8 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
 dfsr_gtest(dfsr_planning_tests LABELS unit oracle LIBRARIES dfsr_planning dfsr_bench SOURCES
   path_search_test.cpp
   qp_solver_test.cpp
-  corridor_trajectory_test.cpp)
+  corridor_trajectory_test.cpp
+  navigation_test.cpp)
 # Point clouds and meshes (Open3D writes the encodings the tests read back).
 dfsr_gtest(dfsr_point_cloud_tests LABELS unit LIBRARIES dfsr_datasets Open3D::Open3D SOURCES
   point_cloud_map_test.cpp)

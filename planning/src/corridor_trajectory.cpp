@@ -90,8 +90,16 @@ struct QpBuild {
   VectorXd warm;
 };
 
+// The j-th forward difference of the first control points that gives derivative j at the start:
+// Δ^j c_0 = value · T^j (n-j)!/n!, for j = 1 (velocity), 2 (acceleration); higher ones zero.
+Vec3 StartDifference(const StartState& st, int j, int n, double t) {
+  if (j == 1) return st.velocity * t / n;
+  if (j == 2) return st.acceleration * t * t / (n * (n - 1));
+  return Vec3::Zero();
+}
+
 QpBuild BuildQp(std::span<const Polytope> corridor, std::span<const Vec3> w,
-                const std::vector<double>& t, const TrajectoryOptions& o) {
+                const std::vector<double>& t, const TrajectoryOptions& o, const StartState& st) {
   const int n = DegreeOf(o), r = o.order;
   const auto pieces = static_cast<int>(corridor.size());
   const int per = (n + 1) * 3;
@@ -181,7 +189,8 @@ QpBuild BuildQp(std::span<const Polytope> corridor, std::span<const Vec3> w,
     at.emplace_back(add_row(s0, s0), var(0, 0, a), 1.0);
     at.emplace_back(add_row(s1, s1), var(pieces - 1, n, a), 1.0);
     for (int j = 1; j < r; ++j) {
-      add_diff(add_row(0.0, 0.0), 0, j, false, a, 1.0);
+      const double v = StartDifference(st, j, n, t.front())[a];
+      add_diff(add_row(v, v), 0, j, false, a, 1.0);
       add_diff(add_row(0.0, 0.0), pieces - 1, j, true, a, 1.0);
     }
     // Continuity of derivatives 0..r-1 at the junctions: Δ^j c_i(end)/T_i^j = Δ^j
@@ -215,7 +224,7 @@ QpBuild BuildQp(std::span<const Polytope> corridor, std::span<const Vec3> w,
 }
 
 PiecewiseBezier FromSolution(const VectorXd& x, std::span<const Vec3> w,
-                             const std::vector<double>& t, int n, int r) {
+                             const std::vector<double>& t, int n, int r, const StartState& st) {
   const std::size_t pieces = t.size();
   std::vector<BezierPiece> out(pieces);
   for (std::size_t i = 0; i < pieces; ++i) {
@@ -226,11 +235,17 @@ PiecewiseBezier FromSolution(const VectorXd& x, std::span<const Vec3> w,
       out[i].control.emplace_back(x[base], x[base + 1], x[base + 2]);
     }
   }
-  // Rest at both ends exactly (the QP's equality residual is ~1e-6): the first and last r
-  // control points are the end points.
-  for (int k = 0; k < r; ++k) {
-    out.front().control[static_cast<std::size_t>(k)] = w.front();
-    out.back().control[static_cast<std::size_t>(n - k)] = w.back();
+  // The boundary states exactly (the QP's equality residual is ~1e-5): the last r control
+  // points are the goal (rest), the first r those of the start state's differences.
+  for (int k = 0; k < r; ++k) out.back().control[static_cast<std::size_t>(n - k)] = w.back();
+  std::vector<Vec3>& c0 = out.front().control;
+  c0[0] = w.front();
+  for (int j = 1; j < r; ++j) {
+    // Δ^j c_0 = Σ_q (-1)^(j-q) C(j,q) c_q: solve for c_j.
+    Vec3 rest = StartDifference(st, j, n, t.front());
+    for (int q = 0; q < j; ++q)
+      rest -= ((j - q) % 2 == 0 ? 1.0 : -1.0) * Binomial(j, q) * c0[static_cast<std::size_t>(q)];
+    c0[static_cast<std::size_t>(j)] = rest;
   }
   // Positions join exactly: each junction is the mean of the two pieces' end points.
   for (std::size_t i = 0; i + 1 < pieces; ++i) {
@@ -301,8 +316,11 @@ PiecewiseBezier PolylineTrajectory(std::span<const Vec3> w, const TrajectoryOpti
 }
 
 TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor, std::span<const Vec3> w,
-                                        LinearSolver& solver, const TrajectoryOptions& o) {
+                                        LinearSolver& solver, const TrajectoryOptions& o,
+                                        const StartState& start) {
   CheckOptions(o);
+  if (!start.velocity.allFinite() || !start.acceleration.allFinite())
+    throw Error("trajectory: the start state is not finite");
   if (corridor.empty() || w.size() != corridor.size() + 1)
     throw Error("trajectory: " + std::to_string(w.size()) + " waypoints for " +
                 std::to_string(corridor.size()) + " polytopes (need one more waypoint)");
@@ -323,13 +341,13 @@ TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor, std:
   TrajectoryResult res;
   std::string last;
   for (int attempt = 0; attempt <= o.max_retimes; ++attempt) {
-    const QpBuild b = BuildQp(corridor, w, t, o);
+    const QpBuild b = BuildQp(corridor, w, t, o, start);
     const QpResult qr = SolveQp(b.qp, solver, o.qp, b.warm);
     ++res.attempts;
     res.qp_iterations += qr.iterations;
     res.factorizations += qr.factorizations;
     if (qr.status == QpStatus::kSolved) {
-      PiecewiseBezier traj = FromSolution(qr.x, w, t, n, o.order);
+      PiecewiseBezier traj = FromSolution(qr.x, w, t, n, o.order, start);
       Certificate c = CertifyTrajectory(traj, corridor, o);
       if (c.ok) {
         res.trajectory = std::move(traj);
@@ -345,6 +363,12 @@ TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor, std:
   }
   res.source = TrajectorySource::kPolyline;
   res.note = last;
+  if (!start.at_rest()) {
+    res.note += "; no polyline fallback from a moving start";
+    res.certificate = Certificate{};
+    res.certificate.why = res.note;
+    return res;
+  }
   res.trajectory = PolylineTrajectory(w, o);
   res.certificate = CertifyTrajectory(res.trajectory, corridor, o);
   return res;

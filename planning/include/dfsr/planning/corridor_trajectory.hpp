@@ -81,13 +81,25 @@ struct TrajectoryResult {
   std::string note;  ///< Why the fallback was taken (empty for kOptimised).
 };
 
-/// The trajectory from waypoints.front() to waypoints.back() (at rest at both) through the
-/// corridor: waypoints has corridor.size() + 1 points and waypoints i, i+1 lie in polytope i
-/// (a Corridor's leaves and waypoints). Throws dfsr::Error on inconsistent sizes, non-finite
-/// points, bad options, or a waypoint outside its polytopes.
+/// The state the trajectory starts in at waypoints.front() (a replan starts from the reference
+/// it was tracking); it ends at rest. Both must be finite; a state outside the limits' inscribed
+/// polytopes makes the QP infeasible.
+struct StartState {
+  Vec3 velocity = Vec3::Zero();      ///< m/s.
+  Vec3 acceleration = Vec3::Zero();  ///< m/s².
+  bool at_rest() const { return velocity.isZero(0.0) && acceleration.isZero(0.0); }
+};
+
+/// The trajectory from waypoints.front() (in state `start`) to waypoints.back() (at rest)
+/// through the corridor: waypoints has corridor.size() + 1 points and waypoints i, i+1 lie in
+/// polytope i (a Corridor's leaves and waypoints). Throws dfsr::Error on inconsistent sizes,
+/// non-finite points, bad options, or a waypoint outside its polytopes. From a moving start the
+/// polyline fallback is not available (it starts at rest): a failed QP is then reported with
+/// an empty trajectory and certificate.ok false.
 TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor,
                                         std::span<const Vec3> waypoints, LinearSolver& solver,
-                                        const TrajectoryOptions& options = {});
+                                        const TrajectoryOptions& options = {},
+                                        const StartState& start = {});
 
 /// The door polyline flown rest to rest, one piece per segment with every derivative up to
 /// order - 1 zero at the waypoints, each piece as short as its control points allow within

@@ -1,0 +1,111 @@
+// Flying through the roadmap: a point mass tracks a corridor trajectory from start to goal
+// while the scenario's obstacles move; the roadmap is updated at the scenario's tick rate
+// (10 Hz), the corridor is re-planned when one of its remaining polytopes was decomposed or
+// restored in the last 0.2 s (the paper's rule, at most 10 Hz), and collisions are checked
+// exactly against the true geometry at the simulation rate.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/planning/corridor.hpp"
+#include "dfsr/planning/corridor_trajectory.hpp"
+#include "dfsr/planning/nav_seams.hpp"
+
+namespace dfsr::bench {
+
+struct NavigationConfig {
+  std::string config = "default";  ///< Name in results.
+  /// The roadmap's variants and options (a named configuration; RunConfig's event-loop fields
+  /// are not used).
+  RunConfig roadmap;
+  planning::NavSpecs nav;  ///< Path search and QP linear solver.
+  planning::TrajectoryOptions trajectory;
+  double sim_hz = 100.0;  ///< Tracking and collision checks (Hz).
+  /// The paper's replanning rule: a remaining corridor polytope changed within this window (s).
+  double replan_window_s = 0.2;
+  double max_replan_hz = 10.0;   ///< At most this many replans per second.
+  double goal_tolerance = 0.15;  ///< m: reached when this close and slower than 0.1 m/s.
+  /// Give up after initial polyline duration · this + 20 s.
+  double time_limit_factor = 4.0;
+  /// Tracking gains of the point mass (1/s², 1/s): critically damped at 5 rad/s.
+  double kp = 25.0, kd = 10.0;
+};
+
+/// One obstacle of a flight: the scenario's motion (DynamicObstacle::PoseAt) from time offset
+/// t0, frozen after `stop_after` s of flight (the blocked-path case parks its obstacle).
+struct FlightObstacle {
+  const datasets::DynamicObstacle* motion = nullptr;
+  double t0 = 0.0;
+  double stop_after = std::numeric_limits<double>::infinity();
+  Obb PoseAt(double t) const { return motion->PoseAt(t0 + std::min(t, stop_after)); }
+};
+
+struct FlightResult {
+  bool reached = false;        ///< Arrived at the goal within the time limit.
+  std::size_t collisions = 0;  ///< Collision episodes (static map or obstacles).
+  std::size_t static_collisions = 0, obstacle_collisions = 0;
+  double time_s = 0.0;              ///< Time to the goal (or to the limit).
+  double flown_m = 0.0;             ///< Length flown.
+  double initial_corridor_m = 0.0;  ///< Door polyline of the first corridor.
+  double shortest_m = 0.0;  ///< Voxel A* on the c-space, obstacles frozen at start (inf: none).
+  std::size_t replans = 0;
+  std::size_t replan_failures = 0;  ///< A replan that found no corridor or no trajectory.
+  std::size_t stops = 0;            ///< Emergency stops (no valid trajectory).
+  std::size_t fallbacks = 0;        ///< Trajectories that fell back to the door polyline.
+  /// Per replan: roadmap update of the triggering tick, search and trajectory (ms).
+  std::vector<double> update_ms, search_ms, trajectory_ms;
+  std::string failure;  ///< Why not reached (empty if reached).
+  /// The flown positions at 10 Hz and each plan's door polyline (for pictures).
+  std::vector<Vec3> track;
+  std::vector<std::vector<Vec3>> plans;
+  bool success() const { return reached && collisions == 0; }
+};
+
+/// The static roadmap of a scenario for one configuration, reused by every flight: built once
+/// (polyhedronization, graph), returned to its initial state after each flight (every placed
+/// obstacle restored).
+class NavigationWorld {
+ public:
+  /// Throws dfsr::Error for bad variants or combinations (as RunScenario does).
+  NavigationWorld(const datasets::Scenario& scenario, NavigationConfig config);
+  ~NavigationWorld();
+
+  /// Flies start -> goal with these obstacles. Throws dfsr::Error if start or goal is not
+  /// finite or outside the map.
+  FlightResult Fly(const Vec3& start, const Vec3& goal,
+                   const std::vector<FlightObstacle>& obstacles, bool keep_track = false);
+
+  /// Shortest free path (m) between two points: 26-connected A* over free c-space voxels with
+  /// the inflated obstacle boxes at their poses blocked; infinity if none.
+  double ShortestFreePath(const Vec3& start, const Vec3& goal, const std::vector<Obb>& boxes) const;
+
+  /// The first corridor and trajectory of a flight without obstacles (the blocked-path case's
+  /// plan, and a check that the pair is plannable).
+  planning::Corridor PlanStatic(const Vec3& start, const Vec3& goal);
+
+  /// True if the robot sphere at p meets a blocked voxel of the (uninflated) map, or leaves it.
+  bool HitsStatic(const Vec3& p) const;
+
+  const datasets::Scenario& scenario() const { return scenario_; }
+  const NavigationConfig& config() const { return config_; }
+  DynamicRoadmap& roadmap() { return *roadmap_; }
+  const CspaceMap& cspace() const { return cspace_; }
+
+ private:
+  const datasets::Scenario& scenario_;
+  NavigationConfig config_;
+  CspaceMap cspace_;
+  std::unique_ptr<DynamicRoadmap> roadmap_;
+  std::unique_ptr<planning::PathSearch> search_;
+  std::unique_ptr<planning::LinearSolver> solver_;
+  std::vector<int> obstacle_ids_;
+};
+
+/// The distance from p to the closed box (0 inside): the exact obstacle check.
+double DistanceToBox(const Obb& box, const Vec3& p);
+
+}  // namespace dfsr::bench

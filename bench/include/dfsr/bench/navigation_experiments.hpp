@@ -1,0 +1,35 @@
+// The navigation experiments: the paper's blocked-path case (an obstacle driven onto the
+// corridor; the planner must find another way) and random start-goal trials with the
+// scenario's own moving obstacles.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dfsr/bench/navigation.hpp"
+
+namespace dfsr::bench {
+
+struct Trial {
+  std::string experiment;  ///< "blocked" or "random".
+  int index = 0;
+  Vec3 start = Vec3::Zero(), goal = Vec3::Zero();
+  FlightResult flight;
+};
+
+/// The blocked-path case: a start and goal at least `min_distance` m apart with a corridor
+/// between them (drawn from `seed`), the first plan made without obstacles, then a box (half
+/// extents `half`) driven at 1 m/s from 3 m beside the middle of the planned trajectory onto it,
+/// where it stays; the scenario's own obstacles are left out. Throws dfsr::Error if no such
+/// pair is found in 200 draws.
+Trial RunBlockedPath(NavigationWorld& world, std::uint64_t seed, double min_distance = 8.0,
+                     const Vec3& half = Vec3(0.6, 0.6, 1.5), bool keep_track = false);
+
+/// `count` random trials: start and goal free c-space voxel centres in leaves, at least
+/// `min_distance` m apart and joined by a free voxel path, the scenario's obstacles moving from
+/// a random time offset.
+std::vector<Trial> RunRandomTrials(NavigationWorld& world, int count, std::uint64_t seed,
+                                   double min_distance = 5.0);
+
+}  // namespace dfsr::bench

@@ -1,0 +1,313 @@
+#include "dfsr/bench/navigation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "dfsr/variants/capabilities.hpp"
+#include "dfsr/variants/registry.hpp"
+
+namespace dfsr::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Distance from p to an axis-aligned box.
+double DistanceToAabb(const Aabb& b, const Vec3& p) {
+  return (p - p.cwiseMax(b.lo).cwiseMin(b.hi)).norm();
+}
+
+// A plan being flown: the corridor's polytopes as they were when it was planned (a leaf id
+// can be recycled, so validity is "still a complete leaf with the same rows").
+struct Plan {
+  planning::Corridor corridor;
+  std::vector<Polytope> polys;
+  planning::PiecewiseBezier trajectory;
+  double t_start = 0.0;
+};
+
+}  // namespace
+
+double DistanceToBox(const Obb& box, const Vec3& p) {
+  const Vec3 local = box.rotation.transpose() * (p - box.center);
+  return (local - local.cwiseMax(-box.half).cwiseMin(box.half)).norm();
+}
+
+NavigationWorld::NavigationWorld(const datasets::Scenario& scenario, NavigationConfig config)
+    : scenario_(scenario), config_(std::move(config)) {
+  variants::RegisterBuiltinVariants();
+  planning::RegisterNavigationVariants();
+  const RunConfig& rc = config_.roadmap;
+  using variants::Seam;
+  variants::RequireCompatible(rc.variants);
+  if (!(config_.sim_hz >= scenario.tick_hz) || !(config_.max_replan_hz > 0) ||
+      !(config_.replan_window_s > 0))
+    throw Error(
+        "navigation: sim_hz must be at least the tick rate, max_replan_hz and "
+        "replan_window_s positive");
+  search_ = planning::PathSearches().Create(config_.nav[planning::NavSeam::kSearch]);
+  solver_ = planning::LinearSolvers().Create(config_.nav[planning::NavSeam::kLinearSolver]);
+  cspace_ = CspaceMap::Build(scenario.map, scenario.robot_radius);
+  auto generator = variants::SeedGenerators().Create(rc.variants[Seam::kSeedGenerator]);
+  PolyhedronizationOptions popt = rc.polyhedronization;
+  popt.seed = HashCombine(scenario.seed, popt.seed);
+  popt.threads = rc.threads;
+  PolyhedronizationResult poly = Polyhedronize(cspace_, *generator, popt);
+  RoadmapOptions ropt = rc.roadmap;
+  ropt.robot_radius = scenario.robot_radius;
+  ropt.query = variants::StabbingQueries().Create(rc.variants[Seam::kQuery]);
+  ropt.doors.point = variants::DoorPoints().Create(rc.variants[Seam::kDoor]);
+  ropt.doors.threads = rc.threads;
+  roadmap_ = std::make_unique<DynamicRoadmap>(
+      std::move(poly.polytopes), variants::StabbingIndexes().Create(rc.variants[Seam::kStabbing]),
+      variants::RedundancyChecks().Create(rc.variants[Seam::kRedundancy]),
+      variants::GraphUpdaters().Create(rc.variants[Seam::kGraphUpdate]), ropt);
+  roadmap_->BuildGraph();
+}
+
+NavigationWorld::~NavigationWorld() = default;
+
+bool NavigationWorld::HitsStatic(const Vec3& p) const {
+  const OccupancyGrid& g = scenario_.map;
+  if (!g.bounds().Contains(p)) return true;
+  const double r = scenario_.robot_radius;
+  const Index3 lo = g.VoxelOf(p - Vec3::Constant(r)), hi = g.VoxelOf(p + Vec3::Constant(r));
+  for (int k = std::max(lo.z(), 0); k <= std::min(hi.z(), g.dims().z() - 1); ++k)
+    for (int j = std::max(lo.y(), 0); j <= std::min(hi.y(), g.dims().y() - 1); ++j)
+      for (int i = std::max(lo.x(), 0); i <= std::min(hi.x(), g.dims().x() - 1); ++i)
+        if (g.IsBlocked(i, j, k) && DistanceToAabb(g.VoxelBox(i, j, k), p) < r) return true;
+  return false;
+}
+
+double NavigationWorld::ShortestFreePath(const Vec3& start, const Vec3& goal,
+                                         const std::vector<Obb>& boxes) const {
+  const OccupancyGrid& g = cspace_.grid;
+  std::vector<std::uint8_t> blocked(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) blocked[i] = g.IsBlocked(i) ? 1 : 0;
+  for (const Obb& box : boxes) {
+    const Obb inflated = box.Inflated(scenario_.robot_radius);
+    Index3 lo, hi;
+    if (!cspace_.VoxelRange(inflated.Bounds(), lo, hi)) continue;
+    for (int k = lo.z(); k <= hi.z(); ++k)
+      for (int j = lo.y(); j <= hi.y(); ++j)
+        for (int i = lo.x(); i <= hi.x(); ++i)
+          if (inflated.Contains(g.VoxelCenter(i, j, k))) blocked[g.Index(i, j, k)] = 1;
+  }
+  const Index3 s = g.VoxelOf(start), t = g.VoxelOf(goal);
+  if (!g.InBounds(s.x(), s.y(), s.z()) || !g.InBounds(t.x(), t.y(), t.z())) return kInf;
+  const std::size_t si = g.Index(s.x(), s.y(), s.z()), ti = g.Index(t.x(), t.y(), t.z());
+  if (blocked[si] || blocked[ti]) return kInf;
+  const Vec3 goal_c = g.VoxelCenter(ti);
+  std::vector<double> dist(g.size(), kInf);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  dist[si] = 0.0;
+  open.emplace((g.VoxelCenter(si) - goal_c).norm(), si);
+  const double res = g.resolution();
+  while (!open.empty()) {
+    const auto [f, u] = open.top();
+    open.pop();
+    const Vec3 cu = g.VoxelCenter(u);
+    if (f > dist[u] + (cu - goal_c).norm() + 1e-12) continue;  // Stale entry.
+    if (u == ti) break;
+    const Index3 iu = g.Unindex(u);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          const int x = iu.x() + dx, y = iu.y() + dy, z = iu.z() + dz;
+          if (!g.InBounds(x, y, z)) continue;
+          const std::size_t v = g.Index(x, y, z);
+          if (blocked[v]) continue;
+          const double d = dist[u] + res * std::sqrt(dx * dx + dy * dy + dz * dz);
+          if (d < dist[v]) {
+            dist[v] = d;
+            open.emplace(d + (g.VoxelCenter(v) - goal_c).norm(), v);
+          }
+        }
+  }
+  if (dist[ti] == kInf) return kInf;
+  return dist[ti] + (start - g.VoxelCenter(si)).norm() + (goal - goal_c).norm();
+}
+
+planning::Corridor NavigationWorld::PlanStatic(const Vec3& start, const Vec3& goal) {
+  return planning::FindCorridor(*roadmap_, *search_, start, goal);
+}
+
+FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
+                                  const std::vector<FlightObstacle>& obstacles, bool keep_track) {
+  if (!start.allFinite() || !goal.allFinite())
+    throw Error("navigate: the start or the goal is not finite");
+  const Aabb bounds = scenario_.map.bounds();
+  if (!bounds.Contains(start)) throw Error("navigate: the start lies outside the map");
+  if (!bounds.Contains(goal)) throw Error("navigate: the goal lies outside the map");
+  const NavigationConfig& cfg = config_;
+  DynamicRoadmap& rm = *roadmap_;
+  while (obstacle_ids_.size() < obstacles.size()) obstacle_ids_.push_back(rm.AddObstacle());
+  const std::vector<int> ids(obstacle_ids_.begin(),
+                             obstacle_ids_.begin() + static_cast<std::ptrdiff_t>(obstacles.size()));
+  FlightResult res;
+  auto place_all = [&](double t) {
+    rm.Restore(std::span<const int>(ids));
+    for (std::size_t i = 0; i < obstacles.size(); ++i) rm.Place(ids[i], obstacles[i].PoseAt(t));
+    if (rm.HasPendingChanges()) rm.UpdateGraph();
+  };
+  auto clear_all = [&] {
+    rm.Restore(std::span<const int>(ids));
+    if (rm.HasPendingChanges()) rm.UpdateGraph();
+  };
+  place_all(0.0);
+  {
+    std::vector<Obb> at_start;
+    for (const FlightObstacle& o : obstacles) at_start.push_back(o.PoseAt(0.0));
+    res.shortest_m = ShortestFreePath(start, goal, at_start);
+  }
+
+  std::string why;
+  double search_ms = 0.0, trajectory_ms = 0.0;
+  auto plan = [&](const Vec3& from, const planning::StartState& st) -> std::optional<Plan> {
+    auto a = Clock::now();
+    Plan p;
+    p.corridor = planning::FindCorridor(rm, *search_, from, goal);
+    auto b = Clock::now();
+    search_ms = Ms(a, b);
+    trajectory_ms = 0.0;
+    if (!p.corridor.ok()) {
+      why = std::string("no corridor: ") + planning::ToString(p.corridor.status);
+      return std::nullopt;
+    }
+    for (NodeId leaf : p.corridor.leaves) p.polys.push_back(rm.hierarchy()[leaf].piece.poly);
+    a = Clock::now();
+    planning::TrajectoryResult tr = planning::PlanCorridorTrajectory(p.polys, p.corridor.waypoints,
+                                                                     *solver_, cfg.trajectory, st);
+    trajectory_ms = Ms(a, Clock::now());
+    if (!tr.certificate.ok) {
+      why = "no trajectory: " + tr.certificate.why;
+      return std::nullopt;
+    }
+    if (tr.source == planning::TrajectorySource::kPolyline) ++res.fallbacks;
+    p.trajectory = std::move(tr.trajectory);
+    if (keep_track) res.plans.push_back(p.corridor.waypoints);
+    return p;
+  };
+
+  std::optional<Plan> current = plan(start, {});
+  if (!current) {
+    res.failure = "initial plan: " + why;
+    clear_all();
+    return res;
+  }
+  res.initial_corridor_m = current->corridor.length;
+  const double limit =
+      planning::PolylineTrajectory(current->corridor.waypoints, cfg.trajectory).duration() *
+          cfg.time_limit_factor +
+      20.0;
+  const double dt = 1.0 / cfg.sim_hz, tick = 1.0 / scenario_.tick_hz;
+  const double min_gap = 1.0 / cfg.max_replan_hz;
+  const double r = scenario_.robot_radius;
+  const double a_cap = 2.0 * cfg.trajectory.max_acceleration;  // The tracker's authority.
+  const int track_every = std::max(1, static_cast<int>(std::lround(cfg.sim_hz / 10.0)));
+  Vec3 p = start, v = Vec3::Zero();
+  std::optional<Vec3> hold;  // Stopped at this point (no valid plan).
+  double next_tick = tick, invalidated_at = -kInf, last_replan = -kInf;
+  bool in_collision = false;
+  if (keep_track) res.track.push_back(p);
+  for (long k = 1;; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    Vec3 pr, vr, ar;
+    if (hold) {
+      pr = *hold;
+      vr = ar = Vec3::Zero();
+    } else {
+      const double tau = t - current->t_start;
+      pr = current->trajectory.Evaluate(tau);
+      vr = current->trajectory.Evaluate(tau, 1);
+      ar = current->trajectory.Evaluate(tau, 2);
+    }
+    Vec3 a = ar + cfg.kp * (pr - p) + cfg.kd * (vr - v);
+    if (a.norm() > a_cap) a *= a_cap / a.norm();
+    v += a * dt;
+    const Vec3 next = p + v * dt;
+    res.flown_m += (next - p).norm();
+    p = next;
+    // Exact collision checks against the true geometry.
+    const bool hit_static = HitsStatic(p);
+    bool hit_obstacle = false;
+    for (const FlightObstacle& o : obstacles) hit_obstacle |= DistanceToBox(o.PoseAt(t), p) < r;
+    const bool hit = hit_static || hit_obstacle;
+    if (hit && !in_collision) {
+      ++res.collisions;
+      res.static_collisions += hit_static;
+      res.obstacle_collisions += hit_obstacle && !hit_static;
+    }
+    in_collision = hit;
+    if (keep_track && k % track_every == 0) res.track.push_back(p);
+    if ((p - goal).norm() < cfg.goal_tolerance && v.norm() < 0.1) {
+      res.reached = true;
+      res.time_s = t;
+      break;
+    }
+    if (t > limit) {
+      res.time_s = t;
+      res.failure = "time limit";
+      break;
+    }
+    if (t + 1e-9 < next_tick) continue;
+    next_tick += tick;
+    // The roadmap tick: every obstacle withdrawn, placed at its pose now, one graph update.
+    const auto u0 = Clock::now();
+    place_all(t);
+    const double update_ms = Ms(u0, Clock::now());
+    if (hold) {
+      invalidated_at = t;
+    } else {
+      double local = 0.0;
+      const std::size_t from = current->trajectory.PieceAt(t - current->t_start, &local);
+      const Hierarchy& h = rm.hierarchy();
+      for (std::size_t j = from; j < current->polys.size(); ++j) {
+        const NodeId leaf = current->corridor.leaves[j];
+        const bool same = h.Readable(leaf) && h[leaf].alive &&
+                          h[leaf].state == NodeState::kComplete &&
+                          h[leaf].piece.poly == current->polys[j];
+        if (!same) {
+          invalidated_at = t;
+          break;
+        }
+      }
+    }
+    if (t - invalidated_at > cfg.replan_window_s + 1e-9 || t - last_replan < min_gap - 1e-9)
+      continue;
+    ++res.replans;
+    last_replan = t;
+    planning::StartState st;
+    st.velocity = vr;
+    st.acceleration = ar;
+    std::optional<Plan> next_plan = plan(pr, st);
+    if (next_plan) {
+      next_plan->t_start = t;
+      current = std::move(next_plan);
+      hold.reset();
+      invalidated_at = -kInf;
+      res.update_ms.push_back(update_ms);
+      res.search_ms.push_back(search_ms);
+      res.trajectory_ms.push_back(trajectory_ms);
+    } else {
+      ++res.replan_failures;
+      if (!hold) {
+        hold = pr;  // Stop where the reference is; replan from rest at the next tick.
+        ++res.stops;
+      }
+    }
+  }
+  if (!res.reached && res.failure.empty()) res.failure = "not reached";
+  clear_all();
+  return res;
+}
+
+}  // namespace dfsr::bench

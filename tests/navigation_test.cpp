@@ -1,0 +1,86 @@
+// The flight simulation on the reduced cluster map: the blocked-path case (the planner must go
+// another way, with no collision), random trials, the exact collision checks, bad input.
+#include <gtest/gtest.h>
+
+#include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/navigation_experiments.hpp"
+#include "support/expect_error.hpp"
+#include "support/roadmap_fixture.hpp"
+
+namespace dfsr::bench {
+namespace {
+
+class NavigationTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scenario_ = new datasets::Scenario(testing::ReducedCluster(0.3));
+    NavigationConfig cfg;
+    cfg.roadmap = NamedConfig("default");
+    world_ = new NavigationWorld(*scenario_, cfg);
+  }
+  static void TearDownTestSuite() {
+    delete world_;
+    delete scenario_;
+  }
+  static datasets::Scenario* scenario_;
+  static NavigationWorld* world_;
+};
+datasets::Scenario* NavigationTest::scenario_ = nullptr;
+NavigationWorld* NavigationTest::world_ = nullptr;
+
+TEST_F(NavigationTest, BlockedPathIsFlownAroundWithoutCollision) {
+  const std::size_t edges = world_->roadmap().graph().edge_count();
+  for (std::uint64_t seed : {1ULL, 2ULL}) {
+    const Trial t = RunBlockedPath(*world_, seed, 6.0, Vec3(0.6, 0.6, 1.5), true);
+    const FlightResult& f = t.flight;
+    EXPECT_TRUE(f.reached) << "seed " << seed << ": " << f.failure;
+    EXPECT_EQ(f.collisions, 0U) << "seed " << seed;
+    EXPECT_GE(f.replans, 1U) << "the blocker must force a replan";
+    EXPECT_GE(f.plans.size(), 2U);
+    EXPECT_GE(f.flown_m, (t.goal - t.start).norm() - 0.2);
+    // Every flight leaves the roadmap as it found it.
+    EXPECT_EQ(world_->roadmap().graph().edge_count(), edges);
+  }
+}
+
+TEST_F(NavigationTest, RandomTrialsFlyWithoutCollisions) {
+  const std::vector<Trial> trials = RunRandomTrials(*world_, 3, 5, 4.0);
+  ASSERT_EQ(trials.size(), 3U);
+  for (const Trial& t : trials) {
+    EXPECT_EQ(t.flight.collisions, 0U) << t.index;
+    EXPECT_TRUE(t.flight.reached) << t.index << ": " << t.flight.failure;
+    // The voxel path is a lower bound up to the voxel discretisation.
+    EXPECT_GE(t.flight.flown_m, 0.8 * t.flight.shortest_m);
+  }
+}
+
+TEST_F(NavigationTest, CollisionChecksAreExact) {
+  Obb box;
+  box.center = Vec3(1, 1, 1);
+  box.half = Vec3(0.5, 0.25, 0.25);
+  EXPECT_DOUBLE_EQ(DistanceToBox(box, Vec3(1, 1, 1)), 0.0);
+  EXPECT_NEAR(DistanceToBox(box, Vec3(2.5, 1, 1)), 1.0, 1e-12);
+  EXPECT_NEAR(DistanceToBox(box, Vec3(1.5 + 3, 1.25 + 4, 1)), 5.0, 1e-12);
+  box = Obb::FromYaw(Vec3::Zero(), M_PI / 2, Vec3(2, 0.5, 0.5));  // Long axis along y now.
+  EXPECT_NEAR(DistanceToBox(box, Vec3(0, 3, 0)), 1.0, 1e-12);
+  EXPECT_NEAR(DistanceToBox(box, Vec3(1.5, 0, 0)), 1.0, 1e-12);
+  const OccupancyGrid& g = scenario_->map;
+  EXPECT_TRUE(world_->HitsStatic(g.bounds().lo - Vec3::Ones()));  // Off the map.
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (g.IsBlocked(i)) {
+      EXPECT_TRUE(world_->HitsStatic(g.VoxelCenter(i)));
+      break;
+    }
+}
+
+TEST_F(NavigationTest, BadInputIsAnError) {
+  const Vec3 inside = scenario_->map.bounds().Center();
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] { world_->Fly(scenario_->map.bounds().hi + Vec3::Ones(), inside, {}); },
+      "start lies outside the map"));
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { world_->Fly(inside, Vec3(std::nan(""), 0, 0), {}); },
+                                       "not finite"));
+}
+
+}  // namespace
+}  // namespace dfsr::bench
