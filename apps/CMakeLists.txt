@@ -5,7 +5,7 @@ file(GLOB DFSR_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM DFSR_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/dfsr.cpp)
 add_library(dfsr_cli STATIC ${DFSR_CLI_SOURCES})
 target_include_directories(dfsr_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dfsr_cli PUBLIC dfsr_bench CLI11::CLI11)
+target_link_libraries(dfsr_cli PUBLIC dfsr_bench CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 dfsr_warnings(dfsr_cli)
 
 add_executable(dfsr dfsr.cpp)

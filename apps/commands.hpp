@@ -37,6 +37,9 @@ Command AddBenchCommand(CLI::App& dfsr);
 /// `dfsr merge OUT.db IN...`: merges shard databases and results.jsonl files into one.
 Command AddMergeCommand(CLI::App& dfsr);
 
+/// `dfsr navigate`: the navigation experiments (apps/navigate_command.cpp).
+Command AddNavigateCommand(CLI::App& dfsr);
+
 /// `dfsr report DB`: tables and plots of a results database (apps/report_command.cpp).
 Command AddReportCommand(CLI::App& dfsr);
 

@@ -124,6 +124,7 @@ int Dfsr(int argc, char** argv) {
                                    dfsr::apps::AddBenchCommand(dfsr),
                                    dfsr::apps::AddMergeCommand(dfsr),
                                    dfsr::apps::AddReportCommand(dfsr),
+                                   dfsr::apps::AddNavigateCommand(dfsr),
                                    AddListVariantsCommand(dfsr),
                                    AddListScenariosCommand(dfsr)};
   commands.push_back(AddHelpCommand(dfsr));  // Last: it validates the names of the others.

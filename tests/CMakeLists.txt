@@ -70,7 +70,9 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
 dfsr_gtest(dfsr_planning_tests LABELS unit oracle LIBRARIES dfsr_planning dfsr_bench SOURCES
   path_search_test.cpp
   qp_solver_test.cpp
-  corridor_trajectory_test.cpp
+  corridor_trajectory_test.cpp)
+# Flights on the reduced cluster map (blocked-path case, random trials): tens of seconds.
+dfsr_gtest(dfsr_navigation_tests LABELS oracle integration slow LIBRARIES dfsr_bench SOURCES
   navigation_test.cpp)
 # Point clouds and meshes (Open3D writes the encodings the tests read back).
 dfsr_gtest(dfsr_point_cloud_tests LABELS unit LIBRARIES dfsr_datasets Open3D::Open3D SOURCES

@@ -153,9 +153,25 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   const std::vector<int> ids(obstacle_ids_.begin(),
                              obstacle_ids_.begin() + static_cast<std::ptrdiff_t>(obstacles.size()));
   FlightResult res;
+  // A tick moves the obstacles whose pose changed (a parked one stays placed, its pieces
+  // untouched): all movers withdrawn, placed again, one graph update.
+  std::vector<std::optional<Obb>> placed(obstacles.size());
+  std::vector<int> movers;
+  auto same_pose = [](const Obb& x, const Obb& y) {
+    return x.center == y.center && x.rotation == y.rotation && x.half == y.half;
+  };
   auto place_all = [&](double t) {
-    rm.Restore(std::span<const int>(ids));
-    for (std::size_t i = 0; i < obstacles.size(); ++i) rm.Place(ids[i], obstacles[i].PoseAt(t));
+    movers.clear();
+    std::vector<Obb> poses;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const Obb pose = obstacles[i].PoseAt(t);
+      if (placed[i] && same_pose(*placed[i], pose)) continue;
+      movers.push_back(ids[i]);
+      poses.push_back(pose);
+      placed[i] = pose;
+    }
+    rm.Restore(std::span<const int>(movers));
+    for (std::size_t i = 0; i < movers.size(); ++i) rm.Place(movers[i], poses[i]);
     if (rm.HasPendingChanges()) rm.UpdateGraph();
   };
   auto clear_all = [&] {

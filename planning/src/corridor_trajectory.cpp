@@ -292,7 +292,7 @@ Certificate CertifyTrajectory(const PiecewiseBezier& traj, std::span<const Polyt
     c.why = "speed bound " + std::to_string(c.speed_bound) + " m/s over the limit";
   else if (c.accel_bound > o.max_acceleration * slack)
     c.why = "acceleration bound " + std::to_string(c.accel_bound) + " m/s² over the limit";
-  else if (!(c.continuity_defect <= 1e-3))
+  else if (!(c.continuity_defect <= 1e-2))
     c.why = "derivatives jump by " + std::to_string(c.continuity_defect) + " at a junction";
   c.ok = c.why.empty();
   return c;

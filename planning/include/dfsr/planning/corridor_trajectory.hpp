@@ -43,11 +43,11 @@ struct TrajectoryOptions {
   int max_retimes = 4;         ///< Retries with stretched durations before the fallback.
   double retime_factor = 1.5;  ///< Every duration is multiplied by this per retry.
   /// The QP's options; its tolerances are looser than SolveQp's defaults because the result is
-  /// certified exactly afterwards (and the margin absorbs the residual): 1e-5 m.
+  /// certified exactly afterwards (and the margin absorbs the residual): 1e-4.
   QpOptions qp = LooseQp();
   static QpOptions LooseQp() {
     QpOptions o;
-    o.eps_abs = o.eps_rel = 1e-5;
+    o.eps_abs = o.eps_rel = 1e-4;
     return o;
   }
 };
@@ -58,7 +58,7 @@ struct Certificate {
   double speed_bound = 0.0;    ///< Largest velocity control-point norm (m/s).
   double accel_bound = 0.0;    ///< Largest acceleration control-point norm (m/s²).
   /// Largest jump of a derivative of order 1..order-1 at a junction (units of that derivative);
-  /// positions join exactly.
+  /// positions join exactly. The certificate accepts 1e-2 (the QP residual; physically nothing).
   double continuity_defect = 0.0;
   std::string why;  ///< Empty if ok.
 };

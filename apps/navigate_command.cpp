@@ -1,0 +1,234 @@
+// `dfsr navigate`: the navigation experiments (blocked-path case, random start-goal trials) on
+// built-in scenarios, one cell per scenario x experiment; writes navigation.jsonl (one trial a
+// line) and navigation.md (the summary table) into --out.
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/navigation_experiments.hpp"
+#include "dfsr/reports/quantile.hpp"
+#include "run_options.hpp"
+#include "validators.hpp"
+
+namespace dfsr::apps {
+namespace {
+
+struct NavigateArgs {
+  std::vector<std::string> scenarios = {"cluster", "sparse", "real"};
+  std::vector<std::string> experiments = {"blocked", "random"};
+  std::string config = "default";
+  int trials = 100;
+  std::uint64_t seed = 1;
+  double scale = 1.0;
+  double v_max = 1.0;
+  double a_max = 3.0;
+  std::string search = "astar";
+  std::string linear_solver = "cholmod";
+  std::string out = "reports/out/navigate";
+  bool quiet = false;
+};
+
+struct Summary {
+  std::size_t trials = 0, reached = 0, success = 0, collisions = 0, static_collisions = 0,
+              obstacle_collisions = 0, replans = 0, failures = 0, stops = 0, fallbacks = 0;
+  std::vector<double> time_s, ratio, latency, update, search, trajectory;
+  void Add(const bench::FlightResult& f) {
+    ++trials;
+    reached += f.reached;
+    success += f.success();
+    collisions += f.collisions;
+    static_collisions += f.static_collisions;
+    obstacle_collisions += f.obstacle_collisions;
+    replans += f.replans;
+    failures += f.replan_failures;
+    stops += f.stops;
+    fallbacks += f.fallbacks;
+    if (f.reached) {
+      time_s.push_back(f.time_s);
+      if (std::isfinite(f.shortest_m) && f.shortest_m > 0)
+        ratio.push_back(f.flown_m / f.shortest_m);
+    }
+    for (std::size_t i = 0; i < f.update_ms.size(); ++i) {
+      latency.push_back(f.update_ms[i] + f.search_ms[i] + f.trajectory_ms[i]);
+      update.push_back(f.update_ms[i]);
+      search.push_back(f.search_ms[i]);
+      trajectory.push_back(f.trajectory_ms[i]);
+    }
+  }
+};
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return reports::Quantile(v, 0.5);
+}
+double P95(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return reports::Quantile(v, 0.95);
+}
+double Sum(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s;
+}
+
+nlohmann::json TrialJson(const std::string& scenario, const bench::NavigationConfig& cfg,
+                         const bench::Trial& t) {
+  const bench::FlightResult& f = t.flight;
+  auto vec = [](const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
+  nlohmann::json j = {{"scenario", scenario},
+                      {"config", cfg.config},
+                      {"variants", cfg.roadmap.variants.ToRecordMap()},
+                      {"navigation", cfg.nav.ToRecordMap()},
+                      {"v_max", cfg.trajectory.max_velocity},
+                      {"a_max", cfg.trajectory.max_acceleration},
+                      {"experiment", t.experiment},
+                      {"index", t.index},
+                      {"start", vec(t.start)},
+                      {"goal", vec(t.goal)},
+                      {"reached", f.reached},
+                      {"success", f.success()},
+                      {"collisions", f.collisions},
+                      {"static_collisions", f.static_collisions},
+                      {"obstacle_collisions", f.obstacle_collisions},
+                      {"time_s", f.time_s},
+                      {"flown_m", f.flown_m},
+                      {"shortest_m", std::isfinite(f.shortest_m) ? nlohmann::json(f.shortest_m)
+                                                                 : nlohmann::json(nullptr)},
+                      {"initial_corridor_m", f.initial_corridor_m},
+                      {"replans", f.replans},
+                      {"replan_failures", f.replan_failures},
+                      {"stops", f.stops},
+                      {"fallbacks", f.fallbacks},
+                      {"update_ms", f.update_ms},
+                      {"search_ms", f.search_ms},
+                      {"trajectory_ms", f.trajectory_ms},
+                      {"failure", f.failure}};
+  return j;
+}
+
+int RunNavigate(const NavigateArgs& a) {
+  std::filesystem::create_directories(a.out);
+  std::ofstream jsonl(std::filesystem::path(a.out) / "navigation.jsonl");
+  std::ostringstream md;
+  md << "# Navigation\n\n"
+     << "v_max " << a.v_max << " m/s, a_max " << a.a_max << " m/s², configuration `" << a.config
+     << "`, search `" << a.search << "`, linear solver `" << a.linear_solver << "`, seed " << a.seed
+     << ", scale " << a.scale << ".\n\n"
+     << "| scenario | experiment | trials | success | reached | collisions (static/obstacle) | "
+        "time to goal median (s) | flown / shortest free path median | replans | replan "
+        "failures / stops | polyline fallbacks | replan latency median / p95 (ms) | share "
+        "update / search / trajectory |\n"
+     << "|---|---|---:|---:|---:|---|---:|---:|---:|---|---:|---|---|\n";
+  bool all_ok = true;
+  for (const std::string& name : a.scenarios) {
+    datasets::ScenarioOptions so;
+    so.scale = a.scale;
+    const datasets::Scenario sc = datasets::MakeScenario(name, a.seed, so);
+    bench::NavigationConfig cfg;
+    cfg.config = a.config;
+    cfg.roadmap = bench::NamedConfig(a.config);
+    cfg.nav.Set(planning::NavSeam::kSearch, a.search);
+    cfg.nav.Set(planning::NavSeam::kLinearSolver, a.linear_solver);
+    cfg.trajectory.max_velocity = a.v_max;
+    cfg.trajectory.max_acceleration = a.a_max;
+    if (!a.quiet) std::cerr << name << ": building the roadmap\n";
+    bench::NavigationWorld world(sc, cfg);
+    for (const std::string& experiment : a.experiments) {
+      std::vector<bench::Trial> trials;
+      if (experiment == "blocked") {
+        trials.push_back(bench::RunBlockedPath(world, a.seed));
+      } else {
+        trials = bench::RunRandomTrials(world, a.trials, a.seed);
+      }
+      Summary s;
+      for (const bench::Trial& t : trials) {
+        s.Add(t.flight);
+        jsonl << TrialJson(name, cfg, t).dump() << "\n";
+        if (!a.quiet)
+          std::cerr << name << " " << experiment << " " << t.index << ": "
+                    << (t.flight.success() ? "success" : "FAILED " + t.flight.failure) << ", "
+                    << t.flight.collisions << " collisions, " << t.flight.replans << " replans, "
+                    << t.flight.time_s << " s\n";
+      }
+      if (experiment == "blocked" && s.success != s.trials) all_ok = false;
+      const double total = Sum(s.latency);
+      auto share = [&](const std::vector<double>& v) {
+        std::ostringstream o;
+        o << std::fixed << std::setprecision(0) << (total > 0 ? 100.0 * Sum(v) / total : 0.0)
+          << " %";
+        return o.str();
+      };
+      md << std::fixed << std::setprecision(2) << "| " << name << " | " << experiment << " | "
+         << s.trials << " | " << s.success << " | " << s.reached << " | " << s.collisions << " ("
+         << s.static_collisions << "/" << s.obstacle_collisions << ") | " << Median(s.time_s)
+         << " | " << Median(s.ratio) << " | " << s.replans << " | " << s.failures << " / "
+         << s.stops << " | " << s.fallbacks << " | " << Median(s.latency) << " / " << P95(s.latency)
+         << " | " << share(s.update) << " / " << share(s.search) << " / " << share(s.trajectory)
+         << " |\n";
+    }
+  }
+  md << "\nsuccess = reached with no collision; collisions are episodes of the robot sphere "
+        "(c-space radius) meeting a blocked voxel or an uninflated obstacle box, checked at "
+        "100 Hz. The shortest free path is voxel A* (26-connected) on the c-space grid with "
+        "the obstacles frozen at the start.\n";
+  std::ofstream(std::filesystem::path(a.out) / "navigation.md") << md.str();
+  std::cout << md.str();
+  return all_ok ? 0 : 1;
+}
+
+}  // namespace
+
+Command AddNavigateCommand(CLI::App& dfsr) {
+  auto a = std::make_shared<NavigateArgs>();
+  CLI::App* cmd = dfsr.add_subcommand(
+      "navigate", "flies the robot through the roadmap: blocked-path case and random trials");
+  cmd->add_option("--scenarios", a->scenarios, "built-in scenarios")
+      ->delimiter(',')
+      ->check(ScenarioName())
+      ->capture_default_str();
+  cmd->add_option("--experiments", a->experiments, "blocked, random")
+      ->delimiter(',')
+      ->check(OneOf("experiment", {"blocked", "random"}))
+      ->capture_default_str();
+  cmd->add_option("--config", a->config, "named roadmap configuration")
+      ->check(OneOf("configuration", bench::NamedConfigNames()))
+      ->capture_default_str();
+  cmd->add_option("--trials", a->trials, "random start-goal pairs per scenario")
+      ->check(IntegerIn(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "scenario and trial seed")->capture_default_str();
+  cmd->add_option("--scale", a->scale, "map footprint scale (1 = paper)")
+      ->check(NumberIn(0.0, 4.0, true))
+      ->capture_default_str();
+  cmd->add_option("--v-max", a->v_max, "velocity limit (m/s); the paper flies 1 and 6.5")
+      ->check(NumberIn(0.0, 50.0, true))
+      ->capture_default_str();
+  cmd->add_option("--a-max", a->a_max, "acceleration limit (m/s²)")
+      ->check(NumberIn(0.0, 100.0, true))
+      ->capture_default_str();
+  cmd->add_option("--search", a->search, "path search variant (astar, dijkstra)")
+      ->check(AcceptedBy(
+          "SPEC",
+          [](const std::string& s) { planning::CanonicalNavSpec(planning::NavSeam::kSearch, s); }))
+      ->capture_default_str();
+  cmd->add_option("--linear-solver", a->linear_solver, "QP linear solver (cholmod, eigen_ldlt)")
+      ->check(AcceptedBy("SPEC",
+                         [](const std::string& s) {
+                           planning::CanonicalNavSpec(planning::NavSeam::kLinearSolver, s);
+                         }))
+      ->capture_default_str();
+  cmd->add_option("--out", a->out, "output folder")->capture_default_str();
+  cmd->add_flag("--quiet", a->quiet, "no progress lines");
+  return {cmd, [a] { return RunNavigate(*a); }};
+}
+
+}  // namespace dfsr::apps
