@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "dfsr/planning/nav_seams.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/geometry/types.hpp"
 #include "dfsr/variants/registry.hpp"
@@ -82,7 +83,8 @@ Command AddListVariantsCommand(CLI::App& dfsr) {
   CLI::App* cmd =
       dfsr.add_subcommand("list-variants", "every seam, variant, summary and parameter");
   return {cmd, [] {
-            std::cout << dfsr::variants::DescribeVariants();
+            std::cout << dfsr::variants::DescribeVariants()
+                      << dfsr::planning::DescribeNavigationVariants();
             return 0;
           }};
 }

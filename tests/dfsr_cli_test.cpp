@@ -47,6 +47,8 @@ TEST(DfsrCli, EverySubcommandHasItsOwnHelp) {
       {"bench", {"MATRIX", "--list", "--cell", "--shard", "--jobs", "--db", "--emit-slurm"}},
       {"merge", {"OUT.db", "IN", "--force"}},
       {"report", {"DB", "--where", "--baseline", "--out", "--title", "--no-plots"}},
+      {"navigate",
+       {"--scenarios", "--experiments", "--trials", "--v-max", "--search", "--linear-solver"}},
       {"list-variants", {}},
       {"list-scenarios", {}},
   };
