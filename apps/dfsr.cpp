@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "dfsr/planning/nav_seams.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/geometry/types.hpp"
 #include "dfsr/variants/registry.hpp"
@@ -82,7 +83,8 @@ Command AddListVariantsCommand(CLI::App& dfsr) {
   CLI::App* cmd =
       dfsr.add_subcommand("list-variants", "every seam, variant, summary and parameter");
   return {cmd, [] {
-            std::cout << dfsr::variants::DescribeVariants();
+            std::cout << dfsr::variants::DescribeVariants()
+                      << dfsr::planning::DescribeNavigationVariants();
             return 0;
           }};
 }
@@ -125,6 +127,7 @@ int Dfsr(int argc, char** argv) {
                                    dfsr::apps::AddBenchCommand(dfsr),
                                    dfsr::apps::AddMergeCommand(dfsr),
                                    dfsr::apps::AddReportCommand(dfsr),
+                                   dfsr::apps::AddNavigateCommand(dfsr),
                                    AddListVariantsCommand(dfsr),
                                    AddListScenariosCommand(dfsr)};
   commands.push_back(AddHelpCommand(dfsr));  // Last: it validates the names of the others.
