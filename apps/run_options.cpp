@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/switches.hpp"
 #include "dfsr/variants/capabilities.hpp"
 #include "validators.hpp"
 
@@ -12,6 +13,8 @@ namespace {
 constexpr const char* kVariantsGroup = "Variants (shown: the configuration `default`'s)";
 constexpr const char* kSettingsGroup = "Run settings (shown: the configuration `default`'s)";
 constexpr const char* kScenarioGroup = "Scenario";
+constexpr const char* kSwitchesGroup =
+    "Switches: dfsr's shortcuts (true in `default`, false in `faithful`)";
 
 template <class T>
 std::string Text(const T& value) {
@@ -34,7 +37,7 @@ bench::RunConfig ConfigFor(const std::string& name, const RunOverrides& override
   if (overrides.check_every) c.check_every = *overrides.check_every;
   if (overrides.coverage) c.polyhedronization.target_coverage = *overrides.coverage;
   if (overrides.threads) c.threads = *overrides.threads;
-  if (overrides.root_graph) c.roadmap.doors.root_graph = *overrides.root_graph;
+  for (const auto& [name, on] : overrides.switches) bench::SwitchNamed(name).set(c, on);
   c.batch_ticks = c.batch_ticks || overrides.batch_ticks;
   variants::RequireCompatible(c.variants);  // A combination a capability rules out: refused.
   return c;
@@ -79,15 +82,17 @@ void AddRunOptions(CLI::App& command, RunOverrides& overrides) {
   for (const variants::SeamInfo& info : variants::Seams())
     AddSeamOption(command, overrides, info.seam);
   const bench::RunConfig d = bench::NamedConfig("default");
-  command
-      .add_option_function<std::string>(
-          "--root-graph",
-          [&overrides](const std::string& v) { overrides.root_graph = v == "true"; },
-          "door builder answers leaf pairs from the root graph where exact (beyond the paper); "
-          "default: the configuration's")
-      ->type_name("BOOL")
-      ->check(OneOf("value", {"true", "false"}))
-      ->group(kSettingsGroup);
+  for (const bench::SwitchInfo& sw : bench::Switches()) {
+    const std::string name = sw.name;
+    command
+        .add_option_function<std::string>(
+            std::string("--") + sw.flag,
+            [&overrides, name](const std::string& v) { overrides.switches[name] = v == "true"; },
+            std::string(sw.help) + "; default: the configuration's")
+        ->type_name("BOOL")
+        ->check(OneOf("value", {"true", "false"}))
+        ->group(kSwitchesGroup);
+  }
   command
       .add_option_function<int>(
           "--check-every", [&overrides](const int& k) { overrides.check_every = k; },

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -35,8 +36,9 @@ struct RunOverrides {
   std::optional<int> check_every;
   std::optional<double> coverage;  ///< Polyhedronization target coverage.
   std::optional<int> threads;
-  std::optional<bool> root_graph;  ///< RoadmapOptions::doors.root_graph.
-  bool batch_ticks = false;        ///< Turns batching on; off keeps the configuration's.
+  /// Switches set on the command line (bench/switches.hpp): name -> value.
+  std::map<std::string, bool> switches;
+  bool batch_ticks = false;  ///< Turns batching on; off keeps the configuration's.
 };
 
 /// The named configuration `name` (bench::NamedConfig) with the overrides applied.
@@ -49,7 +51,8 @@ void AddSeamOption(CLI::App& command, RunOverrides& overrides, variants::Seam se
 /// Adds the polyhedronization settings --coverage and --threads, writing into `overrides`.
 void AddBuildOptions(CLI::App& command, RunOverrides& overrides);
 
-/// Adds the seam options (one per row of variants::Seams()), --root-graph, --check-every,
+/// Adds the seam options (one per row of variants::Seams()), the switches (one --FLAG BOOL per
+/// row of bench::Switches(), --root-graph among them), --check-every,
 /// --coverage, --threads and --batch-ticks, writing into `overrides`.
 void AddRunOptions(CLI::App& command, RunOverrides& overrides);
 

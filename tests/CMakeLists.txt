@@ -49,6 +49,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   matrix_test.cpp
   min_norm_point_test.cpp
   mvie_test.cpp
+  obb_fit_test.cpp
   occupancy_grid_test.cpp
   polyhedronization_test.cpp
   polytope_test.cpp
@@ -78,7 +79,8 @@ target_compile_definitions(dfsr_point_cloud_office_tests PRIVATE
 target_include_directories(dfsr_unit_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(dfsr_unit_tests PRIVATE ${OCTOMAP_LIBRARIES})
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.
-dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp)
+dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp
+  switches_test.cpp)
 # CGAL exact references, apart so that CGAL's headers stay in few translation units.
 if(TARGET dfsr_cgal)
   dfsr_gtest(dfsr_cgal_tests LABELS oracle LIBRARIES dfsr_cgal dfsr_variants CGAL::CGAL SOURCES

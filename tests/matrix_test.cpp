@@ -160,9 +160,9 @@ TEST(Matrix, ConfigurationsMayCarryTheirOwnParameters) {
                   {"name": "default"}]})");
   ASSERT_EQ(m.cells.size(), 3U);
   EXPECT_EQ(m.cells[0].config, "paper");
-  EXPECT_FALSE(m.cells[0].root_graph);
+  EXPECT_FALSE(m.cells[0].Switch("root_graph"));
   EXPECT_EQ(m.cells[0].scenario_options.ticks, 7);
-  EXPECT_TRUE(m.cells[1].root_graph);
+  EXPECT_TRUE(m.cells[1].Switch("root_graph"));
   EXPECT_EQ(m.cells[1].scenario_options.ticks, 5);
   EXPECT_EQ(m.cells[2].scenario_options.ticks, 6);
   try {
@@ -444,14 +444,17 @@ TEST(ScenarioOptions, RobotRadiusAndObstacleSpeedAreRecorded) {
   EXPECT_THROW(datasets::MakeScenario("cluster", 4, o), Error);
 }
 
-// The paper's way (every door by its own LP) in `paper` and `baseline`; the shortcut in
-// `default`. The door point itself is `chebyshev` in all three.
+// The paper's way (every door by its own LP) in `paper`, `baseline` and `faithful`; the
+// shortcut in `default`. The door point is `chebyshev` but in `faithful` (the paper's centroid).
 TEST(NamedConfigs, OnlyDefaultAnswersDoorsFromTheRootGraph) {
   EXPECT_TRUE(NamedConfig("default").roadmap.doors.root_graph);
   EXPECT_FALSE(NamedConfig("paper").roadmap.doors.root_graph);
   EXPECT_FALSE(NamedConfig("baseline").roadmap.doors.root_graph);
+  EXPECT_FALSE(NamedConfig("faithful").roadmap.doors.root_graph);
   for (const std::string& name : NamedConfigNames())
-    EXPECT_EQ(NamedConfig(name).variants[variants::Seam::kDoor], "chebyshev");
+    EXPECT_EQ(NamedConfig(name).variants[variants::Seam::kDoor],
+              name == "faithful" ? "centroid" : "chebyshev")
+        << name;
 }
 
 }  // namespace

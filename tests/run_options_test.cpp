@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/switches.hpp"
 #include "dfsr/variants/seams.hpp"
 #include "run_options.hpp"
 #include "validators.hpp"
@@ -53,7 +54,8 @@ TEST(RunOptions, NothingGivenIsTheNamedConfiguration) {
     EXPECT_EQ(c.threads, named.threads);
     EXPECT_EQ(c.batch_ticks, named.batch_ticks);
     EXPECT_EQ(c.polyhedronization.target_coverage, named.polyhedronization.target_coverage);
-    EXPECT_EQ(c.roadmap.doors.root_graph, named.roadmap.doors.root_graph);
+    for (const bench::SwitchInfo& sw : bench::Switches())
+      EXPECT_EQ(sw.get(c), sw.get(named)) << name << " " << sw.name;
   }
 }
 
@@ -76,6 +78,15 @@ TEST(RunOptions, GivenOptionsOverrideOnlyTheirField) {
   EXPECT_EQ(c.polyhedronization.target_coverage, 0.5);
   EXPECT_TRUE(c.batch_ticks);
   EXPECT_TRUE(ConfigFor("paper", Parse("--root-graph true")).roadmap.doors.root_graph);
+  // Every switch has its flag; given, it overrides only its own field.
+  for (const bench::SwitchInfo& sw : bench::Switches()) {
+    const bench::RunConfig off =
+        ConfigFor("default", Parse(std::string("--") + sw.flag + " false"));
+    for (const bench::SwitchInfo& other : bench::Switches())
+      EXPECT_EQ(other.get(off), &other == &sw ? false : other.fallback) << sw.flag;
+  }
+  EXPECT_FALSE(ConfigFor("default", Parse("--merged-updates false")).merged_updates);
+  EXPECT_TRUE(ConfigFor("faithful", Parse("--true-obb true")).true_obb);
 }
 
 TEST(RunOptions, BadValuesAreValidationErrorsNamingTheOption) {
@@ -92,6 +103,7 @@ TEST(RunOptions, BadValuesAreValidationErrorsNamingTheOption) {
   EXPECT_EQ(message("--coverage inf"), "--coverage: expected a finite number in (0, 1], got 'inf'");
   EXPECT_EQ(message("--coverage 1"), "accepted");
   EXPECT_EQ(message("--root-graph yes"), "--root-graph: unknown value 'yes'; valid: true, false");
+  EXPECT_EQ(message("--via-reuse 2"), "--via-reuse: unknown value '2'; valid: true, false");
   EXPECT_NE(message("--query rays").find("--query: unknown query variant 'rays'"),
             std::string::npos);
   EXPECT_EQ(message("--query \"points(spacing=0.2)\""), "accepted");

@@ -118,6 +118,36 @@ TEST(ScenarioRunner, RefusesAnIncompatibleCombinationBeforeAnyWork) {
   EXPECT_TRUE(progress.empty()) << progress.front();
 }
 
+// The paper as written (every switch off, centroid doors, the cloud query, PCA boxes, an
+// update after every restoration and decomposition) on reduced maps: every check passes but
+// the cloud query's misses; and the paper's protocol ends on the initial roadmap as the merged
+// one does.
+TEST(ScenarioRunner, FaithfulPassesTheOraclesOnAReducedMap) {
+  for (const char* name : {"cluster", "sparse"}) {
+    datasets::ScenarioOptions so;
+    so.scale = 0.4;
+    so.ticks = 40;
+    const datasets::Scenario sc = datasets::MakeScenario(name, 1, so);
+    bench::RunConfig cfg = bench::NamedConfig("faithful");
+    cfg.check_every = 1;
+    const reports::RunRecord r = bench::RunScenario(sc, cfg);
+    EXPECT_GT(r.decomposition.count, 20U) << name;
+    EXPECT_GE(r.checks.checked_events, r.decomposition.count) << name;
+    EXPECT_EQ(r.checks.graph_mismatches, 0U) << name;
+    EXPECT_EQ(r.checks.restore_mismatches, 0U) << name;
+    EXPECT_EQ(r.parameters.at("merged_updates"), "0") << name;
+    EXPECT_EQ(r.parameters.at("true_obb"), "0") << name;
+    EXPECT_EQ(r.parameters.at("inexact_query"), "1") << name;
+    // The same run with box queries (PCA boxes kept): exactly safe, so any violation above is
+    // the cloud query's, and the fitted box contains the true one.
+    cfg.variants.Set(variants::Seam::kQuery, "box");
+    const reports::RunRecord exact = bench::RunScenario(sc, cfg);
+    EXPECT_EQ(exact.checks.safety_violations, 0U) << name;
+    EXPECT_EQ(exact.checks.graph_mismatches, 0U) << name;
+    EXPECT_EQ(exact.checks.restore_mismatches, 0U) << name;
+  }
+}
+
 // "default" means one thing: RunConfig{}'s variants are the named default configuration's.
 TEST(ScenarioRunner, DefaultRunConfigIsTheNamedDefaultConfiguration) {
   EXPECT_EQ(bench::RunConfig{}.variants, bench::NamedConfig("default").variants);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/switches.hpp"
 #include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/variants/capabilities.hpp"
@@ -45,9 +46,15 @@ const std::vector<Param>& Params() {
       {"obstacle_speed", false, 0.0, 10.0, true, 1.0},
       {"coverage", false, 0.0, 1.0, true, 0.9},
       {"batch_ticks", true, 0.0, 1.0, false, 0.0},
-      {"root_graph", true, 0.0, 1.0, false, 1.0},
   };
-  return params;
+  // Then every switch, 0 or 1 (root_graph first, where it always was).
+  static const std::vector<Param> all = [] {
+    std::vector<Param> out = params;
+    for (const SwitchInfo& s : Switches())
+      out.push_back({s.name, true, 0.0, 1.0, false, s.fallback ? 1.0 : 0.0});
+    return out;
+  }();
+  return all;
 }
 
 class Parser {
@@ -281,8 +288,13 @@ RunConfig MatrixCell::ToRunConfig() const {
   c.check_every = check_every;
   c.threads = threads;
   c.batch_ticks = batch_ticks;
-  c.roadmap.doors.root_graph = root_graph;
+  for (const SwitchInfo& s : Switches()) s.set(c, Switch(s.name));
   return c;
+}
+
+bool MatrixCell::Switch(const std::string& name) const {
+  const auto it = switches.find(name);
+  return it != switches.end() ? it->second : SwitchNamed(name).fallback;
 }
 
 Matrix ParseMatrix(const std::string& text, const std::string& origin) {
@@ -427,8 +439,11 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           c.batch_ticks = params["batch_ticks"].get<int>() != 0;
           // Only when on: cells that do not use it keep their keys (and stored results).
           if (!c.batch_ticks) params.erase("batch_ticks");
-          c.root_graph = params["root_graph"].get<int>() != 0;
-          if (c.root_graph) params.erase("root_graph");  // Only when off, as batch_ticks.
+          for (const SwitchInfo& sw : Switches()) {
+            const bool on = params[sw.name].get<int>() != 0;
+            c.switches[sw.name] = on;
+            if (on == sw.fallback) params.erase(sw.name);  // Only when not default, as above.
+          }
           Json cell_variants = Json::object();
           for (const variants::SeamInfo& seam : variants::Seams())
             cell_variants[seam.key] = c.variants[seam.seam];

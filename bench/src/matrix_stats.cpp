@@ -1,4 +1,5 @@
 #include "dfsr/bench/matrix_stats.hpp"
+#include "dfsr/bench/switches.hpp"
 
 #include "dfsr/reports/quantile.hpp"
 #include "dfsr/reports/run_record.hpp"
@@ -33,7 +34,8 @@ std::string NonDefaultParameters(const MatrixCell& c) {
   if (o.obstacle_speed != od.obstacle_speed) add("obstacle_speed", o.obstacle_speed);
   if (c.coverage != d.coverage) add("coverage", c.coverage);
   if (c.batch_ticks != d.batch_ticks) add("batch_ticks", 1);
-  if (c.root_graph != d.root_graph) add("root_graph", 0);
+  for (const SwitchInfo& sw : Switches())
+    if (c.Switch(sw.name) != sw.fallback) add(sw.name, c.Switch(sw.name) ? 1 : 0);
   return s.str();
 }
 

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "dfsr/bench/switches.hpp"
 #include "dfsr/variants/capabilities.hpp"
 
 namespace dfsr::bench {
@@ -14,10 +15,16 @@ struct Named {
   const char* name;
   /// (seam, spec) for every seam; the rest of the table's order is free.
   std::vector<std::pair<Seam, const char*>> specs;
-  /// RoadmapOptions::doors.root_graph: answer door pairs from the root graph where exact
-  /// (beyond the paper; off in the paper's and the baseline's configurations).
-  bool root_graph = true;
+  /// The switches (bench/switches.hpp) this configuration turns off; the rest stay on.
+  std::vector<std::string> off;
 };
+
+// Every switch off: none of dfsr's shortcuts.
+std::vector<std::string> AllSwitches() {
+  std::vector<std::string> out;
+  for (const SwitchInfo& s : Switches()) out.emplace_back(s.name);
+  return out;
+}
 
 // default: the fastest combination that passes every check, chosen by measurement (sum of
 // the three scenarios' mean ticks; docs/DESIGN.md, Configurations). iris roots are fewer and
@@ -31,7 +38,7 @@ const std::vector<Named>& Table() {
         {Seam::kGraphUpdate, "prior"},
         {Seam::kQuery, "box"},
         {Seam::kDoor, "chebyshev"}},
-       /*root_graph=*/true},
+       /*off=*/{}},
       {"paper",
        {{Seam::kSeedGenerator, "iris"},
         {Seam::kRedundancy, "vertex"},
@@ -39,7 +46,7 @@ const std::vector<Named>& Table() {
         {Seam::kGraphUpdate, "prior(reuse_doors=false)"},
         {Seam::kQuery, "points"},
         {Seam::kDoor, "chebyshev"}},
-       /*root_graph=*/false},
+       /*off=*/{"root_graph"}},
       {"baseline",
        {{Seam::kSeedGenerator, "rils"},
         {Seam::kRedundancy, "vertex"},
@@ -47,7 +54,34 @@ const std::vector<Named>& Table() {
         {Seam::kGraphUpdate, "local"},
         {Seam::kQuery, "points"},
         {Seam::kDoor, "chebyshev"}},
-       /*root_graph=*/false},
+       /*off=*/{"root_graph"}},
+      // faithful: the paper implemented plainly, as written (quotes from Guo et al.), on
+      // dfsr's kernel with every shortcut switched off (bench/switches.hpp).
+      {"faithful",
+       {// "we use Iterative Regional Inflation by Semidefinite (IRIS) [...] to extract all free
+        // spaces in the map to generate polyhedra".
+        {Seam::kSeedGenerator, "iris"},
+        // "redundant polyhedra in decomposition procedure will be abandoned" (Fig.: "redundant
+        // since it insides" another). The paper names no method; the vertex test (a inside b
+        // iff every vertex of a is in b) is the plain one from the pieces' vertices.
+        {Seam::kRedundancy, "vertex"},
+        // "axis-aligned bounding box of these polyhedra are constructed, and managed by a
+        // multi-level segment tree SegTree which is used for efficient stabbing queries".
+        {Seam::kStabbing, "segment_tree"},
+        // "we take full advantage of the prior information between the convex hulls to avoid
+        // unnecessary connectivity checks" (siblings on opposite faces "are naturally
+        // disjoint"; the parent's neighbours); every door by its own check: no door reuse.
+        {Seam::kGraphUpdate, "prior(reuse_doors=false)"},
+        // "the first thing is to distinguish point clouds which are inside the polyhedra": the
+        // segment tree asked with the obstacle's points (its surface, as a sensor sees it).
+        {Seam::kQuery, "cloud"},
+        // "the geometric center of the intersection between polyhedra as doors".
+        {Seam::kDoor, "centroid"}},
+       // "The graph will be updated after every polyhedron decomposition and restoration"
+       // (merged_updates off); "we build oriented bounding boxing [...] for every moving
+       // obstacle" (true_obb off: the box fitted to the obstacle's cloud); the kernel
+       // shortcuts are dfsr's, none stated by the paper: all off.
+       AllSwitches()},
   };
   return table;
 }
@@ -82,8 +116,10 @@ RunConfig NamedConfig(const std::string& name) {
   RunConfig c;
   c.config = name;
   c.variants = NamedVariants(name);
-  for (const Named& n : Table())
-    if (name == n.name) c.roadmap.doors.root_graph = n.root_graph;
+  for (const Named& n : Table()) {
+    if (name != n.name) continue;
+    for (const std::string& off : n.off) SwitchNamed(off).set(c, false);
+  }
   return c;
 }
 

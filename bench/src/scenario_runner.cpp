@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/switches.hpp"
+#include "dfsr/geometry/obb_fit.hpp"
 #include "dfsr/reports/context.hpp"
 #include "dfsr/roadmap/oracles.hpp"
 #include "dfsr/variants/capabilities.hpp"
@@ -55,8 +57,11 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.context = reports::CaptureContext(cfg.threads);
   rec.parameters = sc.parameters;
   if (cfg.batch_ticks) rec.parameters["batch_ticks"] = "1";
-  // Always: the door builder's shortcut changes counters (LPs, doors from the root graph).
-  rec.parameters["root_graph"] = cfg.roadmap.doors.root_graph ? "1" : "0";
+  // The switches (bench/switches.hpp): root_graph always, the others when not at their
+  // fallback, so records made before them keep their parameters.
+  for (const SwitchInfo& sw : Switches())
+    if (sw.record_always || sw.get(cfg) != sw.fallback)
+      rec.parameters[sw.name] = sw.get(cfg) ? "1" : "0";
   if (!ExpectsExactSafety(cfg)) rec.parameters["inexact_query"] = "1";  // Violations expected.
 
   say(sc.name + ": c-space (robot radius " + std::to_string(sc.robot_radius) + " m)");
@@ -157,34 +162,52 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   // batch_ticks it is the whole tick (Restore withdraws all of them first).
   std::vector<int> movers;
   std::vector<std::optional<Obb>> poses;
+  // The box the roadmap decomposes by: the true one, or the paper's PCA fit to its surface
+  // cloud (outside the timed regions, as a sensor's front end would be).
+  auto decomposed_box = [&](const Obb& truth) {
+    if (cfg.true_obb) return truth;
+    const std::vector<Vec3> cloud = SurfaceCloud(truth, cfg.obstacle_cloud_spacing);
+    return FitObbPca(cloud);
+  };
+  // With merged_updates, one update after the restoration and decomposition; without, one
+  // after each (the paper's protocol), summed into the event's t_g (one sample per event, so
+  // the statistics stay per event).
+  auto update = [&](double& update_s, bool& updated) {
+    if (!roadmap.HasPendingChanges()) return;
+    const auto a = Clock::now();
+    roadmap.UpdateGraph();
+    update_s += Seconds(a, Clock::now());
+    updated = true;
+  };
   auto step = [&]() {
     double spent = 0.0;
+    double update_s = 0.0;
+    bool updated = false;
     auto a = Clock::now();
     const std::size_t restored = roadmap.Restore(std::span<const int>(movers));
     auto b = Clock::now();
     spent += Seconds(a, b);
     if (restored > 0) tr.push_back(Seconds(a, b));
     restored_nodes += roadmap.last_counters().restored;
+    if (!cfg.merged_updates) update(update_s, updated);
     std::size_t n = 0;
-    a = Clock::now();
+    double place_s = 0.0;
     for (std::size_t i = 0; i < movers.size(); ++i) {
       placed.at(static_cast<std::size_t>(movers[i])) = poses[i];
       if (!poses[i]) continue;
-      n += roadmap.Place(movers[i], *poses[i]);
+      const Obb box = decomposed_box(*poses[i]);
+      a = Clock::now();
+      n += roadmap.Place(movers[i], box);
+      place_s += Seconds(a, Clock::now());
       decomposed += roadmap.last_counters().decomposed;
       kept += roadmap.last_counters().pieces_kept;
       dropped += roadmap.last_counters().pieces_dropped;
     }
-    b = Clock::now();
-    spent += Seconds(a, b);
-    if (n > 0) td.push_back(Seconds(a, b));
-    if (roadmap.HasPendingChanges()) {
-      a = Clock::now();
-      roadmap.UpdateGraph();
-      b = Clock::now();
-      spent += Seconds(a, b);
-      tg.push_back(Seconds(a, b));
-    }
+    spent += place_s;
+    if (n > 0) td.push_back(place_s);
+    update(update_s, updated);
+    spent += update_s;
+    if (updated) tg.push_back(update_s);
     return spent;
   };
 

@@ -422,7 +422,8 @@ void StageChebyshevRow(const Halfspace& h, LpWorkspace& ws) {
 // max t s.t. n·x + t <= d over the rows staged in ws.rows, and t <= cap. Starts at the hint
 // with t the smallest slack there (a feasible point of every Chebyshev LP); Seidel's method
 // answers if the active-set method gives up (LpStatus::kGaveUp).
-ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap, const Vec3& hint) {
+ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap, const Vec3& hint,
+                                   LpMethod method) {
   LpRow top;
   top.a << 0.0, 0.0, 0.0, 1.0;
   top.b = cap;
@@ -435,7 +436,8 @@ ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap, const 
     start[3] = std::min(start[3], r.b - r.a.head<3>().dot(start.head<3>()));
   LpResult lp;
   lp.status = LpStatus::kGaveUp;  // A hint outside the variable box: Seidel's method only.
-  if (hint.allFinite() && hint.cwiseAbs().maxCoeff() < options.bound && start[3] > -options.bound)
+  if (method == LpMethod::kActiveSet && hint.allFinite() &&
+      hint.cwiseAbs().maxCoeff() < options.bound && start[3] > -options.bound)
     lp = ActiveSet(4, c, ws.rows, start, ws, options, 0, true);  // start feasible by construction
   if (lp.status == LpStatus::kGaveUp) lp = SolveLp(4, c, ws.rows, rng, ws, options);
   ChebyshevBall ball;
@@ -450,30 +452,31 @@ ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap, const 
 }  // namespace
 
 ChebyshevBall Chebyshev(std::span<const Polytope* const> parts, Rng& rng, LpWorkspace& ws,
-                        double cap, const Vec3& hint) {
+                        double cap, const Vec3& hint, LpMethod method) {
   ws.rows.clear();
   for (const Polytope* p : parts)
     for (const Halfspace& h : p->rows()) StageChebyshevRow(h, ws);
-  return SolveStagedChebyshev(rng, ws, cap, hint);
+  return SolveStagedChebyshev(rng, ws, cap, hint, method);
 }
 
 ChebyshevBall ChebyshevOfHalfspaces(std::span<const Halfspace> rows, Rng& rng, LpWorkspace& ws,
-                                    double cap, const Vec3& hint) {
+                                    double cap, const Vec3& hint, LpMethod method) {
   ws.rows.clear();
   for (const Halfspace& h : rows) StageChebyshevRow(h, ws);
-  return SolveStagedChebyshev(rng, ws, cap, hint);
+  return SolveStagedChebyshev(rng, ws, cap, hint, method);
 }
 
-ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap,
-                        const Vec3& hint) {
+ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap, const Vec3& hint,
+                        LpMethod method) {
   const Polytope* parts[1] = {&p};
-  return Chebyshev(parts, rng, ws, cap, hint);
+  return Chebyshev(parts, rng, ws, cap, hint, method);
 }
 
 ChebyshevBall ChebyshevOfIntersection(const Polytope& a, const Polytope& b, Rng& rng,
-                                      LpWorkspace& ws, double cap, const Vec3& hint) {
+                                      LpWorkspace& ws, double cap, const Vec3& hint,
+                                      LpMethod method) {
   const Polytope* parts[2] = {&a, &b};
-  return Chebyshev(parts, rng, ws, cap, hint);
+  return Chebyshev(parts, rng, ws, cap, hint, method);
 }
 
 LpResult MaximizeOver(const Polytope& p, const Vec3& n, Rng& rng, LpWorkspace& ws) {

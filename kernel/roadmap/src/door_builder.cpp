@@ -98,7 +98,7 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
   const Piece& pb = h[hi].piece;
   const double eps = options_.edge_epsilon;
   ++s.counters.pairs;
-  if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
+  if (options_.prefilter && !pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
   const NodeId ra = h[lo].root, rb = h[hi].root;
   if (root_edges_ != nullptr && ra != rb && !(lo == ra && hi == rb)) {
     const auto& edges = (*root_edges_)[static_cast<std::size_t>(std::min(ra, rb))];
@@ -142,7 +142,12 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
     }
     return true;
   };
-  if (via != kNoNode) {
+  if (!options_.row_trimming) {
+    // Every row of both (the paper's LP); the face tests may still prove the pair apart.
+    if (options_.prefilter && !MayBeAdjacent(h, lo, hi)) return false;
+    s.rows.assign(pa.poly.rows().begin(), pa.poly.rows().end());
+    s.rows.insert(s.rows.end(), pb.poly.rows().begin(), pb.poly.rows().end());
+  } else if (via != kNoNode && options_.via_reuse) {
     const Piece& pv = h[via].piece;
     const Piece& pc = h[a].piece;
     const Piece& pn = h[b].piece;
@@ -175,7 +180,9 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
   // Start at the middle of the AABBs' overlap: near the intersection, and a function of the pair.
   const Vec3 hint = 0.5 * (pa.geometry.aabb.lo.cwiseMax(pb.geometry.aabb.lo) +
                            pa.geometry.aabb.hi.cwiseMin(pb.geometry.aabb.hi));
-  const ChebyshevBall ball = ChebyshevOfHalfspaces(s.rows, rng, s.ws, 1e3, hint);
+  const ChebyshevBall ball =
+      ChebyshevOfHalfspaces(s.rows, rng, s.ws, 1e3, hint,
+                            options_.active_set_lp ? LpMethod::kActiveSet : LpMethod::kSeidel);
   if (ball.radius < options_.edge_epsilon) return false;
   ++s.counters.doors;
   return Finish(h, a, b, ball, edge);

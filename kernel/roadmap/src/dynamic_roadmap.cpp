@@ -30,7 +30,8 @@ DynamicRoadmap::DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<Stabbin
 DynamicRoadmap::~DynamicRoadmap() = default;
 
 GraphContext DynamicRoadmap::graph_context() {
-  return GraphContext{&hierarchy_, &root_adjacency_, &doors_, &root_edges_};
+  return GraphContext{&hierarchy_, &root_adjacency_, &doors_, &root_edges_,
+                      options_.skip_transient_lps};
 }
 
 void DynamicRoadmap::BuildGraph() {
@@ -78,19 +79,22 @@ bool DynamicRoadmap::Meets(const Piece& piece, const Obb& box) {
 }
 
 bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box) {
-  if (piece.empty() || !piece.geometry.aabb.Overlaps(box.bounds)) return false;
+  if (piece.empty()) return false;
   const double tol = options_.meet_tolerance;
-  // Separation by a face of the box (every vertex of the piece beyond it) or of the piece.
-  if (SeparatedByARow(box.faces, piece.geometry.vertices, tol) ||
-      SeparatedByARow(piece.poly.rows(), box.corners, tol))
-    return false;
-  // A ball around the box's centre inside both proves they meet, with no LP (the LP's ball
-  // is at least as large).
-  const Vec3& c = box.inflated->center;
-  if (std::min(-piece.poly.MaxViolation(c), box.inflated->half.minCoeff()) > tol) return true;
-  // Edge-edge configurations: the overlap LP decides.
-  const ChebyshevBall ball =
-      ChebyshevOfIntersection(piece.poly, box.box, rng_, ws_, 1e3, box.inflated->center);
+  if (options_.lp_certificates) {
+    if (!piece.geometry.aabb.Overlaps(box.bounds)) return false;
+    // Separation by a face of the box (every vertex of the piece beyond it) or of the piece.
+    if (SeparatedByARow(box.faces, piece.geometry.vertices, tol) ||
+        SeparatedByARow(piece.poly.rows(), box.corners, tol))
+      return false;
+    // A ball around the box's centre inside both proves they meet, with no LP (the LP's ball
+    // is at least as large).
+    const Vec3& c = box.inflated->center;
+    if (std::min(-piece.poly.MaxViolation(c), box.inflated->half.minCoeff()) > tol) return true;
+  }
+  // Edge-edge configurations (or every test, without certificates): the overlap LP decides.
+  const ChebyshevBall ball = ChebyshevOfIntersection(piece.poly, box.box, rng_, ws_, 1e3,
+                                                     box.inflated->center, lp_method());
   return ball.radius > tol;
 }
 
@@ -129,6 +133,12 @@ void DynamicRoadmap::DecomposeTree(NodeId node, int obstacle) {
   for (NodeId c : children) DecomposeTree(c, obstacle);
 }
 
+Piece DynamicRoadmap::FreshPiece(const Piece& parent, const Halfspace& cut) {
+  Polytope rows = parent.poly;
+  rows.AddUnitRow(cut);
+  return Piece::FromPolytope(rows);  // Vertex enumeration from the rows alone.
+}
+
 void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   ObstacleState& st = obstacles_[static_cast<std::size_t>(obstacle)];
   struct Kept {
@@ -140,16 +150,18 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   {
     const Piece& parent = hierarchy_[node].piece;
     for (int k = 0; k < 6; ++k) {
-      Piece q = parent.Clipped(st.faces[static_cast<std::size_t>(k)].Flipped());
+      const Halfspace cut = st.faces[static_cast<std::size_t>(k)].Flipped();
+      Piece q = options_.clip_pieces ? parent.Clipped(cut) : FreshPiece(parent, cut);
       if (q.empty() || q.geometry.volume < options_.pieces.min_volume) {
         ++counters_.pieces_dropped;
         continue;
       }
       // The ball at the centroid that fits is a lower bound on the Chebyshev radius: it
       // settles most pieces without the LP, with the LP's verdict.
-      if (-q.poly.MaxViolation(q.geometry.centroid) < options_.pieces.min_radius &&
-          Chebyshev(q.poly, rng_, ws_, 1e3, q.geometry.centroid).radius <
-              options_.pieces.min_radius) {
+      const bool settled = options_.lp_certificates &&
+                           -q.poly.MaxViolation(q.geometry.centroid) >= options_.pieces.min_radius;
+      if (!settled && Chebyshev(q.poly, rng_, ws_, 1e3, q.geometry.centroid, lp_method()).radius <
+                          options_.pieces.min_radius) {
         ++counters_.pieces_dropped;
         continue;
       }

@@ -29,7 +29,14 @@ void PriorUpdater::Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t
                         NavigationGraph& g, NodeId via) {
   const Hierarchy& h = *ctx.hierarchy;
   if (Transient(c, step) || Transient(a, step)) {
-    // Removed later in this update: a candidate edge is enough to carry the relation on.
+    // Removed later in this update, so a later step reads the edge: it is made now. Without
+    // the shortcut by its door LP (the paper's way), with it as a candidate edge, enough to
+    // carry the relation on.
+    if (!ctx.skip_transient_lps) {
+      GraphEdge e;
+      if (ctx.doors->Compute(h, c, a, e)) g.AddEdge(c, e);
+      return;
+    }
     if (ctx.doors->MayBeAdjacent(h, c, a)) {
       GraphEdge e;
       e.other = a;

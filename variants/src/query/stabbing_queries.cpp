@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "dfsr/geometry/obb_fit.hpp"
+
 namespace dfsr::variants {
 
 void BoxQuery::DoCandidates(const StabbingIndex& index, const Obb& inflated,
@@ -26,6 +28,16 @@ void PointQuery::DoCandidates(const StabbingIndex& index, const Obb& inflated,
         const Vec3 u(-1.0 + 2.0 * i / n[0], -1.0 + 2.0 * j / n[1], -1.0 + 2.0 * k / n[2]);
         index.QueryPoint(inflated.center + inflated.rotation * u.cwiseProduct(inflated.half), out);
       }
+}
+
+CloudQuery::CloudQuery(double spacing) : spacing_(spacing) {
+  if (!(spacing > 0.0) || !std::isfinite(spacing))
+    throw Error("stabbing query cloud: spacing must be finite and > 0");
+}
+
+void CloudQuery::DoCandidates(const StabbingIndex& index, const Obb& inflated,
+                              std::vector<int>& out) const {
+  for (const Vec3& p : SurfaceCloud(inflated, spacing_)) index.QueryPoint(p, out);
 }
 
 }  // namespace dfsr::variants

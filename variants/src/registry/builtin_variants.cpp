@@ -219,8 +219,8 @@ void RegisterAll() {
                                           "points"}}})});
   StabbingQueries().Register(
       {"points",
-       "the paper's mode: a point query per sample of the inflated box on a grid (inexact "
-       "between samples)",
+       "a point query per sample of the inflated box on a solid grid (inexact between "
+       "samples)",
        {ParamDecl::Double("spacing", 0.1, 0.01, 10.0,
                           "largest sample distance along a box axis (m)")},
        [](const ParamValues& v) -> std::unique_ptr<StabbingQuery> {
@@ -230,15 +230,30 @@ void RegisterAll() {
                  {{Seam::kStabbing, Capability::kPointQueries,
                    "use a stabbing index with point queries, or --query box"}}})});
 
+  StabbingQueries().Register(
+      {"cloud",
+       "the paper's mode: a point query per point of a cloud on the inflated box's surface "
+       "(what a depth sensor sees; inexact between points and for roots inside the box)",
+       {ParamDecl::Double("spacing", 0.1, 0.01, 10.0,
+                          "largest point distance along a face's axis (m)")},
+       [](const ParamValues& v) -> std::unique_ptr<StabbingQuery> {
+         return std::make_unique<CloudQuery>(v.GetDouble("spacing"));
+       },
+       Declares({{},
+                 {{Seam::kStabbing, Capability::kPointQueries,
+                   "use a stabbing index with point queries, or --query box"}}})});
+
   DoorPoints().Register({"chebyshev",
-                         "the centre of the intersection's largest ball (the paper's door)",
+                         "the centre of the intersection's largest ball (dfsr's door: the most "
+                         "clearance)",
                          {},
                          [](const ParamValues&) -> std::unique_ptr<DoorPoint> {
                            return std::make_unique<ChebyshevDoor>();
                          },
                          Declares({{Capability::kBallCentreDoors}, {}})});
   DoorPoints().Register({"centroid",
-                         "the intersection's centroid (one clip per row of the other piece)",
+                         "the paper's door: the intersection's volume centroid, its "
+                         "geometric centre (one clip per row of the other piece)",
                          {},
                          [](const ParamValues&) -> std::unique_ptr<DoorPoint> {
                            return std::make_unique<CentroidDoor>();

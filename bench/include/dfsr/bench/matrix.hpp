@@ -25,13 +25,13 @@ struct MatrixCell {
   datasets::ScenarioOptions scenario_options;
   double coverage = 0.9;     ///< Polyhedronization target coverage.
   bool batch_ticks = false;  ///< RunConfig::batch_ticks (parameter batch_ticks: 0 or 1).
-  /// RunConfig::roadmap.doors.root_graph (parameter root_graph: 0 or 1, default 1).
-  bool root_graph = true;
+  /// Every switch's value (bench/switches.hpp; parameter NAME: 0 or 1, default its fallback).
+  std::map<std::string, bool> switches;
   int check_every = 25;
   int threads = 1;
   /// The cell as canonical JSON (sorted keys): scenario, seed, variants, parameters
-  /// (scale, obstacles, ticks, robot_radius, obstacle_speed, coverage, batch_ticks,
-  /// root_graph; the last two only when not at their default),
+  /// (scale, obstacles, ticks, robot_radius, obstacle_speed, coverage, batch_ticks and the
+  /// switches; the last ones only when not at their default),
   /// check_every, threads
   /// and real_map when given. Everything that determines the run, nothing else.
   std::string json;
@@ -42,6 +42,8 @@ struct MatrixCell {
 
   /// The scenario-runner configuration of this cell (no progress callback).
   RunConfig ToRunConfig() const;
+  /// The value of switch `name` in this cell (its fallback if the cell does not set it).
+  bool Switch(const std::string& name) const;
 };
 
 struct Matrix {

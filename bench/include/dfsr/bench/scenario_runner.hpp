@@ -32,6 +32,18 @@ struct RunConfig {
   /// one graph update (DynamicRoadmap::Restore(span)). The event statistics are then per
   /// tick phase; off: the paper's protocol, one restoration/decomposition/update per obstacle.
   bool batch_ticks = false;
+  /// One graph update per event, after its restoration and decomposition (dfsr's); false: the
+  /// paper's protocol, an update after the restoration and another after the decomposition,
+  /// each timed, their sum the event's t_g (switch merged_updates, bench/switches.hpp).
+  bool merged_updates = true;
+  /// Decompose by the scenario's true obstacle boxes (dfsr's); false: by the OBB fitted by PCA
+  /// to a cloud of each box's surface (FitObbPca(SurfaceCloud(box, obstacle_cloud_spacing)),
+  /// the paper's; it contains the true box). The fit is not timed: the sensor's front end. The
+  /// safety oracle always checks against the true boxes.
+  bool true_obb = true;
+  /// Point spacing of the obstacle's surface cloud for the PCA fit (m): a depth image's
+  /// footprint at a few metres.
+  double obstacle_cloud_spacing = 0.1;
   /// Check the oracles after every k-th event (0: never; 1: every event). Events are counted
   /// per obstacle move. The first and last events are always checked when k > 0.
   int check_every = 25;

@@ -8,7 +8,8 @@
 // - Beyond the paper: pieces cut by opposite faces of one obstacle's box are disjoint whatever
 //   their parents; and a leaf that a later step of the same update removes (a node restored,
 //   then decomposed again) gets candidate edges from the exact pre-filter instead of door LPs:
-//   its pieces are tested against the candidates, so the result is the same, with fewer LPs.
+//   its pieces are tested against the candidates, so the result is the same, with fewer LPs
+//   (GraphContext::skip_transient_lps; off, the switch skip_transient_lps: door LPs for it too).
 // - Beyond the paper, door reuse (reuse_doors): a piece Q = P ∩ h keeps P's door to a neighbour
 //   when that door's ball lies in h (it is then a largest ball of Q's intersection too: the
 //   intersection only shrank, and the ball is still in it), and a restored root takes its

@@ -3,6 +3,7 @@
 // so the solver has no static state and is thread safe.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -81,20 +82,33 @@ struct ChebyshevBall {
   bool unbounded = false;
 };
 
+/// How the Chebyshev LPs below are solved.
+enum class LpMethod : std::uint8_t {
+  /// The active-set method from the hint (SolveLpFrom), Seidel's only if it gives up: dfsr's
+  /// choice, several times faster on door LPs.
+  kActiveSet,
+  /// Seidel's randomized incremental algorithm alone (SolveLp): the textbook method.
+  kSeidel,
+};
+
 /// Chebyshev centre of the intersection of the given polytopes: max t s.t. n·x + t <= d for
 /// every row of every part. Radius is clamped to `cap` (the solve is bounded by it).
 /// `hint`: a point near the set, where the solve starts (any point works; a near one saves
-/// pivots). Seidel's method (with `rng`) answers only if the active-set method gives up.
+/// pivots). With kActiveSet, Seidel's method (with `rng`) answers only if the active-set method
+/// gives up; with kSeidel it answers alone (the hint is then unused).
 ChebyshevBall Chebyshev(std::span<const Polytope* const> parts, Rng& rng, LpWorkspace& ws,
-                        double cap = 1e3, const Vec3& hint = Vec3::Zero());
+                        double cap = 1e3, const Vec3& hint = Vec3::Zero(),
+                        LpMethod method = LpMethod::kActiveSet);
 ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap = 1e3,
-                        const Vec3& hint = Vec3::Zero());
+                        const Vec3& hint = Vec3::Zero(), LpMethod method = LpMethod::kActiveSet);
 /// The same over a list of unit rows (no polytope needed).
 ChebyshevBall ChebyshevOfHalfspaces(std::span<const Halfspace> rows, Rng& rng, LpWorkspace& ws,
-                                    double cap = 1e3, const Vec3& hint = Vec3::Zero());
+                                    double cap = 1e3, const Vec3& hint = Vec3::Zero(),
+                                    LpMethod method = LpMethod::kActiveSet);
 ChebyshevBall ChebyshevOfIntersection(const Polytope& a, const Polytope& b, Rng& rng,
                                       LpWorkspace& ws, double cap = 1e3,
-                                      const Vec3& hint = Vec3::Zero());
+                                      const Vec3& hint = Vec3::Zero(),
+                                      LpMethod method = LpMethod::kActiveSet);
 
 /// max n·x over the polytope (the support function). status kInfeasible if empty (by SolveLp:
 /// never kGaveUp).

@@ -27,6 +27,18 @@ struct DoorOptions {
   /// DoorBuilder::UseRootGraph): no LP for leaves of non-adjacent roots, nor where the roots'
   /// door ball lies in both leaves. false: every door by its own LP (the paper's way).
   bool root_graph = true;
+  // dfsr's shortcuts of the door LP (each exact: off, the same edges; the switch table,
+  // bench/switches.hpp, names them). The paper states one LP per pair and none of these.
+  /// Door LPs by the active-set method from a feasible start; false: Seidel's algorithm alone.
+  bool active_set_lp = true;
+  /// Before the LP, the AABB gap and separating-face tests (MayBeAdjacent) that prove a pair
+  /// not adjacent; false: every pair asked gets its LP.
+  bool prefilter = true;
+  /// Leave out of the LP the rows of one piece that contain the other (the scan also proves
+  /// some pairs not adjacent); false: the LP gets both pieces' rows.
+  bool row_trimming = true;
+  /// Reuse the row scan of DoorPair::via for all of via's pieces; false: via is ignored.
+  bool via_reuse = true;
   /// Threads for DoorBuilder::ComputeMany (the caller included; 0 = all cores). Each pair's
   /// door is the same for any count: its LP depends only on the pair.
   int threads = 1;

@@ -38,6 +38,20 @@ struct RoadmapOptions {
   /// A polytope meets a box when their intersection holds a ball of this radius (m); pieces
   /// touching the box along a face (radius 0) do not meet it.
   double meet_tolerance = 1e-7;
+  // dfsr's shortcuts of the decomposition (each exact: off, the same roadmap; the switch table,
+  // bench/switches.hpp, names them). The paper states an LP per test and none of these.
+  /// The meet and piece-size LPs by the active-set method; false: Seidel's algorithm alone.
+  bool active_set_lp = true;
+  /// Certificates that settle the meet test (a separating face; a ball at the box's centre
+  /// inside both) and the piece-size test (the ball at the centroid) without an LP; false:
+  /// every test by its LP.
+  bool lp_certificates = true;
+  /// A piece by clipping the parent's cached geometry by one plane; false: by a fresh vertex
+  /// enumeration of the piece's rows (ComputeGeometry).
+  bool clip_pieces = true;
+  /// A leaf that a later step of the same update removes gets candidate edges from the exact
+  /// pre-filter, not door LPs (GraphContext::skip_transient_lps; the prior updater uses it).
+  bool skip_transient_lps = true;
 };
 
 /// Counters of the last call, for reports and tests.
@@ -112,6 +126,11 @@ class DynamicRoadmap {
     std::vector<NodeId> cut;  ///< Nodes this obstacle decomposed.
   };
   static ObstacleState MakeState(const Obb& inflated);
+  /// parent ∩ cut by a fresh vertex enumeration of the rows (RoadmapOptions::clip_pieces off).
+  static Piece FreshPiece(const Piece& parent, const Halfspace& cut);
+  LpMethod lp_method() const {
+    return options_.active_set_lp ? LpMethod::kActiveSet : LpMethod::kSeidel;
+  }
   bool Meets(const Piece& piece, const ObstacleState& box);
   void DecomposeTree(NodeId node, int obstacle);  // Algorithm 2's recursion.
   void DecomposeLeaf(NodeId node, int obstacle);  // Algorithm 2's Decomposition().

@@ -33,6 +33,9 @@ struct GraphContext {
   /// between two roots never changes, so an updater may reuse these instead of door LPs; they
   /// are bit-identical to what `doors` computes. May be null (then nothing is reused).
   const std::vector<std::vector<GraphEdge>>* root_edges = nullptr;
+  /// An updater may give a leaf that a later step of the same update removes candidate edges
+  /// without door LPs (RoadmapOptions::skip_transient_lps); false: door LPs for those too.
+  bool skip_transient_lps = true;
 };
 
 /// Contract (tested for every registered updater against `rebuild`): after Update(steps),
