@@ -28,7 +28,7 @@ const std::vector<SwitchInfo>& Switches() {
        [](RunConfig& c, bool on) { c.roadmap.doors.row_trimming = on; }},
       {"via_reuse", "via-reuse", true,
        "one row scan of a split leaf against a neighbour serves all its pieces "
-       "(DoorPair::via; dfsr's; off: one scan per pair)",
+       "(DoorPair::via; with row_trimming only; dfsr's; off: one scan per pair)",
        false, [](const RunConfig& c) { return c.roadmap.doors.via_reuse; },
        [](RunConfig& c, bool on) { c.roadmap.doors.via_reuse = on; }},
       {"skip_transient_lps", "skip-transient-lps", true,
