@@ -51,6 +51,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   matrix_test.cpp
   min_norm_point_test.cpp
   mvie_test.cpp
+  obb_fit_test.cpp
   obstacle_csv_test.cpp
   occupancy_grid_test.cpp
   polyhedronization_test.cpp
@@ -102,7 +103,8 @@ dfsr_gtest(dfsr_viz_tests LABELS unit LIBRARIES dfsr_viz dfsr_bench Open3D::Open
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.
 # The independent graph oracle and the safety oracle's candidates, with planted bugs.
 dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp
-  graph_oracle_test.cpp)
+  graph_oracle_test.cpp
+  switches_test.cpp)
 # CGAL exact references, apart so that CGAL's headers stay in few translation units.
 if(TARGET dfsr_cgal)
   dfsr_gtest(dfsr_cgal_tests LABELS oracle LIBRARIES dfsr_cgal dfsr_variants CGAL::CGAL SOURCES
