@@ -26,7 +26,14 @@ FORMAT_FILES  = $(shell find $(SOURCE_DIRS) -type f \( -name '*.cpp' -o -name '*
 # Every translation unit (compile_commands.json has them all); headers are checked through them.
 TIDY_FILES   ?= $(shell find $(SOURCE_DIRS) -type f -name '*.cpp' 2>/dev/null | sort)
 
-.PHONY: all deps configure build paper test check asan format format-check tidy clean
+# The soak (not in `make test`): SOAK_EVENTS obstacle events on cluster, oracles sampled, RSS
+# growth after the warm-up bounded; then the same run under LeakSanitizer (dfsr_soak_lsan, the
+# Release objects with LSan's runtime linked in), which fails at exit if anything leaked.
+SOAK_EVENTS      ?= 100000
+SOAK_LSAN_EVENTS ?= $(SOAK_EVENTS)
+SOAK_ARGS        ?=
+
+.PHONY: all deps configure build paper test check asan soak format format-check tidy clean
 
 all: build
 
@@ -58,6 +65,11 @@ asan: deps
 	cmake --build $(ASAN_DIR) -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN_DIR) $(CTEST_ARGS)
+
+soak: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target dfsr_soak dfsr_soak_lsan
+	$(BUILD_DIR)/bench/dfsr_soak --events $(SOAK_EVENTS) $(SOAK_ARGS)
+	LSAN_OPTIONS=exitcode=23 $(BUILD_DIR)/bench/dfsr_soak_lsan --events $(SOAK_LSAN_EVENTS) $(SOAK_ARGS)
 
 format:
 	$(CLANG_FORMAT) -i $(FORMAT_FILES)

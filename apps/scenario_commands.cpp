@@ -11,6 +11,7 @@
 #include "dfsr/bench/scenario_runner.hpp"
 #include "dfsr/bench/seed_comparison.hpp"
 #include "dfsr/datasets/scenario.hpp"
+#include "dfsr/geometry/atomic_file.hpp"
 #include "dfsr/reports/paper_table.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/results_json.hpp"
@@ -88,7 +89,7 @@ int RunScenarios(const ScenarioRun& a, bool paper) {
     }
   }
   const std::string md = (dir / (paper ? "paper.md" : "run.md")).string();
-  std::ofstream(md) << "# dfsr: the paper's tables\n\n" << reports::PaperMarkdown(records);
+  WriteFileAtomically(md, "# dfsr: the paper's tables\n\n" + reports::PaperMarkdown(records));
   std::cerr << "[dfsr] wrote " << md << " and " << jsonl << std::endl;
   if (db) {
     db.reset();  // Closed before the report opens it read-only.
@@ -126,8 +127,8 @@ int CompareSeeds(const CompareSeedsArgs& a) {
   const std::string json = (std::filesystem::path(a.out) / "seed_comparison.json").string();
   const std::string md = (std::filesystem::path(a.out) / "seed_comparison.md").string();
   const std::string table = bench::SeedComparisonMarkdown(r);
-  std::ofstream(json) << bench::SeedComparisonJson(r) << "\n";
-  std::ofstream(md) << "# dfsr: seed generators compared\n\n" << table;
+  WriteFileAtomically(json, bench::SeedComparisonJson(r) + "\n");
+  WriteFileAtomically(md, "# dfsr: seed generators compared\n\n" + table);
   std::cout << table << std::endl;
   std::cerr << "[dfsr] wrote " << md << " and " << json << std::endl;
   return 0;

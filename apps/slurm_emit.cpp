@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "dfsr/bench/matrix.hpp"
+#include "dfsr/geometry/atomic_file.hpp"
 #include "dfsr/geometry/types.hpp"
 
 namespace fs = std::filesystem;
@@ -37,11 +38,7 @@ std::string JobName(const std::string& s) {
 }
 
 void WriteScript(const fs::path& path, const std::string& text) {
-  {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    if (!out) throw Error("--emit-slurm: cannot write " + path.string());
-  }
+  WriteFileAtomically(path.string(), text);
   fs::permissions(path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                             fs::perms::others_read | fs::perms::others_exec);
 }

@@ -14,3 +14,16 @@ if(DFSR_BUILD_BENCH)
     dfsr_warnings(dfsr_micro)
   endif()
 endif()
+
+# The soak (`make soak`): 100 000 events on cluster, RSS growth bounded; not part of ctest.
+# dfsr_soak_lsan is the same program with LeakSanitizer's runtime linked in (it interposes
+# malloc, so the Release libraries need no rebuild): it fails at exit if anything leaked.
+add_executable(dfsr_soak ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.cpp)
+target_link_libraries(dfsr_soak PRIVATE dfsr_bench)
+dfsr_warnings(dfsr_soak)
+if(NOT DFSR_SANITIZE)  # ASan builds detect leaks already.
+  add_executable(dfsr_soak_lsan ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.cpp)
+  target_link_libraries(dfsr_soak_lsan PRIVATE dfsr_bench)
+  target_link_options(dfsr_soak_lsan PRIVATE -fsanitize=leak)
+  dfsr_warnings(dfsr_soak_lsan)
+endif()

@@ -79,6 +79,10 @@ target_include_directories(dfsr_unit_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS
 target_link_libraries(dfsr_unit_tests PRIVATE ${OCTOMAP_LIBRARIES})
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.
 dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp)
+# Hostile scenes (whole-map, coincident, degenerate and non-finite obstacles, maps with nothing
+# free or nothing blocked or far from the origin, seeds on voxel faces, polytopes with hundreds
+# of rows): a clear refusal or a result the oracles accept, after every event (seconds).
+dfsr_gtest(dfsr_hostile_tests LABELS oracle LIBRARIES dfsr_bench SOURCES hostile_scenes_test.cpp)
 # CGAL exact references, apart so that CGAL's headers stay in few translation units.
 if(TARGET dfsr_cgal)
   dfsr_gtest(dfsr_cgal_tests LABELS oracle LIBRARIES dfsr_cgal dfsr_variants CGAL::CGAL SOURCES
@@ -92,10 +96,19 @@ dfsr_gtest(dfsr_scenario_tests LABELS oracle integration LIBRARIES dfsr_bench SO
 dfsr_gtest(dfsr_integration_tests LABELS integration
   LIBRARIES dfsr_bench nlohmann_json::nlohmann_json SOURCES seed_comparison_test.cpp)
 # `dfsr bench` and `dfsr merge` as processes: shards, resume, --force, --jobs (about 15 s).
-dfsr_gtest(dfsr_bench_cli_tests LABELS integration slow LIBRARIES dfsr_bench SOURCES
-  bench_cli_test.cpp)
+# bench_kill_resume_test.cpp: ten SIGKILLs at seeded random points, resumed each time, end
+# equal to an uninterrupted run (about 30 s).
+dfsr_gtest(dfsr_bench_cli_tests LABELS integration slow
+  LIBRARIES dfsr_bench nlohmann_json::nlohmann_json SOURCES
+  bench_cli_test.cpp
+  bench_kill_resume_test.cpp)
 add_dependencies(dfsr_bench_cli_tests dfsr)
 target_compile_definitions(dfsr_bench_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
+# Output faults: a full disk (a tmpfs the test mounts; skipped without root) and a read-only
+# folder under `dfsr paper`, `bench` and `roadmap --out`: a clear error, never a cut file.
+dfsr_gtest(dfsr_fault_tests LABELS integration LIBRARIES dfsr_bench SOURCES output_faults_test.cpp)
+add_dependencies(dfsr_fault_tests dfsr)
+target_compile_definitions(dfsr_fault_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
 # The dfsr binary's subcommands, help and usage errors as a user meets them (a few seconds).
 dfsr_gtest(dfsr_cli_tests LABELS integration LIBRARIES dfsr_bench dfsr_cli SOURCES dfsr_cli_test.cpp
   roadmap_command_test.cpp)

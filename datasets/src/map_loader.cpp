@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "dfsr/datasets/voxel_file.hpp"
+#include "dfsr/geometry/kernel_range.hpp"
 
 namespace dfsr::datasets {
 namespace {
@@ -75,6 +76,14 @@ std::string SupportedList() {
   return s;
 }
 
+/// The same cells with the origin at zero: what a map beyond the kernel's range
+/// (kMaxKernelCoordinate) is built in. The voxel lattice is unchanged, only translated.
+OccupancyGrid AtLocalOrigin(const OccupancyGrid& grid) {
+  OccupancyGrid local(grid.dims(), Vec3::Zero(), grid.resolution());
+  for (std::size_t i = 0; i < grid.size(); ++i) local.set(i, grid.at(i));
+  return local;
+}
+
 }  // namespace
 
 const std::vector<MapFormat>& MapFormats() {
@@ -101,6 +110,13 @@ OccupancyGrid LoadMap(const std::string& path, const MapLoadOptions& options, Ma
     OccupancyGrid grid = r.read(path, options, loaded);
     if (grid.Count(Cell::kFree) == 0) {
       throw Error("map '" + path + "': no free voxel (nothing to build a roadmap in)");
+    }
+    // A georeferenced map (e.g. UTM coordinates) is moved to a local frame, as point clouds
+    // are: the kernel would refuse it (RequireKernelRange). Maps within range keep their frame.
+    const Aabb b = grid.bounds();
+    if (std::max(b.lo.cwiseAbs().maxCoeff(), b.hi.cwiseAbs().maxCoeff()) > kMaxKernelCoordinate) {
+      loaded.shift += grid.origin();
+      grid = AtLocalOrigin(grid);
     }
     if (info) *info = loaded;
     return grid;

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "dfsr/datasets/roadmap_file.hpp"
+#include "dfsr/geometry/atomic_file.hpp"
 #include "dfsr/geometry/fnv1a.hpp"
 #include "roadmap_file_internal.hpp"
 
@@ -165,10 +166,7 @@ void WriteRoadmapBinary(const std::string& path, const RoadmapFile& file) {
   Fnv1a h;
   h.AddString(out.bytes());
   out.U64(h.value());
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) internal::FailRoadmap(path, std::string("cannot write: ") + std::strerror(errno));
-  f.write(out.bytes().data(), static_cast<std::streamsize>(out.bytes().size()));
-  if (!f) internal::FailRoadmap(path, "write error");
+  WriteFileAtomically(path, out.bytes());
 }
 
 namespace internal {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dfsr/datasets/roadmap_file.hpp"
+#include "dfsr/geometry/atomic_file.hpp"
 #include "roadmap_file_internal.hpp"
 
 namespace dfsr::datasets {
@@ -64,10 +65,7 @@ void WriteRoadmapJson(const std::string& path, const RoadmapFile& file) {
         {{"a", e.a}, {"b", e.b}, {"door", e.door}, {"width", e.width}, {"cost", e.cost}});
   }
   j["edges"] = std::move(edges);
-  std::ofstream out(path, std::ios::trunc);
-  if (!out) internal::FailRoadmap(path, std::string("cannot write: ") + std::strerror(errno));
-  out << j.dump(1) << "\n";
-  if (!out) internal::FailRoadmap(path, "write error");
+  WriteFileAtomically(path, j.dump(1) + "\n");
 }
 
 namespace internal {

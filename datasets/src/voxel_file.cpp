@@ -9,6 +9,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "dfsr/geometry/atomic_file.hpp"
+
 namespace dfsr::datasets {
 namespace {
 
@@ -38,8 +40,7 @@ void RequireEnd(const std::string& path, std::istringstream& fields, const std::
 }  // namespace
 
 void WriteVoxelFile(const std::string& path, const OccupancyGrid& grid) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) Fail(path, std::string("cannot write: ") + std::strerror(errno));
+  std::ostringstream out;
   out << kMagic << ' ' << kVoxelFileVersion << '\n'
       << std::setprecision(17) << "dims " << grid.dims().x() << ' ' << grid.dims().y() << ' '
       << grid.dims().z() << '\n'
@@ -49,7 +50,7 @@ void WriteVoxelFile(const std::string& path, const OccupancyGrid& grid) {
       << "data\n";
   out.write(reinterpret_cast<const char*>(grid.raw().data()),
             static_cast<std::streamsize>(grid.raw().size()));
-  if (!out) Fail(path, "write error");
+  WriteFileAtomically(path, out.str());
 }
 
 OccupancyGrid ReadVoxelFile(const std::string& path) {

@@ -9,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "dfsr/geometry/atomic_file.hpp"
 #include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/report_plots.hpp"
 #include "dfsr/reports/results_db.hpp"
@@ -24,9 +25,7 @@ std::string Relative(const fs::path& p, const fs::path& base) {
 }
 
 void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw Error("report: cannot write " + path.string());
+  WriteFileAtomically(path.string(), text);
 }
 
 /// The distinct build and machine contexts of the runs, one line each.

@@ -1,8 +1,5 @@
 #include "dfsr/reports/results_json.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -13,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dfsr/geometry/atomic_file.hpp"
 #include "dfsr/geometry/types.hpp"
 
 namespace dfsr::reports {
@@ -280,16 +278,7 @@ void AppendJsonLine(const std::string& path, const RunRecord& record) {
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
   if (ec) throw Error("cannot create directory for " + path + ": " + ec.message());
 
-  const std::string line = ToJsonLine(record) + "\n";
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd < 0) throw Error("cannot open " + path + ": " + std::strerror(errno));
-  const ssize_t written = ::write(fd, line.data(), line.size());
-  const int write_errno = errno;
-  const bool closed = ::close(fd) == 0;
-  if (written != static_cast<ssize_t>(line.size()) || !closed) {
-    throw Error("cannot write " + path + ": " +
-                (written < 0 ? std::strerror(write_errno) : "short write"));
-  }
+  AppendToFile(path, ToJsonLine(record) + "\n");
 }
 
 std::vector<RunRecord> ReadJsonLines(const std::string& path) {

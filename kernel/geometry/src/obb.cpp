@@ -1,6 +1,7 @@
 #include "dfsr/geometry/obb.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cmath>
 #include <sstream>
 
@@ -66,19 +67,28 @@ Polytope Obb::AsPolytope() const {
   return p;
 }
 
+namespace {
+// The box is the intersection of its face rows, R^T (x - c) = +-half: its vertices are
+// c + R^-T (+-half). For an exactly orthonormal R that is c + R (+-half); for one Validate
+// accepts (|R^T R - I| up to 1e-6) c + R (+-half) would sit up to 1e-6 * half inside the faces,
+// and a piece meeting the box there would be taken as separated from it by the corners.
+Mat3 VertexFrame(const Mat3& rotation) { return rotation.transpose().inverse(); }
+}  // namespace
+
 std::array<Vec3, 8> Obb::Corners() const {
   // Corner i takes +half along axis a when bit a of i is set.
+  const Mat3 frame = VertexFrame(rotation);
   std::array<Vec3, 8> c;
   for (int i = 0; i < 8; ++i) {
     Vec3 local;
     for (int a = 0; a < 3; ++a) local[a] = ((i >> a) & 1) != 0 ? half[a] : -half[a];
-    c[static_cast<std::size_t>(i)] = center + rotation * local;
+    c[static_cast<std::size_t>(i)] = center + frame * local;
   }
   return c;
 }
 
 Aabb Obb::Bounds() const {
-  const Vec3 ext = rotation.cwiseAbs() * half;
+  const Vec3 ext = VertexFrame(rotation).cwiseAbs() * half;
   return {center - ext, center + ext};
 }
 

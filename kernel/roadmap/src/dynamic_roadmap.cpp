@@ -1,6 +1,10 @@
 #include "dfsr/roadmap/dynamic_roadmap.hpp"
 
 #include <algorithm>
+#include <string>
+
+#include "dfsr/geometry/kernel_range.hpp"
+#include "dfsr/geometry/lp.hpp"
 
 namespace dfsr {
 
@@ -21,6 +25,8 @@ DynamicRoadmap::DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<Stabbin
   boxes.reserve(roots.size());
   for (Piece& p : roots) {
     if (p.empty()) throw Error("DynamicRoadmap: a root polytope is empty");
+    RequireKernelRange(p.geometry.aabb,
+                       "DynamicRoadmap: root polytope " + std::to_string(boxes.size()));
     boxes.push_back(p.geometry.aabb);
     hierarchy_.AddRoot(std::move(p));
   }

@@ -5,6 +5,7 @@
 #include <exception>
 #include <optional>
 
+#include "dfsr/geometry/kernel_range.hpp"
 #include "dfsr/geometry/lp.hpp"
 #include "dfsr/roadmap/worker_pool.hpp"
 
@@ -21,6 +22,7 @@ PolyhedronizationResult Polyhedronize(const CspaceMap& map, const SeedGenerator&
     throw Error("Polyhedronize: min_volume_voxels and min_radius_voxels must be finite and >= 0");
   if (o.threads < 0) throw Error("Polyhedronize: threads must be >= 0 (0 = all cores)");
   if (o.batch == 0) throw Error("Polyhedronize: batch must be >= 1");
+  RequireKernelRange(map.grid.bounds(), "Polyhedronize: the map");
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const OccupancyGrid& g = map.grid;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "dfsr/geometry/kernel_range.hpp"
 #include "dfsr/geometry/lp.hpp"
 
 namespace dfsr {
@@ -21,6 +22,7 @@ void CheckRequest(std::initializer_list<Vec3> points, const Aabb& box, const Csp
   if (!map.grid.bounds().Padded(1e-9).Contains(box.lo) ||
       !map.grid.bounds().Padded(1e-9).Contains(box.hi))
     throw Error("SeedGenerator: local box leaves the map bounds");
+  RequireKernelRange(box, "SeedGenerator: the local box");
 }
 
 // The closest point of the shape to the closed cube, and the cube's closest point (returned).
@@ -32,31 +34,16 @@ Vec3 ClosestToShape(const SeedShape& s, const Vec3& lo, const Vec3& hi, Vec3& on
   return SegmentBoxClosest(s.a, s.b, lo, hi, on_shape);
 }
 
-}  // namespace
-
-std::optional<Polytope> SeedGenerator::Generate(const SeedRequest& request, const CspaceMap& map,
-                                                Rng& rng) const {
-  CheckRequest({request.seed}, request.box, map);
-  const Index3 v = map.grid.VoxelOf(request.seed);
-  if (!map.grid.InBounds(v.x(), v.y(), v.z()) || map.grid.IsBlocked(v.x(), v.y(), v.z()))
-    return std::nullopt;  // A seed in an obstacle has no free polytope.
-  return DoGenerate(request, map, rng);
-}
-
-std::optional<Polytope> SeedGenerator::GenerateAlong(const SegmentSeedRequest& request,
-                                                     const CspaceMap& map, Rng& rng) const {
-  if (!supports_segments())
-    throw Error("SeedGenerator " + spec() + ": no segment form (supports_segments() is false)");
-  CheckRequest({request.p, request.q}, request.box, map);
-  // Every blocked cube near the segment (not only surface ones: a diagonal segment can enter an
-  // interior voxel through an edge).
+// Whether the shape touches (within kSegmentClearance) a blocked voxel's closed cube. Every
+// blocked cube near it counts, not only surface ones: a diagonal segment can enter an interior
+// voxel through an edge.
+bool TouchesBlockedCube(const SeedShape& shape, const CspaceMap& map) {
   Aabb reach;
-  reach.Extend(request.p);
-  reach.Extend(request.q);
+  reach.Extend(shape.a);
+  reach.Extend(shape.b);
   Index3 lo, hi;
-  if (!map.VoxelRange(reach.Padded(kSegmentClearance), lo, hi)) return std::nullopt;
+  if (!map.VoxelRange(reach.Padded(SeedGenerator::kSegmentClearance), lo, hi)) return false;
   const double h = 0.5 * map.grid.resolution();
-  const SeedShape shape{request.p, request.q};
   for (int k = lo.z(); k <= hi.z(); ++k)
     for (int j = lo.y(); j <= hi.y(); ++j)
       for (int i = lo.x(); i <= hi.x(); ++i) {
@@ -65,8 +52,32 @@ std::optional<Polytope> SeedGenerator::GenerateAlong(const SegmentSeedRequest& r
         const Vec3 c = map.grid.VoxelCenter(idx);
         Vec3 s;
         const Vec3 q = ClosestToShape(shape, c - Vec3::Constant(h), c + Vec3::Constant(h), s);
-        if ((q - s).norm() < kSegmentClearance) return std::nullopt;
+        if ((q - s).norm() < SeedGenerator::kSegmentClearance) return true;
       }
+  return false;
+}
+
+}  // namespace
+
+std::optional<Polytope> SeedGenerator::Generate(const SeedRequest& request, const CspaceMap& map,
+                                                Rng& rng) const {
+  CheckRequest({request.seed}, request.box, map);
+  const Index3 v = map.grid.VoxelOf(request.seed);
+  if (!map.grid.InBounds(v.x(), v.y(), v.z()) || map.grid.IsBlocked(v.x(), v.y(), v.z()))
+    return std::nullopt;  // A seed in an obstacle has no free polytope.
+  // A seed on a blocked cube's face, edge or corner (off the voxel centres Algorithm 1 draws):
+  // no polytope, as for a touching segment; the generators' exact repair would have no plane
+  // through the seed to cut the cube by.
+  if (TouchesBlockedCube(SeedShape::Point(request.seed), map)) return std::nullopt;
+  return DoGenerate(request, map, rng);
+}
+
+std::optional<Polytope> SeedGenerator::GenerateAlong(const SegmentSeedRequest& request,
+                                                     const CspaceMap& map, Rng& rng) const {
+  if (!supports_segments())
+    throw Error("SeedGenerator " + spec() + ": no segment form (supports_segments() is false)");
+  CheckRequest({request.p, request.q}, request.box, map);
+  if (TouchesBlockedCube(SeedShape{request.p, request.q}, map)) return std::nullopt;
   return DoGenerateAlong(request, map, rng);
 }
 

@@ -5,6 +5,7 @@
 #include <CGAL/Gmpzf.h>
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -160,10 +161,14 @@ InflatedBox InflateFromPose(const Obb& pose, double robot_radius) {
   }
   b.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
   b.hi = -b.lo;
+  // The rows' vertices, R^T (x - c) = +-half: c + R^-T (+-half). c + R (+-half) is that only
+  // for an exactly orthonormal R; for one the roadmap accepts (1e-6 off) it lies up to
+  // 1e-6 * half inside the rows, and the slab test below would reject a real violation there.
+  const Mat3 vertex_frame = pose.rotation.transpose().inverse();
   for (int c = 0; c < 8; ++c) {
     Vec3 local;
     for (int a = 0; a < 3; ++a) local[a] = ((c >> a) & 1) != 0 ? half[a] : -half[a];
-    const Vec3 p = pose.center + pose.rotation * local;
+    const Vec3 p = pose.center + vertex_frame * local;
     b.corners[static_cast<std::size_t>(c)] = p;
     b.lo = b.lo.cwiseMin(p);
     b.hi = b.hi.cwiseMax(p);

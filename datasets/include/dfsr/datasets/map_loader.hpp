@@ -33,7 +33,9 @@ struct MapFormat {
 /// What LoadMap did beyond the grid.
 struct MapLoadInfo {
   /// World = grid frame + shift (m): point clouds and meshes are shifted into a local frame
-  /// (PointCloudMapInfo::shift); zero for the formats read in their own frame.
+  /// (PointCloudMapInfo::shift), and so is any map reaching beyond the kernel's range
+  /// (kMaxKernelCoordinate, 5 km: a georeferenced tree or voxel file), by its origin; zero for
+  /// the other maps, read in their own frame.
   Vec3 shift = Vec3::Zero();
 };
 
