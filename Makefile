@@ -52,7 +52,14 @@ FORMAT_FILES  = $(shell find $(SOURCE_DIRS) -type f \( -name '*.cpp' -o -name '*
 # Every translation unit (compile_commands.json has them all); headers are checked through them.
 TIDY_FILES   ?= $(shell find $(SOURCE_DIRS) -type f -name '*.cpp' 2>/dev/null | sort)
 
-.PHONY: all deps configure build paper test check asan tsan fuzz format format-check tidy clean
+# The soak (not in `make test`): SOAK_EVENTS obstacle events on cluster, oracles sampled, RSS
+# growth after the warm-up bounded; then the same run under LeakSanitizer (dfsr_soak_lsan, the
+# Release objects with LSan's runtime linked in), which fails at exit if anything leaked.
+SOAK_EVENTS      ?= 100000
+SOAK_LSAN_EVENTS ?= $(SOAK_EVENTS)
+SOAK_ARGS        ?=
+
+.PHONY: all deps configure build paper test check asan tsan fuzz soak format format-check tidy clean
 
 all: build
 
@@ -94,6 +101,11 @@ fuzz: deps
 	$(ASAN_CONFIGURE)
 	cmake --build $(ASAN_DIR) -j$(JOBS) --target dfsr_fuzzers
 	fuzz/run.sh $(ASAN_DIR) $(FUZZ_SECONDS)
+
+soak: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target dfsr_soak dfsr_soak_lsan
+	$(BUILD_DIR)/bench/dfsr_soak --events $(SOAK_EVENTS) $(SOAK_ARGS)
+	LSAN_OPTIONS=exitcode=23 $(BUILD_DIR)/bench/dfsr_soak_lsan --events $(SOAK_LSAN_EVENTS) $(SOAK_ARGS)
 
 format:
 	$(CLANG_FORMAT) -i $(FORMAT_FILES)
