@@ -180,11 +180,16 @@ TEST(OracleLp, AgreesWithTheExactLpAndTheGeometry) {
   Polytope unit = Polytope::FromAabb(Aabb::FromCorners(Vec3::Zero(), Vec3::Ones()));
   Polytope far = Polytope::FromAabb(Aabb::FromCorners(Vec3::Constant(2), Vec3::Constant(3)));
   EXPECT_LT(oracle::LargestBall(unit.rows(), far.rows()).radius, 0.0);
-  EXPECT_TRUE(oracle::BoundsOfRows(Polytope::Intersection(unit, far).rows()).IsEmpty());
   EXPECT_NEAR(oracle::LargestBall(unit.rows(), {}).radius, 0.5, 1e-12);
+  // Unbounded rows: the sides the rows do not bound are the ±1e4 m box's.
   Polytope half;
   half.AddRow(Vec3::UnitX(), 1.0);
-  EXPECT_THROW(oracle::BoundsOfRows(half.rows()), Error);
+  const Aabb hb = oracle::BoundsOfRows(half.rows());
+  EXPECT_NEAR(hb.hi.x(), 1.0, 1e-9);
+  EXPECT_EQ(hb.lo.x(), -1e4);
+  EXPECT_EQ(hb.hi.y(), 1e4);
+  // Empty rows: any box is sound; this one must not throw.
+  EXPECT_NO_THROW(oracle::BoundsOfRows(Polytope::Intersection(unit, far).rows()));
 }
 
 // A leaf whose cached bounding box is wrong (moved away from the leaf) and that meets an

@@ -96,6 +96,7 @@ void ExpectRecordEq(const RunRecord& a, const RunRecord& b) {
   ExpectEventEq(a.graph_update, b.graph_update);
   EXPECT_EQ(a.checks.checked_events, b.checks.checked_events);
   EXPECT_EQ(a.checks.safety_violations, b.checks.safety_violations);
+  EXPECT_EQ(a.checks.known_misses, b.checks.known_misses);
   EXPECT_EQ(a.checks.graph_mismatches, b.checks.graph_mismatches);
   EXPECT_EQ(a.checks.restore_mismatches, b.checks.restore_mismatches);
   EXPECT_EQ(a.context.commit, b.context.commit);
@@ -281,6 +282,17 @@ TEST(PaperTable, MarkdownHasRowsPaperFiguresChecksAndContext) {
                        "Checks: 1660 events checked, safety violations 0, graph mismatches "
                        "0, restore mismatches 0 — OK"));
   EXPECT_TRUE(Contains(md, "graph mismatches 2, restore mismatches 0 — FAILED"));
+  // An inexact query: known misses and unexplained violations apart; only the first pass.
+  Checks c{50, 3, 0, 0, 3};
+  EXPECT_EQ(ChecksLine(c, false),
+            "Checks: 50 events checked, safety violations 3 (3 known misses of the inexact "
+            "query, 0 unexplained), graph mismatches 0, restore mismatches 0 — graph and "
+            "restoration OK; every safety violation is a checked miss of the inexact query");
+  c.known_misses = 2;
+  EXPECT_TRUE(Contains(ChecksLine(c, false), "(2 known misses of the inexact query, 1 "
+                                             "unexplained), graph mismatches 0, restore "
+                                             "mismatches 0 — FAILED"));
+  EXPECT_FALSE(c.passed());
   EXPECT_TRUE(Contains(md, "- seed_generator: `firi(iterations=4)`"));
   EXPECT_TRUE(Contains(md,
                        "Map: 50 x 50 x 5 m at 0.2 m, \"clustered\" | perlin; 4 dynamic "

@@ -55,7 +55,10 @@ TEST_P(RoadmapOracle, IncrementalEqualsRebuiltSafeAndRestores) {
       ASSERT_TRUE(d.empty()) << "event " << event << ": missing " << d.missing_edges << " extra "
                              << d.extra_edges << " doors " << d.door_mismatches << " vertices "
                              << d.missing_vertices << "/" << d.extra_vertices;
-      const oracle::GraphOracleReport g = oracle::CheckGraph(rm.hierarchy(), rm.graph());
+      oracle::GraphOracleOptions go;
+      go.exact_sample = 64;  // Another 1/64 of the pairs exactly at each event.
+      go.sample_salt = static_cast<std::uint64_t>(event);
+      const oracle::GraphOracleReport g = oracle::CheckGraph(rm.hierarchy(), rm.graph(), go);
       ASSERT_TRUE(g.ok()) << "event " << event << ": " << g.Describe();
       ASSERT_EQ(oracle::ExactDynamicViolations(rm, placed, s.cspace.robot_radius), 0U)
           << "event " << event;

@@ -152,6 +152,9 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   }
   oracle::GraphOracleOptions gopt;
   gopt.edge_epsilon = ropt.doors.edge_epsilon;
+  // 1 pair in 256 by the exact LP per check (another sample each check): the exact LP costs
+  // about 70 double LPs, and 1 in 16 made the oracle 20x the cluster run's own time.
+  gopt.exact_sample = 256;
   gopt.ball_centre_doors = variants::CapabilitiesOf(Seam::kDoor, cfg.variants[Seam::kDoor])
                                .Provides(variants::Capability::kBallCentreDoors);
   oracle::GraphOracleReport graph_stats;
@@ -173,6 +176,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     report("after event " + std::to_string(event) + " (node id)");
     // The graph: the independent oracle (rows only, its own and the exact LP), then the
     // rebuild through a fresh door builder; an event fails if either finds a difference.
+    gopt.sample_salt = rec.checks.checked_events;  // Another exact sample each check.
     const oracle::GraphOracleReport g =
         oracle::CheckGraph(roadmap.hierarchy(), roadmap.graph(), gopt);
     graph_oracle_s += Seconds(s1, Clock::now());

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "dfsr/variants/exact_safety.hpp"
-#include "support/pinned_door_lps.hpp"
+#include "../support/pinned_door_lps.hpp"
 
 namespace dfsr {
 namespace {

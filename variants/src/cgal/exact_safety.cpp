@@ -126,8 +126,8 @@ double ExactChebyshevRadius(std::span<const Halfspace> a, std::span<const Halfsp
 std::size_t ExactStaticViolations(const Piece& piece, const CspaceMap& map, ExactSafetyStats* stats,
                                   std::vector<SafetyViolation>* found, std::size_t leaf) {
   // The bounds from the rows (not the cached geometry's box): a wrong cache cannot hide a voxel.
+  if (piece.poly.empty_rows()) return 0;
   const Aabb box = BoundsOfRows(piece.poly.rows());
-  if (box.IsEmpty()) return 0;
   std::size_t violations = 0;
   const OccupancyGrid& grid = map.grid;
   const Aabb bounds = grid.bounds().Padded(1e-9);
@@ -201,7 +201,7 @@ std::size_t ExactDynamicViolations(const DynamicRoadmap& roadmap,
     for (std::size_t l = 0; l < leaves.size(); ++l) {
       const NodeId id = leaves[l];
       const Piece& piece = h[id].piece;
-      if (leaf_bounds[l].IsEmpty() || !leaf_bounds[l].Overlaps(bounds)) continue;
+      if (!leaf_bounds[l].Overlaps(bounds)) continue;
       if (!HoldsBall(piece.poly.rows(), box.rows, box.corners, kSafetyBallRadius, stats)) continue;
       ++violations;
       if (found != nullptr)

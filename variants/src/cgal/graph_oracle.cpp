@@ -69,16 +69,15 @@ GraphOracleReport CheckGraph(const Hierarchy& h, const NavigationGraph& graph,
     if (static_cast<std::size_t>(id) >= is_leaf.size() || !is_leaf[static_cast<std::size_t>(id)])
       ++rep.extra_vertices;
 
-  // Candidate pairs: bounding boxes from the rows, padded far beyond the LP's error (an
-  // adjacent pair's boxes overlap by 2 edge_epsilon in every axis), swept along x.
+  // Candidate pairs: boxes that contain the leaves, from the rows (BoundsOfRows: certified by
+  // the dual, so never too small), padded for rounding, swept along x.
   struct Boxed {
     NodeId id;
     Aabb box;
   };
   std::vector<Boxed> boxed;
   for (NodeId id : leaves) {
-    const Aabb b = BoundsOfRows(rows_of(id));
-    if (!b.IsEmpty()) boxed.push_back({id, b.Padded(1e-6)});
+    boxed.push_back({id, BoundsOfRows(rows_of(id)).Padded(1e-6)});
   }
   std::ranges::sort(boxed,
                     [](const Boxed& x, const Boxed& y) { return x.box.lo.x() < y.box.lo.x(); });
@@ -98,10 +97,12 @@ GraphOracleReport CheckGraph(const Hierarchy& h, const NavigationGraph& graph,
       const OracleBall ball = LargestBall(rows_of(a), rows_of(b));
       ++rep.double_lps;
       // The exact LP decides where the double answer is not enough to judge, and on a sample.
-      const bool sampled = o.exact_sample > 0 && HashCombine(static_cast<std::uint64_t>(a),
-                                                             static_cast<std::uint64_t>(b)) %
-                                                         o.exact_sample ==
-                                                     0;
+      const bool sampled =
+          o.exact_sample > 0 &&
+          HashCombine(HashCombine(static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b)),
+                      o.sample_salt) %
+                  o.exact_sample ==
+              0;
       const bool double_adjacent = ball.ok && ball.radius >= eps;
       const bool exact = sampled || !ball.ok || std::abs(ball.radius - eps) <= 10.0 * o.width_tol ||
                          (e != nullptr) != double_adjacent ||

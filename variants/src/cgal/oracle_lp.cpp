@@ -142,6 +142,10 @@ DenseLpResult MaximizeDense(int dim, const Eigen::Vector4d& c, std::span<const D
   for (int k = 0; k < dim; ++k)
     out.x[k] = -tb.sign[static_cast<std::size_t>(k)] * red[static_cast<std::size_t>(tb.m + k)];
   out.value = c.head(dim).dot(out.x.head(dim));
+  out.y.assign(rows.size(), 0.0);
+  for (int k = 0; k < dim; ++k)
+    if (tb.basis[static_cast<std::size_t>(k)] < tb.m)
+      out.y[static_cast<std::size_t>(tb.basis[static_cast<std::size_t>(k)])] = tb.rhs(k);
   out.status = DenseLpResult::Status::kOptimal;
   return out;
 }
@@ -195,17 +199,25 @@ Aabb BoundsOfRows(std::span<const Halfspace> rows) {
     lp.push_back(r);
   }
   AddBoxRows(lp);
-  Aabb box;
+  Aabb box = Aabb::FromCorners(Vec3::Constant(-kBox), Vec3::Constant(kBox));
   for (int k = 0; k < 3; ++k)
     for (double s : {1.0, -1.0}) {
-      const DenseLpResult r = MaximizeDense(3, s * Eigen::Vector4d::Unit(k), lp);
-      if (r.status == DenseLpResult::Status::kInfeasible) return Aabb();
-      if (r.status != DenseLpResult::Status::kOptimal)
-        throw Error("oracle: the bounding-box LP of a polytope with " +
-                    std::to_string(rows.size()) + " rows gave up");
-      if (std::abs(r.value) >= kBox * (1.0 - 1e-9))
-        throw Error("oracle: a polytope reaches the 1e4 m box (unbounded rows)");
-      (s > 0.0 ? box.hi : box.lo)[k] = s * r.value;
+      const Eigen::Vector4d c = s * Eigen::Vector4d::Unit(k);
+      const DenseLpResult r = MaximizeDense(3, c, lp);
+      if (r.status != DenseLpResult::Status::kOptimal) continue;  // Keep the ±1e4 m side.
+      // Weak duality: for every feasible x (|x_j| <= kBox by the box rows),
+      // c·x = y·(A x) + (c - A^T y)·x <= b·y + |c - A^T y|_1 · kBox, for y >= 0.
+      Eigen::Vector3d residual = c.head<3>();
+      double bound = 0.0, scale = 0.0;
+      for (std::size_t i = 0; i < lp.size(); ++i) {
+        const double y = std::max(0.0, r.y[i]);
+        residual -= y * lp[i].a.head<3>();
+        bound += y * lp[i].b;
+        scale += y * (std::abs(lp[i].b) + lp[i].a.head<3>().lpNorm<1>() * kBox);
+      }
+      // Plus the rounding of those sums (a generous bound on it).
+      bound += residual.lpNorm<1>() * kBox + 1e-14 * scale;
+      if (bound < kBox) (s > 0.0 ? box.hi : box.lo)[k] = s * bound;
     }
   return box;
 }

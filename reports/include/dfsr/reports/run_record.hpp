@@ -35,11 +35,12 @@ struct Checks {
   std::size_t checked_events = 0;
   /// Every unsafe (leaf, voxel-or-box) pair found, known misses included.
   std::size_t safety_violations = 0;
-  /// Of those, the inexact point query's misses, each a checked claim (the exact box query
-  /// finds the leaf's root and no sample of the points lies in it; exact_safety.hpp).
-  std::size_t known_misses = 0;
   std::size_t graph_mismatches = 0;
   std::size_t restore_mismatches = 0;
+  /// Of the safety violations, the inexact point query's misses, each a checked claim (the
+  /// exact box query finds the leaf's root and no sample of the points lies in it;
+  /// exact_safety.hpp). Last, so that aggregate initialisers of the older fields still hold.
+  std::size_t known_misses = 0;
   /// Safety violations that no known miss explains: a bug.
   std::size_t unexplained_violations() const { return safety_violations - known_misses; }
   /// Every check zero (known misses included).

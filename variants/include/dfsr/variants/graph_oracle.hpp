@@ -36,6 +36,9 @@ struct GraphOracleOptions {
   /// well; 1: every pair; 0: none. Near-threshold pairs, pairs where the double LP and the
   /// graph disagree, and pairs the double LP gave up on are always decided exactly.
   std::uint64_t exact_sample = 16;
+  /// Mixed into the sample's hash: a caller that checks often (the scenario runner passes the
+  /// check's number) samples other pairs each time.
+  std::uint64_t sample_salt = 0;
 };
 
 /// What the oracle found; ok() means the graph is the graph of the leaves.

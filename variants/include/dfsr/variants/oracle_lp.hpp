@@ -25,6 +25,9 @@ struct DenseLpResult {
   Status status = Status::kGaveUp;
   Eigen::Vector4d x = Eigen::Vector4d::Zero();  ///< An optimal point (kOptimal).
   double value = 0.0;                           ///< c·x at the optimum.
+  /// The dual solution y (one per row, >= 0; kOptimal): max c·x <= b·y when A^T y = c, a
+  /// certificate a caller can check without trusting the pivots (BoundsOfRows does).
+  std::vector<double> y;
 };
 
 /// maximise c·x subject to rows, x in R^dim (dim 1..4), by the two-phase simplex method on the
@@ -45,10 +48,12 @@ struct OracleBall {
 OracleBall LargestBall(std::span<const Halfspace> a, std::span<const Halfspace> b,
                        double cap = 1e3);
 
-/// The bounding box of the polytope of `rows` (six LPs, one per axis direction), or an empty
-/// box if the rows are infeasible. Throws dfsr::Error if an LP gave up or the polytope reaches
-/// the ±1e4 m box (unbounded): an oracle never guesses a box. The box is exact to the LP's
-/// accuracy; callers pad it.
+/// A box that contains the polytope of `rows` (six LPs, one per axis direction), sound
+/// whatever the pivots did: each side is the dual certificate's bound b·y + |A^T y - c|_1·1e4
+/// (weak duality over the ±1e4 m box; y clamped to >= 0), so rounding or a wrong pivot can
+/// only widen it; an LP that does not end optimal gives that side of the ±1e4 m box. Never
+/// empty, even for empty rows (a candidate too many costs a check, one too few hides one).
+/// Tight to about 1e-12 m when the LPs end optimal; callers pad it for rounding.
 Aabb BoundsOfRows(std::span<const Halfspace> rows);
 
 }  // namespace dfsr::oracle
