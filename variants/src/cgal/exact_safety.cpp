@@ -90,6 +90,30 @@ Cube VoxelCube(const OccupancyGrid& grid, int i, int j, int k) {
 
 }  // namespace
 
+Aabb RowBounds(std::span<const Halfspace> rows) {
+  Aabb box = BoundsOfRows(rows);
+  for (int k = 0; k < 3; ++k)
+    for (double s : {1.0, -1.0}) {
+      double& side = (s > 0.0 ? box.hi : box.lo)[k];
+      if (std::abs(side) < 1e4) continue;  // Certified by the double LP's dual.
+      using Program = CGAL::Quadratic_program<double>;
+      Program lp(CGAL::SMALLER, false, 0.0, false, 0.0);
+      int i = 0;
+      for (const Halfspace& h : rows) {
+        for (int a = 0; a < 3; ++a) lp.set_a(a, i, h.n[a]);
+        lp.set_b(i, h.d);
+        ++i;
+      }
+      lp.set_c(k, -s);  // min -s x_k = -max s x_k.
+      const CGAL::Quadratic_program_solution<Exact> sol = CGAL::solve_linear_program(lp, Exact());
+      if (!sol.is_optimal()) continue;  // Empty or unbounded: the ±1e4 m side is sound.
+      const double v = -CGAL::to_double(sol.objective_value());
+      // Rounded outwards by a relative hair: to_double is within an ulp.
+      side = s * (v + 1e-15 * (1.0 + std::abs(v)));
+    }
+  return box;
+}
+
 ExactSafetyStats& ExactSafetyStats::operator+=(const ExactSafetyStats& o) {
   pairs += o.pairs;
   rejected += o.rejected;
@@ -127,7 +151,7 @@ std::size_t ExactStaticViolations(const Piece& piece, const CspaceMap& map, Exac
                                   std::vector<SafetyViolation>* found, std::size_t leaf) {
   // The bounds from the rows (not the cached geometry's box): a wrong cache cannot hide a voxel.
   if (piece.poly.empty_rows()) return 0;
-  const Aabb box = BoundsOfRows(piece.poly.rows());
+  const Aabb box = RowBounds(piece.poly.rows());
   std::size_t violations = 0;
   const OccupancyGrid& grid = map.grid;
   const Aabb bounds = grid.bounds().Padded(1e-9);
@@ -192,7 +216,7 @@ std::size_t ExactDynamicViolations(const DynamicRoadmap& roadmap,
   bool any = false;
   for (const auto& p : poses) any = any || p.has_value();
   if (any)
-    for (NodeId id : leaves) leaf_bounds.push_back(BoundsOfRows(h[id].piece.poly.rows()));
+    for (NodeId id : leaves) leaf_bounds.push_back(RowBounds(h[id].piece.poly.rows()));
   for (std::size_t o = 0; o < poses.size(); ++o) {
     if (!poses[o]) continue;
     const InflatedBox box = InflateFromPose(*poses[o], robot_radius);
@@ -219,7 +243,7 @@ bool IsKnownPointQueryMiss(const Hierarchy& h, NodeId leaf, const Obb& pose, dou
   const std::span<const Halfspace> rows = h[root].piece.poly.rows();
   const InflatedBox box = InflateFromPose(pose, robot_radius);
   if (!HoldsBall(rows, box.rows, box.corners)) return false;  // The exact query misses it too.
-  const Aabb bounds = BoundsOfRows(rows).Padded(1e-9);
+  const Aabb bounds = RowBounds(rows).Padded(1e-9);
   const Vec3 half = pose.half + Vec3::Constant(robot_radius);
   int n[3];
   for (int a = 0; a < 3; ++a)

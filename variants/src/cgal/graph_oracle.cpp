@@ -77,7 +77,7 @@ GraphOracleReport CheckGraph(const Hierarchy& h, const NavigationGraph& graph,
   };
   std::vector<Boxed> boxed;
   for (NodeId id : leaves) {
-    boxed.push_back({id, BoundsOfRows(rows_of(id)).Padded(1e-6)});
+    boxed.push_back({id, RowBounds(rows_of(id)).Padded(1e-6)});
   }
   std::ranges::sort(boxed,
                     [](const Boxed& x, const Boxed& y) { return x.box.lo.x() < y.box.lo.x(); });

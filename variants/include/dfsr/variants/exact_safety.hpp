@@ -56,6 +56,11 @@ double ExactDepth(std::span<const Halfspace> leaf, std::span<const Halfspace> so
 double ExactChebyshevRadius(std::span<const Halfspace> a, std::span<const Halfspace> b,
                             double cap = 1e3);
 
+/// A box that contains the polytope of `rows`: BoundsOfRows (oracle_lp.hpp, certified by the
+/// dual), with any side it had to leave at ±1e4 m solved by CGAL's exact LP instead (rounded
+/// outwards). What the oracles use for candidates and for the map-bounds test.
+Aabb RowBounds(std::span<const Halfspace> rows);
+
 /// One unsafe (leaf, solid) pair found by a check.
 struct SafetyViolation {
   std::size_t leaf = 0;     ///< Index of the leaf in the checked sequence (or its NodeId).
