@@ -90,26 +90,46 @@ Cube VoxelCube(const OccupancyGrid& grid, int i, int j, int k) {
 
 }  // namespace
 
+namespace {
+
+// max s·x_k over the rows by CGAL's exact LP, rounded outwards; nullopt if empty or unbounded.
+std::optional<double> ExactSide(std::span<const Halfspace> rows, int k, double s) {
+  using Program = CGAL::Quadratic_program<double>;
+  Program lp(CGAL::SMALLER, false, 0.0, false, 0.0);
+  int i = 0;
+  for (const Halfspace& h : rows) {
+    for (int a = 0; a < 3; ++a) lp.set_a(a, i, h.n[a]);
+    lp.set_b(i, h.d);
+    ++i;
+  }
+  lp.set_c(k, -s);  // min -s x_k = -max s x_k.
+  const CGAL::Quadratic_program_solution<Exact> sol = CGAL::solve_linear_program(lp, Exact());
+  if (!sol.is_optimal()) return std::nullopt;
+  const double v = -CGAL::to_double(sol.objective_value());
+  return s * (v + 1e-15 * (1.0 + std::abs(v)));  // to_double is within an ulp.
+}
+
+// RowBounds with every side outside `limit` re-solved exactly (the map-bounds test).
+Aabb RowBoundsWithin(std::span<const Halfspace> rows, const Aabb& limit) {
+  Aabb box = RowBounds(rows);
+  for (int k = 0; k < 3; ++k) {
+    if (box.hi[k] > limit.hi[k])
+      if (auto v = ExactSide(rows, k, 1.0)) box.hi[k] = *v;
+    if (box.lo[k] < limit.lo[k])
+      if (auto v = ExactSide(rows, k, -1.0)) box.lo[k] = *v;
+  }
+  return box;
+}
+
+}  // namespace
+
 Aabb RowBounds(std::span<const Halfspace> rows) {
   Aabb box = BoundsOfRows(rows);
   for (int k = 0; k < 3; ++k)
     for (double s : {1.0, -1.0}) {
       double& side = (s > 0.0 ? box.hi : box.lo)[k];
-      if (std::abs(side) < 1e4) continue;  // Certified by the double LP's dual.
-      using Program = CGAL::Quadratic_program<double>;
-      Program lp(CGAL::SMALLER, false, 0.0, false, 0.0);
-      int i = 0;
-      for (const Halfspace& h : rows) {
-        for (int a = 0; a < 3; ++a) lp.set_a(a, i, h.n[a]);
-        lp.set_b(i, h.d);
-        ++i;
-      }
-      lp.set_c(k, -s);  // min -s x_k = -max s x_k.
-      const CGAL::Quadratic_program_solution<Exact> sol = CGAL::solve_linear_program(lp, Exact());
-      if (!sol.is_optimal()) continue;  // Empty or unbounded: the ±1e4 m side is sound.
-      const double v = -CGAL::to_double(sol.objective_value());
-      // Rounded outwards by a relative hair: to_double is within an ulp.
-      side = s * (v + 1e-15 * (1.0 + std::abs(v)));
+      if (std::abs(side) < 1e4) continue;             // Certified by the double LP's dual.
+      if (auto v = ExactSide(rows, k, s)) side = *v;  // Else the ±1e4 m side is sound.
     }
   return box;
 }
@@ -151,10 +171,12 @@ std::size_t ExactStaticViolations(const Piece& piece, const CspaceMap& map, Exac
                                   std::vector<SafetyViolation>* found, std::size_t leaf) {
   // The bounds from the rows (not the cached geometry's box): a wrong cache cannot hide a voxel.
   if (piece.poly.empty_rows()) return 0;
-  const Aabb box = RowBounds(piece.poly.rows());
   std::size_t violations = 0;
   const OccupancyGrid& grid = map.grid;
   const Aabb bounds = grid.bounds().Padded(1e-9);
+  // The certified box may be a few 1e-10 m wide of the exact one: sides beyond the map are
+  // decided exactly.
+  const Aabb box = RowBoundsWithin(piece.poly.rows(), bounds);
   if (!bounds.Contains(box.lo) || !bounds.Contains(box.hi)) {
     ++violations;
     if (found != nullptr) found->push_back({leaf, -1, -1, true, 0.0});
