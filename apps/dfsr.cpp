@@ -90,7 +90,8 @@ Command AddListVariantsCommand(CLI::App& dfsr) {
 Command AddListScenariosCommand(CLI::App& dfsr) {
   CLI::App* cmd = dfsr.add_subcommand("list-scenarios", "the built-in scenarios");
   return {cmd, [] {
-            for (const auto& n : dfsr::datasets::ScenarioNames()) std::cout << n << "\n";
+            for (const auto& n : dfsr::datasets::ScenarioNames())
+              std::cout << n << "\n    " << dfsr::datasets::ScenarioDescription(n) << "\n";
             return 0;
           }};
 }

@@ -89,6 +89,12 @@ Command AddReportCommand(CLI::App& dfsr) {
                   "its name, e.g. rebuild, segment_tree(leaf=16)) or SEAM=SPEC; repeatable; "
                   "default: dfsr's default variant of each seam")
       ->type_name("SPEC");
+  cmd->add_option("--reference", a->request.tables.reference_config,
+                  "the reference configuration label of the table \"what each idea buys\" "
+                  "(speed-ups over it with bootstrap intervals over seeds); the table appears "
+                  "when the selection holds runs of it and of another label")
+      ->type_name("CONFIG")
+      ->capture_default_str();
   cmd->add_option("--out", a->request.out_dir,
                   "output folder; default: the database's folder /report")
       ->type_name("DIR");

@@ -55,7 +55,8 @@ struct MapInput {
   OccupancyGrid grid;
   double robot_radius = 0.2;
   std::string source;
-  Vec3 world_offset = Vec3::Zero();  ///< World = grid frame + this (datasets::MapLoadInfo).
+  Vec3 world_offset = Vec3::Zero();   ///< World = grid frame + this (datasets::MapLoadInfo).
+  datasets::ScenarioRoadmap roadmap;  ///< A scenario's own coverage and local box.
 };
 
 MapInput ReadInput(const RoadmapArgs& a) {
@@ -78,6 +79,7 @@ MapInput ReadInput(const RoadmapArgs& a) {
   datasets::Scenario sc = datasets::MakeScenario(a.scenario, a.seed, so);
   in.grid = std::move(sc.map);
   in.robot_radius = sc.robot_radius;
+  in.roadmap = sc.roadmap;
   in.source = "scenario:" + a.scenario;
   return in;
 }
@@ -101,7 +103,7 @@ int BuildRoadmap(const RoadmapArgs& a) {
   variants::RegisterBuiltinVariants();
   using variants::Seam;
   auto generator = variants::SeedGenerators().Create(cfg.variants[Seam::kSeedGenerator]);
-  PolyhedronizationOptions popt = cfg.polyhedronization;
+  PolyhedronizationOptions popt = bench::PolyhedronizationFor(cfg, in.roadmap);
   popt.seed = HashCombine(a.seed, popt.seed);
   popt.threads = cfg.threads;
   say("polyhedronization to coverage " + std::to_string(popt.target_coverage));

@@ -32,7 +32,10 @@ bench::RunConfig ConfigFor(const std::string& name, const RunOverrides& override
   bench::RunConfig c = bench::NamedConfig(name);
   ApplySeamOverrides(c, overrides.seams);
   if (overrides.check_every) c.check_every = *overrides.check_every;
-  if (overrides.coverage) c.polyhedronization.target_coverage = *overrides.coverage;
+  if (overrides.coverage) {
+    c.polyhedronization.target_coverage = *overrides.coverage;
+    c.coverage = *overrides.coverage;  // Explicit: beats a scenario's own coverage as well.
+  }
   if (overrides.threads) c.threads = *overrides.threads;
   if (overrides.root_graph) c.roadmap.doors.root_graph = *overrides.root_graph;
   c.batch_ticks = c.batch_ticks || overrides.batch_ticks;

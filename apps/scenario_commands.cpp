@@ -1,4 +1,5 @@
 // `dfsr paper`, `dfsr run` and `dfsr compare-seeds`: the commands that run built-in scenarios.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,8 +13,10 @@
 #include "dfsr/bench/seed_comparison.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/reports/paper_table.hpp"
+#include "dfsr/reports/report_tables.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/results_json.hpp"
+#include "dfsr/reports/table.hpp"
 #include "run_options.hpp"
 #include "validators.hpp"
 
@@ -34,6 +37,9 @@ struct ScenarioRun {
   RunOverrides overrides;
   std::string out = "reports/out/paper";
   bool quiet = false;
+  /// `paper`: the configuration the comparison table's speed-ups are over (one of configs).
+  std::string reference;
+  bool reference_given = false;  ///< --reference given; else configs[0] if it is not listed.
 };
 
 /// The options `paper` and `run` share; `writes` (the footer) says what the command writes.
@@ -67,6 +73,13 @@ int RunScenarios(const ScenarioRun& a, bool paper) {
   }
   // Every configuration first: a refused combination stops the command before any work.
   for (const std::string& config : a.configs) ConfigFor(config, a.overrides);
+  std::string reference = a.reference;
+  if (paper && std::find(a.configs.begin(), a.configs.end(), reference) == a.configs.end()) {
+    if (a.reference_given)
+      throw Error("--reference " + reference + " is not one of --configs (" + JoinComma(a.configs) +
+                  ")");
+    reference = a.configs.front();  // The default reference was not asked for: the first.
+  }
   for (const std::string& name : a.scenarios) {
     if (!a.quiet)
       std::cerr << "[dfsr] " << name << ": generating scenario (seed " << a.scenario.seed << ")"
@@ -88,7 +101,20 @@ int RunScenarios(const ScenarioRun& a, bool paper) {
     }
   }
   const std::string md = (dir / (paper ? "paper.md" : "run.md")).string();
-  std::ofstream(md) << "# dfsr: the paper's tables\n\n" << reports::PaperMarkdown(records);
+  reports::ReportTableOptions tables;
+  tables.reference_config = reference;
+  tables.config_order = a.configs;
+  tables.published_rows = true;
+  std::string comparison;
+  if (paper && records.size() > 1) {
+    const reports::ReportSection s = reports::ConfigComparisonSection(records, tables);
+    std::cout << reports::RenderText(s.tables.front()) << std::endl;
+    comparison = "## " + s.title + "\n\n";
+    for (const std::string& p : s.paragraphs) comparison += p + "\n\n";
+    comparison += reports::RenderMarkdown(s.tables.front()) + "\n";
+  }
+  std::ofstream(md) << "# dfsr: the paper's tables\n\n"
+                    << comparison << reports::PaperMarkdown(records);
   std::cerr << "[dfsr] wrote " << md << " and " << jsonl << std::endl;
   if (db) {
     db.reset();  // Closed before the report opens it read-only.
@@ -97,6 +123,7 @@ int RunScenarios(const ScenarioRun& a, bool paper) {
     report.db_path = db_path;
     report.out_dir = (dir / "report").string();
     report.title = "dfsr: the paper's tables";
+    report.tables = tables;
     ReportDatabase(report, {});
   }
   if (!ok) std::cerr << "[dfsr] ORACLE CHECKS FAILED (see the Checks lines)" << std::endl;
@@ -133,12 +160,21 @@ int CompareSeeds(const CompareSeedsArgs& a) {
   return 0;
 }
 
+/// `dfsr paper`'s configurations and reference: faithful (the paper as written), paper and
+/// default, over faithful; where no `faithful` is registered, over `baseline` instead.
+void PaperDefaults(ScenarioRun& a) {
+  const std::vector<std::string> names = bench::NamedConfigNames();
+  const bool faithful = std::find(names.begin(), names.end(), "faithful") != names.end();
+  a.reference = faithful ? "faithful" : "baseline";
+  a.configs = {a.reference, "paper", "default"};
+}
+
 }  // namespace
 
 Command AddPaperCommand(CLI::App& dfsr) {
   auto a = std::make_shared<ScenarioRun>();
-  a->scenarios = {"cluster", "sparse", "real"};
-  a->configs = {"default", "paper"};
+  a->scenarios = datasets::ScenarioNames();  // Today's three, then the paper-scale ones.
+  PaperDefaults(*a);
   CLI::App* cmd =
       dfsr.add_subcommand("paper", "the paper's three timing tables on the built-in scenarios");
   cmd->add_option("--scenarios", a->scenarios, "scenarios, in order")
@@ -146,9 +182,23 @@ Command AddPaperCommand(CLI::App& dfsr) {
       ->delimiter(',')
       ->capture_default_str()
       ->check(ScenarioName());
+  cmd->add_option_function<std::string>(
+         "--reference",
+         [a](const std::string& name) {
+           a->reference = name;
+           a->reference_given = true;
+         },
+         "the configuration the comparison table's speed-ups are over; one of --configs "
+         "(default: faithful where it is registered, else baseline; the first of --configs "
+         "when that is not among them)")
+      ->type_name("CONFIG")
+      ->default_str(a->reference);
   AddScenarioRunOptions(*cmd, *a,
-                        "Writes DIR/paper.md, DIR/results.jsonl, a fresh DIR/results.db and its "
-                        "report DIR/report/ (as `dfsr report` writes it).");
+                        "Writes DIR/paper.md (first the comparison table: per scenario the "
+                        "configurations' mean t_d, t_r, t_g and tick, their speed-up over "
+                        "--reference and the paper's published figures; then each run's "
+                        "tables), DIR/results.jsonl, a fresh DIR/results.db and its report "
+                        "DIR/report/ (as `dfsr report` writes it).");
   return {cmd, [a] { return RunScenarios(*a, true); }};
 }
 

@@ -14,6 +14,7 @@
 #include "dfsr/datasets/garage_map.hpp"
 #include "dfsr/datasets/octomap_loader.hpp"
 #include "dfsr/datasets/perlin_noise.hpp"
+#include "dfsr/datasets/random_field_map.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "support/expect_error.hpp"
 
@@ -48,7 +49,12 @@ const Scenario& Built(const std::string& name) {
 using testing::ErrorMessage;
 
 TEST(Scenario, NamesAndUnknownNameListsThem) {
-  EXPECT_EQ(ScenarioNames(), (std::vector<std::string>{"cluster", "sparse", "real"}));
+  EXPECT_EQ(ScenarioNames(), (std::vector<std::string>{"cluster", "sparse", "real", "cluster_paper",
+                                                       "sparse_paper"}));
+  for (const auto& n : ScenarioNames())
+    EXPECT_EQ(ScenarioDescription(n).rfind(n + ": ", 0), 0U) << ScenarioDescription(n);
+  EXPECT_THROW(ScenarioDescription("forest"), Error);
+  EXPECT_THROW(ScenarioRoadmapOf("forest"), Error);
   const std::string msg = ErrorMessage([] { MakeScenario("forest", 1); });
   EXPECT_NE(msg.find("forest"), std::string::npos) << msg;
   for (const auto& n : ScenarioNames()) EXPECT_NE(msg.find(n), std::string::npos) << msg;
@@ -96,6 +102,93 @@ TEST(Scenario, SameSeedSameScenarioOtherSeedOtherCluster) {
   }
   EXPECT_NE(MakeScenario("cluster", 7, small).map.Checksum(),
             MakeScenario("cluster", 8, small).map.Checksum());
+}
+
+// The paper-scale variants: their own coverage and local box, the paper's map size and
+// resolution, and today's scenarios without settings of their own.
+TEST(Scenario, PaperScaleVariantsCarryTheirRoadmapSettings) {
+  for (const std::string name : {"cluster_paper", "sparse_paper"}) {
+    const ScenarioRoadmap r = ScenarioRoadmapOf(name);
+    ASSERT_TRUE(r.target_coverage.has_value()) << name;
+    EXPECT_GT(*r.target_coverage, 0.9) << name;
+    EXPECT_LE(*r.target_coverage, 1.0) << name;
+    ASSERT_TRUE(r.box_half.has_value()) << name;
+    EXPECT_TRUE((r.box_half->array() > 0.0).all()) << name;
+    const Scenario& sc = Built(name);
+    EXPECT_EQ(sc.map.dims(), Index3(250, 250, 25)) << name;
+    EXPECT_DOUBLE_EQ(sc.map.resolution(), 0.2);
+    EXPECT_EQ(sc.obstacles.size(), 4U);  // The paper's four dynamic obstacles.
+    EXPECT_EQ(sc.roadmap.target_coverage, r.target_coverage);
+  }
+  for (const std::string name : {"cluster", "sparse", "real"}) {
+    EXPECT_FALSE(ScenarioRoadmapOf(name).target_coverage.has_value()) << name;
+    EXPECT_FALSE(ScenarioRoadmapOf(name).box_half.has_value()) << name;
+  }
+  // The garage variant is today's garage plus what the paper's needs: more is occupied.
+  EXPECT_GT(Built("sparse_paper").map.Count(Cell::kOccupied),
+            Built("sparse").map.Count(Cell::kOccupied));
+}
+
+TEST(RandomFieldMap, ManySmallObstaclesDeterministicAndValidated) {
+  RandomFieldMapOptions o;
+  o.size = Vec3(10.0, 10.0, 3.0);
+  o.pillars = 12;
+  o.boxes = 12;
+  const OccupancyGrid a = MakeRandomFieldMap(o, 5);
+  EXPECT_EQ(a.dims(), Index3(50, 50, 15));
+  EXPECT_EQ(a.Checksum(), MakeRandomFieldMap(o, 5).Checksum());
+  EXPECT_NE(a.Checksum(), MakeRandomFieldMap(o, 6).Checksum());
+  // 12 pillars of at most 1.2 m and 12 boxes of at most 1.6 m: occupied, but far from full.
+  const double fill = static_cast<double>(a.Count(Cell::kOccupied)) / static_cast<double>(a.size());
+  EXPECT_GT(fill, 0.01);
+  EXPECT_LT(fill, 0.25);
+  // A pillar spans floor to ceiling: some column is blocked over the whole height.
+  RandomFieldMapOptions pillars_only = o;
+  pillars_only.boxes = 0;
+  const OccupancyGrid p = MakeRandomFieldMap(pillars_only, 5);
+  bool full_column = false;
+  for (int j = 0; j < 50 && !full_column; ++j)
+    for (int i = 0; i < 50 && !full_column; ++i) {
+      bool all = true;
+      for (int k = 0; k < 15; ++k) all = all && p.at(i, j, k) == Cell::kOccupied;
+      full_column = all;
+    }
+  EXPECT_TRUE(full_column);
+  RandomFieldMapOptions none = o;
+  none.pillars = none.boxes = 0;
+  EXPECT_EQ(MakeRandomFieldMap(none, 5).Count(Cell::kOccupied), 0U);
+  RandomFieldMapOptions bad = o;
+  bad.pillars = -1;
+  EXPECT_THROW(MakeRandomFieldMap(bad, 1), Error);
+  bad = o;
+  bad.box_side_min = 2.0;
+  bad.box_side_max = 1.0;
+  EXPECT_THROW(MakeRandomFieldMap(bad, 1), Error);
+  bad = o;
+  bad.pillar_diameter_min = std::nan("");
+  EXPECT_THROW(MakeRandomFieldMap(bad, 1), Error);
+}
+
+TEST(GarageMap, BeamsHangUnderTheCeilingAndKeepTheLayout) {
+  GarageMapOptions o;
+  o.size = Vec3(20.0, 20.0, 5.0);
+  const OccupancyGrid flat = MakeGarageMap(o, 3);
+  o.beam_depth = 0.6;
+  const OccupancyGrid beams = MakeGarageMap(o, 3);
+  // Every voxel occupied without beams stays occupied; the new ones are under the ceiling.
+  std::size_t added = 0;
+  for (std::size_t i = 0; i < flat.size(); ++i) {
+    if (flat.at(i) == Cell::kOccupied) {
+      EXPECT_EQ(beams.at(i), Cell::kOccupied);
+    }
+    if (flat.at(i) != beams.at(i)) {
+      ++added;
+      EXPECT_GE(beams.Unindex(i).z(), 24 - 3) << i;  // 0.6 m = 3 voxels under the slab.
+    }
+  }
+  EXPECT_GT(added, 0U);
+  o.beam_depth = 5.0;  // As deep as the garage is high.
+  EXPECT_THROW(MakeGarageMap(o, 3), Error);
 }
 
 TEST(Scenario, ClusterStatistics) {

@@ -148,7 +148,10 @@ TEST(DfsrCli, VersionAndListings) {
   EXPECT_EQ(v.out.rfind("dfsr ", 0), 0U) << v.out;
   const Output s = Dfsr("list-scenarios");
   EXPECT_EQ(s.code, 0);
-  EXPECT_EQ(s.out, "cluster\nsparse\nreal\n");
+  // Each name on its own line, then its description, indented.
+  EXPECT_EQ(s.out.rfind("cluster\n    cluster: ", 0), 0U) << s.out;
+  for (const char* name : {"\nsparse\n", "\nreal\n", "\ncluster_paper\n", "\nsparse_paper\n"})
+    EXPECT_TRUE(Contains(s.out, name)) << s.out;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -150,6 +151,26 @@ TEST(ReportStats, BootstrapRatioIsDeterministicAndBracketsTheRatio) {
   EXPECT_THROW(BootstrapRatio({1}, {}, 500, 1), Error);
 }
 
+// A known answer: with a unit baseline the ratio is the mean of v, and the percentile
+// bootstrap's 95 % interval of a mean of n = 400 values is close to the normal one,
+// mean ± 1.96 sd / sqrt(n) (sd the population's: the bootstrap resamples the sample itself).
+TEST(ReportStats, BootstrapRatioGivesTheNormalIntervalOfAMean) {
+  std::vector<double> v, b;
+  for (int i = 0; i < 400; ++i) {
+    v.push_back(i % 100);  // 0..99, four times: mean 49.5, population sd sqrt(9999/12).
+    b.push_back(1.0);
+  }
+  const RatioInterval r = BootstrapRatio(v, b, 4000, 11);
+  const double half = 1.96 * std::sqrt(9999.0 / 12.0) / std::sqrt(400.0);  // 2.83
+  EXPECT_DOUBLE_EQ(r.value, 49.5);
+  EXPECT_NEAR(r.lo, 49.5 - half, 0.25);
+  EXPECT_NEAR(r.hi, 49.5 + half, 0.25);
+  // Another RNG seed gives another, equally good, interval.
+  const RatioInterval other = BootstrapRatio(v, b, 4000, 12);
+  EXPECT_NE(other.lo, r.lo);
+  EXPECT_NEAR(other.lo, 49.5 - half, 0.25);
+}
+
 TEST(ReportStats, PoolingSumsCountsAndKeepsOneRunUnchanged) {
   const RunRecord a = MakeRun("cluster", "brute", 1, 1.0);
   const RunRecord b = MakeRun("cluster", "brute", 2, 1.0);
@@ -290,6 +311,116 @@ TEST(Report, OneRunPerScenarioGivesThePaperTablesOfPaperMarkdown) {
   EXPECT_TRUE(Contains(md, RenderMarkdown(PaperEventTable(run)))) << md;
   EXPECT_TRUE(Contains(md, RenderMarkdown(PaperMapTable(run)))) << md;
   EXPECT_FALSE(Contains(md, "Variant comparison")) << md;
+}
+
+// ---- configuration comparison ("what each idea buys") -------------------------------------
+
+/// Three configurations on three seeds of two scenarios: `default` 4x and `paper` 2x faster
+/// than `faithful` on every seed (paper's seed 3 is missing: two pairs).
+std::vector<RunRecord> ConfigRuns() {
+  std::vector<RunRecord> runs;
+  for (const char* scenario : {"cluster_paper", "sparse"})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed)
+      for (const auto& [config, factor] : std::vector<std::pair<std::string, double>>{
+               {"default", 0.25}, {"faithful", 1.0}, {"paper", 0.5}}) {
+        if (config == "paper" && seed == 3) continue;
+        RunRecord r = MakeRun(scenario, "brute", seed, factor);
+        r.config = config;
+        r.parameters["root_graph"] = config == "default" ? "1" : "0";  // A config's own key.
+        if (config == "paper") r.checks.safety_violations = 2;
+        runs.push_back(std::move(r));
+      }
+  return runs;
+}
+
+TEST(ReportConfigComparison, SpeedUpsOverTheReferenceWithIntervalsAndChecks) {
+  ReportTableOptions o;
+  o.reference_config = "faithful";
+  o.config_order = {"faithful", "paper", "default"};
+  o.published_rows = true;
+  const ReportSection s = ConfigComparisonSection(ConfigRuns(), o);
+  ASSERT_EQ(s.tables.size(), 1U);
+  const Table& t = s.tables.front();
+  EXPECT_EQ(t.id, "configs_vs_faithful");
+  // Today's scenarios before the paper-scale ones; the reference first, then config_order;
+  // the published row after each scenario that has one.
+  ASSERT_EQ(t.rows.size(), 8U);
+  EXPECT_EQ(t.rows[0][0], "sparse");
+  EXPECT_EQ(t.rows[0][1], "faithful (reference)");
+  EXPECT_EQ(t.rows[1][1], "paper");
+  EXPECT_EQ(t.rows[2][1], "default");
+  EXPECT_EQ(t.rows[3][1], "paper (published)");
+  EXPECT_EQ(t.rows[4][0], "cluster_paper");
+  const std::size_t tg = 5 + 4 + 2;  // Labels, seeds, counts, 4 times, then t_d, t_r, t_g.
+  EXPECT_EQ(t.header[tg], "t_g speed-up [95 % CI]");
+  EXPECT_EQ(t.rows[2][tg], "4.00 [4.00, 4.00]");
+  EXPECT_EQ(t.rows[1][tg], "2.00 [2.00, 2.00]");
+  EXPECT_EQ(t.rows[1][2], "2");  // Seeds.
+  // Checks: the paper rows' safety violations summed over their two seeds.
+  EXPECT_EQ(t.rows[1][t.header.size() - 3], "4");
+  EXPECT_EQ(t.rows[2][t.header.size() - 3], "0");
+  // The published rows: the paper's sparse and (for cluster_paper) cluster figures.
+  EXPECT_EQ(t.rows[3][3], "651");
+  EXPECT_EQ(t.rows[3][7], FormatMs(16.823));
+  EXPECT_EQ(t.rows[7][3], "2613");
+  EXPECT_EQ(t.rows[7][4], "37753");
+  EXPECT_EQ(t.rows[7][7], FormatMs(25.017));
+  EXPECT_EQ(t.rows[7][8], kNoValue);  // The paper gives no tick.
+  // CSV: machine-readable speed-ups and pairs.
+  const std::vector<std::string>& csv = t.csv_rows[2];
+  const auto at = [&](const std::string& h) {
+    return static_cast<std::size_t>(std::find(t.csv_header.begin(), t.csv_header.end(), h) -
+                                    t.csv_header.begin());
+  };
+  EXPECT_EQ(csv[at("graph_update_speedup")], "4");
+  EXPECT_EQ(csv[at("graph_update_pairs")], "3");
+  EXPECT_EQ(t.csv_rows[1][at("tick_pairs")], "2");
+  // No run of the reference: refused with its name.
+  o.reference_config = "nosuch";
+  EXPECT_TRUE(ThrowsErrorWith([&] { ConfigComparisonSection(ConfigRuns(), o); }, "'nosuch'"));
+}
+
+TEST(ReportConfigComparison, VaryingSpeedUpsGetAnIntervalAndTheReportHasTheTable) {
+  TempDir tmp;
+  std::vector<RunRecord> runs;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    RunRecord f = MakeRun("cluster", "brute", seed, 1.0);
+    f.config = "faithful";
+    // default: 3x, 5x, 3x, 5x faster: mean speed-up between, interval inside [3, 5].
+    RunRecord d = MakeRun("cluster", "rtree", seed, seed % 2 == 1 ? 1.0 / 3.0 : 0.2);
+    d.config = "default";
+    runs.push_back(f);
+    runs.push_back(d);
+  }
+  const fs::path db = MakeDb(tmp.path(), runs);
+  ReportRequest req;
+  req.db_path = db.string();
+  req.out_dir = (tmp.path() / "out").string();
+  req.plots = false;
+  const ReportResult r = WriteReport(req);
+  const std::string md = ReadFile(r.markdown);
+  EXPECT_TRUE(Contains(md, "## Configuration comparison: what each idea buys")) << md;
+  EXPECT_TRUE(Contains(md, "2000 paired resamples of the seeds")) << md;
+  const std::string csv = ReadFile(tmp.path() / "out" / "csv" / "configs_vs_faithful.csv");
+  EXPECT_TRUE(Contains(csv, "graph_update_speedup,graph_update_speedup_lo")) << csv;
+  // The ratio of the means lies strictly between the seeds' speed-ups; so does the interval.
+  const ReportSection s = ConfigComparisonSection(runs, {});
+  const std::vector<std::string>& row = s.tables.front().csv_rows[1];
+  const std::vector<std::string>& h = s.tables.front().csv_header;
+  const auto col = [&](const std::string& name) {
+    return std::stod(
+        row[static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin())]);
+  };
+  EXPECT_GT(col("graph_update_speedup"), 3.0);
+  EXPECT_LT(col("graph_update_speedup"), 5.0);
+  EXPECT_GE(col("graph_update_speedup_lo"), 3.0);
+  EXPECT_LT(col("graph_update_speedup_lo"), col("graph_update_speedup"));
+  EXPECT_LE(col("graph_update_speedup_hi"), 5.0);
+  EXPECT_GT(col("graph_update_speedup_hi"), col("graph_update_speedup"));
+  // Without a reference run the report has no such section.
+  req.tables.reference_config = "paper";
+  req.out_dir = (tmp.path() / "out2").string();
+  EXPECT_FALSE(Contains(ReadFile(WriteReport(req).markdown), "what each idea buys"));
 }
 
 }  // namespace

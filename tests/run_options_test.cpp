@@ -74,6 +74,7 @@ TEST(RunOptions, GivenOptionsOverrideOnlyTheirField) {
   EXPECT_EQ(c.threads, 2);
   EXPECT_EQ(c.check_every, 0);
   EXPECT_EQ(c.polyhedronization.target_coverage, 0.5);
+  EXPECT_EQ(c.coverage, 0.5);  // Explicit, so it beats a paper-scale scenario's own too.
   EXPECT_TRUE(c.batch_ticks);
   EXPECT_TRUE(ConfigFor("paper", Parse("--root-graph true")).roadmap.doors.root_graph);
 }

@@ -3,6 +3,7 @@
 // dynamic safety, and the initial roadmap back once every obstacle has left.
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -64,11 +65,47 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"real", 0.5, 200, "iris"}, Case{"cluster", 0.5, 60, "firi"},
                       // Many obstacles sharing roots, moved a tick at a
                       // time, door LPs on two threads.
-                      Case{"cluster", 0.5, 60, "iris", 16, true, 2}),
+                      Case{"cluster", 0.5, 60, "iris", 16, true, 2},
+                      // The paper-scale variants, reduced, with their own coverage and box.
+                      Case{"cluster_paper", 0.2, 60}, Case{"sparse_paper", 0.3, 60}),
     [](const auto& param_info) {
       const Case& c = param_info.param;
       return c.scenario + "_" + c.generator + (c.batch_ticks ? "_batched" : "");
     });
+
+// A paper-scale scenario's own coverage and local box are what runs (and are recorded); an
+// explicit coverage (the command line's, a matrix's) beats the scenario's.
+TEST(ScenarioRunner, AScenariosOwnCoverageAndBoxApplyUnlessTheRunSetsCoverage) {
+  datasets::ScenarioOptions so;
+  so.scale = 0.15;
+  so.ticks = 1;
+  const datasets::Scenario sc = datasets::MakeScenario("cluster_paper", 1, so);
+  ASSERT_TRUE(sc.roadmap.target_coverage.has_value());
+  ASSERT_TRUE(sc.roadmap.box_half.has_value());
+  bench::RunConfig cfg;
+  cfg.variants.Set(variants::Seam::kSeedGenerator, "rils");
+  cfg.check_every = 0;
+  const PolyhedronizationOptions own = bench::PolyhedronizationFor(cfg, sc.roadmap);
+  EXPECT_EQ(own.target_coverage, *sc.roadmap.target_coverage);
+  EXPECT_EQ(own.box_half, *sc.roadmap.box_half);
+  const reports::RunRecord r = bench::RunScenario(sc, cfg);
+  EXPECT_GE(r.roadmap.coverage, *sc.roadmap.target_coverage);
+  std::ostringstream want;
+  want << *sc.roadmap.target_coverage;
+  EXPECT_EQ(r.parameters.at("coverage"), want.str());
+  EXPECT_EQ(r.parameters.count("box_half"), 1U);
+  cfg.coverage = 0.5;
+  EXPECT_EQ(bench::PolyhedronizationFor(cfg, sc.roadmap).target_coverage, 0.5);
+  const reports::RunRecord low = bench::RunScenario(sc, cfg);
+  EXPECT_EQ(low.parameters.at("coverage"), "0.5");
+  EXPECT_LT(low.roadmap.polytopes, r.roadmap.polytopes);
+  // Today's scenarios have none: the configuration's settings, and no new record keys.
+  const datasets::Scenario cluster = datasets::MakeScenario("cluster", 1, so);
+  EXPECT_FALSE(cluster.roadmap.target_coverage || cluster.roadmap.box_half);
+  cfg.coverage.reset();
+  EXPECT_EQ(bench::PolyhedronizationFor(cfg, cluster.roadmap).target_coverage,
+            cfg.polyhedronization.target_coverage);
+}
 
 TEST(ScenarioRunner, UnknownVariantIsAClearErrorBeforeAnyWork) {
   using variants::Seam;

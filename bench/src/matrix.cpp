@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -278,6 +280,7 @@ RunConfig MatrixCell::ToRunConfig() const {
   c.config = config;
   c.variants = variants;
   c.polyhedronization.target_coverage = coverage;
+  c.coverage = coverage;  // The cell's, also over a scenario's own.
   c.check_every = check_every;
   c.threads = threads;
   c.batch_ticks = batch_ticks;
@@ -377,7 +380,9 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
       sweeps.push_back(
           from ? p.Sweep(q, (*from)[q.key],
                          (own ? cfg.parameters_path : std::string("parameters")) + "." + q.key)
-               : std::vector<double>{q.fallback});
+               : std::vector<double>{std::string_view(q.key) == "coverage"
+                                         ? std::numeric_limits<double>::quiet_NaN()
+                                         : q.fallback});
     }
     return sweeps;
   };
@@ -411,7 +416,11 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           Json params = Json::object();
           for (std::size_t k = 0; k < sweeps.size(); ++k) {
             const Param& q = Params()[k];
-            const double x = sweeps[k][at[k]];
+            double x = sweeps[k][at[k]];
+            // Not given: a scenario's own coverage (the paper-scale ones) is the cell's, so the
+            // cell says what runs.
+            if (std::isnan(x))
+              x = datasets::ScenarioRoadmapOf(scenario).target_coverage.value_or(q.fallback);
             if (q.integer)
               params[q.key] = static_cast<long long>(x);
             else

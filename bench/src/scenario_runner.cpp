@@ -19,7 +19,22 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
+std::string Text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 }  // namespace
+
+PolyhedronizationOptions PolyhedronizationFor(const RunConfig& cfg,
+                                              const datasets::ScenarioRoadmap& own) {
+  PolyhedronizationOptions o = cfg.polyhedronization;
+  if (own.target_coverage) o.target_coverage = *own.target_coverage;
+  if (own.box_half) o.box_half = *own.box_half;
+  if (cfg.coverage) o.target_coverage = *cfg.coverage;
+  return o;
+}
 
 reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cfg) {
   variants::RegisterBuiltinVariants();
@@ -62,7 +77,14 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   say(sc.name + ": c-space (robot radius " + std::to_string(sc.robot_radius) + " m)");
   const CspaceMap cspace = CspaceMap::Build(sc.map, sc.robot_radius);
 
-  PolyhedronizationOptions popt = cfg.polyhedronization;
+  PolyhedronizationOptions popt = PolyhedronizationFor(cfg, sc.roadmap);
+  // A scenario with its own settings records the ones in force (the others' records keep
+  // their keys).
+  if (sc.roadmap.target_coverage || sc.roadmap.box_half) {
+    rec.parameters["coverage"] = Text(popt.target_coverage);
+    rec.parameters["box_half"] =
+        Text(popt.box_half.x()) + "," + Text(popt.box_half.y()) + "," + Text(popt.box_half.z());
+  }
   popt.seed = HashCombine(sc.seed, popt.seed);
   popt.threads = cfg.threads;
   std::size_t last_reported = 0;

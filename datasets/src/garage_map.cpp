@@ -31,8 +31,11 @@ class GarageBuilder {
         d_(grid_.dims()) {
     if (d_.z() < 3) throw Error("garage map: needs at least 3 voxel layers (floor, room, ceiling)");
     if (!(o.column_pitch > 0.0) || !(o.column_width > 0.0) || !(o.stall_width > 0.0) ||
-        !(o.first_column > 0.0) || !(o.car_probability >= 0.0 && o.car_probability <= 1.0)) {
-      throw Error("garage map: pitch, widths and first column must be > 0, probability in [0,1]");
+        !(o.first_column > 0.0) || !(o.car_probability >= 0.0 && o.car_probability <= 1.0) ||
+        !(o.beam_depth >= 0.0 && o.beam_depth < o.size.z()) || !(o.beam_width > 0.0)) {
+      throw Error(
+          "garage map: pitch, widths and first column must be > 0, probability in [0,1], beam "
+          "depth in [0, height)");
     }
   }
 
@@ -44,6 +47,7 @@ class GarageBuilder {
     Columns(cx, cy);
     for (std::size_t row = 0; row < cy.size(); row += 2) ParkingRow(cx, cy[row]);
     Core(cx, cy);
+    if (o_.beam_depth > 0.0) Beams(cx, cy);  // No draw: the seeded layout is the same.
     return std::move(grid_);
   }
 
@@ -136,6 +140,16 @@ class GarageBuilder {
         }
       }
     }
+  }
+
+  /// Beams of beam_width x beam_depth under the ceiling along each column line (x and y).
+  void Beams(const std::vector<int>& cx, const std::vector<int>& cy) {
+    const int w = std::max(1, V(o_.beam_width));
+    const int z0 = std::max(1, Top() - std::max(1, V(o_.beam_depth)));
+    for (const int ci : cx)
+      FillVoxels(grid_, {ci - w / 2, 1, z0}, {ci - w / 2 + w, d_.y() - 1, Top()}, Cell::kOccupied);
+    for (const int cj : cy)
+      FillVoxels(grid_, {1, cj - w / 2, z0}, {d_.x() - 1, cj - w / 2 + w, Top()}, Cell::kOccupied);
   }
 
   /// One stair/lift core between two adjacent columns of a parking line, replacing stalls.

@@ -1,4 +1,5 @@
-// The built-in scenarios: cluster (Perlin blobs), sparse (garage), real (geb079 scan).
+// The built-in scenarios: cluster (Perlin blobs), sparse (garage), real (geb079 scan), and the
+// paper-scale variants cluster_paper (random field) and sparse_paper (garage with beams).
 #include "dfsr/datasets/scenario.hpp"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include "dfsr/datasets/cluster_map.hpp"
 #include "dfsr/datasets/garage_map.hpp"
 #include "dfsr/datasets/octomap_loader.hpp"
+#include "dfsr/datasets/random_field_map.hpp"
 #include "dfsr/geometry/fnv1a.hpp"
 #include "obstacle_paths.hpp"
 
@@ -125,6 +127,30 @@ OccupancyGrid RealMap(std::uint64_t /*seed: a scan has none*/, const ScenarioOpt
   return CropFootprint(LoadOctomap(path, load), o.scale);
 }
 
+// The paper-scale variants (DESIGN.md "Scenarios"): the paper's cluster map is "randomly
+// generated", so many small obstacles at random places and orientations; its garage is
+// today's with downstand beams. Coverage and local box are the scenario's own: with these the
+// initial roadmap has the paper's polytope and edge counts within 10 % (MEASUREMENTS.md).
+constexpr double kClusterPaperCoverage = 0.975;
+constexpr double kSparsePaperCoverage = 0.97;
+const Vec3 kPaperBoxHalf = Vec3::Constant(2.5);  // DESIGN.md §5's ±2.5 m, as today's.
+
+OccupancyGrid RandomFieldPaperMap(std::uint64_t seed, const ScenarioOptions& o) {
+  RandomFieldMapOptions m;
+  m.size = Vec3(50.0 * o.scale, 50.0 * o.scale, 5.0);
+  const double area = o.scale * o.scale;  // The obstacle density, not the count, is the map's.
+  m.pillars = static_cast<int>(std::lround(m.pillars * area));
+  m.boxes = static_cast<int>(std::lround(m.boxes * area));
+  return MakeRandomFieldMap(m, seed);
+}
+
+OccupancyGrid GaragePaperMap(std::uint64_t seed, const ScenarioOptions& o) {
+  GarageMapOptions m;
+  m.size = Vec3(50.0 * o.scale, 50.0 * o.scale, 5.0);
+  m.beam_depth = 0.6;  // A beam-and-slab garage's downstand beams, 0.4 m wide.
+  return MakeGarageMap(m, seed);
+}
+
 struct ScenarioDef {
   const char* name;
   OccupancyGrid (*map)(std::uint64_t, const ScenarioOptions&);
@@ -132,6 +158,7 @@ struct ScenarioDef {
   int obstacles;
   int ticks;
   const char* description;
+  ScenarioRoadmap roadmap = {};
 };
 
 const std::vector<ScenarioDef>& Defs() {
@@ -156,11 +183,42 @@ const std::vector<ScenarioDef>& Defs() {
        1,
        kRealTicks,
        "real: geb079 corridor scan (OctoMap 0.08 m) at 0.1 m, unknown blocked, 1 person"},
+      {"cluster_paper",
+       RandomFieldPaperMap,
+       {kPillar, kFlyer},
+       4,
+       kSimTicks,
+       "cluster_paper: the paper's cluster at its scale: a random field of 250 floor-to-ceiling "
+       "cylinders (0.4-1.2 m) and 250 floating boxes (0.4-1.6 m, random yaw), 50x50x5 m at 0.2 "
+       "m; coverage 0.975, box +-2.5 m; 2 pillars and 2 flying robots",
+       {kClusterPaperCoverage, kPaperBoxHalf}},
+      {"sparse_paper",
+       GaragePaperMap,
+       {kGroundRobot},
+       4,
+       kSimTicks,
+       "sparse_paper: the paper's sparse at its scale: the sparse garage with 0.6 m downstand "
+       "beams on every column line, 50x50x5 m at 0.2 m; coverage 0.97, box +-2.5 m; 4 ground "
+       "robots",
+       {kSparsePaperCoverage, kPaperBoxHalf}},
   };
   return defs;
 }
 
+const ScenarioDef& DefNamed(const std::string& name) {
+  for (const auto& d : Defs())
+    if (name == d.name) return d;
+  std::ostringstream msg;
+  msg << "unknown scenario '" << name << "'; valid:";
+  for (const auto& d : Defs()) msg << ' ' << d.name;
+  throw Error(msg.str());
+}
+
 }  // namespace
+
+std::string ScenarioDescription(const std::string& name) { return DefNamed(name).description; }
+
+ScenarioRoadmap ScenarioRoadmapOf(const std::string& name) { return DefNamed(name).roadmap; }
 
 std::vector<std::string> ScenarioNames() {
   std::vector<std::string> names;
@@ -170,34 +228,29 @@ std::vector<std::string> ScenarioNames() {
 
 Scenario MakeScenario(const std::string& name, std::uint64_t seed, const ScenarioOptions& options) {
   Validate(options);
-  for (const auto& d : Defs()) {
-    if (name != d.name) continue;
-    Scenario sc;
-    sc.name = name;
-    sc.seed = seed;
-    sc.map = d.map(HashCombine(seed, kMapStream), options);
-    sc.ticks = options.ticks > 0 ? options.ticks : d.ticks;
-    sc.description = d.description;
-    if (options.robot_radius > 0.0) sc.robot_radius = options.robot_radius;
-    AddObstacles(sc, d.cycle, options.obstacles >= 0 ? options.obstacles : d.obstacles,
-                 options.obstacle_speed);
-    auto text = [](double v) {
-      std::ostringstream s;
-      s << v;
-      return s.str();
-    };
-    sc.parameters = {{"scale", text(options.scale)},
-                     {"obstacles", std::to_string(sc.obstacles.size())},
-                     {"ticks", std::to_string(sc.ticks)},
-                     {"tick_hz", text(sc.tick_hz)},
-                     {"robot_radius", text(sc.robot_radius)}};
-    sc.parameters["obstacle_speed"] = text(options.obstacle_speed);
-    return sc;
-  }
-  std::ostringstream msg;
-  msg << "unknown scenario '" << name << "'; valid:";
-  for (const auto& n : ScenarioNames()) msg << ' ' << n;
-  throw Error(msg.str());
+  const ScenarioDef& d = DefNamed(name);
+  Scenario sc;
+  sc.name = name;
+  sc.seed = seed;
+  sc.map = d.map(HashCombine(seed, kMapStream), options);
+  sc.ticks = options.ticks > 0 ? options.ticks : d.ticks;
+  sc.description = d.description;
+  sc.roadmap = d.roadmap;
+  if (options.robot_radius > 0.0) sc.robot_radius = options.robot_radius;
+  AddObstacles(sc, d.cycle, options.obstacles >= 0 ? options.obstacles : d.obstacles,
+               options.obstacle_speed);
+  auto text = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  sc.parameters = {{"scale", text(options.scale)},
+                   {"obstacles", std::to_string(sc.obstacles.size())},
+                   {"ticks", std::to_string(sc.ticks)},
+                   {"tick_hz", text(sc.tick_hz)},
+                   {"robot_radius", text(sc.robot_radius)}};
+  sc.parameters["obstacle_speed"] = text(options.obstacle_speed);
+  return sc;
 }
 
 }  // namespace dfsr::datasets

@@ -103,7 +103,11 @@ std::string ChecksLine(const Checks& c, bool exact_query) {
   return out.str();
 }
 
-PaperFigures PaperFiguresFor(const std::string& scenario) {
+PaperFigures PaperFiguresFor(const std::string& name) {
+  // The paper-scale variants stand for the same two maps of the paper.
+  const std::string scenario = name == "cluster_paper"  ? "cluster"
+                               : name == "sparse_paper" ? "sparse"
+                                                        : name;
   PaperFigures f;
   if (scenario == "cluster") {
     f.polytopes = 2613;

@@ -119,7 +119,9 @@ int ScenarioRank(const std::string& s) {
   if (s == "cluster") return 0;
   if (s == "sparse") return 1;
   if (s == "real") return 2;
-  return 3;
+  if (s == "cluster_paper") return 3;
+  if (s == "sparse_paper") return 4;
+  return 5;
 }
 
 /// Report order: the paper's scenarios first, then by every factor, then by seed.
@@ -511,7 +513,209 @@ ReportSection ScalingSection(const std::string& key, const std::vector<const Run
   return s;
 }
 
+// ---- configuration comparison ------------------------------------------------------------
+
+/// Run parameters that come from the scenario (datasets::MakeScenario, a scenario's own
+/// roadmap settings): runs that agree on them and on the seed ran the same map and motion, so
+/// their configurations can be paired. The configurations' own keys (root_graph, ...) differ.
+const std::set<std::string>& ScenarioParameterKeys() {
+  static const std::set<std::string> keys = {"scale",    "obstacles",    "ticks",
+                                             "tick_hz",  "robot_radius", "obstacle_speed",
+                                             "coverage", "box_half"};
+  return keys;
+}
+
+/// Scenario and its scenario parameters, as "key=value" joined by ", " (all of them: the key).
+std::string ScenarioContextKey(const RunRecord& r) {
+  std::string key = r.scenario;
+  for (const auto& [k, v] : r.parameters)
+    if (ScenarioParameterKeys().count(k) > 0) key += ", " + k + "=" + v;
+  return key;
+}
+
 }  // namespace
+
+ReportSection ConfigComparisonSection(const std::vector<RunRecord>& runs,
+                                      const ReportTableOptions& o) {
+  const std::string& ref = o.reference_config;
+  const std::vector<const RunRecord*> sorted = Sorted(runs);
+  if (std::none_of(sorted.begin(), sorted.end(),
+                   [&](const RunRecord* r) { return r->config == ref; }))
+    throw Error("configuration comparison: no run of the reference configuration '" + ref + "'");
+  // Scenario parameters that vary within a scenario: what a context label must show.
+  std::map<std::string, std::map<std::string, std::set<std::string>>> values;
+  for (const RunRecord* r : sorted)
+    for (const auto& [k, v] : r->parameters)
+      if (ScenarioParameterKeys().count(k) > 0) values[r->scenario][k].insert(v);
+  auto label_of = [&](const RunRecord& r) {
+    std::string label = r.scenario;
+    for (const auto& [k, vs] : values[r.scenario])
+      if (vs.size() > 1) label += ", " + k + "=" + r.parameters.at(k);
+    return label;
+  };
+  auto rank = [&](const std::string& config) {
+    if (config == ref) return std::size_t{0};
+    const auto it = std::find(o.config_order.begin(), o.config_order.end(), config);
+    return it == o.config_order.end() ? o.config_order.size() + 1
+                                      : static_cast<std::size_t>(it - o.config_order.begin()) + 1;
+  };
+
+  ReportSection s;
+  s.title = "Configuration comparison: what each idea buys";
+  s.paragraphs.push_back(
+      "Per scenario and configuration: the mean per-event times t_d (decomposition), t_r "
+      "(restoration), t_g (graph update) and the mean tick (ms; the mean over seeds of each "
+      "run's mean), and the speed-up over the reference configuration " +
+      ref +
+      " (reference / configuration: the ratio of the means over the seeds both ran, so 20 "
+      "means 20 times faster) with a 95 % percentile-bootstrap interval (" +
+      std::to_string(o.bootstrap_resamples) +
+      " paired resamples of the seeds, dfsr::Rng seeded from the report's bootstrap seed and "
+      "the row; no interval with fewer than two seeds). Runs are paired when they ran the same "
+      "scenario, scenario parameters and seed. Checks, summed over seeds: events checked, "
+      "safety violations (an inexact stabbing query's misses show here), graph and restore "
+      "mismatches.");
+  if (o.published_rows)
+    s.paragraphs.push_back(
+        "The rows \"paper (published)\" are the paper's own averages on its own machine and "
+        "maps; their speed-up column is the reference's time over the published one.");
+
+  Table t;
+  t.id = Ident("configs_vs_" + ref);
+  t.caption = "What each idea buys: speed-up over " + ref + " (mean per event)";
+  t.label_columns = 2;
+  t.header = {"Scenario", "Configuration", "Seeds", "Polytopes", "Edges"};
+  t.csv_header = {"scenario", "config", "reference", "seeds", "polytopes", "edges"};
+  const char* short_names[] = {"t_d", "t_r", "t_g", "tick"};
+  for (std::size_t i = 0; i < Kinds().size(); ++i) {
+    t.header.push_back(std::string(short_names[i]) + " (ms)");
+    t.csv_header.push_back(std::string(Kinds()[i].key) + "_ms");
+  }
+  for (std::size_t i = 0; i < Kinds().size(); ++i) {
+    t.header.push_back(std::string(short_names[i]) + " speed-up [95 % CI]");
+    for (const char* part : {"_speedup", "_speedup_lo", "_speedup_hi", "_pairs"})
+      t.csv_header.push_back(std::string(Kinds()[i].key) + part);
+  }
+  for (const char* h : {"Checked", "Safety violations", "Graph mismatches", "Restore mismatches"})
+    t.header.emplace_back(h);
+  for (const char* h :
+       {"checked_events", "safety_violations", "graph_mismatches", "restore_mismatches"})
+    t.csv_header.emplace_back(h);
+
+  // Contexts in report order; within one, configuration -> seed -> run.
+  std::vector<std::string> contexts;
+  std::map<std::string, std::map<std::string, std::map<std::uint64_t, const RunRecord*>>> by;
+  std::map<std::string, const RunRecord*> first;
+  for (const RunRecord* r : sorted) {
+    const std::string key = ScenarioContextKey(*r);
+    if (by.count(key) == 0) {
+      contexts.push_back(key);
+      first[key] = r;
+    }
+    by[key][r->config].emplace(r->seed, r);  // A repeated (config, seed): the first is kept.
+  }
+  for (const std::string& key : contexts) {
+    auto& configs = by[key];
+    const RunRecord& front = *first[key];
+    const std::string label = label_of(front);
+    std::vector<std::string> order;
+    for (const auto& [config, seeds] : configs) order.push_back(config);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+    const auto ref_runs = configs.find(ref);
+    std::vector<const RunRecord*> ref_list;
+    if (ref_runs != configs.end())
+      for (const auto& [seed, r] : ref_runs->second) ref_list.push_back(r);
+    for (const std::string& config : order) {
+      std::vector<const RunRecord*> list;
+      for (const auto& [seed, r] : configs[config]) list.push_back(r);
+      const bool is_ref = config == ref;
+      std::vector<std::string> row = {label, is_ref ? config + " (reference)" : config,
+                                      std::to_string(list.size())};
+      std::vector<std::string> csv = {label, config, is_ref ? "1" : "0",
+                                      std::to_string(list.size())};
+      for (auto count : {+[](const RunRecord& r) { return double(r.roadmap.polytopes); },
+                         +[](const RunRecord& r) { return double(r.roadmap.edges); }}) {
+        const double x = MeanOver(list, count);
+        row.push_back(FormatNumber("%.0f", x));
+        csv.push_back(FormatNumber("%.1f", x));
+      }
+      for (const Kind& k : Kinds()) {
+        const double ms = MeanOver(list, [&](const RunRecord& r) { return MeanMs(r, k); });
+        row.push_back(FormatMs(ms));
+        csv.push_back(FormatNumber("%.6g", ms));
+      }
+      for (const Kind& k : Kinds()) {
+        if (is_ref || ref_runs == configs.end()) {
+          row.emplace_back(is_ref ? "1 (reference)" : kNoValue);
+          for (int i = 0; i < 4; ++i) csv.emplace_back(is_ref && i == 0 ? "1" : "");
+          continue;
+        }
+        std::vector<double> xr, xc;  // Paired by seed: reference, configuration.
+        for (const auto& [seed, r] : configs[config]) {
+          const auto b = ref_runs->second.find(seed);
+          if (b == ref_runs->second.end()) continue;
+          const double c = MeanMs(*r, k), a = MeanMs(*b->second, k);
+          if (!std::isfinite(a) || !std::isfinite(c)) continue;
+          xr.push_back(a);
+          xc.push_back(c);
+        }
+        const RatioInterval ri = BootstrapRatio(
+            xr, xc, o.bootstrap_resamples,
+            HashCombine(o.bootstrap_seed, Fnv1aOf(key + '\x1f' + config + '\x1f' + k.key)));
+        row.push_back(IntervalText(ri));
+        for (double x : {ri.value, ri.lo, ri.hi}) csv.push_back(FormatNumber("%.6g", x));
+        csv.push_back(std::to_string(ri.pairs));
+      }
+      Checks sum;
+      for (const RunRecord* r : list) {
+        sum.checked_events += r->checks.checked_events;
+        sum.safety_violations += r->checks.safety_violations;
+        sum.graph_mismatches += r->checks.graph_mismatches;
+        sum.restore_mismatches += r->checks.restore_mismatches;
+      }
+      for (std::size_t x : {sum.checked_events, sum.safety_violations, sum.graph_mismatches,
+                            sum.restore_mismatches}) {
+        row.push_back(std::to_string(x));
+        csv.push_back(std::to_string(x));
+      }
+      t.rows.push_back(std::move(row));
+      t.csv_rows.push_back(std::move(csv));
+    }
+    const PaperFigures paper = PaperFiguresFor(front.scenario);
+    if (o.published_rows && paper.graph_update.mean_ms > 0.0) {
+      std::vector<std::string> row = {label, "paper (published)", kNoValue};
+      std::vector<std::string> csv = {label, "paper (published)", "0", ""};
+      for (std::size_t n : {paper.polytopes, paper.edges}) {
+        row.push_back(n == 0 ? kNoValue : std::to_string(n));
+        csv.push_back(n == 0 ? "" : std::to_string(n));
+      }
+      const EventStats* published[] = {&paper.decomposition, &paper.restoration,
+                                       &paper.graph_update, nullptr};  // No tick figure.
+      for (const EventStats* e : published) {
+        row.push_back(e ? FormatMs(e->mean_ms) : kNoValue);
+        csv.push_back(e ? FormatNumber("%.6g", e->mean_ms) : "");
+      }
+      for (std::size_t i = 0; i < Kinds().size(); ++i) {
+        const double ref_ms =
+            MeanOver(ref_list, [&](const RunRecord& r) { return MeanMs(r, Kinds()[i]); });
+        const double x = published[i] ? ref_ms / published[i]->mean_ms : kNaN;
+        row.push_back(std::isfinite(x) ? RatioText(x) : kNoValue);
+        csv.push_back(FormatNumber("%.6g", x));
+        for (int j = 0; j < 3; ++j) csv.emplace_back("");
+      }
+      for (int j = 0; j < 4; ++j) {
+        row.emplace_back(kNoValue);
+        csv.emplace_back("");
+      }
+      t.rows.push_back(std::move(row));
+      t.csv_rows.push_back(std::move(csv));
+    }
+  }
+  s.tables.push_back(std::move(t));
+  s.notes.emplace_back();
+  return s;
+}
 
 RatioInterval BootstrapRatio(const std::vector<double>& v, const std::vector<double>& b,
                              int resamples, std::uint64_t seed) {
@@ -608,6 +812,10 @@ std::vector<ReportSection> BuildReportTables(const std::vector<RunRecord>& runs,
   const std::vector<const RunRecord*> sorted = Sorted(runs);
   std::vector<ReportSection> out;
   out.push_back(PaperSection(sorted, options));
+  std::set<std::string> labels;
+  for (const RunRecord* r : sorted) labels.insert(r->config);
+  if (labels.count(options.reference_config) > 0 && labels.size() > 1)
+    out.push_back(ConfigComparisonSection(runs, options));
   const std::set<std::string> varying = Varying(sorted);
   for (const std::string& seam : ReportSeams())
     if (varying.count(seam) > 0) out.push_back(SeamSection(seam, sorted, options));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "dfsr/datasets/scenario.hpp"
@@ -23,6 +24,9 @@ struct RunConfig {
   /// configuration's (bench/named_configs.hpp), the one meaning of "default".
   variants::SeamSpecs variants = DefaultVariants();
   PolyhedronizationOptions polyhedronization;
+  /// An explicit target coverage (the command line's --coverage, a matrix's `coverage`): beats
+  /// both polyhedronization.target_coverage and the scenario's own (Scenario::roadmap).
+  std::optional<double> coverage;
   /// Worker threads of the polyhedronization and of the graph updates' door LPs (0 = all
   /// cores); overrides polyhedronization.threads and roadmap.doors.threads and is recorded in
   /// the run's context. The results are the same for any count.
@@ -40,6 +44,12 @@ struct RunConfig {
   /// Called with one line of progress at a time; may be empty.
   std::function<void(const std::string&)> progress;
 };
+
+/// The polyhedronization options of a run of a scenario with `own` roadmap settings under
+/// `cfg`: the configuration's, then the scenario's coverage and local box where it has them,
+/// then cfg.coverage where set. Seed and threads are left as the configuration's.
+PolyhedronizationOptions PolyhedronizationFor(const RunConfig& cfg,
+                                              const datasets::ScenarioRoadmap& own);
 
 /// Throws dfsr::Error for unknown variants, bad parameters, a seam without a spec, or a
 /// combination a declared capability rules out (variants::RequireCompatible), before any work.

@@ -16,6 +16,10 @@ struct GarageMapOptions {
   /// Probability that a parking stall holds a car (seeded gaps, as in a real garage).
   double car_probability = 0.7;
   double stall_width = 2.4;  ///< m along the row.
+  /// Downstand beams under the ceiling along every column line, both ways (a flat-slab garage
+  /// has none; a beam-and-slab one has them): depth below the ceiling and width (m). 0: none.
+  double beam_depth = 0.0;
+  double beam_width = 0.4;
 };
 
 /// Layout (all in voxels, so box edges never straddle a voxel centre):
@@ -27,6 +31,8 @@ struct GarageMapOptions {
 /// - on every other column line (along x), a double row of cars parked nose to nose across
 ///   the line (car 4.2-4.8 x 1.7-1.9 x 1.4-1.6 m, seeded), in stalls between the columns;
 ///   the aisles between double rows keep their column line in the middle;
+/// - with beam_depth > 0, beams under the ceiling along every column line, x and y, from wall
+///   to wall;
 /// - one solid stair/lift core (one column pitch x 6 m, floor to ceiling) between two
 ///   columns of a parking line, seeded.
 /// Obstacles are solid (no hollow shells), so no free pocket is sealed inside one.

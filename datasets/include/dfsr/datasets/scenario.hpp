@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,15 @@ struct DynamicObstacle {
   Obb PoseAt(double t) const;
 };
 
+/// Roadmap settings that belong to a scenario rather than to a configuration: a paper-scale
+/// variant meets the paper's polytope and edge counts with them. Unset: the run's own.
+struct ScenarioRoadmap {
+  /// Polyhedronization target coverage rho_e (PolyhedronizationOptions::target_coverage).
+  std::optional<double> target_coverage;
+  /// Half-sizes of the local box around each seed (PolyhedronizationOptions::box_half), m.
+  std::optional<Vec3> box_half;
+};
+
 struct Scenario {
   std::string name;
   std::uint64_t seed = 0;
@@ -32,6 +42,8 @@ struct Scenario {
   int ticks = 0;  ///< Duration in ticks.
   std::vector<DynamicObstacle> obstacles;
   std::string description;  ///< One line for reports.
+  /// Coverage and local box of this scenario, where it has its own (the paper-scale ones).
+  ScenarioRoadmap roadmap;
   /// The options it was made with, as strings (scale, obstacles, ticks, robot_radius, ...):
   /// recorded with every run so sweeps can be grouped by them.
   std::map<std::string, std::string> parameters;
@@ -56,8 +68,17 @@ struct ScenarioOptions {
   std::string real_map_path;
 };
 
-/// Names of the built-in scenarios: "cluster", "sparse", "real".
+/// Names of the built-in scenarios: "cluster", "sparse", "real", then the paper-scale variants
+/// "cluster_paper" and "sparse_paper".
 std::vector<std::string> ScenarioNames();
+
+/// The one-line description of a built-in scenario (what `dfsr list-scenarios` prints).
+/// Throws dfsr::Error for an unknown name.
+std::string ScenarioDescription(const std::string& name);
+
+/// A built-in scenario's own roadmap settings (Scenario::roadmap) without building its map.
+/// Throws dfsr::Error for an unknown name.
+ScenarioRoadmap ScenarioRoadmapOf(const std::string& name);
 
 /// Builds a built-in scenario. Throws dfsr::Error for an unknown name (listing the valid ones),
 /// a bad option, or a missing / malformed map file.

@@ -9,9 +9,9 @@
 
 namespace dfsr::reports {
 
-/// The paper's figures (DESIGN.md section 10) for "cluster", "sparse" or "real" (the
-/// real-world row; "real-world" is accepted too). Any other scenario gets all zeros, which
-/// the tables print as "—" (not reported).
+/// The paper's figures (DESIGN.md section 10) for "cluster" or "cluster_paper", "sparse" or
+/// "sparse_paper", or "real" (the real-world row; "real-world" is accepted too). Any other scenario
+/// gets all zeros, which the tables print as "—" (not reported).
 PaperFigures PaperFiguresFor(const std::string& scenario);
 
 /// The event table of one run: Decomposition, Restoration, Graph Update × Times, Total,

@@ -24,6 +24,14 @@ struct ReportTableOptions {
   /// is reproducible from its database).
   int bootstrap_resamples = 2000;
   std::uint64_t bootstrap_seed = 0x5EEDULL;
+  /// The reference configuration label of the configuration comparison ("what each idea
+  /// buys"); the section appears when the selection holds runs of it and of another label.
+  std::string reference_config = "faithful";
+  /// Order of the configuration rows (labels not listed follow, alphabetically); empty: the
+  /// reference first, then alphabetically.
+  std::vector<std::string> config_order;
+  /// Add the paper's published per-event averages as a row of each scenario that has them.
+  bool published_rows = false;
 };
 
 struct ReportSection {
@@ -34,7 +42,9 @@ struct ReportSection {
 };
 
 /// Every section, in order: "Paper tables" (per scenario and configuration label, the
-/// baseline variants' runs, else the most frequent combination's), one
+/// baseline variants' runs, else the most frequent combination's), the configuration
+/// comparison (ConfigComparisonSection) when runs of options.reference_config and of another
+/// label are selected, one
 /// "Variant comparison: <seam>" per seam with more than one spec within a scenario, one
 /// "Scaling: <parameter>" per run parameter that takes several numeric values within a
 /// scenario. The comparisons and scaling tables pair runs by what determines them (scenario,
@@ -42,6 +52,15 @@ struct ReportSection {
 /// out. `runs` must not be empty.
 std::vector<ReportSection> BuildReportTables(const std::vector<RunRecord>& runs,
                                              const ReportTableOptions& options);
+
+/// "Configuration comparison: what each idea buys": per scenario (and scenario parameters)
+/// and configuration label, the mean over seeds of each run's mean t_d, t_r, t_g and tick
+/// (ms), the speed-up over options.reference_config (ratio of the means, reference /
+/// configuration, over the seeds both ran) with a 95 % percentile-bootstrap interval over
+/// seeds (BootstrapRatio), and the checks (safety violations, graph and restore mismatches).
+/// Throws dfsr::Error if `runs` holds no run of the reference.
+ReportSection ConfigComparisonSection(const std::vector<RunRecord>& runs,
+                                      const ReportTableOptions& options);
 
 /// One record for several runs of the same cell but seed: counts and totals summed, mean =
 /// total / count, median/p95/max from the pooled samples when every run has them (else the
