@@ -58,6 +58,25 @@ TEST(Matrix, ExpandsScenariosThenConfigsThenParametersThenSeeds) {
   EXPECT_NE(m.cells[0].group, m.cells[2].group);
 }
 
+// A paper-scale scenario's own coverage is its cells' when the matrix gives none (so the cell
+// says what runs); a matrix's coverage beats it; today's scenarios keep 0.9.
+TEST(Matrix, APaperScaleScenarioCellTakesItsOwnCoverageUnlessGiven) {
+  const std::string own =
+      datasets::ScenarioRoadmapOf("cluster_paper").target_coverage
+          ? std::to_string(*datasets::ScenarioRoadmapOf("cluster_paper").target_coverage)
+          : "";
+  ASSERT_FALSE(own.empty());
+  const Matrix m = ParseMatrix(R"({"name": "t", "scenarios": ["cluster", "cluster_paper"]})");
+  ASSERT_EQ(m.cells.size(), 2U);
+  EXPECT_EQ(m.cells[0].coverage, 0.9);
+  EXPECT_EQ(m.cells[1].coverage, *datasets::ScenarioRoadmapOf("cluster_paper").target_coverage);
+  EXPECT_EQ(m.cells[1].ToRunConfig().coverage, m.cells[1].coverage);
+  const Matrix given = ParseMatrix(
+      R"({"name": "t", "scenarios": ["cluster_paper"], "parameters": {"coverage": 0.5}})");
+  EXPECT_EQ(given.cells[0].coverage, 0.5);
+  EXPECT_EQ(given.cells[0].ToRunConfig().coverage, 0.5);
+}
+
 TEST(Matrix, CanonicalCellJsonAndKeyArePinned) {
   const MatrixCell c = ParseMatrix(kSmall).cells[0];
   // Changing the cell's text or the hash orphans every stored result: only on purpose. (The
