@@ -61,11 +61,7 @@ TEST(Matrix, ExpandsScenariosThenConfigsThenParametersThenSeeds) {
 // A paper-scale scenario's own coverage is its cells' when the matrix gives none (so the cell
 // says what runs); a matrix's coverage beats it; today's scenarios keep 0.9.
 TEST(Matrix, APaperScaleScenarioCellTakesItsOwnCoverageUnlessGiven) {
-  const std::string own =
-      datasets::ScenarioRoadmapOf("cluster_paper").target_coverage
-          ? std::to_string(*datasets::ScenarioRoadmapOf("cluster_paper").target_coverage)
-          : "";
-  ASSERT_FALSE(own.empty());
+  ASSERT_TRUE(datasets::ScenarioRoadmapOf("cluster_paper").target_coverage.has_value());
   const Matrix m = ParseMatrix(R"({"name": "t", "scenarios": ["cluster", "cluster_paper"]})");
   ASSERT_EQ(m.cells.size(), 2U);
   EXPECT_EQ(m.cells[0].coverage, 0.9);
