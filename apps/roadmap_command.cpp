@@ -58,6 +58,7 @@ MapInput ReadInput(const StaticRoadmapArgs& a) {
   datasets::Scenario sc = datasets::MakeScenario(a.scenario, a.seed, so);
   in.grid = std::move(sc.map);
   in.robot_radius = sc.robot_radius;
+  in.roadmap = sc.roadmap;
   in.source = "scenario:" + a.scenario;
   return in;
 }
@@ -76,7 +77,7 @@ StaticRoadmap BuildStaticRoadmap(const StaticRoadmapArgs& a,
   variants::RegisterBuiltinVariants();
   using variants::Seam;
   auto generator = variants::SeedGenerators().Create(cfg.variants[Seam::kSeedGenerator]);
-  PolyhedronizationOptions popt = cfg.polyhedronization;
+  PolyhedronizationOptions popt = bench::PolyhedronizationFor(cfg, r.input.roadmap);
   popt.seed = HashCombine(a.seed, popt.seed);
   popt.threads = cfg.threads;
   say("polyhedronization to coverage " + std::to_string(popt.target_coverage));

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "dfsr/datasets/roadmap_file.hpp"
+#include "dfsr/datasets/scenario.hpp"
 #include "dfsr/roadmap/dynamic_roadmap.hpp"
 #include "dfsr/roadmap/polyhedronization.hpp"
 #include "map_options.hpp"
@@ -31,7 +32,8 @@ struct MapInput {
   OccupancyGrid grid;
   double robot_radius = 0.2;
   std::string source;
-  Vec3 world_offset = Vec3::Zero();  ///< World = grid frame + this (datasets::MapLoadInfo).
+  Vec3 world_offset = Vec3::Zero();   ///< World = grid frame + this (datasets::MapLoadInfo).
+  datasets::ScenarioRoadmap roadmap;  ///< A scenario's own coverage and local box.
 };
 
 /// The built roadmap and how it went.

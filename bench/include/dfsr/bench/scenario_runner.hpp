@@ -25,6 +25,9 @@ struct RunConfig {
   /// configuration's (bench/named_configs.hpp), the one meaning of "default".
   variants::SeamSpecs variants = DefaultVariants();
   PolyhedronizationOptions polyhedronization;
+  /// An explicit target coverage (the command line's --coverage, a matrix's `coverage`): beats
+  /// both polyhedronization.target_coverage and the scenario's own (Scenario::roadmap).
+  std::optional<double> coverage;
   /// Worker threads of the polyhedronization and of the graph updates' door LPs (0 = all
   /// cores); overrides polyhedronization.threads and roadmap.doors.threads and is recorded in
   /// the run's context. The results are the same for any count.
@@ -61,6 +64,12 @@ struct RunConfig {
                      std::span<const std::optional<Obb>> placed)>
       on_tick;
 };
+
+/// The polyhedronization options of a run of a scenario with `own` roadmap settings under
+/// `cfg`: the configuration's, then the scenario's coverage and local box where it has them,
+/// then cfg.coverage where set. Seed and threads are left as the configuration's.
+PolyhedronizationOptions PolyhedronizationFor(const RunConfig& cfg,
+                                              const datasets::ScenarioRoadmap& own);
 
 /// Throws dfsr::Error for unknown variants, bad parameters, a seam without a spec, or a
 /// combination a declared capability rules out (variants::RequireCompatible), before any work.
