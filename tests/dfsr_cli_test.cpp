@@ -119,7 +119,7 @@ TEST(DfsrCli, UsageErrorsNameTheOptionAndExitWith2) {
       {"run --scenario cluster --seed-generator nope",
        "--seed-generator: unknown seed variant 'nope'"},
       {"run --scenario cluster --door \"chebyshev(nope=1)\"", "--door:"},
-      {"run", "dfsr run: --scenario is required"},
+      {"run", "dfsr run: --scenario or --map is required"},
       {"paper --scenarios cluster,mars", "--scenarios: unknown scenario 'mars'; valid: cluster"},
       {"paper --configs default,fastest", "--configs: unknown configuration 'fastest'"},
       {"compare-seeds --seeds 0", "--seeds: expected an integer in [1, 10000000]"},
