@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "dfsr/planning/nav_seams.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/planning/nav_seams.hpp"
 #include "dfsr/variants/registry.hpp"
 #include "validators.hpp"
 

@@ -29,6 +29,7 @@ struct NavigateArgs {
   double scale = 1.0;
   double v_max = 1.0;
   double a_max = 3.0;
+  double prediction = 0.0;
   std::string search = "astar";
   std::string linear_solver = "cholmod";
   std::string out = "reports/out/navigate";
@@ -90,6 +91,7 @@ nlohmann::json TrialJson(const std::string& scenario, const bench::NavigationCon
                       {"navigation", cfg.nav.ToRecordMap()},
                       {"v_max", cfg.trajectory.max_velocity},
                       {"a_max", cfg.trajectory.max_acceleration},
+                      {"prediction_horizon_s", cfg.prediction_horizon_s},
                       {"experiment", t.experiment},
                       {"index", t.index},
                       {"start", vec(t.start)},
@@ -121,8 +123,9 @@ int RunNavigate(const NavigateArgs& a) {
   std::ostringstream md;
   md << "# Navigation\n\n"
      << "v_max " << a.v_max << " m/s, a_max " << a.a_max << " m/s², configuration `" << a.config
-     << "`, search `" << a.search << "`, linear solver `" << a.linear_solver << "`, seed " << a.seed
-     << ", scale " << a.scale << ".\n\n"
+     << "`, prediction horizon " << a.prediction << " s, search `" << a.search
+     << "`, linear solver `" << a.linear_solver << "`, seed " << a.seed << ", scale " << a.scale
+     << ".\n\n"
      << "| scenario | experiment | trials | success | reached | collisions (static/obstacle) | "
         "time to goal median (s) | flown / shortest free path median | replans | replan "
         "failures / stops | polyline fallbacks | replan latency median / p95 (ms) | share "
@@ -140,6 +143,7 @@ int RunNavigate(const NavigateArgs& a) {
     cfg.nav.Set(planning::NavSeam::kLinearSolver, a.linear_solver);
     cfg.trajectory.max_velocity = a.v_max;
     cfg.trajectory.max_acceleration = a.a_max;
+    cfg.prediction_horizon_s = a.prediction;
     if (!a.quiet) std::cerr << name << ": building the roadmap\n";
     bench::NavigationWorld world(sc, cfg);
     for (const std::string& experiment : a.experiments) {
@@ -214,6 +218,11 @@ Command AddNavigateCommand(CLI::App& dfsr) {
       ->capture_default_str();
   cmd->add_option("--a-max", a->a_max, "acceleration limit (m/s²)")
       ->check(NumberIn(0.0, 100.0, true))
+      ->capture_default_str();
+  cmd->add_option("--prediction-horizon", a->prediction,
+                  "obstacle prediction (beyond the paper): place each obstacle as the box swept "
+                  "by its constant-velocity motion over this horizon (s); 0 = off (the paper)")
+      ->check(NumberIn(0.0, 10.0, false))
       ->capture_default_str();
   cmd->add_option("--search", a->search, "path search variant (astar, dijkstra)")
       ->check(AcceptedBy(

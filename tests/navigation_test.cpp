@@ -75,6 +75,18 @@ TEST_F(NavigationTest, CollisionChecksAreExact) {
     }
 }
 
+TEST(SweptBox, ContainsTheBoxAtEveryPointOfItsMotion) {
+  const Obb box = Obb::FromYaw(Vec3(1, 2, 3), 0.7, Vec3(0.5, 0.2, 1.0));
+  const Vec3 d(1.5, -0.8, 0.3);
+  const Obb swept = SweptBox(box, d);
+  for (int k = 0; k <= 10; ++k) {
+    Obb moved = box;
+    moved.center += d * k / 10.0;
+    for (const Vec3& c : moved.Corners()) EXPECT_TRUE(swept.Contains(c, 1e-12)) << k;
+  }
+  EXPECT_FALSE(swept.Contains(box.center - d));
+}
+
 TEST_F(NavigationTest, BadInputIsAnError) {
   const Vec3 inside = scenario_->map.bounds().Center();
   EXPECT_TRUE(testing::ThrowsErrorWith(

@@ -34,6 +34,13 @@ struct Plan {
 
 }  // namespace
 
+Obb SweptBox(const Obb& box, const Vec3& displacement) {
+  Obb out = box;
+  out.center += 0.5 * displacement;
+  out.half += 0.5 * (box.rotation.transpose() * displacement).cwiseAbs();
+  return out;
+}
+
 double DistanceToBox(const Obb& box, const Vec3& p) {
   const Vec3 local = box.rotation.transpose() * (p - box.center);
   return (local - local.cwiseMax(-box.half).cwiseMin(box.half)).norm();
@@ -155,8 +162,9 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   FlightResult res;
   // A tick moves the obstacles whose pose changed (a parked one stays placed, its pieces
   // untouched): all movers withdrawn, placed again, one graph update.
-  std::vector<std::optional<Obb>> placed(obstacles.size());
+  std::vector<std::optional<Obb>> placed(obstacles.size());  // Observed poses.
   std::vector<int> movers;
+  const double tick_s = 1.0 / scenario_.tick_hz;
   auto same_pose = [](const Obb& x, const Obb& y) {
     return x.center == y.center && x.rotation == y.rotation && x.half == y.half;
   };
@@ -167,7 +175,12 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       const Obb pose = obstacles[i].PoseAt(t);
       if (placed[i] && same_pose(*placed[i], pose)) continue;
       movers.push_back(ids[i]);
-      poses.push_back(pose);
+      if (cfg.prediction_horizon_s > 0 && placed[i]) {
+        const Vec3 velocity = (pose.center - placed[i]->center) / tick_s;
+        poses.push_back(SweptBox(pose, velocity * cfg.prediction_horizon_s));
+      } else {
+        poses.push_back(pose);
+      }
       placed[i] = pose;
     }
     rm.Restore(std::span<const int>(movers));

@@ -31,6 +31,10 @@ struct NavigationConfig {
   double goal_tolerance = 0.15;  ///< m: reached when this close and slower than 0.1 m/s.
   /// Give up after initial polyline duration · this + 20 s.
   double time_limit_factor = 4.0;
+  /// Obstacle prediction (beyond the paper; 0 = off, the paper's): each obstacle is placed in
+  /// the roadmap as the box swept by its constant-velocity motion over this horizon (s), the
+  /// velocity estimated from its last two observed poses (one tick apart).
+  double prediction_horizon_s = 0.0;
   /// Tracking gains of the point mass (1/s², 1/s): critically damped at 5 rad/s.
   double kp = 25.0, kd = 10.0;
 };
@@ -104,6 +108,10 @@ class NavigationWorld {
   std::unique_ptr<planning::LinearSolver> solver_;
   std::vector<int> obstacle_ids_;
 };
+
+/// The box that contains `box` translated by every s·displacement, s in [0, 1] (same axes,
+/// centre moved by half the displacement, each half extent grown by half its component).
+Obb SweptBox(const Obb& box, const Vec3& displacement);
 
 /// The distance from p to the closed box (0 inside): the exact obstacle check.
 double DistanceToBox(const Obb& box, const Vec3& p);
