@@ -37,7 +37,7 @@ bench::RunConfig ConfigFor(const std::string& name, const RunOverrides& override
   if (overrides.check_every) c.check_every = *overrides.check_every;
   if (overrides.coverage) c.polyhedronization.target_coverage = *overrides.coverage;
   if (overrides.threads) c.threads = *overrides.threads;
-  for (const auto& [name, on] : overrides.switches) bench::SwitchNamed(name).set(c, on);
+  for (const auto& [flag_name, on] : overrides.switches) bench::SwitchNamed(flag_name).set(c, on);
   c.batch_ticks = c.batch_ticks || overrides.batch_ticks;
   variants::RequireCompatible(c.variants);  // A combination a capability rules out: refused.
   return c;

@@ -164,10 +164,18 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   std::vector<std::optional<Obb>> poses;
   // The box the roadmap decomposes by: the true one, or the paper's PCA fit to its surface
   // cloud (outside the timed regions, as a sensor's front end would be).
+  // The fit is made to the cloud of the robot-inflated box, then deflated by the robot radius
+  // (the roadmap inflates it back): the fit then contains the inflated true box the oracle
+  // checks. Fitting the bare box and inflating the fit along its own axes would not: where
+  // the fit's axes differ from the box's (a square pillar's PCA axes can be any in its square
+  // plane), the true box's inflated corners stick out of it by up to (sqrt(2) - 1) r.
   auto decomposed_box = [&](const Obb& truth) {
     if (cfg.true_obb) return truth;
-    const std::vector<Vec3> cloud = SurfaceCloud(truth, cfg.obstacle_cloud_spacing);
-    return FitObbPca(cloud);
+    const std::vector<Vec3> cloud =
+        SurfaceCloud(truth.Inflated(sc.robot_radius), cfg.obstacle_cloud_spacing);
+    Obb fit = FitObbPca(cloud);
+    fit.half -= Vec3::Constant(sc.robot_radius);  // > 0: the fit spans at least 2 r per axis.
+    return fit;
   };
   // With merged_updates, one update after the restoration and decomposition; without, one
   // after each (the paper's protocol), summed into the event's t_g (one sample per event, so

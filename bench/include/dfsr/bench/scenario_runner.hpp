@@ -37,9 +37,10 @@ struct RunConfig {
   /// each timed, their sum the event's t_g (switch merged_updates, bench/switches.hpp).
   bool merged_updates = true;
   /// Decompose by the scenario's true obstacle boxes (dfsr's); false: by the OBB fitted by PCA
-  /// to a cloud of each box's surface (FitObbPca(SurfaceCloud(box, obstacle_cloud_spacing)),
-  /// the paper's; it contains the true box). The fit is not timed: the sensor's front end. The
-  /// safety oracle always checks against the true boxes.
+  /// to a cloud of each box's surface, the paper's (FitObbPca of SurfaceCloud(box inflated by
+  /// the robot radius, obstacle_cloud_spacing), deflated by the radius so that the roadmap's
+  /// inflation gives the fit back: it contains the inflated true box). The fit is not timed: a
+  /// sensor front end. The safety oracle always checks against the inflated true boxes.
   bool true_obb = true;
   /// Point spacing of the obstacle's surface cloud for the PCA fit (m): a depth image's
   /// footprint at a few metres.
