@@ -40,7 +40,7 @@ bench::RunConfig ConfigFor(const std::string& name, const RunOverrides& override
     c.coverage = *overrides.coverage;  // Explicit: beats a scenario's own coverage as well.
   }
   if (overrides.threads) c.threads = *overrides.threads;
-  for (const auto& [name, on] : overrides.switches) bench::SwitchNamed(name).set(c, on);
+  for (const auto& [flag_name, on] : overrides.switches) bench::SwitchNamed(flag_name).set(c, on);
   c.batch_ticks = c.batch_ticks || overrides.batch_ticks;
   variants::RequireCompatible(c.variants);  // A combination a capability rules out: refused.
   return c;
