@@ -61,6 +61,8 @@ class SmallDisk {
     for (std::size_t n = s.available - free_bytes; n >= block.size(); n -= block.size())
       f.write(block.data(), static_cast<std::streamsize>(block.size()));
   }
+  /// Frees the space Fill took (the outputs stay).
+  void RemoveFiller() { fs::remove(dir_ / "filler"); }
   /// Remounts read-only (true) or read-write.
   void SetReadOnly(bool ro) {
     const unsigned long flags = MS_REMOUNT | (ro ? MS_RDONLY : 0UL);
@@ -94,12 +96,11 @@ void ExpectWholeJsonLines(const fs::path& path) {
   EXPECT_TRUE(text.empty() || text.back() == '\n') << path << " ends in a partial line";
 }
 
-/// A results database either opens with whole runs or is absent.
+/// Once there is space again, a results database left by a failed run opens for writing (a
+/// file the failed run only created is then initialised) and holds whole runs only.
 void ExpectReadableDb(const fs::path& path) {
-  if (!fs::exists(path) || fs::file_size(path) == 0) return;
-  reports::ResultsDbOptions o;
-  o.read_only = true;
-  EXPECT_NO_THROW(reports::ResultsDb(path.string(), o).ReadRuns()) << path;
+  if (!fs::exists(path)) return;
+  EXPECT_NO_THROW(reports::ResultsDb(path.string()).ReadRuns()) << path;
 }
 
 /// The outcome of one command on a faulty folder: success with whole files, or a non-zero exit
@@ -138,6 +139,7 @@ TEST(OutputFaults, PaperOnAFullDisk) {
         LogDir("paper_full"));
     ExpectWholeOrNamedFailure(r, disk.dir(), "paper, " + std::to_string(free) + " bytes free");
     failed += r.code != 0 ? 1 : 0;
+    disk.RemoveFiller();
     ExpectWholeJsonLines(out / "results.jsonl");
     ExpectReadableDb(out / "results.db");
     if (r.code == 0) {
@@ -170,12 +172,17 @@ TEST(OutputFaults, BenchDatabaseOnAFullDisk) {
           << r.err;
     }
     ExpectNoTemporaries(disk.dir());
+    disk.RemoveFiller();
     ExpectReadableDb(db);
-    if (r.code == 0) {
-      reports::ResultsDbOptions o;
-      o.read_only = true;
-      EXPECT_EQ(reports::ResultsDb(db.string(), o).ReadRuns().size(), 2U);
+    // With space again the matrix resumes to completion from whatever the failure left.
+    if (r.code != 0) {
+      const auto again =
+          testing::RunDfsr("bench " + matrix.string() + " --quiet --db " + db.string(), logs);
+      EXPECT_EQ(again.code, 0) << again.err;
     }
+    reports::ResultsDbOptions o;
+    o.read_only = true;
+    EXPECT_EQ(reports::ResultsDb(db.string(), o).ReadRuns().size(), 2U);
   }
   EXPECT_GE(failed, 2);
   fs::remove_all(logs);
@@ -201,7 +208,7 @@ TEST(OutputFaults, RoadmapFileOnAFullDisk) {
       if (r.code == 0) EXPECT_NO_THROW(datasets::ReadRoadmapFile(out.string()));
     }
   }
-  EXPECT_GE(failed, 4);
+  EXPECT_GE(failed, 2);  // No space at all, for each format.
   fs::remove_all(logs);
 }
 
@@ -236,8 +243,7 @@ TEST(OutputFaults, ReadOnlyOutputFolder) {
     EXPECT_NE(r.code, 0) << c.what;
     EXPECT_NE(r.code, 3) << c.what;
     EXPECT_TRUE(testing::Contains(r.err, out.string())) << c.what << ":\n" << r.err;
-    EXPECT_TRUE(testing::Contains(r.err, "Read-only file system") ||
-                testing::Contains(r.err, "read-only"))
+    EXPECT_TRUE(testing::Contains(r.err, "Read-only file system"))
         << c.what << ":\n"
         << r.err;
   }

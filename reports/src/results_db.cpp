@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -266,7 +267,11 @@ ResultsDb::ResultsDb(const std::string& path, const ResultsDbOptions& options)
   }
   const int flags = read_only_ ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   if (sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
-    const std::string msg = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+    std::string msg = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+    // SQLite's "unable to open database file" does not say why: the system's reason does
+    // (a read-only file system, a full disk, permissions).
+    const int os_error = db_ != nullptr ? sqlite3_system_errno(db_) : 0;
+    if (os_error != 0) msg += std::string(" (") + std::strerror(os_error) + ")";
     sqlite3_close(db_);
     db_ = nullptr;
     throw Error("cannot open results database " + path + ": " + msg);
