@@ -105,8 +105,10 @@ dfsr_gtest(dfsr_bench_cli_tests LABELS integration slow
 add_dependencies(dfsr_bench_cli_tests dfsr)
 target_compile_definitions(dfsr_bench_cli_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
 # Output faults: a full disk (a tmpfs the test mounts; skipped without root) and a read-only
-# folder under `dfsr paper`, `bench` and `roadmap --out`: a clear error, never a cut file.
-dfsr_gtest(dfsr_fault_tests LABELS integration LIBRARIES dfsr_bench SOURCES output_faults_test.cpp)
+# folder under `dfsr paper`, `bench` and `roadmap --out`: a clear error, never a cut file
+# (about a minute on a loaded machine).
+dfsr_gtest(dfsr_fault_tests LABELS integration slow LIBRARIES dfsr_bench SOURCES
+  output_faults_test.cpp)
 add_dependencies(dfsr_fault_tests dfsr)
 target_compile_definitions(dfsr_fault_tests PRIVATE DFSR_BINARY="$<TARGET_FILE:dfsr>")
 # The dfsr binary's subcommands, help and usage errors as a user meets them (a few seconds).

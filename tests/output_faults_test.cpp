@@ -243,9 +243,7 @@ TEST(OutputFaults, ReadOnlyOutputFolder) {
     EXPECT_NE(r.code, 0) << c.what;
     EXPECT_NE(r.code, 3) << c.what;
     EXPECT_TRUE(testing::Contains(r.err, out.string())) << c.what << ":\n" << r.err;
-    EXPECT_TRUE(testing::Contains(r.err, "Read-only file system"))
-        << c.what << ":\n"
-        << r.err;
+    EXPECT_TRUE(testing::Contains(r.err, "Read-only file system")) << c.what << ":\n" << r.err;
   }
   disk.SetReadOnly(false);
   fs::remove_all(logs);

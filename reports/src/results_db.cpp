@@ -1,10 +1,11 @@
 #include "dfsr/reports/results_db.hpp"
 
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -269,8 +270,11 @@ ResultsDb::ResultsDb(const std::string& path, const ResultsDbOptions& options)
   if (sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
     std::string msg = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
     // SQLite's "unable to open database file" does not say why: the system's reason does
-    // (a read-only file system, a full disk, permissions).
-    const int os_error = db_ != nullptr ? sqlite3_system_errno(db_) : 0;
+    // (a read-only file system, a full disk, permissions). Its last errno is that of its
+    // read-only retry, so a folder that cannot be written is asked first.
+    const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : ".";
+    int os_error = db_ != nullptr ? sqlite3_system_errno(db_) : 0;
+    if (!read_only_ && ::access(dir.c_str(), W_OK) != 0) os_error = errno;
     if (os_error != 0) msg += std::string(" (") + std::strerror(os_error) + ")";
     sqlite3_close(db_);
     db_ = nullptr;

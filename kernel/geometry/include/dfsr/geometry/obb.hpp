@@ -26,7 +26,10 @@ struct Obb {
   /// intersection of the six. Opposite faces are k and k^1.
   std::array<Halfspace, 6> Faces() const;
   Polytope AsPolytope() const;
+  /// The vertices of the box the six faces bound, c + R^-T (+-half) (c + R (+-half) for an
+  /// exactly orthonormal R): consistent with Faces() for every rotation Validate accepts.
   std::array<Vec3, 8> Corners() const;
+  /// The axis-aligned bounds of Corners().
   Aabb Bounds() const;
   bool Contains(const Vec3& p, double tol = 0.0) const;
 };

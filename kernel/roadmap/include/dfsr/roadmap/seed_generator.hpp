@@ -41,7 +41,7 @@ struct SegmentSeedRequest {
 
 /// Contract (tested for every registered generator): the result contains the seed (the whole
 /// segment for GenerateAlong), lies in the box, and meets no blocked c-space voxel's interior
-/// (exact static safety); a seed in (or, for a segment, touching) an obstacle gives
+/// (exact static safety); a seed in or touching (within kSegmentClearance) an obstacle gives
 /// std::nullopt; deterministic for the same request and Rng state.
 class SeedGenerator : public SeamVariant {
  public:
