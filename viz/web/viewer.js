@@ -27,7 +27,9 @@
                                                side: THREE.DoubleSide}),
     piece: new THREE.MeshLambertMaterial({color: P.piece, transparent: true, opacity: 0.6,
                                           depthWrite: false, side: THREE.DoubleSide}),
-    obstacle: new THREE.MeshLambertMaterial({color: P.obstacle}),
+    // Obstacles lie inside the translucent polytopes: drawn over them, last (an X-ray).
+    obstacle: new THREE.MeshLambertMaterial({color: P.obstacle, depthTest: false,
+                                             transparent: true, opacity: 1.0}),
     map: new THREE.MeshLambertMaterial({color: P.map}),
     graph: new THREE.LineBasicMaterial({color: P.graph, depthTest: false}),
   };
@@ -115,6 +117,7 @@
       m.set(r[0], r[1], r[2], o[0], r[3], r[4], r[5], o[1], r[6], r[7], r[8], o[2], 0, 0, 0, 1);
       m.multiply(new THREE.Matrix4().makeScale(o[12], o[13], o[14]));
       box.matrixAutoUpdate = false;
+      box.renderOrder = 2;
       box.matrix.copy(m);
       groups.obstacles.add(box);
     }
