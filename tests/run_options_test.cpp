@@ -125,7 +125,7 @@ TEST(Validators, RangesAndNames) {
   EXPECT_EQ(OneOf("letter", {"a", "b"})(text), "unknown letter 'c'; valid: a, b");
   text = "fastest";
   EXPECT_EQ(AcceptedBy("", [](const std::string& n) { bench::NamedConfig(n); })(text),
-            "unknown configuration 'fastest'; valid: default paper baseline");
+            "unknown configuration 'fastest'; valid: default paper baseline faithful");
 }
 
 }  // namespace
