@@ -167,11 +167,9 @@ int RunCell(const BenchArgs& a, const bench::Matrix& m, const std::string& db_pa
     throw Error("cell " + std::to_string(c.index) +
                 " was stored by another process while this one ran; result discarded");
   db.Insert(run, a.force);
-  // As in `dfsr paper`: an inexact query's safety violations (its misses) are a finding the
-  // tables show, not a failure; every other check must hold.
-  const reports::Checks& k = run.record.checks;
-  const bool ok = k.graph_mismatches == 0 && k.restore_mismatches == 0 &&
-                  (k.safety_violations == 0 || run.record.parameters.count("inexact_query") > 0);
+  // As in `dfsr paper`: an inexact query's checked known misses are a finding the tables
+  // show, not a failure; every other check must hold (reports::Checks::passed).
+  const bool ok = run.record.checks.passed();
   if (!a.quiet)
     std::cerr << "[dfsr] cell " << c.index << " stored in " << db_path << " (" << run.record.wall_s
               << " s, checks " << (ok ? "ok" : "FAILED") << ")\n";

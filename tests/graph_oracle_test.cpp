@@ -261,5 +261,22 @@ TEST(PointQueryAttribution, AMissOnlyWhereNoSampleReachesTheRoot) {
   EXPECT_FALSE(oracle::IsKnownPointQueryMiss(h, between, pose, 0.2, oracle::PointQueryModel{0.1}));
 }
 
+// The cloud query samples only the box's surface: a root deep inside the box, which the solid
+// grid's centre sample finds, is a miss of the surface cloud; and the samples are taken over
+// the box the roadmap was given (a PCA fit), not the true pose.
+TEST(PointQueryAttribution, TheCloudQuerySamplesOnlyTheSurfaceOfTheBoxItWasGiven) {
+  Hierarchy h;
+  const NodeId inside = h.AddRoot(Piece::FromPolytope(
+      Polytope::FromAabb(Aabb::FromCorners(Vec3::Constant(-0.1), Vec3::Constant(0.1)))));
+  const Obb pose = Obb::FromYaw(Vec3::Zero(), 0.0, Vec3::Constant(0.8));
+  const oracle::PointQueryModel solid{0.5};
+  const oracle::PointQueryModel cloud{0.5, /*surface=*/true};
+  EXPECT_FALSE(oracle::IsKnownPointQueryMiss(h, inside, pose, 0.2, solid));
+  EXPECT_TRUE(oracle::IsKnownPointQueryMiss(h, inside, pose, 0.2, cloud));
+  // Asked with a box whose surface passes through the root, the cloud finds it.
+  const Obb asked = Obb::FromYaw(Vec3(1.0, 0.0, 0.0), 0.0, Vec3::Constant(0.8));  // Face x = 0.
+  EXPECT_FALSE(oracle::IsKnownPointQueryMiss(h, inside, pose, 0.2, cloud, &asked));
+}
+
 }  // namespace
 }  // namespace dfsr

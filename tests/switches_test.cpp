@@ -87,7 +87,9 @@ void ExpectSameRoadmap(const std::string& off) {
     const GraphDiff d = CompareGraphs(ra.graph(), rb.graph(), 1e-9, &rb.hierarchy());
     ASSERT_TRUE(d.empty()) << off << ", event " << event << ": missing " << d.missing_edges
                            << " extra " << d.extra_edges << " doors " << d.door_mismatches;
-    if (event % 4 == 3) ASSERT_TRUE(CompareWithRebuilt(rb).empty()) << off << ", event " << event;
+    if (event % 4 == 3) {
+      ASSERT_TRUE(CompareWithRebuilt(rb).empty()) << off << ", event " << event;
+    }
   }
   EXPECT_GT(decomposed, 20U) << "too few decompositions to mean anything";
 }

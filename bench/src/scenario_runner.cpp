@@ -168,14 +168,20 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   // Each obstacle's pose as the scenario placed it (not inflated): what the oracle checks
   // against, independent of the roadmap's own copy.
   std::vector<std::optional<Obb>> placed(sc.obstacles.size());
+  // The box each obstacle was placed with when it is not its true pose (the paper's PCA fit):
+  // what the inexact query's model samples.
+  std::vector<std::optional<Obb>> asked(sc.obstacles.size());
   const std::size_t total_events = static_cast<std::size_t>(sc.ticks) * sc.obstacles.size();
   // Under the paper's points query a violation may be a known miss, checked by the oracle's
-  // own model of the query; under any other inexact query none is.
+  // own model of the query (the cloud query: its surface samples); under any other inexact
+  // query none is.
   std::optional<oracle::PointQueryModel> points;
   if (!ExpectsExactSafety(cfg)) {
     const variants::VariantSpec q = variants::VariantSpec::Parse(
         variants::StabbingQueries().Canonical(cfg.variants[Seam::kQuery]));
     if (q.name == "points") points = oracle::PointQueryModel{std::stod(q.params.at("spacing"))};
+    if (q.name == "cloud")
+      points = oracle::PointQueryModel{std::stod(q.params.at("spacing")), /*surface=*/true};
   }
   oracle::GraphOracleOptions gopt;
   gopt.edge_epsilon = ropt.doors.edge_epsilon;
@@ -196,7 +202,10 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     for (const oracle::SafetyViolation& v : found)
       if (points && oracle::IsKnownPointQueryMiss(roadmap.hierarchy(), static_cast<NodeId>(v.leaf),
                                                   *placed.at(static_cast<std::size_t>(v.obstacle)),
-                                                  sc.robot_radius, *points))
+                                                  sc.robot_radius, *points,
+                                                  asked.at(static_cast<std::size_t>(v.obstacle))
+                                                      ? &*asked.at(static_cast<std::size_t>(v.obstacle))
+                                                      : nullptr))
         ++rec.checks.known_misses;
     const auto s1 = Clock::now();
     oracle_s += Seconds(s0, s1);
@@ -266,8 +275,10 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     double place_s = 0.0;
     for (std::size_t i = 0; i < movers.size(); ++i) {
       placed.at(static_cast<std::size_t>(movers[i])) = poses[i];
+      asked.at(static_cast<std::size_t>(movers[i])).reset();
       if (!poses[i]) continue;
       const Obb box = decomposed_box(*poses[i]);
+      if (!cfg.true_obb) asked.at(static_cast<std::size_t>(movers[i])) = box;
       a = Clock::now();
       n += roadmap.Place(movers[i], box);
       place_s += Seconds(a, Clock::now());

@@ -264,22 +264,25 @@ std::size_t ExactDynamicViolations(const DynamicRoadmap& roadmap,
 }
 
 bool IsKnownPointQueryMiss(const Hierarchy& h, NodeId leaf, const Obb& pose, double robot_radius,
-                           const PointQueryModel& query) {
+                           const PointQueryModel& query, const Obb* asked) {
   if (!(query.spacing > 0.0)) throw Error("IsKnownPointQueryMiss: spacing must be positive");
   const NodeId root = h[leaf].root;
   const std::span<const Halfspace> rows = h[root].piece.poly.rows();
   const InflatedBox box = InflateFromPose(pose, robot_radius);
   if (!HoldsBall(rows, box.rows, box.corners)) return false;  // The exact query misses it too.
   const Aabb bounds = RowBounds(rows).Padded(1e-9);
-  const Vec3 half = pose.half + Vec3::Constant(robot_radius);
+  const Obb& sampled = asked ? *asked : pose;
+  const Vec3 half = sampled.half + Vec3::Constant(robot_radius);
   int n[3];
   for (int a = 0; a < 3; ++a)
     n[a] = std::max(1, static_cast<int>(std::ceil(2.0 * half[a] / query.spacing)));
   for (int i = 0; i <= n[0]; ++i)
     for (int j = 0; j <= n[1]; ++j)
       for (int k = 0; k <= n[2]; ++k) {
+        const bool on_face = i == 0 || i == n[0] || j == 0 || j == n[1] || k == 0 || k == n[2];
+        if (query.surface && !on_face) continue;
         const Vec3 u(-1.0 + 2.0 * i / n[0], -1.0 + 2.0 * j / n[1], -1.0 + 2.0 * k / n[2]);
-        if (bounds.Contains(pose.center + pose.rotation * u.cwiseProduct(half)))
+        if (bounds.Contains(sampled.center + sampled.rotation * u.cwiseProduct(half)))
           return false;  // The points found the root: the violation is not explained.
       }
   return true;

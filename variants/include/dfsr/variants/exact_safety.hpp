@@ -105,6 +105,9 @@ std::size_t ExactDynamicViolations(const DynamicRoadmap& roadmap,
 /// box. The inflated box is recomputed from the scenario's pose.
 struct PointQueryModel {
   double spacing = 0.1;  ///< m, the query's `spacing` parameter.
+  /// The `cloud` query: only the grid's samples on the box's six faces (the obstacle's
+  /// surface cloud), i.e. the nodes with an index 0 or n_a on some axis.
+  bool surface = false;
 };
 
 /// Whether a dynamic violation of `leaf` against obstacle pose `pose` is a known miss of the
@@ -113,7 +116,10 @@ struct PointQueryModel {
 /// no sample of the query lies in the root's bounding box computed from its rows (padded by
 /// 1e-9 m: a sample on the boundary counts as found). Anything else - the points found the
 /// root and a leaf still meets the box - is a decomposition, index or query bug.
+/// `asked`: the (uninflated) box the roadmap was given when it is not `pose` (the paper's PCA
+/// fit to the obstacle's cloud); the query's samples are then over its inflation, while the
+/// exact query is still asked with the true pose.
 bool IsKnownPointQueryMiss(const Hierarchy& h, NodeId leaf, const Obb& pose, double robot_radius,
-                           const PointQueryModel& query);
+                           const PointQueryModel& query, const Obb* asked = nullptr);
 
 }  // namespace dfsr::oracle
