@@ -59,7 +59,7 @@ SOAK_EVENTS      ?= 100000
 SOAK_LSAN_EVENTS ?= $(SOAK_EVENTS)
 SOAK_ARGS        ?=
 
-.PHONY: all deps configure build paper test check asan tsan fuzz soak format format-check tidy clean
+.PHONY: all deps configure build paper test test-full check asan tsan fuzz soak format format-check tidy clean
 
 all: build
 
@@ -78,8 +78,12 @@ build: configure
 paper: build
 	$(BUILD_DIR)/apps/dfsr paper $(PAPER_ARGS)
 
+# Everything but the `full` label (the full scenarios checked after every event: test-full).
 test: build
-	ctest --test-dir $(BUILD_DIR) $(CTEST_ARGS)
+	ctest --test-dir $(BUILD_DIR) $(CTEST_ARGS) -LE full
+
+test-full: build
+	ctest --test-dir $(BUILD_DIR) $(CTEST_ARGS) -L full
 
 check: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS) --target $(CHECK_TARGETS)

@@ -192,7 +192,8 @@ void AddStaticRoadmapOptions(CLI::App& cmd, StaticRoadmapArgs& a) {
 }
 
 void RequireMapOrScenario(const StaticRoadmapArgs& a) {
-  if (a.map_file.path.empty() && a.scenario.empty()) throw CLI::RequiredError("--map or --scenario");
+  if (a.map_file.path.empty() && a.scenario.empty())
+    throw CLI::RequiredError("--map or --scenario");
 }
 
 Command AddRoadmapCommand(CLI::App& dfsr) {

@@ -19,11 +19,11 @@
 #include "dfsr/reports/report_tables.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/results_json.hpp"
+#include "dfsr/reports/table.hpp"
 #include "dfsr/viz/html_viewer.hpp"
 #include "dfsr/viz/scene.hpp"
 #include "dfsr/viz/vtk_series.hpp"
 #include "map_options.hpp"
-#include "dfsr/reports/table.hpp"
 #include "run_options.hpp"
 #include "validators.hpp"
 
@@ -175,8 +175,8 @@ int RunScenarios(const ScenarioRun& a, bool paper) {
     for (const std::string& p : s.paragraphs) comparison += p + "\n\n";
     comparison += reports::RenderMarkdown(s.tables.front()) + "\n";
   }
-  WriteFileAtomically(md, "# dfsr: the paper's tables\n\n" + comparison +
-                              reports::PaperMarkdown(records));
+  WriteFileAtomically(
+      md, "# dfsr: the paper's tables\n\n" + comparison + reports::PaperMarkdown(records));
   std::cerr << "[dfsr] wrote " << md << " and " << jsonl << std::endl;
   if (db) {
     db.reset();  // Closed before the report opens it read-only.

@@ -3,9 +3,10 @@
 #   oracle       checked against an exact reference (CGAL) or the roadmap's oracles
 #   integration  runs the dfsr binary, a whole scenario, GNU parallel or Slurm
 #   slow         takes more than about 10 s on its own
+#   full         the full scenarios checked after every event: `make test-full`, not `make test`
 #   slurm, parallel  need those tools (exit 77 = skipped without them)
 # `make check` runs `-L 'unit|oracle' -LE 'slow|integration'` (the quick loop); `make test` runs
-# everything. A GoogleTest file's labels are those of the executable it is listed in below.
+# everything but `full`. A GoogleTest file's labels are those of the executable it is listed in below.
 include(GoogleTest)
 
 # Builds every test executable: `cmake --build build --target dfsr_tests`.
@@ -120,8 +121,9 @@ endif()
 # The three built-in scenarios end to end with every event checked by the oracles.
 dfsr_gtest(dfsr_scenario_tests LABELS oracle integration LIBRARIES dfsr_bench SOURCES
   scenario_oracle_test.cpp)
-# The full scenarios under every named configuration with every event checked (minutes).
-dfsr_gtest(dfsr_full_scenario_tests LABELS oracle integration slow LIBRARIES dfsr_bench SOURCES
+# The full scenarios under every named configuration with every event checked (tens of minutes
+# on 2 cores): label `full`, which `make test` leaves out and `make test-full` runs.
+dfsr_gtest(dfsr_full_scenario_tests LABELS oracle integration slow full LIBRARIES dfsr_bench SOURCES
   full_scenario_oracle_test.cpp)
 dfsr_gtest(dfsr_integration_tests LABELS integration
   LIBRARIES dfsr_bench nlohmann_json::nlohmann_json SOURCES seed_comparison_test.cpp)

@@ -24,14 +24,16 @@ TEST_P(FullScenarioOracle, EveryEventPassesTheOracles) {
   EXPECT_TRUE(r.checks.passed()) << r.checks.unexplained_violations() << " unexplained violations, "
                                  << r.checks.graph_mismatches << " graph, "
                                  << r.checks.restore_mismatches << " restore";
-  if (bench::ExpectsExactSafety(cfg)) EXPECT_EQ(r.checks.safety_violations, 0U);
+  if (bench::ExpectsExactSafety(cfg)) {
+    EXPECT_EQ(r.checks.safety_violations, 0U);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, FullScenarioOracle,
                          ::testing::Combine(::testing::Values("cluster", "sparse", "real"),
                                             ::testing::ValuesIn(bench::NamedConfigNames())),
-                         [](const auto& info) {
-                           return std::get<0>(info.param) + "_" + std::get<1>(info.param);
+                         [](const auto& p) {
+                           return std::get<0>(p.param) + "_" + std::get<1>(p.param);
                          });
 
 }  // namespace

@@ -289,9 +289,10 @@ TEST(PaperTable, MarkdownHasRowsPaperFiguresChecksAndContext) {
             "query, 0 unexplained), graph mismatches 0, restore mismatches 0 — graph and "
             "restoration OK; every safety violation is a checked miss of the inexact query");
   c.known_misses = 2;
-  EXPECT_TRUE(Contains(ChecksLine(c, false), "(2 known misses of the inexact query, 1 "
-                                             "unexplained), graph mismatches 0, restore "
-                                             "mismatches 0 — FAILED"));
+  EXPECT_TRUE(Contains(ChecksLine(c, false),
+                       "(2 known misses of the inexact query, 1 "
+                       "unexplained), graph mismatches 0, restore "
+                       "mismatches 0 — FAILED"));
   EXPECT_FALSE(c.passed());
   EXPECT_TRUE(Contains(md, "- seed_generator: `firi(iterations=4)`"));
   EXPECT_TRUE(Contains(md,

@@ -95,12 +95,14 @@ TEST_P(NamedConfigOracle, EveryEventPassesTheOracles) {
     EXPECT_TRUE(r.checks.passed())
         << r.checks.unexplained_violations() << " unexplained violations, "
         << r.checks.graph_mismatches << " graph, " << r.checks.restore_mismatches << " restore";
-    if (bench::ExpectsExactSafety(cfg)) EXPECT_EQ(r.checks.safety_violations, 0U);
+    if (bench::ExpectsExactSafety(cfg)) {
+      EXPECT_EQ(r.checks.safety_violations, 0U);
+    }
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Named, NamedConfigOracle, ::testing::ValuesIn(bench::NamedConfigNames()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& p) { return p.param; });
 
 // A planted bug under the paper's points query: an index that loses every other root. The
 // leaves of a lost root that the points do reach stay unsafe; the oracle must not label them

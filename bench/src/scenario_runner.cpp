@@ -200,12 +200,12 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     rec.checks.safety_violations +=
         oracle::ExactDynamicViolations(roadmap, placed, sc.robot_radius, &oracle_stats, &found);
     for (const oracle::SafetyViolation& v : found)
-      if (points && oracle::IsKnownPointQueryMiss(roadmap.hierarchy(), static_cast<NodeId>(v.leaf),
-                                                  *placed.at(static_cast<std::size_t>(v.obstacle)),
-                                                  sc.robot_radius, *points,
-                                                  asked.at(static_cast<std::size_t>(v.obstacle))
-                                                      ? &*asked.at(static_cast<std::size_t>(v.obstacle))
-                                                      : nullptr))
+      if (points && oracle::IsKnownPointQueryMiss(
+                        roadmap.hierarchy(), static_cast<NodeId>(v.leaf),
+                        *placed.at(static_cast<std::size_t>(v.obstacle)), sc.robot_radius, *points,
+                        asked.at(static_cast<std::size_t>(v.obstacle))
+                            ? &*asked.at(static_cast<std::size_t>(v.obstacle))
+                            : nullptr))
         ++rec.checks.known_misses;
     const auto s1 = Clock::now();
     oracle_s += Seconds(s0, s1);

@@ -4,8 +4,8 @@
 
 #include <cstdio>
 
-#include "dfsr/variants/exact_safety.hpp"
 #include "../support/pinned_door_lps.hpp"
+#include "dfsr/variants/exact_safety.hpp"
 
 namespace dfsr {
 namespace {
