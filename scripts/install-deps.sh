@@ -16,6 +16,9 @@ while IFS= read -r line || [[ -n "$line" ]]; do
   pkg="${line%%#*}"                 # strip comments
   pkg="${pkg//[[:space:]]/}"        # and whitespace
   [[ -z "$pkg" ]] && continue
+  # npm: a machine whose Node.js comes from elsewhere (e.g. NodeSource's nodejs, which bundles
+  # npm and conflicts with Debian's npm package) already has it; Debian's npm only otherwise.
+  if [[ "$pkg" == npm ]] && command -v npm >/dev/null 2>&1; then continue; fi
   # dpkg-query fails for never-seen packages; "deinstall ok config-files" also counts as missing.
   status="$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)"
   if [[ "$status" != "install ok installed" ]]; then
