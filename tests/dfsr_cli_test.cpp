@@ -86,7 +86,7 @@ TEST(DfsrCli, HelpShowsTheDefaultConfigurationsChoices) {
                                     std::to_string(bench::NamedConfig("default").check_every)));
     EXPECT_TRUE(Contains(h.out, "--root-graph BOOL"));
   }
-  EXPECT_TRUE(Contains(Dfsr("paper --help").out, "=[default,paper]"));
+  EXPECT_TRUE(Contains(Dfsr("paper --help").out, "=[faithful,paper,default]"));
   EXPECT_TRUE(Contains(Dfsr("run --help").out, "=[default]"));
   EXPECT_TRUE(Contains(Dfsr("compare-seeds --help").out, "--out DIR=reports/out/seeds"));
 }

@@ -603,10 +603,12 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           for (std::size_t k = 0; k < sweeps.size(); ++k) {
             const Param& q = Params()[k];
             double x = sweeps[k][at[k]];
-            // Not given: a scenario's own coverage (the paper-scale ones) is the cell's, so the
-            // cell says what runs.
+            // Not given: a built-in scenario's own coverage (the paper-scale ones) is the
+            // cell's, so the cell says what runs; a map file has none.
             if (std::isnan(x))
-              x = datasets::ScenarioRoadmapOf(scenario).target_coverage.value_or(q.fallback);
+              x = entry.map
+                      ? q.fallback
+                      : datasets::ScenarioRoadmapOf(scenario).target_coverage.value_or(q.fallback);
             if (q.integer)
               params[q.key] = static_cast<long long>(x);
             else
