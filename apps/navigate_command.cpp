@@ -2,7 +2,6 @@
 // built-in scenarios, one cell per scenario x experiment; writes navigation.jsonl (one trial a
 // line) and navigation.md (the summary table) into --out.
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -13,6 +12,7 @@
 #include "commands.hpp"
 #include "dfsr/bench/named_configs.hpp"
 #include "dfsr/bench/navigation_experiments.hpp"
+#include "dfsr/geometry/atomic_file.hpp"
 #include "dfsr/reports/quantile.hpp"
 #include "run_options.hpp"
 #include "validators.hpp"
@@ -119,7 +119,7 @@ nlohmann::json TrialJson(const std::string& scenario, const bench::NavigationCon
 
 int RunNavigate(const NavigateArgs& a) {
   std::filesystem::create_directories(a.out);
-  std::ofstream jsonl(std::filesystem::path(a.out) / "navigation.jsonl");
+  std::string jsonl;  // Written whole at the end, as every dfsr output (atomic_file.hpp).
   std::ostringstream md;
   md << "# Navigation\n\n"
      << "v_max " << a.v_max << " m/s, a_max " << a.a_max << " m/s², configuration `" << a.config
@@ -156,7 +156,7 @@ int RunNavigate(const NavigateArgs& a) {
       Summary s;
       for (const bench::Trial& t : trials) {
         s.Add(t.flight);
-        jsonl << TrialJson(name, cfg, t).dump() << "\n";
+        jsonl += TrialJson(name, cfg, t).dump() + "\n";
         if (!a.quiet)
           std::cerr << name << " " << experiment << " " << t.index << ": "
                     << (t.flight.success() ? "success" : "FAILED " + t.flight.failure) << ", "
@@ -184,7 +184,8 @@ int RunNavigate(const NavigateArgs& a) {
         "(c-space radius) meeting a blocked voxel or an uninflated obstacle box, checked at "
         "100 Hz. The shortest free path is voxel A* (26-connected) on the c-space grid with "
         "the obstacles frozen at the start.\n";
-  std::ofstream(std::filesystem::path(a.out) / "navigation.md") << md.str();
+  WriteFileAtomically((std::filesystem::path(a.out) / "navigation.jsonl").string(), jsonl);
+  WriteFileAtomically((std::filesystem::path(a.out) / "navigation.md").string(), md.str());
   std::cout << md.str();
   return all_ok ? 0 : 1;
 }
