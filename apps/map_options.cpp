@@ -5,6 +5,7 @@
 #include <sstream>
 #include <vector>
 
+#include "dfsr/datasets/map_preparation.hpp"
 #include "validators.hpp"
 
 namespace dfsr::apps {
@@ -47,12 +48,31 @@ CLI::Validator BoxSize() {
 
 }  // namespace
 
+Aabb ParseCropBox(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream s(text);
+  std::string part;
+  while (std::getline(s, part, ',')) {
+    char* end = nullptr;
+    const double x = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0') break;
+    v.push_back(x);
+  }
+  if (v.size() != 6 || !s.eof())
+    throw Error("crop box '" + text + "': expected X0,Y0,Z0,X1,Y1,Z1, six numbers (m)");
+  return Aabb{Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])};
+}
+
 datasets::MapLoadOptions MapChoice::LoadOptions() const {
   datasets::MapLoadOptions o;
   o.resolution = resolution;
   o.robot_radius = radius.value_or(o.robot_radius);
   o.unknown_as = CellNamed(unknown_as);
   o.up_axis = datasets::ParseUpAxis(up_axis);
+  o.crop = crop;
+  o.min_occupied_neighbours = min_occupied_neighbours;
+  o.ground_z = ground_z;
+  o.ceiling_z = ceiling_z;
   return o;
 }
 
@@ -88,6 +108,42 @@ CLI::Option* AddMapOptions(CLI::App& command, MapChoice& choice, CLI::Option* sc
       ->check(OneOf("axis", {"z", "-z", "y", "-y", "x", "-x"}))
       ->capture_default_str()
       ->group(kMapGroup);
+  CLI::Option* crop =
+      command
+          .add_option_function<std::string>(
+              "--crop", [&choice](const std::string& text) { choice.crop = ParseCropBox(text); },
+              "keep only this box of the map (m, low and high corners, in the map's upright "
+              "frame: after --up-axis, before any local shift)")
+          ->type_name("X0,Y0,Z0,X1,Y1,Z1")
+          ->check(AcceptedBy(
+              "X0,Y0,Z0,X1,Y1,Z1",
+              [](const std::string& text) { datasets::CheckCropBox(ParseCropBox(text), ""); }))
+          ->group(kMapGroup);
+  CLI::Option* outliers =
+      command
+          .add_option("--outlier-neighbours", choice.min_occupied_neighbours,
+                      "drop occupied voxels with fewer occupied voxels than this among their 26 "
+                      "neighbours (0: off); default 1 for point clouds, 0 for other maps")
+          ->type_name("K")
+          ->check(IntegerIn(0, 26))
+          ->group(kMapGroup);
+  CLI::Option* ground =
+      command
+          .add_option("--ground", choice.ground_z,
+                      "add a solid floor: voxel layers below this height become occupied (m, "
+                      "upright frame; at least one layer)")
+          ->type_name("Z")
+          ->check(NumberIn(-1e7, 1e7, false))
+          ->group(kMapGroup);
+  CLI::Option* ceiling =
+      command
+          .add_option("--ceiling", choice.ceiling_z,
+                      "add a solid ceiling: voxel layers above this height become occupied (m, "
+                      "upright frame; at least one layer)")
+          ->type_name("Z")
+          ->check(NumberIn(-1e7, 1e7, false))
+          ->group(kMapGroup);
+  for (CLI::Option* o : {crop, outliers, ground, ceiling}) o->needs(map);
   if (scenario) {
     map->excludes(scenario);
     for (const char* name : {"--res", "--unknown-as", "--up-axis"})

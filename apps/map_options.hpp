@@ -1,6 +1,7 @@
-// The options that read a researcher's own map file, one definition for `dfsr roadmap` and
-// `dfsr run`: --map, --res, --radius, --unknown-as, --up-axis; and `dfsr run`'s obstacles on
-// such a map (--obstacle-size, --obstacle-speed, --obstacle-motion, --obstacle-csv).
+// The options that read a researcher's own map file, one definition for `dfsr roadmap`, `dfsr
+// run` and `dfsr render`: --map, --res, --radius, --unknown-as, --up-axis and the preparation
+// (--crop, --outlier-neighbours, --ground, --ceiling); and `dfsr run`'s obstacles on such a map
+// (--obstacle-size, --obstacle-speed, --obstacle-motion, --obstacle-csv).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -20,13 +21,21 @@ struct MapChoice {
   std::optional<double> radius;  ///< --radius; unset: 0.2 m (a built-in scenario: its own).
   std::string unknown_as = "unknown";
   std::string up_axis = "z";
+  std::optional<Aabb> crop;                    ///< --crop; unset: the whole map.
+  std::optional<int> min_occupied_neighbours;  ///< --outlier-neighbours; unset: the format's.
+  std::optional<double> ground_z, ceiling_z;   ///< --ground, --ceiling (m); unset: none.
 
   /// datasets::LoadMap's options (robot_radius: --radius or 0.2 m).
   datasets::MapLoadOptions LoadOptions() const;
 };
 
-/// Adds --map, --res, --radius, --unknown-as and --up-axis, writing into `choice`; all but
-/// --radius exclude `scenario` (the command's built-in scenario option). Returns --map.
+/// "X0,Y0,Z0,X1,Y1,Z1" (m) as a box; throws dfsr::Error naming the text unless it is six
+/// numbers (a NaN or an inverted box parses: datasets::CheckCropBox judges those).
+Aabb ParseCropBox(const std::string& text);
+
+/// Adds --map, --res, --radius, --unknown-as, --up-axis, --crop, --outlier-neighbours, --ground
+/// and --ceiling, writing into `choice`; all but --radius exclude `scenario` (the command's
+/// built-in scenario option), and the preparation options need --map. Returns --map.
 CLI::Option* AddMapOptions(CLI::App& command, MapChoice& choice, CLI::Option* scenario);
 
 /// The dynamic obstacles of a run on a map file, as given on the command line (the count is

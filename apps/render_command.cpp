@@ -1,13 +1,19 @@
 // `dfsr render`: figures of a map's static roadmap (PNG, drawn by dfsr/viz's software
-// rasteriser) and the HTML viewer.
+// rasteriser) and the HTML viewer, of a roadmap built as `dfsr roadmap` builds it or read from a
+// roadmap file.
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "commands.hpp"
+#include "dfsr/datasets/map_loader.hpp"
+#include "dfsr/datasets/roadmap_file.hpp"
+#include "dfsr/variants/registry.hpp"
 #include "dfsr/viz/figures.hpp"
 #include "dfsr/viz/html_viewer.hpp"
 #include "dfsr/viz/scene.hpp"
@@ -20,6 +26,7 @@ namespace {
 /// The options of `render`.
 struct RenderArgs {
   StaticRoadmapArgs map;
+  std::string roadmap;  ///< --roadmap: a roadmap file instead of building one.
   std::string figure = "all";
   std::string out;
   std::string size = "1200x900";
@@ -41,32 +48,123 @@ std::pair<int, int> ParseSize(const std::string& s) {
   return {w, h};
 }
 
-/// The scene before one obstacle meets the largest polytope and after: that polytope, and its
-/// pieces, each with the obstacle (a box at the polytope's centroid, a quarter of its size and
-/// at most 1 m on a side, turned 25 degrees about z).
-std::pair<viz::Scene, viz::Scene> OneDecomposition(DynamicRoadmap& roadmap) {
-  const Hierarchy& h = roadmap.hierarchy();
-  NodeId best = kNoNode;
-  for (std::size_t i = 0; i < h.root_count(); ++i) {
-    const auto id = static_cast<NodeId>(i);
-    if (best == kNoNode || h[id].piece.geometry.volume > h[best].piece.geometry.volume) best = id;
+/// What the figures show: a roadmap file's model and, where it is known, the map it was built on.
+struct RenderInput {
+  datasets::RoadmapFile file;
+  std::optional<OccupancyGrid> grid;  ///< Unset: no map voxels (and no map figure).
+  std::string source;
+  std::string note;  ///< Why there is no map, for the summary.
+};
+
+/// The map a roadmap file was built on, if it can be had: --map (with its options), else the
+/// file's own source read at its resolution with default options; either must give the grid the
+/// file's checksum names. --map that gives another grid is an error; the source, a note.
+void AddMapOfFile(const RenderArgs& a, RenderInput& in) {
+  const datasets::RoadmapMapInfo& m = in.file.map;
+  if (!a.map.map_file.path.empty()) {
+    OccupancyGrid g = datasets::LoadMap(a.map.map_file.path, a.map.map_file.LoadOptions());
+    if (g.Checksum() != m.checksum)
+      throw Error("--map " + a.map.map_file.path + ": this grid (checksum " +
+                  std::to_string(g.Checksum()) + ") is not the one " + a.roadmap +
+                  " was built on (checksum " + std::to_string(m.checksum) +
+                  "); give the map options it was built with (--res, --up-axis, --crop, ...)");
+    in.grid = std::move(g);
+    return;
   }
-  if (best == kNoNode) throw Error("the roadmap has no polytope to decompose");
-  const PolytopeGeometry& g = h[best].piece.geometry;
+  std::error_code ec;
+  if (m.source.rfind("scenario:", 0) == 0 || !std::filesystem::is_regular_file(m.source, ec)) {
+    in.note = "the roadmap's map " + m.source + " is not a file here: give --map to show it";
+    return;
+  }
+  datasets::MapLoadOptions o;
+  o.resolution = m.resolution;
+  try {
+    OccupancyGrid g = datasets::LoadMap(m.source, o);
+    if (g.Checksum() == m.checksum) {
+      in.grid = std::move(g);
+      return;
+    }
+  } catch (const Error&) {
+    // Read with the default options it may not load at all: the note says what to do.
+  }
+  in.note = "the roadmap's map " + m.source +
+            " read with default options is not the grid it was built on: give --map and its "
+            "options to show it";
+}
+
+RenderInput ReadRenderInput(const RenderArgs& a,
+                            const std::function<void(const std::string&)>& say) {
+  RenderInput in;
+  if (!a.roadmap.empty()) {
+    say("reading " + a.roadmap);
+    in.file = datasets::ReadRoadmapFile(a.roadmap);
+    in.source = a.roadmap;
+    AddMapOfFile(a, in);
+    return in;
+  }
+  StaticRoadmap r = BuildStaticRoadmap(a.map, say);
+  in.file = std::move(r.file);
+  in.grid = std::move(r.input.grid);
+  in.source = r.input.source;
+  return in;
+}
+
+/// The scene before one obstacle meets the file's largest root polytope and after: that
+/// polytope, and its pieces, each with the obstacle (a box at the polytope's centroid, a quarter
+/// of its size and at most 1 m on a side, turned 25 degrees about z). The polytope is
+/// decomposed in a roadmap of its own, with the file's variants (the default configuration's
+/// for seams it does not name) and robot radius: Algorithm 2 on one leaf involves only that leaf
+/// and its pieces, so its pieces are those the whole roadmap would make.
+std::pair<viz::Scene, viz::Scene> OneDecomposition(const datasets::RoadmapFile& file,
+                                                   const RunOverrides& overrides) {
+  const datasets::RoadmapFileNode* best = nullptr;
+  Piece piece;
+  for (const datasets::RoadmapFileNode& n : file.nodes) {
+    if (n.parent >= 0) continue;
+    Piece p = Piece::FromPolytope(datasets::PolytopeOf(n));
+    if (p.empty()) continue;
+    if (best == nullptr || p.geometry.volume > piece.geometry.volume) {
+      best = &n;
+      piece = std::move(p);
+    }
+  }
+  if (best == nullptr) throw Error("the roadmap has no polytope to decompose");
+  bench::RunConfig cfg = ConfigFor("default", overrides);
+  for (const auto& [record, spec] : file.variants) {
+    try {
+      cfg.variants.Set(variants::SeamFromRecord(record), spec);
+    } catch (const Error&) {
+      // A seam this build does not know: the default configuration's.
+    }
+  }
+  variants::RegisterBuiltinVariants();
+  using variants::Seam;
+  RoadmapOptions ropt = cfg.roadmap;
+  ropt.robot_radius = file.map.robot_radius;
+  ropt.query = variants::StabbingQueries().Create(cfg.variants[Seam::kQuery]);
+  ropt.doors.point = variants::DoorPoints().Create(cfg.variants[Seam::kDoor]);
+  const PolytopeGeometry g = piece.geometry;
+  std::vector<Piece> roots;
+  roots.push_back(std::move(piece));
+  DynamicRoadmap roadmap(std::move(roots),
+                         variants::StabbingIndexes().Create(cfg.variants[Seam::kStabbing]),
+                         variants::RedundancyChecks().Create(cfg.variants[Seam::kRedundancy]),
+                         variants::GraphUpdaters().Create(cfg.variants[Seam::kGraphUpdate]), ropt);
+  roadmap.BuildGraph();
   const Vec3 half = (0.125 * g.aabb.Size()).cwiseMin(Vec3::Constant(0.5));
   const Obb box = Obb::FromYaw(g.centroid, 25.0 * M_PI / 180.0, half);
   viz::Scene before, after;
-  before.polytopes.push_back({best, kNoNode, viz::PolytopeState::kComplete, g});
+  before.polytopes.push_back({best->id, -1, viz::PolytopeState::kComplete, g});
   before.obstacles.push_back(box);
-  const int obstacle = roadmap.AddObstacle();
-  roadmap.Place(obstacle, box);
+  roadmap.Place(roadmap.AddObstacle(), box);
+  const Hierarchy& h = roadmap.hierarchy();
   std::vector<NodeId> leaves;
-  h.LeavesUnder(best, leaves);
+  h.LeavesUnder(0, leaves);
   for (NodeId id : leaves)
-    after.polytopes.push_back({id, h[id].parent, viz::PolytopeState::kPiece, h[id].piece.geometry});
+    after.polytopes.push_back({id, best->id, viz::PolytopeState::kPiece, h[id].piece.geometry});
   after.obstacles.push_back(box);
-  if (after.polytopes.empty() || (leaves.size() == 1 && leaves[0] == best))
-    throw Error("the obstacle left no piece of polytope " + std::to_string(best) +
+  if (after.polytopes.empty() || (leaves.size() == 1 && leaves[0] == 0))
+    throw Error("the obstacle left no piece of polytope " + std::to_string(best->id) +
                 " (it is smaller than the robot-inflated box)");
   return {before, after};
 }
@@ -80,19 +178,21 @@ int Render(const RenderArgs& a) {
   if (!html && !all && std::filesystem::path(a.out).extension() != ".png")
     throw Error("--out " + a.out + ": one figure is a .png, the viewer an .html");
   const auto [width, height] = ParseSize(a.size);
-  StaticRoadmap r = BuildStaticRoadmap(a.map, say);
-  viz::Scene scene = viz::SceneOf(*r.roadmap);
+  const RenderInput in = ReadRenderInput(a, say);
+  if (!in.grid && a.figure == "map") throw Error("the map figure needs the map: " + in.note);
+  if (!in.grid && html && a.voxels) throw Error("--voxels needs the map: " + in.note);
+  viz::Scene scene = viz::SceneOf(in.file);
   std::ostringstream done;
   if (html) {
-    if (a.voxels) viz::AddMapVoxels(scene, r.input.grid);
+    if (a.voxels) viz::AddMapVoxels(scene, *in.grid);
     viz::HtmlViewerOptions vo;
-    vo.title = "dfsr: " + r.input.source;
+    vo.title = "dfsr: " + in.source;
     viz::WriteHtmlViewer(a.out, std::vector<viz::Scene>{scene}, vo);
     done << "wrote " << a.out << " (" << std::filesystem::file_size(a.out) << " bytes)\n";
     std::cout << done.str();
     return 0;
   }
-  viz::AddMapVoxels(scene, r.input.grid);
+  if (in.grid) viz::AddMapVoxels(scene, *in.grid);
   viz::FigureOptions fo;
   fo.width = width;
   fo.height = height;
@@ -101,13 +201,17 @@ int Render(const RenderArgs& a) {
   std::vector<std::string> figures = all ? viz::FigureNames() : std::vector<std::string>{a.figure};
   if (all) std::filesystem::create_directories(a.out);
   for (const std::string& f : figures) {
+    if (f == "map" && !in.grid) {
+      done << "skipped the map figure: " << in.note << "\n";
+      continue;
+    }
     viz::Image image;
     if (f == "map") image = viz::RenderMap(scene, fo);
     if (f == "slice") image = viz::RenderSlice(scene, fo);
     if (f == "roadmap") image = viz::RenderRoadmap(scene, fo);
     if (f == "graph") image = viz::RenderGraph(scene, fo);
     if (f == "decomposition") {
-      const auto [before, after] = OneDecomposition(*r.roadmap);
+      const auto [before, after] = OneDecomposition(in.file, a.map.overrides);
       image = viz::RenderDecomposition(before, after, fo);
     }
     const std::string path = all ? (std::filesystem::path(a.out) / (f + ".png")).string() : a.out;
@@ -115,7 +219,9 @@ int Render(const RenderArgs& a) {
     done << "wrote " << path << " (" << f << ", " << image.width << " x " << image.height << ", "
          << std::filesystem::file_size(path) << " bytes)\n";
   }
-  std::cout << "roadmap: " << r.polytopes << " polytopes, " << r.roadmap->graph().edge_count()
+  std::size_t leaves = 0;
+  for (const datasets::RoadmapFileNode& n : in.file.nodes) leaves += n.leaf ? 1 : 0;
+  std::cout << "roadmap: " << leaves << " polytopes, " << in.file.edges.size()
             << " edges; slice at z = " << viz::SliceHeight(scene, fo) << " m; "
             << scene.voxels.size() << " map voxels shown\n"
             << done.str();
@@ -129,6 +235,21 @@ Command AddRenderCommand(CLI::App& dfsr) {
   CLI::App* cmd =
       dfsr.add_subcommand("render", "figures of a map's static roadmap (PNG) or the HTML viewer");
   AddStaticRoadmapOptions(*cmd, a->map);
+  CLI::Option* file =
+      cmd->add_option("--roadmap", a->roadmap,
+                      "draw this roadmap file (dfsr roadmap --out) instead of building one; "
+                      "--map (with its options) adds its map, else the file's own map source is "
+                      "used if it reads back to the same grid")
+          ->type_name("ROADMAP")
+          ->check(CLI::ExistingFile);
+  // A file is drawn as it is: the options that build a roadmap do not apply to it.
+  for (const CLI::Option* o : cmd->get_options()) {
+    const std::string& name = o->get_name();
+    if (name == "--scenario" || name == "--seed" || name == "--coverage" || name == "--threads" ||
+        name == "--seed-generator" || name == "--stabbing" || name == "--graph-update" ||
+        name == "--door" || name == "--radius")
+      file->excludes(cmd->get_option(name));
+  }
   std::vector<std::string> names = viz::FigureNames();
   names.push_back("all");
   cmd->add_option("--figure", a->figure,
@@ -159,11 +280,12 @@ Command AddRenderCommand(CLI::App& dfsr) {
   cmd->add_flag("--voxels", a->voxels, "the viewer: include the map's occupied voxels");
   cmd->add_flag("--quiet", a->quiet, "no progress lines");
   cmd->footer(
-      "Give --map or --scenario; the roadmap is built as `dfsr roadmap` builds it. Colours: "
+      "Give --map or --scenario (the roadmap is built as `dfsr roadmap` builds it), or "
+      "--roadmap FILE. Colours: "
       "complete polytopes blue, decomposed amber, pieces green, obstacles red, graph black, map "
       "grey (the map figure: by height).");
   return {cmd, [a] {
-            RequireMapOrScenario(a->map);
+            if (a->roadmap.empty()) RequireMapOrScenario(a->map);
             return Render(*a);
           }};
 }

@@ -49,6 +49,7 @@ MapInput ReadInput(const StaticRoadmapArgs& a) {
     datasets::MapLoadInfo loaded;
     in.grid = datasets::LoadMap(a.map_file.path, o, &loaded);
     in.world_offset = loaded.shift;
+    in.preparation = datasets::DescribePreparation(o, loaded);
     in.robot_radius = o.robot_radius;
     in.source = a.map_file.path;
     return in;
@@ -150,6 +151,7 @@ int BuildRoadmap(const RoadmapArgs& args) {
             : "  local frame: world = grid frame + (" + std::to_string(in.world_offset.x()) + ", " +
                   std::to_string(in.world_offset.y()) + ", " + std::to_string(in.world_offset.z()) +
                   ") m\n")
+    << (in.preparation.empty() ? std::string() : "  prepared: " + in.preparation + "\n")
     << "  voxels: free " << g.Count(Cell::kFree) << ", occupied " << g.Count(Cell::kOccupied)
     << ", unknown " << g.Count(Cell::kUnknown) << "\n"
     << "  robot radius " << in.robot_radius << " m: c-space free voxels " << poly.free_voxels

@@ -59,17 +59,22 @@ struct RunExport {
   std::unique_ptr<viz::VtkSeriesWriter> vtk;
   std::unique_ptr<viz::ViewerData> viewer;
   std::string html;
+  viz::Scene map_voxels;  ///< The map's voxels, moved into the viewer's first frame.
 };
 
-/// Sets cfg.on_tick to record into `e`, named `stem` (scenario-config), as `a` asks.
-void AttachExport(const ScenarioRun& a, const std::string& stem, bench::RunConfig& cfg,
-                  RunExport& e) {
+/// Sets cfg.on_tick to record into `e`, named `stem` (scenario-config), as `a` asks. The viewer
+/// also gets the map's occupied voxels (its "map" layer, off until toggled), as `dfsr render
+/// --voxels` gives them; they are gathered first, so a map too big to show stops the command
+/// before the run.
+void AttachExport(const ScenarioRun& a, const std::string& stem, const OccupancyGrid& map,
+                  bench::RunConfig& cfg, RunExport& e) {
   if (a.export_vtk.empty() && a.export_html.empty()) return;
   if (!a.export_vtk.empty()) e.vtk = std::make_unique<viz::VtkSeriesWriter>(a.export_vtk, stem);
   if (!a.export_html.empty()) {
     std::filesystem::create_directories(a.export_html);
     e.viewer = std::make_unique<viz::ViewerData>();
     e.html = (std::filesystem::path(a.export_html) / (stem + ".html")).string();
+    viz::AddMapVoxels(e.map_voxels, map);
   }
   const int every = a.export_every;
   cfg.on_tick = [&e, every](int tick, double time, const DynamicRoadmap& roadmap,
@@ -78,7 +83,11 @@ void AttachExport(const ScenarioRun& a, const std::string& stem, bench::RunConfi
     viz::Scene scene = viz::SceneOf(roadmap, placed);
     scene.time = time;
     if (e.vtk) e.vtk->Add(scene);
-    if (e.viewer) e.viewer->Add(scene);
+    if (e.viewer) {
+      // The viewer keeps the first frame's voxels for every frame.
+      if (e.viewer->frames() == 0) scene.voxels = std::move(e.map_voxels.voxels);
+      e.viewer->Add(scene);
+    }
   };
 }
 
@@ -151,7 +160,7 @@ int RunScenarios(const ScenarioRun& a, bool paper) {
       bench::RunConfig cfg = ConfigFor(config, a.overrides);
       if (!a.quiet) cfg.progress = PrintProgress;
       RunExport exported;
-      AttachExport(a, name + "-" + config, cfg, exported);
+      AttachExport(a, name + "-" + config, sc.map, cfg, exported);
       records.push_back(bench::RunScenario(sc, cfg));
       FinishExport(exported, "dfsr run: " + name + ", " + config);
       reports::AppendJsonLine(jsonl, records.back());

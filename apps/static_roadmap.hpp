@@ -33,6 +33,7 @@ struct MapInput {
   double robot_radius = 0.2;
   std::string source;
   Vec3 world_offset = Vec3::Zero();   ///< World = grid frame + this (datasets::MapLoadInfo).
+  std::string preparation;            ///< datasets::DescribePreparation; empty for a scenario.
   datasets::ScenarioRoadmap roadmap;  ///< A scenario's own coverage and local box.
 };
 

@@ -161,6 +161,8 @@ Scenario MakeMapScenario(const MapScenarioSpec& spec, std::uint64_t seed,
   } else {
     desc << sc.obstacles.size() << " tracks from " << spec.obstacle_csv;
   }
+  const std::string prepared = DescribePreparation(spec.load, loaded);
+  if (!prepared.empty()) desc << "; " << prepared;
   sc.description = desc.str();
 
   sc.parameters = ScenarioParameters(sc, options);
@@ -169,6 +171,17 @@ Scenario MakeMapScenario(const MapScenarioSpec& spec, std::uint64_t seed,
   sc.parameters["map_resolution"] = NumberText(sc.map.resolution());
   sc.parameters["map_unknown_as"] = CellName(spec.load.unknown_as);
   sc.parameters["map_up_axis"] = UpAxisName(spec.load.up_axis);
+  // The preparation options only when given, so earlier records keep their parameters.
+  if (spec.load.crop) {
+    const Aabb& c = *spec.load.crop;
+    sc.parameters["map_crop"] = NumberText(c.lo.x()) + "," + NumberText(c.lo.y()) + "," +
+                                NumberText(c.lo.z()) + "," + NumberText(c.hi.x()) + "," +
+                                NumberText(c.hi.y()) + "," + NumberText(c.hi.z());
+  }
+  if (spec.load.min_occupied_neighbours)
+    sc.parameters["map_outlier_neighbours"] = std::to_string(*spec.load.min_occupied_neighbours);
+  if (spec.load.ground_z) sc.parameters["map_ground"] = NumberText(*spec.load.ground_z);
+  if (spec.load.ceiling_z) sc.parameters["map_ceiling"] = NumberText(*spec.load.ceiling_z);
   if (spec.obstacle_csv.empty()) {
     sc.parameters["obstacle_size"] = SizeText(spec.obstacles.size);
     sc.parameters["obstacle_base_speed"] = NumberText(spec.obstacles.speed);

@@ -1,6 +1,8 @@
 // OctoMap .bt / .ot loader: validate the stream ourselves, parse with liboctomap, re-voxelise.
 #include "dfsr/datasets/octomap_loader.hpp"
 
+#include "dfsr/datasets/map_preparation.hpp"
+
 #include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
 
@@ -154,7 +156,8 @@ Aabb LeafCube(const octomap::OcTree& tree, const octomap::OcTree::leaf_iterator&
 
 }  // namespace
 
-OccupancyGrid LoadOctomap(const std::string& path, const LoadOptions& options) {
+OccupancyGrid LoadOctomap(const std::string& path, const LoadOptions& options,
+                          std::size_t* cropped) {
   if (!std::isfinite(options.resolution) || options.resolution < 0.0) {
     Fail(path, "resolution option must be >= 0 (0 = the tree's own)");
   }
@@ -183,21 +186,38 @@ OccupancyGrid LoadOctomap(const std::string& path, const LoadOptions& options) {
   // Known space and the grid box.
   Aabb known;
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) known.Extend(LeafCube(tree, it));
-  const Aabb box = options.crop.value_or(known);
-  if (box.IsEmpty() || !AllFinite(box.lo) || !AllFinite(box.hi) ||
-      (box.Size().array() <= 0.0).any()) {
-    Fail(path, "the crop box is empty or not finite");
+  if (options.crop) CheckCropBox(*options.crop, "LoadOctomap: '" + path + "'");
+  // Outside the known space nothing was observed: a crop keeps the known space inside it.
+  const Aabb box = options.crop ? options.crop->Intersection(known) : known;
+  if (box.IsEmpty() || (box.Size().array() <= 0.0).any()) {
+    std::ostringstream s;
+    s << "the crop box holds none of the tree's known space (which spans (" << known.lo.x() << ", "
+      << known.lo.y() << ", " << known.lo.z() << ") to (" << known.hi.x() << ", " << known.hi.y()
+      << ", " << known.hi.z() << ") m)";
+    Fail(path, s.str());
   }
   const double tree_res = tree.getResolution();
   const double res = options.resolution > 0.0 ? options.resolution : tree_res;
+  // The grid of a box: origin snapped down to the tree's lattice, whole voxels up to its top.
+  auto grid_of = [&](const Aabb& b, Vec3& origin, Index3& dims) {
+    for (int a = 0; a < 3; ++a) {
+      origin[a] =
+          std::floor(b.lo[a] / tree_res + 1e-6) * tree_res;  // lo is on the lattice up to noise
+      const double n = std::ceil((b.hi[a] - origin[a]) / res - 1e-9);
+      if (!(n <= 2147483647.0)) Fail(path, "grid too large for the crop box and resolution");
+      dims[a] = std::max(1, static_cast<int>(n));
+    }
+    return static_cast<double>(dims.x()) * dims.y() * dims.z();
+  };
   Vec3 origin;
   Index3 dims;
-  for (int a = 0; a < 3; ++a) {
-    origin[a] =
-        std::floor(box.lo[a] / tree_res + 1e-6) * tree_res;  // lo is on the lattice up to noise
-    const double n = std::ceil((box.hi[a] - origin[a]) / res - 1e-9);
-    if (!(n <= 2147483647.0)) Fail(path, "grid too large for the crop box and resolution");
-    dims[a] = std::max(1, static_cast<int>(n));
+  grid_of(box, origin, dims);
+  if (cropped) {
+    Vec3 known_origin;
+    Index3 known_dims;
+    const double all = grid_of(known, known_origin, known_dims);
+    const double kept = static_cast<double>(dims.x()) * dims.y() * dims.z();
+    *cropped = all > kept ? static_cast<std::size_t>(all - kept) : 0;
   }
   const double voxels = static_cast<double>(dims.x()) * dims.y() * dims.z();
   if (voxels > static_cast<double>(options.max_voxels)) {

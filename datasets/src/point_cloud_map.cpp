@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 
+#include "dfsr/datasets/map_preparation.hpp"
 #include "dfsr/datasets/triangle_box_overlap.hpp"
 #include "open3d_reader.hpp"
 #include "pcd_header.hpp"
@@ -33,15 +34,15 @@ WorldFrame CheckOptions(const PointCloudMapOptions& o, const std::string& source
     Fail(source, "resolution must be a positive number of metres");
   }
   if (!std::isfinite(o.padding) || o.padding < 0.0) Fail(source, "padding must be >= 0");
-  if (o.min_occupied_neighbours < 0 || o.min_occupied_neighbours > 26) {
-    Fail(source, "min_occupied_neighbours must be in [0, 26]");
+  if (o.min_occupied_neighbours &&
+      (*o.min_occupied_neighbours < 0 || *o.min_occupied_neighbours > 26)) {
+    Fail(source, "min_occupied_neighbours must be in [0, 26], got " +
+                     std::to_string(*o.min_occupied_neighbours));
   }
   if (!o.transform.allFinite() || o.transform.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
     Fail(source, "transform must be finite with last row (0, 0, 0, 1)");
   }
-  if (o.crop && (o.crop->IsEmpty() || !o.crop->lo.allFinite() || !o.crop->hi.allFinite())) {
-    Fail(source, "the crop box is empty or not finite");
-  }
+  if (o.crop) CheckCropBox(*o.crop, "LoadPointCloudMap: '" + source + "'");
   const Eigen::Matrix3d up = UpAxisRotation(o.up_axis);
   return {o.transform.topLeftCorner<3, 3>() * up, o.transform.topRightCorner<3, 1>()};
 }
@@ -97,37 +98,10 @@ Index3 VoxelOfLocal(const LocalFrame& f, const Vec3& local) {
   return v;
 }
 
-/// Drops occupied voxels with fewer than `k` occupied voxels among their 26 neighbours (all
-/// judged on the occupancy before the filter). Returns how many were dropped.
-std::size_t FilterOutliers(const Index3& dims, std::vector<std::uint8_t>& occupied, int k) {
-  if (k == 0) return 0;
-  const OccupancyGrid shape(dims, Vec3::Zero(), 1.0);
-  std::vector<std::size_t> drop;
-  for (std::size_t idx = 0; idx < occupied.size(); ++idx) {
-    if (!occupied[idx]) continue;
-    const Index3 c = shape.Unindex(idx);
-    int n = 0;
-    for (int dz = -1; dz <= 1 && n < k; ++dz) {
-      for (int dy = -1; dy <= 1 && n < k; ++dy) {
-        for (int dx = -1; dx <= 1 && n < k; ++dx) {
-          if ((dx | dy | dz) == 0) continue;
-          const int i = c.x() + dx;
-          const int j = c.y() + dy;
-          const int l = c.z() + dz;
-          if (shape.InBounds(i, j, l) && occupied[shape.Index(i, j, l)]) ++n;
-        }
-      }
-    }
-    if (n < k) drop.push_back(idx);
-  }
-  for (std::size_t idx : drop) occupied[idx] = 0;
-  return drop.size();
-}
-
-/// The grid from its occupied voxels: unobserved fill, ground and ceiling, counts, and the
-/// "no free voxel" check.
+/// The grid from its occupied voxels: unobserved fill, the outlier filter (`min_neighbours`),
+/// ground and ceiling, counts, and the "no free voxel" check.
 OccupancyGrid Finish(const LocalFrame& f, const std::vector<std::uint8_t>& occupied,
-                     const PointCloudMapOptions& o, PointCloudMapInfo& info,
+                     int min_neighbours, const PointCloudMapOptions& o, PointCloudMapInfo& info,
                      const std::string& source) {
   const Cell fill = o.unobserved == Unobserved::kFree       ? Cell::kFree
                     : o.unobserved == Unobserved::kOccupied ? Cell::kOccupied
@@ -136,12 +110,10 @@ OccupancyGrid Finish(const LocalFrame& f, const std::vector<std::uint8_t>& occup
   for (std::size_t idx = 0; idx < occupied.size(); ++idx) {
     if (occupied[idx]) grid.set(idx, Cell::kOccupied);
   }
-  for (int j = 0; j < f.dims.y(); ++j) {
-    for (int i = 0; i < f.dims.x(); ++i) {
-      if (o.add_ground) grid.set(i, j, 0, Cell::kOccupied);
-      if (o.add_ceiling) grid.set(i, j, f.dims.z() - 1, Cell::kOccupied);
-    }
-  }
+  info.outliers_removed = RemoveIsolatedVoxels(grid, min_neighbours, fill);
+  const Aabb b = grid.bounds();
+  if (o.add_ground) AddGroundSlab(grid, b.lo.z(), source);
+  if (o.add_ceiling) AddCeilingSlab(grid, b.hi.z(), source);
   info.voxels_occupied = grid.Count(Cell::kOccupied);
   info.voxels_free = grid.Count(Cell::kFree);
   info.voxels_unknown = grid.Count(Cell::kUnknown);
@@ -260,8 +232,8 @@ OccupancyGrid PointCloudToGrid(std::span<const Vec3> points, const PointCloudMap
     const Index3 v = VoxelOfLocal(frame, frame.ToLocal(w));
     occupied[shape.Index(v.x(), v.y(), v.z())] = 1;
   }
-  info.outliers_removed = FilterOutliers(frame.dims, occupied, options.min_occupied_neighbours);
-  OccupancyGrid grid = Finish(frame, occupied, options, info, source);
+  OccupancyGrid grid =
+      Finish(frame, occupied, options.min_occupied_neighbours.value_or(1), options, info, source);
   if (info_out) *info_out = info;
   return grid;
 }
@@ -336,7 +308,8 @@ OccupancyGrid MeshToGrid(const TriangleMesh& mesh, const PointCloudMapOptions& o
       }
     }
   }
-  OccupancyGrid grid = Finish(frame, occupied, options, info, source);
+  OccupancyGrid grid =
+      Finish(frame, occupied, options.min_occupied_neighbours.value_or(0), options, info, source);
   if (info_out) *info_out = info;
   return grid;
 }

@@ -2,10 +2,10 @@
 
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include "dfsr/geometry/atomic_file.hpp"
 #include "dfsr/viz/mesh.hpp"
 
 namespace dfsr::viz {
@@ -23,17 +23,6 @@ TriangleMesh SolidsOf(const Scene& scene, const MeshExportOptions& o) {
   if (o.voxels)
     for (const Aabb& v : scene.voxels) m.AddAabb(v, palette::kMap, -1);
   return m;
-}
-
-std::ofstream OpenOut(const std::string& path, std::ios::openmode mode = std::ios::out) {
-  std::ofstream out(path, mode);
-  if (!out) throw Error("cannot write " + path);
-  return out;
-}
-
-void Close(std::ofstream& out, const std::string& path) {
-  out.close();
-  if (!out) throw Error("writing " + path + " failed");
 }
 
 template <class T>
@@ -55,7 +44,7 @@ void PutRgb(std::ostream& out, Rgb c) {
 void WritePly(const std::string& path, const Scene& scene, const MeshExportOptions& options) {
   const TriangleMesh m = SolidsOf(scene, options);
   const std::size_t segments = options.graph ? scene.graph.size() : 0;
-  std::ofstream out = OpenOut(path, std::ios::binary);
+  std::ostringstream out(std::ios::out | std::ios::binary);
   out << "ply\nformat binary_little_endian 1.0\n"
       << "comment dfsr roadmap export: polytopes coloured by state (complete "
       << HexOf(palette::kComplete) << ", decomposed " << HexOf(palette::kDecomposed) << ", piece "
@@ -90,13 +79,13 @@ void WritePly(const std::string& path, const Scene& scene, const MeshExportOptio
     Put(out, static_cast<std::int32_t>(base + 2 * s + 1));
     PutRgb(out, palette::kGraph);
   }
-  Close(out, path);
+  WriteFileAtomically(path, out.view());
 }
 
 void WriteObj(const std::string& path, const Scene& scene, const MeshExportOptions& options) {
   const std::filesystem::path mtl_path = std::filesystem::path(path).replace_extension(".mtl");
+  std::ostringstream mtl;
   {
-    std::ofstream mtl = OpenOut(mtl_path.string());
     auto material = [&mtl](const char* name, Rgb c, double opacity) {
       mtl << "newmtl " << name << "\nKd " << c.r / 255.0 << " " << c.g / 255.0 << " " << c.b / 255.0
           << "\nKa 0 0 0\nd " << opacity << "\nillum 1\n\n";
@@ -108,9 +97,8 @@ void WriteObj(const std::string& path, const Scene& scene, const MeshExportOptio
     material("obstacle", palette::kObstacle, 1.0);
     material("map", palette::kMap, 1.0);
     material("graph", palette::kGraph, 1.0);
-    Close(mtl, mtl_path.string());
   }
-  std::ofstream out = OpenOut(path);
+  std::ostringstream out;
   out << std::setprecision(17) << "# dfsr roadmap export (docs/FORMATS.md)\nmtllib "
       << mtl_path.filename().string() << "\n";
   std::size_t next = 1;  // OBJ indices are 1-based and global.
@@ -145,7 +133,16 @@ void WriteObj(const std::string& path, const Scene& scene, const MeshExportOptio
     for (std::size_t s = 0; s < scene.graph.size(); ++s)
       out << "l " << next + 2 * s << " " << next + 2 * s + 1 << "\n";
   }
-  Close(out, path);
+  // The material file first, so that a whole OBJ never names a missing one; if the OBJ then
+  // fails, its material file goes too (neither or both are left).
+  WriteFileAtomically(mtl_path.string(), mtl.view());
+  try {
+    WriteFileAtomically(path, out.view());
+  } catch (const Error&) {
+    std::error_code ignored;
+    std::filesystem::remove(mtl_path, ignored);
+    throw;
+  }
 }
 
 bool IsMeshFile(const std::string& path) {

@@ -9,7 +9,9 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <string>
 
+#include "dfsr/geometry/atomic_file.hpp"
 #include "dfsr/viz/mesh.hpp"
 
 namespace dfsr::viz {
@@ -47,21 +49,32 @@ void Image::Paste(const Image& other, int x0, int y0) {
         Set(x0 + x, y0 + y, other.At(x, y));
 }
 
+namespace {
+
+/// libpng's write callback: appends to the std::string behind the io pointer.
+void AppendPngBytes(png_structp png, png_bytep data, png_size_t n) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), n);
+}
+
+}  // namespace
+
 void WritePng(const std::string& path, const Image& image) {
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!file) throw Error("cannot write " + path);
+  // Encoded in memory, then written whole (WriteFileAtomically): a full disk is an error naming
+  // the file, never a truncated PNG.
+  std::string bytes;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_write_struct(&png, nullptr);
     throw Error("libpng: cannot start writing " + path);
   }
-  // libpng reports errors by longjmp; nothing with a destructor lives between here and the end.
+  // libpng reports errors by longjmp; nothing with a destructor is created between here and
+  // png_destroy_write_struct (`bytes` lives outside, and only libpng's callback appends to it).
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw Error("libpng: writing " + path + " failed");
+    throw Error("libpng: encoding " + path + " failed");
   }
-  png_init_io(png, file.get());
+  png_set_write_fn(png, &bytes, &AppendPngBytes, nullptr);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
                static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -72,7 +85,7 @@ void WritePng(const std::string& path, const Image& image) {
                            3 * static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fflush(file.get()) != 0) throw Error("writing " + path + " failed");
+  WriteFileAtomically(path, bytes);
 }
 
 Camera Camera::Fit(const Aabb& bounds, const View& view, int width, int height, double margin) {

@@ -2,10 +2,10 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include "dfsr/geometry/atomic_file.hpp"
 #include "dfsr/viz/mesh.hpp"
 
 namespace dfsr::viz {
@@ -85,8 +85,7 @@ void WriteIntArray(std::ostream& out, const char* name, const std::vector<int>& 
 
 void WriteVtp(const std::string& path, const Scene& scene) {
   const PolyData d = PolyDataOf(scene);
-  std::ofstream out(path);
-  if (!out) throw Error("cannot write " + path);
+  std::ostringstream out;
   out << std::setprecision(17);
   out << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\" "
@@ -106,8 +105,7 @@ void WriteVtp(const std::string& path, const Scene& scene) {
   WriteIntArray(out, "state", d.line_state, d.poly_state);
   WriteIntArray(out, "node", d.line_node, d.poly_node);
   out << "      </CellData>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  out.close();
-  if (!out) throw Error("writing " + path + " failed");
+  WriteFileAtomically(path, out.view());
 }
 
 VtkSeriesWriter::VtkSeriesWriter(std::string dir, std::string name)
@@ -129,8 +127,7 @@ void VtkSeriesWriter::Add(const Scene& scene) {
 
 std::string VtkSeriesWriter::Finish() {
   const std::string path = (std::filesystem::path(dir_) / (name_ + ".pvd")).string();
-  std::ofstream out(path);
-  if (!out) throw Error("cannot write " + path);
+  std::ostringstream out;
   out << std::setprecision(17) << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
@@ -138,8 +135,7 @@ std::string VtkSeriesWriter::Finish() {
     out << "    <DataSet timestep=\"" << times_[i] << "\" group=\"\" part=\"0\" file=\""
         << files_[i] << "\"/>\n";
   out << "  </Collection>\n</VTKFile>\n";
-  out.close();
-  if (!out) throw Error("writing " + path + " failed");
+  WriteFileAtomically(path, out.view());
   finished_ = true;
   return path;
 }

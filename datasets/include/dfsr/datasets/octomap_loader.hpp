@@ -13,9 +13,10 @@ struct LoadOptions {
   /// Voxel size of the grid (m); 0 = the tree's own resolution (an exact copy).
   double resolution = 0.0;
   /// World box to keep; default: the bounding box of the tree's known (free or occupied)
-  /// leaves, since everything outside it was never observed. The grid origin is this box's
-  /// low corner snapped down to the tree's voxel lattice, so at the tree's resolution grid
-  /// and tree voxels coincide.
+  /// leaves, since everything outside it was never observed. A crop box is intersected with
+  /// that bounding box (the grid never reaches into space the tree never observed). The grid
+  /// origin is the box's low corner snapped down to the tree's voxel lattice, so at the tree's
+  /// resolution grid and tree voxels coincide.
   std::optional<Aabb> crop;
   /// What unobserved space becomes. kUnknown keeps the distinction (it is blocked in c-space
   /// all the same, the design's rule); kOccupied merges it; kFree is the optimistic rule
@@ -36,7 +37,9 @@ struct LoadOptions {
 /// Throws dfsr::Error naming the file and the problem: unreadable file, not an OctoMap
 /// OcTree, malformed header, truncated or corrupt data, node-count mismatch, empty tree, an
 /// empty crop, a grid over `max_voxels`, or bad options. The data is validated before liboctomap
-/// parses it, because liboctomap does not check for a truncated stream.
-OccupancyGrid LoadOctomap(const std::string& path, const LoadOptions& options = {});
+/// parses it, because liboctomap does not check for a truncated stream. `cropped`, if given,
+/// gets how many voxels fewer the grid has than without the crop.
+OccupancyGrid LoadOctomap(const std::string& path, const LoadOptions& options = {},
+                          std::size_t* cropped = nullptr);
 
 }  // namespace dfsr::datasets

@@ -51,10 +51,11 @@ struct PointCloudMapOptions {
   /// World box (after rotation and transform) to keep; points and triangle parts outside it
   /// are dropped and counted. Default: keep everything.
   std::optional<Aabb> crop;
-  /// Outlier filter: an occupied voxel with fewer than this many occupied voxels among its 26
-  /// neighbours is dropped (sensor speckle, flying pixels). 1 removes isolated voxels; 0 turns
-  /// the filter off. Point clouds only: a mesh's triangles are surfaces, not noise.
-  int min_occupied_neighbours = 1;
+  /// Outlier filter (RemoveIsolatedVoxels): an occupied voxel with fewer than this many
+  /// occupied voxels among its 26 neighbours is dropped (sensor speckle, flying pixels); 0 turns
+  /// it off. Unset: 1 for point clouds (isolated voxels go), 0 for meshes (a mesh's triangles
+  /// are surfaces, not noise); set, it applies to both.
+  std::optional<int> min_occupied_neighbours;
   /// What voxels touched by no data become (see Unobserved). Default kUnknown: safe, and it
   /// makes a surface-only cloud fail with "no free voxel" rather than invent free space.
   Unobserved unobserved = Unobserved::kUnknown;
