@@ -47,6 +47,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   iris_test.cpp
   lp_test.cpp
   map_files_test.cpp
+  map_preparation_test.cpp
   map_scenario_test.cpp
   matrix_map_test.cpp
   matrix_test.cpp

@@ -17,15 +17,16 @@
 #include "dfsr/datasets/random_field_map.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "support/expect_error.hpp"
+#include "support/real_maps.hpp"
 
 namespace dfsr::datasets {
 namespace {
 
 // Debian's liboctomap-dev location (the library's DFSR_DEFAULT_GEB079); tests that need the
 // file skip when it is absent.
-const std::string kGeb079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt";
+using testing::kGeb079;
 
-bool HaveGeb079() { return std::filesystem::exists(kGeb079); }
+bool HaveGeb079() { return testing::MissingRealMap(kGeb079).empty(); }
 
 double LargestFreeShare(const OccupancyGrid& g) {
   const FreeComponents fc = ComputeFreeComponents(g);

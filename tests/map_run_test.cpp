@@ -14,6 +14,7 @@
 #include "dfsr/bench/scenario_runner.hpp"
 #include "dfsr/datasets/map_scenario.hpp"
 #include "dfsr/datasets/voxel_file.hpp"
+#include "support/real_maps.hpp"
 #include "support/run_dfsr.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -23,8 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::Contains;
 
-const std::string kGeb079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt";
-const fs::path kOffice1 = fs::path(DFSR_SHARED_DATA) / "office1.pcd";
+using testing::kGeb079;
+using testing::kOffice1;
 
 /// Every event checked; a low coverage keeps the polyhedronization of a real map short.
 bench::RunConfig Checked() {
@@ -64,7 +65,7 @@ std::string TracksCsv(const datasets::Scenario& sc, const Vec3& shift, double un
 class MapRun : public testing::ScratchDir {};
 
 TEST_F(MapRun, Geb079WithPeopleAndWithReplayedTracks) {
-  if (!fs::exists(kGeb079)) GTEST_SKIP() << kGeb079 << " not installed";
+  DFSR_SKIP_WITHOUT(kGeb079);
   datasets::MapScenarioSpec spec;
   spec.path = kGeb079;
   spec.load.resolution = 0.1;
@@ -90,13 +91,10 @@ TEST_F(MapRun, Geb079WithPeopleAndWithReplayedTracks) {
 }
 
 TEST_F(MapRun, Office1CameraFrameScan) {
-  if (!fs::exists(kOffice1))
-    GTEST_SKIP() << kOffice1 << " is absent (the shared data folder sits beside the clone)";
+  DFSR_SKIP_WITHOUT(kOffice1);
   datasets::MapScenarioSpec spec;
   spec.path = kOffice1.string();
-  spec.load.up_axis = datasets::UpAxis::kMinusY;
-  spec.load.unknown_as = Cell::kFree;  // a bare scan: its points are the obstacles
-  spec.load.robot_radius = 0.15;
+  spec.load = testing::Office1LoadOptions();  // a bare scan: its points are the obstacles
   datasets::ScenarioOptions o;
   o.ticks = 40;
   const datasets::Scenario sc = datasets::MakeMapScenario(spec, 1, o);
@@ -153,7 +151,7 @@ class MapRunCommand : public testing::ScratchDir {
 };
 
 TEST_F(MapRunCommand, RunOnGeb079WritesAMapRow) {
-  if (!fs::exists(kGeb079)) GTEST_SKIP() << kGeb079 << " not installed";
+  DFSR_SKIP_WITHOUT(kGeb079);
   const testing::DfsrOutput o =
       Dfsr("run --map " + kGeb079 + " --res 0.1 --obstacles 1 --obstacle-size 0.4,0.4,1.0 " +
            "--obstacle-speed 0.8 --ticks 30 --coverage 0.3 --check-every 1 --quiet --out " +

@@ -212,6 +212,74 @@ TEST(OutputFaults, RoadmapFileOnAFullDisk) {
   fs::remove_all(logs);
 }
 
+/// A PNG cut short lacks its IEND chunk (the last 12 bytes).
+bool WholePng(const fs::path& path) {
+  const std::string png = testing::ReadFile(path);
+  return png.size() > 20 && png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 &&
+         png.compare(png.size() - 8, 4, "IEND") == 0;
+}
+
+// The pictures and exports (dfsr/viz): PNG figures, PLY and OBJ (+ MTL) meshes, a VTK series
+// and the HTML viewer, each on a disk filled to a few free-space levels: whole files, or a
+// failure naming the file and the reason, never a cut file or a temporary one left behind.
+TEST(OutputFaults, VizExportsOnAFullDisk) {
+  SmallDisk disk("viz_full", 1024);
+  REQUIRE_MOUNTED(disk);
+  const fs::path logs = LogDir("viz_full");
+  fs::create_directories(logs);
+  const fs::path map = logs / "blocks.voxels";
+  datasets::WriteVoxelFile(map.string(), testing::RandomBlockMap(1));
+  const std::string from = "--map " + map.string() + " --coverage 0.5 --quiet ";
+  struct Case {
+    std::string what, args;
+  };
+  const fs::path out = disk.dir() / "out";
+  const std::vector<Case> cases = {
+      {"render PNG figures", "render " + from + "--size 320x240 --out " + out.string()},
+      {"roadmap PLY", "roadmap " + from + "--out " + (out / "r.ply").string()},
+      {"roadmap OBJ", "roadmap " + from + "--out " + (out / "r.obj").string()},
+      {"render viewer", "render " + from + "--voxels --out " + (out / "v.html").string()},
+      {"run VTK series", "run --scenario cluster --scale 0.2 --ticks 4 --quiet --out " +
+                             (logs / "run").string() + " --export-vtk " + (out / "vtk").string()}};
+  for (const Case& c : cases) {
+    int failed = 0;
+    bool skipped = false;
+    for (std::size_t free : kFreeLevels) {
+      disk.Fill(free);
+      std::error_code ec;
+      fs::create_directories(out, ec);
+      const auto r = testing::RunDfsr(c.args, logs);
+      if (r.code != 0 && testing::Contains(r.err, "three.js not found")) {
+        skipped = true;  // a build without npm has no viewer to write
+        break;
+      }
+      ExpectWholeOrNamedFailure(r, disk.dir(),
+                                c.what + ", " + std::to_string(free) + " bytes free");
+      failed += r.code != 0 ? 1 : 0;
+      disk.RemoveFiller();
+      if (!fs::exists(out)) continue;
+      for (const auto& e : fs::recursive_directory_iterator(out)) {
+        const fs::path& p = e.path();
+        if (p.extension() == ".png") EXPECT_TRUE(WholePng(p)) << c.what << ": " << p;
+        if (p.extension() == ".obj") EXPECT_TRUE(fs::exists(fs::path(p).replace_extension(".mtl")));
+        if (p.extension() == ".html")
+          EXPECT_TRUE(testing::Contains(testing::ReadFile(p), "</html>")) << p;
+        if (p.extension() == ".vtp" || p.extension() == ".pvd")
+          EXPECT_TRUE(testing::Contains(testing::ReadFile(p), "</VTKFile>")) << p;
+        if (p.extension() == ".ply") {
+          const std::string ply = testing::ReadFile(p);
+          EXPECT_TRUE(testing::Contains(ply, "end_header")) << p;
+        }
+      }
+      if (r.code == 0 && c.what == "render PNG figures")
+        for (const char* f : {"map", "slice", "roadmap", "graph", "decomposition"})
+          EXPECT_TRUE(WholePng(out / (std::string(f) + ".png"))) << f;
+    }
+    if (!skipped) EXPECT_GE(failed, 1) << c.what << ": no space at all must fail";
+  }
+  fs::remove_all(logs);
+}
+
 TEST(OutputFaults, ReadOnlyOutputFolder) {
   SmallDisk disk("read_only", 256);
   REQUIRE_MOUNTED(disk);

@@ -19,6 +19,7 @@
 #include "dfsr/datasets/triangle_box_overlap.hpp"
 #include "dfsr/geometry/rng.hpp"
 #include "support/expect_error.hpp"
+#include "support/scratch_dir.hpp"
 #include "support/text.hpp"
 
 namespace dfsr::datasets {
@@ -59,22 +60,9 @@ void ExpectSameGrid(const OccupancyGrid& a, const OccupancyGrid& b) {
   EXPECT_EQ(a.Checksum(), b.Checksum());
 }
 
-class PointCloudFiles : public ::testing::Test {
+/// A scratch folder (testing::ScratchDir) that also writes clouds with Open3D.
+class PointCloudFiles : public testing::ScratchDir {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("dfsr_point_cloud_test_" +
-            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string Write(const std::string& name, const std::string& bytes) const {
-    const std::string p = Path(name);
-    std::ofstream(p, std::ios::binary) << bytes;
-    return p;
-  }
   /// `points` written by Open3D to `name` in the given PCD encoding (or PLY by extension).
   std::string WriteCloud(const std::string& name, const std::vector<Vec3>& points, bool ascii,
                          bool compressed) const {
@@ -88,7 +76,6 @@ class PointCloudFiles : public ::testing::Test {
     EXPECT_TRUE(open3d::io::WritePointCloud(p, cloud, option)) << p;
     return p;
   }
-  std::filesystem::path dir_;
 };
 
 TEST(TriangleBoxOverlap, AgreesWithDenseSamplingOfTheTriangle) {

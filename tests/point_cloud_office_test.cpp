@@ -7,17 +7,16 @@
 
 #include "dfsr/datasets/point_cloud_map.hpp"
 #include "dfsr/roadmap/safety.hpp"
+#include "support/real_maps.hpp"
 #include "support/roadmap_fixture.hpp"
 
 namespace dfsr::datasets {
 namespace {
 
-const std::filesystem::path kOffice1 = std::filesystem::path(DFSR_SHARED_DATA) / "office1.pcd";
+using testing::kOffice1;
 
 TEST(Office1, CameraFrameScanGivesAnExactlySafeRoadmap) {
-  if (!std::filesystem::exists(kOffice1)) {
-    GTEST_SKIP() << kOffice1 << " is absent (the shared data folder sits beside the clone)";
-  }
+  DFSR_SKIP_WITHOUT(kOffice1);
   PointCloudMapOptions o;
   o.up_axis = UpAxis::kMinusY;  // camera frame: y down, z forward
   o.resolution = 0.1;

@@ -8,6 +8,9 @@
 #include <regex>
 #include <string>
 
+#include "dfsr/datasets/voxel_file.hpp"
+#include "support/real_maps.hpp"
+#include "support/roadmap_fixture.hpp"
 #include "support/run_dfsr.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -16,8 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kGeb079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt";
-const fs::path kOffice1 = fs::path(DFSR_SHARED_DATA) / "office1.pcd";
+using testing::kGeb079;
+using testing::kOffice1;
 
 using Output = testing::DfsrOutput;
 using testing::Contains;
@@ -39,7 +42,7 @@ std::size_t Drawn(const open3d::geometry::Image& image) {
 }
 
 TEST_F(RenderCommand, RealScanToPlyAndObjMeshes) {
-  if (!fs::exists(kGeb079)) GTEST_SKIP() << kGeb079 << " not installed";
+  DFSR_SKIP_WITHOUT(kGeb079);
   for (const char* name : {"geb.ply", "geb.obj"}) {
     const Output o = Dfsr("roadmap --map " + kGeb079 + " --res 0.1 --coverage 0.2 --threads 2 " +
                           "--quiet --out " + Path(name));
@@ -57,7 +60,7 @@ TEST_F(RenderCommand, RealScanToPlyAndObjMeshes) {
 }
 
 TEST_F(RenderCommand, EveryFigureOfTheRealScan) {
-  if (!fs::exists(kGeb079)) GTEST_SKIP() << kGeb079 << " not installed";
+  DFSR_SKIP_WITHOUT(kGeb079);
   const Output o = Dfsr("render --map " + kGeb079 + " --res 0.1 --coverage 0.3 --threads 2 " +
                         "--quiet --size 480x320 --out " + Path("fig"));
   ASSERT_EQ(o.code, 0) << o.out << o.err;
@@ -71,9 +74,9 @@ TEST_F(RenderCommand, EveryFigureOfTheRealScan) {
 }
 
 TEST_F(RenderCommand, Office1ScanSlice) {
-  if (!fs::exists(kOffice1)) GTEST_SKIP() << kOffice1 << " is absent";
-  const Output o = Dfsr("render --map " + kOffice1.string() +
-                        " --up-axis -y --unknown-as free --res 0.1 --radius 0.15 --coverage 0.5 "
+  DFSR_SKIP_WITHOUT(kOffice1);
+  const Output o = Dfsr("render --map " + kOffice1.string() + " " + testing::kOffice1Flags +
+                        " --res 0.1 --coverage 0.5 "
                         "--threads 2 --quiet --figure slice --size 300x300 --out " +
                         Path("office.png"));
   ASSERT_EQ(o.code, 0) << o.out << o.err;
@@ -105,7 +108,63 @@ TEST_F(RenderCommand, RunExportsAVtkSeriesAndAViewer) {
   // The obstacles show as state-3 cells, and the run's pieces as state 2.
   EXPECT_TRUE(std::regex_search(vtp, std::regex("Name=\"state\"[^<]* 3 ")));
   EXPECT_TRUE(fs::exists(Path("html/cluster-default.html")));
-  EXPECT_TRUE(Contains(testing::ReadFile(Path("html/cluster-default.html")), "\"frames\":[{"));
+  const std::string html = testing::ReadFile(Path("html/cluster-default.html"));
+  EXPECT_TRUE(Contains(html, "\"frames\":[{"));
+  // The map's occupied voxels, the viewer's "map" layer (centres, then their size).
+  EXPECT_TRUE(std::regex_search(html, std::regex("\"voxels\":\\{\"c\":\\[-?[0-9]")))
+      << "no map voxels in the run viewer";
+}
+
+// `dfsr render --roadmap FILE` draws a roadmap file without rebuilding it: the same pictures as
+// rendering while building it, the map found from the file's source (or --map, checked against
+// the file's checksum), the build's options refused.
+TEST_F(RenderCommand, FromARoadmapFile) {
+  datasets::WriteVoxelFile(Path("blocks.voxels"), testing::RandomBlockMap(3));
+  const std::string map = "--map " + Path("blocks.voxels");
+  Output o = Dfsr("roadmap " + map + " --coverage 0.5 --quiet --out " + Path("r.dfsrmap"));
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  o = Dfsr("render " + map + " --coverage 0.5 --size 320x240 --quiet --out " + Path("built"));
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  o = Dfsr("render --roadmap " + Path("r.dfsrmap") + " --size 320x240 --quiet --out " +
+           Path("file"));
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  EXPECT_FALSE(Contains(o.out, "skipped")) << o.out;
+  for (const char* f : {"map", "slice", "roadmap", "graph", "decomposition"}) {
+    const std::string built = testing::ReadFile(Path(std::string("built/") + f + ".png"));
+    const std::string file = testing::ReadFile(Path(std::string("file/") + f + ".png"));
+    EXPECT_GT(file.size(), 500U) << f;
+    EXPECT_TRUE(built == file) << f << ": the file's picture differs from the built roadmap's";
+  }
+  // --map with other options than the file's is refused, naming both checksums' owner.
+  o = Dfsr("render --roadmap " + Path("r.dfsrmap") + " " + map +
+           " --crop 0,0,0,4,8,3 --quiet --out " + Path("x.png"));
+  EXPECT_NE(o.code, 0);
+  EXPECT_TRUE(Contains(o.err, "is not the one " + Path("r.dfsrmap") + " was built on")) << o.err;
+  // Without its map: the figures that need none, the map figure skipped (or refused alone).
+  fs::rename(Path("blocks.voxels"), Path("moved.voxels"));
+  o = Dfsr("render --roadmap " + Path("r.dfsrmap") + " --size 320x240 --quiet --out " +
+           Path("bare"));
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  EXPECT_TRUE(Contains(o.out, "skipped the map figure")) << o.out;
+  EXPECT_FALSE(fs::exists(Path("bare/map.png")));
+  EXPECT_TRUE(fs::exists(Path("bare/slice.png")));
+  o = Dfsr("render --roadmap " + Path("r.dfsrmap") + " --figure map --quiet --out " +
+           Path("m.png"));
+  EXPECT_NE(o.code, 0);
+  EXPECT_TRUE(Contains(o.err, "the map figure needs the map")) << o.err;
+  o = Dfsr("render --roadmap " + Path("r.dfsrmap") + " --map " + Path("moved.voxels") +
+           " --voxels --quiet --out " + Path("v.html"));
+  if (!Contains(o.err, "three.js")) {
+    ASSERT_EQ(o.code, 0) << o.out << o.err;
+    EXPECT_TRUE(std::regex_search(testing::ReadFile(Path("v.html")),
+                                  std::regex("\"voxels\":\\{\"c\":\\[-?[0-9]")));
+  }
+  o = Dfsr("render --roadmap " + Path("r.dfsrmap") + " --coverage 0.3 --out " + Path("x.png"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(Contains(o.err, "--coverage excludes --roadmap")) << o.err;
+  o = Dfsr("render --roadmap " + Path("absent.dfsrmap") + " --out " + Path("x.png"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(Contains(o.err, "absent.dfsrmap")) << o.err;
 }
 
 TEST_F(RenderCommand, RefusesWhatItCannotWrite) {

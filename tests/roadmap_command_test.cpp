@@ -1,13 +1,16 @@
 // `dfsr roadmap` as a user runs it: Debian's real geb079.bt scan (a low coverage, so it takes
 // seconds) and a raw voxel map in, statistics out, and a roadmap file that reads back.
 #include <gtest/gtest.h>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "dfsr/datasets/roadmap_file.hpp"
 #include "dfsr/datasets/voxel_file.hpp"
+#include "support/real_maps.hpp"
 #include "support/run_dfsr.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -16,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kGeb079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt";
+using testing::kGeb079;
 
 using Output = testing::DfsrOutput;
 using testing::Contains;
@@ -30,7 +33,7 @@ class RoadmapCommand : public testing::ScratchDir {
 };
 
 TEST_F(RoadmapCommand, RealScanToJsonAndBinary) {
-  if (!fs::exists(kGeb079)) GTEST_SKIP() << kGeb079 << " not installed";
+  DFSR_SKIP_WITHOUT(kGeb079);
   for (const char* name : {"geb.json", "geb.dfsrmap"}) {
     const Output o = Roadmap("--map " + kGeb079 + " --res 0.1 --radius 0.2 --coverage 0.2 " +
                              "--threads 2 --quiet --out " + Path(name));
@@ -125,6 +128,52 @@ TEST_F(RoadmapCommand, BadInputIsAClearError) {
   EXPECT_EQ(o.code, 2);
   EXPECT_TRUE(Contains(o.err, "excludes")) << o.err;
   EXPECT_FALSE(fs::exists(Path("x.json")));
+}
+
+// Map preparation on the command line: crop, outlier filter, ground and ceiling, printed and
+// recorded in the file's map; bad values are usage errors naming the option and the fault.
+TEST_F(RoadmapCommand, PreparationOptionsAndTheirRefusals) {
+  OccupancyGrid g(Index3(30, 20, 10), Vec3(1, 2, 0), 0.1);  // 3 x 2 x 1 m at (1, 2, 0)
+  g.FillBox(Aabb{Vec3(2, 2, 0), Vec3(2.5, 3, 1)}, Cell::kOccupied);
+  g.set(25, 15, 5, Cell::kOccupied);  // a lone voxel
+  datasets::WriteVoxelFile(Path("room.voxels"), g);
+  const std::string map = "--map " + Path("room.voxels");
+  Output o = Roadmap(map + " --crop 1.5,2,0,4,4,1 --outlier-neighbours 1 --ground 0.15 " +
+                     "--ceiling 0.85 --quiet --out " + Path("room.json"));
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  EXPECT_TRUE(Contains(o.out, "crop to (1.5, 2, 0) - (4, 4, 1) m: 1000 voxels cut")) << o.out;
+  EXPECT_TRUE(Contains(o.out, "1 voxels dropped")) << o.out;
+  EXPECT_TRUE(Contains(o.out, "ground below 0.15 m: 900 voxels")) << o.out;  // 2 layers of 25 x 20,
+  EXPECT_TRUE(Contains(o.out, "ceiling above 0.85 m: 900 voxels")) << o.out;  // less the block
+  const datasets::RoadmapFile f = datasets::ReadRoadmapFile(Path("room.json"));
+  EXPECT_EQ(f.map.dims, (std::array<int, 3>{25, 20, 10}));
+  EXPECT_NEAR(f.map.origin[0], 1.5, 1e-12);
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--crop 1,2,0,4,4,nan", "--crop: crop box (1, 2, 0) to (4, 4, nan) is not finite"},
+           {"--crop 4,2,0,1,4,1", "is inverted along x"},
+           {"--crop 1,2,0,4,4,0", "is empty (no thickness along z)"},
+           {"--crop 1,2,3", "expected X0,Y0,Z0,X1,Y1,Z1, six numbers"},
+           {"--outlier-neighbours 27", "--outlier-neighbours"},
+           {"--ground nan", "--ground"}}) {
+    o = Roadmap(map + " " + args + " --quiet --out " + Path("x.json"));
+    EXPECT_EQ(o.code, 2) << args << ": " << o.err;
+    EXPECT_TRUE(Contains(o.err, message)) << args << ": " << o.err;
+  }
+  // Judged against the map: a box beside it, a ground above it, a ground over the ceiling.
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--crop 10,10,10,11,11,11", "holds none of the map"},
+           {"--ground 3", "ground height 3 m lies outside the map (z 0 to 1 m"},
+           {"--ground 0.6 --ceiling 0.4", "must lie below the ceiling"}}) {
+    o = Roadmap(map + " " + args + " --quiet --out " + Path("x.json"));
+    EXPECT_NE(o.code, 0) << args;
+    EXPECT_NE(o.code, 3) << args;
+    EXPECT_TRUE(Contains(o.err, Path("room.voxels")) && Contains(o.err, message))
+        << args << ": " << o.err;
+  }
+  EXPECT_FALSE(fs::exists(Path("x.json")));
+  o = Roadmap("--scenario cluster --ground 0.2 --quiet --out " + Path("x.json"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(Contains(o.err, "--ground requires --map")) << o.err;
 }
 
 }  // namespace

@@ -99,5 +99,26 @@ TEST_F(Viewer, ARunsLastFrameShowsItsObstaclesAndPieces) {
   EXPECT_GT(green, 200U);
 }
 
+TEST_F(Viewer, ARunsMapLayerShowsTheMapsVoxels) {
+  if (Chromium().empty() && std::getenv("CI") == nullptr)
+    GTEST_SKIP() << "chromium is not installed: apt-get install -y chromium to run this test";
+  const testing::DfsrOutput o =
+      testing::RunDfsr("run --scenario cluster --scale 0.5 --ticks 2 --quiet --out " + Path("out") +
+                           " --export-html " + Path("html"),
+                       dir_ / "run");
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  // The map layer is off until toggled; #show=map turns it on. Its lit grey (#969696) boxes:
+  // grey pixels (no hue), neither the white background nor the black graph.
+  const auto grey = [](int r, int g, int b) {
+    return std::abs(r - g) < 8 && std::abs(g - b) < 8 && r > 60 && r < 225;
+  };
+  const std::string page = "file://" + Path("html/cluster-default.html");
+  const std::size_t without = Count(Screenshot(page), grey);
+  const std::size_t with = Count(Screenshot(page + "#show=map"), grey);
+  RecordProperty("grey_without", std::to_string(without));
+  RecordProperty("grey_with", std::to_string(with));
+  EXPECT_GT(with, without + 800U * 600U / 50) << "the map layer shows no voxels";
+}
+
 }  // namespace
 }  // namespace dfsr

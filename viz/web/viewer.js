@@ -130,6 +130,10 @@
     document.getElementById('time').value = k;
   }
 
+  // file://...html#show=map,decomposed turns those layers on at load (e.g. for a screenshot).
+  const shown = /show=([a-z,]+)/.exec(window.location.hash);
+  if (shown) for (const k of shown[1].split(',')) if (k in layers) layers[k] = true;
+
   // The controls panel: a checkbox per layer, a time slider and a play button.
   const panel = document.getElementById('panel');
   for (const k of Object.keys(layers)) {
