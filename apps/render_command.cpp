@@ -61,6 +61,10 @@ struct RenderInput {
 /// file's checksum names. --map that gives another grid is an error; the source, a note.
 void AddMapOfFile(const RenderArgs& a, RenderInput& in) {
   const datasets::RoadmapMapInfo& m = in.file.map;
+  // --radius may come with the other map options; it must be the file's.
+  if (a.map.map_file.radius && *a.map.map_file.radius != m.robot_radius)
+    throw Error("--radius " + std::to_string(*a.map.map_file.radius) + ": " + a.roadmap +
+                " was built for a robot radius of " + std::to_string(m.robot_radius) + " m");
   if (!a.map.map_file.path.empty()) {
     OccupancyGrid g = datasets::LoadMap(a.map.map_file.path, a.map.map_file.LoadOptions());
     if (g.Checksum() != m.checksum)
@@ -242,12 +246,13 @@ Command AddRenderCommand(CLI::App& dfsr) {
                       "used if it reads back to the same grid")
           ->type_name("ROADMAP")
           ->check(CLI::ExistingFile);
-  // A file is drawn as it is: the options that build a roadmap do not apply to it.
+  // A file is drawn as it is: the options that build a roadmap do not apply to it (--radius,
+  // a map option, must match the file's).
   for (const CLI::Option* o : cmd->get_options()) {
     const std::string& name = o->get_name();
     if (name == "--scenario" || name == "--seed" || name == "--coverage" || name == "--threads" ||
         name == "--seed-generator" || name == "--stabbing" || name == "--graph-update" ||
-        name == "--door" || name == "--radius")
+        name == "--door")
       file->excludes(cmd->get_option(name));
   }
   std::vector<std::string> names = viz::FigureNames();
