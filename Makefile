@@ -18,7 +18,7 @@ TIDY_FLAGS   ?= --quiet
 
 # The quick loop: the unit and oracle tests that are neither slow nor integration tests (labels:
 # tests/CMakeLists.txt), and only the executables they need.
-CHECK_TARGETS ?= dfsr_unit_tests dfsr_oracle_tests dfsr_cgal_tests
+CHECK_TARGETS ?= dfsr_unit_tests dfsr_thread_tests dfsr_oracle_tests dfsr_cgal_tests
 CHECK_LABELS  ?= -L 'unit|oracle' -LE 'slow|integration'
 
 # Sanitizer builds (cmake/DfsrSanitizers.cmake), each building only what it runs. Sanitized
@@ -29,22 +29,25 @@ SAN_BUILD_ARGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEB
 # One tree serves `make asan` and `make fuzz`: clang with ASan + UBSan and libFuzzer's coverage
 # instrumentation (DFSR_FUZZ), so CI compiles the libraries under ASan once, not twice.
 ASAN_CONFIGURE = cmake -S . -B $(ASAN_DIR) -DDFSR_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ $(SAN_BUILD_ARGS) $(CMAKE_ARGS)
-# ASan + UBSan + LeakSanitizer: the quick loop's tests plus the point-cloud ones (all of `unit`
-# and `oracle` that are neither slow nor integration tests).
-ASAN_TARGETS ?= $(CHECK_TARGETS) dfsr_point_cloud_tests
+# ASan + UBSan + LeakSanitizer: every executable of `unit` and `oracle` tests that are neither
+# slow nor integration tests (the quick loop's, planning, point clouds, pictures, hostile scenes).
+# They need no library the quick loop's do not, so the extra cost is their own test files.
+ASAN_TARGETS ?= $(CHECK_TARGETS) dfsr_planning_tests dfsr_point_cloud_tests dfsr_viz_tests \
+                dfsr_hostile_tests
 ASAN_LABELS  ?= $(CHECK_LABELS)
 ASAN_ENV     ?= ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
                 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
                 LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitizers/lsan.supp:print_suppressions=0
-# TSan (g++; its own tree): the threaded code. The worker pool, the parallel polyhedronization
-# and the parallel door LPs (WorkerPool.*, Polyhedronization.*, Determinism.*: up to 4 threads
-# on however many cores), and `dfsr bench --jobs 2` whose children run 4 threads each
-# (cli.bench_threads).
-TSAN_TARGETS ?= dfsr_unit_tests dfsr
-TSAN_TESTS   ?= ^(WorkerPool|Polyhedronization|Determinism)\.|^cli\.bench_threads$$
+# TSan (g++; its own tree): the `threads` label. The worker pool, the parallel polyhedronization
+# and the parallel door LPs (dfsr_thread_tests: up to 4 threads on however many cores), and
+# `dfsr bench --jobs 2` whose children run 4 threads each (cli.bench_threads). Three test files
+# and the dfsr binary: the rest of the suite is not compiled under TSan.
+TSAN_TARGETS ?= dfsr_thread_tests dfsr
+TSAN_LABELS  ?= -L threads
 TSAN_ENV     ?= TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/scripts/sanitizers/tsan.supp
-# Fuzzing (fuzz/README.md): every target for FUZZ_SECONDS; a crash fails.
-FUZZ_SECONDS ?= 8
+# Fuzzing (fuzz/README.md): every target (eight) for FUZZ_SECONDS; a crash fails. 7 s each is
+# about a minute in all, CI's budget for it.
+FUZZ_SECONDS ?= 7
 
 # The project's own sources (never build trees or third-party code).
 SOURCE_DIRS  := kernel variants bench datasets reports tests apps fuzz
@@ -98,7 +101,7 @@ asan: deps
 tsan: deps
 	cmake -S . -B $(TSAN_DIR) -DDFSR_TSAN=ON $(SAN_BUILD_ARGS) $(CMAKE_ARGS)
 	cmake --build $(TSAN_DIR) -j$(JOBS) --target $(TSAN_TARGETS)
-	$(TSAN_ENV) ctest --test-dir $(TSAN_DIR) $(CTEST_ARGS) -R '$(TSAN_TESTS)'
+	$(TSAN_ENV) ctest --test-dir $(TSAN_DIR) $(CTEST_ARGS) $(TSAN_LABELS)
 
 # libFuzzer ships with clang (libclang-rt-14-dev); only the fuzz targets and their libraries.
 fuzz: deps

@@ -4,6 +4,7 @@
 #   integration  runs the dfsr binary, a whole scenario, GNU parallel or Slurm
 #   slow         takes more than about 10 s on its own
 #   full         the full scenarios checked after every event: `make test-full`, not `make test`
+#   threads      runs threads or child processes: what `make tsan` runs under ThreadSanitizer
 #   slurm, parallel  need those tools (exit 77 = skipped without them)
 # `make check` runs `-L 'unit|oracle' -LE 'slow|integration'` (the quick loop); `make test` runs
 # everything but `full`. A GoogleTest file's labels are those of the executable it is listed in below.
@@ -41,7 +42,6 @@ endfunction()
 dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_json::nlohmann_json
   SOURCES
   datasets_test.cpp
-  determinism_test.cpp
   firi_test.cpp
   fnv1a_test.cpp
   iris_test.cpp
@@ -55,7 +55,6 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   obb_fit_test.cpp
   obstacle_csv_test.cpp
   occupancy_grid_test.cpp
-  polyhedronization_test.cpp
   polytope_test.cpp
   redundancy_check_test.cpp
   report_test.cpp
@@ -68,7 +67,12 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   seed_generator_contract_test.cpp
   stabbing_index_test.cpp
   test_support_test.cpp
-  variants_registry_test.cpp
+  variants_registry_test.cpp)
+# The threaded code (worker pool, parallel polyhedronization, parallel door LPs: up to 4 threads
+# on however many cores), apart so that `make tsan` compiles three test files, not the suite.
+dfsr_gtest(dfsr_thread_tests LABELS unit threads LIBRARIES dfsr_bench SOURCES
+  determinism_test.cpp
+  polyhedronization_test.cpp
   worker_pool_test.cpp)
 # Navigation (planning/): search against Floyd-Warshall, the QP solver against a brute-force
 # reference on both linear solvers, corridor trajectories on random corridors.
@@ -260,7 +264,9 @@ endif()
 # needs a label (the GoogleTest ones get theirs from dfsr_gtest).
 get_property(DFSR_SCRIPT_TESTS DIRECTORY PROPERTY TESTS)
 foreach(test IN LISTS DFSR_SCRIPT_TESTS)
-  if(test MATCHES "^cli\\.")
+  if(test STREQUAL "cli.bench_threads")
+    set_tests_properties(${test} PROPERTIES LABELS "integration;threads")
+  elseif(test MATCHES "^cli\\.")
     set_tests_properties(${test} PROPERTIES LABELS integration)
   endif()
   get_test_property(${test} LABELS labels)
