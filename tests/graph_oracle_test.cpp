@@ -6,6 +6,8 @@
 
 #include <chrono>
 #include <functional>
+#include <tuple>
+#include <vector>
 
 #include "dfsr/roadmap/oracles.hpp"
 #include "dfsr/variants/exact_safety.hpp"
@@ -221,6 +223,70 @@ TEST(SafetyCandidates, AWrongCachedBoxCannotHideAViolation) {
   const Index3 v = map.grid.VoxelOf(c);
   map.grid.set(v.x(), v.y(), v.z(), Cell::kOccupied);
   EXPECT_GE(oracle::ExactStaticViolations(rm.hierarchy()[0].piece, map), 1U);
+}
+
+// Everything a report says about the graph (not how much work it took).
+std::vector<std::uint64_t> Findings(const GraphOracleReport& r) {
+  return {r.leaves,         r.pairs,           r.near_threshold, r.missing_vertices,
+          r.extra_vertices, r.missing_edges,   r.extra_edges,    r.width_mismatches,
+          r.doors_outside,  r.cost_mismatches, r.rooms_outside,  r.asymmetric};
+}
+
+// A memo reused across events reports exactly what a fresh check does, and reuses most answers.
+TEST(GraphOracleMemo, ReportsWhatAFreshCheckReportsAcrossEvents) {
+  auto s = testing::BuildSmallRoadmap(3);
+  DynamicRoadmap& rm = *s.roadmap;
+  const int o = rm.AddObstacle();
+  oracle::GraphOracleMemo memo;
+  oracle::GraphOracleOptions opt;
+  opt.exact_sample = 4;
+  std::uint64_t reused = 0;
+  for (int event = 0; event < 6; ++event) {
+    if (event > 0) rm.Restore(o);
+    rm.Place(o, Obb::FromYaw(Vec3(2.0 + 0.9 * event, 4, 1.5), 0.3 * event, Vec3(0.5, 0.4, 0.8)));
+    rm.UpdateGraph();
+    opt.sample_salt = static_cast<std::uint64_t>(event);
+    const GraphOracleReport fresh = CheckGraph(rm.hierarchy(), rm.graph(), opt);
+    const GraphOracleReport with = CheckGraph(rm.hierarchy(), rm.graph(), opt, &memo);
+    EXPECT_TRUE(fresh.ok()) << fresh.Describe();
+    EXPECT_EQ(Findings(with), Findings(fresh)) << with.Describe() << " vs " << fresh.Describe();
+    EXPECT_EQ(fresh.memo_hits, 0U);
+    EXPECT_EQ(memo.leaf_count(), fresh.leaves);
+    EXPECT_LE(memo.pair_count(), fresh.pairs);
+    if (event > 0) reused += with.memo_hits;
+    EXPECT_LE(with.double_lps, fresh.double_lps);
+  }
+  EXPECT_GT(reused, 0U);
+}
+
+// Answers are keyed by the leaves' rows, not their ids: a memo filled on one roadmap, then used
+// on another whose leaves have the same ids and other rows, gives that roadmap's own report, and
+// still catches a bug planted there.
+TEST(GraphOracleMemo, AnotherHierarchyUnderTheSameIdsIsCheckedAfresh) {
+  const auto first = testing::BuildSmallRoadmap(3);
+  const auto second = testing::BuildSmallRoadmap(5);
+  const Hierarchy& h = second.roadmap->hierarchy();
+  const NavigationGraph& g = second.roadmap->graph();
+  oracle::GraphOracleMemo memo;
+  ASSERT_TRUE(CheckGraph(first.roadmap->hierarchy(), first.roadmap->graph(), {}, &memo).ok());
+  const GraphOracleReport fresh = CheckGraph(h, g);
+  const GraphOracleReport with = CheckGraph(h, g, {}, &memo);
+  EXPECT_EQ(Findings(with), Findings(fresh)) << with.Describe() << " vs " << fresh.Describe();
+  // The same graph with one width wrong: the memo holds that pair's answer, and the graph is
+  // compared with it afresh.
+  NodeId a0 = kNoNode, b0 = kNoNode;
+  for (NodeId a : g.Vertices())
+    for (const GraphEdge& e : g.Neighbors(a))
+      if (a < e.other && a0 == kNoNode) std::tie(a0, b0) = std::pair{a, e.other};
+  ASSERT_NE(a0, kNoNode);
+  const NavigationGraph bad = Edited(h, g, [&](NodeId a, GraphEdge& e) {
+    if (a == a0 && e.other == b0) e.width *= 0.999;
+    return true;
+  });
+  const GraphOracleReport planted = CheckGraph(h, bad, {}, &memo);
+  EXPECT_EQ(planted.width_mismatches, 1U) << planted.Describe();
+  EXPECT_GT(planted.memo_hits, 0U);
+  EXPECT_EQ(planted.double_lps, 0U);  // Every answer reused: nothing but the graph changed.
 }
 
 // The oracle's cost on the reduced cluster's graph: double LPs on every pair, exact on a

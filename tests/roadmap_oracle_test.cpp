@@ -45,6 +45,8 @@ TEST_P(RoadmapOracle, IncrementalEqualsRebuiltSafeAndRestores) {
     for (int i = 0; i < 3; ++i) ids.push_back(rm.AddObstacle());
     std::vector<std::optional<Obb>> placed(ids.size());  // The poses as placed, not inflated.
     std::size_t decomposed = 0, restored = 0;
+    oracle::GraphOracleMemo
+        memo;  // As the scenario runner checks: answers of unchanged leaves reused.
     for (int event = 0; event < 60; ++event) {
       const int o = ids[static_cast<std::size_t>(event) % ids.size()];
       restored += rm.Restore(o);
@@ -58,7 +60,7 @@ TEST_P(RoadmapOracle, IncrementalEqualsRebuiltSafeAndRestores) {
       oracle::GraphOracleOptions go;
       go.exact_sample = 64;  // Another 1/64 of the pairs exactly at each event.
       go.sample_salt = static_cast<std::uint64_t>(event);
-      const oracle::GraphOracleReport g = oracle::CheckGraph(rm.hierarchy(), rm.graph(), go);
+      const oracle::GraphOracleReport g = oracle::CheckGraph(rm.hierarchy(), rm.graph(), go, &memo);
       ASSERT_TRUE(g.ok()) << "event " << event << ": " << g.Describe();
       ASSERT_EQ(oracle::ExactDynamicViolations(rm, placed, s.cspace.robot_radius), 0U)
           << "event " << event;

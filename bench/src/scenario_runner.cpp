@@ -191,6 +191,9 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   gopt.ball_centre_doors = variants::CapabilitiesOf(Seam::kDoor, cfg.variants[Seam::kDoor])
                                .Provides(variants::Capability::kBallCentreDoors);
   oracle::GraphOracleReport graph_stats;
+  // The graph oracle's LP answers for leaves an event left alone, reused from check to check
+  // (the same report as without it: GraphOracleMemo).
+  oracle::GraphOracleMemo graph_memo;
   double graph_oracle_s = 0.0;
   auto check = [&](bool force) {
     if (cfg.check_every <= 0) return;
@@ -214,11 +217,13 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
     // rebuild through a fresh door builder; an event fails if either finds a difference.
     gopt.sample_salt = rec.checks.checked_events;  // Another exact sample each check.
     const oracle::GraphOracleReport g =
-        oracle::CheckGraph(roadmap.hierarchy(), roadmap.graph(), gopt);
+        oracle::CheckGraph(roadmap.hierarchy(), roadmap.graph(), gopt, &graph_memo);
     graph_oracle_s += Seconds(s1, Clock::now());
     graph_stats.pairs += g.pairs;
     graph_stats.exact_lps += g.exact_lps;
     graph_stats.near_threshold += g.near_threshold;
+    graph_stats.double_lps += g.double_lps;
+    graph_stats.memo_hits += g.memo_hits;
     const GraphDiff d = CompareWithRebuilt(roadmap);
     if (!g.ok() || !d.empty()) {
       ++rec.checks.graph_mismatches;
@@ -375,7 +380,8 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
       << oracle_stats.lps << " exact LPs, " << oracle_stats.unsafe << " unsafe, "
       << rec.checks.known_misses << " known misses of the points query); independent graph "
       << "oracle " << graph_oracle_s << " s (" << graph_stats.pairs << " pairs, "
-      << graph_stats.exact_lps << " exact LPs, " << graph_stats.near_threshold
+      << graph_stats.double_lps << " double and " << graph_stats.exact_lps << " exact LPs, "
+      << graph_stats.memo_hits << " answers reused, " << graph_stats.near_threshold
       << " near the threshold)";
     say(s.str());
   }

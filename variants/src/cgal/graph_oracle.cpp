@@ -3,6 +3,7 @@
 #include "dfsr/variants/graph_oracle.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -27,12 +28,29 @@ bool Inside(std::span<const Halfspace> rows, const Vec3& p, double radius, doubl
       rows, [&](const Halfspace& r) { return r.n.dot(p) - r.d + radius * r.n.norm() <= tol; });
 }
 
+// Bit for bit (not ==, which equates 0.0 and -0.0): the memo's answers are for exactly these
+// numbers.
+bool SameBits(double x, double y) {
+  return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+}
+bool SameRows(std::span<const Halfspace> a, std::span<const Halfspace> b) {
+  return std::ranges::equal(a, b, [](const Halfspace& x, const Halfspace& y) {
+    return SameBits(x.n.x(), y.n.x()) && SameBits(x.n.y(), y.n.y()) && SameBits(x.n.z(), y.n.z()) &&
+           SameBits(x.d, y.d);
+  });
+}
+
 }  // namespace
+
+std::size_t GraphOracleMemo::leaf_count() const {
+  return static_cast<std::size_t>(
+      std::ranges::count_if(leaves_, [](const Leaf& l) { return !l.rows.empty(); }));
+}
 
 std::string GraphOracleReport::Describe() const {
   std::ostringstream s;
   s << leaves << " leaves, " << pairs << " pairs (" << double_lps << " double LPs, " << exact_lps
-    << " exact, " << near_threshold << " near the threshold)";
+    << " exact, " << memo_hits << " answers reused, " << near_threshold << " near the threshold)";
   auto add = [&](const char* what, std::uint64_t n) {
     if (n > 0) s << ", " << n << " " << what;
   };
@@ -49,7 +67,9 @@ std::string GraphOracleReport::Describe() const {
 }
 
 GraphOracleReport CheckGraph(const Hierarchy& h, const NavigationGraph& graph,
-                             const GraphOracleOptions& o) {
+                             const GraphOracleOptions& o, GraphOracleMemo* memo) {
+  GraphOracleMemo local;
+  GraphOracleMemo& m = memo != nullptr ? *memo : local;
   GraphOracleReport rep;
   const std::vector<NodeId> leaves = h.Leaves();
   rep.leaves = leaves.size();
@@ -69,33 +89,71 @@ GraphOracleReport CheckGraph(const Hierarchy& h, const NavigationGraph& graph,
     if (static_cast<std::size_t>(id) >= is_leaf.size() || !is_leaf[static_cast<std::size_t>(id)])
       ++rep.extra_vertices;
 
-  // Candidate pairs: boxes that contain the leaves, from the rows (BoundsOfRows: certified by
-  // the dual, so never too small), padded for rounding, swept along x.
+  // Each leaf's memo entry, brought up to date: its box recomputed (and a new stamp, which
+  // voids its pairs' answers) only if its rows changed. Entries of non-leaves are dropped.
+  m.leaves_.resize(std::max(m.leaves_.size(), h.capacity()));
+  for (std::size_t id = 0; id < m.leaves_.size(); ++id)
+    if (id >= is_leaf.size() || !is_leaf[id]) m.leaves_[id] = {};
+  for (NodeId id : leaves) {
+    GraphOracleMemo::Leaf& leaf = m.leaves_[static_cast<std::size_t>(id)];
+    const std::span<const Halfspace> rows = rows_of(id);
+    if (leaf.stamp != 0 && SameRows(leaf.rows, rows)) {
+      ++rep.memo_hits;
+      continue;
+    }
+    leaf.rows.assign(rows.begin(), rows.end());
+    // A box that contains the leaf, from the rows (BoundsOfRows: certified by the dual, so
+    // never too small), padded for rounding.
+    leaf.box = RowBounds(rows).Padded(1e-6);
+    leaf.stamp = m.next_stamp_++;
+  }
+
+  // Candidate pairs: leaves whose boxes overlap, swept along x.
   struct Boxed {
     NodeId id;
-    Aabb box;
+    const GraphOracleMemo::Leaf* leaf;
   };
   std::vector<Boxed> boxed;
-  for (NodeId id : leaves) {
-    boxed.push_back({id, RowBounds(rows_of(id)).Padded(1e-6)});
-  }
-  std::ranges::sort(boxed,
-                    [](const Boxed& x, const Boxed& y) { return x.box.lo.x() < y.box.lo.x(); });
+  boxed.reserve(leaves.size());
+  for (NodeId id : leaves) boxed.push_back({id, &m.leaves_[static_cast<std::size_t>(id)]});
+  std::ranges::sort(boxed, [](const Boxed& x, const Boxed& y) {
+    return x.leaf->box.lo.x() < y.leaf->box.lo.x();
+  });
 
-  // Each graph edge (a < b) the candidate loop settles; the rest are extra.
+  // Each graph edge (a < b) the candidate loop settles; the rest are extra. The pairs' memo
+  // entries this call uses become the memo's (the others are dropped).
+  std::unordered_map<std::uint64_t, GraphOracleMemo::Pair> used;
+  used.reserve(m.pairs_.size() + boxed.size());
   std::uint64_t settled = 0;
   const double eps = o.edge_epsilon;
   for (std::size_t i = 0; i < boxed.size(); ++i)
-    for (std::size_t j = i + 1; j < boxed.size() && boxed[j].box.lo.x() <= boxed[i].box.hi.x();
-         ++j) {
-      if (!boxed[i].box.Overlaps(boxed[j].box)) continue;
-      const NodeId a = std::min(boxed[i].id, boxed[j].id);
-      const NodeId b = std::max(boxed[i].id, boxed[j].id);
+    for (std::size_t j = i + 1;
+         j < boxed.size() && boxed[j].leaf->box.lo.x() <= boxed[i].leaf->box.hi.x(); ++j) {
+      if (!boxed[i].leaf->box.Overlaps(boxed[j].leaf->box)) continue;
+      const bool i_first = boxed[i].id < boxed[j].id;
+      const NodeId a = i_first ? boxed[i].id : boxed[j].id;
+      const NodeId b = i_first ? boxed[j].id : boxed[i].id;
+      const GraphOracleMemo::Leaf& leaf_a = *(i_first ? boxed[i].leaf : boxed[j].leaf);
+      const GraphOracleMemo::Leaf& leaf_b = *(i_first ? boxed[j].leaf : boxed[i].leaf);
       ++rep.pairs;
       const GraphEdge* e = FindEdge(graph, a, b);
       if (e != nullptr) ++settled;
-      const OracleBall ball = LargestBall(rows_of(a), rows_of(b));
-      ++rep.double_lps;
+      const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+                                static_cast<std::uint32_t>(b);
+      GraphOracleMemo::Pair answer;
+      const auto known = m.pairs_.find(key);
+      if (known != m.pairs_.end() && known->second.stamp_a == leaf_a.stamp &&
+          known->second.stamp_b == leaf_b.stamp) {
+        answer = known->second;
+        ++rep.memo_hits;
+      } else {
+        const OracleBall ball = LargestBall(rows_of(a), rows_of(b));
+        ++rep.double_lps;
+        answer.stamp_a = leaf_a.stamp;
+        answer.stamp_b = leaf_b.stamp;
+        answer.radius = ball.radius;
+        answer.ok = ball.ok;
+      }
       // The exact LP decides where the double answer is not enough to judge, and on a sample.
       const bool sampled =
           o.exact_sample > 0 &&
@@ -103,15 +161,23 @@ GraphOracleReport CheckGraph(const Hierarchy& h, const NavigationGraph& graph,
                       o.sample_salt) %
                   o.exact_sample ==
               0;
-      const bool double_adjacent = ball.ok && ball.radius >= eps;
-      const bool exact = sampled || !ball.ok || std::abs(ball.radius - eps) <= 10.0 * o.width_tol ||
+      const bool double_adjacent = answer.ok && answer.radius >= eps;
+      const bool exact = sampled || !answer.ok ||
+                         std::abs(answer.radius - eps) <= 10.0 * o.width_tol ||
                          (e != nullptr) != double_adjacent ||
-                         (e != nullptr && std::abs(e->width - ball.radius) > o.width_tol);
-      double radius = ball.radius;
+                         (e != nullptr && std::abs(e->width - answer.radius) > o.width_tol);
+      double radius = answer.radius;
       if (exact) {
-        ++rep.exact_lps;
-        radius = ExactChebyshevRadius(rows_of(a), rows_of(b));
+        if (answer.has_exact) {
+          ++rep.memo_hits;
+        } else {
+          ++rep.exact_lps;
+          answer.exact_radius = ExactChebyshevRadius(rows_of(a), rows_of(b));
+          answer.has_exact = true;
+        }
+        radius = answer.exact_radius;
       }
+      used[key] = answer;
       if (exact && std::abs(radius - eps) <= o.width_tol) {
         ++rep.near_threshold;  // Either answer is right to the door builder's accuracy.
       } else if ((e != nullptr) != (radius >= eps)) {
@@ -121,7 +187,7 @@ GraphOracleReport CheckGraph(const Hierarchy& h, const NavigationGraph& graph,
       if (e == nullptr) continue;
       if (!(std::abs(e->width - radius) <= o.width_tol)) ++rep.width_mismatches;
     }
-
+  m.pairs_ = std::move(used);
   // Every edge of the graph: its door, cost and reverse edge; edges between non-leaves or
   // pairs whose boxes do not overlap are extra.
   std::uint64_t edges = 0;

@@ -9,6 +9,8 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "dfsr/roadmap/hierarchy.hpp"
 #include "dfsr/roadmap/navigation_graph.hpp"
@@ -46,6 +48,9 @@ struct GraphOracleReport {
   std::uint64_t leaves = 0, pairs = 0;  ///< Leaves and candidate pairs looked at.
   std::uint64_t double_lps = 0;         ///< Pairs solved by the oracles' double LP.
   std::uint64_t exact_lps = 0;          ///< Pairs solved by the exact LP.
+  /// Answers (a leaf's box, a pair's double or exact LP) taken from a GraphOracleMemo instead
+  /// of being solved again: they were computed from the same rows, bit for bit.
+  std::uint64_t memo_hits = 0;
   /// Pairs whose exact radius is within width_tol of edge_epsilon: the door builder's double
   /// LP may decide them either way, so the graph's choice is accepted (and counted).
   std::uint64_t near_threshold = 0;
@@ -65,10 +70,45 @@ struct GraphOracleReport {
   std::string Describe() const;
 };
 
+/// What CheckGraph may keep from one call to the next: each leaf's rows (a copy) with the box
+/// computed from them, and each candidate pair's LP answers. An answer is reused only while both
+/// leaves' rows are bit-identical to those it was computed from, and it is the answer the same
+/// deterministic LP would give again, so a call with a memo reports exactly what a call without
+/// one does; the graph under test is compared afresh every call. A run checked after each event
+/// changes few leaves per check, and most of the oracle's LPs would repeat the last check's.
+/// Entries of leaves and pairs the last call did not see are dropped. Not thread-safe.
+class GraphOracleMemo {
+ public:
+  /// Leaves and pairs currently remembered.
+  std::size_t leaf_count() const;
+  std::size_t pair_count() const { return pairs_.size(); }
+
+ private:
+  friend GraphOracleReport CheckGraph(const Hierarchy&, const NavigationGraph&,
+                                      const GraphOracleOptions&, GraphOracleMemo*);
+  struct Leaf {
+    std::vector<Halfspace> rows;  ///< Empty: no entry.
+    Aabb box;
+    std::uint64_t stamp = 0;  ///< Changes whenever rows do (pairs record it).
+  };
+  struct Pair {
+    std::uint64_t stamp_a = 0, stamp_b = 0;  ///< The leaves' stamps the answers are for.
+    double radius = 0.0;                     ///< The double LP's radius.
+    bool ok = false;                         ///< The double LP ended optimal.
+    bool has_exact = false;                  ///< exact_radius holds the exact LP's answer.
+    double exact_radius = 0.0;
+  };
+  std::vector<Leaf> leaves_;                       // By node id.
+  std::unordered_map<std::uint64_t, Pair> pairs_;  // By (a << 32 | b), a < b.
+  std::uint64_t next_stamp_ = 1;
+};
+
 /// Checks `graph` against the leaves of `h` (Hierarchy::Leaves()): vertices, every edge's
-/// presence, width, door and cost, and every adjacent pair's edge. Throws dfsr::Error if a
-/// leaf's rows are unbounded.
+/// presence, width, door and cost, and every adjacent pair's edge. With `memo`, LP answers for
+/// leaves whose rows have not changed since the last call with that memo are reused (the same
+/// report, less work). Throws dfsr::Error if a leaf's rows are unbounded.
 GraphOracleReport CheckGraph(const Hierarchy& h, const NavigationGraph& graph,
-                             const GraphOracleOptions& options = {});
+                             const GraphOracleOptions& options = {},
+                             GraphOracleMemo* memo = nullptr);
 
 }  // namespace dfsr::oracle
