@@ -49,7 +49,8 @@ struct StaticRoadmap {
   double dilation_s = 0.0, graph_s = 0.0;
 };
 
-/// Adds --map, --scenario, --res, --radius, --unknown-as, --up-axis, --seed, the build's seam
+/// Adds --map, --scenario, the map options (AddMapOptions: --res, --radius, --unknown-as,
+/// --up-axis, --crop, --outlier-neighbours, --ground, --ceiling), --seed, the build's seam
 /// options, --coverage and --threads.
 void AddStaticRoadmapOptions(CLI::App& command, StaticRoadmapArgs& args);
 /// CLI::RequiredError unless --map or --scenario was given.
