@@ -436,5 +436,15 @@ TEST(LpFrom, DoorLpsOnAThinWedge) {
   for (const testing::PinnedDoorLp& c : cases) EXPECT_EQ(ActiveSetStatus(c), LpStatus::kOptimal);
 }
 
+// Regression: a door LP of two cluster_paper roots where long steps left x off two working
+// rows by rounding (3.7e-7 m); stationary with multipliers >= 0 it was accepted 2.1e-7 short
+// of the optimum. The duality gap on the working rows now refuses it: the method gives up
+// and Seidel's answers, to the exact radius.
+TEST(LpFrom, DoorLpsWithADriftedWorkingSet) {
+  const std::vector<testing::PinnedDoorLp> cases = testing::DriftedWorkingSetDoorLps();
+  ExpectExactRadii(cases);
+  for (const testing::PinnedDoorLp& c : cases) EXPECT_EQ(ActiveSetStatus(c), LpStatus::kGaveUp);
+}
+
 }  // namespace
 }  // namespace dfsr

@@ -25,5 +25,9 @@ TEST(PinnedDoorLps, DependentWorkingSetRadiiAreExact) {
 
 TEST(PinnedDoorLps, ThinWedgeRadiiAreExact) { ExpectPinnedIsExact(testing::ThinWedgeDoorLps()); }
 
+TEST(PinnedDoorLps, DriftedWorkingSetRadiiAreExact) {
+  ExpectPinnedIsExact(testing::DriftedWorkingSetDoorLps());
+}
+
 }  // namespace
 }  // namespace dfsr

@@ -345,6 +345,14 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
       for (int u = 0; u < k; ++u)
         if (mu[u] < -1e-11 * gnorm && (leave < 0 || work[u] < work[leave])) leave = u;
       if (leave < 0) {
+        // Stationary with multipliers >= 0 proves x optimal only if the working rows are
+        // tight at x: long steps leave x off them by rounding (3.7e-7 m was seen), and then
+        // g·y - g·x <= sum mu_u (b_u - a_u·x) for every feasible y is the certificate. A gap
+        // above the feasibility tolerance gives up, and Seidel's method answers.
+        double gap = 0.0;
+        for (int u = 0; u < k; ++u)
+          gap += std::max(mu[u], 0.0) * std::max(all[work[u]].b - all[work[u]].a.dot(x), 0.0);
+        if (!(gap <= options.feasibility_tol * gnorm)) return res;
         optimal = true;
         break;
       }
