@@ -9,6 +9,10 @@ BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 PAPER_ARGS ?=
+# `make ablation`: bench/configs/ablation.json (90 cells) into ABLATION_DB, ABLATION_JOBS cells
+# at a time, then its report (the table "what each idea buys" over faithful).
+ABLATION_DB   ?= reports/out/ablation/results.db
+ABLATION_JOBS ?= 2
 # Per-test default; gtest_discover_tests sets its own TIMEOUT property, which wins.
 CTEST_ARGS ?= --output-on-failure -j2 --timeout 1800
 
@@ -59,7 +63,7 @@ SOAK_EVENTS      ?= 100000
 SOAK_LSAN_EVENTS ?= $(SOAK_EVENTS)
 SOAK_ARGS        ?=
 
-.PHONY: all deps configure build paper test test-full check asan tsan fuzz soak format format-check tidy clean
+.PHONY: all deps configure build paper ablation test test-full check asan tsan fuzz soak format format-check tidy clean
 
 all: build
 
@@ -77,6 +81,13 @@ build: configure
 # `dfsr report reports/out/paper/results.db` gives: Markdown, LaTeX, CSV and plots).
 paper: build
 	$(BUILD_DIR)/apps/dfsr paper $(PAPER_ARGS)
+
+# Stored cells are skipped (rerun with a fresh ABLATION_DB after changing the code). Exit 3 of
+# `dfsr bench` (some cell's checks failed; the cloud query's known misses are such a finding)
+# still writes the report, whose checks columns show them; an error (exit 2) stops here.
+ablation: build
+	$(BUILD_DIR)/apps/dfsr bench bench/configs/ablation.json --jobs $(ABLATION_JOBS) --db $(ABLATION_DB) || [ $$? -eq 3 ]
+	$(BUILD_DIR)/apps/dfsr report $(ABLATION_DB) --reference faithful --title "dfsr: what each idea buys (ablation)"
 
 # Everything but the `full` label (the full scenarios checked after every event: test-full).
 test: build

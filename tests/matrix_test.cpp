@@ -14,6 +14,7 @@
 #include "dfsr/bench/matrix.hpp"
 #include "dfsr/bench/matrix_stats.hpp"
 #include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/switches.hpp"
 #include "dfsr/datasets/scenario.hpp"
 #include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/results_db.hpp"
@@ -382,6 +383,42 @@ TEST(Matrix, AllVariantsNamesEveryRegisteredVariant) {
   for (const variants::SeamInfo& info : variants::Seams())
     for (const std::string& n : variants::VariantNames(info.seam))
       EXPECT_EQ(seen.count(std::string(info.key) + ":" + n), 1U) << n << " is not in the matrix";
+}
+
+// The ablation (issue 10) steps from faithful to default: it must start at the named
+// faithful configuration, end at default, and turn each switch on alone on top of faithful.
+TEST(Matrix, AblationGoesFromFaithfulToDefaultAndHasEverySwitchAlone) {
+  variants::RegisterBuiltinVariants();
+  const Matrix m = LoadMatrix((kConfigs / "ablation.json").string());
+  const RunConfig faithful = NamedConfig("faithful");
+  auto on_count = [](const MatrixCell& c) {
+    std::size_t n = 0;
+    for (const auto& [name, on] : c.switches) n += on ? 1 : 0;
+    return n;
+  };
+  bool saw_faithful = false, saw_default = false;
+  std::set<std::string> alone;
+  for (const MatrixCell& c : m.cells) {
+    EXPECT_EQ(c.switches.size(), Switches().size()) << c.config;
+    if (c.config == "faithful") {
+      saw_faithful = true;
+      EXPECT_EQ(c.variants, faithful.variants);
+      for (const SwitchInfo& s : Switches())
+        EXPECT_EQ(c.switches.at(s.name), s.get(faithful)) << s.name;
+    }
+    if (c.config.find("(= default)") != std::string::npos) {
+      saw_default = true;
+      EXPECT_EQ(c.variants, DefaultVariants());
+      EXPECT_EQ(on_count(c), Switches().size());
+    }
+    if (c.variants == faithful.variants && on_count(c) == 1)
+      for (const auto& [name, on] : c.switches)
+        if (on) alone.insert(name);
+  }
+  EXPECT_TRUE(saw_faithful);
+  EXPECT_TRUE(saw_default);
+  for (const SwitchInfo& s : Switches())
+    EXPECT_EQ(alone.count(s.name), 1U) << s.name << " has no row alone on top of faithful";
 }
 
 TEST(Matrix, MissingFileIsAnError) {

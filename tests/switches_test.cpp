@@ -55,8 +55,9 @@ bool KernelSwitch(const SwitchInfo& s) {
 
 // Runs the same events on a roadmap with every switch on and one with `off` off; after every
 // event both have the same leaves and the same graph (doors: equally valid largest-ball
-// centres), and each equals its rebuilt graph.
-void ExpectSameRoadmap(const std::string& off) {
+// centres), and each equals its rebuilt graph. `pairs`, if given, gets the door pairs each
+// roadmap asked its door builder about (on, off).
+void ExpectSameRoadmap(const std::string& off, std::array<std::size_t, 2>* pairs = nullptr) {
   const datasets::Scenario sc = testing::ReducedCluster();
   bench::RunConfig on_cfg, off_cfg;
   bench::SwitchNamed(off).set(off_cfg, false);
@@ -92,6 +93,7 @@ void ExpectSameRoadmap(const std::string& off) {
     }
   }
   EXPECT_GT(decomposed, 20U) << "too few decompositions to mean anything";
+  if (pairs != nullptr) *pairs = {ra.doors().counters().pairs, rb.doors().counters().pairs};
 }
 
 TEST(Switches, EachKernelSwitchOffGivesTheSameRoadmapAndGraph) {
@@ -105,6 +107,14 @@ TEST(Switches, EachKernelSwitchOffGivesTheSameRoadmapAndGraph) {
   EXPECT_GE(tested, 8U);
 }
 
+TEST(Switches, OppositeAnyParentOffAsksAboutPairsOfDifferentParents) {
+  // Off, only siblings on opposite faces are skipped (the paper's): pieces of two leaves cut
+  // by one box on opposite faces now reach the door builder, with the same graph.
+  std::array<std::size_t, 2> pairs{};
+  ExpectSameRoadmap("opposite_any_parent", &pairs);
+  EXPECT_GT(pairs[1], pairs[0]) << "no pair of cousins on opposite faces was skipped";
+}
+
 TEST(Switches, EveryKernelSwitchOffChangesTheRoadmapOptions) {
   // A switch whose setter wrote nothing would pass the test above vacuously.
   for (const SwitchInfo& s : Switches()) {
@@ -116,6 +126,7 @@ TEST(Switches, EveryKernelSwitchOffChangesTheRoadmapOptions) {
                          c.roadmap.lp_certificates != d.lp_certificates ||
                          c.roadmap.clip_pieces != d.clip_pieces ||
                          c.roadmap.skip_transient_lps != d.skip_transient_lps ||
+                         c.roadmap.opposite_any_parent != d.opposite_any_parent ||
                          c.roadmap.doors.root_graph != d.doors.root_graph ||
                          c.roadmap.doors.active_set_lp != d.doors.active_set_lp ||
                          c.roadmap.doors.prefilter != d.doors.prefilter ||

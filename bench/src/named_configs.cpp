@@ -71,6 +71,9 @@ const std::vector<Named>& Table() {
         // "we take full advantage of the prior information between the convex hulls to avoid
         // unnecessary connectivity checks" (siblings on opposite faces "are naturally
         // disjoint"; the parent's neighbours); every door by its own check: no door reuse.
+        // skip_opposite (on) is the paper's: its C1..C4 are pieces of one polyhedron, so only
+        // siblings are skipped; dfsr's extension to pieces of other parents is the switch
+        // opposite_any_parent, off here as every switch.
         {Seam::kGraphUpdate, "prior(reuse_doors=false)"},
         // "the first thing is to distinguish point clouds which are inside the polyhedra": the
         // segment tree asked with the obstacle's points (its surface, as a sensor sees it).

@@ -36,6 +36,12 @@ const std::vector<SwitchInfo>& Switches() {
        "LPs (dfsr's; off: door LPs for it too, as an update step by step does)",
        false, [](const RunConfig& c) { return c.roadmap.skip_transient_lps; },
        [](RunConfig& c, bool on) { c.roadmap.skip_transient_lps = on; }},
+      {"opposite_any_parent", "opposite-any-parent", true,
+       "pieces cut by opposite faces of one obstacle's box are skipped as disjoint whatever their "
+       "parents (dfsr's; off: siblings only, the paper's \"C1 and C3 [...] are naturally "
+       "disjoint\"; acts with prior(skip_opposite=true))",
+       false, [](const RunConfig& c) { return c.roadmap.opposite_any_parent; },
+       [](RunConfig& c, bool on) { c.roadmap.opposite_any_parent = on; }},
       {"lp_certificates", "lp-certificates", true,
        "certificates that settle the meet test (separating face, a ball at the box centre) and "
        "the piece-size test (the ball at the centroid) without an LP (dfsr's; off: every test "

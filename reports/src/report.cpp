@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -55,7 +56,10 @@ std::string MarkdownText(const std::string& s) {
 
 }  // namespace
 
-std::vector<RunRecord> SelectRuns(const std::string& db_path, const std::string& where) {
+namespace {
+
+/// The stored runs SelectRuns selects (with their cells), in the database's order.
+std::vector<StoredRun> SelectStoredRuns(const std::string& db_path, const std::string& where) {
   if (where.find(';') != std::string::npos)
     throw Error(
         "report: --where must be one SQL expression over the runs table; ';' is not "
@@ -68,20 +72,49 @@ std::vector<RunRecord> SelectRuns(const std::string& db_path, const std::string&
   const std::vector<StoredRun> all = db.ReadRuns();
   if (all.empty()) throw Error("report: " + db_path + " holds no runs");
   const std::set<std::string> keys = db.CellKeysWhere(where);
-  std::vector<RunRecord> runs;
+  std::vector<StoredRun> runs;
   for (const StoredRun& s : all)
-    if (keys.count(s.cell_key) > 0) runs.push_back(s.record);
+    if (keys.count(s.cell_key) > 0) runs.push_back(s);
   if (runs.empty())
     throw Error("report: no run of " + db_path + " matches --where '" + where + "' (" +
                 std::to_string(all.size()) + " runs in the database)");
   return runs;
 }
 
+/// Configuration labels in their matrix's order (by cell index; single runs, index -1, after
+/// the matrix cells in storage order): a matrix lists its configurations as the experiment
+/// reads them (an ablation's steps), which alphabetical order would scramble.
+std::vector<std::string> MatrixConfigOrder(std::vector<StoredRun> runs) {
+  std::stable_sort(runs.begin(), runs.end(), [](const StoredRun& a, const StoredRun& b) {
+    const auto index = [](const StoredRun& r) {
+      return r.cell_index < 0 ? std::numeric_limits<long long>::max() : r.cell_index;
+    };
+    return index(a) < index(b);
+  });
+  std::vector<std::string> order;
+  for (const StoredRun& r : runs)
+    if (std::find(order.begin(), order.end(), r.record.config) == order.end())
+      order.push_back(r.record.config);
+  return order;
+}
+
+}  // namespace
+
+std::vector<RunRecord> SelectRuns(const std::string& db_path, const std::string& where) {
+  std::vector<RunRecord> runs;
+  for (StoredRun& s : SelectStoredRuns(db_path, where)) runs.push_back(std::move(s.record));
+  return runs;
+}
+
 ReportResult WriteReport(const ReportRequest& request) {
   ReportResult result;
-  const std::vector<RunRecord> runs = SelectRuns(request.db_path, request.where);
+  const std::vector<StoredRun> stored = SelectStoredRuns(request.db_path, request.where);
+  std::vector<RunRecord> runs;
+  for (const StoredRun& s : stored) runs.push_back(s.record);
   result.runs = runs.size();
-  const std::vector<ReportSection> sections = BuildReportTables(runs, request.tables);
+  ReportTableOptions tables = request.tables;
+  if (tables.config_order.empty()) tables.config_order = MatrixConfigOrder(stored);
+  const std::vector<ReportSection> sections = BuildReportTables(runs, tables);
 
   const fs::path out(request.out_dir);
   fs::create_directories(out / "csv");

@@ -36,8 +36,12 @@ DynamicRoadmap::DynamicRoadmap(std::vector<Piece> roots, std::unique_ptr<Stabbin
 DynamicRoadmap::~DynamicRoadmap() = default;
 
 GraphContext DynamicRoadmap::graph_context() {
-  return GraphContext{&hierarchy_, &root_adjacency_, &doors_, &root_edges_,
-                      options_.skip_transient_lps};
+  return GraphContext{&hierarchy_,
+                      &root_adjacency_,
+                      &doors_,
+                      &root_edges_,
+                      options_.skip_transient_lps,
+                      options_.opposite_any_parent};
 }
 
 void DynamicRoadmap::BuildGraph() {

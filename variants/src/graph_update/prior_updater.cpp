@@ -49,10 +49,13 @@ void PriorUpdater::Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t
   }
   if (skip_opposite_) {
     // Pieces of the same obstacle's cut on opposite faces of its box lie in disjoint slabs.
+    // The paper skips siblings (pieces of one polyhedron); pieces of different
+    // parents only with dfsr's opposite_any_parent.
     const Node& nc = h[c];
     const Node& na = h[a];
     if (nc.face >= 0 && na.face >= 0 && (nc.face ^ 1) == na.face && h[nc.parent].cut_by >= 0 &&
-        h[nc.parent].cut_by == h[na.parent].cut_by)
+        h[nc.parent].cut_by == h[na.parent].cut_by &&
+        (ctx.opposite_any_parent || nc.parent == na.parent))
       return;
   }
   // Both survive this update, so no later step reads their edge: its LP can wait for the

@@ -190,7 +190,8 @@ void RegisterAll() {
        "the paper's prior knowledge: pieces against the parent's neighbours and siblings; "
        "restored nodes against leaves of adjacent roots",
        {ParamDecl::Bool("skip_opposite", true,
-                        "skip sibling pairs cut by opposite faces of one box (disjoint)"),
+                        "skip sibling pieces cut by opposite faces of one box (disjoint; the "
+                        "paper's); pieces of any parents with the opposite_any_parent switch"),
         ParamDecl::Bool("reuse_doors", true,
                         "keep a parent's door whose ball lies in the piece, and the root "
                         "graph's doors between roots (exact; no LP)")},

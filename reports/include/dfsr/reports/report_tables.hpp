@@ -28,7 +28,8 @@ struct ReportTableOptions {
   /// buys"); the section appears when the selection holds runs of it and of another label.
   std::string reference_config = "faithful";
   /// Order of the configuration rows (labels not listed follow, alphabetically); empty: the
-  /// reference first, then alphabetically.
+  /// reference first, then alphabetically. WriteReport fills it, when empty, with the
+  /// database's matrix order (by cell index).
   std::vector<std::string> config_order;
   /// Add the paper's published per-event averages as a row of each scenario that has them.
   bool published_rows = false;

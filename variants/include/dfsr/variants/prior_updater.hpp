@@ -1,12 +1,14 @@
 // Graph updater "prior": the paper's prior knowledge.
 // - Split of P into pieces: a piece can only meet P's former neighbours (it lies in P) and its
-//   siblings; pieces cut by opposite faces of one box are disjoint and never tested.
+//   siblings; siblings cut by opposite faces of one box are disjoint and never tested (the
+//   paper's "C1 and C3, C2 and C4 [...] are naturally disjoint"; skip_opposite).
 // - Restore of N (a descendant of root R): N can only meet leaves under R or under the roots
 //   adjacent to R, a static adjacency computed once (roots never change). The paper re-links
 //   through the neighbours of the replaced leaves; that misses a neighbour whose overlap with N
 //   lay inside the departed box, so dfsr uses the static root adjacency, which is exact.
 // - Beyond the paper: pieces cut by opposite faces of one obstacle's box are disjoint whatever
-//   their parents; and a leaf that a later step of the same update removes (a node restored,
+//   their parents (GraphContext::opposite_any_parent, the switch opposite_any_parent; off:
+//   siblings only); and a leaf that a later step of the same update removes (a node restored,
 //   then decomposed again) gets candidate edges from the exact pre-filter instead of door LPs:
 //   its pieces are tested against the candidates, so the result is the same, with fewer LPs
 //   (GraphContext::skip_transient_lps; off, the switch skip_transient_lps: door LPs for it too).

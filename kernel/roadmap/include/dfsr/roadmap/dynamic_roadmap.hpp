@@ -52,6 +52,10 @@ struct RoadmapOptions {
   /// A leaf that a later step of the same update removes gets candidate edges from the exact
   /// pre-filter, not door LPs (GraphContext::skip_transient_lps; the prior updater uses it).
   bool skip_transient_lps = true;
+  /// Pieces cut by opposite faces of one obstacle's box are known disjoint whatever their
+  /// parents (GraphContext::opposite_any_parent); false: only siblings, as the paper states
+  /// it ("C1 and C3, C2 and C4 [...] are naturally disjoint": pieces of one polyhedron).
+  bool opposite_any_parent = true;
 };
 
 /// Counters of the last call, for reports and tests.

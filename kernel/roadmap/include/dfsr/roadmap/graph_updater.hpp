@@ -36,6 +36,10 @@ struct GraphContext {
   /// An updater may give a leaf that a later step of the same update removes candidate edges
   /// without door LPs (RoadmapOptions::skip_transient_lps); false: door LPs for those too.
   bool skip_transient_lps = true;
+  /// An updater that skips pairs of pieces cut by opposite faces of one obstacle's box (they
+  /// lie in disjoint slabs) may skip them whatever their parents
+  /// (RoadmapOptions::opposite_any_parent); false: siblings only, as the paper states it.
+  bool opposite_any_parent = true;
 };
 
 /// Contract (tested for every registered updater against `rebuild`): after Update(steps),
