@@ -423,5 +423,33 @@ TEST(ReportConfigComparison, VaryingSpeedUpsGetAnIntervalAndTheReportHasTheTable
   EXPECT_FALSE(Contains(ReadFile(WriteReport(req).markdown), "what each idea buys"));
 }
 
+TEST(ReportConfigComparison, ConfigurationsFollowTheMatrixOrder) {
+  // An ablation's rows are steps: the report keeps the matrix's order (cell index), not the
+  // alphabet ("+zeta" is the matrix's first step here, "+alpha" its second).
+  TempDir tmp;
+  const fs::path db = tmp.path() / "results.db";
+  {
+    ResultsDb out(db.string());
+    long long index = 0;
+    for (const char* config : {"faithful", "+zeta", "+alpha"})
+      for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+        RunRecord r = MakeRun("cluster", "brute", seed, config[0] == 'f' ? 1.0 : 0.5);
+        r.config = config;
+        StoredRun s = CellOfRecord(r, "test");
+        s.cell_index = index++;
+        out.Insert(s);
+      }
+  }
+  ReportRequest req;
+  req.db_path = db.string();
+  req.out_dir = (tmp.path() / "out").string();
+  req.plots = false;
+  const std::string md = ReadFile(WriteReport(req).markdown);
+  const auto zeta = md.find("| +zeta |"), alpha = md.find("| +alpha |");
+  ASSERT_NE(zeta, std::string::npos) << md;
+  ASSERT_NE(alpha, std::string::npos) << md;
+  EXPECT_LT(zeta, alpha) << md;
+}
+
 }  // namespace
 }  // namespace dfsr::reports
