@@ -253,6 +253,7 @@ TEST(ScenarioRunner, FaithfulPassesTheOraclesOnAReducedMap) {
     EXPECT_EQ(r.checks.restore_mismatches, 0U) << name;
     EXPECT_EQ(r.parameters.at("merged_updates"), "0") << name;
     EXPECT_EQ(r.parameters.at("true_obb"), "0") << name;
+    EXPECT_EQ(r.parameters.at("opposite_any_parent"), "0") << name;  // Siblings only.
     EXPECT_EQ(r.parameters.at("inexact_query"), "1") << name;
     // The same run with box queries (PCA boxes kept): exactly safe, so any violation above is
     // the cloud query's, and the fitted box contains the true one.
