@@ -80,6 +80,17 @@ NavigationWorld::NavigationWorld(const datasets::Scenario& scenario, NavigationC
 
 NavigationWorld::~NavigationWorld() = default;
 
+void NavigationWorld::Reconfigure(const planning::NavSpecs& nav, double prediction_horizon_s,
+                                  bool warm_start) {
+  if (!(prediction_horizon_s >= 0) || !std::isfinite(prediction_horizon_s))
+    throw Error("navigation: the prediction horizon must be finite and >= 0");
+  search_ = planning::PathSearches().Create(nav[planning::NavSeam::kSearch]);
+  solver_ = planning::LinearSolvers().Create(nav[planning::NavSeam::kLinearSolver]);
+  config_.nav = nav;
+  config_.prediction_horizon_s = prediction_horizon_s;
+  config_.warm_start = warm_start;
+}
+
 bool NavigationWorld::HitsStatic(const Vec3& p) const {
   const OccupancyGrid& g = scenario_.map;
   if (!g.bounds().Contains(p)) return true;
@@ -200,6 +211,27 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
 
   std::string why;
   double search_ms = 0.0, trajectory_ms = 0.0;
+  int qp_iterations = 0, qp_attempts = 0;
+  double last_stretch = 1.0;
+  // The warm start of a plan from the one it replaces: the pieces of polytopes both share.
+  auto warm_from = [&](const std::optional<Plan>& old, const planning::Corridor& c,
+                       const std::vector<Polytope>& polys) {
+    planning::TrajectoryWarmStart warm;
+    if (!cfg.warm_start || !old) return warm;
+    // One retime step below the last plan's: a replan rarely needs more than its
+    // predecessor, and carrying the stretch unchanged only ever grows it (slower and slower
+    // flights: a cluster trial ran into its time limit that way).
+    warm.stretch = std::max(1.0, last_stretch / cfg.trajectory.retime_factor);
+    warm.control.resize(c.leaves.size());
+    for (std::size_t i = 0; i < c.leaves.size(); ++i)
+      for (std::size_t j = 0; j < old->corridor.leaves.size(); ++j)
+        if (old->corridor.leaves[j] == c.leaves[i] && old->polys[j] == polys[i]) {
+          warm.control[i] = old->trajectory.pieces()[j].control;
+          break;
+        }
+    return warm;
+  };
+  std::optional<Plan> current;
   auto plan = [&](const Vec3& from, const planning::StartState& st) -> std::optional<Plan> {
     auto a = Clock::now();
     Plan p;
@@ -213,9 +245,13 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     }
     for (NodeId leaf : p.corridor.leaves) p.polys.push_back(rm.hierarchy()[leaf].piece.poly);
     a = Clock::now();
-    planning::TrajectoryResult tr = planning::PlanCorridorTrajectory(p.polys, p.corridor.waypoints,
-                                                                     *solver_, cfg.trajectory, st);
+    const planning::TrajectoryWarmStart warm = warm_from(current, p.corridor, p.polys);
+    planning::TrajectoryResult tr = planning::PlanCorridorTrajectory(
+        p.polys, p.corridor.waypoints, *solver_, cfg.trajectory, st, warm);
     trajectory_ms = Ms(a, Clock::now());
+    qp_iterations = tr.qp_iterations;
+    qp_attempts = tr.attempts;
+    if (tr.source == planning::TrajectorySource::kOptimised) last_stretch = tr.stretch;
     if (!tr.certificate.ok) {
       why = "no trajectory: " + tr.certificate.why;
       return std::nullopt;
@@ -226,24 +262,29 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     return p;
   };
 
-  std::optional<Plan> current = plan(start, {});
-  if (!current) {
-    res.failure = "initial plan: " + why;
-    clear_all();
-    return res;
+  // No plan at the start (a moving obstacle on the only way, or the start inside an
+  // obstacle's box): the robot waits at the start and tries again every tick, as after a
+  // failed replan.
+  current = plan(start, {});
+  std::optional<Vec3> hold;  // Stopped at this point (no valid plan).
+  std::string initial_why;
+  double base_s = 0.0;
+  if (current) {
+    res.initial_corridor_m = current->corridor.length;
+    base_s = planning::PolylineTrajectory(current->corridor.waypoints, cfg.trajectory).duration();
+  } else {
+    initial_why = why;
+    hold = start;
+    ++res.stops;
+    base_s = (goal - start).norm() / (cfg.trajectory.cruise * cfg.trajectory.max_velocity);
   }
-  res.initial_corridor_m = current->corridor.length;
-  const double limit =
-      planning::PolylineTrajectory(current->corridor.waypoints, cfg.trajectory).duration() *
-          cfg.time_limit_factor +
-      20.0;
+  const double limit = base_s * cfg.time_limit_factor + 20.0;
   const double dt = 1.0 / cfg.sim_hz, tick = 1.0 / scenario_.tick_hz;
   const double min_gap = 1.0 / cfg.max_replan_hz;
   const double r = scenario_.robot_radius;
   const double a_cap = 2.0 * cfg.trajectory.max_acceleration;  // The tracker's authority.
   const int track_every = std::max(1, static_cast<int>(std::lround(cfg.sim_hz / 10.0)));
   Vec3 p = start, v = Vec3::Zero();
-  std::optional<Vec3> hold;  // Stopped at this point (no valid plan).
   double next_tick = tick, invalidated_at = -kInf, last_replan = -kInf;
   bool in_collision = false;
   if (keep_track) res.track.push_back(p);
@@ -319,6 +360,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     st.acceleration = ar;
     std::optional<Plan> next_plan = plan(pr, st);
     if (next_plan) {
+      if (!current) res.initial_corridor_m = next_plan->corridor.length;
       next_plan->t_start = t;
       current = std::move(next_plan);
       hold.reset();
@@ -326,6 +368,8 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       res.update_ms.push_back(update_ms);
       res.search_ms.push_back(search_ms);
       res.trajectory_ms.push_back(trajectory_ms);
+      res.qp_iterations.push_back(qp_iterations);
+      res.qp_attempts.push_back(qp_attempts);
     } else {
       ++res.replan_failures;
       if (!hold) {
@@ -335,6 +379,8 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     }
   }
   if (!res.reached && res.failure.empty()) res.failure = "not reached";
+  if (!res.reached && !initial_why.empty() && res.initial_corridor_m == 0.0)
+    res.failure += " (never planned: " + initial_why + ")";
   clear_all();
   return res;
 }

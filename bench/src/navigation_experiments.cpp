@@ -66,11 +66,11 @@ Trial RunBlockedPath(NavigationWorld& world, std::uint64_t seed, double min_dist
               world.scenario().name + "'");
 }
 
-std::vector<Trial> RunRandomTrials(NavigationWorld& world, int count, std::uint64_t seed,
-                                   double min_distance) {
+std::vector<RandomPair> DrawRandomPairs(NavigationWorld& world, int count, std::uint64_t seed,
+                                        double min_distance) {
   Rng rng(HashCombine(seed, 0x7A1ULL));
   const datasets::Scenario& sc = world.scenario();
-  std::vector<Trial> out;
+  std::vector<RandomPair> out;
   int draws = 0;
   while (static_cast<int>(out.size()) < count) {
     if (++draws > 100 * count + 100)
@@ -78,22 +78,41 @@ std::vector<Trial> RunRandomTrials(NavigationWorld& world, int count, std::uint6
     const Vec3 s = RandomFreePoint(world, rng), g = RandomFreePoint(world, rng);
     if ((g - s).norm() < min_distance) continue;
     if (!std::isfinite(world.ShortestFreePath(s, g, {}))) continue;
-    const double t0 = rng.Uniform(0.0, 60.0);
-    std::vector<FlightObstacle> obs;
-    for (const datasets::DynamicObstacle& d : sc.obstacles) {
-      FlightObstacle o;
-      o.motion = &d;
-      o.t0 = t0;
-      obs.push_back(o);
-    }
-    Trial t;
-    t.experiment = "random";
-    t.index = static_cast<int>(out.size());
-    t.start = s;
-    t.goal = g;
-    t.flight = world.Fly(s, g, obs);
-    out.push_back(std::move(t));
+    // A pair the roadmap itself does not join (its coverage is not complete) tests the
+    // roadmap's construction, not flying through it: drawn again, as the blocked case does.
+    if (!world.PlanStatic(s, g).ok()) continue;
+    RandomPair pair;
+    pair.index = static_cast<int>(out.size());
+    pair.start = s;
+    pair.goal = g;
+    pair.t0 = rng.Uniform(0.0, 60.0);
+    out.push_back(pair);
   }
+  return out;
+}
+
+Trial FlyRandomPair(NavigationWorld& world, const RandomPair& pair, bool keep_track) {
+  std::vector<FlightObstacle> obs;
+  for (const datasets::DynamicObstacle& d : world.scenario().obstacles) {
+    FlightObstacle o;
+    o.motion = &d;
+    o.t0 = pair.t0;
+    obs.push_back(o);
+  }
+  Trial t;
+  t.experiment = "random";
+  t.index = pair.index;
+  t.start = pair.start;
+  t.goal = pair.goal;
+  t.flight = world.Fly(pair.start, pair.goal, obs, keep_track);
+  return t;
+}
+
+std::vector<Trial> RunRandomTrials(NavigationWorld& world, int count, std::uint64_t seed,
+                                   double min_distance) {
+  std::vector<Trial> out;
+  for (const RandomPair& pair : DrawRandomPairs(world, count, seed, min_distance))
+    out.push_back(FlyRandomPair(world, pair));
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "dfsr/roadmap/piece.hpp"
@@ -77,7 +78,8 @@ std::vector<Vec3> RestToRest(const Vec3& a, const Vec3& b, int n, int r) {
   const int ramp = n - 2 * r + 2;  // Steps from the last a (index r-1) to the first b (n-r+1).
   for (int k = 0; k <= n; ++k) {
     const double s = std::clamp(static_cast<double>(k - r + 1) / ramp, 0.0, 1.0);
-    c[static_cast<std::size_t>(k)] = a + s * (b - a);
+    // The ends exactly (a + (b - a) need not be b): pieces join where their waypoints are.
+    c[static_cast<std::size_t>(k)] = s == 0.0 ? a : s == 1.0 ? b : Vec3(a + s * (b - a));
   }
   return c;
 }
@@ -98,8 +100,14 @@ Vec3 StartDifference(const StartState& st, int j, int n, double t) {
   return Vec3::Zero();
 }
 
+// The QP for durations stretch · t. Its matrices do not depend on the stretch (the cost is
+// built from t: a uniform stretch scales it by a constant, which moves no minimiser; the rows
+// hold duration ratios only), its bounds do: a retime is a bounds update (QpWorkspace).
 QpBuild BuildQp(std::span<const Polytope> corridor, std::span<const Vec3> w,
-                const std::vector<double>& t, const TrajectoryOptions& o, const StartState& st) {
+                const std::vector<double>& t_base, double stretch, const TrajectoryOptions& o,
+                const StartState& st) {
+  const std::vector<double>& t = t_base;
+  auto ts = [&](std::size_t i) { return stretch * t_base[i]; };
   const int n = DegreeOf(o), r = o.order;
   const auto pieces = static_cast<int>(corridor.size());
   const int per = (n + 1) * 3;
@@ -121,7 +129,7 @@ QpBuild BuildQp(std::span<const Polytope> corridor, std::span<const Vec3> w,
   const Eigen::MatrixXd hess = diff.transpose() * gram * diff;
   std::vector<Triplet> pt;
   for (int i = 0; i < pieces; ++i) {
-    const double s = falling * falling * std::pow(t[static_cast<std::size_t>(i)], 1 - 2 * r);
+    const double s = falling * falling * std::pow(ts(static_cast<std::size_t>(i)), 1 - 2 * r);
     for (int k = 0; k <= n; ++k)
       for (int l = 0; l <= n; ++l)
         if (hess(k, l) != 0.0)
@@ -155,7 +163,7 @@ QpBuild BuildQp(std::span<const Polytope> corridor, std::span<const Vec3> w,
   const double rv = o.max_velocity / dirs.vertex_radius;
   const double ra = o.max_acceleration / dirs.vertex_radius;
   for (int i = 0; i < pieces; ++i) {
-    const double ti = t[static_cast<std::size_t>(i)];
+    const double ti = ts(static_cast<std::size_t>(i));
     for (int k = 0; k < n; ++k)
       for (const Vec3& d : dirs.d) {
         const int rr = add_row(-kInf, rv * ti / n);
@@ -189,7 +197,7 @@ QpBuild BuildQp(std::span<const Polytope> corridor, std::span<const Vec3> w,
     at.emplace_back(add_row(s0, s0), var(0, 0, a), 1.0);
     at.emplace_back(add_row(s1, s1), var(pieces - 1, n, a), 1.0);
     for (int j = 1; j < r; ++j) {
-      const double v = StartDifference(st, j, n, t.front())[a];
+      const double v = StartDifference(st, j, n, ts(0))[a];
       add_diff(add_row(v, v), 0, j, false, a, 1.0);
       add_diff(add_row(0.0, 0.0), pieces - 1, j, true, a, 1.0);
     }
@@ -208,6 +216,13 @@ QpBuild BuildQp(std::span<const Polytope> corridor, std::span<const Vec3> w,
   QpBuild b;
   b.qp.p.resize(nv, nv);
   b.qp.p.setFromTriplets(pt.begin(), pt.end());
+  if (o.normalize_cost) {
+    double big = 0.0;
+    for (int j = 0; j < b.qp.p.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(b.qp.p, j); it; ++it)
+        big = std::max(big, std::abs(it.value()));
+    if (big > 0.0) b.qp.p /= big;
+  }
   b.qp.q = VectorXd::Zero(nv);
   b.qp.a.resize(row, nv);
   b.qp.a.setFromTriplets(at.begin(), at.end());
@@ -317,7 +332,7 @@ PiecewiseBezier PolylineTrajectory(std::span<const Vec3> w, const TrajectoryOpti
 
 TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor, std::span<const Vec3> w,
                                         LinearSolver& solver, const TrajectoryOptions& o,
-                                        const StartState& start) {
+                                        const StartState& start, const TrajectoryWarmStart& warm) {
   CheckOptions(o);
   if (!start.velocity.allFinite() || !start.acceleration.allFinite())
     throw Error("trajectory: the start state is not finite");
@@ -331,7 +346,16 @@ TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor, std:
     if (!corridor[i].Contains(w[i], 1e-6) || !corridor[i].Contains(w[i + 1], 1e-6))
       throw Error("trajectory: waypoints " + std::to_string(i) + " and " + std::to_string(i + 1) +
                   " must lie in polytope " + std::to_string(i));
+  if (!(warm.stretch >= 1.0) || !std::isfinite(warm.stretch))
+    throw Error("trajectory: the warm start's stretch must be finite and at least 1");
+  if (!warm.control.empty() && warm.control.size() != corridor.size())
+    throw Error("trajectory: the warm start has " + std::to_string(warm.control.size()) +
+                " pieces for " + std::to_string(corridor.size()) + " polytopes");
   const int n = DegreeOf(o);
+  for (const std::vector<Vec3>& c : warm.control)
+    if (!c.empty() && c.size() != static_cast<std::size_t>(n + 1))
+      throw Error("trajectory: a warm-start piece has " + std::to_string(c.size()) +
+                  " control points for degree " + std::to_string(n));
   std::vector<double> t(corridor.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     t[i] = (w[i + 1] - w[i]).norm() / (o.cruise * o.max_velocity);
@@ -340,26 +364,52 @@ TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor, std:
   }
   TrajectoryResult res;
   std::string last;
+  // Each attempt is its own QP: a retime scales the cost by stretch^(1-2·order) and the
+  // equilibration (so ADMM's progress) depends on that scale; keeping one workspace and
+  // updating only the bounds (the cost scale left at the first attempt's) made ADMM stall on
+  // the real map (docs/MEASUREMENTS.md, Navigation).
+  Eigen::VectorXd x0, y0;
+  double stretch = warm.stretch;
   for (int attempt = 0; attempt <= o.max_retimes; ++attempt) {
-    const QpBuild b = BuildQp(corridor, w, t, o, start);
-    const QpResult qr = SolveQp(b.qp, solver, o.qp, b.warm);
+    const QpBuild b = BuildQp(corridor, w, t, stretch, o, start);
+    auto ws = std::make_unique<QpWorkspace>(b.qp, solver, o.qp);
+    if (attempt == 0) {
+      x0 = b.warm;
+      for (std::size_t i = 0; i < warm.control.size(); ++i)
+        for (std::size_t k = 0; k < warm.control[i].size(); ++k)
+          for (int a = 0; a < 3; ++a)
+            x0[static_cast<Eigen::Index>((i * static_cast<std::size_t>(n + 1) + k) * 3) + a] =
+                warm.control[i][k][a];
+    }
+    const QpResult qr = ws->Solve(x0, y0);
     ++res.attempts;
     res.qp_iterations += qr.iterations;
     res.factorizations += qr.factorizations;
+    std::vector<double> ts(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) ts[i] = stretch * t[i];
     if (qr.status == QpStatus::kSolved) {
-      PiecewiseBezier traj = FromSolution(qr.x, w, t, n, o.order, start);
+      PiecewiseBezier traj = FromSolution(qr.x, w, ts, n, o.order, start);
       Certificate c = CertifyTrajectory(traj, corridor, o);
       if (c.ok) {
         res.trajectory = std::move(traj);
         res.certificate = c;
         res.source = TrajectorySource::kOptimised;
+        res.stretch = stretch;
         return res;
       }
       last = "not certified: " + c.why;
+      y0 = qr.y;
     } else {
       last = std::string("QP ") + ToString(qr.status);
+      // A failed solve's iterate fits its divergence, not the next problem: the next attempt
+      // starts from the default point.
+      x0 = b.warm;
+      y0.resize(0);
+      stretch *= o.retime_factor;
+      continue;
     }
-    for (double& ti : t) ti *= o.retime_factor;
+    x0 = qr.x;
+    stretch *= o.retime_factor;
   }
   res.source = TrajectorySource::kPolyline;
   res.note = last;

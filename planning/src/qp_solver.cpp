@@ -75,73 +75,141 @@ const char* ToString(QpStatus s) {
   return "?";
 }
 
-QpResult SolveQp(const QpProblem& qp, LinearSolver& solver, const QpOptions& o,
-                 const VectorXd& x0) {
+struct QpWorkspace::Scaled {
+  Eigen::Index n = 0, m = 0;
+  SparseMatrix ps, as, at;  // Scaled P, A and A'.
+  VectorXd qs, d, e;        // Scaled q; x = D x̄, constraints scaled by E.
+  double c = 1.0;           // Cost scale.
+  VectorXd l_raw, u_raw;    // Unscaled bounds (for the infeasibility certificate).
+  VectorXd l, u;            // Scaled bounds (±inf beyond kBig).
+  double rho = 0.1;
+  VectorXd r;                             // Per-row step sizes.
+  std::size_t solver_factorizations = 0;  // The solver's count after our last Factor.
+  bool factored = false;
+};
+
+QpWorkspace::QpWorkspace(const QpProblem& qp, LinearSolver& solver, const QpOptions& o)
+    : solver_(solver), options_(o), s_(std::make_unique<Scaled>()) {
   Check(qp);
   if (!(o.rho > 0) || !(o.sigma > 0) || !(o.alpha > 0 && o.alpha < 2) || o.check_every < 1)
     throw Error("SolveQp: options need rho > 0, sigma > 0, alpha in (0, 2), check_every >= 1");
+  Scaled& w = *s_;
   const Eigen::Index n = qp.p.rows(), m = qp.a.rows();
-  SparseMatrix a = m > 0 ? qp.a : SparseMatrix(0, n);
+  w.n = n;
+  w.m = m;
+  const SparseMatrix a = m > 0 ? qp.a : SparseMatrix(0, n);
 
   // Modified Ruiz equilibration of [P A'; A 0]: x = D x̄, constraints scaled by E, cost by c.
-  VectorXd d = VectorXd::Ones(n), e = VectorXd::Ones(m);
-  SparseMatrix ps = qp.p;
-  SparseMatrix as = a;
+  w.d = VectorXd::Ones(n);
+  w.e = VectorXd::Ones(m);
+  w.ps = qp.p;
+  w.as = a;
   for (int k = 0; k < o.scaling_iterations; ++k) {
-    const VectorXd col = ColumnNorms(ps).cwiseMax(ColumnNorms(as));
+    const VectorXd col = ColumnNorms(w.ps).cwiseMax(ColumnNorms(w.as));
     const VectorXd dk = ScaleOf(col);
-    const VectorXd ek = ScaleOf(RowNorms(as));
-    ps = dk.asDiagonal() * ps * dk.asDiagonal();
-    as = ek.asDiagonal() * as * dk.asDiagonal();
-    d = d.cwiseProduct(dk);
-    e = e.cwiseProduct(ek);
+    const VectorXd ek = ScaleOf(RowNorms(w.as));
+    w.ps = dk.asDiagonal() * w.ps * dk.asDiagonal();
+    w.as = ek.asDiagonal() * w.as * dk.asDiagonal();
+    w.d = w.d.cwiseProduct(dk);
+    w.e = w.e.cwiseProduct(ek);
   }
-  VectorXd qs = d.cwiseProduct(qp.q);
-  double c = 1.0;
+  w.qs = w.d.cwiseProduct(qp.q);
   if (o.scaling_iterations > 0) {
-    const double mean_col = n > 0 ? ColumnNorms(ps).mean() : 0.0;
-    const double scale = std::max(mean_col, InfNorm(qs));
-    if (scale > 1e-4) c = std::clamp(1.0 / scale, 1e-4, 1e4);
+    const double mean_col = n > 0 ? ColumnNorms(w.ps).mean() : 0.0;
+    const double scale = std::max(mean_col, InfNorm(w.qs));
+    if (scale > 1e-4) w.c = std::clamp(1.0 / scale, 1e-4, 1e4);
   }
-  ps *= c;
-  qs *= c;
-  VectorXd l(m), u(m);
-  for (Eigen::Index i = 0; i < m; ++i) {
-    l[i] = qp.l[i] <= -kBig ? -kInf : qp.l[i] * e[i];
-    u[i] = qp.u[i] >= kBig ? kInf : qp.u[i] * e[i];
-  }
-  const SparseMatrix at = as.transpose();
+  w.ps *= w.c;
+  w.qs *= w.c;
+  w.at = w.as.transpose();
+  w.rho = o.rho;
+  SetBounds(qp.l, qp.u);
+}
 
-  // Per-row step sizes.
-  double rho = o.rho;
-  VectorXd r(m);
-  auto set_rho = [&] {
-    for (Eigen::Index i = 0; i < m; ++i) {
-      const bool free_row = l[i] == -kInf && u[i] == kInf;
-      r[i] = free_row ? 1e-6 : std::abs(u[i] - l[i]) < 1e-12 ? o.eq_rho_scale * rho : rho;
-    }
-  };
-  SparseMatrix identity(n, n);
+QpWorkspace::~QpWorkspace() = default;
+
+void QpWorkspace::SetBounds(const VectorXd& l, const VectorXd& u) {
+  Scaled& w = *s_;
+  w.l_raw = l;
+  w.u_raw = u;
+  w.l.resize(w.m);
+  w.u.resize(w.m);
+  for (Eigen::Index i = 0; i < w.m; ++i) {
+    w.l[i] = l[i] <= -kBig ? -kInf : l[i] * w.e[i];
+    w.u[i] = u[i] >= kBig ? kInf : u[i] * w.e[i];
+  }
+  // The step sizes depend on which rows are equalities and which are free: a change there
+  // needs a new factorisation.
+  const VectorXd old = w.r;
+  SetRho(w.rho);
+  if (old.size() != w.r.size() || old != w.r) w.factored = false;
+}
+
+void QpWorkspace::SetRho(double rho) {
+  Scaled& w = *s_;
+  w.rho = rho;
+  w.r.resize(w.m);
+  for (Eigen::Index i = 0; i < w.m; ++i) {
+    const bool free_row = w.l[i] == -kInf && w.u[i] == kInf;
+    w.r[i] = free_row                            ? 1e-6
+             : std::abs(w.u[i] - w.l[i]) < 1e-12 ? options_.eq_rho_scale * rho
+                                                 : rho;
+  }
+}
+
+void QpWorkspace::Factor() {
+  Scaled& w = *s_;
+  SparseMatrix identity(w.n, w.n);
   identity.setIdentity();
-  auto factor = [&] {
-    set_rho();
-    SparseMatrix k = ps + o.sigma * identity + SparseMatrix(at * r.asDiagonal() * as);
-    k.makeCompressed();
-    solver.Factor(k);
-  };
-  const std::size_t factorizations0 = solver.factorizations();
-  factor();
+  SparseMatrix k = w.ps + options_.sigma * identity + SparseMatrix(w.at * w.r.asDiagonal() * w.as);
+  k.makeCompressed();
+  solver_.Factor(k);
+  ++factorizations_;
+  w.solver_factorizations = solver_.factorizations();
+  w.factored = true;
+}
+
+void QpWorkspace::UpdateBounds(const VectorXd& l, const VectorXd& u) {
+  const Eigen::Index m = s_->m;
+  if (l.size() != m || u.size() != m)
+    throw Error("QpWorkspace::UpdateBounds: bounds of size " + std::to_string(l.size()) + " and " +
+                std::to_string(u.size()) + " for " + std::to_string(m) + " rows");
+  for (Eigen::Index i = 0; i < m; ++i)
+    if (std::isnan(l[i]) || std::isnan(u[i]) || l[i] > u[i])
+      throw Error("SolveQp: bounds of row " + std::to_string(i) + " are NaN or have l > u");
+  SetBounds(l, u);
+}
+
+void QpWorkspace::ResetRho() {
+  if (s_->rho == options_.rho) return;
+  SetRho(options_.rho);
+  s_->factored = false;
+}
+
+QpResult QpWorkspace::Solve(const VectorXd& x0, const VectorXd& y0) {
+  Scaled& w = *s_;
+  const QpOptions& o = options_;
+  const Eigen::Index n = w.n, m = w.m;
+  const VectorXd &d = w.d, &e = w.e, &l = w.l, &u = w.u, &qs = w.qs;
+  const SparseMatrix &ps = w.ps, &as = w.as, &at = w.at;
+  const double c = w.c;
+  // Another workspace may have used the solver since: its factorisation is then not ours.
+  if (!w.factored || solver_.factorizations() != w.solver_factorizations) Factor();
+  const std::size_t factorizations0 = factorizations_;
 
   VectorXd x = VectorXd::Zero(n);
   if (x0.size() == n) x = d.cwiseInverse().cwiseProduct(x0);
   VectorXd z = (as * x).cwiseMax(l).cwiseMin(u);
   VectorXd y = VectorXd::Zero(m);
+  // y = E ȳ / c, so ȳ = c E^-1 y.
+  if (y0.size() == m && m > 0) y = c * e.cwiseInverse().cwiseProduct(y0);
   QpResult res;
   VectorXd y_prev = y;
   for (int it = 1; it <= o.max_iterations; ++it) {
     y_prev = y;
+    const VectorXd& r = w.r;
     const VectorXd rhs = o.sigma * x - qs + at * (r.cwiseProduct(z) - y);
-    const VectorXd xt = solver.Solve(rhs);
+    const VectorXd xt = solver_.Solve(rhs);
     const VectorXd zt = as * xt;
     x = o.alpha * xt + (1.0 - o.alpha) * x;
     const VectorXd zh = o.alpha * zt + (1.0 - o.alpha) * z;
@@ -178,15 +246,15 @@ QpResult SolveQp(const QpProblem& qp, LinearSolver& solver, const QpOptions& o,
         bool unbounded_side = false;
         for (Eigen::Index i = 0; i < m; ++i) {
           if (dy[i] > eps) {
-            if (qp.u[i] >= kBig)
+            if (w.u_raw[i] >= kBig)
               unbounded_side = true;
             else
-              support += qp.u[i] * dy[i];
+              support += w.u_raw[i] * dy[i];
           } else if (dy[i] < -eps) {
-            if (qp.l[i] <= -kBig)
+            if (w.l_raw[i] <= -kBig)
               unbounded_side = true;
             else
-              support += qp.l[i] * dy[i];
+              support += w.l_raw[i] * dy[i];
           }
         }
         if (!unbounded_side && InfNorm(atdy) <= eps && support < -eps) {
@@ -200,19 +268,27 @@ QpResult SolveQp(const QpProblem& qp, LinearSolver& solver, const QpOptions& o,
       const double rp = InfNorm(ax - z) / std::max({InfNorm(ax), InfNorm(z), 1e-30});
       const double rd =
           InfNorm(px + qs + aty) / std::max({InfNorm(px), InfNorm(aty), InfNorm(qs), 1e-30});
-      const double proposed = std::clamp(rho * std::sqrt(rp / std::max(rd, 1e-30)), 1e-6, 1e6);
-      if (proposed > rho * o.adaptive_rho_tolerance || proposed < rho / o.adaptive_rho_tolerance) {
+      const double proposed = std::clamp(w.rho * std::sqrt(rp / std::max(rd, 1e-30)), 1e-6, 1e6);
+      if (proposed > w.rho * o.adaptive_rho_tolerance ||
+          proposed < w.rho / o.adaptive_rho_tolerance) {
         // y is kept, z is kept: the ADMM state stays valid under a new ρ.
-        rho = proposed;
-        factor();
+        SetRho(proposed);
+        Factor();
       }
     }
   }
   res.x = d.cwiseProduct(x);
   res.y = m > 0 ? VectorXd(e.cwiseProduct(y) / c) : VectorXd();
-  res.objective = 0.5 * res.x.dot(qp.p * res.x) + qp.q.dot(res.x);
-  res.factorizations = solver.factorizations() - factorizations0;
+  // The objective of the unscaled problem: 1/2 x'Px + q'x = (1/c)(1/2 x̄'P̄x̄ + q̄'x̄).
+  res.objective = (0.5 * x.dot(ps * x) + qs.dot(x)) / c;
+  res.factorizations = factorizations_ - factorizations0;
   return res;
+}
+
+QpResult SolveQp(const QpProblem& qp, LinearSolver& solver, const QpOptions& o,
+                 const VectorXd& x0) {
+  QpWorkspace workspace(qp, solver, o);
+  return workspace.Solve(x0);
 }
 
 }  // namespace dfsr::planning

@@ -29,12 +29,17 @@ struct NavigationConfig {
   double replan_window_s = 0.2;
   double max_replan_hz = 10.0;   ///< At most this many replans per second.
   double goal_tolerance = 0.15;  ///< m: reached when this close and slower than 0.1 m/s.
-  /// Give up after initial polyline duration · this + 20 s.
-  double time_limit_factor = 4.0;
+  /// Give up after initial polyline duration · this + 20 s (without an initial plan: the
+  /// straight distance at cruise speed instead of the polyline's duration).
+  double time_limit_factor = 3.0;
   /// Obstacle prediction (beyond the paper; 0 = off, the paper's): each obstacle is placed in
   /// the roadmap as the box swept by its constant-velocity motion over this horizon (s), the
   /// velocity estimated from its last two observed poses (one tick apart).
   double prediction_horizon_s = 0.0;
+  /// Warm start of each replan from the plan it replaces (ours, not the paper's; off = every
+  /// plan cold, the measurement's baseline): the stretch of the durations the previous
+  /// trajectory needed, and its control points for the corridor polytopes both plans share.
+  bool warm_start = true;
   /// Tracking gains of the point mass (1/s², 1/s): critically damped at 5 rad/s.
   double kp = 25.0, kd = 10.0;
 };
@@ -58,10 +63,12 @@ struct FlightResult {
   double shortest_m = 0.0;  ///< Voxel A* on the c-space, obstacles frozen at start (inf: none).
   std::size_t replans = 0;
   std::size_t replan_failures = 0;  ///< A replan that found no corridor or no trajectory.
-  std::size_t stops = 0;            ///< Emergency stops (no valid trajectory).
-  std::size_t fallbacks = 0;        ///< Trajectories that fell back to the door polyline.
+  std::size_t stops = 0;      ///< Emergency stops (no valid trajectory), a failed start included.
+  std::size_t fallbacks = 0;  ///< Trajectories that fell back to the door polyline.
   /// Per replan: roadmap update of the triggering tick, search and trajectory (ms).
   std::vector<double> update_ms, search_ms, trajectory_ms;
+  /// Per replan: ADMM iterations and QP attempts (retimes + 1) of its trajectory.
+  std::vector<int> qp_iterations, qp_attempts;
   std::string failure;  ///< Why not reached (empty if reached).
   /// The flown positions at 10 Hz and each plan's door polyline (for pictures).
   std::vector<Vec3> track;
@@ -77,6 +84,10 @@ class NavigationWorld {
   /// Throws dfsr::Error for bad variants or combinations (as RunScenario does).
   NavigationWorld(const datasets::Scenario& scenario, NavigationConfig config);
   ~NavigationWorld();
+
+  /// Another cell on the same roadmap: the navigation seams, the prediction horizon and the
+  /// warm-start switch (the roadmap's variants stay). Throws dfsr::Error for a bad spec.
+  void Reconfigure(const planning::NavSpecs& nav, double prediction_horizon_s, bool warm_start);
 
   /// Flies start -> goal with these obstacles. Throws dfsr::Error if start or goal is not
   /// finite or outside the map.

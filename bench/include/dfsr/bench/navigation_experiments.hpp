@@ -26,9 +26,23 @@ struct Trial {
 Trial RunBlockedPath(NavigationWorld& world, std::uint64_t seed, double min_distance = 8.0,
                      const Vec3& half = Vec3(0.6, 0.6, 1.5), bool keep_track = false);
 
+/// A random trial's draw: start, goal and the obstacles' time offset (s).
+struct RandomPair {
+  int index = 0;
+  Vec3 start = Vec3::Zero(), goal = Vec3::Zero();
+  double t0 = 0.0;
+};
+
+/// The pairs RunRandomTrials flies, drawn as it describes (the same for every navigation
+/// variant on one roadmap: the roadmap is back in its initial state after every flight).
+std::vector<RandomPair> DrawRandomPairs(NavigationWorld& world, int count, std::uint64_t seed,
+                                        double min_distance = 5.0);
+/// One random trial: the pair flown with the scenario's obstacles from its time offset.
+Trial FlyRandomPair(NavigationWorld& world, const RandomPair& pair, bool keep_track = false);
+
 /// `count` random trials: start and goal free c-space voxel centres in leaves, at least
-/// `min_distance` m apart and joined by a free voxel path, the scenario's obstacles moving from
-/// a random time offset.
+/// `min_distance` m apart, joined by a free voxel path and by a corridor of the obstacle-free
+/// roadmap, the scenario's obstacles moving from a random time offset.
 std::vector<Trial> RunRandomTrials(NavigationWorld& world, int count, std::uint64_t seed,
                                    double min_distance = 5.0);
 

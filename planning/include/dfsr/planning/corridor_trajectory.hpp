@@ -16,6 +16,7 @@
 
 #include <span>
 #include <string>
+#include <vector>
 
 #include "dfsr/geometry/polytope.hpp"
 #include "dfsr/planning/bezier.hpp"
@@ -42,12 +43,20 @@ struct TrajectoryOptions {
   double min_duration = 0.05;  ///< s: no piece is shorter (a zero-length segment).
   int max_retimes = 4;         ///< Retries with stretched durations before the fallback.
   double retime_factor = 1.5;  ///< Every duration is multiplied by this per retry.
+  /// Divide the cost by its largest Hessian entry (ours): the same minimiser, but ADMM's
+  /// equilibration then sees a cost and constraints of one scale. The jerk cost carries
+  /// (n!/(n-3)!)² T^-5 ~ 1e3..1e5 against constraint rows of O(1); without this, QPs on the
+  /// real map took 4 000 to 20 000 iterations, with it 40 to 3 000 (docs/MEASUREMENTS.md).
+  bool normalize_cost = true;
   /// The QP's options; its tolerances are looser than SolveQp's defaults because the result is
   /// certified exactly afterwards (and the margin absorbs the residual): 1e-4.
   QpOptions qp = LooseQp();
   static QpOptions LooseQp() {
     QpOptions o;
     o.eps_abs = o.eps_rel = 1e-4;
+    // With the cost normalised a solvable corridor QP converges in tens to a few thousand
+    // iterations; past this an attempt is retimed (ADMM proves infeasibility slowly).
+    o.max_iterations = 4000;
     return o;
   }
 };
@@ -78,6 +87,9 @@ struct TrajectoryResult {
   int attempts = 0;       ///< QP solves.
   int qp_iterations = 0;  ///< Sum over the attempts.
   std::size_t factorizations = 0;
+  /// The factor the accepted optimised trajectory's durations carry over the initial ones
+  /// (warm start's stretch · retime_factor^retries); 0 for the polyline.
+  double stretch = 0.0;
   std::string note;  ///< Why the fallback was taken (empty for kOptimised).
 };
 
@@ -90,16 +102,31 @@ struct StartState {
   bool at_rest() const { return velocity.isZero(0.0) && acceleration.isZero(0.0); }
 };
 
+/// What a replan carries over from the plan before it (ours, not the paper's: it keeps 10 Hz
+/// replanning affordable). Neither changes what is accepted: the result is certified the same.
+struct TrajectoryWarmStart {
+  /// The durations are multiplied by this before the first attempt (>= 1): the stretch the
+  /// previous plan needed, so that a replan does not repeat the infeasible attempts before it
+  /// (ADMM proves infeasibility slowly: thousands of iterations).
+  double stretch = 1.0;
+  /// Control points to start ADMM from, per piece (degree + 1 points, or none for the
+  /// rest-to-rest default); empty: the default for every piece.
+  std::vector<std::vector<Vec3>> control;
+};
+
 /// The trajectory from waypoints.front() (in state `start`) to waypoints.back() (at rest)
 /// through the corridor: waypoints has corridor.size() + 1 points and waypoints i, i+1 lie in
 /// polytope i (a Corridor's leaves and waypoints). Throws dfsr::Error on inconsistent sizes,
 /// non-finite points, bad options, or a waypoint outside its polytopes. From a moving start the
 /// polyline fallback is not available (it starts at rest): a failed QP is then reported with
-/// an empty trajectory and certificate.ok false.
+/// an empty trajectory and certificate.ok false. Retimes reuse one QpWorkspace: only the
+/// bounds change, so the KKT factorisation is kept and each attempt is warm-started from the
+/// last. Throws dfsr::Error for a warm start of the wrong shape or a stretch below 1.
 TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor,
                                         std::span<const Vec3> waypoints, LinearSolver& solver,
                                         const TrajectoryOptions& options = {},
-                                        const StartState& start = {});
+                                        const StartState& start = {},
+                                        const TrajectoryWarmStart& warm = {});
 
 /// The door polyline flown rest to rest, one piece per segment with every derivative up to
 /// order - 1 zero at the waypoints, each piece as short as its control points allow within

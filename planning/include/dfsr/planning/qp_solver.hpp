@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <memory>
 
 #include "dfsr/planning/linear_solver.hpp"
 
@@ -67,8 +68,43 @@ struct QpResult {
   std::size_t factorizations = 0;
 };
 
-/// Solves the QP with `solver` for its linear systems, from x0 (warm start; empty: zero).
-/// Throws dfsr::Error on inconsistent sizes, non-finite data or l > u.
+/// A QP set up once and solved many times (OSQP's workspace): the scaling and the KKT
+/// factorisation are kept between solves, so a change of the bounds only (a retimed
+/// trajectory, whose matrices stay the same) costs no new factorisation unless the rows that
+/// are equalities change, and each solve can start from a previous primal and dual solution.
+/// The solver is borrowed: it must outlive the workspace; if something else factors with it in
+/// between, the next Solve factors again.
+class QpWorkspace {
+ public:
+  /// Throws dfsr::Error on inconsistent sizes, non-finite data, l > u or bad options.
+  QpWorkspace(const QpProblem& qp, LinearSolver& solver, const QpOptions& options = {});
+  ~QpWorkspace();
+  QpWorkspace(const QpWorkspace&) = delete;
+  QpWorkspace& operator=(const QpWorkspace&) = delete;
+
+  /// New bounds for the same rows. Throws dfsr::Error on a size mismatch, NaN or l > u.
+  void UpdateBounds(const Eigen::VectorXd& l, const Eigen::VectorXd& u);
+  /// ρ back to options.rho (the next Solve factors again if it had adapted): for a problem
+  /// whose last solve ended infeasible, where the adapted ρ fits the divergence, not a solution.
+  void ResetRho();
+  /// Runs ADMM from x0 and y0 (unscaled primal and dual warm starts; empty: zero).
+  QpResult Solve(const Eigen::VectorXd& x0 = {}, const Eigen::VectorXd& y0 = {});
+  /// Factorisations this workspace made (setup, ρ changes, equality pattern changes).
+  std::size_t factorizations() const { return factorizations_; }
+
+ private:
+  struct Scaled;
+  void SetBounds(const Eigen::VectorXd& l, const Eigen::VectorXd& u);
+  void SetRho(double rho);
+  void Factor();
+  LinearSolver& solver_;
+  QpOptions options_;
+  std::unique_ptr<Scaled> s_;
+  std::size_t factorizations_ = 0;
+};
+
+/// Solves the QP with `solver` for its linear systems, from x0 (warm start; empty: zero): a
+/// QpWorkspace solved once. Throws dfsr::Error on inconsistent sizes, non-finite data or l > u.
 QpResult SolveQp(const QpProblem& qp, LinearSolver& solver, const QpOptions& options = {},
                  const Eigen::VectorXd& x0 = {});
 
