@@ -2,6 +2,7 @@
 // built-in scenarios, one cell per scenario x experiment; writes navigation.jsonl (one trial a
 // line) and navigation.md (the summary table) into --out.
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -37,6 +38,8 @@ struct NavigateArgs {
   std::vector<std::string> linear_solver = {"cholmod"};
   std::string out = "reports/out/navigate";
   bool cold_start = false;
+  std::string db;                   ///< Results database to add the trials to ("" = none).
+  std::vector<std::string> import;  ///< navigation.jsonl files to add to --db (no flights).
   bool quiet = false;
 };
 
@@ -153,7 +156,34 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
   return j;
 }
 
+int ImportNavigation(const NavigateArgs& a) {
+  if (a.db.empty()) throw Error("navigate --import needs --db (the database to add them to)");
+  reports::ResultsDb db(a.db);
+  std::size_t n = 0;
+  for (const std::string& path : a.import) {
+    std::ifstream in(path);
+    if (!in) throw Error("navigate --import: cannot read " + path);
+    std::vector<reports::NavigationTrialRecord> trials;
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+      if (line.empty()) continue;
+      try {
+        trials.push_back(reports::NavigationTrialFromJson(line));
+      } catch (const Error& e) {
+        throw Error(path + ":" + std::to_string(number) + ": " + e.what());
+      }
+    }
+    db.InsertNavigation(trials);  // One transaction per file: all of it or nothing.
+    n += trials.size();
+  }
+  std::cout << n << " navigation trials added to " << a.db << "\n";
+  return 0;
+}
+
 int RunNavigate(const NavigateArgs& a) {
+  if (!a.import.empty()) return ImportNavigation(a);
+  std::unique_ptr<reports::ResultsDb> db;
+  if (!a.db.empty()) db = std::make_unique<reports::ResultsDb>(a.db);
   std::filesystem::create_directories(a.out);
   const std::string jsonl_path = (std::filesystem::path(a.out) / "navigation.jsonl").string();
   std::string jsonl;  // Written whole at the end, as every dfsr output (atomic_file.hpp).
@@ -208,7 +238,9 @@ int RunNavigate(const NavigateArgs& a) {
       world.Reconfigure(c.nav, c.prediction, !a.cold_start);
       const bench::Trial t = run();
       c.summary.Add(t.flight);
-      jsonl += TrialJson(c.key, context, world.config(), t).dump() + "\n";
+      const std::string line = TrialJson(c.key, context, world.config(), t).dump();
+      jsonl += line + "\n";
+      if (db) db->InsertNavigation({reports::NavigationTrialFromJson(line)});
       // Rewritten whole after every trial: a long run stopped early keeps what it flew.
       WriteFileAtomically(jsonl_path, jsonl);
       if (!a.quiet)
@@ -313,6 +345,10 @@ Command AddNavigateCommand(CLI::App& dfsr) {
   cmd->add_flag("--cold-start", a->cold_start,
                 "plan every replan cold (no warm start of its timing and ADMM from the plan it "
                 "replaces): the baseline of the replanning latency");
+  cmd->add_option("--db", a->db,
+                  "results database to add every trial to (dfsr report renders them)");
+  cmd->add_option("--import", a->import, "navigation.jsonl files to add to --db instead of flying")
+      ->delimiter(',');
   cmd->add_option("--out", a->out, "output folder")->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress lines");
   return {cmd, [a] { return RunNavigate(*a); }};

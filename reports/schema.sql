@@ -143,3 +143,60 @@ CREATE TABLE IF NOT EXISTS counters (
 );
 
 CREATE INDEX IF NOT EXISTS runs_by_scenario ON runs (scenario, config);
+
+-- Navigation (`dfsr navigate`): one cell per scenario, experiment and navigation variant
+-- combination (search, linear_solver, prediction horizon, warm start), its build context in
+-- `experiments` (name 'navigate'); one row per trial, one per replan. Created by any writer
+-- that opens an older database (IF NOT EXISTS), so schema_version stays 2.
+CREATE TABLE IF NOT EXISTS navigation_cells (
+  id            INTEGER PRIMARY KEY,
+  experiment_id INTEGER NOT NULL REFERENCES experiments(id),
+  cell_key      TEXT NOT NULL UNIQUE,
+  cell          TEXT NOT NULL,        -- canonical JSON: scenario, config, experiment, seed,
+                                      -- scale, v_max, a_max, search, linear_solver,
+                                      -- prediction, warm_start, trials
+  scenario      TEXT NOT NULL,
+  config        TEXT NOT NULL,
+  experiment    TEXT NOT NULL,        -- 'blocked' or 'random'
+  seed          INTEGER NOT NULL,
+  search        TEXT NOT NULL,        -- canonical spec of the path search seam
+  linear_solver TEXT NOT NULL,        -- canonical spec of the QP's linear solver seam
+  prediction    REAL NOT NULL,        -- prediction horizon (s); 0 = off (the paper)
+  warm_start    INTEGER NOT NULL,
+  threads       INTEGER NOT NULL,
+  date          TEXT NOT NULL
+);
+
+CREATE TABLE IF NOT EXISTS navigation_trials (
+  cell_id             INTEGER NOT NULL REFERENCES navigation_cells(id),
+  idx                 INTEGER NOT NULL,
+  start               TEXT NOT NULL,  -- JSON [x, y, z] (m)
+  goal                TEXT NOT NULL,
+  reached             INTEGER NOT NULL,
+  success             INTEGER NOT NULL,  -- reached with no collision
+  collisions          INTEGER NOT NULL,
+  static_collisions   INTEGER NOT NULL,
+  obstacle_collisions INTEGER NOT NULL,
+  time_s              REAL,
+  flown_m             REAL,
+  shortest_m          REAL,             -- voxel A*, obstacles frozen at start; NULL: none
+  initial_corridor_m  REAL,
+  replans             INTEGER NOT NULL,
+  replan_failures     INTEGER NOT NULL,
+  stops               INTEGER NOT NULL,
+  fallbacks           INTEGER NOT NULL,
+  failure             TEXT NOT NULL,
+  PRIMARY KEY (cell_id, idx)
+);
+
+CREATE TABLE IF NOT EXISTS navigation_replans (
+  cell_id       INTEGER NOT NULL REFERENCES navigation_cells(id),
+  trial         INTEGER NOT NULL,
+  idx           INTEGER NOT NULL,
+  update_ms     REAL,
+  search_ms     REAL,
+  trajectory_ms REAL,
+  qp_iterations INTEGER NOT NULL,
+  qp_attempts   INTEGER NOT NULL,
+  PRIMARY KEY (cell_id, trial, idx)
+);

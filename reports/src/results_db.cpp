@@ -61,6 +61,9 @@ class Stmt {
   void Run() {
     while (Step()) {
     }
+    Reset();
+  }
+  void Reset() {
     sqlite3_reset(stmt_);
     sqlite3_clear_bindings(stmt_);
   }
@@ -354,6 +357,8 @@ ResultsDb::ResultsDb(const std::string& path, const ResultsDbOptions& options)
     }
     if (!read_only_) {
       Transaction t(db_, path_);
+      // Tables added since (the navigation ones) appear in older databases too.
+      Exec(db_, path_, kSchemaSql);
       EnsureSeams(db_, path_);
       t.Commit();
     }
@@ -395,38 +400,166 @@ void ResultsDb::InsertForTest(const StoredRun& run, const std::function<void()>&
   t.Commit();
 }
 
+long long ResultsDb::ExperimentId(const std::string& name, const std::string& matrix,
+                                  const RunContext& c) {
+  // The experiment: one per (name, matrix, commit, host), created by its first run.
+  {
+    Stmt find(db_, path_,
+              "SELECT id, compiler, flags, cpu FROM experiments WHERE name = ? AND matrix = ? "
+              "AND commit_id = ? AND host = ?");
+    find.Bind(1, name).Bind(2, matrix).Bind(3, c.commit).Bind(4, c.host);
+    if (find.Step()) {
+      if (find.Text(1) != c.compiler || find.Text(2) != c.flags || find.Text(3) != c.cpu) {
+        throw Error("results database " + path_ + ": experiment '" + name + "' at commit " +
+                    c.commit + " on " + c.host +
+                    " was recorded by another build (compiler, flags or CPU differ: '" +
+                    find.Text(2) + "' vs '" + c.flags + "'); write to another database");
+      }
+      return find.Int(0);
+    }
+  }
+  Stmt ins(db_, path_,
+           "INSERT INTO experiments (name, matrix, commit_id, compiler, flags, cpu, host, "
+           "threads, date) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  ins.Bind(1, name).Bind(2, matrix).Bind(3, c.commit).Bind(4, c.compiler);
+  ins.Bind(5, c.flags).Bind(6, c.cpu).Bind(7, c.host).Bind(8, static_cast<long long>(c.threads));
+  ins.Bind(9, c.date).Run();
+  return sqlite3_last_insert_rowid(db_);
+}
+
+void ResultsDb::InsertNavigation(const std::vector<NavigationTrialRecord>& trials) {
+  if (read_only_) throw Error("results database " + path_ + " is open read-only");
+  Transaction t(db_, path_);
+  for (const NavigationTrialRecord& r : trials) {
+    if (CellKeyOf(r.cell) != r.cell_key)
+      throw Error("results database: navigation trial " + std::to_string(r.index) +
+                  ": cell_key is not the key of its cell");
+    long long cell_id = -1;
+    {
+      Stmt find(db_, path_, "SELECT id FROM navigation_cells WHERE cell_key = ?");
+      find.Bind(1, r.cell_key);
+      if (find.Step()) cell_id = find.Int(0);
+    }
+    if (cell_id < 0) {
+      const long long experiment_id = ExperimentId("navigate", "{}", r.context);
+      Stmt ins(db_, path_,
+               "INSERT INTO navigation_cells (experiment_id, cell_key, cell, scenario, config, "
+               "experiment, seed, search, linear_solver, prediction, warm_start, threads, date) "
+               "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      ins.Bind(1, experiment_id).Bind(2, r.cell_key).Bind(3, r.cell).Bind(4, r.scenario);
+      ins.Bind(5, r.config).Bind(6, r.experiment).Bind(7, r.seed).Bind(8, r.search);
+      ins.Bind(9, r.linear_solver).BindReal(10, r.prediction_s);
+      ins.Bind(11, static_cast<long long>(r.warm_start));
+      ins.Bind(12, static_cast<long long>(r.context.threads)).Bind(13, r.context.date).Run();
+      cell_id = sqlite3_last_insert_rowid(db_);
+    }
+    for (const char* sql : {"DELETE FROM navigation_trials WHERE cell_id = ? AND idx = ?",
+                            "DELETE FROM navigation_replans WHERE cell_id = ? AND trial = ?"})
+      Stmt(db_, path_, sql).Bind(1, cell_id).Bind(2, static_cast<long long>(r.index)).Run();
+    auto point = [](const std::array<double, 3>& p) { return Json(p).dump(); };
+    Stmt ins(db_, path_,
+             "INSERT INTO navigation_trials (cell_id, idx, start, goal, reached, success, "
+             "collisions, static_collisions, obstacle_collisions, time_s, flown_m, shortest_m, "
+             "initial_corridor_m, replans, replan_failures, stops, fallbacks, failure) VALUES "
+             "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    ins.Bind(1, cell_id).Bind(2, static_cast<long long>(r.index)).Bind(3, point(r.start));
+    ins.Bind(4, point(r.goal)).Bind(5, static_cast<long long>(r.reached));
+    ins.Bind(6, static_cast<long long>(r.success)).Bind(7, r.collisions);
+    ins.Bind(8, r.static_collisions).Bind(9, r.obstacle_collisions).BindReal(10, r.time_s);
+    ins.BindReal(11, r.flown_m).BindReal(12, r.shortest_m).BindReal(13, r.initial_corridor_m);
+    ins.Bind(14, r.replans).Bind(15, r.replan_failures).Bind(16, r.stops);
+    ins.Bind(17, r.fallbacks).Bind(18, r.failure).Run();
+    Stmt rep(db_, path_,
+             "INSERT INTO navigation_replans (cell_id, trial, idx, update_ms, search_ms, "
+             "trajectory_ms, qp_iterations, qp_attempts) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+    for (std::size_t i = 0; i < r.replan_samples.size(); ++i) {
+      const NavigationReplan& p = r.replan_samples[i];
+      rep.Bind(1, cell_id).Bind(2, static_cast<long long>(r.index));
+      rep.Bind(3, static_cast<long long>(i)).BindReal(4, p.update_ms).BindReal(5, p.search_ms);
+      rep.BindReal(6, p.trajectory_ms).Bind(7, p.qp_iterations).Bind(8, p.qp_attempts).Run();
+    }
+  }
+  t.Commit();
+}
+
+std::vector<NavigationTrialRecord> ResultsDb::ReadNavigation() const {
+  std::vector<NavigationTrialRecord> out;
+  {
+    Stmt has(db_, path_,
+             "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='navigation_cells'");
+    if (!has.Step() || has.Int(0) == 0) return out;
+  }
+  Stmt s(db_, path_,
+         "SELECT c.id, c.cell_key, c.cell, c.scenario, c.config, c.experiment, c.seed, c.search, "
+         "c.linear_solver, c.prediction, c.warm_start, c.threads, c.date, e.commit_id, "
+         "e.compiler, e.flags, e.cpu, e.host, t.idx, t.start, t.goal, t.reached, t.success, "
+         "t.collisions, t.static_collisions, t.obstacle_collisions, t.time_s, t.flown_m, "
+         "t.shortest_m, t.initial_corridor_m, t.replans, t.replan_failures, t.stops, "
+         "t.fallbacks, t.failure FROM navigation_trials t JOIN navigation_cells c ON c.id = "
+         "t.cell_id JOIN experiments e ON e.id = c.experiment_id ORDER BY c.id, t.idx");
+  std::vector<long long> cell_ids;
+  while (s.Step()) {
+    NavigationTrialRecord r;
+    cell_ids.push_back(s.Int(0));
+    r.cell_key = s.Text(1);
+    r.cell = s.Text(2);
+    r.scenario = s.Text(3);
+    r.config = s.Text(4);
+    r.experiment = s.Text(5);
+    r.seed = s.Int(6);
+    r.search = s.Text(7);
+    r.linear_solver = s.Text(8);
+    r.prediction_s = s.Real(9);
+    r.warm_start = s.Int(10) != 0;
+    r.context.threads = static_cast<int>(s.Int(11));
+    r.context.date = s.Text(12);
+    r.context.commit = s.Text(13);
+    r.context.compiler = s.Text(14);
+    r.context.flags = s.Text(15);
+    r.context.cpu = s.Text(16);
+    r.context.host = s.Text(17);
+    r.index = static_cast<int>(s.Int(18));
+    const Json start = Json::parse(s.Text(19)), goal = Json::parse(s.Text(20));
+    for (std::size_t a = 0; a < 3; ++a) {
+      r.start[a] = start.at(a).get<double>();
+      r.goal[a] = goal.at(a).get<double>();
+    }
+    r.reached = s.Int(21) != 0;
+    r.success = s.Int(22) != 0;
+    r.collisions = s.Int(23);
+    r.static_collisions = s.Int(24);
+    r.obstacle_collisions = s.Int(25);
+    r.time_s = s.Real(26);
+    r.flown_m = s.Real(27);
+    r.shortest_m = s.Real(28);
+    r.initial_corridor_m = s.Real(29);
+    r.replans = s.Int(30);
+    r.replan_failures = s.Int(31);
+    r.stops = s.Int(32);
+    r.fallbacks = s.Int(33);
+    r.failure = s.Text(34);
+    out.push_back(std::move(r));
+  }
+  Stmt rep(db_, path_,
+           "SELECT update_ms, search_ms, trajectory_ms, qp_iterations, qp_attempts FROM "
+           "navigation_replans WHERE cell_id = ? AND trial = ? ORDER BY idx");
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    rep.Bind(1, cell_ids[i]).Bind(2, static_cast<long long>(out[i].index));
+    while (rep.Step())
+      out[i].replan_samples.push_back(
+          {rep.Real(0), rep.Real(1), rep.Real(2), rep.Int(3), rep.Int(4)});
+    rep.Reset();
+  }
+  return out;
+}
+
 void ResultsDb::InsertRows(const StoredRun& run, bool replace) {
   const RunRecord& r = run.record;
   const RunContext& c = r.context;
   if (CellKeyOf(run.cell) != run.cell_key)
     throw Error("results database: " + Describe(run) + ": cell_key is not the key of its cell");
 
-  // The experiment: one per (name, matrix, commit, host), created by its first run.
-  long long experiment_id = -1;
-  {
-    Stmt find(db_, path_,
-              "SELECT id, compiler, flags, cpu FROM experiments WHERE name = ? AND matrix = ? "
-              "AND commit_id = ? AND host = ?");
-    find.Bind(1, run.experiment).Bind(2, run.matrix).Bind(3, c.commit).Bind(4, c.host);
-    if (find.Step()) {
-      if (find.Text(1) != c.compiler || find.Text(2) != c.flags || find.Text(3) != c.cpu) {
-        throw Error("results database " + path_ + ": experiment '" + run.experiment +
-                    "' at commit " + c.commit + " on " + c.host +
-                    " was recorded by another build (compiler, flags or CPU differ: '" +
-                    find.Text(2) + "' vs '" + c.flags + "'); write to another database");
-      }
-      experiment_id = find.Int(0);
-    }
-  }
-  if (experiment_id < 0) {
-    Stmt ins(db_, path_,
-             "INSERT INTO experiments (name, matrix, commit_id, compiler, flags, cpu, host, "
-             "threads, date) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
-    ins.Bind(1, run.experiment).Bind(2, run.matrix).Bind(3, c.commit).Bind(4, c.compiler);
-    ins.Bind(5, c.flags).Bind(6, c.cpu).Bind(7, c.host).Bind(8, static_cast<long long>(c.threads));
-    ins.Bind(9, c.date).Run();
-    experiment_id = sqlite3_last_insert_rowid(db_);
-  }
+  const long long experiment_id = ExperimentId(run.experiment, run.matrix, c);
 
   if (HasCell(run.cell_key)) {
     if (!replace) throw Error("results database " + path_ + ": " + Describe(run) + " is stored");

@@ -35,6 +35,7 @@ struct ReportRequest {
 
 struct ReportResult {
   std::size_t runs = 0;
+  std::size_t navigation_trials = 0;  ///< Navigation trials reported (every one stored).
   std::string markdown;            ///< Path of report.md.
   std::string latex;               ///< Path of report.tex.
   std::vector<std::string> csv;    ///< Paths of the CSV files.

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dfsr/reports/navigation_record.hpp"
 #include "dfsr/reports/run_record.hpp"
 
 struct sqlite3;
@@ -84,12 +85,22 @@ class ResultsDb {
   /// compiler, flags or CPU (a different build: use another database).
   void Insert(const StoredRun& run, bool replace = false);
 
+  /// Inserts navigation trials (and their cells and experiment rows if new) in one
+  /// transaction; a trial already stored for its cell and index is replaced (re-importing a
+  /// navigation.jsonl is idempotent). Throws dfsr::Error (nothing is written) on any failure,
+  /// as Insert does for another build's experiment.
+  void InsertNavigation(const std::vector<NavigationTrialRecord>& trials);
+  /// Every stored navigation trial, by cell insertion order then index (empty for a database
+  /// written before navigation existed).
+  std::vector<NavigationTrialRecord> ReadNavigation() const;
+
   /// Test hook: Insert with `before_commit` called after every row is written and before
   /// COMMIT (a test throws there, or kills the process, to see that nothing is left).
   void InsertForTest(const StoredRun& run, const std::function<void()>& before_commit);
 
  private:
   void InsertRows(const StoredRun& run, bool replace);
+  long long ExperimentId(const std::string& name, const std::string& matrix, const RunContext& c);
   std::vector<StoredRun> ReadRunsWhere(const std::string& cell_key) const;
   std::string path_;
   bool read_only_ = false;

@@ -1,0 +1,47 @@
+// The record of one navigation trial (`dfsr navigate`): one line of navigation.jsonl and one
+// row of the results database's navigation tables (reports/schema.sql), with its cell (the
+// keys that select what was flown, the navigation seams among them) and its build context.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "dfsr/reports/run_record.hpp"
+
+namespace dfsr::reports {
+
+/// One replan of a flight: the roadmap update of its tick, search and trajectory (ms) and its
+/// QP's work.
+struct NavigationReplan {
+  double update_ms = 0.0, search_ms = 0.0, trajectory_ms = 0.0;
+  long long qp_iterations = 0, qp_attempts = 0;
+  double latency_ms() const { return update_ms + search_ms + trajectory_ms; }
+};
+
+struct NavigationTrialRecord {
+  std::string cell = "{}";  ///< The cell as canonical JSON.
+  std::string cell_key;     ///< CellKeyOf(cell).
+  RunContext context;
+  // The cell's keys, as columns.
+  std::string scenario, config, experiment, search, linear_solver;
+  long long seed = 0;
+  double prediction_s = 0.0;
+  bool warm_start = true;
+  // The trial.
+  int index = 0;
+  std::array<double, 3> start{}, goal{};
+  bool reached = false, success = false;
+  long long collisions = 0, static_collisions = 0, obstacle_collisions = 0;
+  double time_s = 0.0, flown_m = 0.0;
+  double shortest_m = 0.0;  ///< NaN: no free path.
+  double initial_corridor_m = 0.0;
+  long long replans = 0, replan_failures = 0, stops = 0, fallbacks = 0;
+  std::string failure;
+  std::vector<NavigationReplan> replan_samples;
+};
+
+/// Parses a navigation.jsonl line. Throws dfsr::Error naming the missing or bad key.
+NavigationTrialRecord NavigationTrialFromJson(const std::string& line);
+
+}  // namespace dfsr::reports

@@ -1,0 +1,164 @@
+#include "dfsr/reports/navigation_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "dfsr/reports/quantile.hpp"
+#include "dfsr/reports/table.hpp"
+
+namespace dfsr::reports {
+namespace {
+
+double QuantileOf(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return Quantile(v, q);
+}
+
+std::string Percent(double part, double whole) {
+  return whole > 0 ? FormatNumber("%.0f %%", 100.0 * part / whole) : std::string(kNoValue);
+}
+
+// What a table row summarises: trials of one cell (or of a cell restricted to some indices).
+struct Summary {
+  std::size_t trials = 0, success = 0, reached = 0;
+  long long collisions = 0, static_collisions = 0, obstacle_collisions = 0, replans = 0,
+            failures = 0;
+  std::vector<double> time_s, ratio, flown, latency;
+  double update = 0, search = 0, trajectory = 0;
+  void Add(const NavigationTrialRecord& r) {
+    ++trials;
+    success += r.success;
+    reached += r.reached;
+    collisions += r.collisions;
+    static_collisions += r.static_collisions;
+    obstacle_collisions += r.obstacle_collisions;
+    replans += r.replans;
+    failures += r.replan_failures;
+    if (r.reached) {
+      time_s.push_back(r.time_s);
+      flown.push_back(r.flown_m);
+      if (std::isfinite(r.shortest_m) && r.shortest_m > 0)
+        ratio.push_back(r.flown_m / r.shortest_m);
+    }
+    for (const NavigationReplan& p : r.replan_samples) {
+      latency.push_back(p.latency_ms());
+      update += p.update_ms;
+      search += p.search_ms;
+      trajectory += p.trajectory_ms;
+    }
+  }
+};
+
+using CellKey = std::tuple<std::string, std::string, std::string, std::string, double, bool>;
+CellKey KeyOf(const NavigationTrialRecord& r) {
+  return {r.scenario, r.experiment, r.search, r.linear_solver, r.prediction_s, r.warm_start};
+}
+
+}  // namespace
+
+ReportSection NavigationSection(const std::vector<NavigationTrialRecord>& trials) {
+  ReportSection sec;
+  if (trials.empty()) return sec;
+  sec.title = "Navigation";
+  sec.paragraphs.push_back(
+      "Flights of dfsr navigate: success = reached the goal with no collision (robot sphere "
+      "against blocked voxels and uninflated obstacle boxes, checked at the simulation rate); "
+      "flown / shortest is the flown length over the voxel-A* free path with the obstacles "
+      "frozen at the start (an upper bound of the true shortest path); latency is per replan, "
+      "roadmap update of its tick + search + trajectory.");
+  std::map<CellKey, Summary> cells;
+  for (const NavigationTrialRecord& r : trials) cells[KeyOf(r)].Add(r);
+  Table t;
+  t.id = "navigation";
+  t.caption = "Navigation cells";
+  t.header = {"scenario",
+              "experiment",
+              "search",
+              "linear solver",
+              "prediction (s)",
+              "warm start",
+              "trials",
+              "success",
+              "collisions (static/obstacle)",
+              "time to goal median (s)",
+              "flown / shortest median",
+              "replans",
+              "replan failures",
+              "latency median (ms)",
+              "latency p95 (ms)",
+              "update / search / trajectory"};
+  t.label_columns = 6;
+  for (const auto& [key, s] : cells) {
+    const auto& [scenario, experiment, search, solver, prediction, warm] = key;
+    const double total = s.update + s.search + s.trajectory;
+    t.rows.push_back({scenario, experiment, search, solver, FormatNumber("%g", prediction),
+                      warm ? "on" : "off", std::to_string(s.trials),
+                      std::to_string(s.success) + "/" + std::to_string(s.trials),
+                      std::to_string(s.collisions) + " (" + std::to_string(s.static_collisions) +
+                          "/" + std::to_string(s.obstacle_collisions) + ")",
+                      FormatNumber("%.2f", QuantileOf(s.time_s, 0.5)),
+                      FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)), std::to_string(s.replans),
+                      std::to_string(s.failures), FormatMs(QuantileOf(s.latency, 0.5)),
+                      FormatMs(QuantileOf(s.latency, 0.95)),
+                      Percent(s.update, total) + " / " + Percent(s.search, total) + " / " +
+                          Percent(s.trajectory, total)});
+  }
+  sec.tables.push_back(std::move(t));
+  sec.notes.emplace_back();
+
+  // Prediction comparison: per scenario, random trials of one search, solver and warm start
+  // with prediction off and on, on the indices both flew.
+  using Group = std::tuple<std::string, std::string, std::string, bool>;
+  std::map<Group, std::map<double, std::map<int, const NavigationTrialRecord*>>> groups;
+  for (const NavigationTrialRecord& r : trials)
+    if (r.experiment == "random")
+      groups[{r.scenario, r.search, r.linear_solver, r.warm_start}][r.prediction_s][r.index] = &r;
+  Table p;
+  p.id = "navigation_prediction";
+  p.caption = "Prediction (swept OBB over the horizon) against none, on the same random trials";
+  p.header = {"scenario",
+              "prediction (s)",
+              "trials",
+              "success",
+              "collisions (static/obstacle)",
+              "replans",
+              "flown median (m)",
+              "flown / shortest median",
+              "time to goal median (s)"};
+  p.label_columns = 2;
+  for (const auto& [group, by_horizon] : groups) {
+    if (by_horizon.size() < 2 || by_horizon.count(0.0) == 0) continue;
+    std::set<int> common;
+    for (const auto& [index, rec] : by_horizon.at(0.0)) common.insert(index);
+    for (const auto& [horizon, by_index] : by_horizon) {
+      std::set<int> both;
+      for (int i : common)
+        if (by_index.count(i) > 0) both.insert(i);
+      common = both;
+    }
+    for (const auto& [horizon, by_index] : by_horizon) {
+      Summary s;
+      for (int i : common) s.Add(*by_index.at(i));
+      p.rows.push_back({std::get<0>(group), FormatNumber("%g", horizon), std::to_string(s.trials),
+                        std::to_string(s.success) + "/" + std::to_string(s.trials),
+                        std::to_string(s.collisions) + " (" + std::to_string(s.static_collisions) +
+                            "/" + std::to_string(s.obstacle_collisions) + ")",
+                        std::to_string(s.replans), FormatNumber("%.2f", QuantileOf(s.flown, 0.5)),
+                        FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)),
+                        FormatNumber("%.2f", QuantileOf(s.time_s, 0.5))});
+    }
+  }
+  if (!p.rows.empty()) {
+    sec.tables.push_back(std::move(p));
+    sec.notes.emplace_back(
+        "Medians over the trials that reached the goal; the same start-goal pairs and obstacle "
+        "time offsets in every row of a scenario.");
+  }
+  return sec;
+}
+
+}  // namespace dfsr::reports
