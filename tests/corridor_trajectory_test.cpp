@@ -166,3 +166,85 @@ TEST(CorridorTrajectory, BadInputIsAnError) {
 
 }  // namespace
 }  // namespace dfsr::planning
+
+namespace dfsr::planning {
+namespace {
+
+// The largest distance between two trajectories of the same duration, sampled.
+double Distance(const PiecewiseBezier& a, const PiecewiseBezier& b) {
+  double d = 0.0;
+  for (int i = 0; i <= 200; ++i) {
+    const double t = a.duration() * i / 200;
+    d = std::max(d, (a.Evaluate(t) - b.Evaluate(t)).norm());
+  }
+  return d;
+}
+
+TEST(CorridorTrajectory, AWarmStartGivesTheColdStartsTrajectory) {
+  // Warm-started from a perturbed copy of its own solution (its duals cold), ADMM converges to
+  // the same QP optimum within its tolerance. (Fewer iterations are not promised per problem:
+  // with cold duals the first checks can fail; the flights' figures are in MEASUREMENTS.md.)
+  RegisterNavigationVariants();
+  Rng rng(12);
+  const auto solver = LinearSolvers().Create("cholmod");
+  int compared = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const RandomCorridor c = MakeCorridor(rng, 2 + static_cast<int>(rng.Below(4)));
+    const TrajectoryOptions o;
+    const TrajectoryResult cold = PlanCorridorTrajectory(c.polys, c.waypoints, *solver, o);
+    if (cold.source != TrajectorySource::kOptimised) continue;
+    TrajectoryWarmStart warm;
+    warm.stretch = cold.stretch;
+    for (const BezierPiece& p : cold.trajectory.pieces()) {
+      warm.control.push_back(p.control);
+      for (Vec3& q : warm.control.back())
+        q += 1e-3 * Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+    }
+    const TrajectoryResult hot = PlanCorridorTrajectory(c.polys, c.waypoints, *solver, o, {}, warm);
+    ASSERT_EQ(hot.source, TrajectorySource::kOptimised);
+    ASSERT_TRUE(hot.certificate.ok) << hot.certificate.why;
+    ASSERT_NEAR(hot.trajectory.duration(), cold.trajectory.duration(), 1e-9);
+    EXPECT_LT(Distance(hot.trajectory, cold.trajectory), 2e-2) << "trial " << trial;
+    ++compared;
+  }
+  EXPECT_GE(compared, 4);
+}
+
+TEST(CorridorTrajectory, TheNormalisedCostHasTheSameMinimiser) {
+  RegisterNavigationVariants();
+  Rng rng(8);
+  const auto solver = LinearSolvers().Create("eigen_ldlt");
+  const RandomCorridor c = MakeCorridor(rng, 3);
+  TrajectoryOptions plain;
+  plain.normalize_cost = false;
+  plain.qp.max_iterations = 20000;
+  TrajectoryOptions normalised = plain;
+  normalised.normalize_cost = true;
+  const TrajectoryResult a = PlanCorridorTrajectory(c.polys, c.waypoints, *solver, plain);
+  const TrajectoryResult b = PlanCorridorTrajectory(c.polys, c.waypoints, *solver, normalised);
+  ASSERT_EQ(a.source, TrajectorySource::kOptimised);
+  ASSERT_EQ(b.source, TrajectorySource::kOptimised);
+  if (a.stretch == b.stretch) EXPECT_LT(Distance(a.trajectory, b.trajectory), 2e-2);
+}
+
+TEST(CorridorTrajectory, ABadWarmStartIsRefused) {
+  RegisterNavigationVariants();
+  Rng rng(3);
+  const RandomCorridor c = MakeCorridor(rng, 2);
+  const auto solver = LinearSolvers().Create("cholmod");
+  TrajectoryWarmStart warm;
+  warm.stretch = 0.5;
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] { PlanCorridorTrajectory(c.polys, c.waypoints, *solver, {}, {}, warm); }, "stretch"));
+  warm.stretch = 1.0;
+  warm.control.resize(5);
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] { PlanCorridorTrajectory(c.polys, c.waypoints, *solver, {}, {}, warm); }, "pieces"));
+  warm.control.assign(2, std::vector<Vec3>(3, Vec3::Zero()));
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] { PlanCorridorTrajectory(c.polys, c.waypoints, *solver, {}, {}, warm); },
+      "control points"));
+}
+
+}  // namespace
+}  // namespace dfsr::planning

@@ -165,5 +165,48 @@ TEST(QpSolver, InfeasibleProblemsAreReportedAndBadDataIsAnError) {
   EXPECT_TRUE(testing::ThrowsErrorWith([&] { SolveQp(bad, *solver); }, "sizes"));
 }
 
+TEST(QpSolver, AWorkspaceWithNewBoundsSolvesLikeAFreshSolveWithoutRefactoring) {
+  // OSQP's bounds update: the same matrices, new bounds; the kept factorisation and a warm
+  // start from the previous solution give the fresh solve's optimum.
+  RegisterNavigationVariants();
+  Rng rng(31);
+  const int n = 6, m = 8;
+  const MatrixXd p = RandomSpd(rng, n, 0.5);
+  VectorXd q(n);
+  MatrixXd g(m, n);
+  VectorXd h(m), h2(m);
+  for (int i = 0; i < n; ++i) q[i] = rng.Uniform(-3, 3);
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < n; ++j) g(i, j) = rng.Uniform(-1, 1);
+    h[i] = rng.Uniform(0.1, 1.0);
+    h2[i] = h[i] * rng.Uniform(0.3, 1.0);  // Tighter, x = 0 still feasible.
+  }
+  const VectorXd lo = VectorXd::Constant(m, -std::numeric_limits<double>::infinity());
+  QpOptions o;
+  o.eps_abs = o.eps_rel = 1e-9;
+  o.adaptive_rho_interval = 0;  // ρ fixed: the factorisation must survive the update.
+  const auto solver = LinearSolvers().Create("eigen_ldlt");
+  QpWorkspace ws({Sparse(p), q, Sparse(g), lo, h}, *solver, o);
+  const QpResult first = ws.Solve();
+  ASSERT_EQ(first.status, QpStatus::kSolved);
+  EXPECT_LT((first.x - BruteForceQp(p, q, g, h)).lpNorm<Eigen::Infinity>(), 1e-5);
+  const std::size_t factored = ws.factorizations();
+  ws.UpdateBounds(lo, h2);
+  const QpResult second = ws.Solve(first.x, first.y);
+  ASSERT_EQ(second.status, QpStatus::kSolved);
+  EXPECT_EQ(ws.factorizations(), factored) << "only the bounds changed";
+  EXPECT_LT((second.x - BruteForceQp(p, q, g, h2)).lpNorm<Eigen::Infinity>(), 1e-5);
+  const QpResult fresh = SolveQp({Sparse(p), q, Sparse(g), lo, h2}, *solver, o);
+  EXPECT_LT((second.x - fresh.x).lpNorm<Eigen::Infinity>(), 1e-6);
+  // Re-solving the solved problem from its own solution converges at the first check.
+  const QpResult again = ws.Solve(second.x, second.y);
+  EXPECT_LE(again.iterations, o.check_every);
+  // Bad bounds are an error.
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { ws.UpdateBounds(lo, VectorXd::Zero(2)); }, "size"));
+  VectorXd crossed = lo;
+  crossed[0] = 5.0;
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { ws.UpdateBounds(crossed, h); }, "l > u"));
+}
+
 }  // namespace
 }  // namespace dfsr::planning
