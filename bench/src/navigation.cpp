@@ -218,10 +218,12 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
                        const std::vector<Polytope>& polys) {
     planning::TrajectoryWarmStart warm;
     if (!cfg.warm_start || !old) return warm;
-    // One retime step below the last plan's: a replan rarely needs more than its
-    // predecessor, and carrying the stretch unchanged only ever grows it (slower and slower
-    // flights: a cluster trial ran into its time limit that way).
-    warm.stretch = std::max(1.0, last_stretch / cfg.trajectory.retime_factor);
+    // The last plan's stretch, bounded by two retime steps: a replan rarely needs less than
+    // its predecessor (starting lower costs a failed attempt, ~4000 ADMM iterations, on every
+    // replan), and an unbounded carry only ever grows (slower and slower flights: a cluster
+    // trial ran into its time limit that way).
+    const double cap = cfg.trajectory.retime_factor * cfg.trajectory.retime_factor;
+    warm.stretch = std::clamp(last_stretch, 1.0, cap);
     warm.control.resize(c.leaves.size());
     for (std::size_t i = 0; i < c.leaves.size(); ++i)
       for (std::size_t j = 0; j < old->corridor.leaves.size(); ++j)
