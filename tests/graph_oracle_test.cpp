@@ -47,7 +47,8 @@ struct Planted : ::testing::Test {
   }
   const Hierarchy& h() const { return s.roadmap->hierarchy(); }
   const NavigationGraph& g() const { return s.roadmap->graph(); }
-  // The first edge (a < b) of the graph, to plant a bug on.
+  // The first edge (a < b) of the graph, to plant a bug on. Callers name its ends without a
+  // structured binding: clang 14 (the ASan tree's compiler) cannot capture one in a lambda.
   std::pair<NodeId, NodeId> FirstEdge() const {
     for (NodeId a : g().Vertices())
       for (const GraphEdge& e : g().Neighbors(a))
@@ -67,7 +68,7 @@ TEST_F(Planted, TheRoadmapsGraphPasses) {
 }
 
 TEST_F(Planted, AMissingEdgeIsCaught) {
-  const auto [a0, b0] = FirstEdge();
+  const NodeId a0 = FirstEdge().first, b0 = FirstEdge().second;
   const NavigationGraph bad =
       Edited(h(), g(), [&](NodeId a, GraphEdge& e) { return !(a == a0 && e.other == b0); });
   const GraphOracleReport r = CheckGraph(h(), bad);
@@ -96,7 +97,7 @@ TEST_F(Planted, AnExtraEdgeIsCaught) {
 }
 
 TEST_F(Planted, AWrongCostIsCaughtWhereTheOldComparisonSeesNothing) {
-  const auto [a0, b0] = FirstEdge();
+  const NodeId a0 = FirstEdge().first, b0 = FirstEdge().second;
   const NavigationGraph bad = Edited(h(), g(), [&](NodeId a, GraphEdge& e) {
     if (a == a0 && e.other == b0) e.cost += 1e-3;
     return true;
@@ -109,7 +110,7 @@ TEST_F(Planted, AWrongCostIsCaughtWhereTheOldComparisonSeesNothing) {
 }
 
 TEST_F(Planted, AWrongWidthIsCaught) {
-  const auto [a0, b0] = FirstEdge();
+  const NodeId a0 = FirstEdge().first, b0 = FirstEdge().second;
   const NavigationGraph bad = Edited(h(), g(), [&](NodeId a, GraphEdge& e) {
     if (a == a0 && e.other == b0) e.width *= 0.999;  // The door stays valid for a smaller ball.
     return true;
@@ -121,7 +122,7 @@ TEST_F(Planted, AWrongWidthIsCaught) {
 }
 
 TEST_F(Planted, ADoorOutsideALeafIsCaught) {
-  const auto [a0, b0] = FirstEdge();
+  const NodeId a0 = FirstEdge().first, b0 = FirstEdge().second;
   const NavigationGraph bad = Edited(h(), g(), [&](NodeId a, GraphEdge& e) {
     if (a != a0 || e.other != b0) return true;
     // Just outside leaf a across one of its rows; the cost follows the door, so only the door
