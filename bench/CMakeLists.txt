@@ -27,3 +27,9 @@ if(NOT DFSR_SANITIZE)  # ASan builds detect leaks already.
   target_link_options(dfsr_soak_lsan PRIVATE -fsanitize=leak)
   dfsr_warnings(dfsr_soak_lsan)
 endif()
+
+# The event loop of one scenario on one (cached) polyhedronization, for profilers
+# (docs/MEASUREMENTS.md); not part of ctest.
+add_executable(dfsr_event_profile ${CMAKE_CURRENT_SOURCE_DIR}/profile/event_profile.cpp)
+target_link_libraries(dfsr_event_profile PRIVATE dfsr_bench)
+dfsr_warnings(dfsr_event_profile)

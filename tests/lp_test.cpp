@@ -385,6 +385,53 @@ TEST(LpFrom, ChebyshevMatchesSeidel) {
   }
 }
 
+// A warm start (the door builder's warm_door_lps): from the optimal rows of the same LP it
+// ends there at once; from the optimal rows of a shifted copy (a cut plane moved) and from
+// wrong or infeasible guesses it still reaches the cold start's radius.
+TEST(LpFrom, ChebyshevWarmStartReachesTheOptimum) {
+  Rng rng(23);
+  LpWorkspace ws;
+  int same_rows = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    testing::RandomPolytope rp =
+        testing::MakeRandomPolytope(rng, 4 + static_cast<int>(rng.Below(26)));
+    std::vector<Halfspace> rows(rp.poly.rows().begin(), rp.poly.rows().end());
+    Rng order(static_cast<std::uint64_t>(trial));
+    LpBasis cold_basis;
+    const ChebyshevBall cold =
+        ChebyshevOfHalfspaces(rows, nullptr, cold_basis, order, ws, 1e3, rp.interior);
+    ASSERT_GT(cold_basis.count, 0) << "trial " << trial;
+    LpBasis again;
+    const ChebyshevBall warm =
+        ChebyshevOfHalfspaces(rows, &cold_basis, again, order, ws, 1e3, rp.interior);
+    ASSERT_NEAR(warm.radius, cold.radius, 1e-12) << "trial " << trial;
+    ASSERT_EQ(again.count, cold_basis.count) << "trial " << trial;
+    ASSERT_EQ(again.rows, cold_basis.rows) << "trial " << trial;
+    // Move one row a little (a cut plane of a box that moved), then guess the old rows.
+    std::vector<Halfspace> moved = rows;
+    moved[rng.Below(moved.size())].d += rng.Uniform(-0.05, 0.05);
+    LpBasis b1, b2;
+    const ChebyshevBall cold_moved =
+        ChebyshevOfHalfspaces(moved, nullptr, b1, order, ws, 1e3, rp.interior);
+    const ChebyshevBall warm_moved =
+        ChebyshevOfHalfspaces(moved, &cold_basis, b2, order, ws, 1e3, rp.interior);
+    ASSERT_NEAR(warm_moved.radius, cold_moved.radius, 1e-9) << "trial " << trial;
+    for (const Halfspace& h : moved)
+      ASSERT_LE(h.SignedDistance(warm_moved.center) + warm_moved.radius, 1e-9) << "trial " << trial;
+    same_rows += b2.rows == cold_basis.rows ? 1 : 0;
+    // A wrong guess: the first rows, whatever their vertex.
+    LpBasis wrong;
+    wrong.count = std::min<int>(4, static_cast<int>(rows.size()));
+    for (int u = 0; u < wrong.count; ++u) wrong.rows[static_cast<std::size_t>(u)] = u;
+    wrong.point = LpVec(rp.interior.x(), rp.interior.y(), rp.interior.z(), 0.0);
+    LpBasis b3;
+    const ChebyshevBall guessed =
+        ChebyshevOfHalfspaces(rows, &wrong, b3, order, ws, 1e3, rp.interior);
+    ASSERT_NEAR(guessed.radius, cold.radius, 1e-9) << "trial " << trial;
+  }
+  EXPECT_GT(same_rows, 1000) << "a small move should mostly keep the optimal rows";
+}
+
 // The kernel's Chebyshev LP reaches the exact radius (pinned from CGAL) to its accuracy.
 void ExpectExactRadii(const std::vector<testing::PinnedDoorLp>& cases) {
   LpWorkspace ws;

@@ -102,7 +102,7 @@ TEST(Switches, EachKernelSwitchOffGivesTheSameRoadmapAndGraph) {
     ExpectSameRoadmap(s.name);
     ++tested;
   }
-  EXPECT_GE(tested, 8U);
+  EXPECT_GE(tested, 9U);
 }
 
 TEST(Switches, EveryKernelSwitchOffChangesTheRoadmapOptions) {
@@ -120,9 +120,48 @@ TEST(Switches, EveryKernelSwitchOffChangesTheRoadmapOptions) {
                          c.roadmap.doors.active_set_lp != d.doors.active_set_lp ||
                          c.roadmap.doors.prefilter != d.doors.prefilter ||
                          c.roadmap.doors.row_trimming != d.doors.row_trimming ||
-                         c.roadmap.doors.via_reuse != d.doors.via_reuse;
+                         c.roadmap.doors.via_reuse != d.doors.via_reuse ||
+                         c.roadmap.doors.warm_start != d.doors.warm_start;
     EXPECT_TRUE(changed) << s.name;
   }
+}
+
+// warm_door_lps acts where a box moves a little between events (random poses, above, seldom
+// give it a guess): one box creeping along x, with the switch on and off, gives the same leaves
+// and graph after every event, equal to the rebuilt graph, and most warm starts are optimal.
+TEST(Switches, WarmDoorLpsOnACreepingBoxChangeNoEdge) {
+  const datasets::Scenario sc = testing::ReducedCluster();
+  bench::RunConfig on_cfg, off_cfg;
+  bench::SwitchNamed("warm_door_lps").set(off_cfg, false);
+  auto a = testing::BuildClusterRoadmap(sc, on_cfg.roadmap);
+  auto b = testing::BuildClusterRoadmap(sc, off_cfg.roadmap);
+  DynamicRoadmap& ra = *a.roadmap;
+  DynamicRoadmap& rb = *b.roadmap;
+  const int oa = ra.AddObstacle();
+  const int ob = rb.AddObstacle();
+  const Aabb bounds = sc.map.bounds();
+  const Vec3 mid = 0.5 * (bounds.lo + bounds.hi);
+  std::size_t decomposed = 0;
+  for (int event = 0; event < 24; ++event) {
+    const Obb pose = Obb::FromYaw(Vec3(bounds.lo.x() + 1.0 + 0.08 * event, mid.y(), mid.z()), 0.3,
+                                  Vec3(0.3, 0.3, 0.9));
+    ra.Restore(oa);
+    rb.Restore(ob);
+    decomposed += ra.Place(oa, pose);
+    rb.Place(ob, pose);
+    ra.UpdateGraph();
+    rb.UpdateGraph();
+    ASSERT_TRUE(SameLeaves(ra, rb)) << "event " << event;
+    const GraphDiff d = CompareGraphs(rb.graph(), ra.graph(), 1e-9, &ra.hierarchy());
+    ASSERT_TRUE(d.empty()) << "event " << event << ": missing " << d.missing_edges << " extra "
+                           << d.extra_edges << " doors " << d.door_mismatches;
+    if (event % 6 == 5) ASSERT_TRUE(CompareWithRebuilt(ra).empty()) << "event " << event;
+  }
+  EXPECT_GT(decomposed, 24U);
+  EXPECT_EQ(rb.doors().counters().warm_tried, 0U);
+  const DoorBuilder::Counters c = ra.doors().counters();
+  EXPECT_GT(c.warm_tried, c.lp_calls / 2) << "the creeping box should give most LPs a guess";
+  EXPECT_GT(c.warm_hits, c.warm_tried / 2);
 }
 
 // The leaves and edges of a roadmap named by the leaves' centroids (to 1e-9 m; a multiset:

@@ -31,6 +31,13 @@ const std::vector<SwitchInfo>& Switches() {
        "(DoorPair::via; with row_trimming only; dfsr's; off: one scan per pair)",
        false, [](const RunConfig& c) { return c.roadmap.doors.via_reuse; },
        [](RunConfig& c, bool on) { c.roadmap.doors.via_reuse = on; }},
+      {"warm_door_lps", "warm-door-lps", true,
+       "each door LP starts at the optimal rows of the last door LP between the same two "
+       "lineages (a piece's parent and cutting face): a box that moves a little recuts the same "
+       "roots by parallel planes, so one optimality test replaces most pivots; exact (dfsr's; "
+       "off: every door LP from a cold start)",
+       false, [](const RunConfig& c) { return c.roadmap.doors.warm_start; },
+       [](RunConfig& c, bool on) { c.roadmap.doors.warm_start = on; }},
       {"skip_transient_lps", "skip-transient-lps", true,
        "a leaf that a later step of the same update removes gets candidate edges without door "
        "LPs (dfsr's; off: door LPs for it too, as an update step by step does)",

@@ -16,7 +16,6 @@
 #include <string>
 
 namespace dfsr {
-
 namespace {
 
 // A coefficient below this (rows are unit-scale) is treated as zero: the row no longer
@@ -277,8 +276,13 @@ bool WorkingSetMultipliers(const LpRow* all, const int* work, int k, const LpVec
 
 // SolveLpFrom's method. `trusted_start`: the caller built the start to be feasible (the
 // Chebyshev LPs' t = the smallest slack), so the check of every row at it is skipped.
+// With `warm` (warm->count == dim), the method starts at the vertex of those rows instead of
+// `start` if that vertex is feasible; otherwise it gives up at once (the caller then starts
+// cold). `basis`, if given, receives the working set of an optimal end (count 0 otherwise).
 LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
-                   LpWorkspace& ws, const LpOptions& options, int max_pivots, bool trusted_start) {
+                   LpWorkspace& ws, const LpOptions& options, int max_pivots, bool trusted_start,
+                   const LpBasis* warm = nullptr, LpBasis* basis = nullptr) {
+  if (basis != nullptr) basis->count = 0;
   const int m = static_cast<int>(rows.size());
   const int total = m + 2 * dim;  // The rows, then the variable box (+x_j <= B, -x_j <= B).
   if (ws.scratch.size() < static_cast<std::size_t>(total))
@@ -312,14 +316,52 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
   const double gnorm = g.norm();
   LpResult res;
   res.status = LpStatus::kGaveUp;  // Every early return below gives up; Seidel's method answers.
-  if (gnorm == 0.0) {              // Zero objective: the start is optimal.
+  auto feasible = [&](const LpVec& y) {
+    for (int i = 0; i < total; ++i)
+      if (all[i].a.dot(y) - all[i].b > options.feasibility_tol) return false;
+    return true;
+  };
+  // Working set: independent rows tight at x (at most dim), kept in ascending order.
+  int work[kLpMaxDim];
+  int k = 0;
+  bool moved = true;  // x is not (yet) the exact vertex of a warm start's rows.
+  if (warm != nullptr) {
+    const int kw = warm->count;
+    if (kw < 1 || kw > dim || gnorm == 0.0) return res;
+    for (int u = 0; u < kw; ++u) {
+      work[u] = warm->rows[static_cast<std::size_t>(u)];
+      if (work[u] < 0 || work[u] >= total || (u > 0 && work[u] <= work[u - 1])) return res;
+    }
+    LpVec point;
+    if (kw == dim) {  // The vertex of the rows.
+      Eigen::Matrix<double, kLpMaxDim, kLpMaxDim> a = Eigen::Matrix4d::Identity();
+      Eigen::Matrix<double, kLpMaxDim, 1> b = Eigen::Matrix<double, kLpMaxDim, 1>::Zero();
+      for (int u = 0; u < kw; ++u) {
+        a.row(u) = all[work[u]].a.transpose();
+        b[u] = all[work[u]].b;
+      }
+      point = a.partialPivLu().solve(b);
+    } else {  // The point of the rows' planes nearest warm->point: point + A^T y.
+      Eigen::Matrix<double, kLpMaxDim, kLpMaxDim> gram = Eigen::Matrix4d::Identity();
+      Eigen::Matrix<double, kLpMaxDim, 1> r = Eigen::Matrix<double, kLpMaxDim, 1>::Zero();
+      for (int u = 0; u < kw; ++u) {
+        r[u] = all[work[u]].b - all[work[u]].a.dot(warm->point);
+        for (int v = 0; v < kw; ++v) gram(u, v) = all[work[u]].a.dot(all[work[v]].a);
+      }
+      const Eigen::Matrix<double, kLpMaxDim, 1> y = gram.partialPivLu().solve(r);
+      point = warm->point;
+      for (int u = 0; u < kw; ++u) point += y[u] * all[work[u]].a;
+    }
+    if (!point.allFinite() || !feasible(point)) return res;  // Not a point of this LP.
+    x = point;
+    k = kw;
+    moved = false;
+  }
+  if (gnorm == 0.0) {  // Zero objective: the start is optimal.
     res.status = LpStatus::kOptimal;
     res.x = x;
     return res;
   }
-  // Working set: independent rows tight at x (at most dim), kept in ascending order.
-  int work[kLpMaxDim];
-  int k = 0;
   const int limit = max_pivots > 0 ? max_pivots : 64 + 4 * total;
   bool optimal = false;
   for (int pivot = 0; pivot < limit && !optimal; ++pivot) {
@@ -370,6 +412,7 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
     }
     if (enter < 0) break;  // Cannot happen: the box rows bound every direction.
     x += step * p;
+    moved = true;
     int pos = k++;
     while (pos > 0 && work[pos - 1] > enter) {
       work[pos] = work[pos - 1];
@@ -378,11 +421,16 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
     work[pos] = enter;
   }
   if (!optimal) return res;  // The pivot limit: give up.
-  auto feasible = [&](const LpVec& y) {
-    for (int i = 0; i < total; ++i)
-      if (all[i].a.dot(y) - all[i].b > options.feasibility_tol) return false;
-    return true;
+  auto done = [&](const LpVec& y) {
+    if (basis != nullptr) {
+      basis->count = k;
+      for (int u = 0; u < k; ++u) basis->rows[static_cast<std::size_t>(u)] = work[u];
+      basis->point = y;
+    }
+    return Optimum(dim, c, y, options);
   };
+  // A warm start that is optimal: x is its point (the vertex solved exactly), checked feasible.
+  if (!moved) return done(x);
   if (k == dim) {
     // A vertex: solve its rows exactly, removing the rounding the steps accumulated.
     Eigen::Matrix<double, kLpMaxDim, kLpMaxDim> a = Eigen::Matrix4d::Identity();
@@ -393,11 +441,11 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
     }
     const LpVec exact = a.partialPivLu().solve(b);
     if (exact.allFinite() && (exact - x).lpNorm<Eigen::Infinity>() <= 1e-7 && feasible(exact))
-      return Optimum(dim, c, exact, options);
+      return done(exact);
   }
   // The steps' rounding must not have left the feasible set; if it did, Seidel's method answers.
   if (!feasible(x)) return res;
-  return Optimum(dim, c, x, options);
+  return done(x);
 }
 
 }  // namespace
@@ -423,7 +471,9 @@ void StageChebyshevRow(const Halfspace& h, LpWorkspace& ws) {
 // with t the smallest slack there (a feasible point of every Chebyshev LP); Seidel's method
 // answers if the active-set method gives up (LpStatus::kGaveUp).
 ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap, const Vec3& hint,
-                                   LpMethod method) {
+                                   LpMethod method, const LpBasis* warm = nullptr,
+                                   LpBasis* basis = nullptr) {
+  if (basis != nullptr) basis->count = 0;
   LpRow top;
   top.a << 0.0, 0.0, 0.0, 1.0;
   top.b = cap;
@@ -436,9 +486,13 @@ ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap, const 
     start[3] = std::min(start[3], r.b - r.a.head<3>().dot(start.head<3>()));
   LpResult lp;
   lp.status = LpStatus::kGaveUp;  // A hint outside the variable box: Seidel's method only.
-  if (method == LpMethod::kActiveSet && hint.allFinite() &&
+  // A warm start first (its vertex, if feasible); the cold start from the hint otherwise.
+  if (method == LpMethod::kActiveSet && warm != nullptr && warm->count > 0)
+    lp = ActiveSet(4, c, ws.rows, start, ws, options, 0, true, warm, basis);
+  if (lp.status == LpStatus::kGaveUp && method == LpMethod::kActiveSet && hint.allFinite() &&
       hint.cwiseAbs().maxCoeff() < options.bound && start[3] > -options.bound)
-    lp = ActiveSet(4, c, ws.rows, start, ws, options, 0, true);  // start feasible by construction
+    lp = ActiveSet(4, c, ws.rows, start, ws, options, 0, true, nullptr,
+                   basis);  // start feasible by construction
   if (lp.status == LpStatus::kGaveUp) lp = SolveLp(4, c, ws.rows, rng, ws, options);
   ChebyshevBall ball;
   if (lp.status == LpStatus::kInfeasible) return ball;
@@ -464,6 +518,14 @@ ChebyshevBall ChebyshevOfHalfspaces(std::span<const Halfspace> rows, Rng& rng, L
   ws.rows.clear();
   for (const Halfspace& h : rows) StageChebyshevRow(h, ws);
   return SolveStagedChebyshev(rng, ws, cap, hint, method);
+}
+
+ChebyshevBall ChebyshevOfHalfspaces(std::span<const Halfspace> rows, const LpBasis* warm,
+                                    LpBasis& basis, Rng& rng, LpWorkspace& ws, double cap,
+                                    const Vec3& hint, LpMethod method) {
+  ws.rows.clear();
+  for (const Halfspace& h : rows) StageChebyshevRow(h, ws);
+  return SolveStagedChebyshev(rng, ws, cap, hint, method, warm, &basis);
 }
 
 ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap, const Vec3& hint,

@@ -68,12 +68,89 @@ DoorBuilder::Counters DoorBuilder::counters() const {
     sum.lp_calls += s.counters.lp_calls;
     sum.doors += s.counters.doors;
     sum.from_roots += s.counters.from_roots;
+    sum.warm_tried += s.counters.warm_tried;
+    sum.warm_hits += s.counters.warm_hits;
   }
   return sum;
 }
 
+std::size_t DoorBuilder::WarmKeyHash::operator()(const WarmKey& k) const {
+  std::uint64_t x = HashCombine(static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.lo.node)),
+                                static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.lo.face)));
+  x = HashCombine(x, static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.hi.node)));
+  return static_cast<std::size_t>(
+      HashCombine(x, static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.hi.face))));
+}
+
 bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
-  return ComputeWith(scratch_[0], h, a, b, kNoNode, edge);
+  WarmResult warm;
+  const bool found = ComputeWith(scratch_[0], h, a, b, kNoNode, edge, &warm);
+  Remember(warm);
+  return found;
+}
+
+void DoorBuilder::Remember(const WarmResult& r) {
+  if (!r.valid) return;
+  if (warm_.size() >= kWarmCapacity) warm_.clear();  // Bounded memory: start afresh.
+  warm_[r.key] = r.rows;
+}
+
+ChebyshevBall DoorBuilder::DoorLp(Scratch& s, const Hierarchy& h, NodeId lo, NodeId hi,
+                                  const Vec3& hint, WarmResult* warm) const {
+  const LpMethod method = options_.active_set_lp ? LpMethod::kActiveSet : LpMethod::kSeidel;
+  // Seeded from the pair: a pair asked the same way gets the same door bit for bit.
+  Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
+  if (!warm_active_ || warm == nullptr || method != LpMethod::kActiveSet)
+    return ChebyshevOfHalfspaces(s.rows, rng, s.ws, 1e3, hint, method);
+  auto lineage = [&](NodeId id) {
+    const Node& n = h[id];
+    return n.parent == kNoNode ? Lineage{id, -1} : Lineage{n.parent, n.face};
+  };
+  const Lineage la = lineage(lo), lb = lineage(hi);
+  const bool ordered = la.node != lb.node ? la.node < lb.node : la.face < lb.face;
+  warm->key = ordered ? WarmKey{la, lb} : WarmKey{lb, la};
+  // The remembered rows, matched by normal to this LP's rows (of equal normals the tightest,
+  // the only one that can be active); no guess if one is missing.
+  LpBasis guess;
+  const LpBasis* guess_ptr = nullptr;
+  if (const auto it = warm_.find(warm->key); it != warm_.end()) {
+    const WarmRows& w = it->second;
+    guess.count = w.count;
+    guess.point = w.point;
+    for (int u = 0; u < w.count && guess.count > 0; ++u) {
+      const Vec3& n = w.normals[static_cast<std::size_t>(u)];
+      int best = -1;
+      for (std::size_t i = 0; i < s.rows.size(); ++i) {
+        const Halfspace& r = s.rows[i];
+        if (r.n.x() != n.x() || r.n.y() != n.y() || r.n.z() != n.z()) continue;
+        if (best < 0 || r.d < s.rows[static_cast<std::size_t>(best)].d) best = static_cast<int>(i);
+      }
+      if (best < 0) guess.count = 0;
+      guess.rows[static_cast<std::size_t>(u)] = best;
+    }
+    const auto end = guess.rows.begin() + guess.count;
+    std::sort(guess.rows.begin(), end);
+    if (guess.count > 0 && std::adjacent_find(guess.rows.begin(), end) == end) {
+      guess_ptr = &guess;
+      ++s.counters.warm_tried;
+    }
+  }
+  LpBasis basis;
+  const ChebyshevBall ball =
+      ChebyshevOfHalfspaces(s.rows, guess_ptr, basis, rng, s.ws, 1e3, hint, method);
+  if (guess_ptr != nullptr && basis.count == guess.count && basis.rows == guess.rows)
+    ++s.counters.warm_hits;
+  // Remembered only if every optimal row is a row of the pieces (not the radius cap or the box).
+  const auto m = static_cast<int>(s.rows.size());
+  warm->valid = basis.count > 0 && basis.rows[static_cast<std::size_t>(basis.count - 1)] < m;
+  if (warm->valid) {
+    warm->rows.count = basis.count;
+    warm->rows.point = basis.point;
+    for (int u = 0; u < basis.count; ++u)
+      warm->rows.normals[static_cast<std::size_t>(u)] =
+          s.rows[static_cast<std::size_t>(basis.rows[static_cast<std::size_t>(u)])].n;
+  }
+  return ball;
 }
 
 void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pairs,
@@ -81,17 +158,22 @@ void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pair
   edges.resize(pairs.size());
   found.assign(pairs.size(), 0);
   for (Scratch& s : scratch_) s.via = s.via_other = kNoNode;  // Ids are recycled between calls.
+  // The warm-start memory is read during the batch and written after it, in pair order: the
+  // doors do not depend on the thread count.
+  warm_results_.assign(warm_active_ ? pairs.size() : 0, WarmResult{});
   auto one = [&](std::size_t i, int worker) {
     const DoorPair& p = pairs[i];
-    found[i] = ComputeWith(scratch_[static_cast<std::size_t>(worker)], h, p.a, p.b, p.via, edges[i])
+    found[i] = ComputeWith(scratch_[static_cast<std::size_t>(worker)], h, p.a, p.b, p.via, edges[i],
+                           warm_active_ ? &warm_results_[i] : nullptr)
                    ? 1
                    : 0;
   };
   pool_->Run(pairs.size(), one);
+  for (const WarmResult& r : warm_results_) Remember(r);
 }
 
 bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via,
-                              GraphEdge& edge) const {
+                              GraphEdge& edge, WarmResult* warm) const {
   const NodeId lo = std::min(a, b);
   const NodeId hi = std::max(a, b);
   const Piece& pa = h[lo].piece;
@@ -174,15 +256,11 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
   } else if (!trim(pa, pb, s.rows)) {
     return false;
   }
-  // Seeded from the pair: a pair asked the same way gets the same door bit for bit.
-  Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
   ++s.counters.lp_calls;
   // Start at the middle of the AABBs' overlap: near the intersection, and a function of the pair.
   const Vec3 hint = 0.5 * (pa.geometry.aabb.lo.cwiseMax(pb.geometry.aabb.lo) +
                            pa.geometry.aabb.hi.cwiseMin(pb.geometry.aabb.hi));
-  const ChebyshevBall ball =
-      ChebyshevOfHalfspaces(s.rows, rng, s.ws, 1e3, hint,
-                            options_.active_set_lp ? LpMethod::kActiveSet : LpMethod::kSeidel);
+  const ChebyshevBall ball = DoorLp(s, h, lo, hi, hint, warm);
   if (ball.radius < options_.edge_epsilon) return false;
   ++s.counters.doors;
   return Finish(h, a, b, ball, edge);

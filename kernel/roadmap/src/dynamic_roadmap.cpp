@@ -57,6 +57,7 @@ void DynamicRoadmap::BuildGraph() {
   }
   // Roots never change: from now on their graph decides pairs of leaves where it can.
   if (options_.doors.root_graph) doors_.UseRootGraph(&root_edges_);
+  doors_.StartWarmStarts();  // If DoorOptions::warm_start.
 }
 
 int DynamicRoadmap::AddObstacle() {

@@ -3,6 +3,7 @@
 // so the solver has no static state and is thread safe.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -104,6 +105,26 @@ ChebyshevBall Chebyshev(const Polytope& p, Rng& rng, LpWorkspace& ws, double cap
 /// The same over a list of unit rows (no polytope needed).
 ChebyshevBall ChebyshevOfHalfspaces(std::span<const Halfspace> rows, Rng& rng, LpWorkspace& ws,
                                     double cap = 1e3, const Vec3& hint = Vec3::Zero(),
+                                    LpMethod method = LpMethod::kActiveSet);
+/// The working set an active-set solve ended on: `count` row indices, ascending (rows of the
+/// LP's input first, in their order; then the radius cap; then the variable box).
+struct LpBasis {
+  int count = 0;
+  std::array<int, kLpMaxDim> rows{};
+  /// Where the solve ended (x, then t): with fewer rows than the dimension, a warm start
+  /// begins at the point of the rows' planes nearest to it.
+  LpVec point = LpVec::Zero();
+};
+/// ChebyshevOfHalfspaces with a warm start: with `warm` (rows of `rows`, ascending) and
+/// kActiveSet, the solve starts on those rows if that start is feasible - at their vertex, or
+/// with fewer than 4 rows at the point of their planes nearest warm->point - so one optimality
+/// test replaces the pivots from the hint when the guess is right; from the hint otherwise. The
+/// answer is an optimum either way (a guess only changes the path, and, where the largest ball is
+/// not unique, which centre). `basis` receives the optimal working set (count 0 if Seidel's method
+/// answered or the end was not a vertex), a guess for a next, similar LP.
+ChebyshevBall ChebyshevOfHalfspaces(std::span<const Halfspace> rows, const LpBasis* warm,
+                                    LpBasis& basis, Rng& rng, LpWorkspace& ws, double cap = 1e3,
+                                    const Vec3& hint = Vec3::Zero(),
                                     LpMethod method = LpMethod::kActiveSet);
 ChebyshevBall ChebyshevOfIntersection(const Polytope& a, const Polytope& b, Rng& rng,
                                       LpWorkspace& ws, double cap = 1e3,

@@ -3,10 +3,12 @@
 // on DoorOptions::threads threads for a batch of pairs.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "dfsr/geometry/lp.hpp"
@@ -39,6 +41,14 @@ struct DoorOptions {
   bool row_trimming = true;
   /// Reuse the row scan of DoorPair::via for all of via's pieces; false: via is ignored.
   bool via_reuse = true;
+  /// After the initial graph, start each door LP at the optimal vertex of the last door LP
+  /// between the same two lineages (a leaf's lineage: its parent and the cutting face, or the
+  /// root itself) when that vertex is feasible: an obstacle that moves a little recuts the same
+  /// roots by parallel planes, so the last optimal rows are usually optimal again, and one
+  /// optimality test replaces the pivots from a cold start. Exact: the LP still proves its
+  /// optimum (a wrong guess costs one feasibility scan); where the largest ball is not unique
+  /// the centre may be another largest-ball centre. false: every door LP from a cold start.
+  bool warm_start = true;
   /// Threads for DoorBuilder::ComputeMany (the caller included; 0 = all cores). Each pair's
   /// door is the same for any count: its LP depends only on the pair.
   int threads = 1;
@@ -82,17 +92,52 @@ class DoorBuilder {
   void UseRootGraph(const std::vector<std::vector<GraphEdge>>* root_edges) {
     root_edges_ = root_edges;
   }
-  /// Work counters since construction: pairs asked about, door LPs solved, doors found, and
-  /// pairs the root graph decided (no LP).
+  /// From now on (if options.warm_start), remember each door LP's optimal rows and warm-start
+  /// the next LP of the same two lineages from them (DoorOptions::warm_start). The memory is
+  /// bounded (it is cleared when it reaches kWarmCapacity entries).
+  void StartWarmStarts() { warm_active_ = options_.warm_start; }
+  static constexpr std::size_t kWarmCapacity = std::size_t{1} << 16;
+  /// Work counters since construction: pairs asked about, door LPs solved, doors found,
+  /// pairs the root graph decided (no LP), and door LPs that started warm and whose guessed
+  /// vertex was optimal (no pivot).
   struct Counters {
     std::size_t pairs = 0;
     std::size_t lp_calls = 0;
     std::size_t doors = 0;
     std::size_t from_roots = 0;
+    std::size_t warm_tried = 0;
+    std::size_t warm_hits = 0;
   };
   Counters counters() const;
 
  private:
+  /// A leaf's lineage: (parent, face) for a piece, (itself, -1) for a root; unique among the
+  /// alive leaves, and the same for the piece a re-placed obstacle cuts from a restored node.
+  struct Lineage {
+    NodeId node = kNoNode;
+    int face = -1;
+    bool operator==(const Lineage&) const = default;
+  };
+  struct WarmKey {
+    Lineage lo, hi;  ///< Ordered: lo before hi by (node, face).
+    bool operator==(const WarmKey&) const = default;
+  };
+  struct WarmKeyHash {
+    std::size_t operator()(const WarmKey& k) const;
+  };
+  /// The normals of a door LP's optimal rows (a row is matched again by its normal) and its
+  /// optimum (centre, radius).
+  struct WarmRows {
+    int count = 0;
+    std::array<Vec3, 4> normals;
+    LpVec point;
+  };
+  /// A door LP's outcome for the warm-start memory (written after a batch, in pair order).
+  struct WarmResult {
+    bool valid = false;
+    WarmKey key;
+    WarmRows rows;
+  };
   /// One thread's buffers (reused: no allocation when warm) and counters.
   struct alignas(64) Scratch {  // Own cache lines: threads write their counters.
     LpWorkspace ws;
@@ -106,14 +151,21 @@ class DoorBuilder {
     std::vector<std::uint8_t> via_cuts;
     Counters counters;
   };
-  bool ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via,
-                   GraphEdge& edge) const;
+  bool ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via, GraphEdge& edge,
+                   WarmResult* warm) const;
+  /// The door LP over s.rows, warm-started from the memory where it has the pair's lineages.
+  ChebyshevBall DoorLp(Scratch& s, const Hierarchy& h, NodeId lo, NodeId hi, const Vec3& hint,
+                       WarmResult* warm) const;
+  void Remember(const WarmResult& r);
   bool Finish(const Hierarchy& h, NodeId a, NodeId b, const ChebyshevBall& ball,
               GraphEdge& edge) const;
   DoorOptions options_;
   std::vector<Scratch> scratch_;      ///< One per thread; [0] serves Compute.
   std::unique_ptr<WorkerPool> pool_;  ///< options.threads threads (1: no thread is started).
   const std::vector<std::vector<GraphEdge>>* root_edges_ = nullptr;
+  bool warm_active_ = false;
+  std::unordered_map<WarmKey, WarmRows, WarmKeyHash> warm_;
+  std::vector<WarmResult> warm_results_;  ///< ComputeMany's, one per pair.
 };
 
 }  // namespace dfsr
