@@ -100,7 +100,10 @@ ChebyshevBall DoorBuilder::DoorLp(Scratch& s, const Hierarchy& h, NodeId lo, Nod
   const LpMethod method = options_.active_set_lp ? LpMethod::kActiveSet : LpMethod::kSeidel;
   // Seeded from the pair: a pair asked the same way gets the same door bit for bit.
   Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
-  if (!warm_active_ || warm == nullptr || method != LpMethod::kActiveSet)
+  // Two roots: their door never changes, and from a cold start it is the initial graph's bit
+  // for bit (a restored roadmap has the initial graph exactly).
+  const bool roots = h[lo].parent == kNoNode && h[hi].parent == kNoNode;
+  if (!warm_active_ || warm == nullptr || method != LpMethod::kActiveSet || roots)
     return ChebyshevOfHalfspaces(s.rows, rng, s.ws, 1e3, hint, method);
   auto lineage = [&](NodeId id) {
     const Node& n = h[id];
