@@ -67,7 +67,9 @@ struct DoorPair {
 /// DoorPair::via, or none) gives bit-identical doors whichever updater asks (rows of the lower
 /// id first, or the piece's then the other's with via; the LP's Rng seeded from the ids). With
 /// and without via the intersection is the same, so the width agrees to the LP's accuracy; the
-/// centre may be another largest-ball centre (CompareGraphs accepts it).
+/// centre may be another largest-ball centre (CompareGraphs accepts it). So may a warm-started
+/// LP's (DoorOptions::warm_start): its path depends on the last LP of the same lineages; its
+/// width and the edge do not.
 class DoorBuilder {
  public:
   /// Throws dfsr::Error for negative options.threads.
