@@ -36,11 +36,11 @@ struct ReportRequest {
 struct ReportResult {
   std::size_t runs = 0;
   std::size_t navigation_trials = 0;  ///< Navigation trials reported (every one stored).
-  std::string markdown;            ///< Path of report.md.
-  std::string latex;               ///< Path of report.tex.
-  std::vector<std::string> csv;    ///< Paths of the CSV files.
-  std::vector<std::string> plots;  ///< Paths of the PNG files embedded.
-  std::string plot_message;        ///< Why there are no plots, if so.
+  std::string markdown;               ///< Path of report.md.
+  std::string latex;                  ///< Path of report.tex.
+  std::vector<std::string> csv;       ///< Paths of the CSV files.
+  std::vector<std::string> plots;     ///< Paths of the PNG files embedded.
+  std::string plot_message;           ///< Why there are no plots, if so.
 };
 
 /// Writes the report folder for the request. Plotting problems (no python3-matplotlib, a
