@@ -216,6 +216,10 @@ TEST(ResultsJson, MalformedInputThrowsNamingTheProblem) {
       LineErrorWith(ReplaceOnce(good, "\"checks\":{", "\"checks\":[],\"x\":{"), "'checks'"));
   EXPECT_TRUE(
       LineErrorWith(ReplaceOnce(good, "\"firi(iterations=4)\"", "4"), "'variants.seed_generator'"));
+  // A number too large for a double (found by the results_json fuzzer: it escaped as
+  // nlohmann's out_of_range and terminated the reader).
+  EXPECT_TRUE(LineErrorWith(ReplaceOnce(good, "\"wall_s\":123.456", "\"wall_s\":0.1e3086587"),
+                            "number overflow"));
 }
 
 TEST(ResultsJson, AppendCreatesDirectoriesAndReadsBack) {

@@ -478,7 +478,7 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
   Json j;
   try {
     j = Json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number like 1e9999.
     p.Fail("", std::string("is not valid JSON: ") + e.what());
   }
   if (!j.is_object()) p.Fail("", "must be a JSON object");

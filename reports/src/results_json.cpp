@@ -209,7 +209,7 @@ RunRecord FromJsonLine(const std::string& line) {
   Json j;
   try {
     j = Json::parse(line);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number like 1e9999.
     throw Error(std::string("results JSON: ") + e.what());
   }
   const Reader top(j, "");
