@@ -23,6 +23,14 @@ struct MapReader {
   Reader read;
 };
 
+/// The isolated-voxel filter on a voxelised grid (default off for grids: they hold no sensor
+/// noise of their own), its setting and count recorded in `info`.
+void FilterIsolatedVoxels(OccupancyGrid& grid, const MapLoadOptions& options, MapLoadInfo& info) {
+  info.min_occupied_neighbours = options.min_occupied_neighbours.value_or(0);
+  info.outliers_removed =
+      RemoveIsolatedVoxels(grid, info.min_occupied_neighbours, options.unknown_as);
+}
+
 /// OctoMap trees: cropped before voxelising; the filter (default off) on the grid.
 OccupancyGrid ReadOctomap(const std::string& path, const MapLoadOptions& options,
                           MapLoadInfo& info) {
@@ -32,9 +40,7 @@ OccupancyGrid ReadOctomap(const std::string& path, const MapLoadOptions& options
   o.max_voxels = options.max_voxels;
   o.crop = options.crop;
   OccupancyGrid grid = LoadOctomap(path, o, &info.cropped);
-  info.min_occupied_neighbours = options.min_occupied_neighbours.value_or(0);
-  info.outliers_removed =
-      RemoveIsolatedVoxels(grid, info.min_occupied_neighbours, options.unknown_as);
+  FilterIsolatedVoxels(grid, options, info);
   return grid;
 }
 
@@ -51,9 +57,7 @@ OccupancyGrid ReadVoxels(const std::string& path, const MapLoadOptions& options,
       if (grid.at(i) == Cell::kUnknown) grid.set(i, options.unknown_as);
   }
   if (options.crop) grid = CropGrid(grid, *options.crop, "map '" + path + "'", &info.cropped);
-  info.min_occupied_neighbours = options.min_occupied_neighbours.value_or(0);
-  info.outliers_removed =
-      RemoveIsolatedVoxels(grid, info.min_occupied_neighbours, options.unknown_as);
+  FilterIsolatedVoxels(grid, options, info);
   return grid;
 }
 
