@@ -21,7 +21,8 @@ FAITHFUL_SEAMS = {
     "door": "centroid",
 }
 SWITCHES = [
-    "active_set_lp", "door_prefilter", "row_trimming", "via_reuse", "warm_door_lps", "skip_transient_lps",
+    "active_set_lp", "door_prefilter", "row_trimming", "via_reuse", "warm_door_lps", "keep_unchanged_pieces",
+    "skip_transient_lps",
     "opposite_any_parent", "lp_certificates", "clip_pieces", "root_graph", "merged_updates",
     "true_obb",
 ]

@@ -127,6 +127,7 @@ TEST(Switches, EveryKernelSwitchOffChangesTheRoadmapOptions) {
                          c.roadmap.clip_pieces != d.clip_pieces ||
                          c.roadmap.skip_transient_lps != d.skip_transient_lps ||
                          c.roadmap.opposite_any_parent != d.opposite_any_parent ||
+                         c.roadmap.keep_unchanged_pieces != d.keep_unchanged_pieces ||
                          c.roadmap.doors.root_graph != d.doors.root_graph ||
                          c.roadmap.doors.active_set_lp != d.doors.active_set_lp ||
                          c.roadmap.doors.prefilter != d.doors.prefilter ||
@@ -296,7 +297,10 @@ TEST(Switches, NamedConfigurationsSetThem) {
   for (const SwitchInfo& s : Switches()) {
     EXPECT_FALSE(s.get(faithful)) << s.name;
     EXPECT_TRUE(s.get(def)) << s.name;
-    EXPECT_EQ(s.get(paper), std::string(s.name) != "root_graph") << s.name;
+    // paper: dfsr's kernel with the paper's door per LP and its decomposition of a restored
+    // node into new pieces.
+    const std::string n = s.name;
+    EXPECT_EQ(s.get(paper), n != "root_graph" && n != "keep_unchanged_pieces") << s.name;
   }
   EXPECT_EQ(faithful.variants[variants::Seam::kDoor], "centroid");
   EXPECT_EQ(faithful.variants[variants::Seam::kQuery], "cloud(spacing=0.1)");

@@ -46,7 +46,7 @@ const std::vector<Named>& Table() {
         {Seam::kGraphUpdate, "prior(reuse_doors=false)"},
         {Seam::kQuery, "points"},
         {Seam::kDoor, "chebyshev"}},
-       /*off=*/{"root_graph"}},
+       /*off=*/{"root_graph", "keep_unchanged_pieces"}},
       {"baseline",
        {{Seam::kSeedGenerator, "rils"},
         {Seam::kRedundancy, "vertex"},

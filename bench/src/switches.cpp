@@ -38,6 +38,14 @@ const std::vector<SwitchInfo>& Switches() {
        "off: every door LP from a cold start)",
        false, [](const RunConfig& c) { return c.roadmap.doors.warm_start; },
        [](RunConfig& c, bool on) { c.roadmap.doors.warm_start = on; }},
+      {"keep_unchanged_pieces", "keep-unchanged-pieces", true,
+       "a restored node decomposed again in the same update keeps each former leaf whose parent "
+       "and cutting plane are bit-identical (a box moving along its own axis leaves the planes "
+       "parallel to the motion in place): its id and its edges to unchanged leaves stay, with no "
+       "clip and no door LPs; the same leaves (dfsr's; off: every piece cut anew, as the paper "
+       "deletes a restored node's pieces; acts with merged_updates)",
+       false, [](const RunConfig& c) { return c.roadmap.keep_unchanged_pieces; },
+       [](RunConfig& c, bool on) { c.roadmap.keep_unchanged_pieces = on; }},
       {"skip_transient_lps", "skip-transient-lps", true,
        "a leaf that a later step of the same update removes gets candidate edges without door "
        "LPs (dfsr's; off: door LPs for it too, as an update step by step does)",

@@ -1,6 +1,8 @@
 #include "dfsr/roadmap/dynamic_roadmap.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <string>
 
 #include "dfsr/geometry/kernel_range.hpp"
@@ -150,19 +152,56 @@ Piece DynamicRoadmap::FreshPiece(const Piece& parent, const Halfspace& cut) {
   return Piece::FromPolytope(rows);  // Vertex enumeration from the rows alone.
 }
 
+namespace {
+
+bool SameBits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+bool SameBits(const Halfspace& a, const Halfspace& b) {
+  return SameBits(a.n.x(), b.n.x()) && SameBits(a.n.y(), b.n.y()) && SameBits(a.n.z(), b.n.z()) &&
+         SameBits(a.d, b.d);
+}
+
+}  // namespace
+
+const DynamicRoadmap::FormerLeaf* DynamicRoadmap::UnchangedFormerLeaf(NodeId node, int face,
+                                                                      const Halfspace& cut) const {
+  // Latest first: a leaf revived and deleted again in this update has a newer entry.
+  for (auto it = former_leaves_.rbegin(); it != former_leaves_.rend(); ++it) {
+    if (it->parent != node) continue;
+    const Node& l = hierarchy_[it->leaf];
+    // Same parent (whose piece never changes) and the same half-space, bit for bit: the clip
+    // is a pure function of the two, so the piece would be this leaf's piece exactly.
+    if (!l.alive && l.readable && l.face == face && SameBits(l.cut, cut)) return &*it;
+  }
+  return nullptr;
+}
+
 void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   ObstacleState& st = obstacles_[static_cast<std::size_t>(obstacle)];
   struct Kept {
-    Piece piece;
+    Piece piece;  ///< Empty when `former` holds it.
     int face;
+    NodeId former;  ///< The former leaf that is this piece (keep_unchanged_pieces), or kNoNode.
+    std::size_t deleted_at;  ///< The step that deleted `former`.
+    const Piece& get(const Hierarchy& h) const {
+      return former == kNoNode ? piece : h[former].piece;
+    }
   };
   std::vector<Kept> kept;
   kept.reserve(6);
   {
     const Piece& parent = hierarchy_[node].piece;
+    const bool look_back = options_.keep_unchanged_pieces && !former_leaves_.empty();
     for (int k = 0; k < 6; ++k) {
       const Halfspace cut = st.faces[static_cast<std::size_t>(k)].Flipped();
-      Piece q = options_.clip_pieces ? parent.Clipped(cut) : FreshPiece(parent, cut);
+      const FormerLeaf* match = look_back ? UnchangedFormerLeaf(node, k, cut) : nullptr;
+      const NodeId former = match ? match->leaf : kNoNode;
+      Piece fresh;
+      if (former == kNoNode)
+        fresh = options_.clip_pieces ? parent.Clipped(cut) : FreshPiece(parent, cut);
+      const Piece& q = former == kNoNode ? fresh : hierarchy_[former].piece;
+      // The same tests as a fresh piece gets, so the same pieces are kept either way.
       if (q.empty() || q.geometry.volume < options_.pieces.min_volume) {
         ++counters_.pieces_dropped;
         continue;
@@ -179,7 +218,7 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
       // DeRedun: drop q if a kept piece contains it; drop kept pieces q contains.
       bool redundant = false;
       for (const Kept& kp : kept)
-        if (redundancy_->Contains(q, kp.piece)) {
+        if (redundancy_->Contains(q, kp.get(hierarchy_))) {
           redundant = true;
           break;
         }
@@ -188,20 +227,35 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
         continue;
       }
       const std::size_t before = kept.size();
-      kept.erase(std::remove_if(kept.begin(), kept.end(),
-                                [&](const Kept& kp) { return redundancy_->Contains(kp.piece, q); }),
+      kept.erase(std::remove_if(
+                     kept.begin(), kept.end(),
+                     [&](const Kept& kp) { return redundancy_->Contains(kp.get(hierarchy_), q); }),
                  kept.end());
       counters_.pieces_dropped += before - kept.size();
-      kept.push_back({std::move(q), k});
+      kept.push_back({std::move(fresh), k, former, match ? match->step : 0});
     }
   }
   GraphStep step;
   step.kind = GraphStep::Kind::kSplit;
   step.node = node;
   step.removed.push_back(node);
-  for (Kept& kp : kept)
-    step.added.push_back(hierarchy_.AddChild(
-        node, std::move(kp.piece), kp.face, st.faces[static_cast<std::size_t>(kp.face)].Flipped()));
+  for (Kept& kp : kept) {
+    if (kp.former == kNoNode) {
+      step.added.push_back(
+          hierarchy_.AddChild(node, std::move(kp.piece), kp.face,
+                              st.faces[static_cast<std::size_t>(kp.face)].Flipped()));
+      continue;
+    }
+    // The former leaf never leaves the graph: out of its restoration's removed list, and
+    // in neither list of this step.
+    auto& removed = steps_[kp.deleted_at].removed;
+    const auto at = std::find(removed.begin(), removed.end(), kp.former);
+    if (at == removed.end())
+      throw Error("DynamicRoadmap: a former leaf is missing from the step that deleted it");
+    removed.erase(at);
+    hierarchy_.Revive(kp.former);
+    ++counters_.pieces_unchanged;
+  }
   Node& n = hierarchy_[node];
   n.state = NodeState::kDecomposed;
   n.cut_by = obstacle;
@@ -255,6 +309,10 @@ std::size_t DynamicRoadmap::Restore(std::span<const int> obstacles) {
       hierarchy_.DeleteDescendants(id, step.removed, [&](NodeId d) {
         if (hierarchy_[d].cut_by >= 0 && hierarchy_[d].cut_by != obstacle) RemoveFromCutList(d);
       });
+      // Its pieces that were leaves may come back unchanged when it is decomposed again.
+      if (options_.keep_unchanged_pieces)
+        for (NodeId d : step.removed)
+          if (hierarchy_[d].parent == id) former_leaves_.push_back({id, d, steps_.size()});
       Node& restored = hierarchy_[id];
       restored.state = NodeState::kComplete;
       restored.cut_by = -1;
@@ -274,6 +332,7 @@ void DynamicRoadmap::UpdateGraph() {
   GraphContext ctx = graph_context();
   updater_->Update(ctx, steps_, graph_);
   steps_.clear();
+  former_leaves_.clear();
   hierarchy_.ReleaseFreed();
 }
 

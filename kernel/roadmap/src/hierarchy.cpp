@@ -1,6 +1,8 @@
 #include "dfsr/roadmap/hierarchy.hpp"
 
 #include <algorithm>
+#include <iterator>
+#include <string>
 
 namespace dfsr {
 
@@ -42,6 +44,22 @@ NodeId Hierarchy::AddChild(NodeId parent, Piece piece, int face, const Halfspace
   n.alive = true;
   (*this)[parent].children.push_back(id);
   return id;
+}
+
+void Hierarchy::Revive(NodeId id) {
+  if (!Readable(id) || (*this)[id].alive || (*this)[id].state != NodeState::kComplete ||
+      (*this)[id].parent == kNoNode || !(*this)[(*this)[id].parent].alive)
+    throw Error("Hierarchy::Revive: node " + std::to_string(id) +
+                " is not a leaf deleted in this event under an alive parent");
+  // Deleted in this event, so it is pending; the last entry is the latest deletion.
+  const auto it = std::find(pending_.rbegin(), pending_.rend(), id);
+  if (it == pending_.rend())
+    throw Error("Hierarchy::Revive: node " + std::to_string(id) + " is not pending");
+  pending_.erase(std::next(it).base());
+  Node& n = (*this)[id];
+  n.alive = true;
+  ++alive_;
+  (*this)[n.parent].children.push_back(id);
 }
 
 void Hierarchy::ReleaseFreed() {

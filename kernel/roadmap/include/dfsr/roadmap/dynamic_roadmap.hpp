@@ -56,6 +56,14 @@ struct RoadmapOptions {
   /// parents (GraphContext::opposite_any_parent); false: only siblings, as the paper states
   /// it ("C1 and C3, C2 and C4 [...] are naturally disjoint": pieces of one polyhedron).
   bool opposite_any_parent = true;
+  /// When a node restored in this update is decomposed again before the update, a piece whose
+  /// parent and cutting half-space are bit-identical to one of the node's former leaves (a box
+  /// translated along one of its axes leaves the planes of the faces parallel to the motion
+  /// where they were) is that former leaf: it keeps its id and its edges to leaves that did not
+  /// change, and needs no clip and no door LPs. The leaves are the same polytopes either way;
+  /// the hierarchy's ids and the step list differ. False: every piece is a new node (the
+  /// paper's decomposition, which deletes a restored node's pieces and cuts new ones).
+  bool keep_unchanged_pieces = true;
 };
 
 /// Counters of the last call, for reports and tests.
@@ -64,7 +72,9 @@ struct EventCounters {
   std::size_t decomposed = 0;  ///< Leaves decomposed.
   std::size_t pieces_kept = 0;
   std::size_t pieces_dropped = 0;  ///< Not good or redundant.
-  std::size_t restored = 0;        ///< Nodes restored.
+  /// Of pieces_kept, former leaves kept as they were (RoadmapOptions::keep_unchanged_pieces).
+  std::size_t pieces_unchanged = 0;
+  std::size_t restored = 0;  ///< Nodes restored.
 };
 
 class DynamicRoadmap {
@@ -139,6 +149,10 @@ class DynamicRoadmap {
   void DecomposeTree(NodeId node, int obstacle);  // Algorithm 2's recursion.
   void DecomposeLeaf(NodeId node, int obstacle);  // Algorithm 2's Decomposition().
   void RemoveFromCutList(NodeId node);
+  struct FormerLeaf;
+  /// The former leaf of `node` (deleted by a restoration in this update) that the piece
+  /// node ∩ cut would reproduce bit for bit, or null.
+  const FormerLeaf* UnchangedFormerLeaf(NodeId node, int face, const Halfspace& cut) const;
   void CheckObstacleId(int obstacle, const char* caller) const;
 
   Hierarchy hierarchy_;
@@ -157,6 +171,14 @@ class DynamicRoadmap {
   LpWorkspace ws_;
   std::vector<int> candidate_buffer_;
   std::vector<Piece> piece_buffer_;
+  /// Leaves deleted by a restoration in the current update whose parent is the restored node,
+  /// with the index of that restoration's step (keep_unchanged_pieces); cleared by UpdateGraph.
+  struct FormerLeaf {
+    NodeId parent;
+    NodeId leaf;
+    std::size_t step;
+  };
+  std::vector<FormerLeaf> former_leaves_;
 };
 
 }  // namespace dfsr

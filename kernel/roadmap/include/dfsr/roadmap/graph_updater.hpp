@@ -11,9 +11,13 @@
 namespace dfsr {
 
 /// One change of the leaf set, in the order the roadmap made them.
+/// With RoadmapOptions::keep_unchanged_pieces a leaf that a restoration deletes and the next
+/// decomposition of the same node makes again, bit for bit, is kept instead: it is in neither
+/// list (it never leaves the graph), so between the two steps the graph holds the restored
+/// node beside it. An updater links pieces to every present leaf they may meet, so that is fine.
 struct GraphStep {
   enum class Kind : std::uint8_t {
-    kSplit,    ///< Leaf `node` decomposed: removed = {node}, added = its kept children.
+    kSplit,    ///< Leaf `node` decomposed: removed = {node}, added = its new children.
     kRestore,  ///< Node `node` restored: removed = the leaves under it, added = {node}.
   };
   Kind kind = Kind::kSplit;

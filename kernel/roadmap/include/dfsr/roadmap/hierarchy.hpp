@@ -44,6 +44,11 @@ class Hierarchy {
   void DeleteDescendants(NodeId id, std::vector<NodeId>& removed_leaves,
                          OnDecomposed&& on_decomposed);
 
+  /// Makes a leaf deleted in the current event (not yet released) alive again, as a child of
+  /// its parent, which must be alive; its piece, face and cut are as they were. Throws
+  /// dfsr::Error otherwise.
+  void Revive(NodeId id);
+
   /// Makes freed ids reusable. Call when nothing refers to removed nodes any more.
   void ReleaseFreed();
 
