@@ -72,8 +72,10 @@ TEST(Determinism, SameSeedSameRoadmapAndGraph) {
   // working-set solve was written out (was 0x7951e28bae492a45), and when `prior` began
   // trimming a piece's door LP by its parent's row scan (was 0xeddbfcc9cd98569d), and when door
   // LPs began warm starts (warm_door_lps: other largest-ball centres where they are not unique;
-  // was 0x705789c43101f88b).
-  EXPECT_EQ(a.hash, 0x6ef525a424480317ULL) << std::hex << "0x" << a.hash << " (" << std::dec
+  // was 0x705789c43101f88b), and when a restored node cut again began keeping its unchanged
+  // pieces (keep_unchanged_pieces: the same leaves under other ids, with their earlier doors;
+  // off, the hash is the previous 0x6ef525a424480317).
+  EXPECT_EQ(a.hash, 0xc0a5e7654f873e04ULL) << std::hex << "0x" << a.hash << " (" << std::dec
                                            << a.polytopes << " polytopes, " << a.edges << " edges)";
 }
 
