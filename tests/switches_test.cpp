@@ -302,6 +302,8 @@ TEST(Switches, NamedConfigurationsSetThem) {
     const std::string n = s.name;
     EXPECT_EQ(s.get(paper), n != "root_graph" && n != "keep_unchanged_pieces") << s.name;
   }
+  // baseline, the paper-faithful stand-in of the older tables, cuts a restored node anew too.
+  EXPECT_FALSE(bench::SwitchNamed("keep_unchanged_pieces").get(bench::NamedConfig("baseline")));
   EXPECT_EQ(faithful.variants[variants::Seam::kDoor], "centroid");
   EXPECT_EQ(faithful.variants[variants::Seam::kQuery], "cloud(spacing=0.1)");
 }

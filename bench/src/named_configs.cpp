@@ -54,7 +54,7 @@ const std::vector<Named>& Table() {
         {Seam::kGraphUpdate, "local"},
         {Seam::kQuery, "points"},
         {Seam::kDoor, "chebyshev"}},
-       /*off=*/{"root_graph"}},
+       /*off=*/{"root_graph", "keep_unchanged_pieces"}},
       // faithful: the paper implemented plainly, as written (quotes from Guo et al.), on
       // dfsr's kernel with every shortcut switched off (bench/switches.hpp).
       {"faithful",
