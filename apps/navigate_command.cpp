@@ -16,7 +16,7 @@
 #include "dfsr/bench/navigation_experiments.hpp"
 #include "dfsr/geometry/atomic_file.hpp"
 #include "dfsr/reports/context.hpp"
-#include "dfsr/reports/quantile.hpp"
+#include "dfsr/reports/navigation_report.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "run_options.hpp"
 #include "validators.hpp"
@@ -40,53 +40,47 @@ struct NavigateArgs {
   bool cold_start = false;
   std::string db;                   ///< Results database to add the trials to ("" = none).
   std::vector<std::string> import;  ///< navigation.jsonl files to add to --db (no flights).
+  int picture_trials = 3;           ///< Random trials (by index) that keep their pictures.
   bool quiet = false;
 };
 
-struct Summary {
-  std::size_t trials = 0, reached = 0, success = 0, collisions = 0, static_collisions = 0,
-              obstacle_collisions = 0, replans = 0, failures = 0, stops = 0, fallbacks = 0;
-  std::vector<double> time_s, ratio, latency, update, search, trajectory, flown;
-  void Add(const bench::FlightResult& f) {
-    ++trials;
-    reached += f.reached;
-    success += f.success();
-    collisions += f.collisions;
-    static_collisions += f.static_collisions;
-    obstacle_collisions += f.obstacle_collisions;
-    replans += f.replans;
-    failures += f.replan_failures;
-    stops += f.stops;
-    fallbacks += f.fallbacks;
-    if (f.reached) {
-      time_s.push_back(f.time_s);
-      flown.push_back(f.flown_m);
-      if (std::isfinite(f.shortest_m) && f.shortest_m > 0)
-        ratio.push_back(f.flown_m / f.shortest_m);
-    }
-    for (std::size_t i = 0; i < f.update_ms.size(); ++i) {
-      latency.push_back(f.update_ms[i] + f.search_ms[i] + f.trajectory_ms[i]);
-      update.push_back(f.update_ms[i]);
-      search.push_back(f.search_ms[i]);
-      trajectory.push_back(f.trajectory_ms[i]);
-    }
+// What a trial keeps for its pictures, as the report's record holds it.
+reports::NavigationPictures PicturesOf(const bench::FlightResult& f) {
+  reports::NavigationPictures out;
+  if (f.pictures.empty()) return out;
+  auto point = [](const Vec3& p) { return reports::Point3{p.x(), p.y(), p.z()}; };
+  auto box = [&](const Obb& b) {
+    reports::SnapshotBox s;
+    s.center = point(b.center);
+    s.half = point(b.half);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) s.rotation[static_cast<std::size_t>(3 * i + j)] = b.rotation(i, j);
+    return s;
+  };
+  for (const Vec3& p : f.track) out.track.push_back(point(p));
+  if (f.pictures.map) {
+    const bench::FlightMapSlice& m = *f.pictures.map;
+    out.map = {m.x0, m.y0, m.resolution, m.z_lo, m.z_hi, m.nx, m.ny, m.occupied};
   }
-};
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  return reports::Quantile(v, 0.5);
-}
-double P95(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  return reports::Quantile(v, 0.95);
-}
-double Sum(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return s;
+  for (const bench::FlightSnapshot& s : f.pictures.snapshots) {
+    reports::NavigationSnapshot r;
+    r.event = s.event;
+    r.role = s.role;
+    r.reason = s.reason;
+    r.time_s = s.time_s;
+    r.robot = point(s.robot);
+    for (const Polytope& poly : s.corridor) {
+      std::vector<std::array<double, 4>> rows;
+      for (const Halfspace& h : poly.rows()) rows.push_back({h.n.x(), h.n.y(), h.n.z(), h.d});
+      r.corridor.push_back(std::move(rows));
+    }
+    for (const Vec3& p : s.trajectory) r.trajectory.push_back(point(p));
+    for (const Vec3& p : s.doors) r.doors.push_back(point(p));
+    for (const Obb& b : s.obstacles) r.obstacles.push_back(box(b));
+    for (const Obb& b : s.inflated) r.inflated.push_back(box(b));
+    out.snapshots.push_back(std::move(r));
+  }
+  return out;
 }
 
 // The cell of a trial: every key that selects what was run (the navigation seams among them).
@@ -107,7 +101,8 @@ nlohmann::json CellJson(const std::string& scenario, const std::string& experime
 }
 
 nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& context,
-                         const bench::NavigationConfig& cfg, const bench::Trial& t) {
+                         const bench::NavigationConfig& cfg, const bench::Trial& t,
+                         bool keep_pictures) {
   const bench::FlightResult& f = t.flight;
   auto vec = [](const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
   const std::string cell_text = cell.dump();
@@ -153,6 +148,8 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"qp_iterations", f.qp_iterations},
                       {"qp_attempts", f.qp_attempts},
                       {"failure", f.failure}};
+  if (keep_pictures && !f.pictures.empty())
+    j["pictures"] = nlohmann::json::parse(reports::PicturesToJson(PicturesOf(f)));
   return j;
 }
 
@@ -192,13 +189,8 @@ int RunNavigate(const NavigateArgs& a) {
   md << "# Navigation\n\n"
      << "v_max " << a.v_max << " m/s, a_max " << a.a_max << " m/s², configuration `" << a.config
      << "`, seed " << a.seed << ", scale " << a.scale << ", commit " << context.commit
-     << ", warm start " << (a.cold_start ? "off" : "on") << ".\n\n"
-     << "| scenario | experiment | search | linear solver | prediction (s) | trials | success | "
-        "reached | collisions (static/obstacle) | time to goal median (s) | flown / shortest "
-        "free path median | replans | replan failures / stops | polyline fallbacks | replan "
-        "latency median / p95 (ms) | share update / search / trajectory |\n"
-     << "|---|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---|---:|---|---|\n";
-  bool all_ok = true;
+     << ", warm start " << (a.cold_start ? "off" : "on") << ".\n\n";
+  std::vector<reports::NavigationTrialRecord> records;  // Every trial, for the summary table.
   for (const std::string& name : a.scenarios) {
     datasets::ScenarioOptions so;
     so.scale = a.scale;
@@ -218,7 +210,6 @@ int RunNavigate(const NavigateArgs& a) {
       double prediction = 0.0;
       std::string experiment;
       nlohmann::json key;
-      Summary summary;
     };
     std::vector<Cell> cells;
     for (const std::string& experiment : a.experiments)
@@ -237,10 +228,14 @@ int RunNavigate(const NavigateArgs& a) {
     auto fly = [&](Cell& c, const std::function<bench::Trial()>& run) {
       world.Reconfigure(c.nav, c.prediction, !a.cold_start);
       const bench::Trial t = run();
-      c.summary.Add(t.flight);
-      const std::string line = TrialJson(c.key, context, world.config(), t).dump();
+      // Pictures: the blocked-path trial, the first random ones and any with a collision.
+      const bool pictures = t.experiment == "blocked" || t.index < a.picture_trials ||
+                            t.flight.collisions > 0;
+      const std::string line = TrialJson(c.key, context, world.config(), t, pictures).dump();
       jsonl += line + "\n";
-      if (db) db->InsertNavigation({reports::NavigationTrialFromJson(line)});
+      records.push_back(reports::NavigationTrialFromJson(line));
+      if (db) db->InsertNavigation({records.back()});
+      records.back().pictures = {};  // The summary needs none of it.
       // Rewritten whole after every trial: a long run stopped early keeps what it flew.
       WriteFileAtomically(jsonl_path, jsonl);
       if (!a.quiet)
@@ -254,33 +249,18 @@ int RunNavigate(const NavigateArgs& a) {
       if (experiment == "blocked") {
         for (Cell& c : cells)
           if (c.experiment == experiment)
-            fly(c, [&] { return bench::RunBlockedPath(world, a.seed); });
+            fly(c, [&] { return bench::RunBlockedPath(world, a.seed, 8.0, {0.6, 0.6, 1.5}, true); });
         continue;
       }
       for (const bench::RandomPair& pair : bench::DrawRandomPairs(world, a.trials, a.seed))
         for (Cell& c : cells)
-          if (c.experiment == experiment) fly(c, [&] { return bench::FlyRandomPair(world, pair); });
-    }
-    for (const Cell& c : cells) {
-      const Summary& s = c.summary;
-      if (c.experiment == "blocked" && s.success != s.trials) all_ok = false;
-      const double total = Sum(s.latency);
-      auto share = [&](const std::vector<double>& v) {
-        std::ostringstream o;
-        o << std::fixed << std::setprecision(0) << (total > 0 ? 100.0 * Sum(v) / total : 0.0)
-          << " %";
-        return o.str();
-      };
-      md << std::fixed << std::setprecision(2) << "| " << name << " | " << c.experiment << " | "
-         << c.nav[planning::NavSeam::kSearch] << " | " << c.nav[planning::NavSeam::kLinearSolver]
-         << " | " << c.prediction << " | " << s.trials << " | " << s.success << " | " << s.reached
-         << " | " << s.collisions << " (" << s.static_collisions << "/" << s.obstacle_collisions
-         << ") | " << Median(s.time_s) << " | " << Median(s.ratio) << " | " << s.replans << " | "
-         << s.failures << " / " << s.stops << " | " << s.fallbacks << " | " << Median(s.latency)
-         << " / " << P95(s.latency) << " | " << share(s.update) << " / " << share(s.search) << " / "
-         << share(s.trajectory) << " |\n";
+          if (c.experiment == experiment) fly(c, [&] { return bench::FlyRandomPair(world, pair, true); });
     }
   }
+  bool all_ok = true;  // Every blocked-path trial succeeded.
+  for (const reports::NavigationTrialRecord& r : records)
+    if (r.experiment == "blocked" && !r.success) all_ok = false;
+  md << reports::RenderMarkdown(reports::NavigationCellTable(records));
   md << "\nsuccess = reached with no collision; collisions are episodes of the robot sphere "
         "(c-space radius) meeting a blocked voxel or an uninflated obstacle box, checked at "
         "100 Hz. The shortest free path is voxel A* (26-connected) on the c-space grid with "
@@ -349,6 +329,11 @@ Command AddNavigateCommand(CLI::App& dfsr) {
                   "results database to add every trial to (dfsr report renders them)");
   cmd->add_option("--import", a->import, "navigation.jsonl files to add to --db instead of flying")
       ->delimiter(',');
+  cmd->add_option("--picture-trials", a->picture_trials,
+                  "random trials (the first N by index) that keep snapshots for the report's "
+                  "pictures, besides the blocked-path trial and any trial with a collision")
+      ->check(IntegerIn(0, 100000))
+      ->capture_default_str();
   cmd->add_option("--out", a->out, "output folder")->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress lines");
   return {cmd, [a] { return RunNavigate(*a); }};

@@ -63,7 +63,8 @@ void ReportDatabase(reports::ReportRequest request, const std::vector<std::strin
     request.out_dir = (std::filesystem::path(request.db_path).parent_path() / "report").string();
   const reports::ReportResult r = reports::WriteReport(request);
   std::cerr << "[dfsr] report of " << r.runs << " runs: " << r.markdown << ", " << r.latex << ", "
-            << r.csv.size() << " CSV files, " << r.plots.size() << " plots" << std::endl;
+            << r.csv.size() << " CSV files, " << r.plots.size() << " plots, "
+            << r.navigation_pictures.size() << " navigation pictures" << std::endl;
   if (!r.plot_message.empty()) std::cerr << "[dfsr] " << r.plot_message << std::endl;
 }
 

@@ -2,7 +2,7 @@
 file(GLOB_RECURSE DFSR_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(dfsr_reports STATIC ${DFSR_REPORT_SOURCES})
 target_include_directories(dfsr_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dfsr_reports PUBLIC dfsr_kernel PRIVATE dfsr_variants nlohmann_json::nlohmann_json)
+target_link_libraries(dfsr_reports PUBLIC dfsr_kernel PRIVATE dfsr_variants dfsr_viz nlohmann_json::nlohmann_json)
 dfsr_warnings(dfsr_reports)
 # Facts CaptureContext() records: the tree to ask git about (at run time, so a rebuild is not
 # needed after a commit) and the flags this build uses.

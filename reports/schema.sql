@@ -200,3 +200,27 @@ CREATE TABLE IF NOT EXISTS navigation_replans (
   qp_attempts   INTEGER NOT NULL,
   PRIMARY KEY (cell_id, trial, idx)
 );
+
+-- What a navigation trial keeps for its pictures (`dfsr navigate` keeps it for the blocked-path
+-- trial and a few random ones; `dfsr report` draws them): one row per snapshot of a plan, and
+-- one row per trial with its flown track and the map near flight height. The JSON formats are
+-- docs/FORMATS.md's "pictures" key of navigation.jsonl. Created like the tables above.
+CREATE TABLE IF NOT EXISTS navigation_snapshots (
+  cell_id INTEGER NOT NULL REFERENCES navigation_cells(id),
+  trial   INTEGER NOT NULL,
+  idx     INTEGER NOT NULL,
+  event   INTEGER NOT NULL,   -- a replan's before and after share it
+  role    TEXT NOT NULL,      -- 'plan', 'before' or 'after'
+  reason  TEXT NOT NULL,      -- why the event was kept ('first replan', ...)
+  time_s  REAL NOT NULL,
+  data    TEXT NOT NULL,      -- JSON: robot, corridor rows, trajectory, doors, obstacles
+  PRIMARY KEY (cell_id, trial, idx)
+);
+
+CREATE TABLE IF NOT EXISTS navigation_tracks (
+  cell_id INTEGER NOT NULL REFERENCES navigation_cells(id),
+  trial   INTEGER NOT NULL,
+  track   TEXT NOT NULL,      -- JSON [[x, y, z], ...] at 10 Hz
+  map     TEXT NOT NULL,      -- JSON map slice: x0, y0, resolution, z_lo, z_hi, nx, ny, runs
+  PRIMARY KEY (cell_id, trial)
+);

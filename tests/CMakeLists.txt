@@ -78,11 +78,13 @@ dfsr_gtest(dfsr_thread_tests LABELS unit threads LIBRARIES dfsr_bench SOURCES
 # Navigation (planning/): search against Floyd-Warshall, the QP solver against a brute-force
 # reference on both linear solvers, corridor trajectories on random corridors (cold and warm),
 # navigation results through the results database and the report.
-dfsr_gtest(dfsr_planning_tests LABELS unit oracle LIBRARIES dfsr_planning dfsr_bench SOURCES
+dfsr_gtest(dfsr_planning_tests LABELS unit oracle LIBRARIES dfsr_planning dfsr_bench dfsr_viz
+  SQLite::SQLite3 SOURCES
   path_search_test.cpp
   qp_solver_test.cpp
   corridor_trajectory_test.cpp
-  navigation_results_test.cpp)
+  navigation_results_test.cpp
+  flight_pictures_test.cpp)
 # Flights on the reduced cluster map (blocked-path case, random trials): tens of seconds.
 dfsr_gtest(dfsr_navigation_tests LABELS oracle integration slow LIBRARIES dfsr_bench SOURCES
   navigation_test.cpp)

@@ -1,6 +1,7 @@
 // Navigation results in the results database: a navigation.jsonl line through the database
 // and back, re-import idempotence, bad lines, and `dfsr report`'s navigation tables computed
-// from the stored trials.
+// from the stored trials; the trials' pictures (snapshots) through JSON and the database, and
+// the report's pictures drawn from them, checked by their pixels.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,9 +10,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <sqlite3.h>
+
+#include "dfsr/geometry/polytope_geometry.hpp"
+#include "dfsr/reports/navigation_pictures.hpp"
 #include "dfsr/reports/navigation_record.hpp"
 #include "dfsr/reports/report.hpp"
 #include "dfsr/reports/results_db.hpp"
+#include "dfsr/viz/corridor_figure.hpp"
 #include "support/expect_error.hpp"
 
 namespace dfsr::reports {
@@ -21,10 +27,11 @@ namespace fs = std::filesystem;
 
 // A navigation.jsonl line as dfsr navigate writes it (apps/navigate_command.cpp).
 std::string Line(const std::string& scenario, double prediction, int index, bool success,
-                 int collisions, std::vector<double> trajectory_ms) {
+                 int collisions, std::vector<double> trajectory_ms,
+                 const std::string& experiment = "random") {
   nlohmann::json cell = {{"scenario", scenario},
                          {"config", "default"},
-                         {"experiment", "random"},
+                         {"experiment", experiment},
                          {"seed", 7},
                          {"scale", 0.5},
                          {"v_max", 1.0},
@@ -176,6 +183,249 @@ TEST_F(NavigationResultsTest, TheReportRendersTheNavigationAndPredictionTables) 
   for (const std::string& c : res.csv)
     csv |= c.find("navigation_prediction.csv") != std::string::npos;
   EXPECT_TRUE(csv);
+}
+
+
+// A flight's pictures, drawn by hand: map 12 m x 8 m at 0.5 m with one occupied cell block at
+// x [9, 10], y [1, 2]; the first plan's corridor two boxes (A: x [0.5, 6] y [1, 3], B: x [5, 7]
+// y [1, 7]), its trajectory (1,2) -> (6,2) -> (6,6) -> (10,6); an obstacle at (6.5, 4.5)
+// arrives; the replan's corridor is box C (x [0.5, 11], y [5, 7]).
+struct Drawn {
+  std::vector<Aabb> before = {{Vec3(0.5, 1, 0), Vec3(6, 3, 2)}, {Vec3(5, 1, 0), Vec3(7, 7, 2)}};
+  std::vector<Aabb> after = {Aabb{Vec3(0.5, 5, 0), Vec3(11, 7, 2)}};
+  std::vector<Vec3> trajectory = {Vec3(1, 2, 1), Vec3(6, 2, 1), Vec3(6, 6, 1), Vec3(10, 6, 1)};
+  std::vector<Vec3> doors = {Vec3(1, 2, 1), Vec3(5.5, 2, 1), Vec3(6, 6, 1)};
+  std::vector<Vec3> after_trajectory = {Vec3(3, 2, 1), Vec3(3, 6, 1), Vec3(10, 6, 1)};
+  std::vector<Vec3> track;
+  Obb obstacle;
+  Vec3 start = Vec3(1, 2, 1), goal = Vec3(10, 6, 1);
+  Drawn() {
+    for (int i = 0; i <= 20; ++i) track.push_back(Vec3(1 + 0.1 * i, 2, 1));
+    obstacle.center = Vec3(6.5, 4.5, 1);
+    obstacle.half = Vec3(0.4, 0.4, 1);
+  }
+  static Point3 P(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+  static SnapshotBox B(const Obb& b) {
+    SnapshotBox s;
+    s.center = P(b.center);
+    s.half = P(b.half);
+    return s;
+  }
+  NavigationSnapshot Snapshot(int event, const std::string& role, const std::string& reason,
+                              double t, const std::vector<Aabb>& boxes,
+                              const std::vector<Vec3>& traj) const {
+    NavigationSnapshot s;
+    s.event = event;
+    s.role = role;
+    s.reason = reason;
+    s.time_s = t;
+    s.robot = P(track[std::min<std::size_t>(track.size() - 1, static_cast<std::size_t>(t * 10))]);
+    for (const Aabb& b : boxes) {
+      std::vector<std::array<double, 4>> rows;
+      const Polytope box = Polytope::FromAabb(b);
+      for (const Halfspace& h : box.rows()) rows.push_back({h.n.x(), h.n.y(), h.n.z(), h.d});
+      s.corridor.push_back(rows);
+    }
+    for (const Vec3& v : traj) s.trajectory.push_back(P(v));
+    for (const Vec3& v : doors) s.doors.push_back(P(v));
+    if (t > 0) {
+      s.obstacles.push_back(B(obstacle));
+      s.inflated.push_back(B(obstacle.Inflated(0.2)));
+    }
+    return s;
+  }
+  NavigationPictures Pictures() const {
+    NavigationPictures p;
+    for (const Vec3& v : track) p.track.push_back(P(v));
+    p.map = {0.0, 0.0, 0.5, 0.4, 1.6, 24, 16, std::vector<std::uint8_t>(24 * 16, 0)};
+    for (int j = 2; j <= 3; ++j)
+      for (int i = 18; i <= 19; ++i) p.map.occupied[static_cast<std::size_t>(j * 24 + i)] = 1;
+    p.snapshots.push_back(Snapshot(0, "plan", "first plan", 0.0, before, trajectory));
+    p.snapshots.push_back(Snapshot(1, "before", "first replan", 2.0, before, trajectory));
+    p.snapshots.push_back(Snapshot(1, "after", "first replan", 2.0, after, after_trajectory));
+    return p;
+  }
+  // The panels the report should draw for event 1, as the viz figure takes them.
+  std::vector<viz::CorridorPanel> Panels() const {
+    std::vector<viz::CorridorPanel> panels(2);
+    for (int k = 0; k < 2; ++k) {
+      viz::CorridorPanel& p = panels[static_cast<std::size_t>(k)];
+      for (const Aabb& b : k == 0 ? before : after) p.corridor.push_back(BoxGeometry(b));
+      p.corridor_colour = k == 0 ? viz::palette::kComplete : viz::palette::kPiece;
+      p.trajectory = k == 0 ? trajectory : after_trajectory;
+      p.doors = doors;
+      p.track = track;
+      p.start = start;
+      p.goal = goal;
+      p.robot = track.back();
+      p.obstacles = {obstacle};
+      p.inflated = {obstacle.Inflated(0.2)};
+    }
+    return panels;
+  }
+};
+
+std::string LineWithPictures(const std::string& experiment, int index, const Drawn& d) {
+  nlohmann::json j = nlohmann::json::parse(Line("cluster", 0.0, index, true, 0, {2.0}, experiment));
+  j["start"] = {d.start.x(), d.start.y(), d.start.z()};
+  j["goal"] = {d.goal.x(), d.goal.y(), d.goal.z()};
+  j["pictures"] = nlohmann::json::parse(PicturesToJson(d.Pictures()));
+  return j.dump();
+}
+
+TEST_F(NavigationResultsTest, PicturesGoThroughJsonAndTheDatabaseAndBack) {
+  const Drawn d;
+  const NavigationTrialRecord in = NavigationTrialFromJson(LineWithPictures("blocked", 0, d));
+  ASSERT_EQ(in.pictures.snapshots.size(), 3u);
+  const std::string path = (dir_ / "r.db").string();
+  {
+    ResultsDb db(path);
+    db.InsertNavigation({in});
+    db.InsertNavigation({in});  // Replaced, not doubled.
+  }
+  ResultsDbOptions ro;
+  ro.read_only = true;
+  const std::vector<NavigationTrialRecord> out = ResultsDb(path, ro).ReadNavigation();
+  ASSERT_EQ(out.size(), 1u);
+  const NavigationPictures& p = out[0].pictures;
+  ASSERT_EQ(p.snapshots.size(), 3u);
+  EXPECT_EQ(p.snapshots[1].role, "before");
+  EXPECT_EQ(p.snapshots[2].role, "after");
+  EXPECT_EQ(p.snapshots[2].reason, "first replan");
+  EXPECT_DOUBLE_EQ(p.snapshots[2].time_s, 2.0);
+  ASSERT_EQ(p.snapshots[1].corridor.size(), 2u);
+  EXPECT_EQ(p.snapshots[1].corridor, in.pictures.snapshots[1].corridor);
+  EXPECT_EQ(p.snapshots[2].trajectory, in.pictures.snapshots[2].trajectory);
+  EXPECT_EQ(p.snapshots[1].doors.size(), 3u);
+  ASSERT_EQ(p.snapshots[1].inflated.size(), 1u);
+  EXPECT_DOUBLE_EQ(p.snapshots[1].inflated[0].half[0], 0.6);
+  EXPECT_EQ(p.track, in.pictures.track);
+  EXPECT_EQ(p.map.nx, 24);
+  EXPECT_EQ(p.map.occupied, in.pictures.map.occupied);
+  EXPECT_DOUBLE_EQ(p.map.z_hi, 1.6);
+  // A trial written without pictures reads back with none.
+  {
+    ResultsDb db(path);
+    db.InsertNavigation({NavigationTrialFromJson(Line("cluster", 0.0, 0, true, 0, {2.0}, "blocked"))});
+  }
+  EXPECT_TRUE(ResultsDb(path, ro).ReadNavigation()[0].pictures.empty());
+}
+
+TEST_F(NavigationResultsTest, BadPicturesAreErrorsNamingTheProblem) {
+  const Drawn d;
+  nlohmann::json j = nlohmann::json::parse(LineWithPictures("blocked", 0, d));
+  auto bad = [&](const std::function<void(nlohmann::json&)>& edit, const std::string& says) {
+    nlohmann::json k = j;
+    edit(k["pictures"]);
+    return testing::ThrowsErrorWith([&] { NavigationTrialFromJson(k.dump()); }, says);
+  };
+  EXPECT_TRUE(bad([](nlohmann::json& p) { p["map"]["runs"].push_back(5); }, "add up"));
+  EXPECT_TRUE(bad([](nlohmann::json& p) { p["map"]["nx"] = 100000000; }, "too large"));
+  EXPECT_TRUE(bad([](nlohmann::json& p) { p["snapshots"][0]["role"] = "during"; }, "role"));
+  EXPECT_TRUE(bad([](nlohmann::json& p) { p["snapshots"][1]["corridor"][0][0] = {1, 2}; },
+                  "corridor row"));
+  EXPECT_TRUE(bad([](nlohmann::json& p) { p["snapshots"][0].erase("trajectory"); }, "trajectory"));
+  EXPECT_TRUE(bad([](nlohmann::json& p) { p["track"][0] = {1, "x", 2}; }, "track"));
+  EXPECT_TRUE(bad([](nlohmann::json& p) { p["snapshots"][2]["inflated"][0]["half"] = {0, 1, 1}; },
+                  "positive"));
+  // Truncated data in the database: an error naming the trial, not a crash.
+  const std::string path = (dir_ / "r.db").string();
+  { ResultsDb(path).InsertNavigation({NavigationTrialFromJson(j.dump())}); }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "UPDATE navigation_snapshots SET data = substr(data, 1, 50)", nullptr,
+                         nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  ResultsDbOptions ro;
+  ro.read_only = true;
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { ResultsDb(path, ro).ReadNavigation(); },
+                                       "navigation trial 0 of cell"));
+}
+
+TEST_F(NavigationResultsTest, ADatabaseWithoutThePictureTablesStillReports) {
+  const std::string path = (dir_ / "old.db").string();
+  { ResultsDb(path).InsertNavigation({NavigationTrialFromJson(Line("sparse", 0.0, 0, true, 0, {1.0}))}); }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "DROP TABLE navigation_snapshots; DROP TABLE navigation_tracks",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  ReportRequest req;
+  req.db_path = path;
+  req.out_dir = (dir_ / "report").string();
+  req.plots = false;
+  const ReportResult res = WriteReport(req);
+  EXPECT_EQ(res.navigation_trials, 1u);
+  EXPECT_TRUE(res.navigation_pictures.empty());
+  EXPECT_FALSE(fs::exists(dir_ / "report" / "navigation"));
+}
+
+// The colour at a world point of a panel (pixel under its projection).
+viz::Rgb At(const viz::Image& image, const viz::Camera& camera, int panel, int panel_width,
+            const Vec3& p) {
+  const Vec3 s = camera.Project(p);
+  return image.At(panel * (panel_width + 2) + static_cast<int>(std::floor(s.x())),
+                  static_cast<int>(std::floor(s.y())));
+}
+
+TEST_F(NavigationResultsTest, TheReportDrawsTheReplanBeforeAndAfter) {
+  const Drawn d;
+  const std::string path = (dir_ / "r.db").string();
+  {
+    ResultsDb db(path);
+    db.InsertNavigation({NavigationTrialFromJson(LineWithPictures("blocked", 0, d))});
+    // A random trial with pictures, and one without.
+    db.InsertNavigation({NavigationTrialFromJson(LineWithPictures("random", 4, d)),
+                         NavigationTrialFromJson(Line("cluster", 0.0, 5, true, 0, {2.0}))});
+  }
+  ReportRequest req;
+  req.db_path = path;
+  req.out_dir = (dir_ / "report").string();
+  req.plots = false;
+  const ReportResult res = WriteReport(req);
+  ASSERT_EQ(res.navigation_pictures.size(), 2u);  // One replan each.
+  std::ifstream in(res.markdown);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string md = ss.str();
+  EXPECT_NE(md.find("## Navigation pictures"), std::string::npos);
+  for (const std::string& png : res.navigation_pictures) {
+    const std::string rel = fs::relative(png, dir_ / "report").generic_string();
+    EXPECT_NE(md.find("](" + rel + ")"), std::string::npos) << rel;
+  }
+  EXPECT_NE(md.find("first replan at t = 2.0 s. Left: the plan before the replan"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("random trial 4"), std::string::npos);
+
+  // The blocked trial's picture, decoded: two panels of the expected size, and its pixels where
+  // the map, the corridors, the trajectory and the obstacle project.
+  const std::string blocked = res.navigation_pictures[0];
+  ASSERT_NE(blocked.find("blocked"), std::string::npos);
+  const viz::Image image = viz::ReadPng(blocked);
+  int w = 0, h = 0;
+  const viz::Camera camera = viz::CorridorCamera(d.Panels(), {}, &w, &h);
+  EXPECT_EQ(image.width, 2 * w + 2);
+  EXPECT_EQ(image.height, h);
+  EXPECT_GE(h, 360);
+  const viz::Rgb white = viz::palette::kBackground;
+  auto blend = [](viz::Rgb c) {
+    auto m = [](std::uint8_t v) { return static_cast<std::uint8_t>(std::lround(0.3 * v + 0.7 * 255)); };
+    return viz::Rgb{m(c.r), m(c.g), m(c.b)};
+  };
+  // Left, before: the trajectory's third leg, the map cell, the corridor, the obstacle, nothing.
+  EXPECT_EQ(At(image, camera, 0, w, Vec3(8, 6, 1)), viz::palette::kTrajectory);
+  EXPECT_EQ(At(image, camera, 0, w, Vec3(9.5, 1.5, 1)), viz::palette::kMap);
+  EXPECT_EQ(At(image, camera, 0, w, Vec3(3, 1.5, 1)), blend(viz::palette::kComplete));
+  EXPECT_EQ(At(image, camera, 0, w, Vec3(6.6, 4.5, 1)), viz::palette::kObstacle);
+  EXPECT_EQ(At(image, camera, 0, w, Vec3(10.5, 3.5, 1)), white);
+  // Right, after: the new corridor is green where the old one was not; the old trajectory's
+  // first leg is gone; the new one runs up x = 3.
+  EXPECT_EQ(At(image, camera, 1, w, Vec3(9, 5.5, 1)), blend(viz::palette::kPiece));
+  EXPECT_EQ(At(image, camera, 1, w, Vec3(4.5, 1.5, 1)), white);
+  EXPECT_EQ(At(image, camera, 1, w, Vec3(3, 4, 1)), viz::palette::kTrajectory);
+  EXPECT_EQ(At(image, camera, 0, w, Vec3(3, 4, 1)), white);
 }
 
 }  // namespace

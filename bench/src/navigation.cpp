@@ -268,6 +268,24 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   // obstacle's box): the robot waits at the start and tries again every tick, as after a
   // failed replan.
   current = plan(start, {});
+  // Pictures (keep_track): snapshots of chosen plans (flight_pictures.hpp).
+  FlightPictureRecorder pictures;
+  auto snapshot = [&](double t, const Vec3& at, const Plan* before, const Plan& after) {
+    std::vector<Obb> truth, inflated;
+    bool parked = false;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      truth.push_back(obstacles[i].PoseAt(t));
+      if (rm.InflatedPose(ids[i])) inflated.push_back(*rm.InflatedPose(ids[i]));
+      parked |= t >= obstacles[i].stop_after;
+    }
+    auto view = [](const Plan& x) {
+      return PlanView{&x.polys, &x.trajectory, &x.corridor.waypoints};
+    };
+    const PlanView a = view(after);
+    const std::optional<PlanView> b = before ? std::optional(view(*before)) : std::nullopt;
+    pictures.OnPlan(t, at, b ? &*b : nullptr, a, truth, inflated, parked);
+  };
+  if (keep_track && current) snapshot(0.0, start, nullptr, *current);
   std::optional<Vec3> hold;  // Stopped at this point (no valid plan).
   std::string initial_why;
   double base_s = 0.0;
@@ -317,6 +335,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       ++res.collisions;
       res.static_collisions += hit_static;
       res.obstacle_collisions += hit_obstacle && !hit_static;
+      if (keep_track) pictures.OnCollision();
     }
     in_collision = hit;
     if (keep_track && k % track_every == 0) res.track.push_back(p);
@@ -364,6 +383,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     if (next_plan) {
       if (!current) res.initial_corridor_m = next_plan->corridor.length;
       next_plan->t_start = t;
+      if (keep_track) snapshot(t, p, hold ? nullptr : &*current, *next_plan);
       current = std::move(next_plan);
       hold.reset();
       invalidated_at = -kInf;
@@ -383,6 +403,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   if (!res.reached && res.failure.empty()) res.failure = "not reached";
   if (!res.reached && !initial_why.empty() && res.initial_corridor_m == 0.0)
     res.failure += " (never planned: " + initial_why + ")";
+  if (keep_track) res.pictures = pictures.Finish(scenario_.map, res.track, r);
   clear_all();
   return res;
 }

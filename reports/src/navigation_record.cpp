@@ -72,6 +72,7 @@ NavigationTrialRecord NavigationTrialFromJson(const std::string& line) {
       }
       r.replan_samples.push_back(p);
     }
+    if (j.contains("pictures")) r.pictures = PicturesFromJson(j.at("pictures").dump());
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("navigation record: ") + e.what());
   } catch (const Error& e) {

@@ -26,7 +26,7 @@ std::string Percent(double part, double whole) {
 struct Summary {
   std::size_t trials = 0, success = 0, reached = 0;
   long long collisions = 0, static_collisions = 0, obstacle_collisions = 0, replans = 0,
-            failures = 0;
+            failures = 0, stops = 0, fallbacks = 0;
   std::vector<double> time_s, ratio, flown, latency;
   double update = 0, search = 0, trajectory = 0;
   void Add(const NavigationTrialRecord& r) {
@@ -38,6 +38,8 @@ struct Summary {
     obstacle_collisions += r.obstacle_collisions;
     replans += r.replans;
     failures += r.replan_failures;
+    stops += r.stops;
+    fallbacks += r.fallbacks;
     if (r.reached) {
       time_s.push_back(r.time_s);
       flown.push_back(r.flown_m);
@@ -51,7 +53,22 @@ struct Summary {
       trajectory += p.trajectory_ms;
     }
   }
+  // The columns both tables show, after their labels.
+  static std::vector<std::string> OutcomeHeader() {
+    return {"trials", "success", "collisions (static/obstacle)", "reached", "replans"};
+  }
+  std::vector<std::string> Outcome() const {
+    return {std::to_string(trials), std::to_string(success) + "/" + std::to_string(trials),
+            std::to_string(collisions) + " (" + std::to_string(static_collisions) + "/" +
+                std::to_string(obstacle_collisions) + ")",
+            std::to_string(reached), std::to_string(replans)};
+  }
 };
+
+std::vector<std::string> Concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
 
 using CellKey = std::tuple<std::string, std::string, std::string, std::string, double, bool>;
 CellKey KeyOf(const NavigationTrialRecord& r) {
@@ -59,6 +76,37 @@ CellKey KeyOf(const NavigationTrialRecord& r) {
 }
 
 }  // namespace
+
+Table NavigationCellTable(const std::vector<NavigationTrialRecord>& trials) {
+  std::map<CellKey, Summary> cells;
+  for (const NavigationTrialRecord& r : trials) cells[KeyOf(r)].Add(r);
+  Table t;
+  t.id = "navigation";
+  t.caption = "Navigation cells";
+  t.header = Concat({"scenario", "experiment", "search", "linear solver", "prediction (s)",
+                     "warm start"},
+                    Summary::OutcomeHeader());
+  t.header.insert(t.header.end(),
+                  {"time to goal median (s)", "flown / shortest median", "replan failures / stops",
+                   "polyline fallbacks", "latency median (ms)", "latency p95 (ms)",
+                   "update / search / trajectory"});
+  t.label_columns = 6;
+  for (const auto& [key, s] : cells) {
+    const auto& [scenario, experiment, search, solver, prediction, warm] = key;
+    const double total = s.update + s.search + s.trajectory;
+    t.rows.push_back(Concat(
+        Concat({scenario, experiment, search, solver, FormatNumber("%g", prediction),
+                warm ? "on" : "off"},
+               s.Outcome()),
+        {FormatNumber("%.2f", QuantileOf(s.time_s, 0.5)),
+         FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)),
+         std::to_string(s.failures) + " / " + std::to_string(s.stops), std::to_string(s.fallbacks),
+         FormatMs(QuantileOf(s.latency, 0.5)), FormatMs(QuantileOf(s.latency, 0.95)),
+         Percent(s.update, total) + " / " + Percent(s.search, total) + " / " +
+             Percent(s.trajectory, total)}));
+  }
+  return t;
+}
 
 ReportSection NavigationSection(const std::vector<NavigationTrialRecord>& trials) {
   ReportSection sec;
@@ -70,44 +118,7 @@ ReportSection NavigationSection(const std::vector<NavigationTrialRecord>& trials
       "flown / shortest is the flown length over the voxel-A* free path with the obstacles "
       "frozen at the start (an upper bound of the true shortest path); latency is per replan, "
       "roadmap update of its tick + search + trajectory.");
-  std::map<CellKey, Summary> cells;
-  for (const NavigationTrialRecord& r : trials) cells[KeyOf(r)].Add(r);
-  Table t;
-  t.id = "navigation";
-  t.caption = "Navigation cells";
-  t.header = {"scenario",
-              "experiment",
-              "search",
-              "linear solver",
-              "prediction (s)",
-              "warm start",
-              "trials",
-              "success",
-              "collisions (static/obstacle)",
-              "time to goal median (s)",
-              "flown / shortest median",
-              "replans",
-              "replan failures",
-              "latency median (ms)",
-              "latency p95 (ms)",
-              "update / search / trajectory"};
-  t.label_columns = 6;
-  for (const auto& [key, s] : cells) {
-    const auto& [scenario, experiment, search, solver, prediction, warm] = key;
-    const double total = s.update + s.search + s.trajectory;
-    t.rows.push_back({scenario, experiment, search, solver, FormatNumber("%g", prediction),
-                      warm ? "on" : "off", std::to_string(s.trials),
-                      std::to_string(s.success) + "/" + std::to_string(s.trials),
-                      std::to_string(s.collisions) + " (" + std::to_string(s.static_collisions) +
-                          "/" + std::to_string(s.obstacle_collisions) + ")",
-                      FormatNumber("%.2f", QuantileOf(s.time_s, 0.5)),
-                      FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)), std::to_string(s.replans),
-                      std::to_string(s.failures), FormatMs(QuantileOf(s.latency, 0.5)),
-                      FormatMs(QuantileOf(s.latency, 0.95)),
-                      Percent(s.update, total) + " / " + Percent(s.search, total) + " / " +
-                          Percent(s.trajectory, total)});
-  }
-  sec.tables.push_back(std::move(t));
+  sec.tables.push_back(NavigationCellTable(trials));
   sec.notes.emplace_back();
 
   // Prediction comparison: per scenario, random trials of one search, solver and warm start
@@ -120,15 +131,9 @@ ReportSection NavigationSection(const std::vector<NavigationTrialRecord>& trials
   Table p;
   p.id = "navigation_prediction";
   p.caption = "Prediction (swept OBB over the horizon) against none, on the same random trials";
-  p.header = {"scenario",
-              "prediction (s)",
-              "trials",
-              "success",
-              "collisions (static/obstacle)",
-              "replans",
-              "flown median (m)",
-              "flown / shortest median",
-              "time to goal median (s)"};
+  p.header = Concat({"scenario", "prediction (s)"}, Summary::OutcomeHeader());
+  p.header.insert(p.header.end(),
+                  {"flown median (m)", "flown / shortest median", "time to goal median (s)"});
   p.label_columns = 2;
   for (const auto& [group, by_horizon] : groups) {
     if (by_horizon.size() < 2 || by_horizon.count(0.0) == 0) continue;
@@ -143,13 +148,10 @@ ReportSection NavigationSection(const std::vector<NavigationTrialRecord>& trials
     for (const auto& [horizon, by_index] : by_horizon) {
       Summary s;
       for (int i : common) s.Add(*by_index.at(i));
-      p.rows.push_back({std::get<0>(group), FormatNumber("%g", horizon), std::to_string(s.trials),
-                        std::to_string(s.success) + "/" + std::to_string(s.trials),
-                        std::to_string(s.collisions) + " (" + std::to_string(s.static_collisions) +
-                            "/" + std::to_string(s.obstacle_collisions) + ")",
-                        std::to_string(s.replans), FormatNumber("%.2f", QuantileOf(s.flown, 0.5)),
-                        FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)),
-                        FormatNumber("%.2f", QuantileOf(s.time_s, 0.5))});
+      p.rows.push_back(Concat(Concat({std::get<0>(group), FormatNumber("%g", horizon)}, s.Outcome()),
+                              {FormatNumber("%.2f", QuantileOf(s.flown, 0.5)),
+                               FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)),
+                               FormatNumber("%.2f", QuantileOf(s.time_s, 0.5))}));
     }
   }
   if (!p.rows.empty()) {

@@ -12,6 +12,7 @@
 
 #include "dfsr/geometry/atomic_file.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/reports/navigation_pictures.hpp"
 #include "dfsr/reports/navigation_report.hpp"
 #include "dfsr/reports/report_plots.hpp"
 #include "dfsr/reports/results_db.hpp"
@@ -189,6 +190,21 @@ ReportResult WriteReport(const ReportRequest& request) {
         md << MarkdownText(note) << "\n\n";
         tex << LatexEscape(note) << "\n\n";
       }
+    }
+  }
+
+  const std::vector<NavigationPicture> pictures =
+      WriteNavigationPictures(navigation, (out / "navigation").string());
+  if (!pictures.empty()) {
+    md << "## Navigation pictures\n\n";
+    tex << "\\subsection*{Navigation pictures}\n";
+    for (const NavigationPicture& p : pictures) {
+      result.navigation_pictures.push_back(p.path);
+      const std::string rel = Relative(p.path, out);
+      md << "![" << MarkdownText(fs::path(p.path).stem().string()) << "](" << rel << ")\n\n"
+         << MarkdownText(p.caption) << "\n\n";
+      tex << "\\begin{figure}[htbp]\n\\centering\n\\includegraphics[width=0.9\\linewidth]{" << rel
+          << "}\n\\caption{" << LatexEscape(p.caption) << "}\n\\end{figure}\n";
     }
   }
 

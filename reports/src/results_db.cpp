@@ -454,7 +454,9 @@ void ResultsDb::InsertNavigation(const std::vector<NavigationTrialRecord>& trial
       cell_id = sqlite3_last_insert_rowid(db_);
     }
     for (const char* sql : {"DELETE FROM navigation_trials WHERE cell_id = ? AND idx = ?",
-                            "DELETE FROM navigation_replans WHERE cell_id = ? AND trial = ?"})
+                            "DELETE FROM navigation_replans WHERE cell_id = ? AND trial = ?",
+                            "DELETE FROM navigation_snapshots WHERE cell_id = ? AND trial = ?",
+                            "DELETE FROM navigation_tracks WHERE cell_id = ? AND trial = ?"})
       Stmt(db_, path_, sql).Bind(1, cell_id).Bind(2, static_cast<long long>(r.index)).Run();
     auto point = [](const std::array<double, 3>& p) { return Json(p).dump(); };
     Stmt ins(db_, path_,
@@ -477,6 +479,22 @@ void ResultsDb::InsertNavigation(const std::vector<NavigationTrialRecord>& trial
       rep.Bind(1, cell_id).Bind(2, static_cast<long long>(r.index));
       rep.Bind(3, static_cast<long long>(i)).BindReal(4, p.update_ms).BindReal(5, p.search_ms);
       rep.BindReal(6, p.trajectory_ms).Bind(7, p.qp_iterations).Bind(8, p.qp_attempts).Run();
+    }
+    if (!r.pictures.empty()) {
+      Stmt snap(db_, path_,
+                "INSERT INTO navigation_snapshots (cell_id, trial, idx, event, role, reason, "
+                "time_s, data) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+      for (std::size_t i = 0; i < r.pictures.snapshots.size(); ++i) {
+        const NavigationSnapshot& sn = r.pictures.snapshots[i];
+        snap.Bind(1, cell_id).Bind(2, static_cast<long long>(r.index));
+        snap.Bind(3, static_cast<long long>(i)).Bind(4, static_cast<long long>(sn.event));
+        snap.Bind(5, sn.role).Bind(6, sn.reason).BindReal(7, sn.time_s);
+        snap.Bind(8, SnapshotToJson(sn)).Run();
+      }
+      Stmt track(db_, path_,
+                 "INSERT INTO navigation_tracks (cell_id, trial, track, map) VALUES (?, ?, ?, ?)");
+      track.Bind(1, cell_id).Bind(2, static_cast<long long>(r.index));
+      track.Bind(3, TrackToJson(r.pictures.track)).Bind(4, MapSliceToJson(r.pictures.map)).Run();
     }
   }
   t.Commit();
@@ -549,6 +567,38 @@ std::vector<NavigationTrialRecord> ResultsDb::ReadNavigation() const {
       out[i].replan_samples.push_back(
           {rep.Real(0), rep.Real(1), rep.Real(2), rep.Int(3), rep.Int(4)});
     rep.Reset();
+  }
+  // Pictures: tables a database written before them lacks (then no trial has any).
+  bool has_pictures = false;
+  {
+    Stmt has(db_, path_,
+             "SELECT count(*) FROM sqlite_master WHERE type='table' AND "
+             "name IN ('navigation_snapshots', 'navigation_tracks')");
+    has_pictures = has.Step() && has.Int(0) == 2;
+  }
+  if (!has_pictures) return out;
+  Stmt snap(db_, path_,
+            "SELECT idx, data FROM navigation_snapshots WHERE cell_id = ? AND trial = ? ORDER BY "
+            "idx");
+  Stmt track(db_, path_, "SELECT track, map FROM navigation_tracks WHERE cell_id = ? AND trial = ?");
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const std::string where = "results database " + path_ + ": navigation trial " +
+                              std::to_string(out[i].index) + " of cell " + out[i].cell_key + ": ";
+    try {
+      snap.Bind(1, cell_ids[i]).Bind(2, static_cast<long long>(out[i].index));
+      while (snap.Step()) out[i].pictures.snapshots.push_back(SnapshotFromJson(snap.Text(1)));
+      snap.Reset();
+      track.Bind(1, cell_ids[i]).Bind(2, static_cast<long long>(out[i].index));
+      if (track.Step()) {
+        out[i].pictures.track = TrackFromJson(track.Text(0));
+        out[i].pictures.map = MapSliceFromJson(track.Text(1));
+      } else if (!out[i].pictures.snapshots.empty()) {
+        throw Error("snapshots without their track and map (navigation_tracks)");
+      }
+      track.Reset();
+    } catch (const Error& e) {
+      throw Error(where + e.what());
+    }
   }
   return out;
 }

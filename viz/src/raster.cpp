@@ -88,6 +88,20 @@ void WritePng(const std::string& path, const Image& image) {
   WriteFileAtomically(path, bytes);
 }
 
+Image ReadPng(const std::string& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str()))
+    throw Error("cannot read PNG " + path + ": " + png.message);
+  png.format = PNG_FORMAT_RGB;
+  Image image(static_cast<int>(png.width), static_cast<int>(png.height), palette::kBackground);
+  if (!png_image_finish_read(&png, nullptr, image.rgb.data(), 0, nullptr)) {
+    png_image_free(&png);
+    throw Error("cannot decode PNG " + path + ": " + png.message);
+  }
+  return image;
+}
+
 Camera Camera::Fit(const Aabb& bounds, const View& view, int width, int height, double margin) {
   if (bounds.IsEmpty()) throw Error("nothing to draw: the scene is empty");
   Camera c;
@@ -191,6 +205,43 @@ void Canvas::Triangle(const Vec3& a, const Vec3& b, const Vec3& c, Rgb colour, b
       const double w2 = 1.0 - w0 - w1;
       if (w0 < 0.0 || w1 < 0.0 || w2 < 0.0) continue;
       Plot(x, y, w0 * p0.z() + w1 * p1.z() + w2 * p2.z(), fill);
+    }
+}
+
+void Canvas::Translucent(const std::vector<Vec3>& polygon, Rgb colour, double alpha) {
+  if (polygon.size() < 3) return;
+  alpha = std::clamp(alpha, 0.0, 1.0);
+  std::vector<Vec3> p;
+  for (const Vec3& v : polygon) p.push_back(camera_.Project(v));
+  double x0 = p[0].x(), x1 = x0, y0 = p[0].y(), y1 = y0, area = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& a = p[i];
+    const Vec3& b = p[(i + 1) % p.size()];
+    area += a.x() * b.y() - b.x() * a.y();
+    x0 = std::min(x0, a.x()), x1 = std::max(x1, a.x()), y0 = std::min(y0, a.y()),
+    y1 = std::max(y1, a.y());
+  }
+  if (std::abs(area) < 1e-12) return;
+  const double sign = area > 0 ? 1.0 : -1.0;
+  auto blend = [alpha](std::uint8_t o, std::uint8_t c) {
+    return static_cast<std::uint8_t>(std::lround(alpha * c + (1.0 - alpha) * o));
+  };
+  const int ix0 = std::max(0, static_cast<int>(std::floor(x0)));
+  const int ix1 = std::min(image_.width - 1, static_cast<int>(std::ceil(x1)));
+  const int iy0 = std::max(0, static_cast<int>(std::floor(y0)));
+  const int iy1 = std::min(image_.height - 1, static_cast<int>(std::ceil(y1)));
+  for (int y = iy0; y <= iy1; ++y)
+    for (int x = ix0; x <= ix1; ++x) {
+      const double px = x + 0.5, py = y + 0.5;
+      bool inside = true;
+      for (std::size_t i = 0; i < p.size() && inside; ++i) {
+        const Vec3& a = p[i];
+        const Vec3& b = p[(i + 1) % p.size()];
+        inside = sign * ((b.x() - a.x()) * (py - a.y()) - (b.y() - a.y()) * (px - a.x())) >= 0.0;
+      }
+      if (!inside) continue;
+      const Rgb o = image_.At(x, y);
+      image_.Set(x, y, {blend(o.r, colour.r), blend(o.g, colour.g), blend(o.b, colour.b)});
     }
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dfsr/bench/flight_pictures.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
 #include "dfsr/planning/corridor.hpp"
 #include "dfsr/planning/corridor_trajectory.hpp"
@@ -73,6 +74,7 @@ struct FlightResult {
   /// The flown positions at 10 Hz and each plan's door polyline (for pictures).
   std::vector<Vec3> track;
   std::vector<std::vector<Vec3>> plans;
+  FlightPictures pictures;  ///< Snapshots of chosen plans and the map near them (keep_track).
   bool success() const { return reached && collisions == 0; }
 };
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,56 @@ struct NavigationReplan {
   long long qp_iterations = 0, qp_attempts = 0;
   double latency_ms() const { return update_ms + search_ms + trajectory_ms; }
 };
+
+using Point3 = std::array<double, 3>;
+
+/// An oriented box: centre, half extents, rotation (row-major; columns are the box axes).
+struct SnapshotBox {
+  Point3 center{}, half{};
+  std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
+};
+
+/// One snapshot of a flight's plan (bench/flight_pictures.hpp's FlightSnapshot): the
+/// corridor's polytopes as rows (n_x, n_y, n_z, d: n·x <= d), the trajectory sampled, the door
+/// polyline, the robot and the obstacles (true and as placed, inflated) at that time.
+struct NavigationSnapshot {
+  int event = 0;
+  std::string role;    ///< "plan", "before" or "after".
+  std::string reason;  ///< Why its event was kept.
+  double time_s = 0.0;
+  Point3 robot{};
+  std::vector<std::vector<std::array<double, 4>>> corridor;
+  std::vector<Point3> trajectory, doors;
+  std::vector<SnapshotBox> obstacles, inflated;
+};
+
+/// Occupied map voxels near flight height, projected onto x-y (FlightMapSlice).
+struct NavigationMapSlice {
+  double x0 = 0.0, y0 = 0.0, resolution = 0.1, z_lo = 0.0, z_hi = 0.0;
+  int nx = 0, ny = 0;
+  std::vector<std::uint8_t> occupied;  ///< nx * ny, row-major from y0 up.
+};
+
+/// What a trial keeps for its pictures (empty: none kept).
+struct NavigationPictures {
+  std::vector<Point3> track;  ///< Flown positions at 10 Hz.
+  NavigationMapSlice map;
+  std::vector<NavigationSnapshot> snapshots;
+  bool empty() const { return snapshots.empty(); }
+};
+
+/// The pictures as JSON text ({"track", "map", "snapshots"}), coordinates rounded to 0.1 mm
+/// and row coefficients to 1e-7 (pictures need no more); the map's cells run-length coded.
+std::string PicturesToJson(const NavigationPictures& pictures);
+/// Inverse of PicturesToJson. Throws dfsr::Error naming the bad key or value.
+NavigationPictures PicturesFromJson(const std::string& text);
+/// The parts of PicturesToJson, as the results database stores them (one row per snapshot).
+std::string SnapshotToJson(const NavigationSnapshot& snapshot);
+NavigationSnapshot SnapshotFromJson(const std::string& text);
+std::string TrackToJson(const std::vector<Point3>& track);
+std::vector<Point3> TrackFromJson(const std::string& text);
+std::string MapSliceToJson(const NavigationMapSlice& map);
+NavigationMapSlice MapSliceFromJson(const std::string& text);
 
 struct NavigationTrialRecord {
   std::string cell = "{}";  ///< The cell as canonical JSON.
@@ -39,9 +90,11 @@ struct NavigationTrialRecord {
   long long replans = 0, replan_failures = 0, stops = 0, fallbacks = 0;
   std::string failure;
   std::vector<NavigationReplan> replan_samples;
+  NavigationPictures pictures;  ///< The "pictures" key of its line, if any.
 };
 
-/// Parses a navigation.jsonl line. Throws dfsr::Error naming the missing or bad key.
+/// Parses a navigation.jsonl line (its "pictures" key is optional). Throws dfsr::Error naming
+/// the missing or bad key.
 NavigationTrialRecord NavigationTrialFromJson(const std::string& line);
 
 }  // namespace dfsr::reports

@@ -9,6 +9,12 @@
 
 namespace dfsr::reports {
 
+/// One row per cell (scenario, experiment, search, linear solver, prediction, warm start):
+/// trials, success, reached, collisions, replans, time to goal, flown / shortest free path,
+/// replan failures / stops, polyline fallbacks and the replanning latency. `dfsr navigate`'s
+/// navigation.md and the report's section both show it.
+Table NavigationCellTable(const std::vector<NavigationTrialRecord>& trials);
+
 /// "Navigation": one row per cell (scenario, experiment, search, linear solver, prediction,
 /// warm start) with success, collisions, time to goal, flown / shortest free path, replans and
 /// the replanning latency (median, p95, share of roadmap update / search / trajectory); and,

@@ -3,6 +3,8 @@
 //   DIR/report.tex   LaTeX (booktabs): the same tables, plots included as PNG
 //   DIR/csv/*.csv    one CSV per table
 //   DIR/plots/*.png, *.svg   reports/plots/plot.py (python3-matplotlib), unless disabled
+//   DIR/navigation/*.png     flights through their corridors before and after a replan
+//                            (navigation_pictures.hpp), when the database holds snapshots
 // `dfsr paper` writes its report with the same function, so both outputs are the same kind.
 #pragma once
 
@@ -40,6 +42,8 @@ struct ReportResult {
   std::string latex;                  ///< Path of report.tex.
   std::vector<std::string> csv;       ///< Paths of the CSV files.
   std::vector<std::string> plots;     ///< Paths of the PNG files embedded.
+  /// Paths of the navigation pictures (DIR/navigation/*.png, navigation_pictures.hpp).
+  std::vector<std::string> navigation_pictures;
   std::string plot_message;           ///< Why there are no plots, if so.
 };
 

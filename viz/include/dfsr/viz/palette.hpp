@@ -22,6 +22,12 @@ inline constexpr Rgb kObstacle{234, 67, 53};      ///< Red: dynamic obstacles.
 inline constexpr Rgb kGraph{32, 32, 32};          ///< Near black: graph edges.
 inline constexpr Rgb kMap{150, 150, 150};         ///< Grey: occupied voxels.
 inline constexpr Rgb kBackground{255, 255, 255};  ///< White.
+// Flights (corridor_figure.hpp).
+inline constexpr Rgb kTrajectory{142, 36, 170};  ///< Purple: a planned trajectory.
+inline constexpr Rgb kDoor{255, 112, 0};         ///< Orange: the door polyline.
+inline constexpr Rgb kTrack{0, 0, 0};            ///< Black: the flown track.
+inline constexpr Rgb kStart{0, 137, 123};        ///< Teal.
+inline constexpr Rgb kGoal{216, 27, 96};         ///< Pink.
 }  // namespace palette
 
 /// The colour of a polytope state.

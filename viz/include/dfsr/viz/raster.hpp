@@ -28,6 +28,9 @@ struct Image {
 
 /// Writes an 8-bit RGB PNG. Throws dfsr::Error if the file cannot be written.
 void WritePng(const std::string& path, const Image& image);
+/// Reads a PNG as 8-bit RGB (any PNG libpng decodes; alpha is dropped). Throws dfsr::Error
+/// naming the file if it cannot be read or decoded.
+Image ReadPng(const std::string& path);
 
 /// Where the camera looks from: the direction from the scene's centre to the eye.
 struct View {
@@ -77,6 +80,10 @@ class Canvas {
   void Line(const Vec3& a, const Vec3& b, Rgb colour, int width = 1);
   /// A filled square dot of side 2 radius + 1 pixels.
   void Dot(const Vec3& p, Rgb colour, int radius);
+
+  /// A convex polygon (world points, in order around it) blended over what is drawn:
+  /// colour · alpha + old · (1 - alpha), ignoring and keeping the depths (a translucent layer).
+  void Translucent(const std::vector<Vec3>& polygon, Rgb colour, double alpha);
 
   /// Forgets the depths drawn so far: what is drawn next shows in front of them (an X-ray).
   void ClearDepth();
