@@ -54,7 +54,8 @@ reports::NavigationPictures PicturesOf(const bench::FlightResult& f) {
     s.center = point(b.center);
     s.half = point(b.half);
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) s.rotation[static_cast<std::size_t>(3 * i + j)] = b.rotation(i, j);
+      for (int j = 0; j < 3; ++j)
+        s.rotation[static_cast<std::size_t>(3 * i + j)] = b.rotation(i, j);
     return s;
   };
   for (const Vec3& p : f.track) out.track.push_back(point(p));
@@ -229,8 +230,8 @@ int RunNavigate(const NavigateArgs& a) {
       world.Reconfigure(c.nav, c.prediction, !a.cold_start);
       const bench::Trial t = run();
       // Pictures: the blocked-path trial, the first random ones and any with a collision.
-      const bool pictures = t.experiment == "blocked" || t.index < a.picture_trials ||
-                            t.flight.collisions > 0;
+      const bool pictures =
+          t.experiment == "blocked" || t.index < a.picture_trials || t.flight.collisions > 0;
       const std::string line = TrialJson(c.key, context, world.config(), t, pictures).dump();
       jsonl += line + "\n";
       records.push_back(reports::NavigationTrialFromJson(line));
@@ -249,12 +250,15 @@ int RunNavigate(const NavigateArgs& a) {
       if (experiment == "blocked") {
         for (Cell& c : cells)
           if (c.experiment == experiment)
-            fly(c, [&] { return bench::RunBlockedPath(world, a.seed, 8.0, {0.6, 0.6, 1.5}, true); });
+            fly(c, [&] {
+              return bench::RunBlockedPath(world, a.seed, 8.0, {0.6, 0.6, 1.5}, true);
+            });
         continue;
       }
       for (const bench::RandomPair& pair : bench::DrawRandomPairs(world, a.trials, a.seed))
         for (Cell& c : cells)
-          if (c.experiment == experiment) fly(c, [&] { return bench::FlyRandomPair(world, pair, true); });
+          if (c.experiment == experiment)
+            fly(c, [&] { return bench::FlyRandomPair(world, pair, true); });
     }
   }
   bool all_ok = true;  // Every blocked-path trial succeeded.

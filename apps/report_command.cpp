@@ -104,7 +104,7 @@ Command AddReportCommand(CLI::App& dfsr) {
       ->capture_default_str();
   cmd->add_flag_callback(
       "--no-plots", [a] { a->request.plots = false; },
-      "tables only (plots need python3-matplotlib)");
+      "no plots (they need python3-matplotlib); the navigation pictures are still drawn");
   return {cmd, [a] {
             ReportDatabase(a->request, a->baselines);
             return 0;

@@ -25,16 +25,17 @@ TEST(FlightPictures, TheRecorderKeepsTheChosenPlansAndNoMore) {
   FlightPictureRecorder rec(limits);
   rec.OnPlan(0.0, Vec3(1, 1, 1), nullptr, v, none, none, false);  // 0: first plan.
   rec.OnPlan(1.0, Vec3(2, 1, 1), &v, v, none, none, false);       // 1: first replan.
-  rec.OnPlan(2.0, Vec3(3, 1, 1), &v, v, none, none, false);       // 2: second replan.
-  rec.OnPlan(3.0, Vec3(4, 1, 1), &v, v, none, none, false);       // Aside...
-  rec.OnCollision();                                               // 3: ... kept.
-  rec.OnCollision();                                               // Nothing aside: nothing.
-  rec.OnPlan(4.0, Vec3(5, 1, 1), &v, v, none, none, true);        // 4: obstacle parked.
-  rec.OnPlan(5.0, Vec3(6, 1, 1), &v, v, none, none, true);        // Aside, then replaced:
+  rec.OnPlan(2.0, Vec3(3, 1, 1), &v, v, none, none, false);       // Aside, replaced by...
+  rec.OnPlan(3.0, Vec3(4, 1, 1), &v, v, none, none, false);       // ... this, and
+  rec.OnCollision();                                              // 2: kept.
+  rec.OnCollision();                                              // Nothing aside: nothing.
+  rec.OnPlan(4.0, Vec3(5, 1, 1), &v, v, none, none, true);        // 3: obstacle parked.
+  rec.OnPlan(5.0, Vec3(6, 1, 1), &v, v, none, none, true);        // Aside, replaced:
   rec.OnPlan(6.0, Vec3(7, 1, 1), &v, v, none, none, true);
-  rec.OnCollision();                                               // 5: the 6 s replan.
-  rec.OnPlan(7.0, Vec3(8, 1, 1), &v, v, none, none, true);        // Over the limit of 6.
-  rec.OnCollision();
+  rec.OnCollision();  // 4: the 6 s replan.
+  rec.OnPlan(7.0, Vec3(8, 1, 1), &v, v, none, none, true);
+  rec.OnCollision();                                        // 5: the 7 s replan.
+  rec.OnPlan(8.0, Vec3(9, 1, 1), &v, v, none, none, true);  // Over the limit of 6.
   OccupancyGrid map(Index3(40, 10, 10), Vec3::Zero(), 0.25);
   const FlightPictures p = rec.Finish(map, {Vec3(1, 1, 1), Vec3(8, 1, 1)}, 0.2);
   ASSERT_EQ(p.snapshots.size(), 11u);  // 1 + 5 replans x (before, after).
@@ -43,14 +44,14 @@ TEST(FlightPictures, TheRecorderKeepsTheChosenPlansAndNoMore) {
   EXPECT_EQ(p.snapshots[1].role, "before");
   EXPECT_EQ(p.snapshots[2].role, "after");
   EXPECT_EQ(p.snapshots[2].reason, "first replan");
-  EXPECT_EQ(p.snapshots[4].reason, "second replan");
-  EXPECT_EQ(p.snapshots[6].reason, "last replan before a collision");
-  EXPECT_DOUBLE_EQ(p.snapshots[6].time_s, 3.0);
-  EXPECT_EQ(p.snapshots[8].reason, "first replan after an obstacle parked");
-  EXPECT_EQ(p.snapshots[10].reason, "last replan before a collision");
-  EXPECT_DOUBLE_EQ(p.snapshots[10].time_s, 6.0);
+  EXPECT_EQ(p.snapshots[4].reason, "last replan before a collision");
+  EXPECT_DOUBLE_EQ(p.snapshots[4].time_s, 3.0);
+  EXPECT_EQ(p.snapshots[6].reason, "first replan after an obstacle parked");
+  EXPECT_EQ(p.snapshots[8].reason, "last replan before a collision");
+  EXPECT_DOUBLE_EQ(p.snapshots[8].time_s, 6.0);
+  EXPECT_DOUBLE_EQ(p.snapshots[10].time_s, 7.0);
   EXPECT_EQ(p.snapshots[10].event, 5);
-  EXPECT_EQ(p.snapshots[10].robot, Vec3(7, 1, 1));
+  EXPECT_EQ(p.snapshots[10].robot, Vec3(8, 1, 1));
   for (const FlightSnapshot& s : p.snapshots) {
     EXPECT_LE(s.trajectory.size(), 50u);
     EXPECT_GE(s.trajectory.size(), 2u);
@@ -61,10 +62,29 @@ TEST(FlightPictures, TheRecorderKeepsTheChosenPlansAndNoMore) {
   ASSERT_TRUE(p.map.has_value());
 }
 
+TEST(FlightPictures, TheLastReplanIsKeptWhenThereIsRoom) {
+  const Plans a;
+  const PlanView v = a.View();
+  FlightPictureRecorder rec;
+  rec.OnPlan(0.0, Vec3(1, 1, 1), nullptr, v, {}, {}, false);
+  rec.OnPlan(1.0, Vec3(2, 1, 1), &v, v, {}, {}, false);
+  rec.OnPlan(2.0, Vec3(3, 1, 1), &v, v, {}, {}, false);
+  rec.OnPlan(2.5, Vec3(4, 1, 1), nullptr, v, {}, {}, false);  // After a stop: no "before".
+  OccupancyGrid map(Index3(40, 10, 10), Vec3::Zero(), 0.25);
+  const FlightPictures p = rec.Finish(map, {}, 0.2);
+  ASSERT_EQ(p.snapshots.size(), 4u);
+  EXPECT_EQ(p.snapshots[3].reason, "last replan of the flight");
+  EXPECT_EQ(p.snapshots[3].role, "plan");
+  EXPECT_DOUBLE_EQ(p.snapshots[3].time_s, 2.5);
+  // Nothing planned: nothing kept, no map.
+  FlightPictureRecorder empty;
+  EXPECT_TRUE(empty.Finish(map, {}, 0.2).empty());
+}
+
 TEST(FlightPictures, TheMapSliceProjectsTheBandOverTheRegion) {
   OccupancyGrid map(Index3(40, 20, 20), Vec3(-1, -1, 0), 0.25);
-  map.set(8, 4, 4, Cell::kOccupied);   // x [1, 1.25], y [0, 0.25], z [1, 1.25]: in the band.
-  map.set(12, 4, 12, Cell::kOccupied); // z [3, 3.25]: above it.
+  map.set(8, 4, 4, Cell::kOccupied);    // x [1, 1.25], y [0, 0.25], z [1, 1.25]: in the band.
+  map.set(12, 4, 12, Cell::kOccupied);  // z [3, 3.25]: above it.
   const FlightMapSlice s = MapSliceOf(map, {Vec3(0, -0.5, 0.5), Vec3(4, 2, 1.5)}, 1'000'000);
   EXPECT_DOUBLE_EQ(s.resolution, 0.25);
   EXPECT_DOUBLE_EQ(s.x0, 0.0);

@@ -89,6 +89,19 @@ class NavigationResultsTest : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
+  // The report of the database at `path` into dir_/report (no plots), and its Markdown.
+  ReportResult Report(const std::string& path, std::string* markdown = nullptr) {
+    ReportRequest req;
+    req.db_path = path;
+    req.out_dir = (dir_ / "report").string();
+    req.plots = false;
+    ReportResult res = WriteReport(req);
+    std::ifstream in(res.markdown);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (markdown) *markdown = ss.str();
+    return res;
+  }
   fs::path dir_;
 };
 
@@ -155,17 +168,10 @@ TEST_F(NavigationResultsTest, TheReportRendersTheNavigationAndPredictionTables) 
       t.push_back(NavigationTrialFromJson(Line("sparse", 1.5, i, true, 0, {5.0})));
     db.InsertNavigation(t);
   }
-  ReportRequest req;
-  req.db_path = path;
-  req.out_dir = (dir_ / "report").string();
-  req.plots = false;
-  const ReportResult res = WriteReport(req);
+  std::string md;
+  const ReportResult res = Report(path, &md);
   EXPECT_EQ(res.runs, 0u);
   EXPECT_EQ(res.navigation_trials, 7u);
-  std::ifstream in(res.markdown);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string md = ss.str();
   EXPECT_NE(md.find("## Navigation"), std::string::npos);
   EXPECT_NE(md.find("commit `abc`"), std::string::npos);
   // Cell without prediction: 2/3 successes, 1 collision, latencies 11.5, 21.5, 31.5 ms: median
@@ -184,7 +190,6 @@ TEST_F(NavigationResultsTest, TheReportRendersTheNavigationAndPredictionTables) 
     csv |= c.find("navigation_prediction.csv") != std::string::npos;
   EXPECT_TRUE(csv);
 }
-
 
 // A flight's pictures, drawn by hand: map 12 m x 8 m at 0.5 m with one occupied cell block at
 // x [9, 10], y [1, 2]; the first plan's corridor two boxes (A: x [0.5, 6] y [1, 3], B: x [5, 7]
@@ -306,7 +311,8 @@ TEST_F(NavigationResultsTest, PicturesGoThroughJsonAndTheDatabaseAndBack) {
   // A trial written without pictures reads back with none.
   {
     ResultsDb db(path);
-    db.InsertNavigation({NavigationTrialFromJson(Line("cluster", 0.0, 0, true, 0, {2.0}, "blocked"))});
+    db.InsertNavigation(
+        {NavigationTrialFromJson(Line("cluster", 0.0, 0, true, 0, {2.0}, "blocked"))});
   }
   EXPECT_TRUE(ResultsDb(path, ro).ReadNavigation()[0].pictures.empty());
 }
@@ -322,12 +328,18 @@ TEST_F(NavigationResultsTest, BadPicturesAreErrorsNamingTheProblem) {
   EXPECT_TRUE(bad([](nlohmann::json& p) { p["map"]["runs"].push_back(5); }, "add up"));
   EXPECT_TRUE(bad([](nlohmann::json& p) { p["map"]["nx"] = 100000000; }, "too large"));
   EXPECT_TRUE(bad([](nlohmann::json& p) { p["snapshots"][0]["role"] = "during"; }, "role"));
-  EXPECT_TRUE(bad([](nlohmann::json& p) { p["snapshots"][1]["corridor"][0][0] = {1, 2}; },
-                  "corridor row"));
+  EXPECT_TRUE(bad(
+      [](nlohmann::json& p) {
+        p["snapshots"][1]["corridor"][0][0] = {1, 2};
+      },
+      "corridor row"));
   EXPECT_TRUE(bad([](nlohmann::json& p) { p["snapshots"][0].erase("trajectory"); }, "trajectory"));
   EXPECT_TRUE(bad([](nlohmann::json& p) { p["track"][0] = {1, "x", 2}; }, "track"));
-  EXPECT_TRUE(bad([](nlohmann::json& p) { p["snapshots"][2]["inflated"][0]["half"] = {0, 1, 1}; },
-                  "positive"));
+  EXPECT_TRUE(bad(
+      [](nlohmann::json& p) {
+        p["snapshots"][2]["inflated"][0]["half"] = {0, 1, 1};
+      },
+      "positive"));
   // Truncated data in the database: an error naming the trial, not a crash.
   const std::string path = (dir_ / "r.db").string();
   { ResultsDb(path).InsertNavigation({NavigationTrialFromJson(j.dump())}); }
@@ -345,29 +357,28 @@ TEST_F(NavigationResultsTest, BadPicturesAreErrorsNamingTheProblem) {
 
 TEST_F(NavigationResultsTest, ADatabaseWithoutThePictureTablesStillReports) {
   const std::string path = (dir_ / "old.db").string();
-  { ResultsDb(path).InsertNavigation({NavigationTrialFromJson(Line("sparse", 0.0, 0, true, 0, {1.0}))}); }
+  {
+    ResultsDb(path).InsertNavigation(
+        {NavigationTrialFromJson(Line("sparse", 0.0, 0, true, 0, {1.0}))});
+  }
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
   ASSERT_EQ(sqlite3_exec(db, "DROP TABLE navigation_snapshots; DROP TABLE navigation_tracks",
                          nullptr, nullptr, nullptr),
             SQLITE_OK);
   sqlite3_close(db);
-  ReportRequest req;
-  req.db_path = path;
-  req.out_dir = (dir_ / "report").string();
-  req.plots = false;
-  const ReportResult res = WriteReport(req);
+  const ReportResult res = Report(path);
   EXPECT_EQ(res.navigation_trials, 1u);
   EXPECT_TRUE(res.navigation_pictures.empty());
   EXPECT_FALSE(fs::exists(dir_ / "report" / "navigation"));
 }
 
 // The colour at a world point of a panel (pixel under its projection).
-viz::Rgb At(const viz::Image& image, const viz::Camera& camera, int panel, int panel_width,
+viz::Rgb At(const viz::Image& image, const viz::CorridorLayout& layout, std::size_t panel,
             const Vec3& p) {
-  const Vec3 s = camera.Project(p);
-  return image.At(panel * (panel_width + 2) + static_cast<int>(std::floor(s.x())),
-                  static_cast<int>(std::floor(s.y())));
+  const Vec3 s = layout.camera.Project(p);
+  return image.At(layout.X(panel) + static_cast<int>(std::floor(s.x())),
+                  layout.Y(panel) + static_cast<int>(std::floor(s.y())));
 }
 
 TEST_F(NavigationResultsTest, TheReportDrawsTheReplanBeforeAndAfter) {
@@ -380,22 +391,16 @@ TEST_F(NavigationResultsTest, TheReportDrawsTheReplanBeforeAndAfter) {
     db.InsertNavigation({NavigationTrialFromJson(LineWithPictures("random", 4, d)),
                          NavigationTrialFromJson(Line("cluster", 0.0, 5, true, 0, {2.0}))});
   }
-  ReportRequest req;
-  req.db_path = path;
-  req.out_dir = (dir_ / "report").string();
-  req.plots = false;
-  const ReportResult res = WriteReport(req);
+  std::string md;
+  const ReportResult res = Report(path, &md);
   ASSERT_EQ(res.navigation_pictures.size(), 2u);  // One replan each.
-  std::ifstream in(res.markdown);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string md = ss.str();
   EXPECT_NE(md.find("## Navigation pictures"), std::string::npos);
   for (const std::string& png : res.navigation_pictures) {
     const std::string rel = fs::relative(png, dir_ / "report").generic_string();
     EXPECT_NE(md.find("](" + rel + ")"), std::string::npos) << rel;
   }
-  EXPECT_NE(md.find("first replan at t = 2.0 s. Left: the plan before the replan"), std::string::npos)
+  EXPECT_NE(md.find("first replan at t = 2.0 s. Left: the plan before the replan"),
+            std::string::npos)
       << md;
   EXPECT_NE(md.find("random trial 4"), std::string::npos);
 
@@ -404,28 +409,31 @@ TEST_F(NavigationResultsTest, TheReportDrawsTheReplanBeforeAndAfter) {
   const std::string blocked = res.navigation_pictures[0];
   ASSERT_NE(blocked.find("blocked"), std::string::npos);
   const viz::Image image = viz::ReadPng(blocked);
-  int w = 0, h = 0;
-  const viz::Camera camera = viz::CorridorCamera(d.Panels(), {}, &w, &h);
-  EXPECT_EQ(image.width, 2 * w + 2);
-  EXPECT_EQ(image.height, h);
-  EXPECT_GE(h, 360);
+  const viz::CorridorLayout layout = viz::LayoutCorridorPanels(d.Panels(), {});
+  ASSERT_FALSE(layout.stacked);  // 12.1 m x 7.6 m: side by side.
+  EXPECT_EQ(image.width, 2 * layout.width + 2);
+  EXPECT_EQ(image.height, layout.height);
+  EXPECT_EQ(layout.width, 720);
+  EXPECT_EQ(layout.height, 452);  // 720 x 7.6 / 12.1.
   const viz::Rgb white = viz::palette::kBackground;
   auto blend = [](viz::Rgb c) {
-    auto m = [](std::uint8_t v) { return static_cast<std::uint8_t>(std::lround(0.3 * v + 0.7 * 255)); };
+    auto m = [](std::uint8_t v) {
+      return static_cast<std::uint8_t>(std::lround(0.3 * v + 0.7 * 255));
+    };
     return viz::Rgb{m(c.r), m(c.g), m(c.b)};
   };
   // Left, before: the trajectory's third leg, the map cell, the corridor, the obstacle, nothing.
-  EXPECT_EQ(At(image, camera, 0, w, Vec3(8, 6, 1)), viz::palette::kTrajectory);
-  EXPECT_EQ(At(image, camera, 0, w, Vec3(9.5, 1.5, 1)), viz::palette::kMap);
-  EXPECT_EQ(At(image, camera, 0, w, Vec3(3, 1.5, 1)), blend(viz::palette::kComplete));
-  EXPECT_EQ(At(image, camera, 0, w, Vec3(6.6, 4.5, 1)), viz::palette::kObstacle);
-  EXPECT_EQ(At(image, camera, 0, w, Vec3(10.5, 3.5, 1)), white);
+  EXPECT_EQ(At(image, layout, 0, Vec3(8, 6, 1)), viz::palette::kTrajectory);
+  EXPECT_EQ(At(image, layout, 0, Vec3(9.5, 1.5, 1)), viz::palette::kMap);
+  EXPECT_EQ(At(image, layout, 0, Vec3(3, 1.5, 1)), blend(viz::palette::kComplete));
+  EXPECT_EQ(At(image, layout, 0, Vec3(6.6, 4.5, 1)), viz::palette::kObstacle);
+  EXPECT_EQ(At(image, layout, 0, Vec3(10.5, 3.5, 1)), white);
   // Right, after: the new corridor is green where the old one was not; the old trajectory's
   // first leg is gone; the new one runs up x = 3.
-  EXPECT_EQ(At(image, camera, 1, w, Vec3(9, 5.5, 1)), blend(viz::palette::kPiece));
-  EXPECT_EQ(At(image, camera, 1, w, Vec3(4.5, 1.5, 1)), white);
-  EXPECT_EQ(At(image, camera, 1, w, Vec3(3, 4, 1)), viz::palette::kTrajectory);
-  EXPECT_EQ(At(image, camera, 0, w, Vec3(3, 4, 1)), white);
+  EXPECT_EQ(At(image, layout, 1, Vec3(9, 5.5, 1)), blend(viz::palette::kPiece));
+  EXPECT_EQ(At(image, layout, 1, Vec3(4.5, 1.5, 1)), white);
+  EXPECT_EQ(At(image, layout, 1, Vec3(3, 4, 1)), viz::palette::kTrajectory);
+  EXPECT_EQ(At(image, layout, 0, Vec3(3, 4, 1)), white);
 }
 
 }  // namespace

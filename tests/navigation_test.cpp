@@ -43,6 +43,38 @@ TEST_F(NavigationTest, BlockedPathIsFlownAroundWithoutCollision) {
   }
 }
 
+TEST_F(NavigationTest, TheBlockedPathKeepsPicturesOfItsPlans) {
+  const Trial t = RunBlockedPath(*world_, 1, 6.0, Vec3(0.6, 0.6, 1.5), true);
+  const FlightPictures& p = t.flight.pictures;
+  ASSERT_GE(p.snapshots.size(), 3U);  // The first plan and at least one replan's pair.
+  EXPECT_EQ(p.snapshots[0].role, "plan");
+  EXPECT_EQ(p.snapshots[0].time_s, 0.0);
+  EXPECT_EQ(p.snapshots[0].robot, t.start);
+  EXPECT_LE(p.snapshots.size(), 11U);
+  bool parked = false;
+  for (const FlightSnapshot& s : p.snapshots) {
+    // Each trajectory lies in its own snapshot's corridor (the capture pairs them right).
+    ASSERT_FALSE(s.corridor.empty());
+    for (const Vec3& x : s.trajectory) {
+      bool inside = false;
+      for (const Polytope& poly : s.corridor) inside |= poly.Contains(x, 1e-6);
+      EXPECT_TRUE(inside) << s.reason << " at " << s.time_s << " s: " << x.transpose();
+    }
+    EXPECT_EQ(s.obstacles.size(), 1U);
+    EXPECT_EQ(s.inflated.size(), 1U);
+    if (s.reason == "first replan after an obstacle parked") {
+      parked = true;
+      EXPECT_GE(s.time_s, 3.0);
+    }
+  }
+  EXPECT_TRUE(parked) << "the blocker parks after 3 s and forces a replan";
+  ASSERT_TRUE(p.map.has_value());
+  const FlightMapSlice& m = *p.map;
+  EXPECT_EQ(m.occupied.size(), static_cast<std::size_t>(m.nx) * m.ny);
+  EXPECT_LE(m.x0, t.start.x());
+  EXPECT_GE(m.x0 + m.nx * m.resolution, t.start.x());
+}
+
 TEST_F(NavigationTest, RandomTrialsFlyWithoutStaticCollisions) {
   const std::vector<Trial> trials = RunRandomTrials(*world_, 2, 5, 4.0);
   ASSERT_EQ(trials.size(), 2U);

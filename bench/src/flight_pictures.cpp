@@ -20,7 +20,8 @@ FlightSnapshot FlightPictureRecorder::Capture(double t, const Vec3& robot, const
   s.inflated = inflated;
   const double T = plan.trajectory->duration();
   const int cap = std::max(2, limits_.max_trajectory_samples);
-  const int n = std::clamp(static_cast<int>(std::ceil(T / limits_.trajectory_spacing_s)) + 1, 2, cap);
+  const int n =
+      std::clamp(static_cast<int>(std::ceil(T / limits_.trajectory_spacing_s)) + 1, 2, cap);
   for (int i = 0; i < n; ++i)
     s.trajectory.push_back(plan.trajectory->Evaluate(T * static_cast<double>(i) / (n - 1)));
   return s;
@@ -36,18 +37,21 @@ void FlightPictureRecorder::OnPlan(double t, const Vec3& robot, const PlanView* 
   std::string reason;
   if (events_ == 0 && !before) {
     reason = "first plan";
-  } else if (replans_kept_ < 2) {
-    reason = replans_kept_ == 0 ? "first replan" : "second replan";
-    ++replans_kept_;
+  } else if (!first_replan_kept_) {
+    reason = "first replan";
+    first_replan_kept_ = true;
   } else if (parked && !parked_kept_) {
     reason = "first replan after an obstacle parked";
-    parked_kept_ = true;
-  } else {
-    pending_ = std::move(snaps);  // Kept if a collision follows before the next replan.
-    return;
   }
+  pending_ = std::move(snaps);  // Not kept now: kept if a collision follows, or if the last.
+  if (reason.empty()) return;
   if (parked) parked_kept_ = true;  // This event already shows the parked obstacle.
-  for (FlightSnapshot& s : snaps) {
+  KeepPending(reason);
+}
+
+void FlightPictureRecorder::KeepPending(const std::string& reason) {
+  if (pending_.empty() || events_ >= limits_.max_events) return;
+  for (FlightSnapshot& s : pending_) {
     s.event = events_;
     s.reason = reason;
     kept_.push_back(std::move(s));
@@ -56,19 +60,11 @@ void FlightPictureRecorder::OnPlan(double t, const Vec3& robot, const PlanView* 
   ++events_;
 }
 
-void FlightPictureRecorder::OnCollision() {
-  if (pending_.empty() || events_ >= limits_.max_events) return;
-  for (FlightSnapshot& s : pending_) {
-    s.event = events_;
-    s.reason = "last replan before a collision";
-    kept_.push_back(std::move(s));
-  }
-  pending_.clear();
-  ++events_;
-}
+void FlightPictureRecorder::OnCollision() { KeepPending("last replan before a collision"); }
 
 FlightPictures FlightPictureRecorder::Finish(const OccupancyGrid& map,
                                              const std::vector<Vec3>& track, double robot_radius) {
+  KeepPending("last replan of the flight");
   FlightPictures out;
   out.snapshots = std::move(kept_);
   kept_.clear();
@@ -121,7 +117,8 @@ FlightMapSlice MapSliceOf(const OccupancyGrid& map, const Aabb& region, std::siz
     for (int j = lo.y(); j <= hi.y(); ++j)
       for (int i = lo.x(); i <= hi.x(); ++i)
         if (map.IsBlocked(i, j, k))
-          s.occupied[static_cast<std::size_t>((j - lo.y()) / step) * static_cast<std::size_t>(s.nx) +
+          s.occupied[static_cast<std::size_t>((j - lo.y()) / step) *
+                         static_cast<std::size_t>(s.nx) +
                      static_cast<std::size_t>((i - lo.x()) / step)] = 1;
   return s;
 }

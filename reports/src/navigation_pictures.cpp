@@ -24,8 +24,8 @@ Obb BoxOf(const SnapshotBox& b) {
   return o;
 }
 
-viz::CorridorPanel PanelOf(const NavigationTrialRecord& r, const NavigationSnapshot& s, viz::Rgb colour,
-                           bool track_until_snapshot) {
+viz::CorridorPanel PanelOf(const NavigationTrialRecord& r, const NavigationSnapshot& s,
+                           viz::Rgb colour, bool track_until_snapshot) {
   viz::CorridorPanel p;
   for (const auto& rows : s.corridor) {
     Polytope poly;
@@ -76,7 +76,8 @@ std::vector<std::vector<const NavigationSnapshot*>> EventsToDraw(const Navigatio
   return {replans.front()};
 }
 
-std::string Caption(const NavigationTrialRecord& r, const std::vector<const NavigationSnapshot*>& ev) {
+std::string Caption(const NavigationTrialRecord& r,
+                    const std::vector<const NavigationSnapshot*>& ev) {
   const NavigationSnapshot& last = *ev.back();
   std::string c = r.scenario + ", " +
                   (r.experiment == "blocked" ? std::string("blocked-path trial")
@@ -138,21 +139,21 @@ std::vector<NavigationPicture> WriteNavigationPictures(
       std::vector<viz::CorridorPanel> panels;
       try {
         for (const NavigationSnapshot* s : ev)
-          panels.push_back(PanelOf(
-              *r, *s, s->role == "after" ? viz::palette::kPiece : viz::palette::kComplete,
-              ev.size() == 2 && s->role == "before"));
+          panels.push_back(
+              PanelOf(*r, *s, s->role == "after" ? viz::palette::kPiece : viz::palette::kComplete,
+                      ev.size() == 2 && s->role == "before"));
       } catch (const Error& e) {
         throw Error("navigation picture of " + r->scenario + " " + r->experiment + " trial " +
                     std::to_string(r->index) + " (cell " + r->cell_key + "): " + e.what());
       }
       const viz::Image image = viz::RenderCorridorPanels(panels, map, fo);
       NavigationPicture pic;
-      pic.path = (std::filesystem::path(dir) /
-                  (FileSafe(r->scenario + "_" + r->experiment + "_" + std::to_string(r->index) +
-                            "_event" + std::to_string(ev.front()->event) + "_" +
-                            r->cell_key.substr(0, 8)) +
-                   ".png"))
-                     .string();
+      pic.path =
+          (std::filesystem::path(dir) /
+           (FileSafe(r->scenario + "_" + r->experiment + "_" + std::to_string(r->index) + "_event" +
+                     std::to_string(ev.front()->event) + "_" + r->cell_key.substr(0, 8)) +
+            ".png"))
+              .string();
       pic.caption = Caption(*r, ev);
       pic.width = image.width;
       pic.height = image.height;

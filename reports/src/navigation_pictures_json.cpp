@@ -129,7 +129,8 @@ NavigationSnapshot SnapshotOf(const Json& j) {
   }
   s.trajectory = PointsOf(j.at("trajectory"), "snapshot trajectory");
   s.doors = PointsOf(j.at("doors"), "snapshot doors");
-  for (const Json& b : Array(j.at("obstacles"), "snapshot obstacles")) s.obstacles.push_back(BoxOf(b));
+  for (const Json& b : Array(j.at("obstacles"), "snapshot obstacles"))
+    s.obstacles.push_back(BoxOf(b));
   for (const Json& b : Array(j.at("inflated"), "snapshot inflated")) s.inflated.push_back(BoxOf(b));
   return s;
 }
@@ -148,8 +149,9 @@ Json MapJsonOf(const NavigationMapSlice& m) {
     ++run;
   }
   runs.push_back(run);
-  return {{"x0", m.x0},         {"y0", m.y0}, {"resolution", m.resolution}, {"z_lo", m.z_lo},
-          {"z_hi", m.z_hi},     {"nx", m.nx}, {"ny", m.ny},                 {"runs", runs}};
+  return {{"x0", m.x0},     {"y0", m.y0},     {"resolution", m.resolution},
+          {"z_lo", m.z_lo}, {"z_hi", m.z_hi}, {"nx", m.nx},
+          {"ny", m.ny},     {"runs", runs}};
 }
 
 NavigationMapSlice MapOf(const Json& j) {
@@ -220,7 +222,8 @@ NavigationPictures PicturesFromJson(const std::string& text) {
     if (!j.is_object()) throw Error("not an object");
     p.track = PointsOf(j.at("track"), "track");
     p.map = MapOf(j.at("map"));
-    for (const Json& s : Array(j.at("snapshots"), "snapshots")) p.snapshots.push_back(SnapshotOf(s));
+    for (const Json& s : Array(j.at("snapshots"), "snapshots"))
+      p.snapshots.push_back(SnapshotOf(s));
     return p;
   });
 }

@@ -83,9 +83,9 @@ Table NavigationCellTable(const std::vector<NavigationTrialRecord>& trials) {
   Table t;
   t.id = "navigation";
   t.caption = "Navigation cells";
-  t.header = Concat({"scenario", "experiment", "search", "linear solver", "prediction (s)",
-                     "warm start"},
-                    Summary::OutcomeHeader());
+  t.header =
+      Concat({"scenario", "experiment", "search", "linear solver", "prediction (s)", "warm start"},
+             Summary::OutcomeHeader());
   t.header.insert(t.header.end(),
                   {"time to goal median (s)", "flown / shortest median", "replan failures / stops",
                    "polyline fallbacks", "latency median (ms)", "latency p95 (ms)",
@@ -148,10 +148,11 @@ ReportSection NavigationSection(const std::vector<NavigationTrialRecord>& trials
     for (const auto& [horizon, by_index] : by_horizon) {
       Summary s;
       for (int i : common) s.Add(*by_index.at(i));
-      p.rows.push_back(Concat(Concat({std::get<0>(group), FormatNumber("%g", horizon)}, s.Outcome()),
-                              {FormatNumber("%.2f", QuantileOf(s.flown, 0.5)),
-                               FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)),
-                               FormatNumber("%.2f", QuantileOf(s.time_s, 0.5))}));
+      p.rows.push_back(
+          Concat(Concat({std::get<0>(group), FormatNumber("%g", horizon)}, s.Outcome()),
+                 {FormatNumber("%.2f", QuantileOf(s.flown, 0.5)),
+                  FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)),
+                  FormatNumber("%.2f", QuantileOf(s.time_s, 0.5))}));
     }
   }
   if (!p.rows.empty()) {

@@ -580,7 +580,8 @@ std::vector<NavigationTrialRecord> ResultsDb::ReadNavigation() const {
   Stmt snap(db_, path_,
             "SELECT idx, data FROM navigation_snapshots WHERE cell_id = ? AND trial = ? ORDER BY "
             "idx");
-  Stmt track(db_, path_, "SELECT track, map FROM navigation_tracks WHERE cell_id = ? AND trial = ?");
+  Stmt track(db_, path_,
+             "SELECT track, map FROM navigation_tracks WHERE cell_id = ? AND trial = ?");
   for (std::size_t i = 0; i < out.size(); ++i) {
     const std::string where = "results database " + path_ + ": navigation trial " +
                               std::to_string(out[i].index) + " of cell " + out[i].cell_key + ": ";

@@ -42,16 +42,8 @@ void Polyline(Canvas& canvas, const std::vector<Vec3>& points, Rgb colour, int w
 void BoxOutline(Canvas& canvas, const Obb& box, Rgb colour, int width) {
   const std::array<Vec3, 8> c = box.Corners();
   for (const auto& e : BoxEdges())
-    canvas.Line(c[static_cast<std::size_t>(e[0])], c[static_cast<std::size_t>(e[1])], colour, width);
-}
-
-void BoxFill(Canvas& canvas, const Obb& box, Rgb colour) {
-  TriangleMesh m;
-  m.AddObb(box, colour, -1);
-  for (const auto& t : m.triangles)
-    canvas.Triangle(m.vertices[static_cast<std::size_t>(t[0])],
-                    m.vertices[static_cast<std::size_t>(t[1])],
-                    m.vertices[static_cast<std::size_t>(t[2])], colour, false);
+    canvas.Line(c[static_cast<std::size_t>(e[0])], c[static_cast<std::size_t>(e[1])], colour,
+                width);
 }
 
 }  // namespace
@@ -73,21 +65,27 @@ Aabb CorridorFrame(const std::vector<CorridorPanel>& panels, const CorridorFigur
   return b;
 }
 
-Camera CorridorCamera(const std::vector<CorridorPanel>& panels, const CorridorFigureOptions& o,
-                      int* width, int* height) {
+CorridorLayout LayoutCorridorPanels(const std::vector<CorridorPanel>& panels,
+                                    const CorridorFigureOptions& o) {
   const Aabb frame = CorridorFrame(panels, o);
   const Vec3 size = frame.Size();
-  *width = o.panel_width;
-  *height = std::clamp(static_cast<int>(std::lround(o.panel_width * size.y() / size.x())),
-                       o.min_height, o.max_height);
-  return Camera::Fit(frame, View::TopDown(), *width, *height, 0.01);
+  CorridorLayout l;
+  const int n = static_cast<int>(panels.size());
+  l.stacked = n > 1 && size.x() > o.stack_aspect * size.y();
+  l.width = l.stacked ? n * o.panel_width + 2 * (n - 1) : o.panel_width;
+  l.height = std::clamp(static_cast<int>(std::lround(l.width * size.y() / size.x())), o.min_height,
+                        o.max_height);
+  l.camera = Camera::Fit(frame, View::TopDown(), l.width, l.height, 0.01);
+  return l;
 }
 
 Image RenderCorridorPanels(const std::vector<CorridorPanel>& panels, const MapProjection& map,
                            const CorridorFigureOptions& o) {
   if (panels.empty()) throw Error("a corridor figure needs at least one panel");
-  int w = 0, h = 0;
-  const Camera camera = CorridorCamera(panels, o, &w, &h);
+  const CorridorLayout layout = LayoutCorridorPanels(panels, o);
+  const Camera& camera = layout.camera;
+  const int w = layout.width, h = layout.height;
+  const std::size_t n = panels.size();
   const Aabb frame = CorridorFrame(panels, o);
   const double top = frame.hi.z() + 1.0;  // Everything is drawn flat at this height.
   auto flat = [top](Vec3 v) {
@@ -100,22 +98,27 @@ Image RenderCorridorPanels(const std::vector<CorridorPanel>& panels, const MapPr
     return out;
   };
   const int dot = std::max(2, w / 150);
-  Image out(static_cast<int>(panels.size()) * (w + 2) - 2, h, palette::kBackground);
+  Image out(layout.X(n - 1) + w, layout.Y(n - 1) + h, palette::kMap);  // Grey between.
   for (std::size_t pi = 0; pi < panels.size(); ++pi) {
     const CorridorPanel& p = panels[pi];
     Canvas canvas(camera, w, h);
     // The map's occupied cells (unshaded, so the grey is exact), those inside the frame.
-    const int i0 = std::max(0, static_cast<int>(std::floor((frame.lo.x() - map.x0) / map.resolution)));
-    const int i1 = std::min(map.nx - 1, static_cast<int>(std::ceil((frame.hi.x() - map.x0) / map.resolution)));
-    const int j0 = std::max(0, static_cast<int>(std::floor((frame.lo.y() - map.y0) / map.resolution)));
-    const int j1 = std::min(map.ny - 1, static_cast<int>(std::ceil((frame.hi.y() - map.y0) / map.resolution)));
+    const int i0 =
+        std::max(0, static_cast<int>(std::floor((frame.lo.x() - map.x0) / map.resolution)));
+    const int i1 =
+        std::min(map.nx - 1, static_cast<int>(std::ceil((frame.hi.x() - map.x0) / map.resolution)));
+    const int j0 =
+        std::max(0, static_cast<int>(std::floor((frame.lo.y() - map.y0) / map.resolution)));
+    const int j1 =
+        std::min(map.ny - 1, static_cast<int>(std::ceil((frame.hi.y() - map.y0) / map.resolution)));
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
         if (!map.occupied[static_cast<std::size_t>(j) * static_cast<std::size_t>(map.nx) +
                           static_cast<std::size_t>(i)])
           continue;
         const Vec3 a(map.x0 + i * map.resolution, map.y0 + j * map.resolution, top - 0.5);
-        const Vec3 b = a + Vec3(map.resolution, 0, 0), c = a + Vec3(map.resolution, map.resolution, 0),
+        const Vec3 b = a + Vec3(map.resolution, 0, 0),
+                   c = a + Vec3(map.resolution, map.resolution, 0),
                    d = a + Vec3(0, map.resolution, 0);
         canvas.Triangle(a, b, c, palette::kMap, false);
         canvas.Triangle(a, c, d, palette::kMap, false);
@@ -138,24 +141,21 @@ Image RenderCorridorPanels(const std::vector<CorridorPanel>& panels, const MapPr
     for (const Obb& b : p.obstacles) {
       Obb f = b;
       f.center.z() = top;
-      BoxFill(canvas, f, palette::kObstacle);
+      canvas.Box(f.Corners(), palette::kObstacle, false);
     }
     canvas.ClearDepth();
     Polyline(canvas, flatten(p.doors), palette::kDoor, 2);
     for (const Vec3& v : p.doors) canvas.Dot(flat(v), palette::kDoor, dot / 2 + 1);
     canvas.ClearDepth();
+    Polyline(canvas, flatten(p.track), palette::kTrack, 2);
     Polyline(canvas, flatten(p.trajectory), palette::kTrajectory, 3);
-    Polyline(canvas, flatten(p.track), palette::kTrack, 1);
     canvas.Dot(flat(p.start), palette::kStart, dot + 1);
     canvas.Dot(flat(p.goal), palette::kGoal, dot + 1);
     canvas.ClearDepth();
     canvas.Dot(flat(p.robot), palette::kBackground, dot + 1);
     canvas.ClearDepth();
     canvas.Dot(flat(p.robot), palette::kTrack, dot - 1);
-    const int x0 = static_cast<int>(pi) * (w + 2);
-    out.Paste(canvas.image(), x0, 0);
-    if (pi > 0)
-      for (int y = 0; y < h; ++y) out.Set(x0 - 1, y, palette::kMap), out.Set(x0 - 2, y, palette::kMap);
+    out.Paste(canvas.image(), layout.X(pi), layout.Y(pi));
   }
   return out;
 }

@@ -50,12 +50,7 @@ void DrawGeometry(Canvas& canvas, const PolytopeGeometry& g, Rgb colour, bool sh
 }
 
 void DrawBox(Canvas& canvas, const std::array<Vec3, 8>& c, Rgb colour, bool shade) {
-  TriangleMesh m;
-  m.AddBox(c, colour, -1);
-  for (const auto& t : m.triangles)
-    canvas.Triangle(m.vertices[static_cast<std::size_t>(t[0])],
-                    m.vertices[static_cast<std::size_t>(t[1])],
-                    m.vertices[static_cast<std::size_t>(t[2])], colour, shade);
+  canvas.Box(c, colour, shade);
 }
 
 /// The polytope cut to the slab |z - z0| <= h (empty if it misses it).

@@ -208,6 +208,14 @@ void Canvas::Triangle(const Vec3& a, const Vec3& b, const Vec3& c, Rgb colour, b
     }
 }
 
+void Canvas::Box(const std::array<Vec3, 8>& corners, Rgb colour, bool shade) {
+  TriangleMesh m;
+  m.AddBox(corners, colour, -1);
+  for (const auto& t : m.triangles)
+    Triangle(m.vertices[static_cast<std::size_t>(t[0])], m.vertices[static_cast<std::size_t>(t[1])],
+             m.vertices[static_cast<std::size_t>(t[2])], colour, shade);
+}
+
 void Canvas::Translucent(const std::vector<Vec3>& polygon, Rgb colour, double alpha) {
   if (polygon.size() < 3) return;
   alpha = std::clamp(alpha, 0.0, 1.0);

@@ -23,16 +23,16 @@ struct FlightSnapshot {
   int event = 0;  ///< Snapshots of one event share it: a replan's "before" and "after".
   /// "plan" (the first plan), "before" (the plan a replan replaced), "after" (the replan's).
   std::string role;
-  /// Why the event was kept: "first plan", "first replan", "second replan", "first replan
-  /// after an obstacle parked", "last replan before a collision".
+  /// Why the event was kept: "first plan", "first replan", "first replan after an obstacle
+  /// parked", "last replan before a collision", "last replan of the flight".
   std::string reason;
   double time_s = 0.0;
-  Vec3 robot = Vec3::Zero();         ///< The robot's position then.
-  std::vector<Polytope> corridor;    ///< The plan's corridor polytopes (leaf rows).
-  std::vector<Vec3> trajectory;      ///< The plan's whole trajectory, sampled.
-  std::vector<Vec3> doors;           ///< Its door polyline.
-  std::vector<Obb> obstacles;        ///< The true obstacle boxes then.
-  std::vector<Obb> inflated;         ///< As placed in the roadmap then (inflated, maybe swept).
+  Vec3 robot = Vec3::Zero();       ///< The robot's position then.
+  std::vector<Polytope> corridor;  ///< The plan's corridor polytopes (leaf rows).
+  std::vector<Vec3> trajectory;    ///< The plan's whole trajectory, sampled.
+  std::vector<Vec3> doors;         ///< Its door polyline.
+  std::vector<Obb> obstacles;      ///< The true obstacle boxes then.
+  std::vector<Obb> inflated;       ///< As placed in the roadmap then (inflated, maybe swept).
 };
 
 /// Occupied voxels of the (uninflated) map projected onto x-y: cell (i, j) covers
@@ -65,10 +65,10 @@ struct PlanView {
   const std::vector<Vec3>* doors = nullptr;
 };
 
-/// Chooses and records the snapshots of one flight: the first plan; the first two replans;
-/// the first replan after an obstacle stopped moving (the blocked-path case's blocker
-/// arriving); and, when a collision begins, the last replan before it (kept aside at every
-/// replan until then).
+/// Chooses and records the snapshots of one flight: the first plan; the first replan; the
+/// first replan after an obstacle stopped moving (the blocked-path case's blocker arriving);
+/// when a collision begins, the last replan before it; and the flight's last replan (each
+/// replan not kept is set aside until the next, for the last two).
 class FlightPictureRecorder {
  public:
   explicit FlightPictureRecorder(FlightPictureLimits limits = {}) : limits_(limits) {}
@@ -79,19 +79,20 @@ class FlightPictureRecorder {
               const std::vector<Obb>& obstacles, const std::vector<Obb>& inflated, bool parked);
   /// A collision episode began.
   void OnCollision();
-  /// The recorded snapshots, with the map slice over what they and the track show.
+  /// The recorded snapshots (the last replan among them, if set aside and room is left), with the
+  /// map slice over what they and the track show.
   FlightPictures Finish(const OccupancyGrid& map, const std::vector<Vec3>& track,
                         double robot_radius);
 
  private:
   FlightSnapshot Capture(double t, const Vec3& robot, const PlanView& plan, const char* role,
-                         const std::vector<Obb>& obstacles,
-                         const std::vector<Obb>& inflated) const;
+                         const std::vector<Obb>& obstacles, const std::vector<Obb>& inflated) const;
+  void KeepPending(const std::string& reason);
   FlightPictureLimits limits_;
   std::vector<FlightSnapshot> kept_;
   std::vector<FlightSnapshot> pending_;  ///< The last replan not kept (before, after).
-  int events_ = 0, replans_kept_ = 0;
-  bool parked_kept_ = false;
+  int events_ = 0;
+  bool first_replan_kept_ = false, parked_kept_ = false;
 };
 
 /// The map slice over `region` (x-y; its z range is the band), clipped to the map; a region

@@ -44,7 +44,7 @@ struct ReportResult {
   std::vector<std::string> plots;     ///< Paths of the PNG files embedded.
   /// Paths of the navigation pictures (DIR/navigation/*.png, navigation_pictures.hpp).
   std::vector<std::string> navigation_pictures;
-  std::string plot_message;           ///< Why there are no plots, if so.
+  std::string plot_message;  ///< Why there are no plots, if so.
 };
 
 /// Writes the report folder for the request. Plotting problems (no python3-matplotlib, a

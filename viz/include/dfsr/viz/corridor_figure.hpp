@@ -32,7 +32,8 @@ struct CorridorPanel {
 
 struct CorridorFigureOptions {
   int panel_width = 720;  ///< Pixels per panel; the height follows the frame's aspect.
-  int min_height = 360, max_height = 1080;
+  int min_height = 160, max_height = 1080;
+  double stack_aspect = 2.5;
   double margin_m = 0.8;         ///< Around what the panels show.
   double corridor_alpha = 0.30;  ///< Opacity of one polytope's shadow.
 };
@@ -40,11 +41,22 @@ struct CorridorFigureOptions {
 /// The frame every panel shares (x-y bounds of their contents plus the margin; z spans them).
 Aabb CorridorFrame(const std::vector<CorridorPanel>& panels, const CorridorFigureOptions& options);
 
-/// The camera of each panel (top-down, orthographic, fitted to CorridorFrame) and its size.
-Camera CorridorCamera(const std::vector<CorridorPanel>& panels,
-                      const CorridorFigureOptions& options, int* width, int* height);
+/// Where the panels go: one camera (top-down, orthographic, fitted to CorridorFrame) and size
+/// per panel; side by side, or stacked top to bottom when the frame is more than
+/// `stack_aspect` times as wide as it is tall (then each panel spans the side-by-side width).
+struct CorridorLayout {
+  Camera camera;
+  int width = 0, height = 0;  ///< One panel.
+  bool stacked = false;
+  /// The top-left pixel of panel i in the whole picture (panels 2 pixels apart).
+  int X(std::size_t i) const { return stacked ? 0 : static_cast<int>(i) * (width + 2); }
+  int Y(std::size_t i) const { return stacked ? static_cast<int>(i) * (height + 2) : 0; }
+};
+CorridorLayout LayoutCorridorPanels(const std::vector<CorridorPanel>& panels,
+                                    const CorridorFigureOptions& options);
 
-/// The panels side by side, separated by a grey column. Throws dfsr::Error for no panels.
+/// The panels as LayoutCorridorPanels places them, separated by grey lines. Throws dfsr::Error for
+/// no panels.
 Image RenderCorridorPanels(const std::vector<CorridorPanel>& panels, const MapProjection& map,
                            const CorridorFigureOptions& options = {});
 

@@ -3,6 +3,7 @@
 // triangles, depth-tested lines and dots, and PNG output through libpng.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -75,6 +76,8 @@ class Canvas {
   /// A filled triangle (world coordinates). `shade`: flat Lambert shading with a light at the
   /// eye (the colour scaled by 0.45 + 0.55 |n·l|, so its hue stays); otherwise the colour as is.
   void Triangle(const Vec3& a, const Vec3& b, const Vec3& c, Rgb colour, bool shade = true);
+  /// A box's 12 triangles (corners in Obb::Corners() order), shaded or not as Triangle.
+  void Box(const std::array<Vec3, 8>& corners, Rgb colour, bool shade = true);
   /// A line of `width` pixels, drawn in front of the surfaces it lies on (depth-tested with a
   /// bias towards the eye of a few pixels' worth).
   void Line(const Vec3& a, const Vec3& b, Rgb colour, int width = 1);
