@@ -13,6 +13,7 @@
 #include <sqlite3.h>
 
 #include "dfsr/geometry/polytope_geometry.hpp"
+#include "dfsr/geometry/rng.hpp"
 #include "dfsr/reports/navigation_pictures.hpp"
 #include "dfsr/reports/navigation_record.hpp"
 #include "dfsr/reports/report.hpp"
@@ -353,6 +354,33 @@ TEST_F(NavigationResultsTest, BadPicturesAreErrorsNamingTheProblem) {
   ro.read_only = true;
   EXPECT_TRUE(testing::ThrowsErrorWith([&] { ResultsDb(path, ro).ReadNavigation(); },
                                        "navigation trial 0 of cell"));
+}
+
+TEST_F(NavigationResultsTest, DamagedPicturesAreErrorsOrReadBackWhole) {
+  // Truncations and byte changes of a valid pictures text (deterministic): each is a
+  // dfsr::Error, or it reads and writes back the same (never another exception or a crash).
+  const std::string good = PicturesToJson(Drawn().Pictures());
+  Rng rng(13);
+  const std::string bytes = "0123456789-+.eE,:[]{}\" ntfalsru";
+  std::size_t errors = 0, accepted = 0;
+  for (int i = 0; i < 600; ++i) {
+    std::string text = good;
+    if (i % 3 == 0) {
+      text.resize(rng.Below(good.size()));
+    } else {
+      for (int k = 0; k < 1 + i % 4; ++k)
+        text[rng.Below(text.size())] = bytes[rng.Below(bytes.size())];
+    }
+    try {
+      const std::string again = PicturesToJson(PicturesFromJson(text));
+      EXPECT_EQ(PicturesToJson(PicturesFromJson(again)), again) << i;
+      ++accepted;
+    } catch (const Error&) {
+      ++errors;
+    }
+  }
+  EXPECT_GT(errors, 100U);
+  EXPECT_EQ(errors + accepted, 600U);
 }
 
 TEST_F(NavigationResultsTest, ADatabaseWithoutThePictureTablesStillReports) {
