@@ -1,10 +1,11 @@
 // `dfsr navigate`: the navigation experiments (blocked-path case, random start-goal trials) on
 // built-in scenarios, one cell per scenario x experiment; writes navigation.jsonl (one trial a
-// line) and navigation.md (the summary table) into --out.
+// line; the blocked-path trial and a few random ones with snapshots for the report's pictures)
+// and navigation.md (the summary table, reports::NavigationCellTable) into --out.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>

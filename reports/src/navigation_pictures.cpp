@@ -77,7 +77,7 @@ std::vector<std::vector<const NavigationSnapshot*>> EventsToDraw(const Navigatio
 }
 
 std::string Caption(const NavigationTrialRecord& r,
-                    const std::vector<const NavigationSnapshot*>& ev) {
+                    const std::vector<const NavigationSnapshot*>& ev, bool stacked) {
   const NavigationSnapshot& last = *ev.back();
   std::string c = r.scenario + ", " +
                   (r.experiment == "blocked" ? std::string("blocked-path trial")
@@ -89,8 +89,10 @@ std::string Caption(const NavigationTrialRecord& r,
                   " replans): " + last.reason + " at t = " + FormatNumber("%.1f", last.time_s) +
                   " s. ";
   if (ev.size() == 2)
-    c += "Left: the plan before the replan (corridor blue) and the track flown until then; "
-         "right: the replan's plan (corridor green) and the whole flown track. ";
+    c += std::string(stacked ? "Top" : "Left") +
+         ": the plan before the replan (corridor blue) and the track flown until then; " +
+         (stacked ? "bottom" : "right") +
+         ": the replan's plan (corridor green) and the whole flown track. ";
   else
     c += "The plan (corridor blue) and the whole flown track. ";
   c += "Top-down (x-y): grey, the map's occupied voxels between z = " +
@@ -154,7 +156,7 @@ std::vector<NavigationPicture> WriteNavigationPictures(
                      std::to_string(ev.front()->event) + "_" + r->cell_key.substr(0, 8)) +
             ".png"))
               .string();
-      pic.caption = Caption(*r, ev);
+      pic.caption = Caption(*r, ev, viz::LayoutCorridorPanels(panels, fo).stacked);
       pic.width = image.width;
       pic.height = image.height;
       viz::WritePng(pic.path, image);
