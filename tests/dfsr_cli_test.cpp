@@ -49,7 +49,8 @@ TEST(DfsrCli, EverySubcommandHasItsOwnHelp) {
       {"merge", {"OUT.db", "IN", "--force"}},
       {"report", {"DB", "--where", "--baseline", "--out", "--title", "--no-plots"}},
       {"navigate",
-       {"--scenarios", "--experiments", "--trials", "--v-max", "--search", "--linear-solver"}},
+       {"--scenarios", "--experiments", "--trials", "--v-max", "--search", "--linear-solver",
+        "--picture-trials"}},
       {"list-variants", {}},
       {"list-scenarios", {}},
   };
@@ -146,6 +147,34 @@ TEST(DfsrCli, UsageErrorsNameTheOptionAndExitWith2) {
                                             << o.err;
     EXPECT_TRUE(o.out.empty()) << c.args << ": " << o.out;
   }
+}
+
+// `dfsr navigate --db` keeps the blocked-path trial's snapshots and `dfsr report` draws them:
+// the whole path through the binary (about a second on the half-size cluster map).
+TEST(DfsrCli, NavigateIntoADatabaseAndItsReportsPictures) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("dfsr_cli_nav_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string db = (dir / "r.db").string();
+  const Output nav = testing::RunDfsr(
+      "navigate --experiments blocked --scenarios cluster --scale 0.5 --quiet --db " + db +
+          " --out " + (dir / "nav").string(),
+      dir);
+  ASSERT_EQ(nav.code, 0) << nav.err;
+  EXPECT_TRUE(Contains(nav.out, "| cluster | blocked |")) << nav.out;
+  const Output rep =
+      testing::RunDfsr("report " + db + " --no-plots --out " + (dir / "report").string(), dir);
+  ASSERT_EQ(rep.code, 0) << rep.err;
+  std::size_t pngs = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "report" / "navigation"))
+    pngs += e.path().extension() == ".png" && std::filesystem::file_size(e.path()) > 1000;
+  EXPECT_GE(pngs, 1U);
+  std::ifstream in(dir / "report" / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(Contains(md, "## Navigation pictures"));
+  EXPECT_TRUE(Contains(md, "](navigation/cluster-blocked-0-event"));
+  EXPECT_TRUE(Contains(rep.err, std::to_string(pngs) + " navigation pictures")) << rep.err;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(DfsrCli, VersionAndListings) {
