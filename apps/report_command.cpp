@@ -63,7 +63,8 @@ void ReportDatabase(reports::ReportRequest request, const std::vector<std::strin
     request.out_dir = (std::filesystem::path(request.db_path).parent_path() / "report").string();
   const reports::ReportResult r = reports::WriteReport(request);
   std::cerr << "[dfsr] report of " << r.runs << " runs: " << r.markdown << ", " << r.latex << ", "
-            << r.csv.size() << " CSV files, " << r.plots.size() << " plots" << std::endl;
+            << r.csv.size() << " CSV files, " << r.plots.size() << " plots, "
+            << r.navigation_pictures.size() << " navigation pictures" << std::endl;
   if (!r.plot_message.empty()) std::cerr << "[dfsr] " << r.plot_message << std::endl;
 }
 
@@ -103,7 +104,7 @@ Command AddReportCommand(CLI::App& dfsr) {
       ->capture_default_str();
   cmd->add_flag_callback(
       "--no-plots", [a] { a->request.plots = false; },
-      "tables only (plots need python3-matplotlib)");
+      "no plots (they need python3-matplotlib); the navigation pictures are still drawn");
   return {cmd, [a] {
             ReportDatabase(a->request, a->baselines);
             return 0;

@@ -3,6 +3,7 @@
 // triangles, depth-tested lines and dots, and PNG output through libpng.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ struct Image {
 
 /// Writes an 8-bit RGB PNG. Throws dfsr::Error if the file cannot be written.
 void WritePng(const std::string& path, const Image& image);
+/// Reads a PNG as 8-bit RGB (any PNG libpng decodes; alpha is dropped). Throws dfsr::Error
+/// naming the file if it cannot be read or decoded.
+Image ReadPng(const std::string& path);
 
 /// Where the camera looks from: the direction from the scene's centre to the eye.
 struct View {
@@ -72,11 +76,17 @@ class Canvas {
   /// A filled triangle (world coordinates). `shade`: flat Lambert shading with a light at the
   /// eye (the colour scaled by 0.45 + 0.55 |n·l|, so its hue stays); otherwise the colour as is.
   void Triangle(const Vec3& a, const Vec3& b, const Vec3& c, Rgb colour, bool shade = true);
+  /// A box's 12 triangles (corners in Obb::Corners() order), shaded or not as Triangle.
+  void Box(const std::array<Vec3, 8>& corners, Rgb colour, bool shade = true);
   /// A line of `width` pixels, drawn in front of the surfaces it lies on (depth-tested with a
   /// bias towards the eye of a few pixels' worth).
   void Line(const Vec3& a, const Vec3& b, Rgb colour, int width = 1);
   /// A filled square dot of side 2 radius + 1 pixels.
   void Dot(const Vec3& p, Rgb colour, int radius);
+
+  /// A convex polygon (world points, in order around it) blended over what is drawn:
+  /// colour · alpha + old · (1 - alpha), ignoring and keeping the depths (a translucent layer).
+  void Translucent(const std::vector<Vec3>& polygon, Rgb colour, double alpha);
 
   /// Forgets the depths drawn so far: what is drawn next shows in front of them (an X-ray).
   void ClearDepth();
