@@ -49,7 +49,7 @@ ASAN_ENV     ?= ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_check
 TSAN_TARGETS ?= dfsr_thread_tests dfsr
 TSAN_LABELS  ?= -L threads
 TSAN_ENV     ?= TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/scripts/sanitizers/tsan.supp
-# Fuzzing (fuzz/README.md): every target (eight) for FUZZ_SECONDS; a crash fails. 7 s each is
+# Fuzzing (fuzz/README.md): every target (nine) for FUZZ_SECONDS; a crash fails. 7 s each is
 # about a minute in all, CI's budget for it.
 FUZZ_SECONDS ?= 7
 

@@ -42,6 +42,7 @@ bench::RunConfig ConfigFor(const std::string& name, const RunOverrides& override
   if (overrides.threads) c.threads = *overrides.threads;
   for (const auto& [flag_name, on] : overrides.switches) bench::SwitchNamed(flag_name).set(c, on);
   c.batch_ticks = c.batch_ticks || overrides.batch_ticks;
+  c.cpu_clock = c.cpu_clock || overrides.cpu_clock;
   variants::RequireCompatible(c.variants);  // A combination a capability rules out: refused.
   return c;
 }
@@ -109,6 +110,11 @@ void AddRunOptions(CLI::App& command, RunOverrides& overrides) {
       .add_flag("--batch-ticks", overrides.batch_ticks,
                 "move a tick's obstacles together: one restoration of all movers, their "
                 "decompositions, one graph update (events become tick phases)")
+      ->group(kSettingsGroup);
+  command
+      .add_flag("--cpu-clock", overrides.cpu_clock,
+                "time t_d, t_r, t_g and the tick by the process's CPU time instead of wall "
+                "time (a shared machine's load then drops out; recorded as cpu_clock=1)")
       ->group(kSettingsGroup);
 }
 

@@ -39,6 +39,7 @@ struct RunOverrides {
   /// Switches set on the command line (bench/switches.hpp): name -> value.
   std::map<std::string, bool> switches;
   bool batch_ticks = false;  ///< Turns batching on; off keeps the configuration's.
+  bool cpu_clock = false;    ///< Times by CPU time (RunConfig::cpu_clock).
 };
 
 /// The named configuration `name` (bench::NamedConfig) with the overrides applied.

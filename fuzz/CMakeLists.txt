@@ -22,6 +22,7 @@ dfsr_fuzzer(pcd_header dfsr_datasets)
 target_include_directories(pcd_header_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/datasets/src)
 dfsr_fuzzer(variant_spec dfsr_variants)
 dfsr_fuzzer(results_json dfsr_reports)
+dfsr_fuzzer(navigation_json dfsr_reports)
 dfsr_fuzzer(matrix dfsr_bench)
 
 # The generated seeds (fuzz/make_seeds.cpp): written with dfsr's writers and liboctomap.

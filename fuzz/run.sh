@@ -17,7 +17,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$here")"
 targets=("$@")
 if ((${#targets[@]} == 0)); then
-  targets=(octomap voxel_file roadmap_file point_cloud pcd_header variant_spec results_json matrix)
+  targets=(octomap voxel_file roadmap_file point_cloud pcd_header variant_spec results_json navigation_json
+           matrix)
 fi
 
 # Generated seeds (fuzz/make_seeds.cpp), rewritten every run so they follow the formats.

@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -140,18 +143,25 @@ TEST(Matrix, RangesAndIdenticalCellsKeptOnce) {
   EXPECT_EQ(m.cells.back().config, "graph_update=local");
 }
 
-TEST(Matrix, BatchTicksIsAParameterThatKeepsOtherCellsKeys) {
-  const Matrix m = ParseMatrix(R"({"name": "b", "scenarios": ["cluster"],
-                                   "parameters": {"batch_ticks": [0, 1]}})");
-  ASSERT_EQ(m.cells.size(), 2U);
-  EXPECT_FALSE(m.cells[0].ToRunConfig().batch_ticks);
-  EXPECT_TRUE(m.cells[1].ToRunConfig().batch_ticks);
-  // Off, the cell is the one a matrix without the parameter makes (same key).
-  EXPECT_EQ(m.cells[0].key, ParseMatrix(R"({"name": "b", "scenarios": ["cluster"]})").cells[0].key);
-  EXPECT_NE(m.cells[1].json.find("\"batch_ticks\":1"), std::string::npos);
-  EXPECT_THROW(ParseMatrix(R"({"name": "b", "scenarios": ["cluster"],
-                               "parameters": {"batch_ticks": 2}})"),
-               Error);
+TEST(Matrix, BatchTicksAndCpuClockAreParametersThatKeepOtherCellsKeys) {
+  const std::vector<std::pair<std::string, bool RunConfig::*>> params = {
+      {"batch_ticks", &RunConfig::batch_ticks}, {"cpu_clock", &RunConfig::cpu_clock}};
+  for (const auto& [name, field] : params) {
+    const Matrix m = ParseMatrix(R"({"name": "b", "scenarios": ["cluster"], "parameters": {")" +
+                                 name + R"(": [0, 1]}})");
+    ASSERT_EQ(m.cells.size(), 2U) << name;
+    EXPECT_FALSE(m.cells[0].ToRunConfig().*field) << name;
+    EXPECT_TRUE(m.cells[1].ToRunConfig().*field) << name;
+    // Off, the cell is the one a matrix without the parameter makes (same key).
+    EXPECT_EQ(m.cells[0].key,
+              ParseMatrix(R"({"name": "b", "scenarios": ["cluster"]})").cells[0].key)
+        << name;
+    EXPECT_NE(m.cells[1].json.find("\"" + name + "\":1"), std::string::npos) << name;
+    EXPECT_THROW(ParseMatrix(R"({"name": "b", "scenarios": ["cluster"], "parameters": {")" + name +
+                             R"(": 2}})"),
+                 Error)
+        << name;
+  }
 }
 
 TEST(Matrix, RootGraphIsAParameterOnByDefault) {

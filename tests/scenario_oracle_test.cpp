@@ -3,6 +3,7 @@
 // dynamic safety, and the initial roadmap back once every obstacle has left.
 #include <gtest/gtest.h>
 
+#include <ctime>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -263,6 +264,32 @@ TEST(ScenarioRunner, FaithfulPassesTheOraclesOnAReducedMap) {
     EXPECT_EQ(exact.checks.graph_mismatches, 0U) << name;
     EXPECT_EQ(exact.checks.restore_mismatches, 0U) << name;
   }
+}
+
+// The CPU clock (RunConfig::cpu_clock) times the same regions by the process's CPU time: the
+// event times add up to no more than the CPU the process spent in the run, and the run says
+// which clock it used (a wall-clock run does not).
+TEST(ScenarioRunner, CpuClockTimesTheEventsByTheProcessCpuTime) {
+  datasets::ScenarioOptions so;
+  so.scale = 0.4;
+  so.ticks = 20;
+  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
+  bench::RunConfig cfg;
+  cfg.check_every = 0;
+  cfg.cpu_clock = true;
+  auto cpu_now = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  const double cpu0 = cpu_now();
+  const reports::RunRecord r = bench::RunScenario(sc, cfg);
+  const double cpu_run = cpu_now() - cpu0;
+  EXPECT_EQ(r.parameters.at("cpu_clock"), "1");
+  EXPECT_GT(r.graph_update.count, 10U);
+  EXPECT_GT(r.graph_update.total_s, 0.0);
+  EXPECT_LE(r.decomposition.total_s + r.restoration.total_s + r.graph_update.total_s, cpu_run);
+  EXPECT_EQ(bench::RunScenario(sc, bench::RunConfig{}).parameters.count("cpu_clock"), 0U);
 }
 
 // "default" means one thing: RunConfig{}'s variants are the named default configuration's.

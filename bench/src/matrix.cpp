@@ -54,6 +54,7 @@ const std::vector<Param>& Params() {
       {"obstacle_speed", false, 0.0, 10.0, true, 1.0},
       {"coverage", false, 0.0, 1.0, true, 0.9},
       {"batch_ticks", true, 0.0, 1.0, false, 0.0},
+      {"cpu_clock", true, 0.0, 1.0, false, 0.0},
   };
   // Then every switch, 0 or 1 (root_graph first, where it always was).
   static const std::vector<Param> all = [] {
@@ -464,6 +465,7 @@ RunConfig MatrixCell::ToRunConfig() const {
   c.check_every = check_every;
   c.threads = threads;
   c.batch_ticks = batch_ticks;
+  c.cpu_clock = cpu_clock;
   for (const SwitchInfo& s : Switches()) s.set(c, Switch(s.name));
   return c;
 }
@@ -622,8 +624,10 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           o.obstacle_speed = params["obstacle_speed"].get<double>();
           c.coverage = params["coverage"].get<double>();
           c.batch_ticks = params["batch_ticks"].get<int>() != 0;
-          // Only when on: cells that do not use it keep their keys (and stored results).
+          c.cpu_clock = params["cpu_clock"].get<int>() != 0;
+          // Only when on: cells that do not use them keep their keys (and stored results).
           if (!c.batch_ticks) params.erase("batch_ticks");
+          if (!c.cpu_clock) params.erase("cpu_clock");
           for (const SwitchInfo& sw : Switches()) {
             const bool on = params[sw.name].get<int>() != 0;
             c.switches[sw.name] = on;

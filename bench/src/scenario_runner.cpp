@@ -1,5 +1,7 @@
 #include "dfsr/bench/scenario_runner.hpp"
 
+#include <ctime>
+
 #include <chrono>
 #include <optional>
 #include <sstream>
@@ -21,6 +23,18 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
+}
+
+/// The clock of the timed regions (t_d, t_r, t_g, tick; RunConfig::cpu_clock), in seconds:
+/// wall time (steady_clock), or the CPU time of the whole process (user + sys of all its
+/// threads), which leaves out the time other processes held the cores of a shared machine.
+double TimedRegionNow(bool cpu) {
+  if (cpu) {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
 }
 
 std::string Text(double v) {
@@ -74,6 +88,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.context = reports::CaptureContext(cfg.threads);
   rec.parameters = sc.parameters;
   if (cfg.batch_ticks) rec.parameters["batch_ticks"] = "1";
+  if (cfg.cpu_clock) rec.parameters["cpu_clock"] = "1";
   // The switches (bench/switches.hpp): root_graph always, the others when not at their
   // fallback, so records made before them keep their parameters.
   for (const SwitchInfo& sw : Switches())
@@ -258,22 +273,23 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   // With merged_updates, one update after the restoration and decomposition; without, one
   // after each (the paper's protocol), summed into the event's t_g (one sample per event, so
   // the statistics stay per event).
+  const auto now = [cpu = cfg.cpu_clock] { return TimedRegionNow(cpu); };
   auto update = [&](double& update_s, bool& updated) {
     if (!roadmap.HasPendingChanges()) return;
-    const auto a = Clock::now();
+    const double a = now();
     roadmap.UpdateGraph();
-    update_s += Seconds(a, Clock::now());
+    update_s += now() - a;
     updated = true;
   };
   auto step = [&]() {
     double spent = 0.0;
     double update_s = 0.0;
     bool updated = false;
-    auto a = Clock::now();
+    double a = now();
     const std::size_t restored = roadmap.Restore(std::span<const int>(movers));
-    auto b = Clock::now();
-    spent += Seconds(a, b);
-    if (restored > 0) tr.push_back(Seconds(a, b));
+    const double b = now();
+    spent += b - a;
+    if (restored > 0) tr.push_back(b - a);
     restored_nodes += roadmap.last_counters().restored;
     if (!cfg.merged_updates) update(update_s, updated);
     std::size_t n = 0;
@@ -284,9 +300,9 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
       if (!poses[i]) continue;
       const Obb box = decomposed_box(*poses[i]);
       if (!cfg.true_obb) asked.at(static_cast<std::size_t>(movers[i])) = box;
-      a = Clock::now();
+      a = now();
       n += roadmap.Place(movers[i], box);
-      place_s += Seconds(a, Clock::now());
+      place_s += now() - a;
       decomposed += roadmap.last_counters().decomposed;
       kept += roadmap.last_counters().pieces_kept;
       dropped += roadmap.last_counters().pieces_dropped;

@@ -37,6 +37,13 @@ struct RunConfig {
   /// one graph update (DynamicRoadmap::Restore(span)). The event statistics are then per
   /// tick phase; off: the paper's protocol, one restoration/decomposition/update per obstacle.
   bool batch_ticks = false;
+  /// Time t_d, t_r, t_g and the tick by the process's CPU time (user + sys of all its threads,
+  /// CLOCK_PROCESS_CPUTIME_ID) instead of wall time: on a shared machine, wall time includes
+  /// the time other processes held the cores, and a comparison of configurations that ran at
+  /// different loads measures the load (dfsr's, for benchmarking; the paper reports wall
+  /// time). With threads > 1 it is the work of all threads, not the latency. Recorded as the
+  /// run's parameter cpu_clock=1, so such runs are never paired with wall-clock ones.
+  bool cpu_clock = false;
   /// One graph update per event, after its restoration and decomposition (dfsr's); false: the
   /// paper's protocol, an update after the restoration and another after the decomposition,
   /// each timed, their sum the event's t_g (switch merged_updates, bench/switches.hpp).
