@@ -6,6 +6,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -34,6 +35,8 @@ struct NavigateArgs {
   double v_max = 1.0;
   double a_max = 3.0;
   std::vector<double> prediction = {0.0};
+  std::vector<std::string> replan_trigger = {"corridor_changed"};
+  std::vector<std::string> tick_margin = {"off"};
   std::vector<std::string> search = {"astar"};
   std::vector<std::string> linear_solver = {"cholmod"};
   std::string out = "reports/out/navigate";
@@ -45,7 +48,9 @@ struct NavigateArgs {
 
 struct Summary {
   std::size_t trials = 0, reached = 0, success = 0, collisions = 0, static_collisions = 0,
-              obstacle_collisions = 0, replans = 0, failures = 0, stops = 0, fallbacks = 0;
+              obstacle_collisions = 0, replans = 0, failures = 0, stops = 0, fallbacks = 0,
+              navigation_collisions = 0;
+  std::map<std::string, std::size_t> causes;  ///< Collision episodes by cause.
   std::vector<double> time_s, ratio, latency, update, search, trajectory, flown;
   void Add(const bench::FlightResult& f) {
     ++trials;
@@ -54,6 +59,8 @@ struct Summary {
     collisions += f.collisions;
     static_collisions += f.static_collisions;
     obstacle_collisions += f.obstacle_collisions;
+    navigation_collisions += f.navigation_collisions();
+    for (const bench::CollisionEpisode& e : f.episodes) ++causes[bench::ToString(e.cause)];
     replans += f.replans;
     failures += f.replan_failures;
     stops += f.stops;
@@ -103,6 +110,10 @@ nlohmann::json CellJson(const std::string& scenario, const std::string& experime
                          {"warm_start", cfg.warm_start},
                          {"trials", experiment == "blocked" ? 1 : a.trials}};
   for (const auto& [key, spec] : cfg.nav.ToRecordMap()) cell[key] = spec;
+  // Our switches join the cell only when on, so the paper's cells keep their keys.
+  if (cfg.replan_trigger != bench::ReplanTrigger::kCorridorChanged)
+    cell["replan_trigger"] = bench::ToString(cfg.replan_trigger);
+  if (cfg.tick_margin) cell["tick_margin"] = true;
   return cell;
 }
 
@@ -110,6 +121,30 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                          const bench::NavigationConfig& cfg, const bench::Trial& t) {
   const bench::FlightResult& f = t.flight;
   auto vec = [](const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
+  nlohmann::json episodes = nlohmann::json::array();
+  for (const bench::CollisionEpisode& e : f.episodes) {
+    auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+    nlohmann::json o = {{"t", e.t},
+                        {"cause", bench::ToString(e.cause)},
+                        {"position", vec(e.position)},
+                        {"velocity", vec(e.velocity)},
+                        {"obstacle", e.obstacle},
+                        {"since_tick_s", e.since_tick_s},
+                        {"since_replan_s", finite(e.since_replan_s)},
+                        {"in_roadmap_leaf", e.in_roadmap_leaf},
+                        {"in_corridor", e.facts.in_corridor},
+                        {"holding", e.facts.holding},
+                        {"covered_at_tick", e.facts.covered_at_tick},
+                        {"obstacle_normal_speed", e.facts.obstacle_normal_speed},
+                        {"robot_normal_speed", e.facts.robot_normal_speed},
+                        {"closing_speed", e.closing_speed}};
+    if (e.obstacle >= 0) {
+      o["obstacle_center"] = vec(e.obstacle_pose.center);
+      o["obstacle_half"] = vec(e.obstacle_pose.half);
+      o["obstacle_velocity"] = vec(e.obstacle_velocity);
+    }
+    episodes.push_back(o);
+  }
   const std::string cell_text = cell.dump();
   nlohmann::json j = {{"cell", cell},
                       {"cell_key", reports::CellKeyOf(cell_text)},
@@ -129,6 +164,8 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"a_max", cfg.trajectory.max_acceleration},
                       {"prediction_horizon_s", cfg.prediction_horizon_s},
                       {"warm_start", cfg.warm_start},
+                      {"replan_trigger", bench::ToString(cfg.replan_trigger)},
+                      {"tick_margin", cfg.tick_margin},
                       {"experiment", t.experiment},
                       {"index", t.index},
                       {"start", vec(t.start)},
@@ -152,7 +189,9 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"trajectory_ms", f.trajectory_ms},
                       {"qp_iterations", f.qp_iterations},
                       {"qp_attempts", f.qp_attempts},
-                      {"failure", f.failure}};
+                      {"failure", f.failure},
+                      {"navigation_collisions", f.navigation_collisions()},
+                      {"collision_episodes", episodes}};
   return j;
 }
 
@@ -193,11 +232,13 @@ int RunNavigate(const NavigateArgs& a) {
      << "v_max " << a.v_max << " m/s, a_max " << a.a_max << " m/s², configuration `" << a.config
      << "`, seed " << a.seed << ", scale " << a.scale << ", commit " << context.commit
      << ", warm start " << (a.cold_start ? "off" : "on") << ".\n\n"
-     << "| scenario | experiment | search | linear solver | prediction (s) | trials | success | "
-        "reached | collisions (static/obstacle) | time to goal median (s) | flown / shortest "
+     << "| scenario | experiment | search | linear solver | prediction (s) | replan trigger | "
+        "tick margin | trials | success | reached | collisions (static/obstacle) | navigation-"
+        "caused | collisions by cause | time to goal median (s) | flown / shortest "
         "free path median | replans | replan failures / stops | polyline fallbacks | replan "
         "latency median / p95 (ms) | share update / search / trajectory |\n"
-     << "|---|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---|---:|---|---|\n";
+     << "|---|---|---|---|---:|---|---|---:|---:|---:|---|---:|---|---:|---:|---:|---|---:|---|---|"
+        "\n";
   bool all_ok = true;
   for (const std::string& name : a.scenarios) {
     datasets::ScenarioOptions so;
@@ -216,6 +257,8 @@ int RunNavigate(const NavigateArgs& a) {
     struct Cell {
       planning::NavSpecs nav;
       double prediction = 0.0;
+      bench::ReplanTrigger trigger = bench::ReplanTrigger::kCorridorChanged;
+      bool tick_margin = false;
       std::string experiment;
       nlohmann::json key;
       Summary summary;
@@ -224,18 +267,24 @@ int RunNavigate(const NavigateArgs& a) {
     for (const std::string& experiment : a.experiments)
       for (const std::string& search : a.search)
         for (const std::string& solver : a.linear_solver)
-          for (double prediction : a.prediction) {
-            Cell c;
-            c.nav.Set(planning::NavSeam::kSearch, search);
-            c.nav.Set(planning::NavSeam::kLinearSolver, solver);
-            c.prediction = prediction;
-            c.experiment = experiment;
-            world.Reconfigure(c.nav, prediction, !a.cold_start);
-            c.key = CellJson(name, experiment, a, world.config());
-            cells.push_back(std::move(c));
-          }
+          for (double prediction : a.prediction)
+            for (const std::string& trigger : a.replan_trigger)
+              for (const std::string& margin : a.tick_margin) {
+                Cell c;
+                c.nav.Set(planning::NavSeam::kSearch, search);
+                c.nav.Set(planning::NavSeam::kLinearSolver, solver);
+                c.prediction = prediction;
+                c.trigger = bench::ParseReplanTrigger(trigger);
+                c.tick_margin = margin == "on";
+                c.experiment = experiment;
+                world.Reconfigure(c.nav, prediction, !a.cold_start);
+                world.SetReplanning(c.trigger, c.tick_margin);
+                c.key = CellJson(name, experiment, a, world.config());
+                cells.push_back(std::move(c));
+              }
     auto fly = [&](Cell& c, const std::function<bench::Trial()>& run) {
       world.Reconfigure(c.nav, c.prediction, !a.cold_start);
+      world.SetReplanning(c.trigger, c.tick_margin);
       const bench::Trial t = run();
       c.summary.Add(t.flight);
       const std::string line = TrialJson(c.key, context, world.config(), t).dump();
@@ -245,7 +294,9 @@ int RunNavigate(const NavigateArgs& a) {
       WriteFileAtomically(jsonl_path, jsonl);
       if (!a.quiet)
         std::cerr << name << " " << c.experiment << " " << t.index << " (prediction "
-                  << c.prediction << " s, " << c.nav[planning::NavSeam::kLinearSolver]
+                  << c.prediction << " s, " << bench::ToString(c.trigger)
+                  << (c.tick_margin ? ", tick margin" : "") << ", "
+                  << c.nav[planning::NavSeam::kLinearSolver]
                   << "): " << (t.flight.success() ? "success" : "FAILED " + t.flight.failure)
                   << ", " << t.flight.collisions << " collisions, " << t.flight.replans
                   << " replans, " << t.flight.time_s << " s\n";
@@ -265,6 +316,12 @@ int RunNavigate(const NavigateArgs& a) {
       const Summary& s = c.summary;
       if (c.experiment == "blocked" && s.success != s.trials) all_ok = false;
       const double total = Sum(s.latency);
+      auto causes = [](const Summary& x) {
+        std::string out;
+        for (const auto& [cause, n] : x.causes)
+          out += (out.empty() ? "" : ", ") + cause + " " + std::to_string(n);
+        return out.empty() ? std::string("-") : out;
+      };
       auto share = [&](const std::vector<double>& v) {
         std::ostringstream o;
         o << std::fixed << std::setprecision(0) << (total > 0 ? 100.0 * Sum(v) / total : 0.0)
@@ -273,9 +330,11 @@ int RunNavigate(const NavigateArgs& a) {
       };
       md << std::fixed << std::setprecision(2) << "| " << name << " | " << c.experiment << " | "
          << c.nav[planning::NavSeam::kSearch] << " | " << c.nav[planning::NavSeam::kLinearSolver]
-         << " | " << c.prediction << " | " << s.trials << " | " << s.success << " | " << s.reached
-         << " | " << s.collisions << " (" << s.static_collisions << "/" << s.obstacle_collisions
-         << ") | " << Median(s.time_s) << " | " << Median(s.ratio) << " | " << s.replans << " | "
+         << " | " << c.prediction << " | " << bench::ToString(c.trigger) << " | "
+         << (c.tick_margin ? "on" : "off") << " | " << s.trials << " | " << s.success << " | "
+         << s.reached << " | " << s.collisions << " (" << s.static_collisions << "/"
+         << s.obstacle_collisions << ") | " << s.navigation_collisions << " | " << causes(s)
+         << " | " << Median(s.time_s) << " | " << Median(s.ratio) << " | " << s.replans << " | "
          << s.failures << " / " << s.stops << " | " << s.fallbacks << " | " << Median(s.latency)
          << " / " << P95(s.latency) << " | " << share(s.update) << " / " << share(s.search) << " / "
          << share(s.trajectory) << " |\n";
@@ -283,7 +342,9 @@ int RunNavigate(const NavigateArgs& a) {
   }
   md << "\nsuccess = reached with no collision; collisions are episodes of the robot sphere "
         "(c-space radius) meeting a blocked voxel or an uninflated obstacle box, checked at "
-        "100 Hz. The shortest free path is voxel A* (26-connected) on the c-space grid with "
+        "100 Hz; each episode's cause is defined in bench/include/dfsr/bench/collision_cause.hpp "
+        "(navigation-caused: every cause but obstacle_overtook_robot). The shortest free path is "
+        "voxel A* (26-connected) on the c-space grid with "
         "the obstacles frozen at the start.\n";
   WriteFileAtomically(jsonl_path, jsonl);
   WriteFileAtomically((std::filesystem::path(a.out) / "navigation.md").string(), md.str());
@@ -327,6 +388,19 @@ Command AddNavigateCommand(CLI::App& dfsr) {
                   "a list runs one cell per horizon")
       ->delimiter(',')
       ->check(NumberIn(0.0, 10.0, false))
+      ->capture_default_str();
+  cmd->add_option("--replan-trigger", a->replan_trigger,
+                  "when to replan: corridor_changed (the paper's: a remaining corridor polytope "
+                  "changed within 0.2 s) or trajectory_invalid (ours: the remaining trajectory "
+                  "meets a box of the new tick); a list runs one cell each")
+      ->delimiter(',')
+      ->check(OneOf("replan trigger", {"corridor_changed", "trajectory_invalid"}))
+      ->capture_default_str();
+  cmd->add_option("--tick-margin", a->tick_margin,
+                  "off (the paper's) or on (ours): place each moving box inflated by how far it "
+                  "moved over the last tick; a list runs one cell each")
+      ->delimiter(',')
+      ->check(OneOf("tick margin", {"off", "on"}))
       ->capture_default_str();
   cmd->add_option("--search", a->search, "path search variants (astar, dijkstra), one cell each")
       ->delimiter(',')

@@ -189,6 +189,30 @@ CREATE TABLE IF NOT EXISTS navigation_trials (
   PRIMARY KEY (cell_id, idx)
 );
 
+-- One row per collision episode of a trial, at its first sample, with the facts its cause is
+-- classified from (bench/include/dfsr/bench/collision_cause.hpp). Older databases get the
+-- table empty (IF NOT EXISTS).
+CREATE TABLE IF NOT EXISTS navigation_collisions (
+  cell_id               INTEGER NOT NULL REFERENCES navigation_cells(id),
+  trial                 INTEGER NOT NULL,
+  idx                   INTEGER NOT NULL,
+  t                     REAL NOT NULL,
+  cause                 TEXT NOT NULL,
+  obstacle              INTEGER NOT NULL,  -- -1: the static map
+  position              TEXT NOT NULL,     -- JSON [x, y, z] (m)
+  velocity              TEXT NOT NULL,     -- JSON [x, y, z] (m/s)
+  since_tick_s          REAL,
+  since_replan_s        REAL,              -- NULL: no plan yet
+  closing_speed         REAL,
+  obstacle_normal_speed REAL,
+  robot_normal_speed    REAL,
+  in_roadmap_leaf       INTEGER NOT NULL,
+  in_corridor           INTEGER NOT NULL,
+  holding               INTEGER NOT NULL,
+  covered_at_tick       INTEGER NOT NULL,
+  PRIMARY KEY (cell_id, trial, idx)
+);
+
 CREATE TABLE IF NOT EXISTS navigation_replans (
   cell_id       INTEGER NOT NULL REFERENCES navigation_cells(id),
   trial         INTEGER NOT NULL,

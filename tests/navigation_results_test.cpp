@@ -122,6 +122,51 @@ TEST_F(NavigationResultsTest, ATrialGoesThroughTheDatabaseAndBack) {
   EXPECT_EQ(r.replan_samples[0].qp_iterations, 120);
 }
 
+TEST_F(NavigationResultsTest, SwitchesAndCollisionEpisodesGoThroughTheDatabaseAndBack) {
+  nlohmann::json j = nlohmann::json::parse(Line("real", 0.0, 1, false, 1, {2.0}));
+  j["cell"]["replan_trigger"] = "trajectory_invalid";
+  j["cell"]["tick_margin"] = true;
+  j["cell_key"] = CellKeyOf(j["cell"].dump());
+  j["collision_episodes"] = nlohmann::json::array({{{"t", 3.5},
+                                                    {"cause", "stale_tick"},
+                                                    {"position", {1.0, 2.0, 0.5}},
+                                                    {"velocity", {0.5, 0.0, 0.0}},
+                                                    {"obstacle", 4},
+                                                    {"since_tick_s", 0.07},
+                                                    {"since_replan_s", nullptr},
+                                                    {"in_roadmap_leaf", true},
+                                                    {"in_corridor", true},
+                                                    {"holding", false},
+                                                    {"covered_at_tick", false},
+                                                    {"obstacle_normal_speed", -0.1},
+                                                    {"robot_normal_speed", -0.4},
+                                                    {"closing_speed", 0.3}}});
+  const NavigationTrialRecord in = NavigationTrialFromJson(j.dump());
+  EXPECT_EQ(in.replan_trigger, "trajectory_invalid");
+  EXPECT_TRUE(in.tick_margin);
+  // A record written before the switches existed reads as the paper's.
+  const NavigationTrialRecord old = NavigationTrialFromJson(Line("real", 0.0, 1, true, 0, {}));
+  EXPECT_EQ(old.replan_trigger, "corridor_changed");
+  EXPECT_FALSE(old.tick_margin);
+  EXPECT_TRUE(old.collision_episodes.empty());
+  const std::string path = (dir_ / "r.db").string();
+  ResultsDb(path).InsertNavigation({in, in});
+  const std::vector<NavigationTrialRecord> out = ResultsDb(path).ReadNavigation();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].replan_trigger, "trajectory_invalid");
+  EXPECT_TRUE(out[0].tick_margin);
+  ASSERT_EQ(out[0].collision_episodes.size(), 1u);
+  const NavigationCollision& c = out[0].collision_episodes[0];
+  EXPECT_EQ(c.cause, "stale_tick");
+  EXPECT_EQ(c.obstacle, 4);
+  EXPECT_DOUBLE_EQ(c.position[1], 2.0);
+  EXPECT_DOUBLE_EQ(c.since_tick_s, 0.07);
+  EXPECT_TRUE(std::isnan(c.since_replan_s));
+  EXPECT_TRUE(c.in_corridor);
+  EXPECT_FALSE(c.covered_at_tick);
+  EXPECT_DOUBLE_EQ(c.closing_speed, 0.3);
+}
+
 TEST_F(NavigationResultsTest, BadLinesAreErrorsNamingTheProblem) {
   EXPECT_TRUE(testing::ThrowsErrorWith([] { NavigationTrialFromJson("{"); }, "navigation record"));
   nlohmann::json j = nlohmann::json::parse(Line("cluster", 0.0, 0, true, 0, {1.0}));

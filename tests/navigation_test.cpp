@@ -75,6 +75,136 @@ TEST_F(NavigationTest, CollisionChecksAreExact) {
     }
 }
 
+// The classification's definitions, case by case (collision_cause.hpp).
+TEST(CollisionCause, AnObstacleDrivenIntoAHoveringRobotIsTheObstacles) {
+  CollisionFacts f;
+  f.in_corridor = true;
+  f.covered_at_tick = false;
+  f.obstacle_normal_speed = 1.2;  // The box's face comes at the robot,
+  f.robot_normal_speed = 0.0;     // which hovers.
+  EXPECT_EQ(ClassifyCollision(f), CollisionCause::kObstacleOvertookRobot);
+  EXPECT_FALSE(CausedByNavigation(ClassifyCollision(f)));
+  f.holding = true;  // Stopped without a plan: still the obstacle's.
+  EXPECT_EQ(ClassifyCollision(f), CollisionCause::kObstacleOvertookRobot);
+  f.holding = false;
+  f.robot_normal_speed = 0.4;  // Fleeing, but slower than the box.
+  EXPECT_EQ(ClassifyCollision(f), CollisionCause::kObstacleOvertookRobot);
+  f.robot_normal_speed = -0.3;  // The robot flew at it: the navigation's.
+  EXPECT_EQ(ClassifyCollision(f), CollisionCause::kStaleTick);
+  f.covered_at_tick = true;
+  EXPECT_EQ(ClassifyCollision(f), CollisionCause::kStalePlan);
+  f.holding = true;
+  EXPECT_EQ(ClassifyCollision(f), CollisionCause::kNoPlan);
+  for (CollisionCause c :
+       {CollisionCause::kStaleTick, CollisionCause::kStalePlan, CollisionCause::kNoPlan,
+        CollisionCause::kLeftCorridor, CollisionCause::kRoadmapNotFree})
+    EXPECT_TRUE(CausedByNavigation(c)) << ToString(c);
+}
+
+TEST(CollisionCause, ATrajectoryLeavingItsCorridorIsTheTrajectorys) {
+  CollisionFacts f;
+  f.in_corridor = false;
+  f.obstacle_normal_speed = 1.0;  // Even with the obstacle closing: the robot was elsewhere.
+  EXPECT_EQ(ClassifyCollision(f), CollisionCause::kLeftCorridor);
+  f.static_hit = true;
+  EXPECT_EQ(ClassifyCollision(f), CollisionCause::kLeftCorridor);
+  f.in_corridor = true;  // A static hit inside the corridor: a polytope was not free.
+  EXPECT_EQ(ClassifyCollision(f), CollisionCause::kRoadmapNotFree);
+}
+
+TEST(CollisionCause, ContactKinematicsGiveTheNormalAndThePointVelocity) {
+  const Obb before = Obb::FromYaw(Vec3(0, 0, 0), 0.0, Vec3(0.5, 0.5, 0.5));
+  Obb now = before;
+  now.center.x() += 0.01;  // 1 m/s along +x over 0.01 s.
+  Vec3 n, u;
+  ContactKinematics(before, now, 0.01, Vec3(0.8, 0.0, 0.0), n, u);
+  EXPECT_NEAR((n - Vec3::UnitX()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((u - Vec3::UnitX()).norm(), 0.0, 1e-9);
+  // A box turning about its centre: the nearest point's velocity is tangential.
+  const Obb turned = Obb::FromYaw(Vec3(0, 0, 0), 0.01, Vec3(0.5, 0.5, 0.5));
+  ContactKinematics(before, turned, 0.01, Vec3(0.8, 0.0, 0.0), n, u);
+  EXPECT_GT(u.y(), 0.3);
+}
+
+TEST(PlacedBox, TheTickMarginHoldsTheBoxUntilTheNextTick) {
+  NavigationConfig paper, margin;
+  margin.tick_margin = true;
+  const Obb before = Obb::FromYaw(Vec3(1, 2, 1), 0.3, Vec3(0.6, 0.4, 1.0));
+  Obb now = Obb::FromYaw(Vec3(1.08, 2.05, 1), 0.32, Vec3(0.6, 0.4, 1.0));
+  const Obb placed_paper = PlacedBox(now, before, 0.1, paper);
+  const Obb placed = PlacedBox(now, before, 0.1, margin);
+  EXPECT_EQ(placed_paper.half, now.half);  // The paper's: the pose as observed.
+  EXPECT_EQ(PlacedBox(now, std::nullopt, 0.1, margin).half, now.half);  // Seen once.
+  // The same motion once more (any direction at the same speed): still inside.
+  const Vec3 step = now.center - before.center;
+  for (const Vec3& dir : std::vector<Vec3>{step, Vec3(-step.y(), step.x(), 0.0), Vec3(-step)})
+    for (int k = 0; k <= 10; ++k) {
+      Obb next = now;
+      next.center += dir * k / 10.0;
+      for (const Vec3& c : next.Corners()) {
+        EXPECT_TRUE(placed.Contains(c, 1e-9)) << k;
+      }
+    }
+  Obb far = now;
+  far.center += 3.0 * step;
+  bool outside = false;
+  for (const Vec3& c : far.Corners()) outside |= !placed.Contains(c, 1e-9);
+  EXPECT_TRUE(outside);
+}
+
+// A box driven across the start faster than the robot can fly: whatever the planner does,
+// the collision is charged to the obstacle.
+TEST_F(NavigationTest, AnObstacleDrivenIntoTheRobotIsTheObstacles) {
+  const RandomPair pair = DrawRandomPairs(*world_, 1, 11, 4.0).front();
+  Vec3 across = Vec3::UnitZ().cross(pair.goal - pair.start);
+  across.z() = 0.0;
+  across.normalize();
+  datasets::DynamicObstacle rammer;
+  rammer.kind = "rammer";
+  rammer.half = Vec3(0.6, 0.6, 1.5);
+  rammer.waypoints = {pair.start + 4.0 * across, pair.start - 4.0 * across};
+  rammer.speed = 8.0;
+  FlightObstacle o;
+  o.motion = &rammer;
+  o.stop_after = 1.0;  // Past the start and gone before it turns back.
+  const FlightResult f = world_->Fly(pair.start, pair.goal, {o});
+  ASSERT_GE(f.episodes.size(), 1U);
+  const CollisionEpisode& e = f.episodes.front();
+  EXPECT_EQ(e.obstacle, 0);
+  EXPECT_EQ(e.cause, CollisionCause::kObstacleOvertookRobot)
+      << ToString(e.cause) << " robot normal speed " << e.facts.robot_normal_speed;
+  EXPECT_NEAR(e.obstacle_speed, 8.0, 1e-6);
+  EXPECT_GT(e.closing_speed, 1.0);
+  EXPECT_EQ(f.navigation_collisions(), 0U);
+  EXPECT_EQ(f.collisions, f.episodes.size());
+}
+
+// The replanning switch: the same pairs, far fewer replans when only an invalidated
+// trajectory triggers one, and no collision the navigation caused with the switches on.
+TEST_F(NavigationTest, TheValidityTriggerReplansLessAndTheSwitchesFlySafely) {
+  const std::vector<RandomPair> pairs = DrawRandomPairs(*world_, 3, 5, 4.0);
+  std::size_t paper_replans = 0, ours_replans = 0;
+  for (const RandomPair& pair : pairs) {
+    world_->SetReplanning(ReplanTrigger::kCorridorChanged, false);
+    const FlightResult paper = FlyRandomPair(*world_, pair).flight;
+    world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true);
+    const FlightResult ours = FlyRandomPair(*world_, pair).flight;
+    world_->SetReplanning(ReplanTrigger::kCorridorChanged, false);
+    paper_replans += paper.replans;
+    ours_replans += ours.replans;
+    EXPECT_TRUE(ours.reached) << pair.index << ": " << ours.failure;
+    EXPECT_EQ(ours.navigation_collisions(), 0U) << pair.index;
+    EXPECT_EQ(ours.static_collisions, 0U) << pair.index;
+  }
+  EXPECT_LT(2 * ours_replans, paper_replans);
+}
+
+TEST(ReplanTrigger, NamesRoundTripAndABadOneIsAnError) {
+  for (ReplanTrigger t : {ReplanTrigger::kCorridorChanged, ReplanTrigger::kTrajectoryInvalid})
+    EXPECT_EQ(ParseReplanTrigger(ToString(t)), t);
+  EXPECT_TRUE(testing::ThrowsErrorWith([] { ParseReplanTrigger("often"); }, "unknown replan"));
+}
+
 TEST(SweptBox, ContainsTheBoxAtEveryPointOfItsMotion) {
   const Obb box = Obb::FromYaw(Vec3(1, 2, 3), 0.7, Vec3(0.5, 0.2, 1.0));
   const Vec3 d(1.5, -0.8, 0.3);

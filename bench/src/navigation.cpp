@@ -41,9 +41,45 @@ Obb SweptBox(const Obb& box, const Vec3& displacement) {
   return out;
 }
 
+Obb PlacedBox(const Obb& pose, const std::optional<Obb>& before, double tick_s,
+              const NavigationConfig& cfg) {
+  if (!before) return pose;  // Seen once: no motion known yet.
+  Obb box = pose;
+  if (cfg.prediction_horizon_s > 0) {
+    const Vec3 velocity = (pose.center - before->center) / tick_s;
+    box = SweptBox(pose, velocity * cfg.prediction_horizon_s);
+  }
+  if (cfg.tick_margin) {
+    // Corners() lists the corners in the same order for both poses.
+    const std::array<Vec3, 8> now = pose.Corners(), last = before->Corners();
+    double margin = 0.0;
+    for (std::size_t c = 0; c < now.size(); ++c)
+      margin = std::max(margin, (now[c] - last[c]).norm());
+    box = box.Inflated(margin);
+  }
+  return box;
+}
+
 double DistanceToBox(const Obb& box, const Vec3& p) {
   const Vec3 local = box.rotation.transpose() * (p - box.center);
   return (local - local.cwiseMax(-box.half).cwiseMin(box.half)).norm();
+}
+
+const char* ToString(ReplanTrigger t) {
+  return t == ReplanTrigger::kCorridorChanged ? "corridor_changed" : "trajectory_invalid";
+}
+
+ReplanTrigger ParseReplanTrigger(const std::string& s) {
+  if (s == "corridor_changed") return ReplanTrigger::kCorridorChanged;
+  if (s == "trajectory_invalid") return ReplanTrigger::kTrajectoryInvalid;
+  throw Error("navigation: unknown replan trigger '" + s +
+              "' (corridor_changed, trajectory_invalid)");
+}
+
+std::size_t FlightResult::navigation_collisions() const {
+  std::size_t n = 0;
+  for (const CollisionEpisode& e : episodes) n += CausedByNavigation(e.cause);
+  return n;
 }
 
 NavigationWorld::NavigationWorld(const datasets::Scenario& scenario, NavigationConfig config)
@@ -89,6 +125,11 @@ void NavigationWorld::Reconfigure(const planning::NavSpecs& nav, double predicti
   config_.nav = nav;
   config_.prediction_horizon_s = prediction_horizon_s;
   config_.warm_start = warm_start;
+}
+
+void NavigationWorld::SetReplanning(ReplanTrigger trigger, bool tick_margin) {
+  config_.replan_trigger = trigger;
+  config_.tick_margin = tick_margin;
 }
 
 bool NavigationWorld::HitsStatic(const Vec3& p) const {
@@ -174,6 +215,9 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   // A tick moves the obstacles whose pose changed (a parked one stays placed, its pieces
   // untouched): all movers withdrawn, placed again, one graph update.
   std::vector<std::optional<Obb>> placed(obstacles.size());  // Observed poses.
+  // The boxes as placed in the roadmap (prediction and tick margin applied), inflated by the
+  // robot radius: what the roadmap's leaves avoid.
+  std::vector<std::optional<Obb>> in_roadmap(obstacles.size());
   std::vector<int> movers;
   const double tick_s = 1.0 / scenario_.tick_hz;
   auto same_pose = [](const Obb& x, const Obb& y) {
@@ -186,17 +230,25 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       const Obb pose = obstacles[i].PoseAt(t);
       if (placed[i] && same_pose(*placed[i], pose)) continue;
       movers.push_back(ids[i]);
-      if (cfg.prediction_horizon_s > 0 && placed[i]) {
-        const Vec3 velocity = (pose.center - placed[i]->center) / tick_s;
-        poses.push_back(SweptBox(pose, velocity * cfg.prediction_horizon_s));
-      } else {
-        poses.push_back(pose);
-      }
+      const Obb box = PlacedBox(pose, placed[i], tick_s, cfg);
+      poses.push_back(box);
+      in_roadmap[i] = box.Inflated(scenario_.robot_radius);
       placed[i] = pose;
     }
     rm.Restore(std::span<const int>(movers));
     for (std::size_t i = 0; i < movers.size(); ++i) rm.Place(movers[i], poses[i]);
     if (rm.HasPendingChanges()) rm.UpdateGraph();
+  };
+  // The remaining trajectory from tau0 meets a box as the last tick placed it.
+  const double sample_s = 0.02 / std::max(cfg.trajectory.max_velocity, 1e-3);
+  auto trajectory_blocked = [&](const planning::PiecewiseBezier& traj, double tau0) {
+    const double end = traj.duration();
+    for (double tau = std::min(tau0, end);; tau = std::min(tau + sample_s, end)) {
+      const Vec3 x = traj.Evaluate(tau);
+      for (const std::optional<Obb>& box : in_roadmap)
+        if (box && box->Contains(x)) return true;
+      if (tau >= end) return false;
+    }
   };
   auto clear_all = [&] {
     rm.Restore(std::span<const int>(ids));
@@ -287,8 +339,38 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   const double a_cap = 2.0 * cfg.trajectory.max_acceleration;  // The tracker's authority.
   const int track_every = std::max(1, static_cast<int>(std::lround(cfg.sim_hz / 10.0)));
   Vec3 p = start, v = Vec3::Zero();
-  double next_tick = tick, invalidated_at = -kInf, last_replan = -kInf;
+  double next_tick = tick, invalidated_at = -kInf, last_replan = -kInf, last_tick = 0.0;
   bool in_collision = false;
+  // A collision episode's facts at its first sample, and their cause.
+  auto episode = [&](double t, bool hit_static, int obstacle) {
+    CollisionEpisode e;
+    e.t = t;
+    e.position = p;
+    e.velocity = v;
+    e.obstacle = obstacle;
+    e.since_tick_s = t - last_tick;
+    e.since_replan_s = current ? t - current->t_start : kInf;
+    e.in_roadmap_leaf = planning::LocateLeaf(rm, p) != kNoNode;
+    CollisionFacts& f = e.facts;
+    f.static_hit = hit_static;
+    f.holding = hold.has_value();
+    if (current && !hold)
+      for (const Polytope& poly : current->polys) f.in_corridor |= poly.Contains(p, 1e-6);
+    if (obstacle >= 0) {
+      const FlightObstacle& o = obstacles[static_cast<std::size_t>(obstacle)];
+      e.obstacle_pose = o.PoseAt(t);
+      Vec3 n;
+      ContactKinematics(o.PoseAt(t - dt), e.obstacle_pose, dt, p, n, e.obstacle_velocity);
+      e.obstacle_speed = e.obstacle_velocity.norm();
+      f.obstacle_normal_speed = e.obstacle_velocity.dot(n);
+      f.robot_normal_speed = v.dot(n);
+      e.closing_speed = f.obstacle_normal_speed - f.robot_normal_speed;
+      const std::optional<Obb>& box = in_roadmap[static_cast<std::size_t>(obstacle)];
+      f.covered_at_tick = box && box->Contains(p);
+    }
+    e.cause = ClassifyCollision(f);
+    return e;
+  };
   if (keep_track) res.track.push_back(p);
   for (long k = 1;; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -310,13 +392,22 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     p = next;
     // Exact collision checks against the true geometry.
     const bool hit_static = HitsStatic(p);
-    bool hit_obstacle = false;
-    for (const FlightObstacle& o : obstacles) hit_obstacle |= DistanceToBox(o.PoseAt(t), p) < r;
+    int hit_index = -1;  // The obstacle the robot is deepest in.
+    double nearest = r;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const double d = DistanceToBox(obstacles[i].PoseAt(t), p);
+      if (d < nearest) {
+        nearest = d;
+        hit_index = static_cast<int>(i);
+      }
+    }
+    const bool hit_obstacle = hit_index >= 0;
     const bool hit = hit_static || hit_obstacle;
     if (hit && !in_collision) {
       ++res.collisions;
       res.static_collisions += hit_static;
       res.obstacle_collisions += hit_obstacle && !hit_static;
+      res.episodes.push_back(episode(t, hit_static, hit_static ? -1 : hit_index));
     }
     in_collision = hit;
     if (keep_track && k % track_every == 0) res.track.push_back(p);
@@ -335,9 +426,12 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     // The roadmap tick: every obstacle withdrawn, placed at its pose now, one graph update.
     const auto u0 = Clock::now();
     place_all(t);
+    last_tick = t;
     const double update_ms = Ms(u0, Clock::now());
     if (hold) {
       invalidated_at = t;
+    } else if (cfg.replan_trigger == ReplanTrigger::kTrajectoryInvalid) {
+      if (trajectory_blocked(current->trajectory, t - current->t_start)) invalidated_at = t;
     } else {
       double local = 0.0;
       const std::size_t from = current->trajectory.PieceAt(t - current->t_start, &local);

@@ -34,6 +34,8 @@ NavigationTrialRecord NavigationTrialFromJson(const std::string& line) {
     r.seed = cell.at("seed").get<long long>();
     r.prediction_s = cell.at("prediction").get<double>();
     r.warm_start = cell.at("warm_start").get<bool>();
+    r.replan_trigger = cell.value("replan_trigger", std::string("corridor_changed"));
+    r.tick_margin = cell.value("tick_margin", false);
     r.index = j.at("index").get<int>();
     for (int a = 0; a < 3; ++a) {
       r.start[static_cast<std::size_t>(a)] = j.at("start").at(a).get<double>();
@@ -72,6 +74,29 @@ NavigationTrialRecord NavigationTrialFromJson(const std::string& line) {
       }
       r.replan_samples.push_back(p);
     }
+    if (j.contains("collision_episodes"))
+      for (const nlohmann::json& e : j.at("collision_episodes")) {
+        NavigationCollision hit;
+        hit.t = e.at("t").get<double>();
+        hit.cause = e.at("cause").get<std::string>();
+        hit.obstacle = e.at("obstacle").get<int>();
+        for (int a = 0; a < 3; ++a) {
+          hit.position[static_cast<std::size_t>(a)] = e.at("position").at(a).get<double>();
+          hit.velocity[static_cast<std::size_t>(a)] = e.at("velocity").at(a).get<double>();
+        }
+        hit.since_tick_s = e.at("since_tick_s").get<double>();
+        hit.since_replan_s = e.at("since_replan_s").is_null()
+                                 ? std::numeric_limits<double>::quiet_NaN()
+                                 : e.at("since_replan_s").get<double>();
+        hit.closing_speed = e.at("closing_speed").get<double>();
+        hit.obstacle_normal_speed = e.at("obstacle_normal_speed").get<double>();
+        hit.robot_normal_speed = e.at("robot_normal_speed").get<double>();
+        hit.in_roadmap_leaf = e.at("in_roadmap_leaf").get<bool>();
+        hit.in_corridor = e.at("in_corridor").get<bool>();
+        hit.holding = e.at("holding").get<bool>();
+        hit.covered_at_tick = e.at("covered_at_tick").get<bool>();
+        r.collision_episodes.push_back(hit);
+      }
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("navigation record: ") + e.what());
   } catch (const Error& e) {

@@ -454,7 +454,8 @@ void ResultsDb::InsertNavigation(const std::vector<NavigationTrialRecord>& trial
       cell_id = sqlite3_last_insert_rowid(db_);
     }
     for (const char* sql : {"DELETE FROM navigation_trials WHERE cell_id = ? AND idx = ?",
-                            "DELETE FROM navigation_replans WHERE cell_id = ? AND trial = ?"})
+                            "DELETE FROM navigation_replans WHERE cell_id = ? AND trial = ?",
+                            "DELETE FROM navigation_collisions WHERE cell_id = ? AND trial = ?"})
       Stmt(db_, path_, sql).Bind(1, cell_id).Bind(2, static_cast<long long>(r.index)).Run();
     auto point = [](const std::array<double, 3>& p) { return Json(p).dump(); };
     Stmt ins(db_, path_,
@@ -477,6 +478,23 @@ void ResultsDb::InsertNavigation(const std::vector<NavigationTrialRecord>& trial
       rep.Bind(1, cell_id).Bind(2, static_cast<long long>(r.index));
       rep.Bind(3, static_cast<long long>(i)).BindReal(4, p.update_ms).BindReal(5, p.search_ms);
       rep.BindReal(6, p.trajectory_ms).Bind(7, p.qp_iterations).Bind(8, p.qp_attempts).Run();
+    }
+    Stmt col(db_, path_,
+             "INSERT INTO navigation_collisions (cell_id, trial, idx, t, cause, obstacle, "
+             "position, velocity, since_tick_s, since_replan_s, closing_speed, "
+             "obstacle_normal_speed, robot_normal_speed, in_roadmap_leaf, in_corridor, holding, "
+             "covered_at_tick) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    for (std::size_t i = 0; i < r.collision_episodes.size(); ++i) {
+      const NavigationCollision& c = r.collision_episodes[i];
+      col.Bind(1, cell_id).Bind(2, static_cast<long long>(r.index));
+      col.Bind(3, static_cast<long long>(i)).BindReal(4, c.t).Bind(5, c.cause);
+      col.Bind(6, static_cast<long long>(c.obstacle)).Bind(7, point(c.position));
+      col.Bind(8, point(c.velocity)).BindReal(9, c.since_tick_s).BindReal(10, c.since_replan_s);
+      col.BindReal(11, c.closing_speed).BindReal(12, c.obstacle_normal_speed);
+      col.BindReal(13, c.robot_normal_speed).Bind(14, static_cast<long long>(c.in_roadmap_leaf));
+      col.Bind(15, static_cast<long long>(c.in_corridor));
+      col.Bind(16, static_cast<long long>(c.holding));
+      col.Bind(17, static_cast<long long>(c.covered_at_tick)).Run();
     }
   }
   t.Commit();
@@ -511,6 +529,11 @@ std::vector<NavigationTrialRecord> ResultsDb::ReadNavigation() const {
     r.linear_solver = s.Text(8);
     r.prediction_s = s.Real(9);
     r.warm_start = s.Int(10) != 0;
+    {
+      const Json cell = Json::parse(r.cell);
+      r.replan_trigger = cell.value("replan_trigger", std::string("corridor_changed"));
+      r.tick_margin = cell.value("tick_margin", false);
+    }
     r.context.threads = static_cast<int>(s.Int(11));
     r.context.date = s.Text(12);
     r.context.commit = s.Text(13);
@@ -549,6 +572,36 @@ std::vector<NavigationTrialRecord> ResultsDb::ReadNavigation() const {
       out[i].replan_samples.push_back(
           {rep.Real(0), rep.Real(1), rep.Real(2), rep.Int(3), rep.Int(4)});
     rep.Reset();
+  }
+  Stmt col(db_, path_,
+           "SELECT t, cause, obstacle, position, velocity, since_tick_s, since_replan_s, "
+           "closing_speed, obstacle_normal_speed, robot_normal_speed, in_roadmap_leaf, "
+           "in_corridor, holding, covered_at_tick FROM navigation_collisions WHERE cell_id = ? "
+           "AND trial = ? ORDER BY idx");
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    col.Bind(1, cell_ids[i]).Bind(2, static_cast<long long>(out[i].index));
+    while (col.Step()) {
+      NavigationCollision c;
+      c.t = col.Real(0);
+      c.cause = col.Text(1);
+      c.obstacle = static_cast<int>(col.Int(2));
+      const Json position = Json::parse(col.Text(3)), velocity = Json::parse(col.Text(4));
+      for (std::size_t a = 0; a < 3; ++a) {
+        c.position[a] = position.at(a).get<double>();
+        c.velocity[a] = velocity.at(a).get<double>();
+      }
+      c.since_tick_s = col.Real(5);
+      c.since_replan_s = col.Real(6);
+      c.closing_speed = col.Real(7);
+      c.obstacle_normal_speed = col.Real(8);
+      c.robot_normal_speed = col.Real(9);
+      c.in_roadmap_leaf = col.Int(10) != 0;
+      c.in_corridor = col.Int(11) != 0;
+      c.holding = col.Int(12) != 0;
+      c.covered_at_tick = col.Int(13) != 0;
+      out[i].collision_episodes.push_back(c);
+    }
+    col.Reset();
   }
   return out;
 }

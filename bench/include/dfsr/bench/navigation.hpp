@@ -10,12 +10,28 @@
 #include <string>
 #include <vector>
 
+#include "dfsr/bench/collision_cause.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
 #include "dfsr/planning/corridor.hpp"
 #include "dfsr/planning/corridor_trajectory.hpp"
 #include "dfsr/planning/nav_seams.hpp"
 
 namespace dfsr::bench {
+
+/// When a flight replans.
+enum class ReplanTrigger {
+  /// The paper's: a polytope of the remaining corridor was decomposed or restored within
+  /// replan_window_s (a moving box recuts the same leaves nearly every tick).
+  kCorridorChanged,
+  /// Ours: the remaining trajectory, sampled every 0.02 m at v_max, comes within the robot
+  /// radius of an obstacle box as the new tick placed it (with any prediction or tick
+  /// margin); the only thing that can invalidate it, since the map is static. Restored
+  /// polytopes (a shorter way opening) do not trigger.
+  kTrajectoryInvalid,
+};
+const char* ToString(ReplanTrigger t);
+/// "corridor_changed" or "trajectory_invalid"; throws dfsr::Error otherwise.
+ReplanTrigger ParseReplanTrigger(const std::string& s);
 
 struct NavigationConfig {
   std::string config = "default";  ///< Name in results.
@@ -40,6 +56,13 @@ struct NavigationConfig {
   /// plan cold, the measurement's baseline): the stretch of the durations the previous
   /// trajectory needed, and its control points for the corridor polytopes both plans share.
   bool warm_start = true;
+  /// The replanning rule (the paper's by default).
+  ReplanTrigger replan_trigger = ReplanTrigger::kCorridorChanged;
+  /// Tick margin (ours, not the paper's; off = the paper's): each moving box is placed in the
+  /// roadmap inflated by the largest distance a corner of it moved over the last tick, so a
+  /// box that keeps its speed (in any direction) stays inside its placement until the next
+  /// tick. Applied after the prediction sweep.
+  bool tick_margin = false;
   /// Tracking gains of the point mass (1/s², 1/s): critically damped at 5 rad/s.
   double kp = 25.0, kd = 10.0;
 };
@@ -70,6 +93,10 @@ struct FlightResult {
   /// Per replan: ADMM iterations and QP attempts (retimes + 1) of its trajectory.
   std::vector<int> qp_iterations, qp_attempts;
   std::string failure;  ///< Why not reached (empty if reached).
+  /// Every collision episode at its first sample, with its cause (collision_cause.hpp).
+  std::vector<CollisionEpisode> episodes;
+  /// Episodes charged to the roadmap, the planner or the trajectory (CausedByNavigation).
+  std::size_t navigation_collisions() const;
   /// The flown positions at 10 Hz and each plan's door polyline (for pictures).
   std::vector<Vec3> track;
   std::vector<std::vector<Vec3>> plans;
@@ -88,6 +115,8 @@ class NavigationWorld {
   /// Another cell on the same roadmap: the navigation seams, the prediction horizon and the
   /// warm-start switch (the roadmap's variants stay). Throws dfsr::Error for a bad spec.
   void Reconfigure(const planning::NavSpecs& nav, double prediction_horizon_s, bool warm_start);
+  /// The replanning rule and the tick margin of the next flights.
+  void SetReplanning(ReplanTrigger trigger, bool tick_margin);
 
   /// Flies start -> goal with these obstacles. Throws dfsr::Error if start or goal is not
   /// finite or outside the map.
@@ -123,6 +152,13 @@ class NavigationWorld {
 /// The box that contains `box` translated by every s·displacement, s in [0, 1] (same axes,
 /// centre moved by half the displacement, each half extent grown by half its component).
 Obb SweptBox(const Obb& box, const Vec3& displacement);
+
+/// An obstacle as a tick places it in the roadmap: its observed pose, swept over the
+/// prediction horizon at the velocity of its last two observations (one tick apart), then
+/// inflated by the tick margin (the largest corner displacement since the last observation);
+/// the pose itself when it was not observed before.
+Obb PlacedBox(const Obb& pose, const std::optional<Obb>& before, double tick_s,
+              const NavigationConfig& cfg);
 
 /// The distance from p to the closed box (0 inside): the exact obstacle check.
 double DistanceToBox(const Obb& box, const Vec3& p);

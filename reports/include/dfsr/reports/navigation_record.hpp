@@ -19,6 +19,17 @@ struct NavigationReplan {
   double latency_ms() const { return update_ms + search_ms + trajectory_ms; }
 };
 
+/// One collision episode of a flight at its first sample (bench/collision_cause.hpp).
+struct NavigationCollision {
+  double t = 0.0;
+  std::string cause;
+  int obstacle = -1;  ///< -1: the static map.
+  std::array<double, 3> position{}, velocity{};
+  double since_tick_s = 0.0, since_replan_s = 0.0;  ///< since_replan_s NaN: no plan yet.
+  double closing_speed = 0.0, obstacle_normal_speed = 0.0, robot_normal_speed = 0.0;
+  bool in_roadmap_leaf = false, in_corridor = false, holding = false, covered_at_tick = false;
+};
+
 struct NavigationTrialRecord {
   std::string cell = "{}";  ///< The cell as canonical JSON.
   std::string cell_key;     ///< CellKeyOf(cell).
@@ -28,6 +39,8 @@ struct NavigationTrialRecord {
   long long seed = 0;
   double prediction_s = 0.0;
   bool warm_start = true;
+  std::string replan_trigger = "corridor_changed";  ///< Cell key only when not this.
+  bool tick_margin = false;                         ///< Cell key only when on.
   // The trial.
   int index = 0;
   std::array<double, 3> start{}, goal{};
@@ -39,6 +52,8 @@ struct NavigationTrialRecord {
   long long replans = 0, replan_failures = 0, stops = 0, fallbacks = 0;
   std::string failure;
   std::vector<NavigationReplan> replan_samples;
+  /// Absent from records written before the collisions were classified (then empty).
+  std::vector<NavigationCollision> collision_episodes;
 };
 
 /// Parses a navigation.jsonl line. Throws dfsr::Error naming the missing or bad key.
