@@ -37,6 +37,7 @@ struct NavigateArgs {
   std::vector<double> prediction = {0.0};
   std::vector<std::string> replan_trigger = {"corridor_changed"};
   std::vector<std::string> tick_margin = {"off"};
+  std::vector<std::string> evade = {"off"};
   std::vector<std::string> search = {"astar"};
   std::vector<std::string> linear_solver = {"cholmod"};
   std::string out = "reports/out/navigate";
@@ -114,6 +115,7 @@ nlohmann::json CellJson(const std::string& scenario, const std::string& experime
   if (cfg.replan_trigger != bench::ReplanTrigger::kCorridorChanged)
     cell["replan_trigger"] = bench::ToString(cfg.replan_trigger);
   if (cfg.tick_margin) cell["tick_margin"] = true;
+  if (cfg.evade) cell["evade"] = true;
   return cell;
 }
 
@@ -166,6 +168,8 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"warm_start", cfg.warm_start},
                       {"replan_trigger", bench::ToString(cfg.replan_trigger)},
                       {"tick_margin", cfg.tick_margin},
+                      {"evade", cfg.evade},
+                      {"evasions", f.evasions},
                       {"experiment", t.experiment},
                       {"index", t.index},
                       {"start", vec(t.start)},
@@ -233,11 +237,13 @@ int RunNavigate(const NavigateArgs& a) {
      << "`, seed " << a.seed << ", scale " << a.scale << ", commit " << context.commit
      << ", warm start " << (a.cold_start ? "off" : "on") << ".\n\n"
      << "| scenario | experiment | search | linear solver | prediction (s) | replan trigger | "
-        "tick margin | trials | success | reached | collisions (static/obstacle) | navigation-"
+        "tick margin | evade | trials | success | reached | collisions (static/obstacle) | "
+        "navigation-"
         "caused | collisions by cause | time to goal median (s) | flown / shortest "
         "free path median | replans | replan failures / stops | polyline fallbacks | replan "
         "latency median / p95 (ms) | share update / search / trajectory |\n"
-     << "|---|---|---|---|---:|---|---|---:|---:|---:|---|---:|---|---:|---:|---:|---|---:|---|---|"
+     << "|---|---|---|---|---:|---|---|---|---:|---:|---:|---|---:|---|---:|---:|---:|---|---:|---|"
+        "---|"
         "\n";
   bool all_ok = true;
   for (const std::string& name : a.scenarios) {
@@ -259,6 +265,7 @@ int RunNavigate(const NavigateArgs& a) {
       double prediction = 0.0;
       bench::ReplanTrigger trigger = bench::ReplanTrigger::kCorridorChanged;
       bool tick_margin = false;
+      bool evade = false;
       std::string experiment;
       nlohmann::json key;
       Summary summary;
@@ -269,22 +276,24 @@ int RunNavigate(const NavigateArgs& a) {
         for (const std::string& solver : a.linear_solver)
           for (double prediction : a.prediction)
             for (const std::string& trigger : a.replan_trigger)
-              for (const std::string& margin : a.tick_margin) {
-                Cell c;
-                c.nav.Set(planning::NavSeam::kSearch, search);
-                c.nav.Set(planning::NavSeam::kLinearSolver, solver);
-                c.prediction = prediction;
-                c.trigger = bench::ParseReplanTrigger(trigger);
-                c.tick_margin = margin == "on";
-                c.experiment = experiment;
-                world.Reconfigure(c.nav, prediction, !a.cold_start);
-                world.SetReplanning(c.trigger, c.tick_margin);
-                c.key = CellJson(name, experiment, a, world.config());
-                cells.push_back(std::move(c));
-              }
+              for (const std::string& margin : a.tick_margin)
+                for (const std::string& evade : a.evade) {
+                  Cell c;
+                  c.nav.Set(planning::NavSeam::kSearch, search);
+                  c.nav.Set(planning::NavSeam::kLinearSolver, solver);
+                  c.prediction = prediction;
+                  c.trigger = bench::ParseReplanTrigger(trigger);
+                  c.tick_margin = margin == "on";
+                  c.evade = evade == "on";
+                  c.experiment = experiment;
+                  world.Reconfigure(c.nav, prediction, !a.cold_start);
+                  world.SetReplanning(c.trigger, c.tick_margin, c.evade);
+                  c.key = CellJson(name, experiment, a, world.config());
+                  cells.push_back(std::move(c));
+                }
     auto fly = [&](Cell& c, const std::function<bench::Trial()>& run) {
       world.Reconfigure(c.nav, c.prediction, !a.cold_start);
-      world.SetReplanning(c.trigger, c.tick_margin);
+      world.SetReplanning(c.trigger, c.tick_margin, c.evade);
       const bench::Trial t = run();
       c.summary.Add(t.flight);
       const std::string line = TrialJson(c.key, context, world.config(), t).dump();
@@ -295,7 +304,7 @@ int RunNavigate(const NavigateArgs& a) {
       if (!a.quiet)
         std::cerr << name << " " << c.experiment << " " << t.index << " (prediction "
                   << c.prediction << " s, " << bench::ToString(c.trigger)
-                  << (c.tick_margin ? ", tick margin" : "") << ", "
+                  << (c.tick_margin ? ", tick margin" : "") << (c.evade ? ", evade" : "") << ", "
                   << c.nav[planning::NavSeam::kLinearSolver]
                   << "): " << (t.flight.success() ? "success" : "FAILED " + t.flight.failure)
                   << ", " << t.flight.collisions << " collisions, " << t.flight.replans
@@ -331,13 +340,13 @@ int RunNavigate(const NavigateArgs& a) {
       md << std::fixed << std::setprecision(2) << "| " << name << " | " << c.experiment << " | "
          << c.nav[planning::NavSeam::kSearch] << " | " << c.nav[planning::NavSeam::kLinearSolver]
          << " | " << c.prediction << " | " << bench::ToString(c.trigger) << " | "
-         << (c.tick_margin ? "on" : "off") << " | " << s.trials << " | " << s.success << " | "
-         << s.reached << " | " << s.collisions << " (" << s.static_collisions << "/"
-         << s.obstacle_collisions << ") | " << s.navigation_collisions << " | " << causes(s)
-         << " | " << Median(s.time_s) << " | " << Median(s.ratio) << " | " << s.replans << " | "
-         << s.failures << " / " << s.stops << " | " << s.fallbacks << " | " << Median(s.latency)
-         << " / " << P95(s.latency) << " | " << share(s.update) << " / " << share(s.search) << " / "
-         << share(s.trajectory) << " |\n";
+         << (c.tick_margin ? "on" : "off") << " | " << (c.evade ? "on" : "off") << " | " << s.trials
+         << " | " << s.success << " | " << s.reached << " | " << s.collisions << " ("
+         << s.static_collisions << "/" << s.obstacle_collisions << ") | " << s.navigation_collisions
+         << " | " << causes(s) << " | " << Median(s.time_s) << " | " << Median(s.ratio) << " | "
+         << s.replans << " | " << s.failures << " / " << s.stops << " | " << s.fallbacks << " | "
+         << Median(s.latency) << " / " << P95(s.latency) << " | " << share(s.update) << " / "
+         << share(s.search) << " / " << share(s.trajectory) << " |\n";
     }
   }
   md << "\nsuccess = reached with no collision; collisions are episodes of the robot sphere "
@@ -401,6 +410,13 @@ Command AddNavigateCommand(CLI::App& dfsr) {
                   "moved over the last tick; a list runs one cell each")
       ->delimiter(',')
       ->check(OneOf("tick margin", {"off", "on"}))
+      ->capture_default_str();
+  cmd->add_option("--evade", a->evade,
+                  "off (the paper's: stop) or on (ours): when no corridor is found because the "
+                  "robot is inside a placed obstacle box, fly to the box's nearest exit; a list "
+                  "runs one cell each")
+      ->delimiter(',')
+      ->check(OneOf("evade", {"off", "on"}))
       ->capture_default_str();
   cmd->add_option("--search", a->search, "path search variants (astar, dijkstra), one cell each")
       ->delimiter(',')

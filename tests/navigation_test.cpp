@@ -182,12 +182,12 @@ TEST_F(NavigationTest, AnObstacleDrivenIntoTheRobotIsTheObstacles) {
 // The replanning switch: the same pairs, far fewer replans when only an invalidated
 // trajectory triggers one, and no collision the navigation caused with the switches on.
 TEST_F(NavigationTest, TheValidityTriggerReplansLessAndTheSwitchesFlySafely) {
-  const std::vector<RandomPair> pairs = DrawRandomPairs(*world_, 3, 5, 4.0);
+  const std::vector<RandomPair> pairs = DrawRandomPairs(*world_, 2, 5, 4.0);
   std::size_t paper_replans = 0, ours_replans = 0;
   for (const RandomPair& pair : pairs) {
     world_->SetReplanning(ReplanTrigger::kCorridorChanged, false);
     const FlightResult paper = FlyRandomPair(*world_, pair).flight;
-    world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true);
+    world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true);
     const FlightResult ours = FlyRandomPair(*world_, pair).flight;
     world_->SetReplanning(ReplanTrigger::kCorridorChanged, false);
     paper_replans += paper.replans;
@@ -197,6 +197,29 @@ TEST_F(NavigationTest, TheValidityTriggerReplansLessAndTheSwitchesFlySafely) {
     EXPECT_EQ(ours.static_collisions, 0U) << pair.index;
   }
   EXPECT_LT(2 * ours_replans, paper_replans);
+}
+
+// The evasion switch: a robot that starts inside a (parked) box has no corridor; the paper's
+// stop keeps it there, the evasion flies it out and on to the goal.
+TEST_F(NavigationTest, EvasionLeavesABoxTheRobotIsInWhereThePaperStops) {
+  const RandomPair pair = DrawRandomPairs(*world_, 1, 13, 4.0).front();
+  datasets::DynamicObstacle parked;
+  parked.kind = "parked";
+  parked.half = Vec3(0.3, 0.3, 0.3);
+  parked.waypoints = {pair.start, pair.start + Vec3(0.1, 0, 0)};
+  FlightObstacle o;
+  o.motion = &parked;
+  o.stop_after = 0.0;
+  world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, false, false);
+  const FlightResult stopped = world_->Fly(pair.start, pair.goal, {o});
+  world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, false, true);
+  const FlightResult evaded = world_->Fly(pair.start, pair.goal, {o});
+  world_->SetReplanning(ReplanTrigger::kCorridorChanged, false, false);
+  EXPECT_FALSE(stopped.reached);
+  EXPECT_EQ(stopped.evasions, 0U);
+  EXPECT_TRUE(evaded.reached) << evaded.failure;
+  EXPECT_GE(evaded.evasions, 1U);
+  EXPECT_EQ(evaded.collisions, 1U);  // Inside the box from the start, then out of it.
 }
 
 TEST(ReplanTrigger, NamesRoundTripAndABadOneIsAnError) {

@@ -127,9 +127,10 @@ void NavigationWorld::Reconfigure(const planning::NavSpecs& nav, double predicti
   config_.warm_start = warm_start;
 }
 
-void NavigationWorld::SetReplanning(ReplanTrigger trigger, bool tick_margin) {
+void NavigationWorld::SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade) {
   config_.replan_trigger = trigger;
   config_.tick_margin = tick_margin;
+  config_.evade = evade;
 }
 
 bool NavigationWorld::HitsStatic(const Vec3& p) const {
@@ -218,6 +219,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   // The boxes as placed in the roadmap (prediction and tick margin applied), inflated by the
   // robot radius: what the roadmap's leaves avoid.
   std::vector<std::optional<Obb>> in_roadmap(obstacles.size());
+  std::vector<Vec3> observed_velocity(obstacles.size(), Vec3::Zero());  // Last two poses.
   std::vector<int> movers;
   const double tick_s = 1.0 / scenario_.tick_hz;
   auto same_pose = [](const Obb& x, const Obb& y) {
@@ -233,6 +235,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       const Obb box = PlacedBox(pose, placed[i], tick_s, cfg);
       poses.push_back(box);
       in_roadmap[i] = box.Inflated(scenario_.robot_radius);
+      if (placed[i]) observed_velocity[i] = (pose.center - placed[i]->center) / tick_s;
       placed[i] = pose;
     }
     rm.Restore(std::span<const int>(movers));
@@ -249,6 +252,38 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
         if (box && box->Contains(x)) return true;
       if (tau >= end) return false;
     }
+  };
+  // The evasion's exit (NavigationConfig::evade): p is inside boxes as the roadmap placed them
+  // (inflated); the nearest point beyond a face of one of them, 5 cm out, that lies in a leaf
+  // of the current roadmap and is reached by a straight move clear of the map, preferring
+  // moves not along the box's observed velocity. None if p is in no box or no exit qualifies.
+  auto escape = [&](const Vec3& p) -> std::optional<Vec3> {
+    std::optional<Vec3> best;
+    double best_cost = kInf;
+    for (std::size_t i = 0; i < in_roadmap.size(); ++i) {
+      if (!in_roadmap[i] || !in_roadmap[i]->Contains(p)) continue;
+      const Obb& box = *in_roadmap[i];
+      const Vec3 local = box.rotation.transpose() * (p - box.center);
+      for (int axis = 0; axis < 3; ++axis)
+        for (double sign : {-1.0, 1.0}) {
+          const double out = sign * (box.half[axis] + 0.05) - local[axis];
+          const Vec3 move = box.rotation.col(axis) * out;
+          const Vec3 exit = p + move;
+          if (!bounds.Contains(exit) || planning::LocateLeaf(rm, exit) == kNoNode) continue;
+          const int steps = static_cast<int>(std::ceil(move.norm() / 0.05));
+          bool clear = true;
+          for (int k = 1; k <= steps && clear; ++k)
+            clear = !HitsStatic(p + move * (static_cast<double>(k) / steps));
+          if (!clear) continue;
+          // Running ahead of the box only buys time; across its motion gets out of its way.
+          const double cost = move.norm() * (move.dot(observed_velocity[i]) > 0 ? 3.0 : 1.0);
+          if (cost < best_cost) {
+            best_cost = cost;
+            best = exit;
+          }
+        }
+    }
+    return best;
   };
   auto clear_all = [&] {
     rm.Restore(std::span<const int>(ids));
@@ -321,6 +356,11 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   // failed replan.
   current = plan(start, {});
   std::optional<Vec3> hold;  // Stopped at this point (no valid plan).
+  // An evasion in progress (NavigationConfig::evade): the hold point moves from `from` to
+  // *hold at v_max from `since`.
+  Vec3 evade_from = Vec3::Zero();
+  double evade_since = 0.0;
+  bool evading = false;
   std::string initial_why;
   double base_s = 0.0;
   if (current) {
@@ -375,7 +415,18 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   for (long k = 1;; ++k) {
     const double t = static_cast<double>(k) * dt;
     Vec3 pr, vr, ar;
-    if (hold) {
+    if (hold && evading) {
+      const Vec3 d = *hold - evade_from;
+      const double len = d.norm(), along = cfg.trajectory.max_velocity * (t - evade_since);
+      ar = Vec3::Zero();
+      if (along >= len) {
+        pr = *hold;
+        vr = Vec3::Zero();
+      } else {
+        pr = evade_from + d * (along / len);
+        vr = d * (cfg.trajectory.max_velocity / len);
+      }
+    } else if (hold) {
       pr = *hold;
       vr = ar = Vec3::Zero();
     } else {
@@ -460,6 +511,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       next_plan->t_start = t;
       current = std::move(next_plan);
       hold.reset();
+      evading = false;
       invalidated_at = -kInf;
       res.update_ms.push_back(update_ms);
       res.search_ms.push_back(search_ms);
@@ -471,6 +523,15 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       if (!hold) {
         hold = pr;  // Stop where the reference is; replan from rest at the next tick.
         ++res.stops;
+      }
+      if (cfg.evade) {
+        if (const std::optional<Vec3> exit = escape(p)) {
+          evade_from = p;
+          evade_since = t;
+          evading = true;
+          hold = *exit;
+          ++res.evasions;
+        }
       }
     }
   }

@@ -533,6 +533,7 @@ std::vector<NavigationTrialRecord> ResultsDb::ReadNavigation() const {
       const Json cell = Json::parse(r.cell);
       r.replan_trigger = cell.value("replan_trigger", std::string("corridor_changed"));
       r.tick_margin = cell.value("tick_margin", false);
+      r.evade = cell.value("evade", false);
     }
     r.context.threads = static_cast<int>(s.Int(11));
     r.context.date = s.Text(12);

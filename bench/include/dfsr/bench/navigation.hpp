@@ -63,6 +63,12 @@ struct NavigationConfig {
   /// box that keeps its speed (in any direction) stays inside its placement until the next
   /// tick. Applied after the prediction sweep.
   bool tick_margin = false;
+  /// Evasion (ours, not the paper's; off = the paper's, which stops where it is): when a
+  /// replan finds no corridor and the robot is inside an obstacle box as the roadmap placed it
+  /// (start in no leaf), the robot flies straight at v_max to the nearest exit of that box (5
+  /// cm beyond a face, in a leaf of the current roadmap, the move clear of the map), preferring
+  /// exits not along the box's observed motion; it replans from there as after any stop.
+  bool evade = false;
   /// Tracking gains of the point mass (1/s², 1/s): critically damped at 5 rad/s.
   double kp = 25.0, kd = 10.0;
 };
@@ -88,6 +94,7 @@ struct FlightResult {
   std::size_t replan_failures = 0;  ///< A replan that found no corridor or no trajectory.
   std::size_t stops = 0;      ///< Emergency stops (no valid trajectory), a failed start included.
   std::size_t fallbacks = 0;  ///< Trajectories that fell back to the door polyline.
+  std::size_t evasions = 0;   ///< Evasive moves started (NavigationConfig::evade).
   /// Per replan: roadmap update of the triggering tick, search and trajectory (ms).
   std::vector<double> update_ms, search_ms, trajectory_ms;
   /// Per replan: ADMM iterations and QP attempts (retimes + 1) of its trajectory.
@@ -115,8 +122,8 @@ class NavigationWorld {
   /// Another cell on the same roadmap: the navigation seams, the prediction horizon and the
   /// warm-start switch (the roadmap's variants stay). Throws dfsr::Error for a bad spec.
   void Reconfigure(const planning::NavSpecs& nav, double prediction_horizon_s, bool warm_start);
-  /// The replanning rule and the tick margin of the next flights.
-  void SetReplanning(ReplanTrigger trigger, bool tick_margin);
+  /// The replanning rule, the tick margin and the evasion of the next flights.
+  void SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade = false);
 
   /// Flies start -> goal with these obstacles. Throws dfsr::Error if start or goal is not
   /// finite or outside the map.
