@@ -356,9 +356,9 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   // failed replan.
   current = plan(start, {});
   std::optional<Vec3> hold;  // Stopped at this point (no valid plan).
-  // An evasion in progress (NavigationConfig::evade): the hold point moves from `from` to
-  // *hold at v_max from `since`.
-  Vec3 evade_from = Vec3::Zero();
+  // An evasion in progress (NavigationConfig::evade): the straight move to *hold flown rest
+  // to rest within the limits, from `evade_since`.
+  planning::PiecewiseBezier evasion;
   double evade_since = 0.0;
   bool evading = false;
   std::string initial_why;
@@ -415,17 +415,11 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   for (long k = 1;; ++k) {
     const double t = static_cast<double>(k) * dt;
     Vec3 pr, vr, ar;
-    if (hold && evading) {
-      const Vec3 d = *hold - evade_from;
-      const double len = d.norm(), along = cfg.trajectory.max_velocity * (t - evade_since);
-      ar = Vec3::Zero();
-      if (along >= len) {
-        pr = *hold;
-        vr = Vec3::Zero();
-      } else {
-        pr = evade_from + d * (along / len);
-        vr = d * (cfg.trajectory.max_velocity / len);
-      }
+    if (hold && evading && t - evade_since < evasion.duration()) {
+      const double tau = t - evade_since;
+      pr = evasion.Evaluate(tau);
+      vr = evasion.Evaluate(tau, 1);
+      ar = evasion.Evaluate(tau, 2);
     } else if (hold) {
       pr = *hold;
       vr = ar = Vec3::Zero();
@@ -524,9 +518,11 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
         hold = pr;  // Stop where the reference is; replan from rest at the next tick.
         ++res.stops;
       }
-      if (cfg.evade) {
+      // An evasion whose exit is still free goes on (a new one would start from rest).
+      if (cfg.evade && !(evading && planning::LocateLeaf(rm, *hold) != kNoNode)) {
         if (const std::optional<Vec3> exit = escape(p)) {
-          evade_from = p;
+          const std::array<Vec3, 2> move = {p, *exit};
+          evasion = planning::PolylineTrajectory(move, cfg.trajectory);
           evade_since = t;
           evading = true;
           hold = *exit;

@@ -65,9 +65,10 @@ struct NavigationConfig {
   bool tick_margin = false;
   /// Evasion (ours, not the paper's; off = the paper's, which stops where it is): when a
   /// replan finds no corridor and the robot is inside an obstacle box as the roadmap placed it
-  /// (start in no leaf), the robot flies straight at v_max to the nearest exit of that box (5
-  /// cm beyond a face, in a leaf of the current roadmap, the move clear of the map), preferring
-  /// exits not along the box's observed motion; it replans from there as after any stop.
+  /// (start in no leaf), the robot flies straight, rest to rest within the limits, to the
+  /// nearest exit of that box (5 cm beyond a face, in a leaf of the current roadmap, the move
+  /// clear of the map), preferring exits not along the box's observed motion; it replans each
+  /// tick as after any stop.
   bool evade = false;
   /// Tracking gains of the point mass (1/s², 1/s): critically damped at 5 rad/s.
   double kp = 25.0, kd = 10.0;
