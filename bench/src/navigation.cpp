@@ -254,9 +254,15 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     }
   };
   // The evasion's exit (NavigationConfig::evade): p is inside boxes as the roadmap placed them
-  // (inflated); the nearest point beyond a face of one of them, 5 cm out, that lies in a leaf
-  // of the current roadmap and is reached by a straight move clear of the map, preferring
-  // moves not along the box's observed velocity. None if p is in no box or no exit qualifies.
+  // (inflated); the nearest point beyond a face of one of them, 5 cm out, that lies in no
+  // placed box and is reached by a straight move clear of the map (checked exactly, not by the
+  // leaves: they need not cover all free space), preferring moves not along the box's
+  // observed velocity. None if p is in no box or no exit qualifies.
+  auto in_a_box = [&](const Vec3& x) {
+    for (const std::optional<Obb>& box : in_roadmap)
+      if (box && box->Contains(x)) return true;
+    return false;
+  };
   auto escape = [&](const Vec3& p) -> std::optional<Vec3> {
     std::optional<Vec3> best;
     double best_cost = kInf;
@@ -269,7 +275,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
           const double out = sign * (box.half[axis] + 0.05) - local[axis];
           const Vec3 move = box.rotation.col(axis) * out;
           const Vec3 exit = p + move;
-          if (!bounds.Contains(exit) || planning::LocateLeaf(rm, exit) == kNoNode) continue;
+          if (!bounds.Contains(exit) || in_a_box(exit)) continue;
           const int steps = static_cast<int>(std::ceil(move.norm() / 0.05));
           bool clear = true;
           for (int k = 1; k <= steps && clear; ++k)
@@ -519,7 +525,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
         ++res.stops;
       }
       // An evasion whose exit is still free goes on (a new one would start from rest).
-      if (cfg.evade && !(evading && planning::LocateLeaf(rm, *hold) != kNoNode)) {
+      if (cfg.evade && !(evading && !in_a_box(*hold))) {
         if (const std::optional<Vec3> exit = escape(p)) {
           const std::array<Vec3, 2> move = {p, *exit};
           evasion = planning::PolylineTrajectory(move, cfg.trajectory);

@@ -66,7 +66,7 @@ struct NavigationConfig {
   /// Evasion (ours, not the paper's; off = the paper's, which stops where it is): when a
   /// replan finds no corridor and the robot is inside an obstacle box as the roadmap placed it
   /// (start in no leaf), the robot flies straight, rest to rest within the limits, to the
-  /// nearest exit of that box (5 cm beyond a face, in a leaf of the current roadmap, the move
+  /// nearest exit of that box (5 cm beyond a face, in no placed box, the move checked exactly
   /// clear of the map), preferring exits not along the box's observed motion; it replans each
   /// tick as after any stop.
   bool evade = false;
