@@ -95,6 +95,10 @@ TEST(CollisionCause, AnObstacleDrivenIntoAHoveringRobotIsTheObstacles) {
   EXPECT_EQ(ClassifyCollision(f), CollisionCause::kStalePlan);
   f.holding = true;
   EXPECT_EQ(ClassifyCollision(f), CollisionCause::kNoPlan);
+  f.at_start = true;  // In collision at the first sample: the trial placed it there.
+  EXPECT_EQ(ClassifyCollision(f), CollisionCause::kStartInCollision);
+  EXPECT_FALSE(CausedByNavigation(CollisionCause::kStartInCollision));
+  f.at_start = false;
   for (CollisionCause c :
        {CollisionCause::kStaleTick, CollisionCause::kStalePlan, CollisionCause::kNoPlan,
         CollisionCause::kLeftCorridor, CollisionCause::kRoadmapNotFree})
@@ -220,6 +224,8 @@ TEST_F(NavigationTest, EvasionLeavesABoxTheRobotIsInWhereThePaperStops) {
   EXPECT_TRUE(evaded.reached) << evaded.failure;
   EXPECT_GE(evaded.evasions, 1U);
   EXPECT_EQ(evaded.collisions, 1U);  // Inside the box from the start, then out of it.
+  ASSERT_EQ(evaded.episodes.size(), 1U);
+  EXPECT_EQ(evaded.episodes[0].cause, CollisionCause::kStartInCollision);
 }
 
 TEST(ReplanTrigger, NamesRoundTripAndABadOneIsAnError) {

@@ -4,6 +4,8 @@ namespace dfsr::bench {
 
 const char* ToString(CollisionCause c) {
   switch (c) {
+    case CollisionCause::kStartInCollision:
+      return "start_in_collision";
     case CollisionCause::kObstacleOvertookRobot:
       return "obstacle_overtook_robot";
     case CollisionCause::kStaleTick:
@@ -20,9 +22,12 @@ const char* ToString(CollisionCause c) {
   return "?";
 }
 
-bool CausedByNavigation(CollisionCause c) { return c != CollisionCause::kObstacleOvertookRobot; }
+bool CausedByNavigation(CollisionCause c) {
+  return c != CollisionCause::kObstacleOvertookRobot && c != CollisionCause::kStartInCollision;
+}
 
 CollisionCause ClassifyCollision(const CollisionFacts& f) {
+  if (f.at_start) return CollisionCause::kStartInCollision;
   if (!f.holding && !f.in_corridor) return CollisionCause::kLeftCorridor;
   if (f.static_hit) return f.holding ? CollisionCause::kNoPlan : CollisionCause::kRoadmapNotFree;
   if (f.obstacle_normal_speed > 0 && f.robot_normal_speed >= -kClosingTolerance)

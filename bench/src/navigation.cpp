@@ -398,6 +398,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     e.since_replan_s = current ? t - current->t_start : kInf;
     e.in_roadmap_leaf = planning::LocateLeaf(rm, p) != kNoNode;
     CollisionFacts& f = e.facts;
+    f.at_start = t <= dt + 1e-12;
     f.static_hit = hit_static;
     f.holding = hold.has_value();
     if (current && !hold)

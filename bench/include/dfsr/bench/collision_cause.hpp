@@ -12,6 +12,10 @@
 namespace dfsr::bench {
 
 enum class CollisionCause {
+  /// In collision at the flight's first sample: the trial placed the robot inside an
+  /// obstacle (starts are drawn on the static map, the boxes at their time offset). The
+  /// trial's; no roadmap or trajectory caused it.
+  kStartInCollision,
   /// The obstacle closed the gap: its contact point moved toward the robot along the contact
   /// normal while the robot did not move toward it (robot normal speed >= -kClosingTolerance).
   /// The obstacle's; no roadmap or trajectory caused it.
@@ -38,11 +42,12 @@ enum class CollisionCause {
 inline constexpr double kClosingTolerance = 0.05;
 
 const char* ToString(CollisionCause c);
-/// True for every cause but kObstacleOvertookRobot.
+/// True for every cause but kObstacleOvertookRobot and kStartInCollision.
 bool CausedByNavigation(CollisionCause c);
 
 /// The facts at the first sample of a collision episode (all the classification reads).
 struct CollisionFacts {
+  bool at_start = false;         ///< The flight's first sample.
   bool static_hit = false;       ///< Met the map (a blocked voxel or its bounds).
   bool holding = false;          ///< No plan: stopped or waiting at the start.
   bool in_corridor = false;      ///< Inside a polytope of the corridor flown (as planned).
@@ -52,7 +57,7 @@ struct CollisionFacts {
   double obstacle_normal_speed = 0.0, robot_normal_speed = 0.0;
 };
 
-/// The cause, in this order: kLeftCorridor (a plan, robot outside its corridor),
+/// The cause, in this order: kStartInCollision, kLeftCorridor (a plan, robot outside its corridor),
 /// kRoadmapNotFree / kNoPlan for a static hit (with / without a plan), then for an obstacle:
 /// kObstacleOvertookRobot (obstacle closing, robot not), kNoPlan (holding), kStaleTick (not
 /// covered at the tick), kStalePlan.
