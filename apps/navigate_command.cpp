@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -35,6 +36,9 @@ struct NavigateArgs {
   double v_max = 1.0;
   double a_max = 3.0;
   std::vector<double> prediction = {0.0};
+  std::vector<std::string> replan_trigger = {"corridor_changed"};
+  std::vector<std::string> tick_margin = {"off"};
+  std::vector<std::string> evade = {"off"};
   std::vector<std::string> search = {"astar"};
   std::vector<std::string> linear_solver = {"cholmod"};
   std::string out = "reports/out/navigate";
@@ -99,6 +103,11 @@ nlohmann::json CellJson(const std::string& scenario, const std::string& experime
                          {"warm_start", cfg.warm_start},
                          {"trials", experiment == "blocked" ? 1 : a.trials}};
   for (const auto& [key, spec] : cfg.nav.ToRecordMap()) cell[key] = spec;
+  // Our switches join the cell only when on, so the paper's cells keep their keys.
+  if (cfg.replan_trigger != bench::ReplanTrigger::kCorridorChanged)
+    cell["replan_trigger"] = bench::ToString(cfg.replan_trigger);
+  if (cfg.tick_margin) cell["tick_margin"] = true;
+  if (cfg.evade) cell["evade"] = true;
   return cell;
 }
 
@@ -107,6 +116,30 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                          bool keep_pictures) {
   const bench::FlightResult& f = t.flight;
   auto vec = [](const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
+  nlohmann::json episodes = nlohmann::json::array();
+  for (const bench::CollisionEpisode& e : f.episodes) {
+    auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+    nlohmann::json o = {{"t", e.t},
+                        {"cause", bench::ToString(e.cause)},
+                        {"position", vec(e.position)},
+                        {"velocity", vec(e.velocity)},
+                        {"obstacle", e.obstacle},
+                        {"since_tick_s", e.since_tick_s},
+                        {"since_replan_s", finite(e.since_replan_s)},
+                        {"in_roadmap_leaf", e.in_roadmap_leaf},
+                        {"in_corridor", e.facts.in_corridor},
+                        {"holding", e.facts.holding},
+                        {"covered_at_tick", e.facts.covered_at_tick},
+                        {"obstacle_normal_speed", e.facts.obstacle_normal_speed},
+                        {"robot_normal_speed", e.facts.robot_normal_speed},
+                        {"closing_speed", e.closing_speed}};
+    if (e.obstacle >= 0) {
+      o["obstacle_center"] = vec(e.obstacle_pose.center);
+      o["obstacle_half"] = vec(e.obstacle_pose.half);
+      o["obstacle_velocity"] = vec(e.obstacle_velocity);
+    }
+    episodes.push_back(o);
+  }
   const std::string cell_text = cell.dump();
   nlohmann::json j = {{"cell", cell},
                       {"cell_key", reports::CellKeyOf(cell_text)},
@@ -126,6 +159,10 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"a_max", cfg.trajectory.max_acceleration},
                       {"prediction_horizon_s", cfg.prediction_horizon_s},
                       {"warm_start", cfg.warm_start},
+                      {"replan_trigger", bench::ToString(cfg.replan_trigger)},
+                      {"tick_margin", cfg.tick_margin},
+                      {"evade", cfg.evade},
+                      {"evasions", f.evasions},
                       {"experiment", t.experiment},
                       {"index", t.index},
                       {"start", vec(t.start)},
@@ -149,7 +186,9 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"trajectory_ms", f.trajectory_ms},
                       {"qp_iterations", f.qp_iterations},
                       {"qp_attempts", f.qp_attempts},
-                      {"failure", f.failure}};
+                      {"failure", f.failure},
+                      {"navigation_collisions", f.navigation_collisions()},
+                      {"collision_episodes", episodes}};
   if (keep_pictures && !f.pictures.empty())
     j["pictures"] = nlohmann::json::parse(reports::PicturesToJson(PicturesOf(f)));
   return j;
@@ -210,6 +249,9 @@ int RunNavigate(const NavigateArgs& a) {
     struct Cell {
       planning::NavSpecs nav;
       double prediction = 0.0;
+      bench::ReplanTrigger trigger = bench::ReplanTrigger::kCorridorChanged;
+      bool tick_margin = false;
+      bool evade = false;
       std::string experiment;
       nlohmann::json key;
     };
@@ -217,18 +259,26 @@ int RunNavigate(const NavigateArgs& a) {
     for (const std::string& experiment : a.experiments)
       for (const std::string& search : a.search)
         for (const std::string& solver : a.linear_solver)
-          for (double prediction : a.prediction) {
-            Cell c;
-            c.nav.Set(planning::NavSeam::kSearch, search);
-            c.nav.Set(planning::NavSeam::kLinearSolver, solver);
-            c.prediction = prediction;
-            c.experiment = experiment;
-            world.Reconfigure(c.nav, prediction, !a.cold_start);
-            c.key = CellJson(name, experiment, a, world.config());
-            cells.push_back(std::move(c));
-          }
+          for (double prediction : a.prediction)
+            for (const std::string& trigger : a.replan_trigger)
+              for (const std::string& margin : a.tick_margin)
+                for (const std::string& evade : a.evade) {
+                  Cell c;
+                  c.nav.Set(planning::NavSeam::kSearch, search);
+                  c.nav.Set(planning::NavSeam::kLinearSolver, solver);
+                  c.prediction = prediction;
+                  c.trigger = bench::ParseReplanTrigger(trigger);
+                  c.tick_margin = margin == "on";
+                  c.evade = evade == "on";
+                  c.experiment = experiment;
+                  world.Reconfigure(c.nav, prediction, !a.cold_start);
+                  world.SetReplanning(c.trigger, c.tick_margin, c.evade);
+                  c.key = CellJson(name, experiment, a, world.config());
+                  cells.push_back(std::move(c));
+                }
     auto fly = [&](Cell& c, const std::function<bench::Trial()>& run) {
       world.Reconfigure(c.nav, c.prediction, !a.cold_start);
+      world.SetReplanning(c.trigger, c.tick_margin, c.evade);
       const bench::Trial t = run();
       // Pictures: the blocked-path trial, the first random ones and any with a collision.
       const bool pictures =
@@ -242,7 +292,9 @@ int RunNavigate(const NavigateArgs& a) {
       WriteFileAtomically(jsonl_path, jsonl);
       if (!a.quiet)
         std::cerr << name << " " << c.experiment << " " << t.index << " (prediction "
-                  << c.prediction << " s, " << c.nav[planning::NavSeam::kLinearSolver]
+                  << c.prediction << " s, " << bench::ToString(c.trigger)
+                  << (c.tick_margin ? ", tick margin" : "") << (c.evade ? ", evade" : "") << ", "
+                  << c.nav[planning::NavSeam::kLinearSolver]
                   << "): " << (t.flight.success() ? "success" : "FAILED " + t.flight.failure)
                   << ", " << t.flight.collisions << " collisions, " << t.flight.replans
                   << " replans, " << t.flight.time_s << " s\n";
@@ -268,7 +320,10 @@ int RunNavigate(const NavigateArgs& a) {
   md << reports::RenderMarkdown(reports::NavigationCellTable(records));
   md << "\nsuccess = reached with no collision; collisions are episodes of the robot sphere "
         "(c-space radius) meeting a blocked voxel or an uninflated obstacle box, checked at "
-        "100 Hz. The shortest free path is voxel A* (26-connected) on the c-space grid with "
+        "100 Hz; each episode's cause is defined in bench/include/dfsr/bench/collision_cause.hpp "
+        "(navigation-caused: every cause but obstacle_overtook_robot and start_in_collision). The "
+        "shortest free path is "
+        "voxel A* (26-connected) on the c-space grid with "
         "the obstacles frozen at the start.\n";
   WriteFileAtomically(jsonl_path, jsonl);
   WriteFileAtomically((std::filesystem::path(a.out) / "navigation.md").string(), md.str());
@@ -312,6 +367,26 @@ Command AddNavigateCommand(CLI::App& dfsr) {
                   "a list runs one cell per horizon")
       ->delimiter(',')
       ->check(NumberIn(0.0, 10.0, false))
+      ->capture_default_str();
+  cmd->add_option("--replan-trigger", a->replan_trigger,
+                  "when to replan: corridor_changed (the paper's: a remaining corridor polytope "
+                  "changed within 0.2 s) or trajectory_invalid (ours: the remaining trajectory "
+                  "meets a box of the new tick); a list runs one cell each")
+      ->delimiter(',')
+      ->check(OneOf("replan trigger", {"corridor_changed", "trajectory_invalid"}))
+      ->capture_default_str();
+  cmd->add_option("--tick-margin", a->tick_margin,
+                  "off (the paper's) or on (ours): place each moving box inflated by how far it "
+                  "moved over the last tick; a list runs one cell each")
+      ->delimiter(',')
+      ->check(OneOf("tick margin", {"off", "on"}))
+      ->capture_default_str();
+  cmd->add_option("--evade", a->evade,
+                  "off (the paper's: stop) or on (ours): when no corridor is found because the "
+                  "robot is inside a placed obstacle box, fly to the box's nearest exit; a list "
+                  "runs one cell each")
+      ->delimiter(',')
+      ->check(OneOf("evade", {"off", "on"}))
       ->capture_default_str();
   cmd->add_option("--search", a->search, "path search variants (astar, dijkstra), one cell each")
       ->delimiter(',')

@@ -26,7 +26,9 @@ std::string Percent(double part, double whole) {
 struct Summary {
   std::size_t trials = 0, success = 0, reached = 0;
   long long collisions = 0, static_collisions = 0, obstacle_collisions = 0, replans = 0,
-            failures = 0, stops = 0, fallbacks = 0;
+            failures = 0, stops = 0, fallbacks = 0, navigation_collisions = 0;
+  std::map<std::string, long long> causes;  ///< Collision episodes by cause.
+  std::size_t unclassified_collisions = 0;  ///< Collisions of records that predate causes.
   std::vector<double> time_s, ratio, flown, latency;
   double update = 0, search = 0, trajectory = 0;
   void Add(const NavigationTrialRecord& r) {
@@ -36,6 +38,11 @@ struct Summary {
     collisions += r.collisions;
     static_collisions += r.static_collisions;
     obstacle_collisions += r.obstacle_collisions;
+    for (const NavigationCollision& e : r.collision_episodes) {
+      ++causes[e.cause];
+      navigation_collisions += CausedByNavigation(e.cause);
+    }
+    if (r.collision_episodes.empty()) unclassified_collisions += r.collisions;
     replans += r.replans;
     failures += r.replan_failures;
     stops += r.stops;
@@ -55,13 +62,31 @@ struct Summary {
   }
   // The columns both tables show, after their labels.
   static std::vector<std::string> OutcomeHeader() {
-    return {"trials", "success", "collisions (static/obstacle)", "reached", "replans"};
+    return {"trials",
+            "success",
+            "collisions (static/obstacle)",
+            "navigation-caused",
+            "collisions by cause",
+            "reached",
+            "replans"};
   }
   std::vector<std::string> Outcome() const {
-    return {std::to_string(trials), std::to_string(success) + "/" + std::to_string(trials),
-            std::to_string(collisions) + " (" + std::to_string(static_collisions) + "/" +
-                std::to_string(obstacle_collisions) + ")",
-            std::to_string(reached), std::to_string(replans)};
+    std::string by_cause;
+    for (const auto& [cause, n] : causes)
+      by_cause += (by_cause.empty() ? "" : ", ") + cause + " " + std::to_string(n);
+    // Records written before the causes were recorded: their collisions are not classified.
+    if (unclassified_collisions > 0)
+      by_cause += (by_cause.empty() ? "" : ", ") + std::string("unclassified ") +
+                  std::to_string(unclassified_collisions);
+    return {
+        std::to_string(trials),
+        std::to_string(success) + "/" + std::to_string(trials),
+        std::to_string(collisions) + " (" + std::to_string(static_collisions) + "/" +
+            std::to_string(obstacle_collisions) + ")",
+        unclassified_collisions > 0 ? std::string(kNoValue) : std::to_string(navigation_collisions),
+        by_cause.empty() ? std::string(kNoValue) : by_cause,
+        std::to_string(reached),
+        std::to_string(replans)};
   }
 };
 
@@ -70,10 +95,13 @@ std::vector<std::string> Concat(std::vector<std::string> a, const std::vector<st
   return a;
 }
 
-using CellKey = std::tuple<std::string, std::string, std::string, std::string, double, bool>;
+using CellKey = std::tuple<std::string, std::string, std::string, std::string, double, bool,
+                           std::string, bool, bool>;
 CellKey KeyOf(const NavigationTrialRecord& r) {
-  return {r.scenario, r.experiment, r.search, r.linear_solver, r.prediction_s, r.warm_start};
+  return {r.scenario,   r.experiment,     r.search,      r.linear_solver, r.prediction_s,
+          r.warm_start, r.replan_trigger, r.tick_margin, r.evade};
 }
+std::string OnOff(bool on) { return on ? "on" : "off"; }
 
 }  // namespace
 
@@ -83,20 +111,21 @@ Table NavigationCellTable(const std::vector<NavigationTrialRecord>& trials) {
   Table t;
   t.id = "navigation";
   t.caption = "Navigation cells";
-  t.header =
-      Concat({"scenario", "experiment", "search", "linear solver", "prediction (s)", "warm start"},
-             Summary::OutcomeHeader());
+  t.header = Concat({"scenario", "experiment", "search", "linear solver", "prediction (s)",
+                     "warm start", "replan trigger", "tick margin", "evade"},
+                    Summary::OutcomeHeader());
   t.header.insert(t.header.end(),
                   {"time to goal median (s)", "flown / shortest median", "replan failures / stops",
                    "polyline fallbacks", "latency median (ms)", "latency p95 (ms)",
                    "update / search / trajectory"});
-  t.label_columns = 6;
+  t.label_columns = 9;
   for (const auto& [key, s] : cells) {
-    const auto& [scenario, experiment, search, solver, prediction, warm] = key;
+    const auto& [scenario, experiment, search, solver, prediction, warm, trigger, margin, evade] =
+        key;
     const double total = s.update + s.search + s.trajectory;
     t.rows.push_back(Concat(
-        Concat({scenario, experiment, search, solver, FormatNumber("%g", prediction),
-                warm ? "on" : "off"},
+        Concat({scenario, experiment, search, solver, FormatNumber("%g", prediction), OnOff(warm),
+                trigger, OnOff(margin), OnOff(evade)},
                s.Outcome()),
         {FormatNumber("%.2f", QuantileOf(s.time_s, 0.5)),
          FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)),
@@ -123,18 +152,20 @@ ReportSection NavigationSection(const std::vector<NavigationTrialRecord>& trials
 
   // Prediction comparison: per scenario, random trials of one search, solver and warm start
   // with prediction off and on, on the indices both flew.
-  using Group = std::tuple<std::string, std::string, std::string, bool>;
+  using Group = std::tuple<std::string, std::string, std::string, bool, std::string, bool, bool>;
   std::map<Group, std::map<double, std::map<int, const NavigationTrialRecord*>>> groups;
   for (const NavigationTrialRecord& r : trials)
     if (r.experiment == "random")
-      groups[{r.scenario, r.search, r.linear_solver, r.warm_start}][r.prediction_s][r.index] = &r;
+      groups[{r.scenario, r.search, r.linear_solver, r.warm_start, r.replan_trigger, r.tick_margin,
+              r.evade}][r.prediction_s][r.index] = &r;
   Table p;
   p.id = "navigation_prediction";
   p.caption = "Prediction (swept OBB over the horizon) against none, on the same random trials";
-  p.header = Concat({"scenario", "prediction (s)"}, Summary::OutcomeHeader());
+  p.header = Concat({"scenario", "replan trigger", "tick margin", "evade", "prediction (s)"},
+                    Summary::OutcomeHeader());
   p.header.insert(p.header.end(),
                   {"flown median (m)", "flown / shortest median", "time to goal median (s)"});
-  p.label_columns = 2;
+  p.label_columns = 5;
   for (const auto& [group, by_horizon] : groups) {
     if (by_horizon.size() < 2 || by_horizon.count(0.0) == 0) continue;
     std::set<int> common;
@@ -149,7 +180,9 @@ ReportSection NavigationSection(const std::vector<NavigationTrialRecord>& trials
       Summary s;
       for (int i : common) s.Add(*by_index.at(i));
       p.rows.push_back(
-          Concat(Concat({std::get<0>(group), FormatNumber("%g", horizon)}, s.Outcome()),
+          Concat(Concat({std::get<0>(group), std::get<4>(group), OnOff(std::get<5>(group)),
+                         OnOff(std::get<6>(group)), FormatNumber("%g", horizon)},
+                        s.Outcome()),
                  {FormatNumber("%.2f", QuantileOf(s.flown, 0.5)),
                   FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)),
                   FormatNumber("%.2f", QuantileOf(s.time_s, 0.5))}));

@@ -70,6 +70,22 @@ std::vector<Point3> TrackFromJson(const std::string& text);
 std::string MapSliceToJson(const NavigationMapSlice& map);
 NavigationMapSlice MapSliceFromJson(const std::string& text);
 
+/// One collision episode of a flight at its first sample (bench/collision_cause.hpp).
+struct NavigationCollision {
+  double t = 0.0;
+  std::string cause;
+  int obstacle = -1;  ///< -1: the static map.
+  std::array<double, 3> position{}, velocity{};
+  double since_tick_s = 0.0, since_replan_s = 0.0;  ///< since_replan_s NaN: no plan yet.
+  double closing_speed = 0.0, obstacle_normal_speed = 0.0, robot_normal_speed = 0.0;
+  bool in_roadmap_leaf = false, in_corridor = false, holding = false, covered_at_tick = false;
+};
+
+/// True for every collision cause (bench/collision_cause.hpp's names) but the obstacle's
+/// ("obstacle_overtook_robot") and the trial's ("start_in_collision"): the one rule of what
+/// counts against the navigation stack (bench::CausedByNavigation reads it).
+bool CausedByNavigation(const std::string& cause);
+
 struct NavigationTrialRecord {
   std::string cell = "{}";  ///< The cell as canonical JSON.
   std::string cell_key;     ///< CellKeyOf(cell).
@@ -79,6 +95,9 @@ struct NavigationTrialRecord {
   long long seed = 0;
   double prediction_s = 0.0;
   bool warm_start = true;
+  std::string replan_trigger = "corridor_changed";  ///< Cell key only when not this.
+  bool tick_margin = false;                         ///< Cell key only when on.
+  bool evade = false;                               ///< Cell key only when on.
   // The trial.
   int index = 0;
   std::array<double, 3> start{}, goal{};
@@ -91,6 +110,8 @@ struct NavigationTrialRecord {
   std::string failure;
   std::vector<NavigationReplan> replan_samples;
   NavigationPictures pictures;  ///< The "pictures" key of its line, if any.
+  /// Absent from records written before the collisions were classified (then empty).
+  std::vector<NavigationCollision> collision_episodes;
 };
 
 /// Parses a navigation.jsonl line (its "pictures" key is optional). Throws dfsr::Error naming
