@@ -52,7 +52,9 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   matrix_map_test.cpp
   matrix_test.cpp
   min_norm_point_test.cpp
+  bounded_flat_map_test.cpp
   mvie_test.cpp
+  navigation_graph_test.cpp
   obb_fit_test.cpp
   obstacle_csv_test.cpp
   occupancy_grid_test.cpp

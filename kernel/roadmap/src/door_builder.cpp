@@ -75,11 +75,15 @@ DoorBuilder::Counters DoorBuilder::counters() const {
 }
 
 std::size_t DoorBuilder::WarmKeyHash::operator()(const WarmKey& k) const {
-  std::uint64_t x = HashCombine(static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.lo.node)),
-                                static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.lo.face)));
-  x = HashCombine(x, static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.hi.node)));
-  return static_cast<std::size_t>(
-      HashCombine(x, static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.hi.face))));
+  // Called twice per door LP (look-up, then remember): one multiply-xorshift mix of the two
+  // packed lineages, not three HashCombine rounds. (The hash decides only where an entry sits.)
+  auto pack = [](const Lineage& l) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(l.node)) << 32U) |
+           static_cast<std::uint64_t>(static_cast<std::uint32_t>(l.face));
+  };
+  std::uint64_t x = pack(k.lo) * 0x9E3779B97F4A7C15ULL ^ pack(k.hi);
+  x = (x ^ (x >> 32U)) * 0xBF58476D1CE4E5B9ULL;
+  return static_cast<std::size_t>(x ^ (x >> 29U));
 }
 
 bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
@@ -91,8 +95,7 @@ bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edg
 
 void DoorBuilder::Remember(const WarmResult& r) {
   if (!r.valid) return;
-  if (warm_.size() >= kWarmCapacity) warm_.clear();  // Bounded memory: start afresh.
-  warm_[r.key] = r.rows;
+  warm_.Assign(r.key, r.rows);  // Bounded memory: starts afresh when full.
 }
 
 ChebyshevBall DoorBuilder::DoorLp(Scratch& s, const Hierarchy& h, NodeId lo, NodeId hi,
@@ -116,8 +119,8 @@ ChebyshevBall DoorBuilder::DoorLp(Scratch& s, const Hierarchy& h, NodeId lo, Nod
   // the only one that can be active); no guess if one is missing.
   LpBasis guess;
   const LpBasis* guess_ptr = nullptr;
-  if (const auto it = warm_.find(warm->key); it != warm_.end()) {
-    const WarmRows& w = it->second;
+  if (const WarmRows* found = warm_.Find(warm->key)) {
+    const WarmRows& w = *found;
     guess.count = w.count;
     guess.point = w.point;
     for (int u = 0; u < w.count && guess.count > 0; ++u) {

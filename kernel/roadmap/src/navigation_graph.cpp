@@ -6,6 +6,7 @@ namespace dfsr {
 
 void NavigationGraph::Reset(std::size_t root_count) {
   adj_.clear();
+  twin_.clear();
   room_.clear();
   present_.clear();
   root_of_.clear();
@@ -19,6 +20,7 @@ void NavigationGraph::Grow(NodeId id) {
   const auto n = static_cast<std::size_t>(id) + 1;
   if (adj_.size() >= n) return;
   adj_.resize(n);
+  twin_.resize(n);
   room_.resize(n, Vec3::Zero());
   present_.resize(n, 0);
   root_of_.resize(n, kNoNode);
@@ -31,6 +33,7 @@ void NavigationGraph::AddVertex(const Hierarchy& h, NodeId id) {
   if (present_[i]) throw Error("NavigationGraph::AddVertex: vertex already present");
   present_[i] = 1;
   adj_[i].clear();
+  twin_[i].clear();
   room_[i] = h[id].piece.geometry.centroid;
   const NodeId r = h[id].root;
   root_of_[i] = r;
@@ -50,19 +53,28 @@ std::vector<NodeId> NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEd
     std::sort(former_edges->begin(), former_edges->end(),
               [](const GraphEdge& x, const GraphEdge& y) { return x.other < y.other; });
   }
-  for (const GraphEdge& e : adj_[i]) {
-    former.push_back(e.other);
-    auto& back = adj_[static_cast<std::size_t>(e.other)];
-    for (std::size_t k = 0; k < back.size(); ++k) {
-      if (back[k].other == id) {
-        back[k] = back.back();
-        back.pop_back();
-        break;
-      }
+  // Each back edge is removed as the former scan did (the last entry of the neighbour's list
+  // moves into its place), found through twin_ instead of a scan: in a simple graph the twin is
+  // the only entry naming id, so every list keeps the order the scan left.
+  for (std::size_t k = 0; k < adj_[i].size(); ++k) {
+    const auto o = static_cast<std::size_t>(adj_[i][k].other);
+    former.push_back(adj_[i][k].other);
+    auto& back = adj_[o];
+    auto& back_twin = twin_[o];
+    const std::uint32_t at = twin_[i][k];
+    const std::size_t last = back.size() - 1;
+    if (at != last) {
+      back[at] = back[last];
+      back_twin[at] = back_twin[last];
+      // The moved entry's own twin now points at its new place.
+      twin_[static_cast<std::size_t>(back[at].other)][back_twin[at]] = at;
     }
+    back.pop_back();
+    back_twin.pop_back();
     --edges_;
   }
   adj_[i].clear();
+  twin_[i].clear();
   present_[i] = 0;
   auto& list = by_root_[static_cast<std::size_t>(root_of_[i])];
   const int slot = slot_in_root_[i];
@@ -77,8 +89,12 @@ std::vector<NodeId> NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEd
 void NavigationGraph::AddEdge(NodeId a, const GraphEdge& e) {
   GraphEdge back = e;
   back.other = a;
-  adj_[static_cast<std::size_t>(a)].push_back(e);
-  adj_[static_cast<std::size_t>(e.other)].push_back(back);
+  auto& from = adj_[static_cast<std::size_t>(a)];
+  auto& to = adj_[static_cast<std::size_t>(e.other)];
+  from.push_back(e);
+  to.push_back(back);
+  twin_[static_cast<std::size_t>(a)].push_back(static_cast<std::uint32_t>(to.size() - 1));
+  twin_[static_cast<std::size_t>(e.other)].push_back(static_cast<std::uint32_t>(from.size() - 1));
   ++edges_;
 }
 

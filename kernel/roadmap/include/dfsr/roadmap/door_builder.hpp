@@ -8,10 +8,10 @@
 #include <cstdint>
 #include <memory>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "dfsr/geometry/lp.hpp"
+#include "dfsr/roadmap/bounded_flat_map.hpp"
 #include "dfsr/roadmap/door_point.hpp"
 #include "dfsr/roadmap/hierarchy.hpp"
 #include "dfsr/roadmap/navigation_graph.hpp"
@@ -166,7 +166,7 @@ class DoorBuilder {
   std::unique_ptr<WorkerPool> pool_;  ///< options.threads threads (1: no thread is started).
   const std::vector<std::vector<GraphEdge>>* root_edges_ = nullptr;
   bool warm_active_ = false;
-  std::unordered_map<WarmKey, WarmRows, WarmKeyHash> warm_;
+  BoundedFlatMap<WarmKey, WarmRows, WarmKeyHash> warm_{kWarmCapacity};
   std::vector<WarmResult> warm_results_;  ///< ComputeMany's, one per pair.
 };
 

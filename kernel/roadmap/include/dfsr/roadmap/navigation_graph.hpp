@@ -29,7 +29,9 @@ class NavigationGraph {
   void Reset(std::size_t root_count);
   void AddVertex(const Hierarchy& h, NodeId id);
   /// Removes the vertex and its edges; returns its former neighbours (ascending). With
-  /// `former_edges`, also the edges themselves (in the same order).
+  /// `former_edges`, also the edges themselves (in the same order). Each neighbour's list loses
+  /// its entry for id by moving its last entry into that place (callers see that order). Costs
+  /// the degree.
   std::vector<NodeId> RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edges = nullptr);
   /// Adds the edge a-b (both directions) from edge = DoorBuilder::Compute(a, b).
   void AddEdge(NodeId a, const GraphEdge& edge_from_a);
@@ -60,6 +62,9 @@ class NavigationGraph {
  private:
   void Grow(NodeId id);
   std::vector<std::vector<GraphEdge>> adj_;
+  /// twin_[a][k]: where adj_[a][k]'s reverse entry sits in adj_[adj_[a][k].other], so that
+  /// RemoveVertex costs the degree, not a scan of each neighbour's list.
+  std::vector<std::vector<std::uint32_t>> twin_;
   std::vector<Vec3> room_;
   std::vector<std::uint8_t> present_;
   std::vector<NodeId> root_of_;
