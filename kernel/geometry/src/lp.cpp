@@ -225,6 +225,18 @@ LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
 
 namespace {
 
+// The variable box as rows (+x_j <= bound, -x_j <= bound for j < dim), written to out[0, 2 dim).
+void StageBoxRows(int dim, double bound, LpRow* out) {
+  for (int j = 0; j < dim; ++j) {
+    for (int s = 0; s < 2; ++s) {
+      LpRow& r = out[2 * j + s];
+      r.a.setZero();
+      r.a[j] = s == 0 ? 1.0 : -1.0;
+      r.b = bound;
+    }
+  }
+}
+
 // The multipliers mu of the projection of g on the working set's rows: G mu = M g with G the
 // rows' Gram matrix, by LDL^T with diagonal pivoting (k <= 4, written out: this runs at every
 // pivot of every door LP). False if the rows are nearly dependent (a pivot below 1e-9 of the
@@ -281,24 +293,24 @@ bool WorkingSetMultipliers(const LpRow* all, const int* work, int k, const LpVec
 // cold). `basis`, if given, receives the working set of an optimal end (count 0 otherwise).
 LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const LpVec& start,
                    LpWorkspace& ws, const LpOptions& options, int max_pivots, bool trusted_start,
-                   const LpBasis* warm = nullptr, LpBasis* basis = nullptr) {
+                   const LpBasis* warm = nullptr, LpBasis* basis = nullptr,
+                   bool box_follows_rows = false) {
   if (basis != nullptr) basis->count = 0;
   const int m = static_cast<int>(rows.size());
   const int total = m + 2 * dim;  // The rows, then the variable box (+x_j <= B, -x_j <= B).
-  if (ws.scratch.size() < static_cast<std::size_t>(total))
-    ws.scratch.resize(static_cast<std::size_t>(total));
-  LpRow* all = ws.scratch.data();
-  for (int i = 0; i < m; ++i) {
-    all[i] = rows[static_cast<std::size_t>(i)];
-    for (int j = dim; j < kLpMaxDim; ++j) all[i].a[j] = 0.0;
-  }
-  for (int j = 0; j < dim; ++j) {
-    for (int s = 0; s < 2; ++s) {
-      LpRow& r = all[m + 2 * j + s];
-      r.a.setZero();
-      r.a[j] = s == 0 ? 1.0 : -1.0;
-      r.b = options.bound;
+  const LpRow* all = rows.data();
+  // box_follows_rows: the caller staged the box rows (StageBoxRows) right after `rows`, and
+  // dim is kLpMaxDim (no padding), so the rows are read in place instead of copied.
+  if (!box_follows_rows) {
+    if (ws.scratch.size() < static_cast<std::size_t>(total))
+      ws.scratch.resize(static_cast<std::size_t>(total));
+    LpRow* staged = ws.scratch.data();
+    for (int i = 0; i < m; ++i) {
+      staged[i] = rows[static_cast<std::size_t>(i)];
+      for (int j = dim; j < kLpMaxDim; ++j) staged[i].a[j] = 0.0;
     }
+    StageBoxRows(dim, options.bound, staged + m);
+    all = staged;
   }
   // Maximise g·x with g = -c; padding entries stay zero so 4-vectors serve every dim.
   LpVec g = LpVec::Zero();
@@ -492,16 +504,22 @@ ChebyshevBall SolveStagedChebyshev(Rng& rng, LpWorkspace& ws, double cap, const 
   LpVec start(hint.x(), hint.y(), hint.z(), cap);
   for (const LpRow& r : ws.rows)
     start[3] = std::min(start[3], r.b - r.a.head<3>().dot(start.head<3>()));
+  // The box rows once, after the rows: both active-set calls read them in place.
+  const std::size_t m = ws.rows.size();
+  ws.rows.resize(m + 2 * kLpMaxDim);
+  StageBoxRows(kLpMaxDim, options.bound, ws.rows.data() + m);
+  const std::span<const LpRow> rows(ws.rows.data(), m);
   LpResult lp;
   lp.status = LpStatus::kGaveUp;  // A hint outside the variable box: Seidel's method only.
   // A warm start first (its vertex, if feasible); the cold start from the hint otherwise.
   if (method == LpMethod::kActiveSet && warm != nullptr && warm->count > 0)
-    lp = ActiveSet(4, c, ws.rows, start, ws, options, 0, true, warm, basis);
+    lp = ActiveSet(4, c, rows, start, ws, options, 0, true, warm, basis, true);
   if (lp.status == LpStatus::kGaveUp && method == LpMethod::kActiveSet && hint.allFinite() &&
       hint.cwiseAbs().maxCoeff() < options.bound && start[3] > -options.bound)
-    lp = ActiveSet(4, c, ws.rows, start, ws, options, 0, true, nullptr,
-                   basis);  // start feasible by construction
-  if (lp.status == LpStatus::kGaveUp) lp = SolveLp(4, c, ws.rows, rng, ws, options);
+    lp = ActiveSet(4, c, rows, start, ws, options, 0, true, nullptr, basis,
+                   true);  // start feasible by construction
+  if (lp.status == LpStatus::kGaveUp) lp = SolveLp(4, c, rows, rng, ws, options);
+  ws.rows.resize(m);
   ChebyshevBall ball;
   if (lp.status == LpStatus::kInfeasible) return ball;
   ball.center = lp.x.head<3>();
