@@ -38,6 +38,7 @@ struct NavigateArgs {
   std::vector<std::string> linear_solver = {"cholmod"};
   std::string out = "reports/out/navigate";
   bool cold_start = false;
+  bool qp_to_tolerance = false;
   std::string db;                   ///< Results database to add the trials to ("" = none).
   std::vector<std::string> import;  ///< navigation.jsonl files to add to --db (no flights).
   bool quiet = false;
@@ -192,7 +193,8 @@ int RunNavigate(const NavigateArgs& a) {
   md << "# Navigation\n\n"
      << "v_max " << a.v_max << " m/s, a_max " << a.a_max << " m/s², configuration `" << a.config
      << "`, seed " << a.seed << ", scale " << a.scale << ", commit " << context.commit
-     << ", warm start " << (a.cold_start ? "off" : "on") << ".\n\n"
+     << ", warm start " << (a.cold_start ? "off" : "on") << ", stop at a certified iterate "
+     << (a.qp_to_tolerance ? "off" : "on") << ".\n\n"
      << "| scenario | experiment | search | linear solver | prediction (s) | trials | success | "
         "reached | collisions (static/obstacle) | time to goal median (s) | flown / shortest "
         "free path median | replans | replan failures / stops | polyline fallbacks | replan "
@@ -209,6 +211,7 @@ int RunNavigate(const NavigateArgs& a) {
     cfg.trajectory.max_velocity = a.v_max;
     cfg.trajectory.max_acceleration = a.a_max;
     cfg.warm_start = !a.cold_start;
+    cfg.trajectory.accept_certified_iterate = !a.qp_to_tolerance;
     if (!a.quiet) std::cerr << name << ": building the roadmap\n";
     bench::NavigationWorld world(sc, cfg);
     // The cells of this scenario; random trials fly each pair in every cell before the next
@@ -345,6 +348,9 @@ Command AddNavigateCommand(CLI::App& dfsr) {
   cmd->add_flag("--cold-start", a->cold_start,
                 "plan every replan cold (no warm start of its timing and ADMM from the plan it "
                 "replaces): the baseline of the replanning latency");
+  cmd->add_flag("--qp-to-tolerance", a->qp_to_tolerance,
+                "run every trajectory QP to its tolerance instead of stopping at the first "
+                "certified ADMM iterate (TrajectoryOptions::accept_certified_iterate off)");
   cmd->add_option("--db", a->db,
                   "results database to add every trial to (dfsr report renders them)");
   cmd->add_option("--import", a->import, "navigation.jsonl files to add to --db instead of flying")

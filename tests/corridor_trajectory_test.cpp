@@ -190,7 +190,9 @@ TEST(CorridorTrajectory, AWarmStartGivesTheColdStartsTrajectory) {
   int compared = 0;
   for (int trial = 0; trial < 6; ++trial) {
     const RandomCorridor c = MakeCorridor(rng, 2 + static_cast<int>(rng.Below(4)));
-    const TrajectoryOptions o;
+    // A claim about the QP's optimum: run to tolerance, not stopped at a certified iterate.
+    TrajectoryOptions o;
+    o.accept_certified_iterate = false;
     const TrajectoryResult cold = PlanCorridorTrajectory(c.polys, c.waypoints, *solver, o);
     if (cold.source != TrajectorySource::kOptimised) continue;
     TrajectoryWarmStart warm;
@@ -216,6 +218,7 @@ TEST(CorridorTrajectory, TheNormalisedCostHasTheSameMinimiser) {
   const auto solver = LinearSolvers().Create("eigen_ldlt");
   const RandomCorridor c = MakeCorridor(rng, 3);
   TrajectoryOptions plain;
+  plain.accept_certified_iterate = false;  // A claim about the minimiser: run to tolerance.
   plain.normalize_cost = false;
   plain.qp.max_iterations = 20000;
   TrajectoryOptions normalised = plain;
@@ -244,6 +247,48 @@ TEST(CorridorTrajectory, ABadWarmStartIsRefused) {
   EXPECT_TRUE(testing::ThrowsErrorWith(
       [&] { PlanCorridorTrajectory(c.polys, c.waypoints, *solver, {}, {}, warm); },
       "control points"));
+}
+
+}  // namespace
+}  // namespace dfsr::planning
+
+namespace dfsr::planning {
+namespace {
+
+TEST(CorridorTrajectory, StoppingAtACertifiedIterateIsAsCertifiedAndCheaper) {
+  // TrajectoryOptions::accept_certified_iterate: the result passes the same certificate and
+  // the independent sampled check, and the QPs take fewer ADMM iterations than run to their
+  // tolerance (per corridor at most as many; in sum fewer).
+  RegisterNavigationVariants();
+  Rng rng(27);
+  const auto solver = LinearSolvers().Create("cholmod");
+  int iterations_on = 0, iterations_off = 0, accepted = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    const RandomCorridor c = MakeCorridor(rng, 2 + static_cast<int>(rng.Below(5)));
+    TrajectoryOptions on;
+    on.max_velocity = trial % 2 == 0 ? 1.0 : 6.5;
+    on.max_acceleration = trial % 2 == 0 ? 3.0 : 10.0;
+    TrajectoryOptions off = on;
+    off.accept_certified_iterate = false;
+    const TrajectoryResult a = PlanCorridorTrajectory(c.polys, c.waypoints, *solver, on);
+    const TrajectoryResult b = PlanCorridorTrajectory(c.polys, c.waypoints, *solver, off);
+    ASSERT_TRUE(a.certificate.ok) << a.certificate.why;
+    ASSERT_TRUE(b.certificate.ok) << b.certificate.why;
+    // The certificate is recomputed here from the returned trajectory, not taken on trust.
+    ASSERT_TRUE(CertifyTrajectory(a.trajectory, c.polys, on).ok);
+    for (std::size_t i = 0; i < c.polys.size(); ++i) {
+      const Sampled s = Sample(a.trajectory.pieces()[i], c.polys[i]);
+      EXPECT_LE(s.violation, 1e-9) << "trial " << trial << " piece " << i;
+      EXPECT_LE(s.speed, on.max_velocity * (1 + 1e-9));
+      EXPECT_LE(s.accel, on.max_acceleration * (1 + 1e-9));
+    }
+    if (a.attempts == b.attempts) EXPECT_LE(a.qp_iterations, b.qp_iterations) << "trial " << trial;
+    accepted += a.source == TrajectorySource::kOptimised;
+    iterations_on += a.qp_iterations;
+    iterations_off += b.qp_iterations;
+  }
+  EXPECT_GE(accepted, 6);
+  EXPECT_LT(iterations_on, iterations_off);
 }
 
 }  // namespace

@@ -210,3 +210,59 @@ TEST(QpSolver, AWorkspaceWithNewBoundsSolvesLikeAFreshSolveWithoutRefactoring) {
 
 }  // namespace
 }  // namespace dfsr::planning
+
+namespace dfsr::planning {
+namespace {
+
+TEST(QpSolver, AnAcceptanceTestStopsEarlyOnlyWithinItsTolerance) {
+  // Solve's `accept`: asked only at checks whose residuals are within accept_eps; the iterate
+  // it accepts is returned (kAccepted); one that never accepts leaves the solve unchanged.
+  RegisterNavigationVariants();
+  Rng rng(44);
+  const int n = 6, m = 8;
+  const MatrixXd p = RandomSpd(rng, n, 0.5);
+  VectorXd q(n), h(m);
+  MatrixXd g(m, n);
+  for (int i = 0; i < n; ++i) q[i] = rng.Uniform(-3, 3);
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < n; ++j) g(i, j) = rng.Uniform(-1, 1);
+    h[i] = rng.Uniform(0.1, 1.0);
+  }
+  const VectorXd lo = VectorXd::Constant(m, -std::numeric_limits<double>::infinity());
+  const QpProblem qp{Sparse(p), q, Sparse(g), lo, h};
+  QpOptions o;
+  o.eps_abs = o.eps_rel = 1e-9;
+  o.accept_eps = 1e-2;
+  const auto solver = LinearSolvers().Create("eigen_ldlt");
+  const QpResult full = SolveQp(qp, *solver, o);
+  ASSERT_EQ(full.status, QpStatus::kSolved);
+
+  int asked = 0;
+  VectorXd seen;
+  QpWorkspace ws(qp, *solver, o);
+  const QpResult early = ws.Solve({}, {}, [&](const VectorXd& x) {
+    ++asked;
+    seen = x;
+    // Within accept_eps (relative part bounded by the data's norms): the primal residual of
+    // the iterate's constraints is small.
+    EXPECT_LE(((g * x) - h).maxCoeff(), 0.1);
+    return true;
+  });
+  ASSERT_EQ(early.status, QpStatus::kAccepted);
+  EXPECT_EQ(asked, 1);
+  EXPECT_EQ(early.x, seen);
+  EXPECT_LT(early.iterations, full.iterations);
+  EXPECT_LT((early.x - full.x).lpNorm<Eigen::Infinity>(), 0.5);
+
+  QpWorkspace never(qp, *solver, o);
+  const QpResult same = never.Solve({}, {}, [](const VectorXd&) { return false; });
+  ASSERT_EQ(same.status, QpStatus::kSolved);
+  EXPECT_EQ(same.iterations, full.iterations);
+  EXPECT_EQ(same.x, full.x);
+
+  o.accept_eps = 0.0;
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { SolveQp(qp, *solver, o); }, "accept_eps"));
+}
+
+}  // namespace
+}  // namespace dfsr::planning

@@ -381,15 +381,30 @@ TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor, std:
             x0[static_cast<Eigen::Index>((i * static_cast<std::size_t>(n + 1) + k) * 3) + a] =
                 warm.control[i][k][a];
     }
-    const QpResult qr = ws->Solve(x0, y0);
+    std::vector<double> ts(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) ts[i] = stretch * t[i];
+    // The first ADMM iterate (within qp.accept_eps) whose trajectory passes the certificate.
+    PiecewiseBezier accepted;
+    Certificate accepted_certificate;
+    const QpWorkspace::Accept accept = [&](const Eigen::VectorXd& x) {
+      PiecewiseBezier traj = FromSolution(x, w, ts, n, o.order, start);
+      Certificate c = CertifyTrajectory(traj, corridor, o);
+      if (!c.ok) return false;
+      accepted = std::move(traj);
+      accepted_certificate = std::move(c);
+      return true;
+    };
+    const QpResult qr =
+        ws->Solve(x0, y0, o.accept_certified_iterate ? accept : QpWorkspace::Accept{});
     ++res.attempts;
     res.qp_iterations += qr.iterations;
     res.factorizations += qr.factorizations;
-    std::vector<double> ts(t.size());
-    for (std::size_t i = 0; i < t.size(); ++i) ts[i] = stretch * t[i];
-    if (qr.status == QpStatus::kSolved) {
-      PiecewiseBezier traj = FromSolution(qr.x, w, ts, n, o.order, start);
-      Certificate c = CertifyTrajectory(traj, corridor, o);
+    if (qr.status == QpStatus::kAccepted || qr.status == QpStatus::kSolved) {
+      // An accepted iterate is certified already; a solved one is certified here.
+      const bool solved = qr.status == QpStatus::kSolved;
+      PiecewiseBezier traj =
+          solved ? FromSolution(qr.x, w, ts, n, o.order, start) : std::move(accepted);
+      Certificate c = solved ? CertifyTrajectory(traj, corridor, o) : accepted_certificate;
       if (c.ok) {
         res.trajectory = std::move(traj);
         res.certificate = c;

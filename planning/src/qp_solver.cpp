@@ -67,6 +67,8 @@ const char* ToString(QpStatus s) {
   switch (s) {
     case QpStatus::kSolved:
       return "solved";
+    case QpStatus::kAccepted:
+      return "accepted";
     case QpStatus::kPrimalInfeasible:
       return "primal infeasible";
     case QpStatus::kMaxIterations:
@@ -91,8 +93,11 @@ struct QpWorkspace::Scaled {
 QpWorkspace::QpWorkspace(const QpProblem& qp, LinearSolver& solver, const QpOptions& o)
     : solver_(solver), options_(o), s_(std::make_unique<Scaled>()) {
   Check(qp);
-  if (!(o.rho > 0) || !(o.sigma > 0) || !(o.alpha > 0 && o.alpha < 2) || o.check_every < 1)
-    throw Error("SolveQp: options need rho > 0, sigma > 0, alpha in (0, 2), check_every >= 1");
+  if (!(o.rho > 0) || !(o.sigma > 0) || !(o.alpha > 0 && o.alpha < 2) || o.check_every < 1 ||
+      !(o.accept_eps > 0))
+    throw Error(
+        "SolveQp: options need rho > 0, sigma > 0, alpha in (0, 2), check_every >= 1, "
+        "accept_eps > 0");
   Scaled& w = *s_;
   const Eigen::Index n = qp.p.rows(), m = qp.a.rows();
   w.n = n;
@@ -186,7 +191,7 @@ void QpWorkspace::ResetRho() {
   s_->factored = false;
 }
 
-QpResult QpWorkspace::Solve(const VectorXd& x0, const VectorXd& y0) {
+QpResult QpWorkspace::Solve(const VectorXd& x0, const VectorXd& y0, const Accept& accept) {
   Scaled& w = *s_;
   const QpOptions& o = options_;
   const Eigen::Index n = w.n, m = w.m;
@@ -234,6 +239,15 @@ QpResult QpWorkspace::Solve(const VectorXd& x0, const VectorXd& y0) {
     if (res.primal_residual <= eps_p && res.dual_residual <= eps_d) {
       res.status = QpStatus::kSolved;
       break;
+    }
+    if (accept) {
+      const double ea = o.accept_eps;
+      if (res.primal_residual <= ea + ea * std::max(ax_n, z_n) &&
+          res.dual_residual <= ea + ea * std::max({px_n, aty_n, q_n}) &&
+          accept(d.cwiseProduct(x))) {
+        res.status = QpStatus::kAccepted;
+        break;
+      }
     }
     // Primal infeasibility: δy with A'δy ≈ 0 and u'max(δy,0) + l'min(δy,0) < 0 (unscaled).
     if (m > 0) {

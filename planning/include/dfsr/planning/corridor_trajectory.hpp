@@ -48,6 +48,14 @@ struct TrajectoryOptions {
   /// (n!/(n-3)!)² T^-5 ~ 1e3..1e5 against constraint rows of O(1); without this, QPs on the
   /// real map took 4 000 to 20 000 iterations, with it 40 to 3 000 (docs/MEASUREMENTS.md).
   bool normalize_cost = true;
+  /// Stop ADMM at the first iterate whose trajectory passes the certificate (ours): checked at
+  /// every convergence check once the residuals are within qp.accept_eps (1e-3). ADMM reaches
+  /// such residuals in tens to hundreds of iterations and then crawls to 1e-4 (real map: 2 000
+  /// to 12 000 iterations; most attempts that hit the cap were feasible, not infeasible), while
+  /// the certificate, not the QP tolerance, is what decides acceptance: the result is exactly
+  /// as certified as before, only less converged towards the jerk optimum
+  /// (docs/MEASUREMENTS.md, 2026-12-23).
+  bool accept_certified_iterate = true;
   /// The QP's options; its tolerances are looser than SolveQp's defaults because the result is
   /// certified exactly afterwards (and the margin absorbs the residual): 1e-4.
   QpOptions qp = LooseQp();

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <functional>
 #include <memory>
 
 #include "dfsr/planning/linear_solver.hpp"
@@ -53,9 +54,13 @@ struct QpOptions {
   double eq_rho_scale = 1e3;
   /// Ruiz equilibration passes (0: no scaling).
   int scaling_iterations = 10;
+  /// With an acceptance test (QpWorkspace::Solve's `accept`): it is asked at every check whose
+  /// residuals are within this (absolute and relative, looser than eps_abs/eps_rel).
+  double accept_eps = 1e-3;
 };
 
-enum class QpStatus { kSolved, kPrimalInfeasible, kMaxIterations };
+/// kAccepted: the caller's acceptance test took an iterate within accept_eps (not eps_abs).
+enum class QpStatus { kSolved, kAccepted, kPrimalInfeasible, kMaxIterations };
 const char* ToString(QpStatus s);
 
 struct QpResult {
@@ -87,8 +92,14 @@ class QpWorkspace {
   /// ρ back to options.rho (the next Solve factors again if it had adapted): for a problem
   /// whose last solve ended infeasible, where the adapted ρ fits the divergence, not a solution.
   void ResetRho();
-  /// Runs ADMM from x0 and y0 (unscaled primal and dual warm starts; empty: zero).
-  QpResult Solve(const Eigen::VectorXd& x0 = {}, const Eigen::VectorXd& y0 = {});
+  /// An early stop on the caller's own criterion, given the unscaled primal iterate: ADMM's
+  /// tolerance is a proxy when the caller checks the result exactly anyway (a certificate).
+  using Accept = std::function<bool(const Eigen::VectorXd& x)>;
+  /// Runs ADMM from x0 and y0 (unscaled primal and dual warm starts; empty: zero). With
+  /// `accept`, a check whose residuals are within options.accept_eps and whose x it accepts
+  /// ends the solve with kAccepted.
+  QpResult Solve(const Eigen::VectorXd& x0 = {}, const Eigen::VectorXd& y0 = {},
+                 const Accept& accept = {});
   /// Factorisations this workspace made (setup, ρ changes, equality pattern changes).
   std::size_t factorizations() const { return factorizations_; }
 
