@@ -130,6 +130,7 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"a_max", cfg.trajectory.max_acceleration},
                       {"prediction_horizon_s", cfg.prediction_horizon_s},
                       {"warm_start", cfg.warm_start},
+                      {"certified_stop", cfg.trajectory.accept_certified_iterate},
                       {"experiment", t.experiment},
                       {"index", t.index},
                       {"start", vec(t.start)},

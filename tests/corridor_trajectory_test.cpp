@@ -255,14 +255,26 @@ TEST(CorridorTrajectory, ABadWarmStartIsRefused) {
 namespace dfsr::planning {
 namespace {
 
+// ∫ |jerk|² dt by the midpoint rule (1 000 samples per piece).
+double JerkCost(const PiecewiseBezier& traj) {
+  double sum = 0.0;
+  for (const BezierPiece& p : traj.pieces()) {
+    const int k = 1000;
+    for (int i = 0; i < k; ++i)
+      sum += p.Evaluate(p.duration * (i + 0.5) / k, 3).squaredNorm() * p.duration / k;
+  }
+  return sum;
+}
+
 TEST(CorridorTrajectory, StoppingAtACertifiedIterateIsAsCertifiedAndCheaper) {
   // TrajectoryOptions::accept_certified_iterate: the result passes the same certificate and
   // the independent sampled check, and the QPs take fewer ADMM iterations than run to their
-  // tolerance (per corridor at most as many; in sum fewer).
+  // tolerance (per corridor with as many attempts at most as many; in sum fewer).
   RegisterNavigationVariants();
   Rng rng(27);
   const auto solver = LinearSolvers().Create("cholmod");
   int iterations_on = 0, iterations_off = 0, accepted = 0;
+  double worst_ratio = 0.0;
   for (int trial = 0; trial < 8; ++trial) {
     const RandomCorridor c = MakeCorridor(rng, 2 + static_cast<int>(rng.Below(5)));
     TrajectoryOptions on;
@@ -284,11 +296,21 @@ TEST(CorridorTrajectory, StoppingAtACertifiedIterateIsAsCertifiedAndCheaper) {
     }
     if (a.attempts == b.attempts) EXPECT_LE(a.qp_iterations, b.qp_iterations) << "trial " << trial;
     accepted += a.source == TrajectorySource::kOptimised;
+    // What it gives up: optimality. The run to tolerance is the optimum (within its residual),
+    // so the stopped iterate costs no less; on these corridors it costs at most 1.5 times as
+    // much (1.42 here; docs/MEASUREMENTS.md, 2026-12-23).
+    if (a.stretch == b.stretch) {
+      const double ratio = JerkCost(a.trajectory) / JerkCost(b.trajectory);
+      EXPECT_GE(ratio, 0.99) << "trial " << trial;
+      worst_ratio = std::max(worst_ratio, ratio);
+    }
     iterations_on += a.qp_iterations;
     iterations_off += b.qp_iterations;
   }
   EXPECT_GE(accepted, 6);
   EXPECT_LT(iterations_on, iterations_off);
+  EXPECT_LT(worst_ratio, 1.5);
+  RecordProperty("worst_jerk_cost_ratio", std::to_string(worst_ratio));
 }
 
 }  // namespace

@@ -9,9 +9,11 @@
 // property of Bézier curves the whole piece then lies in its polytope and its speed and
 // acceleration norms stay within their limits, at every instant. The certificate re-checks
 // exactly that on the solution (true rows, no margin): control points inside the rows within
-// Tolerance::kContain, derivative control points' norms within the limits. If the QP fails or
-// the certificate does, the pieces' durations are stretched and the QP solved again; after
-// `max_retimes` the door polyline flown rest to rest is returned (certified the same way).
+// Tolerance::kContain, derivative control points' norms within the limits (with
+// accept_certified_iterate, on ADMM's iterates as it goes: the first that passes is the
+// result). If the QP fails or the certificate does, the pieces' durations are stretched and the
+// QP solved again; after `max_retimes` the door polyline flown rest to rest is returned
+// (certified the same way).
 #pragma once
 
 #include <span>
