@@ -43,6 +43,7 @@ struct NavigateArgs {
   std::vector<std::string> linear_solver = {"cholmod"};
   std::string out = "reports/out/navigate";
   bool cold_start = false;
+  bool qp_to_tolerance = false;
   std::string db;                   ///< Results database to add the trials to ("" = none).
   std::vector<std::string> import;  ///< navigation.jsonl files to add to --db (no flights).
   int picture_trials = 3;           ///< Random trials (by index) that keep their pictures.
@@ -163,6 +164,7 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"tick_margin", cfg.tick_margin},
                       {"evade", cfg.evade},
                       {"evasions", f.evasions},
+                      {"certified_stop", cfg.trajectory.accept_certified_iterate},
                       {"experiment", t.experiment},
                       {"index", t.index},
                       {"start", vec(t.start)},
@@ -230,7 +232,8 @@ int RunNavigate(const NavigateArgs& a) {
   md << "# Navigation\n\n"
      << "v_max " << a.v_max << " m/s, a_max " << a.a_max << " m/s², configuration `" << a.config
      << "`, seed " << a.seed << ", scale " << a.scale << ", commit " << context.commit
-     << ", warm start " << (a.cold_start ? "off" : "on") << ".\n\n";
+     << ", warm start " << (a.cold_start ? "off" : "on") << ", stop at a certified iterate "
+     << (a.qp_to_tolerance ? "off" : "on") << ".\n\n";
   std::vector<reports::NavigationTrialRecord> records;  // Every trial, for the summary table.
   for (const std::string& name : a.scenarios) {
     datasets::ScenarioOptions so;
@@ -242,6 +245,7 @@ int RunNavigate(const NavigateArgs& a) {
     cfg.trajectory.max_velocity = a.v_max;
     cfg.trajectory.max_acceleration = a.a_max;
     cfg.warm_start = !a.cold_start;
+    cfg.trajectory.accept_certified_iterate = !a.qp_to_tolerance;
     if (!a.quiet) std::cerr << name << ": building the roadmap\n";
     bench::NavigationWorld world(sc, cfg);
     // The cells of this scenario; random trials fly each pair in every cell before the next
@@ -405,6 +409,9 @@ Command AddNavigateCommand(CLI::App& dfsr) {
   cmd->add_flag("--cold-start", a->cold_start,
                 "plan every replan cold (no warm start of its timing and ADMM from the plan it "
                 "replaces): the baseline of the replanning latency");
+  cmd->add_flag("--qp-to-tolerance", a->qp_to_tolerance,
+                "run every trajectory QP to its tolerance instead of stopping at the first "
+                "certified ADMM iterate (TrajectoryOptions::accept_certified_iterate off)");
   cmd->add_option("--db", a->db,
                   "results database to add every trial to (dfsr report renders them)");
   cmd->add_option("--import", a->import, "navigation.jsonl files to add to --db instead of flying")
