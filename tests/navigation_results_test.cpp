@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include "dfsr/geometry/rng.hpp"
 #include "dfsr/reports/navigation_pictures.hpp"
 #include "dfsr/reports/navigation_record.hpp"
+#include "dfsr/reports/navigation_report.hpp"
 #include "dfsr/reports/report.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/viz/corridor_figure.hpp"
@@ -222,15 +224,20 @@ TEST_F(NavigationResultsTest, TheReportRendersTheNavigationAndPredictionTables) 
   EXPECT_NE(md.find("commit `abc`"), std::string::npos);
   // Cell without prediction: 2/3 successes, 1 collision, latencies 11.5, 21.5, 31.5 ms: median
   // 21.5, update share 3/64.5.
-  EXPECT_NE(md.find("| sparse | random | astar(weight=1) | cholmod(mode=auto) | 0 | on | 3 | 2/3 | "
-                    "1 (0/1) |"),
+  EXPECT_NE(md.find("| sparse | random | astar(weight=1) | cholmod(mode=auto) | 0 | on | "
+                    "corridor_changed | off | off | 3 | 2/3 | 1 (0/1) | — | unclassified 1 |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("21.500"), std::string::npos);
-  EXPECT_NE(md.find("| 4 | 4/4 | 0 (0/0) |"), std::string::npos);
+  // Records without collision episodes (written before the causes) and no collision: 0.
+  EXPECT_NE(md.find("| 4 | 4/4 | 0 (0/0) | 0 | — |"), std::string::npos);
   // The comparison: three common pairs in both rows.
-  EXPECT_NE(md.find("| sparse | 0 | 3 | 2/3 | 1 (0/1) |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| sparse | 1.5 | 3 | 3/3 | 0 (0/0) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sparse | corridor_changed | off | off | 0 | 3 | 2/3 | 1 (0/1) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| sparse | corridor_changed | off | off | 1.5 | 3 | 3/3 | 0 (0/0) |"),
+            std::string::npos)
+      << md;
   bool csv = false;
   for (const std::string& c : res.csv)
     csv |= c.find("navigation_prediction.csv") != std::string::npos;
@@ -428,7 +435,8 @@ TEST_F(NavigationResultsTest, DamagedPicturesAreErrorsOrReadBackWhole) {
   EXPECT_EQ(errors + accepted, 600U);
 }
 
-TEST_F(NavigationResultsTest, ADatabaseWithoutThePictureTablesStillReports) {
+// A database written before the pictures and the collision causes lacks their tables.
+TEST_F(NavigationResultsTest, ADatabaseWithoutThePictureAndCollisionTablesStillReports) {
   const std::string path = (dir_ / "old.db").string();
   {
     ResultsDb(path).InsertNavigation(
@@ -436,7 +444,9 @@ TEST_F(NavigationResultsTest, ADatabaseWithoutThePictureTablesStillReports) {
   }
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db, "DROP TABLE navigation_snapshots; DROP TABLE navigation_tracks",
+  ASSERT_EQ(sqlite3_exec(db,
+                         "DROP TABLE navigation_snapshots; DROP TABLE navigation_tracks; "
+                         "DROP TABLE navigation_collisions",
                          nullptr, nullptr, nullptr),
             SQLITE_OK);
   sqlite3_close(db);
@@ -444,6 +454,42 @@ TEST_F(NavigationResultsTest, ADatabaseWithoutThePictureTablesStillReports) {
   EXPECT_EQ(res.navigation_trials, 1u);
   EXPECT_TRUE(res.navigation_pictures.empty());
   EXPECT_FALSE(fs::exists(dir_ / "report" / "navigation"));
+}
+
+// The cell table counts collision episodes by cause, and against the navigation every cause but
+// the obstacle's and the trial's (reports::CausedByNavigation, the rule bench's classifier uses).
+TEST(NavigationCellTable, CountsCollisionsByCauseAndThoseOfTheNavigation) {
+  std::vector<NavigationTrialRecord> trials(2);
+  for (NavigationTrialRecord& r : trials) {
+    r.scenario = "cluster";
+    r.experiment = "random";
+    r.search = "astar";
+    r.linear_solver = "cholmod";
+  }
+  trials[1].index = 1;
+  for (const char* cause : {"obstacle_overtook_robot", "stale_tick", "start_in_collision"}) {
+    NavigationCollision e;
+    e.cause = cause;
+    trials[0].collision_episodes.push_back(e);
+  }
+  trials[0].collisions = trials[0].obstacle_collisions = 3;
+  NavigationCollision left;
+  left.cause = "left_corridor";
+  trials[1].collision_episodes.push_back(left);
+  trials[1].collisions = trials[1].obstacle_collisions = 1;
+  const Table t = NavigationCellTable(trials);
+  ASSERT_EQ(t.rows.size(), 1u);
+  auto column = [&](const std::string& name) {
+    const auto it = std::find(t.header.begin(), t.header.end(), name);
+    EXPECT_NE(it, t.header.end()) << name;
+    return t.rows[0].at(static_cast<std::size_t>(it - t.header.begin()));
+  };
+  EXPECT_EQ(column("navigation-caused"), "2");
+  EXPECT_EQ(column("collisions by cause"),
+            "left_corridor 1, obstacle_overtook_robot 1, stale_tick 1, start_in_collision 1");
+  EXPECT_FALSE(CausedByNavigation("obstacle_overtook_robot"));
+  EXPECT_FALSE(CausedByNavigation("start_in_collision"));
+  EXPECT_TRUE(CausedByNavigation("stale_plan"));
 }
 
 // The colour at a world point of a panel (pixel under its projection).
