@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "dfsr/bench/flight_pictures.hpp"
 #include "dfsr/bench/collision_cause.hpp"
+#include "dfsr/bench/flight_pictures.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
 #include "dfsr/planning/corridor.hpp"
 #include "dfsr/planning/corridor_trajectory.hpp"
