@@ -2,9 +2,11 @@
 // NavigationTrialFromJson), pictures included: every key is type-checked; the pictures of a line
 // it accepts must survive PicturesToJson and come back equal, and so must each snapshot as the
 // results database stores it (one row per snapshot).
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 
+#include "dfsr/geometry/types.hpp"  // dfsr::Error, the one refusal a target accepts
 #include "dfsr/reports/navigation_record.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
