@@ -379,19 +379,20 @@ Command AddNavigateCommand(CLI::App& dfsr) {
       ->delimiter(',')
       ->check(OneOf("replan trigger", {"corridor_changed", "trajectory_invalid"}))
       ->capture_default_str();
-  cmd->add_option("--tick-margin", a->tick_margin,
-                  "off (the paper's) or on (ours): place each moving box inflated by how far it "
-                  "moved over the last tick; a list runs one cell each")
-      ->delimiter(',')
-      ->check(OneOf("tick margin", {"off", "on"}))
-      ->capture_default_str();
-  cmd->add_option("--evade", a->evade,
-                  "off (the paper's: stop) or on (ours): when no corridor is found because the "
-                  "robot is inside a placed obstacle box, fly to the box's nearest exit; a list "
-                  "runs one cell each")
-      ->delimiter(',')
-      ->check(OneOf("evade", {"off", "on"}))
-      ->capture_default_str();
+  // Our switches of the flight, off (the paper's) or on; a list runs one cell each.
+  auto add_switch = [&](const char* flag, std::vector<std::string>& values, const char* what,
+                        const std::string& help) {
+    cmd->add_option(flag, values, help + "; a list runs one cell each")
+        ->delimiter(',')
+        ->check(OneOf(what, {"off", "on"}))
+        ->capture_default_str();
+  };
+  add_switch("--tick-margin", a->tick_margin, "tick margin",
+             "off (the paper's) or on (ours): place each moving box inflated by how far it "
+             "moved over the last tick");
+  add_switch("--evade", a->evade, "evade",
+             "off (the paper's: stop) or on (ours): when no corridor is found because the robot "
+             "is inside a placed obstacle box, fly to the box's nearest exit");
   cmd->add_option("--search", a->search, "path search variants (astar, dijkstra), one cell each")
       ->delimiter(',')
       ->check(AcceptedBy(

@@ -3,9 +3,11 @@
 // dynamic safety, and the initial roadmap back once every obstacle has left.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <ctime>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "dfsr/bench/named_configs.hpp"
@@ -264,6 +266,18 @@ TEST(ScenarioRunner, FaithfulPassesTheOraclesOnAReducedMap) {
     EXPECT_EQ(exact.checks.graph_mismatches, 0U) << name;
     EXPECT_EQ(exact.checks.restore_mismatches, 0U) << name;
   }
+}
+
+// The timed regions' two clocks: a sleep (another process holding the core, as far as this one
+// can tell) advances wall time by its length and the CPU clock by next to nothing.
+TEST(ScenarioRunner, TheCpuClockLeavesOutTimeTheProcessDidNotRun) {
+  const double wall0 = bench::TimedRegionNow(false), cpu0 = bench::TimedRegionNow(true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const double wall = bench::TimedRegionNow(false) - wall0;
+  const double cpu = bench::TimedRegionNow(true) - cpu0;
+  EXPECT_GE(wall, 0.199);
+  EXPECT_LT(cpu, 0.05);
+  EXPECT_GE(cpu, 0.0);
 }
 
 // The CPU clock (RunConfig::cpu_clock) times the same regions by the process's CPU time: the

@@ -25,9 +25,14 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-/// The clock of the timed regions (t_d, t_r, t_g, tick; RunConfig::cpu_clock), in seconds:
-/// wall time (steady_clock), or the CPU time of the whole process (user + sys of all its
-/// threads), which leaves out the time other processes held the cores of a shared machine.
+std::string Text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
 double TimedRegionNow(bool cpu) {
   if (cpu) {
     timespec t{};
@@ -36,14 +41,6 @@ double TimedRegionNow(bool cpu) {
   }
   return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
 }
-
-std::string Text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 PolyhedronizationOptions PolyhedronizationFor(const RunConfig& cfg,
                                               const datasets::ScenarioRoadmap& own) {

@@ -19,6 +19,12 @@ namespace dfsr::bench {
 /// The variants of the named `default` configuration (NamedConfig("default").variants).
 const variants::SeamSpecs& DefaultVariants();
 
+/// The clock of the timed regions (t_d, t_r, t_g, tick; RunConfig::cpu_clock), in seconds
+/// from an arbitrary origin: wall time (steady_clock), or the CPU time of the whole process
+/// (user + sys of all its threads, CLOCK_PROCESS_CPUTIME_ID), which leaves out the time other
+/// processes held the cores of a shared machine.
+double TimedRegionNow(bool cpu);
+
 struct RunConfig {
   std::string config = "default";  ///< Name of the configuration in reports.
   /// One canonical spec per seam (variants/seams.hpp); the default is the named `default`
