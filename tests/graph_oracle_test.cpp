@@ -5,14 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <tuple>
 #include <vector>
 
 #include "dfsr/roadmap/oracles.hpp"
+#include "dfsr/variants/brute_stabbing.hpp"
 #include "dfsr/variants/exact_safety.hpp"
 #include "dfsr/variants/graph_oracle.hpp"
 #include "dfsr/variants/oracle_lp.hpp"
+#include "dfsr/variants/stabbing_queries.hpp"
 #include "support/roadmap_fixture.hpp"
 
 namespace dfsr {
@@ -343,6 +346,59 @@ TEST(PointQueryAttribution, TheCloudQuerySamplesOnlyTheSurfaceOfTheBoxItWasGiven
   // Asked with a box whose surface passes through the root, the cloud finds it.
   const Obb asked = Obb::FromYaw(Vec3(1.0, 0.0, 0.0), 0.0, Vec3::Constant(0.8));  // Face x = 0.
   EXPECT_FALSE(oracle::IsKnownPointQueryMiss(h, inside, pose, 0.2, cloud, &asked));
+}
+
+// The box's top face coplanar with a root's top, as a person's inflated box under the real
+// scan's ceiling (real_faithful, event 293): the top face's sample rounds one ulp above the
+// root, so the cloud query (its own code, asked here as a cross-check) misses the root, and so
+// must the model. Deciding "in the root's box" by the padded outer bounds called it found.
+TEST(PointQueryAttribution, ASampleOneUlpOutsideTheRootIsAMissAsTheQuerySeesIt) {
+  const Obb pose = Obb::FromYaw(Vec3(0.0, 0.0, 0.98), 0.0, Vec3(0.8, 0.8, 0.9));
+  const double r = 0.2;
+  const Obb inflated = pose.Inflated(r);
+  const double sample_top = inflated.center.z() + inflated.half.z();  // The top face's samples.
+  const double root_top = std::nextafter(sample_top, 0.0);
+  Hierarchy h;
+  const NodeId root = h.AddRoot(Piece::FromPolytope(
+      Polytope::FromAabb(Aabb::FromCorners(Vec3(-0.1, -0.1, 1.5), Vec3(0.1, 0.1, root_top)))));
+  ASSERT_EQ(h[root].piece.geometry.aabb.hi.z(), root_top);
+  // The cloud (spacing 0.5 over half 1) has a sample at x = y = 0 on the top face, one ulp
+  // above the root, and none in it; the root meets the box deeply.
+  variants::BruteStabbing index;
+  index.Build(std::vector<Aabb>{h[root].piece.geometry.aabb});
+  std::vector<int> candidates;
+  variants::CloudQuery(0.5).Candidates(index, inflated, candidates);
+  EXPECT_TRUE(candidates.empty());
+  const oracle::PointQueryModel cloud{0.5, /*surface=*/true};
+  EXPECT_TRUE(oracle::IsKnownPointQueryMiss(h, root, pose, r, cloud));
+  // One ulp higher, the root holds the sample: found by both.
+  Hierarchy h2;
+  const NodeId touching = h2.AddRoot(Piece::FromPolytope(
+      Polytope::FromAabb(Aabb::FromCorners(Vec3(-0.1, -0.1, 1.5), Vec3(0.1, 0.1, sample_top)))));
+  index.Build(std::vector<Aabb>{h2[touching].piece.geometry.aabb});
+  variants::CloudQuery(0.5).Candidates(index, inflated, candidates);
+  EXPECT_EQ(candidates, std::vector<int>{0});
+  EXPECT_FALSE(oracle::IsKnownPointQueryMiss(h2, touching, pose, r, cloud));
+}
+
+// The model finds at least what the index finds: a root whose cached box (the index's) holds a
+// sample is found even if its exact box does not (rounding), and one whose exact box holds a
+// sample is found even if a shrunk cached box does not (a bug must not become a miss).
+TEST(PointQueryAttribution, ARootIsFoundByItsExactBoxOrByTheBoxTheIndexHolds) {
+  Hierarchy h;
+  auto root = [&](const Vec3& lo, const Vec3& hi) {
+    return h.AddRoot(Piece::FromPolytope(Polytope::FromAabb(Aabb::FromCorners(lo, hi))));
+  };
+  // Samples at -1, -0.5, 0, 0.5, 1 per axis (half 1 after inflation, spacing 0.5).
+  const Obb pose = Obb::FromYaw(Vec3::Zero(), 0.0, Vec3::Constant(0.8));
+  const oracle::PointQueryModel points{0.5};
+  const NodeId between = root(Vec3::Constant(0.1), Vec3::Constant(0.4));
+  ASSERT_TRUE(oracle::IsKnownPointQueryMiss(h, between, pose, 0.2, points));
+  h[between].piece.geometry.aabb.lo = Vec3::Constant(-0.1);  // Now holds the sample at 0.
+  EXPECT_FALSE(oracle::IsKnownPointQueryMiss(h, between, pose, 0.2, points));
+  const NodeId on_a_sample = root(Vec3::Constant(-0.1), Vec3::Constant(0.4));
+  h[on_a_sample].piece.geometry.aabb.lo = Vec3::Constant(0.1);  // Shrunk past the sample.
+  EXPECT_FALSE(oracle::IsKnownPointQueryMiss(h, on_a_sample, pose, 0.2, points));
 }
 
 }  // namespace

@@ -93,8 +93,8 @@ Cube VoxelCube(const OccupancyGrid& grid, int i, int j, int k) {
 
 namespace {
 
-// max s·x_k over the rows by CGAL's exact LP, rounded outwards; nullopt if empty or unbounded.
-std::optional<double> ExactSide(std::span<const Halfspace> rows, int k, double s) {
+// max s·x_k over the rows by CGAL's exact LP, exactly; nullopt if empty or unbounded.
+std::optional<ExactQuotient> ExactMax(std::span<const Halfspace> rows, int k, double s) {
   using Program = CGAL::Quadratic_program<double>;
   Program lp(CGAL::SMALLER, false, 0.0, false, 0.0);
   int i = 0;
@@ -106,7 +106,14 @@ std::optional<double> ExactSide(std::span<const Halfspace> rows, int k, double s
   lp.set_c(k, -s);  // min -s x_k = -max s x_k.
   const CGAL::Quadratic_program_solution<Exact> sol = CGAL::solve_linear_program(lp, Exact());
   if (!sol.is_optimal()) return std::nullopt;
-  const double v = -CGAL::to_double(sol.objective_value());
+  return -sol.objective_value();
+}
+
+// The same side rounded outwards (a bound on x_k: max for s = 1, min for s = -1).
+std::optional<double> ExactSide(std::span<const Halfspace> rows, int k, double s) {
+  const std::optional<ExactQuotient> m = ExactMax(rows, k, s);
+  if (!m) return std::nullopt;
+  const double v = CGAL::to_double(*m);
   return s * (v + 1e-15 * (1.0 + std::abs(v)));  // to_double is within an ulp.
 }
 
@@ -270,7 +277,32 @@ bool IsKnownPointQueryMiss(const Hierarchy& h, NodeId leaf, const Obb& pose, dou
   const std::span<const Halfspace> rows = h[root].piece.poly.rows();
   const InflatedBox box = InflateFromPose(pose, robot_radius);
   if (!HoldsBall(rows, box.rows, box.corners)) return false;  // The exact query misses it too.
-  const Aabb bounds = RowBounds(rows).Padded(1e-9);
+  // A sample is in the root's box when it is in the exact box of the root's rows (each side an
+  // exact LP, solved when a sample first needs it, compared exactly with the sample's double)
+  // or in the box the index holds (the root's cached bounds, which may stick out of the exact
+  // box by the vertices' rounding): so the model finds at least every root the query finds,
+  // and a cached box shrunk by a bug cannot make a found root a miss. Deciding the exact box
+  // by the padded outer bounds alone called a sample 1 ulp above a root's top found
+  // (docs/MEASUREMENTS.md, 2026-12-23, session 18).
+  const Aabb outer = RowBounds(rows).Padded(1e-9);  // Outside it: outside the exact box.
+  const Aabb& cached = h[root].piece.geometry.aabb;
+  std::array<std::optional<ExactQuotient>, 6> side;  // max s·x_k, index 2k (s = 1) or 2k + 1.
+  std::array<bool, 6> solved{};
+  auto in_exact_box = [&](const Vec3& p) {
+    if (!outer.Contains(p)) return false;
+    for (int k = 0; k < 3; ++k)
+      for (int t = 0; t < 2; ++t) {
+        const double s = t == 0 ? 1.0 : -1.0;
+        const auto i = static_cast<std::size_t>(2 * k + t);
+        if (!solved[i]) {
+          side[i] = ExactMax(rows, k, s);
+          solved[i] = true;
+        }
+        // An LP that fails (cannot happen for a root) leaves the sample found: not a miss.
+        if (side[i] && ExactQuotient(Exact(s * p[k])) > *side[i]) return false;
+      }
+    return true;
+  };
   const Obb& sampled = asked ? *asked : pose;
   const Vec3 half = sampled.half + Vec3::Constant(robot_radius);
   int n[3];
@@ -282,7 +314,8 @@ bool IsKnownPointQueryMiss(const Hierarchy& h, NodeId leaf, const Obb& pose, dou
         const bool on_face = i == 0 || i == n[0] || j == 0 || j == n[1] || k == 0 || k == n[2];
         if (query.surface && !on_face) continue;
         const Vec3 u(-1.0 + 2.0 * i / n[0], -1.0 + 2.0 * j / n[1], -1.0 + 2.0 * k / n[2]);
-        if (bounds.Contains(sampled.center + sampled.rotation * u.cwiseProduct(half)))
+        const Vec3 p = sampled.center + sampled.rotation * u.cwiseProduct(half);
+        if (cached.Contains(p) || in_exact_box(p))
           return false;  // The points found the root: the violation is not explained.
       }
   return true;

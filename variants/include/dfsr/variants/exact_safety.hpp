@@ -113,9 +113,11 @@ struct PointQueryModel {
 /// Whether a dynamic violation of `leaf` against obstacle pose `pose` is a known miss of the
 /// inexact point query, a checked claim: true only if the exact box query finds the leaf's
 /// root (the root's rows meet the inflated box in a ball of radius > 1e-7 m, by HoldsBall) and
-/// no sample of the query lies in the root's bounding box computed from its rows (padded by
-/// 1e-9 m: a sample on the boundary counts as found). Anything else - the points found the
-/// root and a leaf still meets the box - is a decomposition, index or query bug.
+/// no sample of the query lies in the root's bounding box: neither in the exact box of the
+/// root's rows (CGAL's exact LP per side, compared exactly; a sample on the boundary counts as
+/// found) nor in the box the stabbing index holds for it (the root's cached bounds, which
+/// vertex rounding can make an ulp or so larger). Anything else - the points found the root
+/// and a leaf still meets the box - is a decomposition, index or query bug.
 /// `asked`: the (uninflated) box the roadmap was given when it is not `pose` (the paper's PCA
 /// fit to the obstacle's cloud); the query's samples are then over its inflation, while the
 /// exact query is still asked with the true pose.
