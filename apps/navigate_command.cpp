@@ -2,6 +2,7 @@
 // built-in scenarios, one cell per scenario x experiment; writes navigation.jsonl (one trial a
 // line; the blocked-path trial and a few random ones with snapshots for the report's pictures)
 // and navigation.md (the summary table, reports::NavigationCellTable) into --out.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -31,6 +32,7 @@ struct NavigateArgs {
   std::vector<std::string> experiments = {"blocked", "random"};
   std::string config = "default";
   int trials = 100;
+  std::vector<int> pairs;  ///< Only these random pairs (by index) of the draw ("" = all).
   std::uint64_t seed = 1;
   double scale = 1.0;
   double v_max = 1.0;
@@ -109,6 +111,10 @@ nlohmann::json CellJson(const std::string& scenario, const std::string& experime
     cell["replan_trigger"] = bench::ToString(cfg.replan_trigger);
   if (cfg.tick_margin) cell["tick_margin"] = true;
   if (cfg.evade) cell["evade"] = true;
+  if (experiment == "random" && !a.pairs.empty()) {
+    cell["pairs"] = a.pairs;
+    cell["trials"] = a.pairs.size();
+  }
   return cell;
 }
 
@@ -312,10 +318,15 @@ int RunNavigate(const NavigateArgs& a) {
             });
         continue;
       }
-      for (const bench::RandomPair& pair : bench::DrawRandomPairs(world, a.trials, a.seed))
+      // --pairs: the same draw (its first pairs do not depend on how many are drawn), only
+      // the listed ones flown.
+      const int draw = a.pairs.empty() ? a.trials : *std::ranges::max_element(a.pairs) + 1;
+      for (const bench::RandomPair& pair : bench::DrawRandomPairs(world, draw, a.seed)) {
+        if (!a.pairs.empty() && std::ranges::find(a.pairs, pair.index) == a.pairs.end()) continue;
         for (Cell& c : cells)
           if (c.experiment == experiment)
             fly(c, [&] { return bench::FlyRandomPair(world, pair, true); });
+      }
     }
   }
   bool all_ok = true;  // Every blocked-path trial succeeded.
@@ -355,6 +366,11 @@ Command AddNavigateCommand(CLI::App& dfsr) {
   cmd->add_option("--trials", a->trials, "random start-goal pairs per scenario")
       ->check(IntegerIn(1, 100000))
       ->capture_default_str();
+  cmd->add_option("--pairs", a->pairs,
+                  "fly only these random pairs, by index of the draw (0-based; replaces "
+                  "--trials): a collision's pair again without the pairs before it")
+      ->delimiter(',')
+      ->check(IntegerIn(0, 100000));
   cmd->add_option("--seed", a->seed, "scenario and trial seed")->capture_default_str();
   cmd->add_option("--scale", a->scale, "map footprint scale (1 = paper)")
       ->check(NumberIn(0.0, 4.0, true))

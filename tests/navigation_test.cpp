@@ -215,6 +215,29 @@ TEST_F(NavigationTest, AnObstacleDrivenIntoTheRobotIsTheObstacles) {
   EXPECT_EQ(f.collisions, f.episodes.size());
 }
 
+// The random pairs start and end clear of the scenario's moving obstacles over the first
+// kPairClearanceS of the flight (DrawRandomPairs' rule): a start in a box's path at take-off
+// was a collision no planner could avoid (cluster pair 75, real pair 14 of 100).
+TEST_F(NavigationTest, RandomPairsStartClearOfTheMovingObstacles) {
+  ASSERT_FALSE(scenario_->obstacles.empty());
+  const std::vector<RandomPair> pairs = DrawRandomPairs(*world_, 60, 1, 4.0);
+  const double r = scenario_->robot_radius;
+  for (const RandomPair& pair : pairs)
+    for (const datasets::DynamicObstacle& d : scenario_->obstacles)
+      for (int k = 0; k <= 287; ++k) {  // Not the draw's own 10 ms samples.
+        const double t = pair.t0 + kPairClearanceS * k / 287.0;
+        EXPECT_GT(DistanceToBox(d.PoseAt(t), pair.start), r) << pair.index << " t " << t;
+        EXPECT_GT(DistanceToBox(d.PoseAt(t), pair.goal), r) << pair.index << " t " << t;
+      }
+  // The draw is sequential: the first N pairs do not depend on how many are drawn.
+  const std::vector<RandomPair> fewer = DrawRandomPairs(*world_, 20, 1, 4.0);
+  for (std::size_t i = 0; i < fewer.size(); ++i) {
+    EXPECT_EQ(fewer[i].start, pairs[i].start) << i;
+    EXPECT_EQ(fewer[i].goal, pairs[i].goal) << i;
+    EXPECT_EQ(fewer[i].t0, pairs[i].t0) << i;
+  }
+}
+
 // The replanning switch: the same pairs, far fewer replans when only an invalidated
 // trajectory triggers one, and no collision the navigation caused with the switches on.
 TEST_F(NavigationTest, TheValidityTriggerReplansLessAndTheSwitchesFlySafely) {
@@ -258,6 +281,32 @@ TEST_F(NavigationTest, EvasionLeavesABoxTheRobotIsInWhereThePaperStops) {
   EXPECT_EQ(evaded.collisions, 1U);  // Inside the box from the start, then out of it.
   ASSERT_EQ(evaded.episodes.size(), 1U);
   EXPECT_EQ(evaded.episodes[0].cause, CollisionCause::kStartInCollision);
+}
+
+// A plan starts where its corridor holds the robot: an evasion's reference leaves the box
+// before the robot (which tracks it with a lag), and a plan made from the reference alone
+// began in a polytope the robot was not in (cluster pair 90's `left_corridor`).
+TEST_F(NavigationTest, APlanAfterAnEvasionStartsInAPolytopeHoldingTheRobot) {
+  const RandomPair pair = DrawRandomPairs(*world_, 1, 13, 4.0).front();
+  datasets::DynamicObstacle parked;
+  parked.kind = "parked";
+  parked.half = Vec3(0.3, 0.3, 0.3);
+  parked.waypoints = {pair.start, pair.start + Vec3(0.1, 0, 0)};
+  FlightObstacle o;
+  o.motion = &parked;
+  o.stop_after = 0.0;
+  world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, false, true);
+  const FlightResult f = world_->Fly(pair.start, pair.goal, {o}, true);
+  world_->SetReplanning(ReplanTrigger::kCorridorChanged, false, false);
+  EXPECT_TRUE(f.reached) << f.failure;
+  ASSERT_GE(f.evasions, 1U);
+  ASSERT_FALSE(f.pictures.snapshots.empty());
+  for (const FlightSnapshot& s : f.pictures.snapshots) {
+    if (s.role == "before") continue;  // The replaced plan, shown beside the new one.
+    ASSERT_FALSE(s.corridor.empty());
+    EXPECT_TRUE(s.corridor.front().Contains(s.robot, 1e-6))
+        << s.role << " at t = " << s.time_s << ": robot " << s.robot.transpose();
+  }
 }
 
 TEST(ReplanTrigger, NamesRoundTripAndABadOneIsAnError) {

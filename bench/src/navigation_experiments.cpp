@@ -22,6 +22,18 @@ Vec3 RandomFreePoint(NavigationWorld& world, Rng& rng) {
   throw Error("navigate: no free point found in the roadmap of '" + world.scenario().name + "'");
 }
 
+// p is farther than the robot radius and 5 cm (motion between the 10 ms samples: obstacles
+// move at most 2 m/s) from every moving obstacle over the first kPairClearanceS of a flight
+// whose obstacles start at time offset t0.
+bool ClearOfMovingObstacles(const datasets::Scenario& sc, const Vec3& p, double t0) {
+  const int samples = static_cast<int>(std::ceil(kPairClearanceS / 0.01));
+  for (const datasets::DynamicObstacle& d : sc.obstacles)
+    for (int k = 0; k <= samples; ++k)
+      if (DistanceToBox(d.PoseAt(t0 + kPairClearanceS * k / samples), p) <= sc.robot_radius + 0.05)
+        return false;
+  return true;
+}
+
 }  // namespace
 
 Trial RunBlockedPath(NavigationWorld& world, std::uint64_t seed, double min_distance,
@@ -86,6 +98,10 @@ std::vector<RandomPair> DrawRandomPairs(NavigationWorld& world, int count, std::
     pair.start = s;
     pair.goal = g;
     pair.t0 = rng.Uniform(0.0, 60.0);
+    // Drawn again (the offset too) when a moving obstacle covers the start or the goal at
+    // take-off; pairs are accepted in draw order, so the first N do not depend on the count.
+    if (!ClearOfMovingObstacles(sc, s, pair.t0) || !ClearOfMovingObstacles(sc, g, pair.t0))
+      continue;
     out.push_back(pair);
   }
   return out;

@@ -33,6 +33,12 @@ struct RandomPair {
   double t0 = 0.0;
 };
 
+/// A random pair's start and goal lie farther than the robot radius from every moving obstacle
+/// of the scenario (its true box) over this long from the flight's start (s): a robot drawn
+/// into a box's path at take-off could not avoid it, whatever the planner (2 s: the longest
+/// prediction horizon measured, 1 s, and a second to leave).
+inline constexpr double kPairClearanceS = 2.0;
+
 /// The pairs RunRandomTrials flies, drawn as it describes (the same for every navigation
 /// variant on one roadmap: the roadmap is back in its initial state after every flight).
 std::vector<RandomPair> DrawRandomPairs(NavigationWorld& world, int count, std::uint64_t seed,
@@ -41,8 +47,9 @@ std::vector<RandomPair> DrawRandomPairs(NavigationWorld& world, int count, std::
 Trial FlyRandomPair(NavigationWorld& world, const RandomPair& pair, bool keep_track = false);
 
 /// `count` random trials: start and goal free c-space voxel centres in leaves, at least
-/// `min_distance` m apart, joined by a free voxel path and by a corridor of the obstacle-free
-/// roadmap, the scenario's obstacles moving from a random time offset.
+/// `min_distance` m apart, clear of the moving obstacles over the first kPairClearanceS, joined by
+/// a free voxel path and by a corridor of the obstacle-free roadmap, the scenario's obstacles
+/// moving from a random time offset.
 std::vector<Trial> RunRandomTrials(NavigationWorld& world, int count, std::uint64_t seed,
                                    double min_distance = 5.0);
 
