@@ -170,6 +170,8 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"tick_margin", cfg.tick_margin},
                       {"evade", cfg.evade},
                       {"evasions", f.evasions},
+                      {"plans_from_robot", f.plans_from_robot},
+                      {"plans_not_holding_robot", f.plans_not_holding_robot},
                       {"certified_stop", cfg.trajectory.accept_certified_iterate},
                       {"experiment", t.experiment},
                       {"index", t.index},

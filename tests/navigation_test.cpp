@@ -283,30 +283,18 @@ TEST_F(NavigationTest, EvasionLeavesABoxTheRobotIsInWhereThePaperStops) {
   EXPECT_EQ(evaded.episodes[0].cause, CollisionCause::kStartInCollision);
 }
 
-// A plan starts where its corridor holds the robot: an evasion's reference leaves the box
-// before the robot (which tracks it with a lag), and a plan made from the reference alone
-// began in a polytope the robot was not in (cluster pair 90's `left_corridor`).
-TEST_F(NavigationTest, APlanAfterAnEvasionStartsInAPolytopeHoldingTheRobot) {
-  const RandomPair pair = DrawRandomPairs(*world_, 1, 13, 4.0).front();
-  datasets::DynamicObstacle parked;
-  parked.kind = "parked";
-  parked.half = Vec3(0.3, 0.3, 0.3);
-  parked.waypoints = {pair.start, pair.start + Vec3(0.1, 0, 0)};
-  FlightObstacle o;
-  o.motion = &parked;
-  o.stop_after = 0.0;
-  world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, false, true);
-  const FlightResult f = world_->Fly(pair.start, pair.goal, {o}, true);
+// A plan starts where its corridor holds the robot. The robot tracks its reference with a
+// lag (a stop's overshoot, an evasion whose reference has left the box first), and a plan made
+// from the reference alone began in a polytope the robot was not in (cluster pair 90's
+// `left_corridor`). Pair 29 of this draw meets that case once (found by flying 40 pairs).
+TEST_F(NavigationTest, EveryPlanStartsInAPolytopeHoldingTheRobot) {
+  const RandomPair pair = DrawRandomPairs(*world_, 30, 3, 4.0).back();
+  world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true);
+  const FlightResult f = FlyRandomPair(*world_, pair).flight;
   world_->SetReplanning(ReplanTrigger::kCorridorChanged, false, false);
-  EXPECT_TRUE(f.reached) << f.failure;
-  ASSERT_GE(f.evasions, 1U);
-  ASSERT_FALSE(f.pictures.snapshots.empty());
-  for (const FlightSnapshot& s : f.pictures.snapshots) {
-    if (s.role == "before") continue;  // The replaced plan, shown beside the new one.
-    ASSERT_FALSE(s.corridor.empty());
-    EXPECT_TRUE(s.corridor.front().Contains(s.robot, 1e-6))
-        << s.role << " at t = " << s.time_s << ": robot " << s.robot.transpose();
-  }
+  EXPECT_GE(f.plans_from_robot, 1U) << "the case this test is about did not arise";
+  EXPECT_EQ(f.plans_not_holding_robot, 0U);
+  EXPECT_EQ(f.navigation_collisions(), 0U);
 }
 
 TEST(ReplanTrigger, NamesRoundTripAndABadOneIsAnError) {

@@ -526,7 +526,20 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     st.velocity = vr;
     st.acceleration = ar;
     std::optional<Plan> next_plan = plan(pr, st);
+    // A plan starts at the reference, which the robot tracks with a lag: after a stop's
+    // overshoot or during an evasion (the reference out of the box, the robot still in it) the
+    // reference's first polytope need not hold the robot, and the robot would fly outside the
+    // corridor (cluster pair 90's `left_corridor`). Then the plan is made from the robot's
+    // measured state (position, velocity within v_max), or fails as the robot's would.
+    if (next_plan && !next_plan->polys.front().Contains(p, 1e-6)) {
+      ++res.plans_from_robot;
+      planning::StartState measured;
+      const double vmax = cfg.trajectory.max_velocity;
+      measured.velocity = v.norm() > vmax ? Vec3(v * (vmax / v.norm())) : v;
+      next_plan = plan(p, measured);
+    }
     if (next_plan) {
+      res.plans_not_holding_robot += !next_plan->polys.front().Contains(p, 1e-6);
       if (!current) res.initial_corridor_m = next_plan->corridor.length;
       next_plan->t_start = t;
       if (keep_track) snapshot(t, p, hold ? nullptr : &*current, *next_plan);

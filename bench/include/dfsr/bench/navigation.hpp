@@ -97,6 +97,12 @@ struct FlightResult {
   std::size_t stops = 0;      ///< Emergency stops (no valid trajectory), a failed start included.
   std::size_t fallbacks = 0;  ///< Trajectories that fell back to the door polyline.
   std::size_t evasions = 0;   ///< Evasive moves started (NavigationConfig::evade).
+  /// Replans whose reference lay in a first polytope that did not hold the robot, made again
+  /// from the robot's measured state (a plan starts where its corridor holds the robot).
+  std::size_t plans_from_robot = 0;
+  /// Replans adopted although their first polytope did not hold the robot (the check of the
+  /// rule above: 0).
+  std::size_t plans_not_holding_robot = 0;
   /// Per replan: roadmap update of the triggering tick, search and trajectory (ms).
   std::vector<double> update_ms, search_ms, trajectory_ms;
   /// Per replan: ADMM iterations and QP attempts (retimes + 1) of its trajectory.
