@@ -111,6 +111,7 @@ nlohmann::json CellJson(const std::string& scenario, const std::string& experime
     cell["replan_trigger"] = bench::ToString(cfg.replan_trigger);
   if (cfg.tick_margin) cell["tick_margin"] = true;
   if (cfg.evade) cell["evade"] = true;
+  if (cfg.evade && cfg.evade_against_sweep) cell["evade_sweep"] = true;
   if (experiment == "random" && !a.pairs.empty()) {
     cell["pairs"] = a.pairs;
     cell["trials"] = a.pairs.size();
@@ -169,6 +170,7 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"replan_trigger", bench::ToString(cfg.replan_trigger)},
                       {"tick_margin", cfg.tick_margin},
                       {"evade", cfg.evade},
+                      {"evade_against_sweep", cfg.evade_against_sweep},
                       {"evasions", f.evasions},
                       {"plans_from_robot", f.plans_from_robot},
                       {"plans_not_holding_robot", f.plans_not_holding_robot},
@@ -263,7 +265,7 @@ int RunNavigate(const NavigateArgs& a) {
       double prediction = 0.0;
       bench::ReplanTrigger trigger = bench::ReplanTrigger::kCorridorChanged;
       bool tick_margin = false;
-      bool evade = false;
+      bool evade = false, evade_sweep = false;
       std::string experiment;
       nlohmann::json key;
     };
@@ -281,16 +283,17 @@ int RunNavigate(const NavigateArgs& a) {
                   c.prediction = prediction;
                   c.trigger = bench::ParseReplanTrigger(trigger);
                   c.tick_margin = margin == "on";
-                  c.evade = evade == "on";
+                  c.evade = evade != "off";
+                  c.evade_sweep = evade == "sweep";
                   c.experiment = experiment;
                   world.Reconfigure(c.nav, prediction, !a.cold_start);
-                  world.SetReplanning(c.trigger, c.tick_margin, c.evade);
+                  world.SetReplanning(c.trigger, c.tick_margin, c.evade, c.evade_sweep);
                   c.key = CellJson(name, experiment, a, world.config());
                   cells.push_back(std::move(c));
                 }
     auto fly = [&](Cell& c, const std::function<bench::Trial()>& run) {
       world.Reconfigure(c.nav, c.prediction, !a.cold_start);
-      world.SetReplanning(c.trigger, c.tick_margin, c.evade);
+      world.SetReplanning(c.trigger, c.tick_margin, c.evade, c.evade_sweep);
       const bench::Trial t = run();
       // Pictures: the blocked-path trial, the first random ones and any with a collision.
       const bool pictures =
@@ -305,7 +308,8 @@ int RunNavigate(const NavigateArgs& a) {
       if (!a.quiet)
         std::cerr << name << " " << c.experiment << " " << t.index << " (prediction "
                   << c.prediction << " s, " << bench::ToString(c.trigger)
-                  << (c.tick_margin ? ", tick margin" : "") << (c.evade ? ", evade" : "") << ", "
+                  << (c.tick_margin ? ", tick margin" : "") << (c.evade ? ", evade" : "")
+                  << (c.evade_sweep ? " against the sweep" : "") << ", "
                   << c.nav[planning::NavSeam::kLinearSolver]
                   << "): " << (t.flight.success() ? "success" : "FAILED " + t.flight.failure)
                   << ", " << t.flight.collisions << " collisions, " << t.flight.replans
@@ -408,9 +412,14 @@ Command AddNavigateCommand(CLI::App& dfsr) {
   add_switch("--tick-margin", a->tick_margin, "tick margin",
              "off (the paper's) or on (ours): place each moving box inflated by how far it "
              "moved over the last tick");
-  add_switch("--evade", a->evade, "evade",
-             "off (the paper's: stop) or on (ours): when no corridor is found because the robot "
-             "is inside a placed obstacle box, fly to the box's nearest exit");
+  cmd->add_option("--evade", a->evade,
+                  "off (the paper's: stop), on (ours: when no corridor is found because the robot "
+                  "is inside a placed obstacle box, fly to the box's nearest exit) or sweep (ours: "
+                  "the same, to the exit reached soonest beyond where its face will be then); a "
+                  "list runs one cell each")
+      ->delimiter(',')
+      ->check(OneOf("evade", {"off", "on", "sweep"}))
+      ->capture_default_str();
   cmd->add_option("--search", a->search, "path search variants (astar, dijkstra), one cell each")
       ->delimiter(',')
       ->check(AcceptedBy(

@@ -57,7 +57,9 @@ def main():
             if a.pairs is not None and j['index'] >= a.pairs:
                 continue
             key = (j['scenario'], j.get('replan_trigger', 'corridor_changed'),
-                   j.get('tick_margin', False), j.get('evade', False), j['prediction_horizon_s'])
+                   j.get('tick_margin', False),
+                   'sweep' if j.get('evade_against_sweep') else j.get('evade', False),
+                   j['prediction_horizon_s'])
             r = rows.setdefault(key, dict(n=0, succ=0, coll=0, causes=collections.Counter(),
                                           replans=0, ev=0, ratio=[], time=[], lat=[], up=0.0,
                                           se=0.0, tr=0.0))
@@ -90,7 +92,7 @@ def main():
                                             100 * r['tr'] / tot)) if tot else '-'
         causes = ', '.join('%s %d' % c for c in sorted(r['causes'].items())) or '-'
         print('| %s | %s | %s | %s | %g | %d | %d | %d | %s | %d | %d | %.3f | %.2f | %.0f / %.0f '
-              '| %s |' % (k[0], k[1], 'on' if k[2] else 'off', 'on' if k[3] else 'off', k[4],
+              '| %s |' % (k[0], k[1], 'on' if k[2] else 'off', (k[3] if isinstance(k[3], str) else 'on' if k[3] else 'off'), k[4],
                           r['n'], r['succ'], r['coll'], causes, r['replans'], r['ev'],
                           quantile(r['ratio'], .5), quantile(r['time'], .5),
                           quantile(r['lat'], .5), quantile(r['lat'], .95), share))

@@ -127,10 +127,12 @@ void NavigationWorld::Reconfigure(const planning::NavSpecs& nav, double predicti
   config_.warm_start = warm_start;
 }
 
-void NavigationWorld::SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade) {
+void NavigationWorld::SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade,
+                                    bool evade_against_sweep) {
   config_.replan_trigger = trigger;
   config_.tick_margin = tick_margin;
   config_.evade = evade;
+  config_.evade_against_sweep = evade_against_sweep;
 }
 
 bool NavigationWorld::HitsStatic(const Vec3& p) const {
@@ -272,7 +274,26 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       const Vec3 local = box.rotation.transpose() * (p - box.center);
       for (int axis = 0; axis < 3; ++axis)
         for (double sign : {-1.0, 1.0}) {
-          const double out = sign * (box.half[axis] + 0.05) - local[axis];
+          double beyond = 0.05;  // Past the face.
+          double cost = 0.0;
+          if (cfg.evade_against_sweep) {
+            // The face moves along its normal at the box's observed velocity: the exit lies
+            // beyond where the face will be when the robot arrives, and a tick later (the
+            // replan's chance). A face that outruns the move (along a fast box's motion) has
+            // no such exit. Cost: the move's duration.
+            const double vn =
+                std::max(0.0, sign * observed_velocity[i].dot(box.rotation.col(axis)));
+            double need = beyond;
+            for (int iter = 0; iter < 8; ++iter) {
+              beyond = need;
+              const double out = sign * (box.half[axis] + beyond) - local[axis];
+              const std::array<Vec3, 2> m = {p, p + box.rotation.col(axis) * out};
+              cost = planning::PolylineTrajectory(m, cfg.trajectory).duration();
+              need = 0.05 + vn * (cost + tick_s);
+            }
+            if (need > beyond + 1e-3) continue;  // Not converged: the face outruns the robot.
+          }
+          const double out = sign * (box.half[axis] + beyond) - local[axis];
           const Vec3 move = box.rotation.col(axis) * out;
           const Vec3 exit = p + move;
           if (!bounds.Contains(exit) || in_a_box(exit)) continue;
@@ -282,7 +303,8 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
             clear = !HitsStatic(p + move * (static_cast<double>(k) / steps));
           if (!clear) continue;
           // Running ahead of the box only buys time; across its motion gets out of its way.
-          const double cost = move.norm() * (move.dot(observed_velocity[i]) > 0 ? 3.0 : 1.0);
+          if (!cfg.evade_against_sweep)
+            cost = move.norm() * (move.dot(observed_velocity[i]) > 0 ? 3.0 : 1.0);
           if (cost < best_cost) {
             best_cost = cost;
             best = exit;

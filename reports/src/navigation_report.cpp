@@ -96,12 +96,16 @@ std::vector<std::string> Concat(std::vector<std::string> a, const std::vector<st
 }
 
 using CellKey = std::tuple<std::string, std::string, std::string, std::string, double, bool,
-                           std::string, bool, bool>;
+                           std::string, bool, std::string>;
+std::string OnOff(bool on) { return on ? "on" : "off"; }
+// The evasion as `dfsr navigate --evade` names it.
+std::string EvadeOf(const NavigationTrialRecord& r) {
+  return r.evade_sweep ? "sweep" : OnOff(r.evade);
+}
 CellKey KeyOf(const NavigationTrialRecord& r) {
   return {r.scenario,   r.experiment,     r.search,      r.linear_solver, r.prediction_s,
-          r.warm_start, r.replan_trigger, r.tick_margin, r.evade};
+          r.warm_start, r.replan_trigger, r.tick_margin, EvadeOf(r)};
 }
-std::string OnOff(bool on) { return on ? "on" : "off"; }
 
 }  // namespace
 
@@ -125,7 +129,7 @@ Table NavigationCellTable(const std::vector<NavigationTrialRecord>& trials) {
     const double total = s.update + s.search + s.trajectory;
     t.rows.push_back(Concat(
         Concat({scenario, experiment, search, solver, FormatNumber("%g", prediction), OnOff(warm),
-                trigger, OnOff(margin), OnOff(evade)},
+                trigger, OnOff(margin), evade},
                s.Outcome()),
         {FormatNumber("%.2f", QuantileOf(s.time_s, 0.5)),
          FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)),
@@ -152,12 +156,13 @@ ReportSection NavigationSection(const std::vector<NavigationTrialRecord>& trials
 
   // Prediction comparison: per scenario, random trials of one search, solver and warm start
   // with prediction off and on, on the indices both flew.
-  using Group = std::tuple<std::string, std::string, std::string, bool, std::string, bool, bool>;
+  using Group =
+      std::tuple<std::string, std::string, std::string, bool, std::string, bool, std::string>;
   std::map<Group, std::map<double, std::map<int, const NavigationTrialRecord*>>> groups;
   for (const NavigationTrialRecord& r : trials)
     if (r.experiment == "random")
       groups[{r.scenario, r.search, r.linear_solver, r.warm_start, r.replan_trigger, r.tick_margin,
-              r.evade}][r.prediction_s][r.index] = &r;
+              EvadeOf(r)}][r.prediction_s][r.index] = &r;
   Table p;
   p.id = "navigation_prediction";
   p.caption = "Prediction (swept OBB over the horizon) against none, on the same random trials";
@@ -181,7 +186,7 @@ ReportSection NavigationSection(const std::vector<NavigationTrialRecord>& trials
       for (int i : common) s.Add(*by_index.at(i));
       p.rows.push_back(
           Concat(Concat({std::get<0>(group), std::get<4>(group), OnOff(std::get<5>(group)),
-                         OnOff(std::get<6>(group)), FormatNumber("%g", horizon)},
+                         std::get<6>(group), FormatNumber("%g", horizon)},
                         s.Outcome()),
                  {FormatNumber("%.2f", QuantileOf(s.flown, 0.5)),
                   FormatNumber("%.3f", QuantileOf(s.ratio, 0.5)),

@@ -71,6 +71,12 @@ struct NavigationConfig {
   /// clear of the map), preferring exits not along the box's observed motion; it replans each
   /// tick as after any stop.
   bool evade = false;
+  /// Exits against the sweep (ours, with `evade`; off = the nearest exit above): each exit
+  /// lies beyond where its face will be when the robot gets there (the box moving at its
+  /// observed velocity) and a tick later, so the next tick's box does not swallow it and the
+  /// evasion does not restart from rest; faces that outrun the move have none; the exit
+  /// reached soonest (rest to rest within the limits) is taken.
+  bool evade_against_sweep = false;
   /// Tracking gains of the point mass (1/s², 1/s): critically damped at 5 rad/s.
   double kp = 25.0, kd = 10.0;
 };
@@ -131,8 +137,9 @@ class NavigationWorld {
   /// Another cell on the same roadmap: the navigation seams, the prediction horizon and the
   /// warm-start switch (the roadmap's variants stay). Throws dfsr::Error for a bad spec.
   void Reconfigure(const planning::NavSpecs& nav, double prediction_horizon_s, bool warm_start);
-  /// The replanning rule, the tick margin and the evasion of the next flights.
-  void SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade = false);
+  /// The replanning rule, the tick margin and the evasion (and its exits) of the next flights.
+  void SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade = false,
+                     bool evade_against_sweep = false);
 
   /// Flies start -> goal with these obstacles. Throws dfsr::Error if start or goal is not
   /// finite or outside the map.
