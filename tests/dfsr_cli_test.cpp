@@ -177,6 +177,35 @@ TEST(DfsrCli, NavigateIntoADatabaseAndItsReportsPictures) {
   std::filesystem::remove_all(dir);
 }
 
+// `dfsr navigate --pairs` flies only the listed pairs of the draw, in every cell; `--evade
+// sweep` is a cell of its own; a bad evasion is a usage error naming the choices.
+TEST(DfsrCli, NavigateFliesTheListedPairsAndTheSweepEvasionIsACell) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("dfsr_cli_pairs_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const Output nav = testing::RunDfsr(
+      "navigate --experiments random --scenarios sparse --scale 0.5 --pairs 3,1 --evade on,sweep "
+      "--replan-trigger trajectory_invalid --quiet --out " +
+          (dir / "nav").string(),
+      dir);
+  ASSERT_EQ(nav.code, 0) << nav.err;
+  std::ifstream in(dir / "nav" / "navigation.jsonl");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4U);  // Pairs 1 and 3, each in both cells.
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string index = i < 2 ? "\"index\":1," : "\"index\":3,";
+    EXPECT_TRUE(Contains(lines[i], index)) << i << ": " << lines[i].substr(0, 300);
+  }
+  EXPECT_TRUE(Contains(lines[1], "\"evade_sweep\":true"));
+  EXPECT_FALSE(Contains(lines[0], "\"evade_sweep\""));
+  EXPECT_TRUE(Contains(nav.out, "| sweep |")) << nav.out;
+  const Output bad = Dfsr("navigate --evade sideways");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_TRUE(Contains(bad.err, "sweep")) << bad.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(DfsrCli, VersionAndListings) {
   const Output v = Dfsr("--version");
   EXPECT_EQ(v.code, 0);

@@ -297,6 +297,29 @@ TEST_F(NavigationTest, EveryPlanStartsInAPolytopeHoldingTheRobot) {
   EXPECT_EQ(f.navigation_collisions(), 0U);
 }
 
+// Evasion against the sweep (`--evade sweep`): on this pair the nearest exits lie where the
+// box's next placement covers them, so the evasion restarts from rest and the box catches
+// the robot; exits beyond where the face will be take it out of the way. Each variant on a
+// roadmap of its own: a flight's result can depend on what the same world flew before.
+TEST(NavigationEvasion, ExitsAgainstTheSweepLeaveTheBoxWhereTheNearestDoNot) {
+  const datasets::Scenario sc = testing::ReducedCluster(0.3);
+  auto fly = [&](bool against_sweep) {
+    NavigationConfig cfg;
+    cfg.roadmap = NamedConfig("default");
+    NavigationWorld world(sc, cfg);
+    const RandomPair pair = DrawRandomPairs(world, 4, 3, 4.0).back();
+    world.SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true, against_sweep);
+    return FlyRandomPair(world, pair).flight;
+  };
+  const FlightResult nearest = fly(false), against = fly(true);
+  EXPECT_GE(nearest.evasions, 1U);
+  EXPECT_GE(nearest.collisions, 1U);
+  EXPECT_GE(against.evasions, 1U);
+  EXPECT_EQ(against.collisions, 0U);
+  EXPECT_TRUE(against.reached) << against.failure;
+  EXPECT_LT(against.evasions, nearest.evasions);  // Fewer restarts.
+}
+
 TEST(ReplanTrigger, NamesRoundTripAndABadOneIsAnError) {
   for (ReplanTrigger t : {ReplanTrigger::kCorridorChanged, ReplanTrigger::kTrajectoryInvalid})
     EXPECT_EQ(ParseReplanTrigger(ToString(t)), t);
