@@ -149,6 +149,8 @@ TEST_F(NavigationResultsTest, SwitchesAndCollisionEpisodesGoThroughTheDatabaseAn
   nlohmann::json j = nlohmann::json::parse(Line("real", 0.0, 1, false, 1, {2.0}));
   j["cell"]["replan_trigger"] = "trajectory_invalid";
   j["cell"]["tick_margin"] = true;
+  j["cell"]["evade"] = true;
+  j["cell"]["evade_sweep"] = true;
   j["cell_key"] = CellKeyOf(j["cell"].dump());
   j["collision_episodes"] = nlohmann::json::array({{{"t", 3.5},
                                                     {"cause", "stale_tick"},
@@ -167,10 +169,12 @@ TEST_F(NavigationResultsTest, SwitchesAndCollisionEpisodesGoThroughTheDatabaseAn
   const NavigationTrialRecord in = NavigationTrialFromJson(j.dump());
   EXPECT_EQ(in.replan_trigger, "trajectory_invalid");
   EXPECT_TRUE(in.tick_margin);
+  EXPECT_TRUE(in.evade_sweep);
   // A record written before the switches existed reads as the paper's.
   const NavigationTrialRecord old = NavigationTrialFromJson(Line("real", 0.0, 1, true, 0, {}));
   EXPECT_EQ(old.replan_trigger, "corridor_changed");
   EXPECT_FALSE(old.tick_margin);
+  EXPECT_FALSE(old.evade_sweep);
   EXPECT_TRUE(old.collision_episodes.empty());
   const std::string path = (dir_ / "r.db").string();
   ResultsDb(path).InsertNavigation({in, in});
@@ -178,6 +182,10 @@ TEST_F(NavigationResultsTest, SwitchesAndCollisionEpisodesGoThroughTheDatabaseAn
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].replan_trigger, "trajectory_invalid");
   EXPECT_TRUE(out[0].tick_margin);
+  EXPECT_TRUE(out[0].evade_sweep);
+  // The summary table names the evasion as --evade does.
+  EXPECT_NE(RenderMarkdown(NavigationCellTable(out)).find("| sweep |"), std::string::npos)
+      << RenderMarkdown(NavigationCellTable(out));
   ASSERT_EQ(out[0].collision_episodes.size(), 1u);
   const NavigationCollision& c = out[0].collision_episodes[0];
   EXPECT_EQ(c.cause, "stale_tick");

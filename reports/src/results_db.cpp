@@ -552,6 +552,7 @@ std::vector<NavigationTrialRecord> ResultsDb::ReadNavigation() const {
       r.replan_trigger = cell.value("replan_trigger", std::string("corridor_changed"));
       r.tick_margin = cell.value("tick_margin", false);
       r.evade = cell.value("evade", false);
+      r.evade_sweep = cell.value("evade_sweep", false);
     }
     r.context.threads = static_cast<int>(s.Int(11));
     r.context.date = s.Text(12);
