@@ -215,6 +215,29 @@ TEST_F(NavigationTest, AnObstacleDrivenIntoTheRobotIsTheObstacles) {
   EXPECT_EQ(f.collisions, f.episodes.size());
 }
 
+// The random pairs start and end clear of the scenario's moving obstacles over the first
+// kPairClearanceS of the flight (DrawRandomPairs' rule): a start in a box's path at take-off
+// was a collision no planner could avoid (cluster pair 75, real pair 14 of 100).
+TEST_F(NavigationTest, RandomPairsStartClearOfTheMovingObstacles) {
+  ASSERT_FALSE(scenario_->obstacles.empty());
+  const std::vector<RandomPair> pairs = DrawRandomPairs(*world_, 60, 1, 4.0);
+  const double r = scenario_->robot_radius;
+  for (const RandomPair& pair : pairs)
+    for (const datasets::DynamicObstacle& d : scenario_->obstacles)
+      for (int k = 0; k <= 287; ++k) {  // Not the draw's own 10 ms samples.
+        const double t = pair.t0 + kPairClearanceS * k / 287.0;
+        EXPECT_GT(DistanceToBox(d.PoseAt(t), pair.start), r) << pair.index << " t " << t;
+        EXPECT_GT(DistanceToBox(d.PoseAt(t), pair.goal), r) << pair.index << " t " << t;
+      }
+  // The draw is sequential: the first N pairs do not depend on how many are drawn.
+  const std::vector<RandomPair> fewer = DrawRandomPairs(*world_, 20, 1, 4.0);
+  for (std::size_t i = 0; i < fewer.size(); ++i) {
+    EXPECT_EQ(fewer[i].start, pairs[i].start) << i;
+    EXPECT_EQ(fewer[i].goal, pairs[i].goal) << i;
+    EXPECT_EQ(fewer[i].t0, pairs[i].t0) << i;
+  }
+}
+
 // The replanning switch: the same pairs, far fewer replans when only an invalidated
 // trajectory triggers one, and no collision the navigation caused with the switches on.
 TEST_F(NavigationTest, TheValidityTriggerReplansLessAndTheSwitchesFlySafely) {
@@ -258,6 +281,43 @@ TEST_F(NavigationTest, EvasionLeavesABoxTheRobotIsInWhereThePaperStops) {
   EXPECT_EQ(evaded.collisions, 1U);  // Inside the box from the start, then out of it.
   ASSERT_EQ(evaded.episodes.size(), 1U);
   EXPECT_EQ(evaded.episodes[0].cause, CollisionCause::kStartInCollision);
+}
+
+// A plan starts where its corridor holds the robot. The robot tracks its reference with a
+// lag (a stop's overshoot, an evasion whose reference has left the box first), and a plan made
+// from the reference alone began in a polytope the robot was not in (cluster pair 90's
+// `left_corridor`). Pair 29 of this draw meets that case once (found by flying 40 pairs).
+TEST_F(NavigationTest, EveryPlanStartsInAPolytopeHoldingTheRobot) {
+  const RandomPair pair = DrawRandomPairs(*world_, 30, 3, 4.0).back();
+  world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true);
+  const FlightResult f = FlyRandomPair(*world_, pair).flight;
+  world_->SetReplanning(ReplanTrigger::kCorridorChanged, false, false);
+  EXPECT_GE(f.plans_from_robot, 1U) << "the case this test is about did not arise";
+  EXPECT_EQ(f.plans_not_holding_robot, 0U);
+  EXPECT_EQ(f.navigation_collisions(), 0U);
+}
+
+// Evasion against the sweep (`--evade sweep`): on this pair the nearest exits lie where the
+// box's next placement covers them, so the evasion restarts from rest and the box catches
+// the robot; exits beyond where the face will be take it out of the way. Each variant on a
+// roadmap of its own: a flight's result can depend on what the same world flew before.
+TEST(NavigationEvasion, ExitsAgainstTheSweepLeaveTheBoxWhereTheNearestDoNot) {
+  const datasets::Scenario sc = testing::ReducedCluster(0.3);
+  auto fly = [&](bool against_sweep) {
+    NavigationConfig cfg;
+    cfg.roadmap = NamedConfig("default");
+    NavigationWorld world(sc, cfg);
+    const RandomPair pair = DrawRandomPairs(world, 4, 3, 4.0).back();
+    world.SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true, against_sweep);
+    return FlyRandomPair(world, pair).flight;
+  };
+  const FlightResult nearest = fly(false), against = fly(true);
+  EXPECT_GE(nearest.evasions, 1U);
+  EXPECT_GE(nearest.collisions, 1U);
+  EXPECT_GE(against.evasions, 1U);
+  EXPECT_EQ(against.collisions, 0U);
+  EXPECT_TRUE(against.reached) << against.failure;
+  EXPECT_LT(against.evasions, nearest.evasions);  // Fewer restarts.
 }
 
 TEST(ReplanTrigger, NamesRoundTripAndABadOneIsAnError) {

@@ -127,10 +127,12 @@ void NavigationWorld::Reconfigure(const planning::NavSpecs& nav, double predicti
   config_.warm_start = warm_start;
 }
 
-void NavigationWorld::SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade) {
+void NavigationWorld::SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade,
+                                    bool evade_against_sweep) {
   config_.replan_trigger = trigger;
   config_.tick_margin = tick_margin;
   config_.evade = evade;
+  config_.evade_against_sweep = evade_against_sweep;
 }
 
 bool NavigationWorld::HitsStatic(const Vec3& p) const {
@@ -272,7 +274,26 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       const Vec3 local = box.rotation.transpose() * (p - box.center);
       for (int axis = 0; axis < 3; ++axis)
         for (double sign : {-1.0, 1.0}) {
-          const double out = sign * (box.half[axis] + 0.05) - local[axis];
+          double beyond = 0.05;  // Past the face.
+          double cost = 0.0;
+          if (cfg.evade_against_sweep) {
+            // The face moves along its normal at the box's observed velocity: the exit lies
+            // beyond where the face will be when the robot arrives, and a tick later (the
+            // replan's chance). A face that outruns the move (along a fast box's motion) has
+            // no such exit. Cost: the move's duration.
+            const double vn =
+                std::max(0.0, sign * observed_velocity[i].dot(box.rotation.col(axis)));
+            double need = beyond;
+            for (int iter = 0; iter < 8; ++iter) {
+              beyond = need;
+              const double out = sign * (box.half[axis] + beyond) - local[axis];
+              const std::array<Vec3, 2> m = {p, p + box.rotation.col(axis) * out};
+              cost = planning::PolylineTrajectory(m, cfg.trajectory).duration();
+              need = 0.05 + vn * (cost + tick_s);
+            }
+            if (need > beyond + 1e-3) continue;  // Not converged: the face outruns the robot.
+          }
+          const double out = sign * (box.half[axis] + beyond) - local[axis];
           const Vec3 move = box.rotation.col(axis) * out;
           const Vec3 exit = p + move;
           if (!bounds.Contains(exit) || in_a_box(exit)) continue;
@@ -282,7 +303,8 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
             clear = !HitsStatic(p + move * (static_cast<double>(k) / steps));
           if (!clear) continue;
           // Running ahead of the box only buys time; across its motion gets out of its way.
-          const double cost = move.norm() * (move.dot(observed_velocity[i]) > 0 ? 3.0 : 1.0);
+          if (!cfg.evade_against_sweep)
+            cost = move.norm() * (move.dot(observed_velocity[i]) > 0 ? 3.0 : 1.0);
           if (cost < best_cost) {
             best_cost = cost;
             best = exit;
@@ -526,7 +548,20 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     st.velocity = vr;
     st.acceleration = ar;
     std::optional<Plan> next_plan = plan(pr, st);
+    // A plan starts at the reference, which the robot tracks with a lag: after a stop's
+    // overshoot or during an evasion (the reference out of the box, the robot still in it) the
+    // reference's first polytope need not hold the robot, and the robot would fly outside the
+    // corridor (cluster pair 90's `left_corridor`). Then the plan is made from the robot's
+    // measured state (position, velocity within v_max), or fails as the robot's would.
+    if (next_plan && !next_plan->polys.front().Contains(p, 1e-6)) {
+      ++res.plans_from_robot;
+      planning::StartState measured;
+      const double vmax = cfg.trajectory.max_velocity;
+      measured.velocity = v.norm() > vmax ? Vec3(v * (vmax / v.norm())) : v;
+      next_plan = plan(p, measured);
+    }
     if (next_plan) {
+      res.plans_not_holding_robot += !next_plan->polys.front().Contains(p, 1e-6);
       if (!current) res.initial_corridor_m = next_plan->corridor.length;
       next_plan->t_start = t;
       if (keep_track) snapshot(t, p, hold ? nullptr : &*current, *next_plan);

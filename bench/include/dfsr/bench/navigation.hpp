@@ -71,6 +71,12 @@ struct NavigationConfig {
   /// clear of the map), preferring exits not along the box's observed motion; it replans each
   /// tick as after any stop.
   bool evade = false;
+  /// Exits against the sweep (ours, with `evade`; off = the nearest exit above): each exit
+  /// lies beyond where its face will be when the robot gets there (the box moving at its
+  /// observed velocity) and a tick later, so the next tick's box does not swallow it and the
+  /// evasion does not restart from rest; faces that outrun the move have none; the exit
+  /// reached soonest (rest to rest within the limits) is taken.
+  bool evade_against_sweep = false;
   /// Tracking gains of the point mass (1/s², 1/s): critically damped at 5 rad/s.
   double kp = 25.0, kd = 10.0;
 };
@@ -97,6 +103,12 @@ struct FlightResult {
   std::size_t stops = 0;      ///< Emergency stops (no valid trajectory), a failed start included.
   std::size_t fallbacks = 0;  ///< Trajectories that fell back to the door polyline.
   std::size_t evasions = 0;   ///< Evasive moves started (NavigationConfig::evade).
+  /// Replans whose reference lay in a first polytope that did not hold the robot, made again
+  /// from the robot's measured state (a plan starts where its corridor holds the robot).
+  std::size_t plans_from_robot = 0;
+  /// Replans adopted although their first polytope did not hold the robot (the check of the
+  /// rule above: 0).
+  std::size_t plans_not_holding_robot = 0;
   /// Per replan: roadmap update of the triggering tick, search and trajectory (ms).
   std::vector<double> update_ms, search_ms, trajectory_ms;
   /// Per replan: ADMM iterations and QP attempts (retimes + 1) of its trajectory.
@@ -125,8 +137,9 @@ class NavigationWorld {
   /// Another cell on the same roadmap: the navigation seams, the prediction horizon and the
   /// warm-start switch (the roadmap's variants stay). Throws dfsr::Error for a bad spec.
   void Reconfigure(const planning::NavSpecs& nav, double prediction_horizon_s, bool warm_start);
-  /// The replanning rule, the tick margin and the evasion of the next flights.
-  void SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade = false);
+  /// The replanning rule, the tick margin and the evasion (and its exits) of the next flights.
+  void SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade = false,
+                     bool evade_against_sweep = false);
 
   /// Flies start -> goal with these obstacles. Throws dfsr::Error if start or goal is not
   /// finite or outside the map.
