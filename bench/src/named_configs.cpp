@@ -46,7 +46,7 @@ const std::vector<Named>& Table() {
         {Seam::kGraphUpdate, "prior(reuse_doors=false)"},
         {Seam::kQuery, "points"},
         {Seam::kDoor, "chebyshev"}},
-       /*off=*/{"root_graph", "keep_unchanged_pieces"}},
+       /*off=*/{"root_graph", "keep_unchanged_pieces", "former_piece_doors"}},
       {"baseline",
        {{Seam::kSeedGenerator, "rils"},
         {Seam::kRedundancy, "vertex"},
@@ -54,7 +54,7 @@ const std::vector<Named>& Table() {
         {Seam::kGraphUpdate, "local"},
         {Seam::kQuery, "points"},
         {Seam::kDoor, "chebyshev"}},
-       /*off=*/{"root_graph", "keep_unchanged_pieces"}},
+       /*off=*/{"root_graph", "keep_unchanged_pieces", "former_piece_doors"}},
       // faithful: the paper implemented plainly, as written (quotes from Guo et al.), on
       // dfsr's kernel with every shortcut switched off (bench/switches.hpp).
       {"faithful",

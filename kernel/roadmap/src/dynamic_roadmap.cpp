@@ -43,7 +43,8 @@ GraphContext DynamicRoadmap::graph_context() {
                       &doors_,
                       &root_edges_,
                       options_.skip_transient_lps,
-                      options_.opposite_any_parent};
+                      options_.opposite_any_parent,
+                      options_.former_piece_doors};
 }
 
 void DynamicRoadmap::BuildGraph() {
