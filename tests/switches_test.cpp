@@ -134,18 +134,25 @@ TEST(Switches, EveryKernelSwitchOffChangesTheRoadmapOptions) {
                          c.roadmap.doors.prefilter != d.doors.prefilter ||
                          c.roadmap.doors.row_trimming != d.doors.row_trimming ||
                          c.roadmap.doors.via_reuse != d.doors.via_reuse ||
-                         c.roadmap.doors.warm_start != d.doors.warm_start;
+                         c.roadmap.doors.warm_start != d.doors.warm_start ||
+                         c.roadmap.doors.warm_certificate != d.doors.warm_certificate;
     EXPECT_TRUE(changed) << s.name;
   }
 }
 
-// warm_door_lps acts where a box moves a little between events (random poses, above, seldom
-// give it a guess): one box creeping along x, with the switch on and off, gives the same leaves
-// and graph after every event, equal to the rebuilt graph, and most warm starts are optimal.
-TEST(Switches, WarmDoorLpsOnACreepingBoxChangeNoEdge) {
+// warm_door_lps and warm_door_certificate act where a box moves a little between events
+// (random poses, above, seldom give them a guess): one box creeping along x, with `off` on and
+// off (and `base_off` off in both), gives the same leaves and graph after every event, equal to
+// the rebuilt graph. Returns the door counters of the roadmap with `off` on and off.
+std::array<DoorBuilder::Counters, 2> CreepingBox(const std::string& off,
+                                                 const std::string& base_off = "") {
   const datasets::Scenario sc = testing::ReducedCluster();
   bench::RunConfig on_cfg, off_cfg;
-  bench::SwitchNamed("warm_door_lps").set(off_cfg, false);
+  if (!base_off.empty()) {
+    bench::SwitchNamed(base_off).set(on_cfg, false);
+    bench::SwitchNamed(base_off).set(off_cfg, false);
+  }
+  bench::SwitchNamed(off).set(off_cfg, false);
   auto a = testing::BuildClusterRoadmap(sc, on_cfg.roadmap);
   auto b = testing::BuildClusterRoadmap(sc, off_cfg.roadmap);
   DynamicRoadmap& ra = *a.roadmap;
@@ -164,17 +171,32 @@ TEST(Switches, WarmDoorLpsOnACreepingBoxChangeNoEdge) {
     rb.Place(ob, pose);
     ra.UpdateGraph();
     rb.UpdateGraph();
-    ASSERT_TRUE(SameLeaves(ra, rb)) << "event " << event;
+    EXPECT_TRUE(SameLeaves(ra, rb)) << "event " << event;
     const GraphDiff d = CompareGraphs(rb.graph(), ra.graph(), 1e-9, &ra.hierarchy());
-    ASSERT_TRUE(d.empty()) << "event " << event << ": missing " << d.missing_edges << " extra "
+    EXPECT_TRUE(d.empty()) << "event " << event << ": missing " << d.missing_edges << " extra "
                            << d.extra_edges << " doors " << d.door_mismatches;
-    if (event % 6 == 5) ASSERT_TRUE(CompareWithRebuilt(ra).empty()) << "event " << event;
+    if (event % 6 == 5) EXPECT_TRUE(CompareWithRebuilt(ra).empty()) << "event " << event;
+    if (::testing::Test::HasFailure()) break;
   }
   EXPECT_GT(decomposed, 24U);
-  EXPECT_EQ(rb.doors().counters().warm_tried, 0U);
-  const DoorBuilder::Counters c = ra.doors().counters();
-  EXPECT_GT(c.warm_tried, c.lp_calls / 2) << "the creeping box should give most LPs a guess";
-  EXPECT_GT(c.warm_hits, c.warm_tried / 2);
+  return {ra.doors().counters(), rb.doors().counters()};
+}
+
+TEST(Switches, WarmDoorLpsOnACreepingBoxChangeNoEdge) {
+  // Without the certificate, which would answer most warm pairs before their LP.
+  const auto c = CreepingBox("warm_door_lps", "warm_door_certificate");
+  EXPECT_EQ(c[1].warm_tried, 0U);
+  EXPECT_GT(c[0].warm_tried, c[0].lp_calls / 2) << "the creeping box should give most LPs a guess";
+  EXPECT_GT(c[0].warm_hits, c[0].warm_tried / 2);
+}
+
+TEST(Switches, WarmDoorCertificateOnACreepingBoxChangesNoEdgeAndSavesMostLps) {
+  const auto c = CreepingBox("warm_door_certificate");
+  EXPECT_EQ(c[1].warm_certified, 0U);
+  EXPECT_GT(c[0].warm_certified, c[0].lp_calls) << "most warm pairs should need no LP";
+  EXPECT_LT(c[0].lp_calls, c[1].lp_calls / 2);
+  // The pairs answered are those the LP answered (the same pairs asked: the same edges).
+  EXPECT_EQ(c[0].pairs, c[1].pairs);
 }
 
 // The leaves and edges of a roadmap named by the leaves' centroids (to 1e-9 m; a multiset:
@@ -301,13 +323,14 @@ TEST(Switches, NamedConfigurationsSetThem) {
     // paper: dfsr's kernel with the paper's door per LP and its decomposition of a restored
     // node into new pieces.
     const std::string n = s.name;
-    EXPECT_EQ(s.get(paper),
-              n != "root_graph" && n != "keep_unchanged_pieces" && n != "former_piece_doors")
+    EXPECT_EQ(s.get(paper), n != "root_graph" && n != "keep_unchanged_pieces" &&
+                                n != "former_piece_doors" && n != "warm_door_certificate")
         << s.name;
   }
   // baseline, the paper-faithful stand-in of the older tables, cuts a restored node anew too.
   EXPECT_FALSE(bench::SwitchNamed("keep_unchanged_pieces").get(bench::NamedConfig("baseline")));
   EXPECT_FALSE(bench::SwitchNamed("former_piece_doors").get(bench::NamedConfig("baseline")));
+  EXPECT_FALSE(bench::SwitchNamed("warm_door_certificate").get(bench::NamedConfig("baseline")));
   EXPECT_EQ(faithful.variants[variants::Seam::kDoor], "centroid");
   EXPECT_EQ(faithful.variants[variants::Seam::kQuery], "cloud(spacing=0.1)");
 }

@@ -244,7 +244,8 @@ int main(int argc, char** argv) try {
         "restoring / updating events)\n  per event: t_d %.4f  t_r %.4f  t_g %.4f ms\n"
         "  last: %zu leaves, %zu edges\n  door pairs %zu, LPs %zu, doors %zu, from roots %zu "
         "(per event %.1f / %.1f / %.1f / %.1f)\n  warm-started door LPs %zu, of which optimal at "
-        "once %zu\n  pieces %zu, of which former leaves kept unchanged %zu\n",
+        "once %zu; pairs answered by the warm certificate %zu\n  pieces %zu, of which former "
+        "leaves kept unchanged %zu\n",
         name.c_str(), roots.size(), initial.edge_count(), build_s, s.events, wall,
         s.nd ? 1e3 * s.td / static_cast<double>(s.nd) : 0.0, s.nd,
         s.nr ? 1e3 * s.tr / static_cast<double>(s.nr) : 0.0,
@@ -255,7 +256,8 @@ int main(int argc, char** argv) try {
         static_cast<double>(c1.lp_calls - c0.lp_calls) / static_cast<double>(s.events),
         static_cast<double>(c1.doors - c0.doors) / static_cast<double>(s.events),
         static_cast<double>(c1.from_roots - c0.from_roots) / static_cast<double>(s.events),
-        c1.warm_tried - c0.warm_tried, c1.warm_hits - c0.warm_hits, s.pieces, s.unchanged);
+        c1.warm_tried - c0.warm_tried, c1.warm_hits - c0.warm_hits,
+        c1.warm_certified - c0.warm_certified, s.pieces, s.unchanged);
   }
   return failures == 0 ? 0 : 1;
 } catch (const std::exception& e) {

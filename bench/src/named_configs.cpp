@@ -46,7 +46,8 @@ const std::vector<Named>& Table() {
         {Seam::kGraphUpdate, "prior(reuse_doors=false)"},
         {Seam::kQuery, "points"},
         {Seam::kDoor, "chebyshev"}},
-       /*off=*/{"root_graph", "keep_unchanged_pieces", "former_piece_doors"}},
+       /*off=*/
+       {"root_graph", "keep_unchanged_pieces", "former_piece_doors", "warm_door_certificate"}},
       {"baseline",
        {{Seam::kSeedGenerator, "rils"},
         {Seam::kRedundancy, "vertex"},
@@ -54,7 +55,8 @@ const std::vector<Named>& Table() {
         {Seam::kGraphUpdate, "local"},
         {Seam::kQuery, "points"},
         {Seam::kDoor, "chebyshev"}},
-       /*off=*/{"root_graph", "keep_unchanged_pieces", "former_piece_doors"}},
+       /*off=*/
+       {"root_graph", "keep_unchanged_pieces", "former_piece_doors", "warm_door_certificate"}},
       // faithful: the paper implemented plainly, as written (quotes from Guo et al.), on
       // dfsr's kernel with every shortcut switched off (bench/switches.hpp).
       {"faithful",

@@ -38,6 +38,12 @@ const std::vector<SwitchInfo>& Switches() {
        "off: every door LP from a cold start)",
        false, [](const RunConfig& c) { return c.roadmap.doors.warm_start; },
        [](RunConfig& c, bool on) { c.roadmap.doors.warm_start = on; }},
+      {"warm_door_certificate", "warm-door-certificate", true,
+       "with warm_door_lps: the vertex of a door pair's remembered optimal rows, if it satisfies "
+       "every row of both pieces and its multipliers are >= 0 (the LP's own optimality test), is "
+       "the door, with no row trimming and no LP; exact (dfsr's; off: every pair by its LP)",
+       false, [](const RunConfig& c) { return c.roadmap.doors.warm_certificate; },
+       [](RunConfig& c, bool on) { c.roadmap.doors.warm_certificate = on; }},
       {"keep_unchanged_pieces", "keep-unchanged-pieces", true,
        "a restored node decomposed again in the same update keeps each former leaf whose parent "
        "and cutting plane are bit-identical (a box moving along its own axis leaves the planes "

@@ -1,6 +1,7 @@
 #include "dfsr/roadmap/door_builder.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -70,6 +71,7 @@ DoorBuilder::Counters DoorBuilder::counters() const {
     sum.from_roots += s.counters.from_roots;
     sum.warm_tried += s.counters.warm_tried;
     sum.warm_hits += s.counters.warm_hits;
+    sum.warm_certified += s.counters.warm_certified;
   }
   return sum;
 }
@@ -98,6 +100,114 @@ void DoorBuilder::Remember(const WarmResult& r) {
   warm_.Assign(r.key, r.rows);  // Bounded memory: starts afresh when full.
 }
 
+DoorBuilder::WarmKey DoorBuilder::KeyOf(const Hierarchy& h, NodeId lo, NodeId hi) {
+  auto lineage = [&](NodeId id) {
+    const Node& n = h[id];
+    return n.parent == kNoNode ? Lineage{id, -1} : Lineage{n.parent, n.face};
+  };
+  const Lineage la = lineage(lo), lb = lineage(hi);
+  const bool ordered = la.node != lb.node ? la.node < lb.node : la.face < lb.face;
+  return ordered ? WarmKey{la, lb} : WarmKey{lb, la};
+}
+
+bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, ChebyshevBall& ball,
+                                    WarmResult& warm) const {
+  const WarmKey key = KeyOf(h, lo, hi);
+  const WarmRows* found = warm_.Find(key);
+  if (found == nullptr || found->count < 1) return false;
+  const int k = found->count;
+  const auto& ra = h[lo].piece.poly.rows();
+  const auto& rb = h[hi].piece.poly.rows();
+  // The remembered rows by normal (of equal normals the tightest, the only one that can be
+  // active), in both pieces' rows as they are: no trimming (a row left out by trimming
+  // contains the other piece, so it holds at a ball inside both). Row u in (x, t): (n_u, 1).
+  std::array<const Halfspace*, kLpMaxDim> rows{};
+  for (int u = 0; u < k; ++u) {
+    const Vec3& n = found->normals[static_cast<std::size_t>(u)];
+    const Halfspace* best = nullptr;
+    for (const auto* list : {&ra, &rb})
+      for (const Halfspace& r : *list)
+        if (r.n.x() == n.x() && r.n.y() == n.y() && r.n.z() == n.z() &&
+            (best == nullptr || r.d < best->d))
+          best = &r;
+    if (best == nullptr) return false;
+    for (int v = 0; v < u; ++v)
+      if (rows[static_cast<std::size_t>(v)] == best) return false;
+    rows[static_cast<std::size_t>(u)] = best;
+  }
+  auto row = [&](int u) { return *rows[static_cast<std::size_t>(u)]; };
+  // The rows' Gram matrix G (k <= 4, written out: this runs for most door pairs), factored
+  // G = L D L^T; nearly dependent rows (a pivot below 1e-9 of the largest) give up.
+  double l[kLpMaxDim][kLpMaxDim] = {};
+  double dg[kLpMaxDim] = {};
+  double gmax = 0.0;
+  for (int u = 0; u < k; ++u)
+    for (int v = 0; v <= u; ++v) {
+      l[u][v] = row(u).n.dot(row(v).n) + 1.0;
+      if (u == v) gmax = std::max(gmax, l[u][u]);
+    }
+  for (int j = 0; j < k; ++j) {
+    double d = l[j][j];
+    for (int q = 0; q < j; ++q) d -= l[j][q] * l[j][q] * dg[q];
+    if (!(d > 1e-9 * gmax)) return false;
+    dg[j] = d;
+    for (int i = j + 1; i < k; ++i) {
+      double v = l[i][j];
+      for (int q = 0; q < j; ++q) v -= l[i][q] * l[j][q] * dg[q];
+      l[i][j] = v / d;
+    }
+  }
+  auto solve = [&](double* z) {  // G z = rhs, in place.
+    for (int i = 0; i < k; ++i)
+      for (int q = 0; q < i; ++q) z[i] -= l[i][q] * z[q];
+    for (int i = 0; i < k; ++i) z[i] /= dg[i];
+    for (int i = k - 1; i >= 0; --i)
+      for (int q = i + 1; q < k; ++q) z[i] -= l[q][i] * z[q];
+  };
+  // The multipliers y of the rows for the radius's gradient e_4 (G y = a e_4 = ones), and the
+  // point of the rows' planes nearest the remembered optimum p: x = p + a^T w, G w = b - a p.
+  const LpVec& p = found->point;
+  double y[kLpMaxDim], w[kLpMaxDim];
+  for (int u = 0; u < k; ++u) {
+    y[u] = 1.0;
+    w[u] = row(u).d - row(u).n.dot(p.head<3>()) - p[3];
+  }
+  solve(y);
+  solve(w);
+  LpVec x = p;
+  Eigen::Vector4d res = -Eigen::Vector4d::UnitW();  // a^T y - e_4.
+  for (int u = 0; u < k; ++u) {
+    x.head<3>() += w[u] * row(u).n;
+    x[3] += w[u];
+    res.head<3>() += y[u] * row(u).n;
+    res[3] += y[u];
+  }
+  // y >= 0 (to the active-set method's own tolerance), a^T y = e_4 and every row satisfied
+  // prove x optimal, as the LP's optimality test does: for every feasible z,
+  // z_4 = y·(a z) - res·z <= x_4 + y·(b - a x) + res·(x - z) (+ the negative y's share).
+  for (int u = 0; u < k; ++u)
+    if (!(y[u] >= -1e-11)) return false;
+  if (!(res.cwiseAbs().maxCoeff() <= 1e-12)) return false;
+  const LpOptions lp;
+  if (!x.allFinite() || !(x[3] <= 1e3) || !(x.head<3>().cwiseAbs().maxCoeff() < lp.bound))
+    return false;
+  const Vec3 c = x.head<3>();
+  for (int u = 0; u < k; ++u)  // The rows tight at x (to rounding).
+    if (!(std::abs(row(u).d - row(u).n.dot(c) - x[3]) <= lp.feasibility_tol)) return false;
+  for (const auto* list : {&ra, &rb})
+    for (const Halfspace& r : *list)
+      if (!(r.n.dot(c) + x[3] <= r.d + lp.feasibility_tol)) return false;
+  ball.center = c;
+  ball.radius = x[3];
+  ball.unbounded = false;
+  warm.valid = true;
+  warm.key = key;
+  warm.rows.count = k;
+  warm.rows.normals = found->normals;
+  warm.rows.point = x;
+  return true;
+}
+
 ChebyshevBall DoorBuilder::DoorLp(Scratch& s, const Hierarchy& h, NodeId lo, NodeId hi,
                                   const Vec3& hint, WarmResult* warm) const {
   const LpMethod method = options_.active_set_lp ? LpMethod::kActiveSet : LpMethod::kSeidel;
@@ -108,13 +218,7 @@ ChebyshevBall DoorBuilder::DoorLp(Scratch& s, const Hierarchy& h, NodeId lo, Nod
   const bool roots = h[lo].parent == kNoNode && h[hi].parent == kNoNode;
   if (!warm_active_ || warm == nullptr || method != LpMethod::kActiveSet || roots)
     return ChebyshevOfHalfspaces(s.rows, rng, s.ws, 1e3, hint, method);
-  auto lineage = [&](NodeId id) {
-    const Node& n = h[id];
-    return n.parent == kNoNode ? Lineage{id, -1} : Lineage{n.parent, n.face};
-  };
-  const Lineage la = lineage(lo), lb = lineage(hi);
-  const bool ordered = la.node != lb.node ? la.node < lb.node : la.face < lb.face;
-  warm->key = ordered ? WarmKey{la, lb} : WarmKey{lb, la};
+  warm->key = KeyOf(h, lo, hi);
   // The remembered rows, matched by normal to this LP's rows (of equal normals the tightest,
   // the only one that can be active); no guess if one is missing.
   LpBasis guess;
@@ -213,6 +317,19 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
       ChebyshevBall ball;
       ball.center = it->door;
       ball.radius = it->width;
+      return Finish(h, a, b, ball, edge);
+    }
+  }
+  // The warm certificate: the last optimal rows of the same lineages, if still optimal, with
+  // no trimming and no LP. (Two roots start cold in DoorLp; they never get here warm.)
+  const bool roots = h[lo].parent == kNoNode && h[hi].parent == kNoNode;
+  if (options_.warm_certificate && warm_active_ && warm != nullptr && options_.active_set_lp &&
+      !roots) {
+    ChebyshevBall ball;
+    if (CertifiedWarmDoor(h, lo, hi, ball, *warm)) {
+      ++s.counters.warm_certified;
+      if (ball.radius < options_.edge_epsilon) return false;
+      ++s.counters.doors;
       return Finish(h, a, b, ball, edge);
     }
   }

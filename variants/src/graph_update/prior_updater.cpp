@@ -12,13 +12,15 @@ const GraphEdge* PriorUpdater::Reusable(const Hierarchy& h, NodeId c, const Grap
 }
 
 void PriorUpdater::RememberFormer(NodeId node, NodeId leaf, NavigationGraph& g) {
-  g.RemoveVertex(leaf, &former_);  // Ascending by `other`.
+  const auto edges = g.Neighbors(leaf);  // Copied as they are: a few dozen, scanned.
+  const std::size_t begin = former_edges_.size();
+  former_edges_.insert(former_edges_.end(), edges.begin(), edges.end());
+  g.RemoveVertex(leaf);
   auto& of = formers_of_[static_cast<std::size_t>(node)];
   if (of.second == 0) of.first = static_cast<int>(formers_.size());
   ++of.second;  // A restoration's direct children come one after the other.
   former_at_[static_cast<std::size_t>(leaf)] = static_cast<int>(formers_.size());
-  formers_.push_back({leaf, former_edges_.size(), former_edges_.size() + former_.size()});
-  former_edges_.insert(former_edges_.end(), former_.begin(), former_.end());
+  formers_.push_back({leaf, begin, former_edges_.size()});
 }
 
 NodeId PriorUpdater::FormerOf(const Hierarchy& h, NodeId id) const {
@@ -37,8 +39,10 @@ NodeId PriorUpdater::FormerOf(const Hierarchy& h, NodeId id) const {
 }
 
 bool PriorUpdater::DecideFromFormer(const Hierarchy& h, NodeId c, NodeId a, NavigationGraph& g) {
-  const NodeId fc = FormerOf(h, c), fa = FormerOf(h, a);
-  if (fc == kNoNode || fa == kNoNode || (fc == c && fa == a)) return false;
+  const NodeId fc = FormerOf(h, c);
+  if (fc == kNoNode) return false;
+  const NodeId fa = FormerOf(h, a);
+  if (fa == kNoNode || (fc == c && fa == a)) return false;
   // The former pair's edge at the start of the update: in the list of whichever of the two
   // left the graph first (the other's list lost it then), or of the one that left if the
   // other is still there.
@@ -46,11 +50,9 @@ bool PriorUpdater::DecideFromFormer(const Hierarchy& h, NodeId c, NodeId a, Navi
     const int at = former_at_[static_cast<std::size_t>(leaf)];
     if (at < 0) return nullptr;
     const Former& f = formers_[static_cast<std::size_t>(at)];
-    const auto b = former_edges_.begin() + static_cast<long>(f.begin);
-    const auto e = former_edges_.begin() + static_cast<long>(f.end);
-    const auto it =
-        std::lower_bound(b, e, other, [](const GraphEdge& x, NodeId id) { return x.other < id; });
-    return it != e && it->other == other ? &*it : nullptr;
+    for (std::size_t i = f.begin; i < f.end; ++i)
+      if (former_edges_[i].other == other) return &former_edges_[i];
+    return nullptr;
   };
   const GraphEdge* former = find(fc, fa);
   if (former == nullptr) former = find(fa, fc);

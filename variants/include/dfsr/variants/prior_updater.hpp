@@ -71,7 +71,7 @@ class PriorUpdater final : public GraphUpdater {
   std::vector<NodeId> candidates_;
   std::vector<long> removed_at_;     ///< Last step of the current update that removes each id.
   std::vector<std::uint8_t> added_;  ///< Added by a step of the current update.
-  /// Former leaves (RememberFormer): their edges, ascending by `other`, in former_edges_.
+  /// Former leaves (RememberFormer): their edges, as the graph held them, in former_edges_.
   struct Former {
     NodeId leaf;
     std::size_t begin, end;

@@ -49,6 +49,13 @@ struct DoorOptions {
   /// optimum (a wrong guess costs one feasibility scan); where the largest ball is not unique
   /// the centre may be another largest-ball centre. false: every door LP from a cold start.
   bool warm_start = true;
+  /// With warm_start: before the door LP, the vertex of the remembered four optimal rows (matched
+  /// by normal in both pieces) is tested as a certificate - every row of both pieces satisfied
+  /// within the LP's feasibility tolerance, and the radius's gradient a non-negative combination
+  /// of the four rows (the LP's optimality condition) - and, if it holds, is the door: no row
+  /// trimming, no LP. Exact as the LP (the same optimum value to its tolerance; where the largest
+  /// ball is not unique another largest-ball centre). false: every warm guess goes to the LP.
+  bool warm_certificate = true;
   /// Threads for DoorBuilder::ComputeMany (the caller included; 0 = all cores). Each pair's
   /// door is the same for any count: its LP depends only on the pair.
   int threads = 1;
@@ -109,6 +116,7 @@ class DoorBuilder {
     std::size_t from_roots = 0;
     std::size_t warm_tried = 0;
     std::size_t warm_hits = 0;
+    std::size_t warm_certified = 0;  ///< Pairs answered by the warm certificate (no LP).
   };
   Counters counters() const;
 
@@ -155,6 +163,12 @@ class DoorBuilder {
   };
   bool ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via, GraphEdge& edge,
                    WarmResult* warm) const;
+  /// The warm-start memory's key of the pair (lo < hi).
+  static WarmKey KeyOf(const Hierarchy& h, NodeId lo, NodeId hi);
+  /// The warm certificate (DoorOptions::warm_certificate): true and `ball` if the remembered
+  /// vertex of the pair's lineages is a largest ball of lo ∩ hi; fills `warm` then.
+  bool CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, ChebyshevBall& ball,
+                         WarmResult& warm) const;
   /// The door LP over s.rows, warm-started from the memory where it has the pair's lineages.
   ChebyshevBall DoorLp(Scratch& s, const Hierarchy& h, NodeId lo, NodeId hi, const Vec3& hint,
                        WarmResult* warm) const;
