@@ -21,7 +21,8 @@ FAITHFUL_SEAMS = {
     "door": "centroid",
 }
 SWITCHES = [
-    "active_set_lp", "door_prefilter", "row_trimming", "via_reuse", "warm_door_lps", "keep_unchanged_pieces",
+    "active_set_lp", "door_prefilter", "row_trimming", "via_reuse", "warm_door_lps", "warm_door_certificate",
+    "keep_unchanged_pieces",
     "skip_transient_lps",
     "opposite_any_parent", "lp_certificates", "clip_pieces", "root_graph", "merged_updates",
     "true_obb",

@@ -115,7 +115,6 @@ dfsr_gtest(dfsr_viz_tests LABELS unit LIBRARIES dfsr_viz dfsr_bench Open3D::Open
 # Every registered variant's incremental roadmap against the rebuilt one, event by event.
 # The independent graph oracle and the safety oracle's candidates, with planted bugs.
 dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp
-  former_piece_doors_test.cpp
   graph_oracle_test.cpp
   keep_unchanged_pieces_test.cpp
   switches_test.cpp)

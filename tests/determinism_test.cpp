@@ -74,8 +74,10 @@ TEST(Determinism, SameSeedSameRoadmapAndGraph) {
   // LPs began warm starts (warm_door_lps: other largest-ball centres where they are not unique;
   // was 0x705789c43101f88b), and when a restored node cut again began keeping its unchanged
   // pieces (keep_unchanged_pieces: the same leaves under other ids, with their earlier doors;
-  // off, the hash is the previous 0x6ef525a424480317).
-  EXPECT_EQ(a.hash, 0xc0a5e7654f873e04ULL) << std::hex << "0x" << a.hash << " (" << std::dec
+  // off, the hash is the previous 0x6ef525a424480317), and when warm door pairs began to be
+  // answered by their certificate (warm_door_certificate: other largest-ball centres where
+  // they are not unique; off, the hash is the previous 0xc0a5e7654f873e04).
+  EXPECT_EQ(a.hash, 0x372b698672e90c31ULL) << std::hex << "0x" << a.hash << " (" << std::dec
                                            << a.polytopes << " polytopes, " << a.edges << " edges)";
 }
 

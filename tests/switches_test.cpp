@@ -128,7 +128,6 @@ TEST(Switches, EveryKernelSwitchOffChangesTheRoadmapOptions) {
                          c.roadmap.skip_transient_lps != d.skip_transient_lps ||
                          c.roadmap.opposite_any_parent != d.opposite_any_parent ||
                          c.roadmap.keep_unchanged_pieces != d.keep_unchanged_pieces ||
-                         c.roadmap.former_piece_doors != d.former_piece_doors ||
                          c.roadmap.doors.root_graph != d.doors.root_graph ||
                          c.roadmap.doors.active_set_lp != d.doors.active_set_lp ||
                          c.roadmap.doors.prefilter != d.doors.prefilter ||
@@ -323,13 +322,12 @@ TEST(Switches, NamedConfigurationsSetThem) {
     // paper: dfsr's kernel with the paper's door per LP and its decomposition of a restored
     // node into new pieces.
     const std::string n = s.name;
-    EXPECT_EQ(s.get(paper), n != "root_graph" && n != "keep_unchanged_pieces" &&
-                                n != "former_piece_doors" && n != "warm_door_certificate")
+    EXPECT_EQ(s.get(paper),
+              n != "root_graph" && n != "keep_unchanged_pieces" && n != "warm_door_certificate")
         << s.name;
   }
   // baseline, the paper-faithful stand-in of the older tables, cuts a restored node anew too.
   EXPECT_FALSE(bench::SwitchNamed("keep_unchanged_pieces").get(bench::NamedConfig("baseline")));
-  EXPECT_FALSE(bench::SwitchNamed("former_piece_doors").get(bench::NamedConfig("baseline")));
   EXPECT_FALSE(bench::SwitchNamed("warm_door_certificate").get(bench::NamedConfig("baseline")));
   EXPECT_EQ(faithful.variants[variants::Seam::kDoor], "centroid");
   EXPECT_EQ(faithful.variants[variants::Seam::kQuery], "cloud(spacing=0.1)");

@@ -47,7 +47,7 @@ const std::vector<Named>& Table() {
         {Seam::kQuery, "points"},
         {Seam::kDoor, "chebyshev"}},
        /*off=*/
-       {"root_graph", "keep_unchanged_pieces", "former_piece_doors", "warm_door_certificate"}},
+       {"root_graph", "keep_unchanged_pieces", "warm_door_certificate"}},
       {"baseline",
        {{Seam::kSeedGenerator, "rils"},
         {Seam::kRedundancy, "vertex"},
@@ -56,7 +56,7 @@ const std::vector<Named>& Table() {
         {Seam::kQuery, "points"},
         {Seam::kDoor, "chebyshev"}},
        /*off=*/
-       {"root_graph", "keep_unchanged_pieces", "former_piece_doors", "warm_door_certificate"}},
+       {"root_graph", "keep_unchanged_pieces", "warm_door_certificate"}},
       // faithful: the paper implemented plainly, as written (quotes from Guo et al.), on
       // dfsr's kernel with every shortcut switched off (bench/switches.hpp).
       {"faithful",

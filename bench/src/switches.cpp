@@ -52,13 +52,6 @@ const std::vector<SwitchInfo>& Switches() {
        "deletes a restored node's pieces; acts with merged_updates)",
        false, [](const RunConfig& c) { return c.roadmap.keep_unchanged_pieces; },
        [](RunConfig& c, bool on) { c.roadmap.keep_unchanged_pieces = on; }},
-      {"former_piece_doors", "former-piece-doors", true,
-       "a piece cut again from a restored node inside its former leaf of the same face (same "
-       "cutting normal, offset no larger) keeps that leaf's door to a neighbour whose ball lies "
-       "in it and is not adjacent where that leaf was not, with no door LP; exact (dfsr's; off: "
-       "every such pair by its door LP; acts with prior(reuse_doors=true) and merged_updates)",
-       false, [](const RunConfig& c) { return c.roadmap.former_piece_doors; },
-       [](RunConfig& c, bool on) { c.roadmap.former_piece_doors = on; }},
       {"skip_transient_lps", "skip-transient-lps", true,
        "a leaf that a later step of the same update removes gets candidate edges without door "
        "LPs (dfsr's; off: door LPs for it too, as an update step by step does)",

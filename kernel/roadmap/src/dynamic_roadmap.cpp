@@ -43,8 +43,7 @@ GraphContext DynamicRoadmap::graph_context() {
                       &doors_,
                       &root_edges_,
                       options_.skip_transient_lps,
-                      options_.opposite_any_parent,
-                      options_.former_piece_doors};
+                      options_.opposite_any_parent};
 }
 
 void DynamicRoadmap::BuildGraph() {

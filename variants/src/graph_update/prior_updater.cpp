@@ -11,64 +11,6 @@ const GraphEdge* PriorUpdater::Reusable(const Hierarchy& h, NodeId c, const Grap
   return h[c].cut.SignedDistance(former.door) + former.width <= 0.0 ? &former : nullptr;
 }
 
-void PriorUpdater::RememberFormer(NodeId node, NodeId leaf, NavigationGraph& g) {
-  const auto edges = g.Neighbors(leaf);  // Copied as they are: a few dozen, scanned.
-  const std::size_t begin = former_edges_.size();
-  former_edges_.insert(former_edges_.end(), edges.begin(), edges.end());
-  g.RemoveVertex(leaf);
-  auto& of = formers_of_[static_cast<std::size_t>(node)];
-  if (of.second == 0) of.first = static_cast<int>(formers_.size());
-  ++of.second;  // A restoration's direct children come one after the other.
-  former_at_[static_cast<std::size_t>(leaf)] = static_cast<int>(formers_.size());
-  formers_.push_back({leaf, begin, former_edges_.size()});
-}
-
-NodeId PriorUpdater::FormerOf(const Hierarchy& h, NodeId id) const {
-  if (Unchanged(id)) return id;
-  const Node& n = h[id];
-  if (n.face < 0) return kNoNode;
-  const auto [first, count] = formers_of_[static_cast<std::size_t>(n.parent)];
-  for (int k = first; k < first + count; ++k) {
-    const NodeId f = formers_[static_cast<std::size_t>(k)].leaf;
-    const Node& o = h[f];
-    // Both are the parent cut by one half-space; with the same normal, the one with the smaller
-    // offset lies in the other.
-    if (o.face == n.face) return o.cut.n == n.cut.n && n.cut.d <= o.cut.d ? f : kNoNode;
-  }
-  return kNoNode;
-}
-
-bool PriorUpdater::DecideFromFormer(const Hierarchy& h, NodeId c, NodeId a, NavigationGraph& g) {
-  const NodeId fc = FormerOf(h, c);
-  if (fc == kNoNode) return false;
-  const NodeId fa = FormerOf(h, a);
-  if (fa == kNoNode || (fc == c && fa == a)) return false;
-  // The former pair's edge at the start of the update: in the list of whichever of the two
-  // left the graph first (the other's list lost it then), or of the one that left if the
-  // other is still there.
-  auto find = [&](NodeId leaf, NodeId other) -> const GraphEdge* {
-    const int at = former_at_[static_cast<std::size_t>(leaf)];
-    if (at < 0) return nullptr;
-    const Former& f = formers_[static_cast<std::size_t>(at)];
-    for (std::size_t i = f.begin; i < f.end; ++i)
-      if (former_edges_[i].other == other) return &former_edges_[i];
-    return nullptr;
-  };
-  const GraphEdge* former = find(fc, fa);
-  if (former == nullptr) former = find(fa, fc);
-  if (former == nullptr) return true;  // The former pair was not adjacent: nor is this one.
-  // Its ball lies in the former pieces; in the new ones if on the inner side of their cuts.
-  for (NodeId x : {c, a})
-    if (!Unchanged(x) && h[x].cut.SignedDistance(former->door) + former->width > 0.0) return false;
-  GraphEdge e = *former;
-  e.other = a;
-  const Vec3& rc = h[c].piece.geometry.centroid;
-  const Vec3& ra = h[a].piece.geometry.centroid;
-  e.cost = (rc - e.door).norm() + (e.door - ra).norm();
-  g.AddEdge(c, e);
-  return true;
-}
-
 bool PriorUpdater::LinkRoots(const GraphContext& ctx, NodeId n, NodeId a,
                              NavigationGraph& g) const {
   const Hierarchy& h = *ctx.hierarchy;
@@ -116,7 +58,6 @@ void PriorUpdater::Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t
         (ctx.opposite_any_parent || nc.parent == na.parent))
       return;
   }
-  if (former_active_ && DecideFromFormer(h, c, a, g)) return;
   // Both survive this update, so no later step reads their edge: its LP can wait for the
   // end of the update, where all of them run at once (on several threads if so configured).
   pending_.push_back({c, a, via});
@@ -127,19 +68,9 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
   const Hierarchy& h = *ctx.hierarchy;
   pending_.clear();
   removed_at_.assign(h.capacity(), -1);
-  added_.assign(h.capacity(), 0);
-  for (std::size_t i = 0; i < steps.size(); ++i) {
+  for (std::size_t i = 0; i < steps.size(); ++i)
     for (NodeId r : steps[i].removed)
       removed_at_[static_cast<std::size_t>(r)] = static_cast<long>(i);
-    for (NodeId a : steps[i].added) added_[static_cast<std::size_t>(a)] = 1;
-  }
-  former_active_ = reuse_doors_ && ctx.former_piece_doors;
-  formers_.clear();
-  former_edges_.clear();
-  if (former_active_) {
-    former_at_.assign(h.capacity(), -1);
-    formers_of_.assign(h.capacity(), {0, 0});
-  }
 
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const GraphStep& s = steps[i];
@@ -170,14 +101,7 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
       continue;
     }
     // Restore: a leaf meeting N lies under N's root or under a root adjacent to it.
-    for (NodeId r : s.removed) {
-      // A direct leaf child that was there when the update started: a piece that replaces it
-      // may be decided from its edges (former_piece_doors).
-      if (former_active_ && h[r].parent == s.node && Unchanged(r))
-        RememberFormer(s.node, r, graph);
-      else
-        graph.RemoveVertex(r);
-    }
+    for (NodeId r : s.removed) graph.RemoveVertex(r);
     for (NodeId n : s.added) {
       const NodeId root = h[n].root;
       candidates_.clear();

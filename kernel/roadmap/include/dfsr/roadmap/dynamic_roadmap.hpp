@@ -64,12 +64,6 @@ struct RoadmapOptions {
   /// the hierarchy's ids and the step list differ. False: every piece is a new node (the
   /// paper's decomposition, which deletes a restored node's pieces and cuts new ones).
   bool keep_unchanged_pieces = true;
-  /// A piece cut in this update from a node restored in it, inside the former leaf of the same
-  /// parent and face (the same cutting normal, an offset no larger), takes that leaf's door to
-  /// a neighbour where the door's ball lies in the piece, and is not adjacent where that leaf
-  /// was not (GraphContext::former_piece_doors; the prior updater with reuse_doors uses it).
-  /// False: every such pair by its door LP.
-  bool former_piece_doors = true;
 };
 
 /// Counters of the last call, for reports and tests.

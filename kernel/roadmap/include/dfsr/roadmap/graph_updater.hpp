@@ -44,9 +44,6 @@ struct GraphContext {
   /// lie in disjoint slabs) may skip them whatever their parents
   /// (RoadmapOptions::opposite_any_parent); false: siblings only, as the paper states it.
   bool opposite_any_parent = true;
-  /// An updater may decide a pair of leaves from the pair of leaves they replaced in this
-  /// update where that is exact (RoadmapOptions::former_piece_doors); false: by its door LP.
-  bool former_piece_doors = true;
 };
 
 /// Contract (tested for every registered updater against `rebuild`): after Update(steps),
