@@ -320,6 +320,36 @@ TEST(NavigationEvasion, ExitsAgainstTheSweepLeaveTheBoxWhereTheNearestDoNot) {
   EXPECT_LT(against.evasions, nearest.evasions);  // Fewer restarts.
 }
 
+// A flight starts from the state of a fresh world whatever the world flew before (the
+// roadmap's warm-start memory, recycled node ids and graph order would otherwise carry over
+// and change door points and search ties): a pair flown alone and after another pair give
+// the same trial record, sample for sample.
+TEST(NavigationWorldState, APairFlownAfterAnotherFliesAsItDoesAlone) {
+  const datasets::Scenario sc = testing::ReducedCluster(0.3);
+  NavigationConfig cfg;
+  cfg.roadmap = NamedConfig("default");
+  NavigationWorld after(sc, cfg), alone(sc, cfg);
+  const std::vector<RandomPair> pairs = DrawRandomPairs(after, 2, 5, 4.0);
+  const std::size_t edges = after.roadmap().graph().edge_count();
+  FlyRandomPair(after, pairs[0]);
+  EXPECT_EQ(after.roadmap().graph().edge_count(), edges);
+  const FlightResult a = FlyRandomPair(after, pairs[1], true).flight;
+  const FlightResult b = FlyRandomPair(alone, pairs[1], true).flight;
+  EXPECT_EQ(a.reached, b.reached);
+  EXPECT_EQ(a.collisions, b.collisions);
+  EXPECT_EQ(a.time_s, b.time_s);
+  EXPECT_EQ(a.flown_m, b.flown_m);
+  EXPECT_EQ(a.initial_corridor_m, b.initial_corridor_m);
+  EXPECT_EQ(a.replans, b.replans);
+  EXPECT_EQ(a.replan_failures, b.replan_failures);
+  EXPECT_EQ(a.stops, b.stops);
+  EXPECT_EQ(a.fallbacks, b.fallbacks);
+  EXPECT_EQ(a.qp_iterations, b.qp_iterations);
+  EXPECT_EQ(a.qp_attempts, b.qp_attempts);
+  EXPECT_EQ(a.track, b.track);
+  EXPECT_EQ(a.plans, b.plans);
+}
+
 TEST(ReplanTrigger, NamesRoundTripAndABadOneIsAnError) {
   for (ReplanTrigger t : {ReplanTrigger::kCorridorChanged, ReplanTrigger::kTrajectoryInvalid})
     EXPECT_EQ(ParseReplanTrigger(ToString(t)), t);

@@ -211,6 +211,10 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   if (!bounds.Contains(goal)) throw Error("navigate: the goal lies outside the map");
   const NavigationConfig& cfg = config_;
   DynamicRoadmap& rm = *roadmap_;
+  // A flight starts from a fresh world's state: the door-LP warm-start memory holds the last
+  // flight's LPs (restoring every obstacle leaves it), and a warm start from them moves door
+  // points at rounding level, so a flight would depend on the flights before it.
+  rm.ForgetWarmStarts();
   while (obstacle_ids_.size() < obstacles.size()) obstacle_ids_.push_back(rm.AddObstacle());
   const std::vector<int> ids(obstacle_ids_.begin(),
                              obstacle_ids_.begin() + static_cast<std::ptrdiff_t>(obstacles.size()));

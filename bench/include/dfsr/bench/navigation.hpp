@@ -127,7 +127,8 @@ struct FlightResult {
 
 /// The static roadmap of a scenario for one configuration, reused by every flight: built once
 /// (polyhedronization, graph), returned to its initial state after each flight (every placed
-/// obstacle restored).
+/// obstacle restored; the door-LP warm-start memory emptied when the next flight starts), so a
+/// flight's result does not depend on the flights before it.
 class NavigationWorld {
  public:
   /// Throws dfsr::Error for bad variants or combinations (as RunScenario does).

@@ -105,6 +105,8 @@ class DoorBuilder {
   /// the next LP of the same two lineages from them (DoorOptions::warm_start). The memory is
   /// bounded (it is cleared when it reaches kWarmCapacity entries).
   void StartWarmStarts() { warm_active_ = options_.warm_start; }
+  /// Forgets every remembered door LP (the memory a fresh builder starts from).
+  void ForgetWarmStarts() { warm_.Clear(); }
   static constexpr std::size_t kWarmCapacity = std::size_t{1} << 16;
   /// Work counters since construction: pairs asked about, door LPs solved, doors found,
   /// pairs the root graph decided (no LP), and door LPs that started warm and whose guessed

@@ -112,6 +112,10 @@ class DynamicRoadmap {
   /// ids of removed nodes.
   void UpdateGraph();
   bool HasPendingChanges() const { return !steps_.empty(); }
+  /// Empties the door builder's warm-start memory, as BuildGraph leaves it: with every
+  /// obstacle restored, the roadmap is then in its initial state (a new flight on a reused
+  /// roadmap does not depend on the LPs of earlier ones).
+  void ForgetWarmStarts() { doors_.ForgetWarmStarts(); }
 
   const Hierarchy& hierarchy() const { return hierarchy_; }
   const NavigationGraph& graph() const { return graph_; }
