@@ -89,6 +89,22 @@ TEST_F(MapFiles, BadFullDataTreesAreRefusedNamingTheFile) {
   ExpectError(e, "not an OctoMap", [&] { LoadMap(e); });
 }
 
+// Found by fuzz/octomap_fuzzer.cpp (fuzz/regressions/octomap/): a header whose 'data' line is
+// the file's last (no newline after it) gave the tree data an offset of -1, read as SIZE_MAX.
+TEST_F(MapFiles, ADataLineWithoutANewlineIsRefused) {
+  const std::string header =
+      "# Octomap OcTree binary file\n# comment\nid OcTree\nsize 1\nres 0.25\ndata";
+  const std::string bare = Write("bare.bt", header);
+  ExpectError(bare, "'data' line", [&] { LoadOctomap(bare); });
+  // The fuzzer's input: a vertical tab, not a newline, ends the word, and binary data follows.
+  const std::string tab = Write("tab.bt", header + std::string("\x0b\x00\xc0\x03\x00\x03", 6));
+  ExpectError(tab, "'data' line", [&] { LoadOctomap(tab); });
+  // With the newline the header is accepted and the data checked: a root with one leaf is 2
+  // nodes, not the header's 1.
+  const std::string ok = Write("ok.bt", header + "\n" + std::string("\x01\x00", 2));
+  ExpectError(ok, "nodes", [&] { LoadOctomap(ok); });
+}
+
 // Three leaves at corners of liboctomap's key space: a 100-byte file whose dense grid would be
 // 65536 x 32767 voxels (2 GB of cells, 16 GB of free-volume sums while loading).
 TEST_F(MapFiles, TreesSpanningTheKeySpaceAreRefusedBeforeAllocating) {

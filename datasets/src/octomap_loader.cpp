@@ -59,6 +59,9 @@ Header ParseHeader(const std::string& path, const std::string& bytes) {
     std::string key;
     fields >> key;
     if (key == "data") {
+      // The tree starts after this line's newline. A file that ends on the line has no
+      // position there (tellg() is -1 at the end of the stream: found by the octomap fuzzer).
+      if (s.eof()) Fail(path, "header's 'data' line does not end with a newline (file truncated?)");
       h.data_offset = static_cast<std::size_t>(s.tellg());
       break;
     }
@@ -88,7 +91,9 @@ Header ParseHeader(const std::string& path, const std::string& bytes) {
 class StreamValidator {
  public:
   StreamValidator(const std::string& path, const std::string& bytes, std::size_t offset)
-      : path_(path), bytes_(bytes), pos_(offset) {}
+      : path_(path), bytes_(bytes), pos_(offset) {
+    if (pos_ > bytes_.size()) Fail(path_, "tree data starts past the end of the file");
+  }
 
   long long CountNodes(bool full) {
     if (pos_ == bytes_.size()) return 0;  // an empty tree is written as no data at all
@@ -104,7 +109,7 @@ class StreamValidator {
 
  private:
   void FullNode(int depth) {
-    if (pos_ + sizeof(float) + 1 > bytes_.size()) {
+    if (bytes_.size() - pos_ < sizeof(float) + 1) {
       Fail(path_, "data truncated (ends inside the tree)");
     }
     float value = 0.0F;
@@ -124,7 +129,7 @@ class StreamValidator {
   }
 
   void Node(int depth) {
-    if (pos_ + 2 > bytes_.size()) Fail(path_, "data truncated (ends inside the tree)");
+    if (bytes_.size() - pos_ < 2) Fail(path_, "data truncated (ends inside the tree)");
     const auto lo = static_cast<unsigned char>(bytes_[pos_]);
     const auto hi = static_cast<unsigned char>(bytes_[pos_ + 1]);
     pos_ += 2;
