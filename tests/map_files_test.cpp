@@ -162,6 +162,9 @@ TEST_F(MapFiles, BadVoxelFilesAreRefusedNamingTheProblem) {
        "data truncated"},  // A lying header: more voxels than the data holds.
       {head + cells + "\x01", "1 bytes after"},
       {head + std::string("\x00\x07\x00\x00", 4), "voxel 1 has value 7"},
+      // No newline after 'data' (58 bytes, 59 voxels): tellg() is -1 there, and the old
+      // reader took 58 - (size_t)-1 = 59 bytes as the data and read from offset SIZE_MAX.
+      {"dfsr-voxels 1\ndims 1 1 59\nresolution 0.1\norigin 0 0 0\ndata", "'data' line"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string p = Write("bad" + std::to_string(i) + ".voxels", cases[i].first);

@@ -91,6 +91,8 @@ OccupancyGrid ReadVoxelFile(const std::string& path) {
   std::istringstream data = HeaderLine(path, in, "data");
   RequireEnd(path, data, "data");
 
+  // At the end of the stream (no newline after 'data') tellg() is -1, not an offset.
+  if (in.eof()) Fail(path, "header's 'data' line does not end with a newline (file truncated?)");
   const auto offset = static_cast<std::size_t>(in.tellg());
   const auto voxels = static_cast<std::size_t>(dx * dy * dz);
   const std::size_t have = bytes.size() - offset;
