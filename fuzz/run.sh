@@ -4,6 +4,9 @@
 # inputs executed, executions per second and the corpus it ended with. Exits 1 if any target
 # found a crash, a leak, undefined behaviour, a timeout or an out-of-memory input; the input is
 # kept in BUILD_DIR/fuzz-artifacts/TARGET/ (make it a regression test: fuzz/README.md).
+# FUZZ_SEED=N (N > 0) fixes libFuzzer's random seed, so a run's inputs depend only on the seeds
+# and the time budget (CI sets it: a landing must not hinge on a lucky draw); unset or 0 draws
+# a new seed each run (local bug hunting).
 set -euo pipefail
 
 if (($# < 2)); then
@@ -66,6 +69,7 @@ for t in "${targets[@]}"; do
   args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -print_final_stats=1
         -artifact_prefix="$artifacts/")
   [[ -r "$here/dicts/$t.dict" ]] && args+=(-dict="$here/dicts/$t.dict")
+  [[ "${FUZZ_SEED:-0}" != 0 ]] && args+=(-seed="$FUZZ_SEED")
   # Scratch files (fuzz_input.hpp) in the build tree, not in a shared /tmp.
   mkdir -p "$build/fuzz-tmp"
   status=0
