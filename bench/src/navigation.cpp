@@ -60,6 +60,20 @@ Obb PlacedBox(const Obb& pose, const std::optional<Obb>& before, double tick_s,
   return box;
 }
 
+planning::PiecewiseBezier StraightBrake(const Vec3& p, const Vec3& v, double deceleration) {
+  if (!(deceleration > 0) || !std::isfinite(deceleration))
+    throw Error("navigate: a brake's deceleration must be positive and finite");
+  if (!p.allFinite() || !v.allFinite())
+    throw Error("navigate: a brake's position and velocity must be finite");
+  const double speed = v.norm();
+  if (speed == 0.0) return {};
+  // Quadratic Bezier on [0, T], T = |v| / a: c1 - c0 = v T / 2 (velocity v at 0), c2 = c1
+  // (rest at T), second derivative 2 (c2 - 2 c1 + c0) / T^2 = -a v / |v|.
+  const double duration = speed / deceleration;
+  const Vec3 stop = p + v * (0.5 * duration);
+  return planning::PiecewiseBezier({planning::BezierPiece{duration, {p, stop, stop}}});
+}
+
 double DistanceToBox(const Obb& box, const Vec3& p) {
   const Vec3 local = box.rotation.transpose() * (p - box.center);
   return (local - local.cwiseMax(-box.half).cwiseMin(box.half)).norm();
@@ -405,12 +419,13 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     pictures.OnPlan(t, at, b ? &*b : nullptr, a, truth, inflated, parked);
   };
   if (keep_track && current) snapshot(0.0, start, nullptr, *current);
-  std::optional<Vec3> hold;  // Stopped at this point (no valid plan).
-  // An evasion in progress (NavigationConfig::evade): the straight move to *hold flown rest
-  // to rest within the limits, from `evade_since`.
-  planning::PiecewiseBezier evasion;
-  double evade_since = 0.0;
-  bool evading = false;
+  std::optional<Vec3> hold;  // Stopped, or stopping, at this point (no valid plan).
+  // The reference that takes the robot to *hold, flown from `manoeuvre_since` (at rest at
+  // *hold after it): the brake of a stop, or an evasion (NavigationConfig::evade), the
+  // straight move to the exit flown rest to rest within the limits.
+  planning::PiecewiseBezier manoeuvre;
+  double manoeuvre_since = 0.0;
+  bool evading = false;  // The manoeuvre is an evasion.
   std::string initial_why;
   double base_s = 0.0;
   if (current) {
@@ -466,11 +481,11 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   for (long k = 1;; ++k) {
     const double t = static_cast<double>(k) * dt;
     Vec3 pr, vr, ar;
-    if (hold && evading && t - evade_since < evasion.duration()) {
-      const double tau = t - evade_since;
-      pr = evasion.Evaluate(tau);
-      vr = evasion.Evaluate(tau, 1);
-      ar = evasion.Evaluate(tau, 2);
+    if (hold && t - manoeuvre_since < manoeuvre.duration()) {
+      const double tau = t - manoeuvre_since;
+      pr = manoeuvre.Evaluate(tau);
+      vr = manoeuvre.Evaluate(tau, 1);
+      ar = manoeuvre.Evaluate(tau, 2);
     } else if (hold) {
       pr = *hold;
       vr = ar = Vec3::Zero();
@@ -581,15 +596,24 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     } else {
       ++res.replan_failures;
       if (!hold) {
-        hold = pr;  // Stop where the reference is; replan from rest at the next tick.
+        // Stop from the robot's measured state, not at the reference: the robot lags it, and
+        // the reference's point is often toward the obstacle that blocked the plan (a robot
+        // held there drifted into the box: cluster pair 90, real pair 44). The brake is
+        // straight, at the plans' acceleration limit (half the tracker's authority, so the
+        // tracker can absorb its lag and a replan can start from the braking state), and
+        // holds at its stopping point; then replan every tick.
+        manoeuvre = StraightBrake(p, v, cfg.trajectory.max_acceleration);
+        manoeuvre_since = t;
+        evading = false;
+        hold = manoeuvre.empty() ? p : manoeuvre.Evaluate(manoeuvre.duration());
         ++res.stops;
       }
       // An evasion whose exit is still free goes on (a new one would start from rest).
       if (cfg.evade && !(evading && !in_a_box(*hold))) {
         if (const std::optional<Vec3> exit = escape(p)) {
           const std::array<Vec3, 2> move = {p, *exit};
-          evasion = planning::PolylineTrajectory(move, cfg.trajectory);
-          evade_since = t;
+          manoeuvre = planning::PolylineTrajectory(move, cfg.trajectory);
+          manoeuvre_since = t;
           evading = true;
           hold = *exit;
           ++res.evasions;

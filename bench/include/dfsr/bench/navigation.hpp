@@ -184,6 +184,11 @@ Obb SweptBox(const Obb& box, const Vec3& displacement);
 Obb PlacedBox(const Obb& pose, const std::optional<Obb>& before, double tick_s,
               const NavigationConfig& cfg);
 
+/// A stop's reference (ours: the paper does not describe stopping): from position p at
+/// velocity v, a straight brake at constant deceleration `deceleration` (> 0) to rest at
+/// p + v|v| / (2 deceleration), one quadratic piece; empty when v is zero (already at rest).
+planning::PiecewiseBezier StraightBrake(const Vec3& p, const Vec3& v, double deceleration);
+
 /// The distance from p to the closed box (0 inside): the exact obstacle check.
 double DistanceToBox(const Obb& box, const Vec3& p);
 
