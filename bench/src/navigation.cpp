@@ -565,7 +565,11 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     last_replan = t;
     planning::StartState st;
     st.velocity = vr;
-    st.acceleration = ar;
+    // Within the plans' limit: a stop's brake decelerates at the tracker's authority, beyond
+    // it (a plan's start acceleration over the limit is never certified); elsewhere ar is a
+    // certified plan's or an evasion's, within it, and unchanged.
+    const double a_max = cfg.trajectory.max_acceleration;
+    st.acceleration = ar.norm() > a_max ? Vec3(ar * (a_max / ar.norm())) : ar;
     std::optional<Plan> next_plan = plan(pr, st);
     // A plan starts at the reference, which the robot tracks with a lag: after a stop's
     // overshoot or during an evasion (the reference out of the box, the robot still in it) the
@@ -599,10 +603,9 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
         // Stop from the robot's measured state, not at the reference: the robot lags it, and
         // the reference's point is often toward the obstacle that blocked the plan (a robot
         // held there drifted into the box: cluster pair 90, real pair 44). The brake is
-        // straight, at the plans' acceleration limit (half the tracker's authority, so the
-        // tracker can absorb its lag and a replan can start from the braking state), and
-        // holds at its stopping point; then replan every tick.
-        manoeuvre = StraightBrake(p, v, cfg.trajectory.max_acceleration);
+        // straight, at the tracker's authority (the shortest stop physics allows), and holds
+        // at its stopping point; then replan every tick.
+        manoeuvre = StraightBrake(p, v, a_cap);
         manoeuvre_since = t;
         evading = false;
         hold = manoeuvre.empty() ? p : manoeuvre.Evaluate(manoeuvre.duration());
