@@ -173,6 +173,7 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"evade_against_sweep", cfg.evade_against_sweep},
                       {"evasions", f.evasions},
                       {"plans_from_robot", f.plans_from_robot},
+                      {"stop_overrun_m", f.stop_overrun_m},
                       {"plans_not_holding_robot", f.plans_not_holding_robot},
                       {"certified_stop", cfg.trajectory.accept_certified_iterate},
                       {"experiment", t.experiment},

@@ -426,6 +426,9 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   planning::PiecewiseBezier manoeuvre;
   double manoeuvre_since = 0.0;
   bool evading = false;  // The manoeuvre is an evasion.
+  // Where the current stop began and its braking distance (FlightResult::stop_overrun_m).
+  Vec3 stopped_at = start;
+  double braking_m = 0.0;
   std::string initial_why;
   double base_s = 0.0;
   if (current) {
@@ -522,6 +525,8 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       res.episodes.push_back(episode(t, hit_static, hit_static ? -1 : hit_index));
     }
     in_collision = hit;
+    if (hold && !evading)
+      res.stop_overrun_m = std::max(res.stop_overrun_m, (p - stopped_at).norm() - braking_m);
     if (keep_track && k % track_every == 0) res.track.push_back(p);
     if ((p - goal).norm() < cfg.goal_tolerance && v.norm() < 0.1) {
       res.reached = true;
@@ -609,6 +614,8 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
         manoeuvre_since = t;
         evading = false;
         hold = manoeuvre.empty() ? p : manoeuvre.Evaluate(manoeuvre.duration());
+        stopped_at = p;
+        braking_m = v.squaredNorm() / (2.0 * a_cap);
         ++res.stops;
       }
       // An evasion whose exit is still free goes on (a new one would start from rest).

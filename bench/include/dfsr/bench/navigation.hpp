@@ -64,7 +64,7 @@ struct NavigationConfig {
   /// box that keeps its speed (in any direction) stays inside its placement until the next
   /// tick. Applied after the prediction sweep.
   bool tick_margin = false;
-  /// Evasion (ours, not the paper's; off = the paper's, which stops where it is): when a
+  /// Evasion (ours, not the paper's; off = the paper's protocol, which only stops): when a
   /// replan finds no corridor and the robot is inside an obstacle box as the roadmap placed it
   /// (start in no leaf), the robot flies straight, rest to rest within the limits, to the
   /// nearest exit of that box (5 cm beyond a face, in no placed box, the move checked exactly
@@ -109,6 +109,10 @@ struct FlightResult {
   /// Replans adopted although their first polytope did not hold the robot (the check of the
   /// rule above: 0).
   std::size_t plans_not_holding_robot = 0;
+  /// The farthest a stopped robot got from where it stopped, beyond its braking distance at
+  /// the tracker's authority (m; 0 if never more): over each stop until it ends or an evasion
+  /// starts. A stop brakes from the robot's measured state, so this is 0 up to rounding.
+  double stop_overrun_m = 0.0;
   /// Per replan: roadmap update of the triggering tick, search and trajectory (ms).
   std::vector<double> update_ms, search_ms, trajectory_ms;
   /// Per replan: ADMM iterations and QP attempts (retimes + 1) of its trajectory.
