@@ -2,6 +2,9 @@
 // another way, with no collision), random trials, the exact collision checks, bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "dfsr/bench/named_configs.hpp"
 #include "dfsr/bench/navigation_experiments.hpp"
 #include "support/expect_error.hpp"
@@ -284,17 +287,61 @@ TEST_F(NavigationTest, EvasionLeavesABoxTheRobotIsInWhereThePaperStops) {
 }
 
 // A plan starts where its corridor holds the robot. The robot tracks its reference with a
-// lag (a stop's overshoot, an evasion whose reference has left the box first), and a plan made
-// from the reference alone began in a polytope the robot was not in (cluster pair 90's
-// `left_corridor`). Pair 29 of this draw meets that case once (found by flying 40 pairs).
+// lag (an evasion whose reference has left the box first; until session 19 also a stop's
+// overshoot), and a plan made from the reference alone began in a polytope the robot was not
+// in (cluster pair 90's `left_corridor`). Pair 29 of this draw met that case once while a stop
+// held the robot at its reference; a stop now brakes from the robot's measured state, the
+// case arises on it no more (2 of the 600 random trials at scale 0.5; none in pairs 0-85 of
+// this draw without prediction, 0-40 with 1 s), so this checks the invariant only.
 TEST_F(NavigationTest, EveryPlanStartsInAPolytopeHoldingTheRobot) {
   const RandomPair pair = DrawRandomPairs(*world_, 30, 3, 4.0).back();
   world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true);
   const FlightResult f = FlyRandomPair(*world_, pair).flight;
   world_->SetReplanning(ReplanTrigger::kCorridorChanged, false, false);
-  EXPECT_GE(f.plans_from_robot, 1U) << "the case this test is about did not arise";
   EXPECT_EQ(f.plans_not_holding_robot, 0U);
   EXPECT_EQ(f.navigation_collisions(), 0U);
+}
+
+// A failed replan stops the robot from its measured state: it brakes straight at the
+// tracker's authority and holds at its stopping point, never farther from where it stopped
+// than its braking distance. Holding at the reference instead (the robot lags it, and the
+// point often lies toward the obstacle that blocked the plan) took it farther: cluster pair
+// 90 and real pair 44 of the 100 random trials drifted into the box that way. The only slack
+// is the 100 Hz tracker's: it applies the reference's acceleration at each step's end, so a
+// brake can end with up to one step of deceleration left (a_cap dt), which the critically
+// damped PD (natural frequency sqrt(kp)) removes with an overshoot of at most
+// a_cap dt / (e sqrt(kp)) = 4.4 mm. With the old rule 7 of these 30 pairs overran by
+// 5.4-9.1 mm; with the brake the largest overrun is 2.6 mm (pair 16).
+TEST_F(NavigationTest, AStoppedRobotComesToRestWithinItsBrakingDistance) {
+  const NavigationConfig cfg;
+  const double a_cap = 2.0 * cfg.trajectory.max_acceleration;
+  const double slack = a_cap / cfg.sim_hz / (std::exp(1.0) * std::sqrt(cfg.kp));
+  const std::vector<RandomPair> pairs = DrawRandomPairs(*world_, 30, 3, 4.0);
+  world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true);
+  std::size_t stops = 0;
+  for (const RandomPair& pair : pairs) {
+    const FlightResult f = FlyRandomPair(*world_, pair).flight;
+    stops += f.stops;
+    EXPECT_LE(f.stop_overrun_m, slack + 1e-4) << pair.index;
+  }
+  world_->SetReplanning(ReplanTrigger::kCorridorChanged, false, false);
+  EXPECT_GE(stops, 30U) << "the case this test is about did not arise";
+}
+
+TEST(StraightBrake, StopsAlongTheVelocityAtTheDecelerationAndRests) {
+  const Vec3 p(1, 2, 3), v(0.6, -0.8, 0);  // 1 m/s.
+  const planning::PiecewiseBezier b = StraightBrake(p, v, 4.0);
+  ASSERT_EQ(b.pieces().size(), 1U);
+  EXPECT_NEAR(b.duration(), 0.25, 1e-12);
+  EXPECT_LT((b.Evaluate(0.0) - p).norm(), 1e-12);
+  EXPECT_LT((b.Evaluate(0.0, 1) - v).norm(), 1e-12);
+  EXPECT_LT(b.Evaluate(b.duration(), 1).norm(), 1e-12);
+  EXPECT_LT((b.Evaluate(0.1, 2) + 4.0 * v).norm(), 1e-12);              // |v| = 1: -a v / |v|.
+  EXPECT_LT((b.Evaluate(b.duration()) - (p + v / 8.0)).norm(), 1e-12);  // v^2 / (2 a).
+  EXPECT_TRUE(StraightBrake(p, Vec3::Zero(), 4.0).empty());
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { StraightBrake(p, v, 0.0); }, "deceleration"));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { StraightBrake(p, Vec3(nan, 0, 0), 4.0); }, "finite"));
 }
 
 // Evasion against the sweep (`--evade sweep`): on this pair the nearest exits lie where the
