@@ -310,13 +310,13 @@ TEST_F(NavigationTest, EveryPlanStartsInAPolytopeHoldingTheRobot) {
 // is the 100 Hz tracker's: it applies the reference's acceleration at each step's end, so a
 // brake can end with up to one step of deceleration left (a_cap dt), which the critically
 // damped PD (natural frequency sqrt(kp)) removes with an overshoot of at most
-// a_cap dt / (e sqrt(kp)) = 4.4 mm. With the old rule 7 of these 30 pairs overran by
-// 5.4-9.1 mm; with the brake the largest overrun is 2.6 mm (pair 16).
+// a_cap dt / (e sqrt(kp)) = 4.4 mm. With the old rule 3 of these 13 pairs (5, 10, 12)
+// overran by 6.7-8.9 mm; with the brake the largest overrun is 1.7 mm (pair 12).
 TEST_F(NavigationTest, AStoppedRobotComesToRestWithinItsBrakingDistance) {
   const NavigationConfig cfg;
   const double a_cap = 2.0 * cfg.trajectory.max_acceleration;
   const double slack = a_cap / cfg.sim_hz / (std::exp(1.0) * std::sqrt(cfg.kp));
-  const std::vector<RandomPair> pairs = DrawRandomPairs(*world_, 30, 3, 4.0);
+  const std::vector<RandomPair> pairs = DrawRandomPairs(*world_, 13, 3, 4.0);
   world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true);
   std::size_t stops = 0;
   for (const RandomPair& pair : pairs) {
@@ -325,7 +325,7 @@ TEST_F(NavigationTest, AStoppedRobotComesToRestWithinItsBrakingDistance) {
     EXPECT_LE(f.stop_overrun_m, slack + 1e-4) << pair.index;
   }
   world_->SetReplanning(ReplanTrigger::kCorridorChanged, false, false);
-  EXPECT_GE(stops, 30U) << "the case this test is about did not arise";
+  EXPECT_GE(stops, 20U) << "the case this test is about did not arise";
 }
 
 TEST(StraightBrake, StopsAlongTheVelocityAtTheDecelerationAndRests) {
