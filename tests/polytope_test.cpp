@@ -21,15 +21,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Every face loop is CCW seen from outside: its Newell normal points along its row's normal.
 void ExpectFacesOriented(const PolytopeGeometry& g, const Polytope& p) {
   for (const PolytopeFace& f : g.faces) {
-    ASSERT_GE(f.vertices.size(), 3u);
+    const auto loop = g.Loop(f);
+    ASSERT_GE(loop.size(), 3u);
     Vec3 nw = Vec3::Zero();
-    for (std::size_t t = 0; t < f.vertices.size(); ++t) {
-      nw += g.vertices[static_cast<std::size_t>(f.vertices[t])].cross(
-          g.vertices[static_cast<std::size_t>(f.vertices[(t + 1) % f.vertices.size()])]);
+    for (std::size_t t = 0; t < loop.size(); ++t) {
+      nw += g.vertices[static_cast<std::size_t>(loop[t])].cross(
+          g.vertices[static_cast<std::size_t>(loop[(t + 1) % loop.size()])]);
     }
     ASSERT_GE(f.row, 0);
     EXPECT_GT(nw.normalized().dot(p.row(static_cast<std::size_t>(f.row)).n), 1.0 - 1e-6);
-    for (int v : f.vertices) {
+    for (int v : loop) {
       EXPECT_NEAR(p.row(static_cast<std::size_t>(f.row))
                       .SignedDistance(g.vertices[static_cast<std::size_t>(v)]),
                   0.0, 1e-9);

@@ -47,7 +47,7 @@ Scene ThreeStateScene() {
 
 std::size_t Triangles(const PolytopeGeometry& g) {
   std::size_t n = 0;
-  for (const PolytopeFace& f : g.faces) n += f.vertices.size() - 2;
+  for (const PolytopeFace& f : g.faces) n += g.Loop(f).size() - 2;
   return n;
 }
 

@@ -8,6 +8,7 @@
 
 #include "../random_polytopes.hpp"
 #include "dfsr/geometry/lp.hpp"
+#include "dfsr/geometry/obb.hpp"
 #include "dfsr/geometry/polytope_geometry.hpp"
 #include "dfsr/variants/cgal_reference.hpp"
 
@@ -27,8 +28,8 @@ double NearestDistance(const Vec3& v, const std::vector<Vec3>& set) {
 
 // Native and CGAL vertex sets agree (each vertex of one within kVertexTol of the other), and
 // so do the volumes.
-void ExpectSameGeometry(const Polytope& p, const Vec3& interior, const std::string& what) {
-  const PolytopeGeometry g = ComputeGeometry(p);
+void ExpectSameGeometry(const PolytopeGeometry& g, const Polytope& p, const Vec3& interior,
+                        const std::string& what) {
   const std::vector<Vec3> ref = cgal::CgalVertices(p, interior);
   ASSERT_FALSE(g.empty()) << what;
   for (const Vec3& v : g.vertices) {
@@ -42,6 +43,10 @@ void ExpectSameGeometry(const Polytope& p, const Vec3& interior, const std::stri
   ASSERT_NEAR(g.volume, vol, kVolumeTol * vol) << what;
 }
 
+void ExpectSameGeometry(const Polytope& p, const Vec3& interior, const std::string& what) {
+  ExpectSameGeometry(ComputeGeometry(p), p, interior, what);
+}
+
 TEST(GeometryOracle, RandomPolytopes) {
   Rng rng(2024);
   for (int trial = 0; trial < 3000; ++trial) {
@@ -49,6 +54,37 @@ TEST(GeometryOracle, RandomPolytopes) {
     const auto rp = testing::MakeRandomPolytope(rng, extra);
     ExpectSameGeometry(rp.poly, rp.interior, "random polytope " + std::to_string(trial));
     if (HasFatalFailure()) return;
+  }
+}
+
+// A decomposition's pieces, P ∩ {outside face k} of a box that meets P, clipped together from
+// P's geometry (ClipEach, as the roadmap makes them): each against CGAL's polytope of P's rows
+// and the cut; an empty piece has no vertex of P more than 1e-9 m beyond the cut's plane.
+TEST(GeometryOracle, DecompositionPieces) {
+  Rng rng(77);
+  std::vector<PolytopeGeometry> pieces;
+  for (int trial = 0; trial < 600; ++trial) {
+    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
+    const Polytope p = RemoveRedundantRows(rp.poly);
+    const PolytopeGeometry g = ComputeGeometry(p);
+    const Vec3 c = g.centroid + 0.5 * g.radius * testing::RandomUnit(rng) * rng.Uniform(0, 1);
+    const Obb box{c, testing::RandomRotation(rng),
+                  Vec3(rng.Uniform(0.05, 2), rng.Uniform(0.05, 2), rng.Uniform(0.05, 2))};
+    std::vector<Halfspace> cuts;
+    for (const Halfspace& f : box.Faces()) cuts.push_back(f.Flipped());
+    ClipEach(g, p.rows(), cuts, static_cast<int>(p.size()), pieces);
+    ASSERT_EQ(pieces.size(), cuts.size());
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      const std::string what = "trial " + std::to_string(trial) + " face " + std::to_string(k);
+      if (pieces[k].empty()) {
+        for (const Vec3& v : g.vertices) ASSERT_GE(cuts[k].SignedDistance(v), -1e-9) << what;
+        continue;
+      }
+      Polytope q = p;
+      q.AddUnitRow(cuts[k]);
+      ExpectSameGeometry(pieces[k], q, pieces[k].centroid, what);
+      if (HasFatalFailure()) return;
+    }
   }
 }
 

@@ -34,19 +34,23 @@ Aabb FrameOf(const Scene& scene) {
 void DrawGeometry(Canvas& canvas, const PolytopeGeometry& g, Rgb colour, bool shade, bool outline,
                   bool inside = false) {
   auto vertex = [&g](int i) -> const Vec3& { return g.vertices[static_cast<std::size_t>(i)]; };
-  for (const PolytopeFace& f : g.faces)
-    for (std::size_t k = 1; k + 1 < f.vertices.size(); ++k) {
-      const Vec3& a = vertex(f.vertices[0]);
-      const Vec3& b = vertex(f.vertices[k]);
-      const Vec3& c = vertex(f.vertices[k + 1]);
+  for (const PolytopeFace& f : g.faces) {
+    const auto loop = g.Loop(f);
+    for (std::size_t k = 1; k + 1 < loop.size(); ++k) {
+      const Vec3& a = vertex(loop[0]);
+      const Vec3& b = vertex(loop[k]);
+      const Vec3& c = vertex(loop[k + 1]);
       if (inside && (b - a).cross(c - a).dot(canvas.camera().forward()) < 0.0) continue;
       canvas.Triangle(a, b, c, colour, shade);
     }
+  }
   if (!outline) return;
   const Rgb dark = Scaled(colour, 0.45);
-  for (const PolytopeFace& f : g.faces)
-    for (std::size_t k = 0; k < f.vertices.size(); ++k)
-      canvas.Line(vertex(f.vertices[k]), vertex(f.vertices[(k + 1) % f.vertices.size()]), dark);
+  for (const PolytopeFace& f : g.faces) {
+    const auto loop = g.Loop(f);
+    for (std::size_t k = 0; k < loop.size(); ++k)
+      canvas.Line(vertex(loop[k]), vertex(loop[(k + 1) % loop.size()]), dark);
+  }
 }
 
 void DrawBox(Canvas& canvas, const std::array<Vec3, 8>& c, Rgb colour, bool shade) {

@@ -74,7 +74,10 @@ void ViewerData::Add(const Scene& s) {
     auto [it, added] = st.known.emplace(std::move(key), static_cast<int>(st.geometries.size()));
     if (added) {
       nlohmann::json faces = nlohmann::json::array();
-      for (const PolytopeFace& f : g.faces) faces.push_back(f.vertices);
+      for (const PolytopeFace& f : g.faces) {
+        const auto loop = g.Loop(f);
+        faces.push_back(std::vector<int>(loop.begin(), loop.end()));
+      }
       st.geometries.push_back({{"v", Flat(g.vertices)}, {"f", std::move(faces)}});
     }
     p.push_back({it->second, static_cast<int>(sp.state), sp.id});

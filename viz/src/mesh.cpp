@@ -28,12 +28,14 @@ void TriangleMesh::AddPolytope(const PolytopeGeometry& geometry, Rgb colour, int
     vertices.push_back(v);
     vertex_colours.push_back(colour);
   }
-  for (const PolytopeFace& f : geometry.faces)
-    for (std::size_t k = 1; k + 1 < f.vertices.size(); ++k) {
-      triangles.push_back({base + f.vertices[0], base + f.vertices[k], base + f.vertices[k + 1]});
+  for (const PolytopeFace& f : geometry.faces) {
+    const auto loop = geometry.Loop(f);
+    for (std::size_t k = 1; k + 1 < loop.size(); ++k) {
+      triangles.push_back({base + loop[0], base + loop[k], base + loop[k + 1]});
       triangle_colours.push_back(colour);
       part.push_back(part_index);
     }
+  }
 }
 
 std::array<Vec3, 8> CornersOf(const Aabb& box) {

@@ -41,7 +41,7 @@ PolyData PolyDataOf(const Scene& scene) {
     for (const Vec3& v : p.geometry.vertices) d.Point(v);
     for (const PolytopeFace& f : p.geometry.faces) {
       std::vector<int> cell;
-      for (int v : f.vertices) cell.push_back(base + v);
+      for (int v : p.geometry.Loop(f)) cell.push_back(base + v);
       d.polys.push_back(std::move(cell));
       d.poly_state.push_back(static_cast<int>(p.state));
       d.poly_node.push_back(p.id);

@@ -306,7 +306,9 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
   if (s.faces.size() < 4) return g;
   thread_local std::vector<int> remap;
   remap.assign(s.verts.size(), -1);
+  std::size_t loop_size = 0;
   for (const FaceRef& f : s.faces) {
+    loop_size += static_cast<std::size_t>(f.cnt);
     for (int t = 0; t < f.cnt; ++t) {
       int& r = remap[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])];
       if (r == -1) r = -2;  // Used; numbered below, in vertex order.
@@ -320,44 +322,60 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
     }
   }
   Vec3 p = Vec3::Zero();
-  for (const Vec3& v : g.vertices) p += v;
+  for (const Vec3& v : g.vertices) {
+    p += v;
+    g.aabb.Extend(v);
+  }
   p /= static_cast<double>(g.vertices.size());
 
   g.faces.resize(s.faces.size());
-  double volume = 0.0, area = 0.0;
-  Vec3 moment = Vec3::Zero();
+  g.loops.resize(loop_size);
+  int first = 0;
   for (std::size_t k = 0; k < s.faces.size(); ++k) {
     const FaceRef& f = s.faces[k];
-    PolytopeFace& face = g.faces[k];
-    face.row = f.row;
-    face.vertices.resize(static_cast<std::size_t>(f.cnt));
-    for (int t = 0; t < f.cnt; ++t) {
-      face.vertices[static_cast<std::size_t>(t)] =
-          remap[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])];
-    }
-    const Vec3 a = g.vertices[static_cast<std::size_t>(face.vertices[0])] - p;
-    for (int t = 1; t + 1 < f.cnt; ++t) {
-      const Vec3 b =
-          g.vertices[static_cast<std::size_t>(face.vertices[static_cast<std::size_t>(t)])] - p;
-      const Vec3 c =
-          g.vertices[static_cast<std::size_t>(face.vertices[static_cast<std::size_t>(t + 1)])] - p;
-      const Vec3 bc = b.cross(c);
-      const double v6 = a.dot(bc);
-      volume += v6;
-      moment += v6 * (a + b + c);
-      area += (b - a).cross(c - a).norm();
-    }
+    g.faces[k] = {f.row, first, f.cnt};
+    int* loop = g.loops.data() + first;
+    for (int t = 0; t < f.cnt; ++t)
+      loop[t] = remap[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])];
+    first += f.cnt;
   }
+  // The fan of every face from its first vertex: volume and moment, and (on demand) area.
+  auto fan = [&](auto&& triangle) {
+    for (const PolytopeFace& face : g.faces) {
+      const int* loop = g.loops.data() + face.first;
+      const Vec3 a = g.vertices[static_cast<std::size_t>(loop[0])] - p;
+      for (int t = 1; t + 1 < face.count; ++t)
+        triangle(a, g.vertices[static_cast<std::size_t>(loop[t])] - p,
+                 g.vertices[static_cast<std::size_t>(loop[t + 1])] - p);
+    }
+  };
+  double volume = 0.0;
+  Vec3 moment = Vec3::Zero();
+  fan([&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const double v6 = a.dot(b.cross(c));
+    volume += v6;
+    moment += v6 * (a + b + c);
+  });
   volume /= 6.0;
-  area *= 0.5;
-  // A slab thinner than merge_tol / 2 (volume ~ thickness * area / 2) is flat: empty.
-  if (!(volume > 0.25 * options.merge_tol * area)) return {};
+  // A slab thinner than merge_tol / 2 (volume ~ thickness * area / 2) is flat: empty. The
+  // surface of a convex solid is at most that of its AABB, so a volume above twice the bound
+  // for the AABB's surface passes without the area (the same verdict: the area's rounding is
+  // far below the factor 2).
+  const Vec3 e = g.aabb.hi - g.aabb.lo;
+  const double box_surface = 2.0 * (e.x() * e.y() + e.y() * e.z() + e.z() * e.x());
+  if (!(volume > 0.5 * options.merge_tol * box_surface)) {
+    double area = 0.0;
+    fan([&](const Vec3& a, const Vec3& b, const Vec3& c) { area += (b - a).cross(c - a).norm(); });
+    area *= 0.5;
+    if (!(volume > 0.25 * options.merge_tol * area)) return {};
+  }
   g.volume = volume;
   g.centroid = p + moment / (24.0 * volume);
-  for (const Vec3& v : g.vertices) {
-    g.aabb.Extend(v);
-    g.radius = std::max(g.radius, (v - g.centroid).norm());
-  }
+  // One square root: sqrt is correctly rounded and monotone, so the root of the largest
+  // square is the largest root, bit for bit.
+  double radius2 = 0.0;
+  for (const Vec3& v : g.vertices) radius2 = std::max(radius2, (v - g.centroid).squaredNorm());
+  g.radius = std::sqrt(radius2);
   return g;
 }
 
@@ -367,21 +385,19 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
 void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& s) {
   s.Clear();
   s.verts = g.vertices;
+  s.idx = g.loops;
   for (const PolytopeFace& f : g.faces) {
-    const int off = static_cast<int>(s.idx.size());
-    const int cnt = static_cast<int>(f.vertices.size());
-    s.idx.insert(s.idx.end(), f.vertices.begin(), f.vertices.end());
     if (!rows.empty()) {
       if (f.row < 0 || static_cast<std::size_t>(f.row) >= rows.size())
         throw Error("Clip: a face's row is not among the given rows");
-      s.faces.push_back({f.row, off, cnt, rows[static_cast<std::size_t>(f.row)]});
+      s.faces.push_back({f.row, f.first, f.count, rows[static_cast<std::size_t>(f.row)]});
       continue;
     }
-    const Vec3 n = LoopNormal(s.verts, s.idx.data() + off, cnt);
+    const Vec3 n = LoopNormal(s.verts, s.idx.data() + f.first, f.count);
     Vec3 mid = Vec3::Zero();
-    for (int v : f.vertices) mid += s.verts[static_cast<std::size_t>(v)];
-    mid /= static_cast<double>(cnt);
-    s.faces.push_back({f.row, off, cnt, {n, n.dot(mid)}});
+    for (int v : g.Loop(f)) mid += s.verts[static_cast<std::size_t>(v)];
+    mid /= static_cast<double>(f.count);
+    s.faces.push_back({f.row, f.first, f.count, {n, n.dot(mid)}});
   }
 }
 
@@ -439,22 +455,19 @@ PolytopeGeometry Clip(const PolytopeGeometry& g, const Halfspace& h, int row_ind
   return Clip(g, {}, h, row_index, options);
 }
 
-PolytopeGeometry Clip(const PolytopeGeometry& g, std::span<const Halfspace> rows,
-                      const Halfspace& h, int row_index, const GeometryOptions& options) {
-  if (g.empty()) return g;
-  // Per-thread buffers: decompositions clip thousands of pieces a second, and fresh shapes
-  // and clipper buffers made a quarter of their time allocation.
-  struct Scratch {
-    Shape in, out;
-    Clipper clipper;
-  };
-  thread_local Scratch scratch;
-  Shape& in = scratch.in;
-  Shape& out = scratch.out;
-  Clipper& clipper = scratch.clipper;
-  clipper.Use(options);
-  ToShape(g, rows, in);
-  switch (clipper.Clip(in, h, row_index, out)) {
+namespace {
+
+// Per-thread buffers: decompositions clip thousands of pieces a second, and fresh shapes and
+// clipper buffers made a quarter of their time allocation.
+struct ClipScratch {
+  Shape in, out;
+  Clipper clipper;
+};
+
+// Clips the shape in scratch.in (the geometry g) by h.
+PolytopeGeometry ClipShape(const PolytopeGeometry& g, ClipScratch& scratch, const Halfspace& h,
+                           int row_index, const GeometryOptions& options) {
+  switch (scratch.clipper.Clip(scratch.in, h, row_index, scratch.out)) {
     case Clipper::Result::kUnchanged:
       return g;
     case Clipper::Result::kEmpty:
@@ -462,7 +475,33 @@ PolytopeGeometry Clip(const PolytopeGeometry& g, std::span<const Halfspace> rows
     case Clipper::Result::kClipped:
       break;
   }
-  return Finish(out, options);
+  return Finish(scratch.out, options);
+}
+
+}  // namespace
+
+PolytopeGeometry Clip(const PolytopeGeometry& g, std::span<const Halfspace> rows,
+                      const Halfspace& h, int row_index, const GeometryOptions& options) {
+  if (g.empty()) return g;
+  thread_local ClipScratch scratch;
+  scratch.clipper.Use(options);
+  ToShape(g, rows, scratch.in);
+  return ClipShape(g, scratch, h, row_index, options);
+}
+
+void ClipEach(const PolytopeGeometry& g, std::span<const Halfspace> rows,
+              std::span<const Halfspace> cuts, int row_index, std::vector<PolytopeGeometry>& out,
+              const GeometryOptions& options) {
+  out.clear();
+  if (g.empty()) {
+    out.resize(cuts.size());
+    return;
+  }
+  thread_local ClipScratch scratch;
+  scratch.clipper.Use(options);
+  ToShape(g, rows, scratch.in);  // Once for all the cuts: the clip leaves its input as it was.
+  out.reserve(cuts.size());
+  for (const Halfspace& h : cuts) out.push_back(ClipShape(g, scratch, h, row_index, options));
 }
 
 PolytopeGeometry BoxGeometry(const Aabb& box) {

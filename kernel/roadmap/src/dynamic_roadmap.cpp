@@ -1,6 +1,7 @@
 #include "dfsr/roadmap/dynamic_roadmap.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <string>
@@ -164,17 +165,21 @@ bool SameBits(const Halfspace& a, const Halfspace& b) {
 
 }  // namespace
 
-const DynamicRoadmap::FormerLeaf* DynamicRoadmap::UnchangedFormerLeaf(NodeId node, int face,
-                                                                      const Halfspace& cut) const {
+std::array<const DynamicRoadmap::FormerLeaf*, 6> DynamicRoadmap::UnchangedFormerLeaves(
+    NodeId node, const std::array<Halfspace, 6>& cuts) const {
+  std::array<const FormerLeaf*, 6> match{};
   // Latest first: a leaf revived and deleted again in this update has a newer entry.
   for (auto it = former_leaves_.rbegin(); it != former_leaves_.rend(); ++it) {
     if (it->parent != node) continue;
     const Node& l = hierarchy_[it->leaf];
-    // Same parent (whose piece never changes) and the same half-space, bit for bit: the clip
-    // is a pure function of the two, so the piece would be this leaf's piece exactly.
-    if (!l.alive && l.readable && l.face == face && SameBits(l.cut, cut)) return &*it;
+    if (!l.alive && l.readable && l.face >= 0 && l.face < 6) {
+      const auto k = static_cast<std::size_t>(l.face);
+      // Same parent (whose piece never changes) and the same half-space, bit for bit: the
+      // clip is a pure function of the two, so the piece would be this leaf's piece exactly.
+      if (!match[k] && SameBits(l.cut, cuts[k])) match[k] = &*it;
+    }
   }
-  return nullptr;
+  return match;
 }
 
 void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
@@ -193,13 +198,29 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   {
     const Piece& parent = hierarchy_[node].piece;
     const bool look_back = options_.keep_unchanged_pieces && !former_leaves_.empty();
+    // The former leaf each cut leaves unchanged, then the other cuts' pieces, clipped from
+    // the parent together (one conversion of its geometry for all of them).
+    std::array<Halfspace, 6> cuts;
+    for (std::size_t k = 0; k < 6; ++k) cuts[k] = st.faces[k].Flipped();
+    const std::array<const FormerLeaf*, 6> matches =
+        look_back ? UnchangedFormerLeaves(node, cuts) : std::array<const FormerLeaf*, 6>{};
+    std::array<Halfspace, 6> to_clip;
+    std::size_t n_clip = 0;
+    for (std::size_t k = 0; k < 6; ++k)
+      if (!matches[k]) to_clip[n_clip++] = cuts[k];
+    std::vector<Piece> clipped;
+    if (options_.clip_pieces)
+      parent.ClippedEach(std::span<const Halfspace>(to_clip.data(), n_clip), clipped);
+    std::size_t next_clip = 0;
     for (int k = 0; k < 6; ++k) {
-      const Halfspace cut = st.faces[static_cast<std::size_t>(k)].Flipped();
-      const FormerLeaf* match = look_back ? UnchangedFormerLeaf(node, k, cut) : nullptr;
+      const FormerLeaf* match = matches[static_cast<std::size_t>(k)];
       const NodeId former = match ? match->leaf : kNoNode;
       Piece fresh;
-      if (former == kNoNode)
-        fresh = options_.clip_pieces ? parent.Clipped(cut) : FreshPiece(parent, cut);
+      if (former == kNoNode) {
+        fresh = options_.clip_pieces ? std::move(clipped[next_clip])
+                                     : FreshPiece(parent, to_clip[next_clip]);
+        ++next_clip;
+      }
       const Piece& q = former == kNoNode ? fresh : hierarchy_[former].piece;
       // The same tests as a fresh piece gets, so the same pieces are kept either way.
       if (q.empty() || q.geometry.volume < options_.pieces.min_volume) {

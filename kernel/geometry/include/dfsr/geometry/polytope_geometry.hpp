@@ -16,20 +16,29 @@
 namespace dfsr {
 
 struct PolytopeFace {
-  int row = -1;               ///< Index of the polytope row this face lies on.
-  std::vector<int> vertices;  ///< Indices into PolytopeGeometry::vertices, CCW seen from outside.
+  int row = -1;   ///< Index of the polytope row this face lies on.
+  int first = 0;  ///< Its loop: PolytopeGeometry::loops[first, first + count).
+  int count = 0;
 };
 
 struct PolytopeGeometry {
   std::vector<Vec3> vertices;       ///< Deduplicated (within merge_tol).
   std::vector<PolytopeFace> faces;  ///< One per irredundant row.
-  Aabb aabb;                        ///< Of the vertices; empty if the polytope is empty.
-  double volume = 0.0;              ///< m^3.
-  Vec3 centroid = Vec3::Zero();     ///< Of the solid.
+  /// Every face's loop, one after another: indices into `vertices`, CCW seen from outside.
+  /// One buffer for all faces, not a vector per face: pieces are made by the thousand per
+  /// event and a vector per face was most of their allocations.
+  std::vector<int> loops;
+  Aabb aabb;                     ///< Of the vertices; empty if the polytope is empty.
+  double volume = 0.0;           ///< m^3.
+  Vec3 centroid = Vec3::Zero();  ///< Of the solid.
   /// Largest distance from the centroid to a vertex (m): a bounding sphere that settles most
   /// plane-side questions without a scan of the vertices.
   double radius = 0.0;
   bool empty() const { return vertices.empty(); }
+  /// The vertex indices of face f's loop.
+  std::span<const int> Loop(const PolytopeFace& f) const {
+    return {loops.data() + f.first, static_cast<std::size_t>(f.count)};
+  }
 };
 
 struct GeometryOptions {
@@ -61,6 +70,13 @@ PolytopeGeometry Clip(const PolytopeGeometry& g, const Halfspace& h, int row_ind
 /// through each face's rounded vertices.
 PolytopeGeometry Clip(const PolytopeGeometry& g, std::span<const Halfspace> rows,
                       const Halfspace& h, int row_index, const GeometryOptions& options = {});
+
+/// Clip(g, rows, cuts[i], row_index, options) for every i, bit for bit, into out[i]: the
+/// pieces g ∩ {cuts[i]} of one geometry (a decomposition's six), converted to the clipper's
+/// form once rather than once per cut.
+void ClipEach(const PolytopeGeometry& g, std::span<const Halfspace> rows,
+              std::span<const Halfspace> cuts, int row_index, std::vector<PolytopeGeometry>& out,
+              const GeometryOptions& options = {});
 
 /// Geometry of an axis-aligned box (6 faces, rows 0..5 as Polytope::FromAabb orders them).
 /// A box without positive size in every axis gives an empty geometry.

@@ -154,9 +154,10 @@ class DynamicRoadmap {
   void DecomposeLeaf(NodeId node, int obstacle);  // Algorithm 2's Decomposition().
   void RemoveFromCutList(NodeId node);
   struct FormerLeaf;
-  /// The former leaf of `node` (deleted by a restoration in this update) that the piece
-  /// node ∩ cut would reproduce bit for bit, or null.
-  const FormerLeaf* UnchangedFormerLeaf(NodeId node, int face, const Halfspace& cut) const;
+  /// For each face k, the former leaf of `node` (deleted by a restoration in this update) that
+  /// the piece node ∩ cuts[k] would reproduce bit for bit, or null; one scan for all six.
+  std::array<const FormerLeaf*, 6> UnchangedFormerLeaves(
+      NodeId node, const std::array<Halfspace, 6>& cuts) const;
   void CheckObstacleId(int obstacle, const char* caller) const;
 
   Hierarchy hierarchy_;

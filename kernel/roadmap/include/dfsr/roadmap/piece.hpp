@@ -3,6 +3,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "dfsr/geometry/polytope.hpp"
 #include "dfsr/geometry/polytope_geometry.hpp"
@@ -19,6 +20,9 @@ struct Piece {
   static Piece FromPolytope(const Polytope& p);
   /// This piece cut by h (the part where h holds), computed by clipping the cached geometry.
   Piece Clipped(const Halfspace& h) const;
+  /// out[i] = Clipped(cuts[i]) for every i, bit for bit, with the cached geometry converted
+  /// for the clipper once (a decomposition cuts one piece by six planes).
+  void ClippedEach(std::span<const Halfspace> cuts, std::vector<Piece>& out) const;
 };
 
 /// True if some row has every point at most `margin` inside it (SignedDistance >= -margin):

@@ -1,0 +1,116 @@
+// ClipEach and Piece::ClippedEach (a decomposition's pieces clipped from one conversion of
+// the parent's geometry) give Clip's and Piece::Clipped's results bit for bit, including the
+// unchanged and empty cases. Their pieces against CGAL: tests/cgal/geometry_oracle_test.cpp.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <vector>
+
+#include "dfsr/geometry/obb.hpp"
+#include "dfsr/geometry/polytope_geometry.hpp"
+#include "dfsr/roadmap/piece.hpp"
+#include "random_polytopes.hpp"
+
+namespace dfsr {
+namespace {
+
+bool SameBits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+bool SameBits(const Vec3& a, const Vec3& b) {
+  return SameBits(a.x(), b.x()) && SameBits(a.y(), b.y()) && SameBits(a.z(), b.z());
+}
+
+void ExpectSameBits(const PolytopeGeometry& a, const PolytopeGeometry& b, const std::string& what) {
+  ASSERT_EQ(a.vertices.size(), b.vertices.size()) << what;
+  for (std::size_t i = 0; i < a.vertices.size(); ++i)
+    ASSERT_TRUE(SameBits(a.vertices[i], b.vertices[i])) << what << ": vertex " << i;
+  ASSERT_EQ(a.faces.size(), b.faces.size()) << what;
+  for (std::size_t f = 0; f < a.faces.size(); ++f) {
+    EXPECT_EQ(a.faces[f].row, b.faces[f].row) << what;
+    const auto la = a.Loop(a.faces[f]);
+    const auto lb = b.Loop(b.faces[f]);
+    ASSERT_EQ(std::vector<int>(la.begin(), la.end()), std::vector<int>(lb.begin(), lb.end()))
+        << what << ": face " << f;
+  }
+  EXPECT_TRUE(SameBits(a.aabb.lo, b.aabb.lo) && SameBits(a.aabb.hi, b.aabb.hi)) << what;
+  EXPECT_TRUE(SameBits(a.volume, b.volume)) << what;
+  EXPECT_TRUE(SameBits(a.centroid, b.centroid)) << what;
+  EXPECT_TRUE(SameBits(a.radius, b.radius)) << what;
+}
+
+// The six cuts of a random box near the polytope (some pieces cut, some empty, some the whole
+// polytope), plus a plane that misses it and one that removes it.
+std::vector<Halfspace> RandomCuts(Rng& rng, const PolytopeGeometry& g) {
+  const Vec3 c = g.centroid + g.radius * rng.Uniform(0, 1.5) * testing::RandomUnit(rng);
+  const Obb box{c, testing::RandomRotation(rng),
+                Vec3(rng.Uniform(0.05, 2), rng.Uniform(0.05, 2), rng.Uniform(0.05, 2))};
+  std::vector<Halfspace> cuts;
+  for (const Halfspace& f : box.Faces()) cuts.push_back(f.Flipped());
+  const Vec3 n = testing::RandomUnit(rng);
+  cuts.push_back({n, n.dot(g.centroid) + 2 * g.radius});  // Misses: unchanged.
+  cuts.push_back({n, n.dot(g.centroid) - 2 * g.radius});  // Removes everything: empty.
+  return cuts;
+}
+
+TEST(ClipEach, SameBitsAsClipOneByOne) {
+  Rng rng(19);
+  std::vector<PolytopeGeometry> each;
+  int cut = 0, empty = 0, unchanged = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
+    const Polytope p = RemoveRedundantRows(rp.poly);
+    const PolytopeGeometry g = ComputeGeometry(p);
+    const std::vector<Halfspace> cuts = RandomCuts(rng, g);
+    const int row = static_cast<int>(p.size());
+    ClipEach(g, p.rows(), cuts, row, each);
+    ASSERT_EQ(each.size(), cuts.size());
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      const PolytopeGeometry one = Clip(g, p.rows(), cuts[k], row);
+      ExpectSameBits(each[k], one, "trial " + std::to_string(trial) + " cut " + std::to_string(k));
+      if (one.empty())
+        ++empty;
+      else if (one.faces.size() == g.faces.size() && one.faces.back().row != row)
+        ++unchanged;
+      else
+        ++cut;
+    }
+  }
+  // Every case was exercised.
+  EXPECT_GT(cut, 400);
+  EXPECT_GT(empty, 400);
+  EXPECT_GT(unchanged, 400);
+  ClipEach(PolytopeGeometry{}, {}, std::vector<Halfspace>(3), 0, each);
+  ASSERT_EQ(each.size(), 3u);
+  for (const PolytopeGeometry& e : each) EXPECT_TRUE(e.empty());
+}
+
+TEST(ClipEach, PiecesSameBitsAsClipped) {
+  Rng rng(23);
+  std::vector<Piece> each;
+  for (int trial = 0; trial < 200; ++trial) {
+    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
+    const Piece parent = Piece::FromPolytope(rp.poly);
+    const std::vector<Halfspace> cuts = RandomCuts(rng, parent.geometry);
+    parent.ClippedEach(cuts, each);
+    ASSERT_EQ(each.size(), cuts.size());
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      const Piece one = parent.Clipped(cuts[k]);
+      const std::string what = "trial " + std::to_string(trial) + " cut " + std::to_string(k);
+      ASSERT_EQ(each[k].poly.size(), one.poly.size()) << what;
+      for (std::size_t i = 0; i < one.poly.size(); ++i) {
+        EXPECT_TRUE(SameBits(each[k].poly.row(i).n, one.poly.row(i).n) &&
+                    SameBits(each[k].poly.row(i).d, one.poly.row(i).d))
+            << what;
+      }
+      ExpectSameBits(each[k].geometry, one.geometry, what);
+      // Faces index the compacted rows, and the cut is among them when it bounds a face.
+      for (const PolytopeFace& f : one.geometry.faces)
+        ASSERT_LT(static_cast<std::size_t>(f.row), one.poly.size()) << what;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dfsr
