@@ -156,23 +156,30 @@ class Clipper {
       out.faces.push_back({f.row, start, static_cast<int>(out.idx.size()) - start, f.plane});
       touched_.push_back(touched ? 1 : 0);
     }
-    PlaceAndMergeCrossings(in, h, out);
+    const bool merged = PlaceAndMergeCrossings(in, h, out);
 
-    // Compact the loops in place through the merge map, dropping degenerate faces.
+    // Compact the loops in place through the merge map, dropping degenerate faces. Without a
+    // merge every loop is already free of repeats (each vertex and each crossing is emitted
+    // once per face), so it only moves down.
     int write = 0;
     std::size_t kept = 0;
     for (std::size_t k = 0; k < out.faces.size(); ++k) {
       const FaceRef f = out.faces[k];
       const int start = write;
-      for (int t = 0; t < f.cnt; ++t) {
-        const int v =
-            alias_[static_cast<std::size_t>(out.idx[static_cast<std::size_t>(f.off + t)])];
-        if (write > start && out.idx[static_cast<std::size_t>(write - 1)] == v) continue;
-        out.idx[static_cast<std::size_t>(write++)] = v;
-      }
-      if (write - start >= 2 && out.idx[static_cast<std::size_t>(write - 1)] ==
-                                    out.idx[static_cast<std::size_t>(start)]) {
-        --write;
+      if (!merged) {
+        if (f.off != write) std::copy_n(out.idx.begin() + f.off, f.cnt, out.idx.begin() + write);
+        write += f.cnt;
+      } else {
+        for (int t = 0; t < f.cnt; ++t) {
+          const int v =
+              alias_[static_cast<std::size_t>(out.idx[static_cast<std::size_t>(f.off + t)])];
+          if (write > start && out.idx[static_cast<std::size_t>(write - 1)] == v) continue;
+          out.idx[static_cast<std::size_t>(write++)] = v;
+        }
+        if (write - start >= 2 && out.idx[static_cast<std::size_t>(write - 1)] ==
+                                      out.idx[static_cast<std::size_t>(start)]) {
+          --write;
+        }
       }
       if (KeepFace(out, start, write - start, touched_[k] != 0)) {
         out.faces[kept++] = {f.row, start, write - start, f.plane};
@@ -226,8 +233,10 @@ class Clipper {
   // Puts every crossing on the common point of its two face planes and the clip plane (when
   // well conditioned and consistent with the interpolation), then merges crossings within
   // merge_tol of an on-plane vertex or of an earlier crossing. cut_ ends as the distinct
-  // on-plane vertices; alias_ maps every out vertex to its representative.
-  void PlaceAndMergeCrossings(const Shape& in, const Halfspace& h, Shape& out) {
+  // on-plane vertices; alias_ maps every out vertex to its representative. True if any
+  // crossing was merged.
+  bool PlaceAndMergeCrossings(const Shape& in, const Halfspace& h, Shape& out) {
+    bool merged = false;
     alias_.resize(out.verts.size());
     for (std::size_t v = 0; v < alias_.size(); ++v) alias_[v] = static_cast<int>(v);
     for (const Cross& c : cross_) {
@@ -243,11 +252,13 @@ class Clipper {
       for (int k : cut_) {
         if ((out.verts[static_cast<std::size_t>(k)] - pt).squaredNorm() <= merge2) {
           alias_[static_cast<std::size_t>(c.v)] = k;
+          merged = true;
           break;
         }
       }
       if (alias_[static_cast<std::size_t>(c.v)] == c.v) cut_.push_back(c.v);
     }
+    return merged;
   }
 
   // A face needs 3 vertices and (when the clip touched it) a width above merge_tol: area
