@@ -140,7 +140,10 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                         {"covered_at_tick", e.facts.covered_at_tick},
                         {"obstacle_normal_speed", e.facts.obstacle_normal_speed},
                         {"robot_normal_speed", e.facts.robot_normal_speed},
-                        {"closing_speed", e.closing_speed}};
+                        {"closing_speed", e.closing_speed},
+                        {"unavoidable_from_s", e.unavoidable_from_s},
+                        {"escapable_from_s", e.escapable_from_s},
+                        {"certificate_ms", e.certificate_ms}};
     if (e.obstacle >= 0) {
       o["obstacle_center"] = vec(e.obstacle_pose.center);
       o["obstacle_half"] = vec(e.obstacle_pose.half);

@@ -210,6 +210,9 @@ CREATE TABLE IF NOT EXISTS navigation_collisions (
   in_corridor           INTEGER NOT NULL,
   holding               INTEGER NOT NULL,
   covered_at_tick       INTEGER NOT NULL,
+  -- s: certified unavoidable from this far back; 0: not certified; NULL: not computed (rows
+  -- written before session 19; older tables get the column added when opened for writing)
+  unavoidable_from_s    REAL,
   PRIMARY KEY (cell_id, trial, idx)
 );
 

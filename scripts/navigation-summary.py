@@ -42,6 +42,14 @@ def reading(e):
     return 'box toward a slow robot on its plan'
 
 
+def unavoidable(e, key='unavoidable_from_s'):
+    """A look-back (s) of the certificate or the escape search; '-' for records before
+    session 19, 'no' if none."""
+    if key not in e:
+        return '-'
+    return '%g' % e[key] if e[key] > 0 else 'no'
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--pairs', type=int)
@@ -101,17 +109,39 @@ def main():
     print()
     print('| scenario | prediction (s) | pair | t (s) | cause | obstacle: id, speed, toward robot '
           '(m/s) | robot: speed, toward box (m/s) | robot state | box placed over robot at last '
-          'tick | in a leaf | since plan (s) | reading |')
-    print('|---|---:|---:|---:|---|---|---|---|---|---|---:|---|')
+          'tick | in a leaf | since plan (s) | unavoidable from (s) | escapable from (s) | reading |')
+    print('|---|---:|---:|---:|---|---|---|---|---|---|---:|---:|---:|---|')
     for j, e in episodes:
         since = e['since_replan_s']
-        print('| %s | %g | %d | %.2f | %s | %d, %.2f, %.2f | %.2f, %.2f | %s | %s | %s | %s | %s |' % (
+        print('| %s | %g | %d | %.2f | %s | %d, %.2f, %.2f | %.2f, %.2f | %s | %s | %s | %s | %s | %s | %s |' % (
             j['scenario'], j['prediction_horizon_s'], j['index'], e['t'], e['cause'],
             e['obstacle'], norm(e.get('obstacle_velocity', [0, 0, 0])),
             e['obstacle_normal_speed'], norm(e['velocity']), -e['robot_normal_speed'],
             'stopped' if e['holding'] else 'on plan', 'yes' if e['covered_at_tick'] else 'no',
             'yes' if e['in_roadmap_leaf'] else 'no',
-            '%.2f' % since if since is not None else 'never', reading(e)))
+            '%.2f' % since if since is not None else 'never', unavoidable(e),
+            unavoidable(e, 'escapable_from_s'), reading(e)))
+    # The certificate's counts per scenario and prediction (obstacle episodes only).
+    print()
+    print('| scenario | prediction (s) | obstacle collisions | certified unavoidable (any) | '
+          'certified unavoidable >= 0.5 s | not certified | of which a straight escape found | '
+          'certificate ms median / max |')
+    print('|---|---:|---:|---:|---:|---:|---:|---|')
+    groups = collections.OrderedDict()
+    for j, e in episodes:
+        if e['obstacle'] >= 0:
+            groups.setdefault((j['scenario'], j['prediction_horizon_s']), []).append(e)
+    for (sc, pred), es in groups.items():
+        known = [e for e in es if 'unavoidable_from_s' in e]
+        ms = [e.get('certificate_ms', 0.0) for e in known]
+        print('| %s | %g | %d | %s | %s | %s | %s | %s |' % (
+            sc, pred, len(es),
+            len([e for e in known if e['unavoidable_from_s'] > 0]) if known else '-',
+            len([e for e in known if e['unavoidable_from_s'] >= 0.5]) if known else '-',
+            len([e for e in known if e['unavoidable_from_s'] == 0]) if known else '-',
+            len([e for e in known if e['unavoidable_from_s'] == 0 and
+                 e.get('escapable_from_s', 0) > 0]) if known else '-',
+            '%.1f / %.1f' % (quantile(ms, .5), max(ms)) if ms else '-'))
 
 
 if __name__ == '__main__':

@@ -198,6 +198,66 @@ TEST_F(NavigationResultsTest, SwitchesAndCollisionEpisodesGoThroughTheDatabaseAn
   EXPECT_DOUBLE_EQ(c.closing_speed, 0.3);
 }
 
+TEST_F(NavigationResultsTest, TheUnavoidabilityCertificateGoesThroughTheDatabaseAndBack) {
+  nlohmann::json j = nlohmann::json::parse(Line("real", 0.0, 1, false, 2, {2.0}));
+  nlohmann::json e = {{"t", 3.5},
+                      {"cause", "obstacle_overtook_robot"},
+                      {"position", {1.0, 2.0, 0.5}},
+                      {"velocity", {0.0, 0.0, 0.0}},
+                      {"obstacle", 0},
+                      {"since_tick_s", 0.07},
+                      {"since_replan_s", nullptr},
+                      {"in_roadmap_leaf", false},
+                      {"in_corridor", false},
+                      {"holding", true},
+                      {"covered_at_tick", true},
+                      {"obstacle_normal_speed", 1.3},
+                      {"robot_normal_speed", 0.0},
+                      {"closing_speed", 1.3}};
+  nlohmann::json certified = e, not_certified = e;
+  certified["unavoidable_from_s"] = 0.5;
+  not_certified["unavoidable_from_s"] = 0.0;
+  j["collision_episodes"] = nlohmann::json::array({certified, not_certified});
+  const NavigationTrialRecord in = NavigationTrialFromJson(j.dump());
+  ASSERT_EQ(in.collision_episodes.size(), 2u);
+  EXPECT_DOUBLE_EQ(in.collision_episodes[0].unavoidable_from_s, 0.5);
+  // A line written before the certificate: not computed (NaN), not "not certified".
+  j["collision_episodes"] = nlohmann::json::array({e});
+  EXPECT_TRUE(
+      std::isnan(NavigationTrialFromJson(j.dump()).collision_episodes[0].unavoidable_from_s));
+  const std::string path = (dir_ / "r.db").string();
+  ResultsDb(path).InsertNavigation({in});
+  std::vector<NavigationTrialRecord> out = ResultsDb(path).ReadNavigation();
+  ASSERT_EQ(out.size(), 1u);
+  ASSERT_EQ(out[0].collision_episodes.size(), 2u);
+  EXPECT_DOUBLE_EQ(out[0].collision_episodes[0].unavoidable_from_s, 0.5);
+  EXPECT_DOUBLE_EQ(out[0].collision_episodes[1].unavoidable_from_s, 0.0);
+  const Table t = NavigationCellTable(out);
+  const auto column = std::find(t.header.begin(), t.header.end(), "certified unavoidable >= 0.5 s");
+  ASSERT_NE(column, t.header.end());
+  EXPECT_EQ(t.rows.at(0).at(static_cast<std::size_t>(column - t.header.begin())), "1");
+  // A database from before the column: read-only it reads NaN; opened to write, it gains it.
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "ALTER TABLE navigation_collisions DROP COLUMN unavoidable_from_s",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
+  ResultsDbOptions ro;
+  ro.read_only = true;
+  out = ResultsDb(path, ro).ReadNavigation();
+  ASSERT_EQ(out.at(0).collision_episodes.size(), 2u);
+  EXPECT_TRUE(std::isnan(out[0].collision_episodes[0].unavoidable_from_s));
+  EXPECT_EQ(
+      NavigationCellTable(out).rows.at(0).at(static_cast<std::size_t>(column - t.header.begin())),
+      std::string(kNoValue));
+  ResultsDb(path).InsertNavigation({in});
+  out = ResultsDb(path).ReadNavigation();
+  EXPECT_DOUBLE_EQ(out.at(0).collision_episodes.at(0).unavoidable_from_s, 0.5);
+}
+
 TEST_F(NavigationResultsTest, BadLinesAreErrorsNamingTheProblem) {
   EXPECT_TRUE(testing::ThrowsErrorWith([] { NavigationTrialFromJson("{"); }, "navigation record"));
   nlohmann::json j = nlohmann::json::parse(Line("cluster", 0.0, 0, true, 0, {1.0}));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <queue>
 
@@ -431,6 +432,17 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   Vec3 p = start, v = Vec3::Zero();
   double next_tick = tick, invalidated_at = -kInf, last_replan = -kInf, last_tick = 0.0;
   bool in_collision = false;
+  // The robot's last positions, one per step (the newest is p): the certificate's look-back.
+  double look_back_s = 0.0;
+  for (double T : cfg.unavoidable.ladder_s) look_back_s = std::max(look_back_s, T);
+  const std::size_t keep = static_cast<std::size_t>(std::ceil(look_back_s / dt)) + 2;
+  std::deque<Vec3> recent{start};
+  const ContactGeometry contact{&scenario_.map, r, cfg.trajectory.max_velocity,
+                                [&](double at, std::vector<Obb>& boxes) {
+                                  boxes.clear();
+                                  for (const FlightObstacle& o : obstacles)
+                                    boxes.push_back(o.PoseAt(at));
+                                }};
   // A collision episode's facts at its first sample, and their cause.
   auto episode = [&](double t, bool hit_static, int obstacle) {
     CollisionEpisode e;
@@ -460,6 +472,27 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       f.covered_at_tick = box && box->Contains(p);
     }
     e.cause = ClassifyCollision(f);
+    // Robot positions by step (a time not held reads as outside the map: no claim).
+    const long now = std::lround(t / dt);
+    auto robot_at = [&](double at) {
+      const long back = now - std::lround(at / dt);
+      if (back < 0 || static_cast<std::size_t>(back) >= recent.size())
+        return Vec3(Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+      return recent[recent.size() - 1 - static_cast<std::size_t>(back)];
+    };
+    const auto c0 = Clock::now();
+    e.unavoidable_from_s = UnavoidableFrom(contact, robot_at, t, cfg.unavoidable);
+    if (e.unavoidable_from_s == 0.0 && !cfg.unavoidable.ladder_s.empty()) {
+      auto in_contact = [&](const Vec3& x, double at) {
+        if (HitsStatic(x)) return true;
+        for (const FlightObstacle& o : obstacles)
+          if (DistanceToBox(o.PoseAt(at), x) < r) return true;
+        return false;
+      };
+      e.escapable_from_s =
+          EscapableFrom(in_contact, contact.max_speed, robot_at, t, cfg.unavoidable);
+    }
+    e.certificate_ms = Ms(c0, Clock::now());
     return e;
   };
   if (keep_track) res.track.push_back(p);
@@ -486,6 +519,8 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     const Vec3 next = p + v * dt;
     res.flown_m += (next - p).norm();
     p = next;
+    recent.push_back(p);
+    if (recent.size() > keep) recent.pop_front();
     // Exact collision checks against the true geometry.
     const bool hit_static = HitsStatic(p);
     int hit_index = -1;  // The obstacle the robot is deepest in.

@@ -102,6 +102,9 @@ NavigationTrialRecord NavigationTrialFromJson(const std::string& line) {
         hit.in_corridor = e.at("in_corridor").get<bool>();
         hit.holding = e.at("holding").get<bool>();
         hit.covered_at_tick = e.at("covered_at_tick").get<bool>();
+        hit.unavoidable_from_s = e.contains("unavoidable_from_s")
+                                     ? e.at("unavoidable_from_s").get<double>()
+                                     : std::numeric_limits<double>::quiet_NaN();
         r.collision_episodes.push_back(hit);
       }
   } catch (const nlohmann::json::exception& e) {

@@ -29,6 +29,10 @@ struct Summary {
             failures = 0, stops = 0, fallbacks = 0, navigation_collisions = 0;
   std::map<std::string, long long> causes;  ///< Collision episodes by cause.
   std::size_t unclassified_collisions = 0;  ///< Collisions of records that predate causes.
+  /// Obstacle episodes certified unavoidable from >= kCertifiedFromS back, and episodes whose
+  /// certificate was not computed (records before session 19).
+  long long certified_unavoidable = 0, uncertified_records = 0;
+  static constexpr double kCertifiedFromS = 0.5;
   std::vector<double> time_s, ratio, flown, latency;
   double update = 0, search = 0, trajectory = 0;
   void Add(const NavigationTrialRecord& r) {
@@ -41,6 +45,8 @@ struct Summary {
     for (const NavigationCollision& e : r.collision_episodes) {
       ++causes[e.cause];
       navigation_collisions += CausedByNavigation(e.cause);
+      uncertified_records += std::isnan(e.unavoidable_from_s);
+      certified_unavoidable += e.obstacle >= 0 && e.unavoidable_from_s >= kCertifiedFromS;
     }
     if (r.collision_episodes.empty()) unclassified_collisions += r.collisions;
     replans += r.replans;
@@ -67,6 +73,7 @@ struct Summary {
             "collisions (static/obstacle)",
             "navigation-caused",
             "collisions by cause",
+            "certified unavoidable >= 0.5 s",
             "reached",
             "replans"};
   }
@@ -85,6 +92,9 @@ struct Summary {
             std::to_string(obstacle_collisions) + ")",
         unclassified_collisions > 0 ? std::string(kNoValue) : std::to_string(navigation_collisions),
         by_cause.empty() ? std::string(kNoValue) : by_cause,
+        uncertified_records > 0 || unclassified_collisions > 0
+            ? std::string(kNoValue)
+            : std::to_string(certified_unavoidable),
         std::to_string(reached),
         std::to_string(replans)};
   }

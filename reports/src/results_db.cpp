@@ -181,6 +181,15 @@ void EnsureSeams(sqlite3* db, const std::string& path) {
        ("CREATE VIEW runs_with_variants AS SELECT r.*" + columns + " FROM runs r").c_str());
 }
 
+/// True if `table` has `column` (columns added to a table of an older database).
+bool HasColumn(sqlite3* db, const std::string& path, const char* table, const char* column) {
+  Stmt s(db, path,
+         ("SELECT count(*) FROM pragma_table_info('" + std::string(table) + "') WHERE name = '" +
+          column + "'")
+             .c_str());
+  return s.Step() && s.Int(0) > 0;
+}
+
 /// Schema version 1 -> 2: the four seam columns of runs and the 'variant.<seam>' run
 /// parameters become run_variants rows. In a write transaction; the new tables exist.
 void MigrateFromVersion1(sqlite3* db, const std::string& path) {
@@ -359,6 +368,9 @@ ResultsDb::ResultsDb(const std::string& path, const ResultsDbOptions& options)
       Transaction t(db_, path_);
       // Tables added since (the navigation ones) appear in older databases too.
       Exec(db_, path_, kSchemaSql);
+      // Columns added since (session 19): NULL in the rows written before.
+      if (!HasColumn(db_, path_, "navigation_collisions", "unavoidable_from_s"))
+        Exec(db_, path_, "ALTER TABLE navigation_collisions ADD COLUMN unavoidable_from_s REAL");
       EnsureSeams(db_, path_);
       t.Commit();
     }
@@ -501,7 +513,8 @@ void ResultsDb::InsertNavigation(const std::vector<NavigationTrialRecord>& trial
              "INSERT INTO navigation_collisions (cell_id, trial, idx, t, cause, obstacle, "
              "position, velocity, since_tick_s, since_replan_s, closing_speed, "
              "obstacle_normal_speed, robot_normal_speed, in_roadmap_leaf, in_corridor, holding, "
-             "covered_at_tick) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+             "covered_at_tick, unavoidable_from_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+             "?, ?, ?, ?, ?)");
     for (std::size_t i = 0; i < r.collision_episodes.size(); ++i) {
       const NavigationCollision& c = r.collision_episodes[i];
       col.Bind(1, cell_id).Bind(2, static_cast<long long>(r.index));
@@ -512,7 +525,8 @@ void ResultsDb::InsertNavigation(const std::vector<NavigationTrialRecord>& trial
       col.BindReal(13, c.robot_normal_speed).Bind(14, static_cast<long long>(c.in_roadmap_leaf));
       col.Bind(15, static_cast<long long>(c.in_corridor));
       col.Bind(16, static_cast<long long>(c.holding));
-      col.Bind(17, static_cast<long long>(c.covered_at_tick)).Run();
+      col.Bind(17, static_cast<long long>(c.covered_at_tick));
+      col.BindReal(18, c.unavoidable_from_s).Run();
     }
   }
   t.Commit();
@@ -602,11 +616,17 @@ std::vector<NavigationTrialRecord> ResultsDb::ReadNavigation() const {
     return has.Step() && has.Int(0) == count;
   };
   if (has_tables("'navigation_collisions'", 1)) {
-    Stmt col(db_, path_,
-             "SELECT t, cause, obstacle, position, velocity, since_tick_s, since_replan_s, "
-             "closing_speed, obstacle_normal_speed, robot_normal_speed, in_roadmap_leaf, "
-             "in_corridor, holding, covered_at_tick FROM navigation_collisions WHERE cell_id = ? "
-             "AND trial = ? ORDER BY idx");
+    // A read-only database from before session 19 has no unavoidable_from_s: read as NULL.
+    const std::string unavoidable =
+        HasColumn(db_, path_, "navigation_collisions", "unavoidable_from_s") ? "unavoidable_from_s"
+                                                                             : "NULL";
+    Stmt col(
+        db_, path_,
+        ("SELECT t, cause, obstacle, position, velocity, since_tick_s, since_replan_s, "
+         "closing_speed, obstacle_normal_speed, robot_normal_speed, in_roadmap_leaf, "
+         "in_corridor, holding, covered_at_tick, " +
+         unavoidable + " FROM navigation_collisions WHERE cell_id = ? AND trial = ? ORDER BY idx")
+            .c_str());
     for (std::size_t i = 0; i < out.size(); ++i) {
       col.Bind(1, cell_ids[i]).Bind(2, static_cast<long long>(out[i].index));
       while (col.Step()) {
@@ -628,6 +648,7 @@ std::vector<NavigationTrialRecord> ResultsDb::ReadNavigation() const {
         c.in_corridor = col.Int(11) != 0;
         c.holding = col.Int(12) != 0;
         c.covered_at_tick = col.Int(13) != 0;
+        c.unavoidable_from_s = col.Real(14);
         out[i].collision_episodes.push_back(c);
       }
       col.Reset();

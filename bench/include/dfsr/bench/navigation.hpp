@@ -13,6 +13,7 @@
 #include "dfsr/bench/collision_cause.hpp"
 #include "dfsr/bench/flight_pictures.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/bench/unavoidable_collision.hpp"
 #include "dfsr/planning/corridor.hpp"
 #include "dfsr/planning/corridor_trajectory.hpp"
 #include "dfsr/planning/nav_seams.hpp"
@@ -77,6 +78,9 @@ struct NavigationConfig {
   /// evasion does not restart from rest; faces that outrun the move have none; the exit
   /// reached soonest (rest to rest within the limits) is taken.
   bool evade_against_sweep = false;
+  /// The unavoidability certificate of each collision episode (analysis only: it changes no
+  /// flight; an empty ladder skips it).
+  UnavoidableCollisionOptions unavoidable;
   /// Tracking gains of the point mass (1/s², 1/s): critically damped at 5 rad/s.
   double kp = 25.0, kd = 10.0;
 };

@@ -79,6 +79,9 @@ struct NavigationCollision {
   double since_tick_s = 0.0, since_replan_s = 0.0;  ///< since_replan_s NaN: no plan yet.
   double closing_speed = 0.0, obstacle_normal_speed = 0.0, robot_normal_speed = 0.0;
   bool in_roadmap_leaf = false, in_corridor = false, holding = false, covered_at_tick = false;
+  /// s: certified unavoidable from this far back (bench/unavoidable_collision.hpp); 0: not
+  /// certified; NaN: not computed (records and databases written before session 19).
+  double unavoidable_from_s = 0.0;
 };
 
 /// True for every collision cause (bench/collision_cause.hpp's names) but the obstacle's
