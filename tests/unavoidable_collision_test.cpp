@@ -88,6 +88,40 @@ TEST(UnavoidableCollision, ASlowBoxInTheOpenIsNotCertified) {
   EXPECT_TRUE(CertifyUnavoidable(f, Vec3(3.0, 3.0, 1.5), tc - 0.1, tc));
 }
 
+TEST(UnavoidableCollision, TheEscapeSearchFindsTheWayOutOnlyWhereThereIsOne) {
+  auto contact_of = [](const OccupancyGrid& map, const std::vector<MovingBox>& boxes) {
+    std::vector<Vec3> blocked;
+    for (int k = 0; k < map.dims().z(); ++k)
+      for (int j = 0; j < map.dims().y(); ++j)
+        for (int i = 0; i < map.dims().x(); ++i)
+          if (map.IsBlocked(i, j, k)) blocked.push_back(Vec3(i, j, k) * kRes);
+    return [&map, boxes, blocked](const Vec3& p, double t) {
+      const Vec3 lo = map.origin(), hi = lo + map.dims().cast<double>() * map.resolution();
+      for (int a = 0; a < 3; ++a)
+        if (p[a] < lo[a] || p[a] > hi[a]) return true;
+      for (const Vec3& vlo : blocked)
+        if ((p - p.cwiseMax(vlo).cwiseMin(vlo + Vec3::Constant(kRes))).norm() < kRadius)
+          return true;
+      for (const MovingBox& b : boxes)
+        if (((p - b.At(t).center).cwiseAbs() - b.half).cwiseMax(0.0).norm() < kRadius)
+          return true;
+      return false;
+    };
+  };
+  // The slow box in the open: a way out from the shortest look-back, from rest, at 3 m/s².
+  const OccupancyGrid open(Index3(30, 30, 15), Vec3::Zero(), kRes);
+  const std::vector<MovingBox> slow = {
+      {Vec3(1.5, 3.0, 1.5), Vec3(0.5, 0, 0), Vec3(0.3, 0.3, 0.3)}};
+  auto still = [](double) { return RobotState{Vec3(3.0, 3.0, 1.5), Vec3::Zero()}; };
+  EXPECT_DOUBLE_EQ(EscapableFrom(contact_of(open, slow), kSpeed, 3.0, still, 2.0), 0.1);
+  // The dead end the certificate proves: no way out from any look-back.
+  const OccupancyGrid corridor = DeadEndCorridor();
+  const std::vector<MovingBox> fast = {
+      {Vec3(1.0, 0.7, 0.7), Vec3(2.0, 0, 0), Vec3(0.3, 0.5, 0.5)}};
+  auto in_corridor = [](double) { return RobotState{Vec3(4.4, 0.7, 0.7), Vec3::Zero()}; };
+  EXPECT_EQ(EscapableFrom(contact_of(corridor, fast), kSpeed, 1e9, in_corridor, 1.45), 0.0);
+}
+
 TEST(UnavoidableCollision, BadInputIsRefused) {
   const OccupancyGrid map(Index3(5, 5, 5), Vec3::Zero(), kRes);
   ContactGeometry g = Geometry(map, {});
@@ -147,8 +181,8 @@ TEST(UnavoidableCollision, NoSampledEscapeExistsWhereItCertifies) {
   int certified = 0, escaped_uncertified = 0;
   UnavoidableCollisionOptions opt;
   opt.horizon_s = 0.3;
-  for (int trial = 0; trial < 60; ++trial) {
-    // A 2 x 2 x 1.2 m room with a few blocked voxels and two boxes closing on the robot.
+  for (int trial = 0; trial < 120; ++trial) {
+    // A 2 x 2 x 1.2 m room with a few blocked voxels and three boxes closing on the robot.
     OccupancyGrid map(Index3(10, 10, 6), Vec3::Zero(), kRes);
     std::vector<Vec3> blocked;
     for (int n = 0; n < 12; ++n) {
@@ -159,11 +193,11 @@ TEST(UnavoidableCollision, NoSampledEscapeExistsWhereItCertifies) {
     }
     const Vec3 p0(0.6 + 0.8 * u(rng), 0.6 + 0.8 * u(rng), 0.4 + 0.4 * u(rng));
     std::vector<MovingBox> boxes;
-    for (int n = 0; n < 2; ++n) {
+    for (int n = 0; n < 3; ++n) {
       const double az = 2 * M_PI * u(rng);
       const Vec3 dir(std::cos(az), std::sin(az), 0.0);
       const double speed = 0.5 + 2.5 * u(rng), T = 0.3 + 0.4 * u(rng);
-      const Vec3 half(0.15 + 0.5 * u(rng), 0.15 + 0.5 * u(rng), 0.2 + 0.5 * u(rng));
+      const Vec3 half(0.15 + 0.6 * u(rng), 0.15 + 0.6 * u(rng), 0.3 + 0.5 * u(rng));
       // Starts where its face + r is speed·T from p0, heading at it.
       boxes.push_back({p0 - dir * (speed * T + kRadius + half.x() * std::abs(dir.x()) +
                                    half.y() * std::abs(dir.y())),

@@ -436,7 +436,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   double look_back_s = 0.0;
   for (double T : cfg.unavoidable.ladder_s) look_back_s = std::max(look_back_s, T);
   const std::size_t keep = static_cast<std::size_t>(std::ceil(look_back_s / dt)) + 2;
-  std::deque<Vec3> recent{start};
+  std::deque<RobotState> recent{RobotState{start, Vec3::Zero()}};
   const ContactGeometry contact{&scenario_.map, r, cfg.trajectory.max_velocity,
                                 [&](double at, std::vector<Obb>& boxes) {
                                   boxes.clear();
@@ -474,12 +474,13 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     e.cause = ClassifyCollision(f);
     // Robot positions by step (a time not held reads as outside the map: no claim).
     const long now = std::lround(t / dt);
-    auto robot_at = [&](double at) {
+    auto state_at = [&](double at) {
       const long back = now - std::lround(at / dt);
       if (back < 0 || static_cast<std::size_t>(back) >= recent.size())
-        return Vec3(Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+        return RobotState{Vec3::Constant(std::numeric_limits<double>::quiet_NaN()), Vec3::Zero()};
       return recent[recent.size() - 1 - static_cast<std::size_t>(back)];
     };
+    auto robot_at = [&](double at) { return state_at(at).position; };
     const auto c0 = Clock::now();
     e.unavoidable_from_s = UnavoidableFrom(contact, robot_at, t, cfg.unavoidable);
     if (e.unavoidable_from_s == 0.0 && !cfg.unavoidable.ladder_s.empty()) {
@@ -490,7 +491,8 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
         return false;
       };
       e.escapable_from_s =
-          EscapableFrom(in_contact, contact.max_speed, robot_at, t, cfg.unavoidable);
+          EscapableFrom(in_contact, contact.max_speed, cfg.trajectory.max_acceleration, state_at, t,
+                        cfg.unavoidable);
     }
     e.certificate_ms = Ms(c0, Clock::now());
     return e;
@@ -519,7 +521,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     const Vec3 next = p + v * dt;
     res.flown_m += (next - p).norm();
     p = next;
-    recent.push_back(p);
+    recent.push_back({p, v});
     if (recent.size() > keep) recent.pop_front();
     // Exact collision checks against the true geometry.
     const bool hit_static = HitsStatic(p);

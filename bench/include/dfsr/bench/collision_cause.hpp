@@ -79,8 +79,9 @@ struct CollisionEpisode {
   /// The largest look-back (s) of the ladder from which the contact is certified unavoidable
   /// at v_max (unavoidable_collision.hpp); 0: none certified.
   double unavoidable_from_s = 0.0;
-  /// The smallest look-back (s) of the ladder from which a sampled straight escape at v_max
-  /// exists (EscapableFrom); 0: none found.
+  /// The smallest look-back (s) of the ladder from which a sampled straight escape within
+  /// v_max and the trajectory's max_acceleration, from the robot's velocity, exists
+  /// (EscapableFrom); 0: none found.
   double escapable_from_s = 0.0;
   double certificate_ms = 0.0;  ///< Wall time the certificate and the escape search took.
   CollisionFacts facts;

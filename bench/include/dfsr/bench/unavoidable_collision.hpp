@@ -77,13 +77,22 @@ double UnavoidableFrom(const ContactGeometry& geometry,
                        const std::function<Vec3(double t)>& robot_at, double tc,
                        const UnavoidableCollisionOptions& options = {});
 
+/// The robot's true state at a flight time (the escape search starts from it).
+struct RobotState {
+  Vec3 position = Vec3::Zero(), velocity = Vec3::Zero();
+};
+
 /// The other side, a witness that the collision was avoidable over the same window: the
 /// smallest look-back T of options.ladder_s (T <= tc) from whose robot_at(tc - T) a straight
-/// flight at max_speed in one of `directions` (a Fibonacci sphere) is out of contact at every
-/// step instant of (tc - T, tc + horizon_s] as `in_contact(p, t)` (the simulation's own test)
-/// says; 0 if none found. Sampled: a witness proves escape at the samples, not between them.
+/// escape in one of `directions` (a Fibonacci sphere) is out of contact at every step instant
+/// of (tc - T, tc + horizon_s] as `in_contact(p, t)` (the simulation's own test) says; 0 if
+/// none found. The escape changes the robot's velocity (clamped to max_speed) toward
+/// max_speed · direction at max_acceleration (a straight line in velocity space, so speed and
+/// acceleration stay within both limits), then holds it: a flight the configured robot can
+/// fly. Sampled: a witness shows escape at the samples, not between them.
 double EscapableFrom(const std::function<bool(const Vec3& p, double t)>& in_contact,
-                     double max_speed, const std::function<Vec3(double t)>& robot_at, double tc,
+                     double max_speed, double max_acceleration,
+                     const std::function<RobotState(double t)>& robot_at, double tc,
                      const UnavoidableCollisionOptions& options = {}, int directions = 64);
 
 }  // namespace dfsr::bench
