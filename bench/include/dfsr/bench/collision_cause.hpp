@@ -81,7 +81,7 @@ struct CollisionEpisode {
   double unavoidable_from_s = 0.0;
   /// The smallest look-back (s) of the ladder from which a sampled straight escape within
   /// v_max and the trajectory's max_acceleration, from the robot's velocity, exists
-  /// (EscapableFrom); 0: none found.
+  /// (EscapableFrom); 0: none found, or not searched (unavoidable_from_s > 0).
   double escapable_from_s = 0.0;
   double certificate_ms = 0.0;  ///< Wall time the certificate and the escape search took.
   CollisionFacts facts;
