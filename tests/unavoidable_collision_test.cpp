@@ -103,21 +103,18 @@ TEST(UnavoidableCollision, TheEscapeSearchFindsTheWayOutOnlyWhereThereIsOne) {
         if ((p - p.cwiseMax(vlo).cwiseMin(vlo + Vec3::Constant(kRes))).norm() < kRadius)
           return true;
       for (const MovingBox& b : boxes)
-        if (((p - b.At(t).center).cwiseAbs() - b.half).cwiseMax(0.0).norm() < kRadius)
-          return true;
+        if (((p - b.At(t).center).cwiseAbs() - b.half).cwiseMax(0.0).norm() < kRadius) return true;
       return false;
     };
   };
   // The slow box in the open: a way out from the shortest look-back, from rest, at 3 m/s².
   const OccupancyGrid open(Index3(30, 30, 15), Vec3::Zero(), kRes);
-  const std::vector<MovingBox> slow = {
-      {Vec3(1.5, 3.0, 1.5), Vec3(0.5, 0, 0), Vec3(0.3, 0.3, 0.3)}};
+  const std::vector<MovingBox> slow = {{Vec3(1.5, 3.0, 1.5), Vec3(0.5, 0, 0), Vec3(0.3, 0.3, 0.3)}};
   auto still = [](double) { return RobotState{Vec3(3.0, 3.0, 1.5), Vec3::Zero()}; };
   EXPECT_DOUBLE_EQ(EscapableFrom(contact_of(open, slow), kSpeed, 3.0, still, 2.0), 0.1);
   // The dead end the certificate proves: no way out from any look-back.
   const OccupancyGrid corridor = DeadEndCorridor();
-  const std::vector<MovingBox> fast = {
-      {Vec3(1.0, 0.7, 0.7), Vec3(2.0, 0, 0), Vec3(0.3, 0.5, 0.5)}};
+  const std::vector<MovingBox> fast = {{Vec3(1.0, 0.7, 0.7), Vec3(2.0, 0, 0), Vec3(0.3, 0.5, 0.5)}};
   auto in_corridor = [](double) { return RobotState{Vec3(4.4, 0.7, 0.7), Vec3::Zero()}; };
   EXPECT_EQ(EscapableFrom(contact_of(corridor, fast), kSpeed, 1e9, in_corridor, 1.45), 0.0);
 }
