@@ -178,7 +178,7 @@ TEST(UnavoidableCollision, NoSampledEscapeExistsWhereItCertifies) {
   int certified = 0, escaped_uncertified = 0;
   UnavoidableCollisionOptions opt;
   opt.horizon_s = 0.3;
-  for (int trial = 0; trial < 120; ++trial) {
+  for (int trial = 0; trial < 300; ++trial) {
     // A 2 x 2 x 1.2 m room with a few blocked voxels and three boxes closing on the robot.
     OccupancyGrid map(Index3(10, 10, 6), Vec3::Zero(), kRes);
     std::vector<Vec3> blocked;
@@ -193,7 +193,7 @@ TEST(UnavoidableCollision, NoSampledEscapeExistsWhereItCertifies) {
     for (int n = 0; n < 3; ++n) {
       const double az = 2 * M_PI * u(rng);
       const Vec3 dir(std::cos(az), std::sin(az), 0.0);
-      const double speed = 0.5 + 2.5 * u(rng), T = 0.3 + 0.4 * u(rng);
+      const double speed = 0.5 + 2.5 * u(rng), T = 0.1 + 0.3 * u(rng);
       const Vec3 half(0.15 + 0.6 * u(rng), 0.15 + 0.6 * u(rng), 0.3 + 0.5 * u(rng));
       // Starts where its face + r is speed·T from p0, heading at it.
       boxes.push_back({p0 - dir * (speed * T + kRadius + half.x() * std::abs(dir.x()) +
@@ -202,7 +202,7 @@ TEST(UnavoidableCollision, NoSampledEscapeExistsWhereItCertifies) {
     }
     if (InContact(map, blocked, boxes, p0, 0.0)) continue;
     const ContactGeometry g = Geometry(map, boxes);
-    const double tc = 0.5, t_end = tc + opt.horizon_s;
+    const double tc = 0.25, t_end = tc + opt.horizon_s;
     const bool sure = CertifyUnavoidable(g, p0, 0.0, tc, opt);
     certified += sure;
     bool any = false;  // Some sampled trajectory escapes.
