@@ -2,10 +2,12 @@
 // t0, no trajectory with speed <= v_max (any acceleration) stays out of contact with the true
 // geometry until t_c + horizon_s (t_c the contact time). Not "until t_c": a robot that flees
 // from a box it cannot outrun meets it later than the robot that stood still, so contact by
-// t_c itself is almost never forced; the claim is that contact was forced, a little later at
-// most. Contact is the simulation's (navigation.cpp's Fly): the
-// robot sphere meets a blocked voxel of the uninflated map or leaves the map (HitsStatic), or
-// its centre lies closer than the robot radius to a true obstacle box (DistanceToBox).
+// t_c itself is almost never forced; the claim is that contact was forced, by t_c + horizon_s
+// at the latest. Contact is the simulation's (navigation.cpp's Fly): the robot sphere meets a
+// blocked voxel of the uninflated map or the centre leaves the map (HitsStatic), or the centre
+// lies closer than the robot radius to a true obstacle box (DistanceToBox). Not the c-space
+// grid's occupied voxels: DilateForRobot blocks a voxel when some point of it is in contact,
+// not every point, so taking them as contact would be unsound.
 //
 // Method: a sound over-approximation of the reachable set, time-expanded on a grid of cells
 // (the map's voxels subdivided) around p(t0). A cell is reachable at step k+1 if it is within
@@ -16,9 +18,10 @@
 // proves that no avoiding trajectory exists. "Entirely in contact" is exact and conservative:
 // the 8 corners of the cell lie strictly (by `margin_m`) inside the robot-radius neighbourhood
 // of one blocked voxel or of one box; that neighbourhood is convex, so then the whole cell is.
-// Contact between the steps is ignored (only enlarges the set). The claim is about contact in
-// continuous time: the simulation samples contact at 100 Hz and may miss a graze a trajectory
-// here is charged with only if it also meets the geometry at a step instant (steps include t_c).
+// Contact between the steps is ignored (only enlarges the set). So a certified trajectory
+// meets the geometry at one of the step instants (every <= step_s from t0 to t_c +
+// horizon_s); whether the simulation's own 100 Hz samples would see that contact is not
+// claimed.
 #pragma once
 
 #include <cstddef>
