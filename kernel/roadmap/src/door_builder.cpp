@@ -13,8 +13,9 @@ bool DoorBuilder::MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const {
   const double eps = options_.edge_epsilon;
   if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
   // A face of either piece that (nearly) separates them: no ball of radius eps fits between.
-  return !SeparatedByARow(pa.poly.rows(), pb.geometry.vertices, eps) &&
-         !SeparatedByARow(pb.poly.rows(), pa.geometry.vertices, eps);
+  // The centroids lie in the pieces: rows that hold one deep inside need no vertex scan.
+  return !SeparatedByARow(pa.poly.rows(), pb.geometry.vertices, eps, &pb.geometry.centroid) &&
+         !SeparatedByARow(pb.poly.rows(), pa.geometry.vertices, eps, &pa.geometry.centroid);
 }
 
 namespace {
@@ -110,32 +111,46 @@ DoorBuilder::WarmKey DoorBuilder::KeyOf(const Hierarchy& h, NodeId lo, NodeId hi
   return ordered ? WarmKey{la, lb} : WarmKey{lb, la};
 }
 
-bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, ChebyshevBall& ball,
-                                    WarmResult& warm) const {
-  const WarmKey key = KeyOf(h, lo, hi);
-  const WarmRows* found = warm_.Find(key);
-  if (found == nullptr || found->count < 1) return false;
-  const int k = found->count;
-  const auto& ra = h[lo].piece.poly.rows();
-  const auto& rb = h[hi].piece.poly.rows();
-  // The remembered rows by normal (of equal normals the tightest, the only one that can be
-  // active), in both pieces' rows as they are: no trimming (a row left out by trimming
-  // contains the other piece, so it holds at a ball inside both). Row u in (x, t): (n_u, 1).
-  std::array<const Halfspace*, kLpMaxDim> rows{};
-  for (int u = 0; u < k; ++u) {
-    const Vec3& n = found->normals[static_cast<std::size_t>(u)];
+namespace {
+
+// For each of `normals`, the tightest row with exactly that normal in `first` then `second`
+// (the first on ties: of rows with equal normals only the tightest can be active): rows[u].
+// False if a normal has no row, or two normals share one. Serves the certificate (both pieces'
+// rows) and the warm-started LP (its rows, second empty).
+bool MatchByNormal(std::span<const Vec3> normals, std::span<const Halfspace> first,
+                   std::span<const Halfspace> second,
+                   std::array<const Halfspace*, kLpMaxDim>& rows) {
+  for (std::size_t u = 0; u < normals.size(); ++u) {
+    const Vec3& n = normals[u];
     const Halfspace* best = nullptr;
-    for (const auto* list : {&ra, &rb})
-      for (const Halfspace& r : *list)
+    for (const std::span<const Halfspace> list : {first, second})
+      for (const Halfspace& r : list)
         if (r.n.x() == n.x() && r.n.y() == n.y() && r.n.z() == n.z() &&
             (best == nullptr || r.d < best->d))
           best = &r;
     if (best == nullptr) return false;
-    for (int v = 0; v < u; ++v)
-      if (rows[static_cast<std::size_t>(v)] == best) return false;
-    rows[static_cast<std::size_t>(u)] = best;
+    for (std::size_t v = 0; v < u; ++v)
+      if (rows[v] == best) return false;
+    rows[u] = best;
   }
-  auto row = [&](int u) { return *rows[static_cast<std::size_t>(u)]; };
+  return true;
+}
+
+}  // namespace
+
+bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, const WarmRows& found,
+                                    ChebyshevBall& ball, WarmResult& warm) const {
+  const int k = found.count;
+  if (k < 1) return false;
+  const auto& ra = h[lo].piece.poly.rows();
+  const auto& rb = h[hi].piece.poly.rows();
+  // The remembered rows by normal, in both pieces' rows as they are: no trimming (a row left
+  // out by trimming contains the other piece, so it holds at a ball inside both). Row u in
+  // (x, t): (n_u, 1).
+  std::array<const Halfspace*, kLpMaxDim> rows{};
+  if (!MatchByNormal(std::span(found.normals).first(static_cast<std::size_t>(k)), ra, rb, rows))
+    return false;
+  auto row = [&](int u) -> const Halfspace& { return *rows[static_cast<std::size_t>(u)]; };
   // The rows' Gram matrix G (k <= 4, written out: this runs for most door pairs), factored
   // G = L D L^T; nearly dependent rows (a pivot below 1e-9 of the largest) give up.
   double l[kLpMaxDim][kLpMaxDim] = {};
@@ -166,7 +181,7 @@ bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, Ch
   };
   // The multipliers y of the rows for the radius's gradient e_4 (G y = a e_4 = ones), and the
   // point of the rows' planes nearest the remembered optimum p: x = p + a^T w, G w = b - a p.
-  const LpVec& p = found->point;
+  const LpVec& p = found.point;
   double y[kLpMaxDim], w[kLpMaxDim];
   for (int u = 0; u < k; ++u) {
     y[u] = 1.0;
@@ -201,46 +216,29 @@ bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, Ch
   ball.radius = x[3];
   ball.unbounded = false;
   warm.valid = true;
-  warm.key = key;
   warm.rows.count = k;
-  warm.rows.normals = found->normals;
+  warm.rows.normals = found.normals;
   warm.rows.point = x;
   return true;
 }
 
-ChebyshevBall DoorBuilder::DoorLp(Scratch& s, const Hierarchy& h, NodeId lo, NodeId hi,
-                                  const Vec3& hint, WarmResult* warm) const {
+ChebyshevBall DoorBuilder::DoorLp(Scratch& s, NodeId lo, NodeId hi, const Vec3& hint,
+                                  WarmResult* warm, const WarmRows* found) const {
   const LpMethod method = options_.active_set_lp ? LpMethod::kActiveSet : LpMethod::kSeidel;
   // Seeded from the pair: a pair asked the same way gets the same door bit for bit.
   Rng rng(HashCombine(static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi)));
-  // Two roots: their door never changes, and from a cold start it is the initial graph's bit
-  // for bit (a restored roadmap has the initial graph exactly).
-  const bool roots = h[lo].parent == kNoNode && h[hi].parent == kNoNode;
-  if (!warm_active_ || warm == nullptr || method != LpMethod::kActiveSet || roots)
-    return ChebyshevOfHalfspaces(s.rows, rng, s.ws, 1e3, hint, method);
-  warm->key = KeyOf(h, lo, hi);
-  // The remembered rows, matched by normal to this LP's rows (of equal normals the tightest,
-  // the only one that can be active); no guess if one is missing.
+  if (warm == nullptr) return ChebyshevOfHalfspaces(s.rows, rng, s.ws, 1e3, hint, method);
+  // The remembered rows, matched by normal to this LP's rows; no guess if one is missing.
   LpBasis guess;
   const LpBasis* guess_ptr = nullptr;
-  if (const WarmRows* found = warm_.Find(warm->key)) {
-    const WarmRows& w = *found;
-    guess.count = w.count;
-    guess.point = w.point;
-    for (int u = 0; u < w.count && guess.count > 0; ++u) {
-      const Vec3& n = w.normals[static_cast<std::size_t>(u)];
-      int best = -1;
-      for (std::size_t i = 0; i < s.rows.size(); ++i) {
-        const Halfspace& r = s.rows[i];
-        if (r.n.x() != n.x() || r.n.y() != n.y() || r.n.z() != n.z()) continue;
-        if (best < 0 || r.d < s.rows[static_cast<std::size_t>(best)].d) best = static_cast<int>(i);
-      }
-      if (best < 0) guess.count = 0;
-      guess.rows[static_cast<std::size_t>(u)] = best;
-    }
-    const auto end = guess.rows.begin() + guess.count;
-    std::sort(guess.rows.begin(), end);
-    if (guess.count > 0 && std::adjacent_find(guess.rows.begin(), end) == end) {
+  if (found != nullptr && found->count > 0) {
+    std::array<const Halfspace*, kLpMaxDim> rows{};
+    const auto k = static_cast<std::size_t>(found->count);
+    if (MatchByNormal(std::span(found->normals).first(k), s.rows, {}, rows)) {
+      guess.count = found->count;
+      guess.point = found->point;
+      for (std::size_t u = 0; u < k; ++u) guess.rows[u] = static_cast<int>(rows[u] - s.rows.data());
+      std::sort(guess.rows.begin(), guess.rows.begin() + guess.count);
       guess_ptr = &guess;
       ++s.counters.warm_tried;
     }
@@ -320,13 +318,20 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
       return Finish(h, a, b, ball, edge);
     }
   }
-  // The warm certificate: the last optimal rows of the same lineages, if still optimal, with
-  // no trimming and no LP. (Two roots start cold in DoorLp; they never get here warm.)
+  // Two roots: their door never changes, and from a cold start it is the initial graph's bit
+  // for bit (a restored roadmap has the initial graph exactly), so they are never warm.
   const bool roots = h[lo].parent == kNoNode && h[hi].parent == kNoNode;
-  if (options_.warm_certificate && warm_active_ && warm != nullptr && options_.active_set_lp &&
-      !roots) {
+  const bool warm_pair = warm_active_ && warm != nullptr && options_.active_set_lp && !roots;
+  const WarmRows* found = nullptr;
+  if (warm_pair) {
+    warm->key = KeyOf(h, lo, hi);
+    found = warm_.Find(warm->key);
+  }
+  // The warm certificate: the last optimal rows of the same lineages, if still optimal, with
+  // no trimming and no LP.
+  if (options_.warm_certificate && found != nullptr) {
     ChebyshevBall ball;
-    if (CertifiedWarmDoor(h, lo, hi, ball, *warm)) {
+    if (CertifiedWarmDoor(h, lo, hi, *found, ball, *warm)) {
       ++s.counters.warm_certified;
       if (ball.radius < options_.edge_epsilon) return false;
       ++s.counters.doors;
@@ -383,7 +388,7 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
   // Start at the middle of the AABBs' overlap: near the intersection, and a function of the pair.
   const Vec3 hint = 0.5 * (pa.geometry.aabb.lo.cwiseMax(pb.geometry.aabb.lo) +
                            pa.geometry.aabb.hi.cwiseMin(pb.geometry.aabb.hi));
-  const ChebyshevBall ball = DoorLp(s, h, lo, hi, hint, warm);
+  const ChebyshevBall ball = DoorLp(s, lo, hi, hint, warm_pair ? warm : nullptr, found);
   if (ball.radius < options_.edge_epsilon) return false;
   ++s.counters.doors;
   return Finish(h, a, b, ball, edge);

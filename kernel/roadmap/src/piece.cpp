@@ -23,8 +23,11 @@ Piece Compact(const Polytope& rows, PolytopeGeometry geometry) {
 
 }  // namespace
 
-bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> points, double margin) {
+bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> points, double margin,
+                     const Vec3* inner) {
+  constexpr double kSure = 1e-12;  // Far above the rounding of a signed distance (~1e-14 m).
   for (const Halfspace& r : rows) {
+    if (inner != nullptr && r.SignedDistance(*inner) < -margin - kSure) continue;
     bool beyond = true;
     for (const Vec3& v : points)
       if (r.SignedDistance(v) < -margin) {

@@ -141,7 +141,7 @@ class DoorBuilder {
   /// optimum (centre, radius).
   struct WarmRows {
     int count = 0;
-    std::array<Vec3, 4> normals;
+    std::array<Vec3, kLpMaxDim> normals;
     LpVec point;
   };
   /// A door LP's outcome for the warm-start memory (written after a batch, in pair order).
@@ -168,12 +168,14 @@ class DoorBuilder {
   /// The warm-start memory's key of the pair (lo < hi).
   static WarmKey KeyOf(const Hierarchy& h, NodeId lo, NodeId hi);
   /// The warm certificate (DoorOptions::warm_certificate): true and `ball` if the remembered
-  /// vertex of the pair's lineages is a largest ball of lo ∩ hi; fills `warm` then.
-  bool CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, ChebyshevBall& ball,
-                         WarmResult& warm) const;
-  /// The door LP over s.rows, warm-started from the memory where it has the pair's lineages.
-  ChebyshevBall DoorLp(Scratch& s, const Hierarchy& h, NodeId lo, NodeId hi, const Vec3& hint,
-                       WarmResult* warm) const;
+  /// vertex `found` of the pair's lineages (warm.key) is a largest ball of lo ∩ hi; fills
+  /// `warm` then.
+  bool CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, const WarmRows& found,
+                         ChebyshevBall& ball, WarmResult& warm) const;
+  /// The door LP over s.rows; with `warm` (its key set), warm-started from `found`, the
+  /// memory's entry for the key (null: none), and its outcome written to `warm`.
+  ChebyshevBall DoorLp(Scratch& s, NodeId lo, NodeId hi, const Vec3& hint, WarmResult* warm,
+                       const WarmRows* found) const;
   void Remember(const WarmResult& r);
   bool Finish(const Hierarchy& h, NodeId a, NodeId b, const ChebyshevBall& ball,
               GraphEdge& edge) const;

@@ -25,6 +25,10 @@ struct Piece {
 /// then the convex hull of the points meets the rows' polytope within a slab of that thickness.
 /// With the vertices of one convex solid and the rows of another, margin 0 is an exact
 /// separation test; a positive margin proves the intersection holds no ball wider than it.
-bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> points, double margin);
+/// `inner` (optional): a point of the points' convex hull (a solid's centroid). Every point at
+/// most margin inside a row puts `inner` there too, so a row with `inner` deeper (by 1e-12, for
+/// rounding) is settled without the scan: the same answer, fewer dot products.
+bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> points, double margin,
+                     const Vec3* inner = nullptr);
 
 }  // namespace dfsr
