@@ -97,11 +97,10 @@ TEST(NavigationGraphAdjacency, RandomInsertRemoveKeepsTheScanOrder) {
         ref.present[i] = true;
       } else if (what < 2) {  // Remove (rarer than adding edges, so lists grow long).
         const bool with_edges = (what == 0);
-        const std::vector<NodeId> got = g.RemoveVertex(a, with_edges ? &former_edges : nullptr);
+        g.RemoveVertex(a, with_edges ? &former_edges : nullptr);
         const std::vector<NodeId> want = ref.RemoveVertex(a);
-        ASSERT_EQ(got, want) << "seed " << seed << " step " << step;
         if (with_edges) {
-          ASSERT_EQ(former_edges.size(), want.size());
+          ASSERT_EQ(former_edges.size(), want.size()) << "seed " << seed << " step " << step;
           for (std::size_t k = 0; k < want.size(); ++k) EXPECT_EQ(former_edges[k].other, want[k]);
         }
       } else {  // An edge to a present, not yet adjacent vertex (the graph stays simple).

@@ -43,10 +43,9 @@ void NavigationGraph::AddVertex(const Hierarchy& h, NodeId id) {
   ++vertices_;
 }
 
-std::vector<NodeId> NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edges) {
-  std::vector<NodeId> former;
+void NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edges) {
   if (former_edges) former_edges->clear();
-  if (!HasVertex(id)) return former;
+  if (!HasVertex(id)) return;
   const auto i = static_cast<std::size_t>(id);
   if (former_edges) {
     former_edges->assign(adj_[i].begin(), adj_[i].end());
@@ -58,7 +57,6 @@ std::vector<NodeId> NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEd
   // the only entry naming id, so every list keeps the order the scan left.
   for (std::size_t k = 0; k < adj_[i].size(); ++k) {
     const auto o = static_cast<std::size_t>(adj_[i][k].other);
-    former.push_back(adj_[i][k].other);
     auto& back = adj_[o];
     auto& back_twin = twin_[o];
     const std::uint32_t at = twin_[i][k];
@@ -82,8 +80,6 @@ std::vector<NodeId> NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEd
   slot_in_root_[static_cast<std::size_t>(list.back())] = slot;
   list.pop_back();
   --vertices_;
-  std::sort(former.begin(), former.end());
-  return former;
 }
 
 void NavigationGraph::AddEdge(NodeId a, const GraphEdge& e) {

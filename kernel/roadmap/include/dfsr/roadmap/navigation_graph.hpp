@@ -28,11 +28,10 @@ class NavigationGraph {
  public:
   void Reset(std::size_t root_count);
   void AddVertex(const Hierarchy& h, NodeId id);
-  /// Removes the vertex and its edges; returns its former neighbours (ascending). With
-  /// `former_edges`, also the edges themselves (in the same order). Each neighbour's list loses
-  /// its entry for id by moving its last entry into that place (callers see that order). Costs
-  /// the degree.
-  std::vector<NodeId> RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edges = nullptr);
+  /// Removes the vertex and its edges; with `former_edges`, returns the edges (ascending by
+  /// neighbour). Each neighbour's list loses its entry for id by moving its last entry into that
+  /// place (callers see that order). Costs the degree (no list is built that nobody asked for).
+  void RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edges = nullptr);
   /// Adds the edge a-b (both directions) from edge = DoorBuilder::Compute(a, b).
   void AddEdge(NodeId a, const GraphEdge& edge_from_a);
 
