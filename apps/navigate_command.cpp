@@ -41,6 +41,7 @@ struct NavigateArgs {
   std::vector<std::string> replan_trigger = {"corridor_changed"};
   std::vector<std::string> tick_margin = {"off"};
   std::vector<std::string> evade = {"off"};
+  double evade_horizon_s = 2.0;  ///< The predictive evasion's horizon (`--evade predicted`).
   std::vector<std::string> search = {"astar"};
   std::vector<std::string> linear_solver = {"cholmod"};
   std::string out = "reports/out/navigate";
@@ -112,6 +113,10 @@ nlohmann::json CellJson(const std::string& scenario, const std::string& experime
   if (cfg.tick_margin) cell["tick_margin"] = true;
   if (cfg.evade) cell["evade"] = true;
   if (cfg.evade && cfg.evade_against_sweep) cell["evade_sweep"] = true;
+  if (cfg.evade && cfg.evade_predicted) {
+    cell["evade_predicted"] = true;
+    cell["evade_horizon_s"] = cfg.evade_horizon_s;
+  }
   if (experiment == "random" && !a.pairs.empty()) {
     cell["pairs"] = a.pairs;
     cell["trials"] = a.pairs.size();
@@ -174,6 +179,8 @@ nlohmann::json TrialJson(const nlohmann::json& cell, const reports::RunContext& 
                       {"tick_margin", cfg.tick_margin},
                       {"evade", cfg.evade},
                       {"evade_against_sweep", cfg.evade_against_sweep},
+                      {"evade_predicted", cfg.evade_predicted},
+                      {"evade_horizon_s", cfg.evade_horizon_s},
                       {"evasions", f.evasions},
                       {"plans_from_robot", f.plans_from_robot},
                       {"stop_overrun_m", f.stop_overrun_m},
@@ -260,6 +267,7 @@ int RunNavigate(const NavigateArgs& a) {
     cfg.trajectory.max_acceleration = a.a_max;
     cfg.warm_start = !a.cold_start;
     cfg.trajectory.accept_certified_iterate = !a.qp_to_tolerance;
+    cfg.evade_horizon_s = a.evade_horizon_s;
     if (!a.quiet) std::cerr << name << ": building the roadmap\n";
     bench::NavigationWorld world(sc, cfg);
     // The cells of this scenario; random trials fly each pair in every cell before the next
@@ -269,7 +277,7 @@ int RunNavigate(const NavigateArgs& a) {
       double prediction = 0.0;
       bench::ReplanTrigger trigger = bench::ReplanTrigger::kCorridorChanged;
       bool tick_margin = false;
-      bool evade = false, evade_sweep = false;
+      bool evade = false, evade_sweep = false, evade_predicted = false;
       std::string experiment;
       nlohmann::json key;
     };
@@ -289,15 +297,17 @@ int RunNavigate(const NavigateArgs& a) {
                   c.tick_margin = margin == "on";
                   c.evade = evade != "off";
                   c.evade_sweep = evade == "sweep";
+                  c.evade_predicted = evade == "predicted";
                   c.experiment = experiment;
                   world.Reconfigure(c.nav, prediction, !a.cold_start);
-                  world.SetReplanning(c.trigger, c.tick_margin, c.evade, c.evade_sweep);
+                  world.SetReplanning(c.trigger, c.tick_margin, c.evade, c.evade_sweep,
+                                      c.evade_predicted);
                   c.key = CellJson(name, experiment, a, world.config());
                   cells.push_back(std::move(c));
                 }
     auto fly = [&](Cell& c, const std::function<bench::Trial()>& run) {
       world.Reconfigure(c.nav, c.prediction, !a.cold_start);
-      world.SetReplanning(c.trigger, c.tick_margin, c.evade, c.evade_sweep);
+      world.SetReplanning(c.trigger, c.tick_margin, c.evade, c.evade_sweep, c.evade_predicted);
       const bench::Trial t = run();
       // Pictures: the blocked-path trial, the first random ones and any with a collision.
       const bool pictures =
@@ -313,7 +323,8 @@ int RunNavigate(const NavigateArgs& a) {
         std::cerr << name << " " << c.experiment << " " << t.index << " (prediction "
                   << c.prediction << " s, " << bench::ToString(c.trigger)
                   << (c.tick_margin ? ", tick margin" : "") << (c.evade ? ", evade" : "")
-                  << (c.evade_sweep ? " against the sweep" : "") << ", "
+                  << (c.evade_sweep ? " against the sweep" : "")
+                  << (c.evade_predicted ? " predicted" : "") << ", "
                   << c.nav[planning::NavSeam::kLinearSolver]
                   << "): " << (t.flight.success() ? "success" : "FAILED " + t.flight.failure)
                   << ", " << t.flight.collisions << " collisions, " << t.flight.replans
@@ -419,10 +430,16 @@ Command AddNavigateCommand(CLI::App& dfsr) {
   cmd->add_option("--evade", a->evade,
                   "off (the paper's: stop), on (ours: when no corridor is found because the robot "
                   "is inside a placed obstacle box, fly to the box's nearest exit) or sweep (ours: "
-                  "the same, to the exit reached soonest beyond where its face will be then); a "
-                  "list runs one cell each")
+                  "the same, to the exit reached soonest beyond where its face will be then) or "
+                  "predicted (dfsr's: on, and while the robot holds with no plan, flee the boxes "
+                  "predicted at constant velocity to reach it within --evade-horizon); a list runs "
+                  "one cell each")
       ->delimiter(',')
-      ->check(OneOf("evade", {"off", "on", "sweep"}))
+      ->check(OneOf("evade", {"off", "on", "sweep", "predicted"}))
+      ->capture_default_str();
+  cmd->add_option("--evade-horizon", a->evade_horizon_s,
+                  "s: how far ahead `--evade predicted` predicts the boxes (constant velocity)")
+      ->check(NumberIn(0.1, 10.0, false))
       ->capture_default_str();
   cmd->add_option("--search", a->search, "path search variants (astar, dijkstra), one cell each")
       ->delimiter(',')

@@ -66,7 +66,8 @@ def main():
                 continue
             key = (j['scenario'], j.get('replan_trigger', 'corridor_changed'),
                    j.get('tick_margin', False),
-                   'sweep' if j.get('evade_against_sweep') else j.get('evade', False),
+                   'sweep' if j.get('evade_against_sweep') else
+                   'predicted' if j.get('evade_predicted') else j.get('evade', False),
                    j['prediction_horizon_s'])
             r = rows.setdefault(key, dict(n=0, succ=0, coll=0, causes=collections.Counter(),
                                           replans=0, ev=0, ratio=[], time=[], lat=[], up=0.0,

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "dfsr/bench/named_configs.hpp"
 #include "dfsr/bench/navigation_experiments.hpp"
@@ -284,6 +285,51 @@ TEST_F(NavigationTest, EvasionLeavesABoxTheRobotIsInWhereThePaperStops) {
   EXPECT_EQ(evaded.collisions, 1U);  // Inside the box from the start, then out of it.
   ASSERT_EQ(evaded.episodes.size(), 1U);
   EXPECT_EQ(evaded.episodes[0].cause, CollisionCause::kStartInCollision);
+}
+
+// Predictive evasion (`--evade predicted`, NavigationConfig::evade_predicted): a robot that
+// holds with no plan (its goal lies in a blocked voxel) in the open, a box driven at it at
+// 0.8 m/s. The exit of `--evade on` acts only once the robot is inside the placed box, too
+// late; the predicted box reaches the robot within the horizon ticks before, and the robot
+// flees. The same flight twice is the same flight.
+TEST_F(NavigationTest, PredictiveEvasionFleesABoxDrivenAtAHoldingRobot) {
+  const RandomPair pair = DrawRandomPairs(*world_, 1, 11, 4.0).front();
+  const OccupancyGrid& g = scenario_->map;
+  std::optional<Vec3> blocked;
+  for (std::size_t i = 0; i < g.size() && !blocked; ++i)
+    if (g.IsBlocked(i) && g.bounds().Contains(g.VoxelCenter(i))) blocked = g.VoxelCenter(i);
+  ASSERT_TRUE(blocked.has_value());
+  Vec3 across = Vec3::UnitZ().cross(pair.goal - pair.start);
+  across.z() = 0.0;
+  across.normalize();
+  datasets::DynamicObstacle rammer;
+  rammer.kind = "rammer";
+  rammer.half = Vec3(0.4, 0.4, 0.4);
+  rammer.waypoints = {pair.start + 3.0 * across, pair.start - 3.0 * across};
+  rammer.speed = 0.8;
+  FlightObstacle o;
+  o.motion = &rammer;
+  o.stop_after = 7.0;  // Past the start, before it turns back.
+  world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true);
+  const FlightResult on = world_->Fly(pair.start, *blocked, {o});
+  world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true, false, true);
+  const FlightResult predicted = world_->Fly(pair.start, *blocked, {o});
+  const FlightResult again = world_->Fly(pair.start, *blocked, {o});
+  world_->SetReplanning(ReplanTrigger::kCorridorChanged, false, false);
+  EXPECT_FALSE(on.reached);
+  EXPECT_GE(on.obstacle_collisions, 1U);
+  EXPECT_FALSE(predicted.reached);
+  EXPECT_GE(predicted.evasions, 1U);
+  EXPECT_EQ(predicted.collisions, 0U);
+  EXPECT_EQ(again.collisions, predicted.collisions);
+  EXPECT_EQ(again.evasions, predicted.evasions);
+  EXPECT_EQ(again.flown_m, predicted.flown_m);
+  EXPECT_EQ(again.time_s, predicted.time_s);
+  // Predicted evasion needs the exit of `evade` and excludes the sweep.
+  EXPECT_THROW(world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, false, false, true),
+               Error);
+  EXPECT_THROW(world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true, true, true),
+               Error);
 }
 
 // A plan starts where its corridor holds the robot. The robot tracks its reference with a

@@ -1,5 +1,7 @@
 #include "dfsr/bench/navigation.hpp"
 
+#include "dfsr/bench/straight_escape.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -143,11 +145,14 @@ void NavigationWorld::Reconfigure(const planning::NavSpecs& nav, double predicti
 }
 
 void NavigationWorld::SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade,
-                                    bool evade_against_sweep) {
+                                    bool evade_against_sweep, bool evade_predicted) {
+  if (evade_predicted && (!evade || evade_against_sweep))
+    throw Error("navigate: predictive evasion needs evade on, without the sweep");
   config_.replan_trigger = trigger;
   config_.tick_margin = tick_margin;
   config_.evade = evade;
   config_.evade_against_sweep = evade_against_sweep;
+  config_.evade_predicted = evade_predicted;
 }
 
 bool NavigationWorld::HitsStatic(const Vec3& p) const {
@@ -241,6 +246,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   // robot radius: what the roadmap's leaves avoid.
   std::vector<std::optional<Obb>> in_roadmap(obstacles.size());
   std::vector<Vec3> observed_velocity(obstacles.size(), Vec3::Zero());  // Last two poses.
+  std::vector<char> moved(obstacles.size(), 0);  // The pose changed at the last tick.
   std::vector<int> movers;
   const double tick_s = 1.0 / scenario_.tick_hz;
   auto same_pose = [](const Obb& x, const Obb& y) {
@@ -251,7 +257,8 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     std::vector<Obb> poses;
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       const Obb pose = obstacles[i].PoseAt(t);
-      if (placed[i] && same_pose(*placed[i], pose)) continue;
+      moved[i] = !(placed[i] && same_pose(*placed[i], pose));
+      if (!moved[i]) continue;
       movers.push_back(ids[i]);
       const Obb box = PlacedBox(pose, placed[i], tick_s, cfg);
       poses.push_back(box);
@@ -461,6 +468,74 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
                                   for (const FlightObstacle& o : obstacles)
                                     boxes.push_back(o.PoseAt(at));
                                 }};
+  // The predictive evasion (NavigationConfig::evade_predicted): only what the robot knows,
+  // the boxes as last observed, moved on at their observed velocity (a box that did not move
+  // over the last tick stands). Contact as the simulation's, against those predictions.
+  const double horizon_s = cfg.evade_horizon_s;
+  const double predict_step_s = 0.02;
+  const int predict_steps = std::max(1, static_cast<int>(std::ceil(horizon_s / predict_step_s)));
+  std::vector<std::size_t> near;  // Boxes that can reach the robot within the horizon.
+  auto predicted_contact = [&](const Vec3& x, double at, double now) -> int {
+    if (HitsStatic(x)) return static_cast<int>(obstacles.size());
+    for (std::size_t i : near) {
+      Obb box = *placed[i];
+      if (moved[i]) box.center += observed_velocity[i] * (at - now);
+      if (DistanceToBox(box, x) < r) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  // Replaces the manoeuvre by the best straight escape if the current reference meets a
+  // predicted box within the horizon; true if it did.
+  auto evade_predicted = [&](double now) {
+    near.clear();
+    const double reach = r + (cfg.trajectory.max_velocity + 1.0) * horizon_s + 1.0;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (!placed[i]) continue;
+      const double speed = moved[i] ? observed_velocity[i].norm() : 0.0;
+      if (DistanceToBox(*placed[i], p) <= reach + speed * horizon_s) near.push_back(i);
+    }
+    auto reference_at = [&](double at) {
+      const double tau = at - manoeuvre_since;
+      return tau < manoeuvre.duration() ? manoeuvre.Evaluate(tau) : *hold;
+    };
+    int threat = -1;
+    int kept = predict_steps;  // Steps the current reference stays clear.
+    for (int k = 1; k <= predict_steps; ++k) {
+      const double at = now + horizon_s * k / predict_steps;
+      threat = predicted_contact(reference_at(at), at, now);
+      if (threat >= 0) {
+        kept = k - 1;
+        break;
+      }
+    }
+    if (threat < 0) return false;
+    const bool box_threat = threat < static_cast<int>(obstacles.size());
+    const Vec3 along = box_threat && moved[static_cast<std::size_t>(threat)]
+                           ? observed_velocity[static_cast<std::size_t>(threat)].normalized()
+                           : Vec3::Zero();
+    auto in_contact = [&](const Vec3& x, double at) { return predicted_contact(x, at, now) >= 0; };
+    std::optional<StraightEscape> best;
+    int best_clear = kept;
+    double best_along = kInf;
+    for (const Vec3& d : FibonacciDirections(64)) {
+      const StraightEscape e = StraightEscape::Toward(p, v, d, cfg.trajectory.max_velocity,
+                                                      cfg.trajectory.max_acceleration);
+      const int clear = e.ClearSteps(in_contact, now, now + horizon_s, predict_steps);
+      const double a = std::abs(d.dot(along));
+      if (clear > best_clear || (best && clear == best_clear && a < best_along)) {
+        best = e;
+        best_clear = clear;
+        best_along = a;
+      }
+    }
+    if (!best) return false;  // None stays clear longer than holding on.
+    manoeuvre = best->Reference(horizon_s, cfg.trajectory.max_acceleration);
+    manoeuvre_since = now;
+    evading = true;
+    hold = manoeuvre.Evaluate(manoeuvre.duration());
+    ++res.evasions;
+    return true;
+  };
   // A collision episode's facts at its first sample, and their cause.
   auto episode = [&](double t, bool hit_static, int obstacle) {
     CollisionEpisode e;
@@ -656,7 +731,8 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
         ++res.stops;
       }
       // An evasion whose exit is still free goes on (a new one would start from rest).
-      if (cfg.evade && !(evading && !in_a_box(*hold))) {
+      const bool fled = cfg.evade && cfg.evade_predicted && evade_predicted(t);
+      if (cfg.evade && !fled && !(evading && !in_a_box(*hold))) {
         if (const std::optional<Vec3> exit = escape(p)) {
           const std::array<Vec3, 2> move = {p, *exit};
           manoeuvre = planning::PolylineTrajectory(move, cfg.trajectory);

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "dfsr/bench/navigation.hpp"
+#include "dfsr/bench/straight_escape.hpp"
 
 namespace dfsr::bench {
 namespace {
@@ -203,32 +204,18 @@ double EscapableFrom(const std::function<bool(const Vec3& p, double t)>& in_cont
                      const UnavoidableCollisionOptions& options, int directions) {
   if (!(max_speed > 0) || !(max_acceleration > 0))
     throw Error("escape search: speed and acceleration limits must be positive");
-  std::vector<Vec3> dirs;  // Fibonacci sphere.
-  for (int i = 0; i < directions; ++i) {
-    const double z = 1.0 - (2.0 * i + 1.0) / directions, rho = std::sqrt(1.0 - z * z);
-    const double az = i * 2.399963229728653;  // The golden angle.
-    dirs.emplace_back(rho * std::cos(az), rho * std::sin(az), z);
-  }
+  const std::vector<Vec3> dirs = FibonacciDirections(directions);
   for (double T : options.ladder_s) {
     if (T > tc + 1e-9) break;
     const double t0 = std::max(0.0, tc - T), t_end = tc + options.horizon_s;
     const RobotState s0 = robot_at(t0);
     if (!s0.position.allFinite() || !s0.velocity.allFinite()) continue;
-    const double speed0 = s0.velocity.norm();
-    const Vec3 v0 = speed0 > max_speed ? Vec3(s0.velocity * (max_speed / speed0)) : s0.velocity;
     const int steps =
         std::max(1, static_cast<int>(std::ceil((t_end - t0) / options.step_s - 1e-9)));
     for (const Vec3& d : dirs) {
-      const Vec3 change = d * max_speed - v0;
-      const double ramp = change.norm() / max_acceleration;  // s to the escape velocity.
-      const Vec3 accel = ramp > 0 ? Vec3(change / ramp) : Vec3(Vec3::Zero());
-      bool clear = true;
-      for (int k = 1; k <= steps && clear; ++k) {
-        const double t = t0 + (t_end - t0) * k / steps, tau = t - t0, a = std::min(tau, ramp);
-        const Vec3 x = s0.position + v0 * tau + 0.5 * accel * a * a + (v0 + accel * a) * (tau - a);
-        clear = !in_contact(x, t);
-      }
-      if (clear) return T;
+      const StraightEscape e =
+          StraightEscape::Toward(s0.position, s0.velocity, d, max_speed, max_acceleration);
+      if (e.ClearSteps(in_contact, t0, t_end, steps) == steps) return T;
     }
   }
   return 0.0;

@@ -42,6 +42,7 @@ NavigationTrialRecord NavigationTrialFromJson(const std::string& line) {
     r.tick_margin = cell.value("tick_margin", false);
     r.evade = cell.value("evade", false);
     r.evade_sweep = cell.value("evade_sweep", false);
+    r.evade_predicted = cell.value("evade_predicted", false);
     r.index = j.at("index").get<int>();
     for (int a = 0; a < 3; ++a) {
       r.start[static_cast<std::size_t>(a)] = j.at("start").at(a).get<double>();

@@ -110,7 +110,7 @@ using CellKey = std::tuple<std::string, std::string, std::string, std::string, d
 std::string OnOff(bool on) { return on ? "on" : "off"; }
 // The evasion as `dfsr navigate --evade` names it.
 std::string EvadeOf(const NavigationTrialRecord& r) {
-  return r.evade_sweep ? "sweep" : OnOff(r.evade);
+  return r.evade_sweep ? "sweep" : r.evade_predicted ? "predicted" : OnOff(r.evade);
 }
 CellKey KeyOf(const NavigationTrialRecord& r) {
   return {r.scenario,   r.experiment,     r.search,      r.linear_solver, r.prediction_s,

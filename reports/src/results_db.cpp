@@ -567,6 +567,7 @@ std::vector<NavigationTrialRecord> ResultsDb::ReadNavigation() const {
       r.tick_margin = cell.value("tick_margin", false);
       r.evade = cell.value("evade", false);
       r.evade_sweep = cell.value("evade_sweep", false);
+      r.evade_predicted = cell.value("evade_predicted", false);
     }
     r.context.threads = static_cast<int>(s.Int(11));
     r.context.date = s.Text(12);

@@ -78,6 +78,19 @@ struct NavigationConfig {
   /// evasion does not restart from rest; faces that outrun the move have none; the exit
   /// reached soonest (rest to rest within the limits) is taken.
   bool evade_against_sweep = false;
+  /// Predictive evasion (dfsr's, not the paper's; with `evade`, instead of the sweep; off =
+  /// the paper's protocol): at each failed replan (the robot holds or brakes with no plan)
+  /// each box is predicted at constant velocity from its last two observed poses, and if the
+  /// robot's reference (the rest of its brake or evasion, then its hold point) comes within
+  /// the robot radius of a predicted box or meets the map within `evade_horizon_s`, the robot
+  /// flies the straight escape (StraightEscape, from its measured state, 64 directions) that
+  /// stays clear of the predicted boxes and the map longest over the horizon, then the one
+  /// moving least along that box's motion; it cruises to the horizon's end and brakes to
+  /// rest. Otherwise the exit of `evade` applies as without it.
+  bool evade_predicted = false;
+  /// s: how far ahead the predictive evasion looks (2 s: a box at v_max closes ~2 m, about
+  /// a box's size plus the robot's way out of it; beyond that constant velocity is a guess).
+  double evade_horizon_s = 2.0;
   /// The unavoidability certificate of each collision episode (analysis only: it changes no
   /// flight; an empty ladder skips it).
   UnavoidableCollisionOptions unavoidable;
@@ -148,7 +161,7 @@ class NavigationWorld {
   void Reconfigure(const planning::NavSpecs& nav, double prediction_horizon_s, bool warm_start);
   /// The replanning rule, the tick margin and the evasion (and its exits) of the next flights.
   void SetReplanning(ReplanTrigger trigger, bool tick_margin, bool evade = false,
-                     bool evade_against_sweep = false);
+                     bool evade_against_sweep = false, bool evade_predicted = false);
 
   /// Flies start -> goal with these obstacles. Throws dfsr::Error if start or goal is not
   /// finite or outside the map.

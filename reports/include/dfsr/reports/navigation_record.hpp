@@ -101,7 +101,8 @@ struct NavigationTrialRecord {
   std::string replan_trigger = "corridor_changed";  ///< Cell key only when not this.
   bool tick_margin = false;                         ///< Cell key only when on.
   bool evade = false;                               ///< Cell key only when on.
-  bool evade_sweep = false;  ///< Exits against the sweep; cell key only when on.
+  bool evade_sweep = false;      ///< Exits against the sweep; cell key only when on.
+  bool evade_predicted = false;  ///< Predictive evasion; cell key only when on.
   // The trial.
   int index = 0;
   std::array<double, 3> start{}, goal{};
