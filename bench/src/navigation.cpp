@@ -515,21 +515,29 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
                            : Vec3::Zero();
     auto in_contact = [&](const Vec3& x, double at) { return predicted_contact(x, at, now) >= 0; };
     std::optional<StraightEscape> best;
+    planning::PiecewiseBezier best_reference;
     int best_clear = kept;
     double best_along = kInf;
+    // The escape ends at rest where the roadmap can plan from: in a leaf, or in a placed box
+    // (its leaves come back when it moves on). A stop elsewhere (free c-space the leaves do
+    // not cover) held a robot with no corridor for minutes (cluster pairs 13, 39, 90).
     for (const Vec3& d : FibonacciDirections(64)) {
       const StraightEscape e = StraightEscape::Toward(p, v, d, cfg.trajectory.max_velocity,
                                                       cfg.trajectory.max_acceleration);
+      const planning::PiecewiseBezier ref = e.Reference(horizon_s, cfg.trajectory.max_acceleration);
+      const Vec3 end = ref.Evaluate(ref.duration());
+      if (planning::LocateLeaf(rm, end) == kNoNode && !in_a_box(end)) continue;
       const int clear = e.ClearSteps(in_contact, now, now + horizon_s, predict_steps);
       const double a = std::abs(d.dot(along));
       if (clear > best_clear || (best && clear == best_clear && a < best_along)) {
         best = e;
+        best_reference = ref;
         best_clear = clear;
         best_along = a;
       }
     }
     if (!best) return false;  // None stays clear longer than holding on.
-    manoeuvre = best->Reference(horizon_s, cfg.trajectory.max_acceleration);
+    manoeuvre = best_reference;
     manoeuvre_since = now;
     evading = true;
     hold = manoeuvre.Evaluate(manoeuvre.duration());
