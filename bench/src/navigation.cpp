@@ -527,6 +527,13 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       const planning::PiecewiseBezier ref = e.Reference(horizon_s, cfg.trajectory.max_acceleration);
       const Vec3 end = ref.Evaluate(ref.duration());
       if (planning::LocateLeaf(rm, end) == kNoNode && !in_a_box(end)) continue;
+      // The whole reference, brake included, clear of the map: the longest-clear rule alone
+      // took escapes into a wall when every way met something (real, 3 static collisions).
+      bool static_clear = true;
+      for (double tau = predict_step_s; tau < ref.duration() + predict_step_s && static_clear;
+           tau += predict_step_s)
+        static_clear = !HitsStatic(ref.Evaluate(std::min(tau, ref.duration())));
+      if (!static_clear) continue;
       const int clear = e.ClearSteps(in_contact, now, now + horizon_s, predict_steps);
       const double a = std::abs(d.dot(along));
       if (clear > best_clear || (best && clear == best_clear && a < best_along)) {
