@@ -178,13 +178,15 @@ TEST(DfsrCli, NavigateIntoADatabaseAndItsReportsPictures) {
 }
 
 // `dfsr navigate --pairs` flies only the listed pairs of the draw, in every cell; `--evade
-// sweep` is a cell of its own; a bad evasion is a usage error naming the choices.
+// sweep` and `--evade predicted` are cells of their own; a bad evasion or horizon is a usage
+// error naming the choices.
 TEST(DfsrCli, NavigateFliesTheListedPairsAndTheSweepEvasionIsACell) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("dfsr_cli_pairs_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const Output nav = testing::RunDfsr(
-      "navigate --experiments random --scenarios sparse --scale 0.5 --pairs 3,1 --evade on,sweep "
+      "navigate --experiments random --scenarios sparse --scale 0.5 --pairs 3,1 --evade "
+      "on,sweep,predicted "
       "--replan-trigger trajectory_invalid --quiet --out " +
           (dir / "nav").string(),
       dir);
@@ -192,14 +194,20 @@ TEST(DfsrCli, NavigateFliesTheListedPairsAndTheSweepEvasionIsACell) {
   std::ifstream in(dir / "nav" / "navigation.jsonl");
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
-  ASSERT_EQ(lines.size(), 4U);  // Pairs 1 and 3, each in both cells.
+  ASSERT_EQ(lines.size(), 6U);  // Pairs 1 and 3, each in the three cells.
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    const std::string index = i < 2 ? "\"index\":1," : "\"index\":3,";
+    const std::string index = i < 3 ? "\"index\":1," : "\"index\":3,";
     EXPECT_TRUE(Contains(lines[i], index)) << i << ": " << lines[i].substr(0, 300);
   }
   EXPECT_TRUE(Contains(lines[1], "\"evade_sweep\":true"));
   EXPECT_FALSE(Contains(lines[0], "\"evade_sweep\""));
+  EXPECT_TRUE(Contains(lines[2], "\"evade_predicted\":true"));
+  EXPECT_TRUE(Contains(lines[2], "\"evade_horizon_s\":2.0"));
+  EXPECT_FALSE(Contains(lines[0], "\"evade_predicted\":true"));
+  EXPECT_FALSE(Contains(lines[1], "\"evade_predicted\":true"));
   EXPECT_TRUE(Contains(nav.out, "| sweep |")) << nav.out;
+  EXPECT_TRUE(Contains(nav.out, "| predicted |")) << nav.out;
+  EXPECT_EQ(Dfsr("navigate --evade predicted --evade-horizon 0").code, 2);
   const Output bad = Dfsr("navigate --evade sideways");
   EXPECT_EQ(bad.code, 2);
   EXPECT_TRUE(Contains(bad.err, "sweep")) << bad.err;
