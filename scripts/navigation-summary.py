@@ -50,6 +50,15 @@ def unavoidable(e, key='unavoidable_from_s'):
     return '%g' % e[key] if e[key] > 0 else 'no'
 
 
+def evade_mode(j):
+    """The flight's evasion as the tables name it: off, on, sweep or predicted."""
+    if j.get('evade_against_sweep'):
+        return 'sweep'
+    if j.get('evade_predicted'):
+        return 'predicted'
+    return 'on' if j.get('evade', False) else 'off'
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--pairs', type=int)
@@ -65,10 +74,7 @@ def main():
             if a.pairs is not None and j['index'] >= a.pairs:
                 continue
             key = (j['scenario'], j.get('replan_trigger', 'corridor_changed'),
-                   j.get('tick_margin', False),
-                   'sweep' if j.get('evade_against_sweep') else
-                   'predicted' if j.get('evade_predicted') else j.get('evade', False),
-                   j['prediction_horizon_s'])
+                   j.get('tick_margin', False), evade_mode(j), j['prediction_horizon_s'])
             r = rows.setdefault(key, dict(n=0, succ=0, coll=0, causes=collections.Counter(),
                                           replans=0, ev=0, ratio=[], time=[], lat=[], up=0.0,
                                           se=0.0, tr=0.0))
@@ -101,42 +107,43 @@ def main():
                                             100 * r['tr'] / tot)) if tot else '-'
         causes = ', '.join('%s %d' % c for c in sorted(r['causes'].items())) or '-'
         print('| %s | %s | %s | %s | %g | %d | %d | %d | %s | %d | %d | %.3f | %.2f | %.0f / %.0f '
-              '| %s |' % (k[0], k[1], 'on' if k[2] else 'off', (k[3] if isinstance(k[3], str) else 'on' if k[3] else 'off'), k[4],
+              '| %s |' % (k[0], k[1], 'on' if k[2] else 'off', k[3], k[4],
                           r['n'], r['succ'], r['coll'], causes, r['replans'], r['ev'],
                           quantile(r['ratio'], .5), quantile(r['time'], .5),
                           quantile(r['lat'], .5), quantile(r['lat'], .95), share))
     if not a.episodes:
         return
     print()
-    print('| scenario | prediction (s) | pair | t (s) | cause | obstacle: id, speed, toward robot '
+    print('| scenario | evade | prediction (s) | pair | t (s) | cause | obstacle: id, speed, toward robot '
           '(m/s) | robot: speed, toward box (m/s) | robot state | box placed over robot at last '
           'tick | in a leaf | since plan (s) | unavoidable from (s) | escapable from (s) | reading |')
-    print('|---|---:|---:|---:|---|---|---|---|---|---|---:|---:|---:|---|')
+    print('|---|---|---:|---:|---:|---|---|---|---|---|---|---:|---:|---:|---|')
     for j, e in episodes:
         since = e['since_replan_s']
-        print('| %s | %g | %d | %.2f | %s | %d, %.2f, %.2f | %.2f, %.2f | %s | %s | %s | %s | %s | %s | %s |' % (
-            j['scenario'], j['prediction_horizon_s'], j['index'], e['t'], e['cause'],
+        print('| %s | %s | %g | %d | %.2f | %s | %d, %.2f, %.2f | %.2f, %.2f | %s | %s | %s | %s | %s | %s | %s |' % (
+            j['scenario'], evade_mode(j), j['prediction_horizon_s'], j['index'], e['t'], e['cause'],
             e['obstacle'], norm(e.get('obstacle_velocity', [0, 0, 0])),
             e['obstacle_normal_speed'], norm(e['velocity']), -e['robot_normal_speed'],
             'stopped' if e['holding'] else 'on plan', 'yes' if e['covered_at_tick'] else 'no',
             'yes' if e['in_roadmap_leaf'] else 'no',
             '%.2f' % since if since is not None else 'never', unavoidable(e),
             unavoidable(e, 'escapable_from_s'), reading(e)))
-    # The certificate's counts per scenario and prediction (obstacle episodes only).
+    # The certificate's counts per scenario, evasion and prediction (obstacle episodes only).
     print()
-    print('| scenario | prediction (s) | obstacle collisions | certified unavoidable (any) | '
+    print('| scenario | evade | prediction (s) | obstacle collisions | certified unavoidable (any) | '
           'certified unavoidable >= 0.5 s | not certified | of which a straight escape found | '
           'certificate ms median / max |')
-    print('|---|---:|---:|---:|---:|---:|---:|---|')
+    print('|---|---|---:|---:|---:|---:|---:|---:|---|')
     groups = collections.OrderedDict()
     for j, e in episodes:
         if e['obstacle'] >= 0:
-            groups.setdefault((j['scenario'], j['prediction_horizon_s']), []).append(e)
-    for (sc, pred), es in groups.items():
+            groups.setdefault((j['scenario'], evade_mode(j), j['prediction_horizon_s']),
+                              []).append(e)
+    for (sc, ev, pred), es in groups.items():
         known = [e for e in es if 'unavoidable_from_s' in e]
         ms = [e.get('certificate_ms', 0.0) for e in known]
-        print('| %s | %g | %d | %s | %s | %s | %s | %s |' % (
-            sc, pred, len(es),
+        print('| %s | %s | %g | %d | %s | %s | %s | %s | %s |' % (
+            sc, ev, pred, len(es),
             len([e for e in known if e['unavoidable_from_s'] > 0]) if known else '-',
             len([e for e in known if e['unavoidable_from_s'] >= 0.5]) if known else '-',
             len([e for e in known if e['unavoidable_from_s'] == 0]) if known else '-',
