@@ -14,6 +14,21 @@
 namespace dfsr::bench {
 namespace {
 
+// A box of half extents `half` driven through the pair's start at `speed` (m/s), level and
+// across the start-goal line, from `reach` m on one side to `reach` m on the other.
+datasets::DynamicObstacle RammerAcross(const RandomPair& pair, const Vec3& half, double reach,
+                                       double speed) {
+  Vec3 across = Vec3::UnitZ().cross(pair.goal - pair.start);
+  across.z() = 0.0;
+  across.normalize();
+  datasets::DynamicObstacle rammer;
+  rammer.kind = "rammer";
+  rammer.half = half;
+  rammer.waypoints = {pair.start + reach * across, pair.start - reach * across};
+  rammer.speed = speed;
+  return rammer;
+}
+
 class NavigationTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -196,14 +211,7 @@ TEST(PlacedBox, TheTickMarginHoldsTheBoxUntilTheNextTick) {
 // the collision is charged to the obstacle.
 TEST_F(NavigationTest, AnObstacleDrivenIntoTheRobotIsTheObstacles) {
   const RandomPair pair = DrawRandomPairs(*world_, 1, 11, 4.0).front();
-  Vec3 across = Vec3::UnitZ().cross(pair.goal - pair.start);
-  across.z() = 0.0;
-  across.normalize();
-  datasets::DynamicObstacle rammer;
-  rammer.kind = "rammer";
-  rammer.half = Vec3(0.6, 0.6, 1.5);
-  rammer.waypoints = {pair.start + 4.0 * across, pair.start - 4.0 * across};
-  rammer.speed = 8.0;
+  const datasets::DynamicObstacle rammer = RammerAcross(pair, Vec3(0.6, 0.6, 1.5), 4.0, 8.0);
   FlightObstacle o;
   o.motion = &rammer;
   o.stop_after = 1.0;  // Past the start and gone before it turns back.
@@ -299,14 +307,7 @@ TEST_F(NavigationTest, PredictiveEvasionFleesABoxDrivenAtAHoldingRobot) {
   for (std::size_t i = 0; i < g.size() && !blocked; ++i)
     if (g.IsBlocked(i) && g.bounds().Contains(g.VoxelCenter(i))) blocked = g.VoxelCenter(i);
   ASSERT_TRUE(blocked.has_value());
-  Vec3 across = Vec3::UnitZ().cross(pair.goal - pair.start);
-  across.z() = 0.0;
-  across.normalize();
-  datasets::DynamicObstacle rammer;
-  rammer.kind = "rammer";
-  rammer.half = Vec3(0.4, 0.4, 0.4);
-  rammer.waypoints = {pair.start + 3.0 * across, pair.start - 3.0 * across};
-  rammer.speed = 0.8;
+  const datasets::DynamicObstacle rammer = RammerAcross(pair, Vec3(0.4, 0.4, 0.4), 3.0, 0.8);
   FlightObstacle o;
   o.motion = &rammer;
   o.stop_after = 7.0;  // Past the start, before it turns back.
