@@ -66,4 +66,17 @@ inline RandomPolytope MakeRandomPolytope(Rng& rng, int extra) {
   return out;
 }
 
+/// The 2 m box around c cut by `planes` random planes (a normal drawn in the unit cube,
+/// rejected below 0.1 and then not replaced) at distance [min_offset, 1.2) m from c: a bounded
+/// solid with c inside, mostly oblique faces.
+inline Polytope RandomTangentSolid(Rng& rng, const Vec3& c, int planes, double min_offset) {
+  Polytope p = Polytope::FromAabb(Aabb::Centered(c, Vec3::Constant(1.0)));
+  for (int i = 0; i < planes; ++i) {
+    const Vec3 n(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+    if (n.norm() < 0.1) continue;
+    p.AddRow(n, n.dot(c) + n.norm() * rng.Uniform(min_offset, 1.2));
+  }
+  return p;
+}
+
 }  // namespace dfsr::testing

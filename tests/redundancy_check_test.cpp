@@ -8,6 +8,7 @@
 
 #include "dfsr/geometry/obb.hpp"
 #include "dfsr/roadmap/oracles.hpp"
+#include "random_polytopes.hpp"
 #include "support/roadmap_fixture.hpp"
 
 namespace dfsr::variants {
@@ -26,13 +27,7 @@ Piece BoxPiece(const Vec3& lo, const Vec3& hi) {
 
 // A random bounded polytope around c: 12 random tangent planes inside a 2 m box.
 Piece RandomPiece(Rng& rng, const Vec3& c) {
-  Polytope p = Polytope::FromAabb(Aabb::Centered(c, Vec3::Constant(1.0)));
-  for (int i = 0; i < 12; ++i) {
-    const Vec3 n(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
-    if (n.norm() < 0.1) continue;
-    p.AddRow(n, n.dot(c) + n.norm() * rng.Uniform(0.4, 1.2));
-  }
-  return Piece::FromPolytope(p);
+  return Piece::FromPolytope(testing::RandomTangentSolid(rng, c, 12, 0.4));
 }
 
 // The pieces Algorithm 2 makes of p for a box: p beyond each of the box's faces.

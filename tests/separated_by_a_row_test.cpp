@@ -5,19 +5,14 @@
 
 #include "dfsr/geometry/rng.hpp"
 #include "dfsr/roadmap/piece.hpp"
+#include "random_polytopes.hpp"
 
 namespace dfsr {
 namespace {
 
-// A random bounded polytope around c: random tangent planes inside a 2 m box.
+// A random bounded polytope around c: 10 random tangent planes inside a 2 m box.
 Piece RandomSolid(Rng& rng, const Vec3& c) {
-  Polytope p = Polytope::FromAabb(Aabb::Centered(c, Vec3::Constant(1.0)));
-  for (int i = 0; i < 10; ++i) {
-    const Vec3 n(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
-    if (n.norm() < 0.1) continue;
-    p.AddRow(n, n.dot(c) + n.norm() * rng.Uniform(0.3, 1.2));
-  }
-  return Piece::FromPolytope(p);
+  return Piece::FromPolytope(testing::RandomTangentSolid(rng, c, 10, 0.3));
 }
 
 TEST(SeparatedByARow, InnerPointGivesTheSameAnswers) {
