@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Summarises `dfsr navigate` navigation.jsonl files: one row per scenario x replan trigger x
-tick margin x evade x prediction (trials, success, collisions by cause, replans, evasions,
+"""Summarises `dfsr navigate` navigation.jsonl files: one row per scenario x v_max x a_max x
+replan trigger x tick margin x evade x prediction (trials, success, collisions, navigation-caused
+collisions, collisions by cause, replans, evasions,
 flown / shortest median, time to goal median, replan latency median / p95 and its share
 update / search / trajectory), then with --episodes every collision episode as a table row.
 Usage: scripts/navigation-summary.py [--pairs N] [--episodes] [--reread-start] FILE...
@@ -25,7 +26,7 @@ def norm(v):
     return sum(x * x for x in v) ** 0.5
 
 
-def reading(e):
+def reading(e, v_max):
     """A plain reading of an episode's facts (what the MEASUREMENTS analysis groups by)."""
     speed = norm(e.get('obstacle_velocity', [0, 0, 0]))
     toward = e['obstacle_normal_speed']
@@ -35,8 +36,8 @@ def reading(e):
         return "yaw jump of the box at a waypoint (its corners move %.0f m/s)" % speed
     if e['t'] < 0.05:
         return "start drawn inside the box's path: hit at take-off"
-    if toward > 1.0 and e['holding']:
-        return 'box faster than v_max (1 m/s) toward a stopped robot'
+    if toward > v_max and e['holding']:
+        return 'box faster than v_max (%g m/s) toward a stopped robot' % v_max
     if e['holding']:
         return 'box at %.2f m/s toward a stopped robot with no exit' % toward
     return 'box toward a slow robot on its plan'
@@ -73,9 +74,10 @@ def main():
             j = json.loads(line)
             if a.pairs is not None and j['index'] >= a.pairs:
                 continue
-            key = (j['scenario'], j.get('replan_trigger', 'corridor_changed'),
+            key = (j['scenario'], j.get('v_max', 1.0), j.get('a_max', 3.0),
+                   j.get('replan_trigger', 'corridor_changed'),
                    j.get('tick_margin', False), evade_mode(j), j['prediction_horizon_s'])
-            r = rows.setdefault(key, dict(n=0, succ=0, coll=0, causes=collections.Counter(),
+            r = rows.setdefault(key, dict(n=0, succ=0, coll=0, nav=0, causes=collections.Counter(),
                                           replans=0, ev=0, ratio=[], time=[], lat=[], up=0.0,
                                           se=0.0, tr=0.0))
             r['n'] += 1
@@ -87,6 +89,8 @@ def main():
                 if a.reread_start and e['t'] <= 0.01 + 1e-9:
                     e['cause'] = 'start_in_collision'
                 r['causes'][e['cause']] += 1
+                # reports::CausedByNavigation: every cause but these two.
+                r['nav'] += e['cause'] not in ('obstacle_overtook_robot', 'start_in_collision')
                 episodes.append((j, e))
             if j['reached']:
                 r['time'].append(j['time_s'])
@@ -97,18 +101,18 @@ def main():
                 r['up'] += u
                 r['se'] += s
                 r['tr'] += t
-    print('| scenario | replan trigger | tick margin | evade | prediction (s) | trials | success | '
-          'collisions | by cause | replans | evasions | flown / shortest median | time to goal '
+    print('| scenario | v_max (m/s) | a_max (m/s²) | replan trigger | tick margin | evade | '
+          'prediction (s) | trials | success | collisions | navigation-caused | by cause | replans | evasions | flown / shortest median | time to goal '
           'median (s) | replan latency median / p95 (ms) | share update / search / trajectory |')
-    print('|---|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---|')
+    print('|---|---:|---:|---|---|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---|')
     for k, r in rows.items():
         tot = r['up'] + r['se'] + r['tr']
         share = ('%.0f / %.0f / %.0f %%' % (100 * r['up'] / tot, 100 * r['se'] / tot,
                                             100 * r['tr'] / tot)) if tot else '-'
         causes = ', '.join('%s %d' % c for c in sorted(r['causes'].items())) or '-'
-        print('| %s | %s | %s | %s | %g | %d | %d | %d | %s | %d | %d | %.3f | %.2f | %.0f / %.0f '
-              '| %s |' % (k[0], k[1], 'on' if k[2] else 'off', k[3], k[4],
-                          r['n'], r['succ'], r['coll'], causes, r['replans'], r['ev'],
+        print('| %s | %g | %g | %s | %s | %s | %g | %d | %d | %d | %d | %s | %d | %d | %.3f | %.2f '
+              '| %.0f / %.0f | %s |' % (k[0], k[1], k[2], k[3], 'on' if k[4] else 'off', k[5], k[6],
+                          r['n'], r['succ'], r['coll'], r['nav'], causes, r['replans'], r['ev'],
                           quantile(r['ratio'], .5), quantile(r['time'], .5),
                           quantile(r['lat'], .5), quantile(r['lat'], .95), share))
     if not a.episodes:
@@ -127,7 +131,7 @@ def main():
             'stopped' if e['holding'] else 'on plan', 'yes' if e['covered_at_tick'] else 'no',
             'yes' if e['in_roadmap_leaf'] else 'no',
             '%.2f' % since if since is not None else 'never', unavoidable(e),
-            unavoidable(e, 'escapable_from_s'), reading(e)))
+            unavoidable(e, 'escapable_from_s'), reading(e, j.get('v_max', 1.0))))
     # The certificate's counts per scenario, evasion and prediction (obstacle episodes only).
     print()
     print('| scenario | evade | prediction (s) | obstacle collisions | certified unavoidable (any) | '

@@ -313,5 +313,48 @@ TEST(CorridorTrajectory, StoppingAtACertifiedIterateIsAsCertifiedAndCheaper) {
   RecordProperty("worst_jerk_cost_ratio", std::to_string(worst_ratio));
 }
 
+// TrajectoryOptions::shorten_doomed_first_piece, at 6.5 m/s: a replan from 6.5 m/s along +x
+// in a first polytope that ends 1.6 m ahead (the corridor goes on straight). The initial first
+// piece (1.3 m at cruise plus the v/a ramp, 1.29 s) puts the start's fixed control point c_1 =
+// c_0 + v_0 T/5 outside it, and every retime moves it farther: without the switch all five
+// attempts fail (no trajectory, no fallback from a moving start); with it the first piece is
+// shortened until the start fits, and the trajectory is certified (checked here again, and by
+// sampling). At rest the switch changes nothing: the same trajectory bit for bit.
+TEST(CorridorTrajectory, AFastStartThatDoomsTheFirstPieceIsShortened) {
+  RegisterNavigationVariants();
+  const auto solver = LinearSolvers().Create("cholmod");
+  const std::vector<Polytope> polys = {Polytope::FromAabb({Vec3(-1, -1, -1), Vec3(1.6, 1, 1)}),
+                                       Polytope::FromAabb({Vec3(1, -1, -1), Vec3(7, 1, 1)})};
+  const std::vector<Vec3> w = {Vec3::Zero(), Vec3(1.3, 0, 0), Vec3(5, 0, 0)};
+  TrajectoryOptions on;
+  on.max_velocity = 6.5;
+  on.max_acceleration = 6.5;
+  TrajectoryOptions off = on;
+  off.shorten_doomed_first_piece = false;
+  StartState fast;
+  fast.velocity = Vec3(4, 0, 0);
+  const TrajectoryResult before = PlanCorridorTrajectory(polys, w, *solver, off, fast);
+  EXPECT_FALSE(before.certificate.ok);
+  EXPECT_EQ(before.attempts, off.max_retimes + 1);
+  const TrajectoryResult after = PlanCorridorTrajectory(polys, w, *solver, on, fast);
+  ASSERT_TRUE(after.certificate.ok) << after.certificate.why;
+  EXPECT_EQ(after.source, TrajectorySource::kOptimised);
+  ASSERT_TRUE(CertifyTrajectory(after.trajectory, polys, on).ok);
+  EXPECT_LT(after.trajectory.pieces()[0].duration, 0.5);
+  EXPECT_NEAR((after.trajectory.Evaluate(0.0, 1) - fast.velocity).norm(), 0.0, 1e-9);
+  for (std::size_t i = 0; i < polys.size(); ++i) {
+    const Sampled s = Sample(after.trajectory.pieces()[i], polys[i]);
+    EXPECT_LE(s.violation, 1e-9) << "piece " << i;
+    EXPECT_LE(s.speed, on.max_velocity * (1 + 1e-9));
+    EXPECT_LE(s.accel, on.max_acceleration * (1 + 1e-9));
+  }
+  const TrajectoryResult rest_on = PlanCorridorTrajectory(polys, w, *solver, on);
+  const TrajectoryResult rest_off = PlanCorridorTrajectory(polys, w, *solver, off);
+  ASSERT_TRUE(rest_on.certificate.ok);
+  EXPECT_EQ(rest_on.attempts, rest_off.attempts);
+  for (std::size_t i = 0; i < polys.size(); ++i)
+    EXPECT_EQ(rest_on.trajectory.pieces()[i].control, rest_off.trajectory.pieces()[i].control);
+}
+
 }  // namespace
 }  // namespace dfsr::planning

@@ -100,6 +100,46 @@ Vec3 StartDifference(const StartState& st, int j, int n, double t) {
   return Vec3::Zero();
 }
 
+// The first r control points of the first piece for duration t, fixed by the start state: c_0
+// the start, c_j from Δ^j c_0 = StartDifference (Δ^j c_0 = Σ_q (-1)^(j-q) C(j,q) c_q, solved
+// for c_j).
+std::vector<Vec3> StartControl(const Vec3& start, const StartState& st, int n, int r, double t) {
+  std::vector<Vec3> c(static_cast<std::size_t>(r));
+  c[0] = start;
+  for (int j = 1; j < r; ++j) {
+    Vec3 rest = StartDifference(st, j, n, t);
+    for (int q = 0; q < j; ++q)
+      rest -= ((j - q) % 2 == 0 ? 1.0 : -1.0) * Binomial(j, q) * c[static_cast<std::size_t>(q)];
+    c[static_cast<std::size_t>(j)] = rest;
+  }
+  return c;
+}
+
+// A shorter first piece for an attempt whose start dooms it (ours; found flying at 6.5 m/s,
+// docs/MEASUREMENTS.md 2026-12-24): the start state fixes the first piece's first r control
+// points, which move away from the start as the duration t0 grows (c_1 = c_0 + v_0 t0 / n). If
+// one lies outside polytope 0 by more than the certificate's tolerance, no solution at t0 can
+// be certified, and a retime, which only stretches, moves it farther out (a replan from 3.9 m/s
+// failed all five attempts so). Returns t0 divided by the retime factor until those points lie
+// inside the QP's rows of polytope 0 (shrunk by `margin`), not below min_duration; 0 when the
+// start does not doom the attempt (t0 stands, the attempt as before) or no such duration exists.
+double ShortenedFirstPiece(const Polytope& first, const Vec3& start, const StartState& st, int n,
+                           double t0, double margin, const TrajectoryOptions& o) {
+  if (!o.shorten_doomed_first_piece || st.at_rest()) return 0.0;
+  auto worst = [&](double t) {
+    double v = -kInf;
+    for (const Vec3& c : StartControl(start, st, n, o.order, t))
+      v = std::max(v, first.MaxViolation(c));
+    return v;
+  };
+  if (worst(t0) <= Tolerance::kContain) return 0.0;
+  for (double t = t0; t > o.min_duration;) {
+    t = std::max(t / o.retime_factor, o.min_duration);
+    if (worst(t) <= -margin) return t;
+  }
+  return 0.0;
+}
+
 // The QP for durations stretch · t. Its matrices do not depend on the stretch (the cost is
 // built from t: a uniform stretch scales it by a constant, which moves no minimiser; the rows
 // hold duration ratios only), its bounds do: a retime is a bounds update (QpWorkspace).
@@ -253,15 +293,8 @@ PiecewiseBezier FromSolution(const VectorXd& x, std::span<const Vec3> w,
   // The boundary states exactly (the QP's equality residual is ~1e-5): the last r control
   // points are the goal (rest), the first r those of the start state's differences.
   for (int k = 0; k < r; ++k) out.back().control[static_cast<std::size_t>(n - k)] = w.back();
-  std::vector<Vec3>& c0 = out.front().control;
-  c0[0] = w.front();
-  for (int j = 1; j < r; ++j) {
-    // Δ^j c_0 = Σ_q (-1)^(j-q) C(j,q) c_q: solve for c_j.
-    Vec3 rest = StartDifference(st, j, n, t.front());
-    for (int q = 0; q < j; ++q)
-      rest -= ((j - q) % 2 == 0 ? 1.0 : -1.0) * Binomial(j, q) * c0[static_cast<std::size_t>(q)];
-    c0[static_cast<std::size_t>(j)] = rest;
-  }
+  const std::vector<Vec3> fixed = StartControl(w.front(), st, n, r, t.front());
+  std::copy(fixed.begin(), fixed.end(), out.front().control.begin());
   // Positions join exactly: each junction is the mean of the two pieces' end points.
   for (std::size_t i = 0; i + 1 < pieces; ++i) {
     const Vec3 mid = 0.5 * (out[i].control.back() + out[i + 1].control.front());
@@ -370,8 +403,22 @@ TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor, std:
   // the real map (docs/MEASUREMENTS.md, Navigation).
   Eigen::VectorXd x0, y0;
   double stretch = warm.stretch;
+  // The first piece's duration cap of ShortenedFirstPiece: after a shortened attempt failed,
+  // the next one is shorter still (a piece must also stay in its polytope while it flies).
+  double first_cap = kInf;
+  const double first_margin =
+      std::clamp(0.5 * std::min(Depth(corridor[0], w[0]), Depth(corridor[0], w[1])), 0.0, o.margin);
   for (int attempt = 0; attempt <= o.max_retimes; ++attempt) {
-    const QpBuild b = BuildQp(corridor, w, t, stretch, o, start);
+    std::vector<double> ts(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) ts[i] = stretch * t[i];
+    const double capped = std::min(ts[0], first_cap);
+    const double shortened =
+        ShortenedFirstPiece(corridor[0], w.front(), start, n, capped, first_margin, o);
+    const bool first_changed = shortened > 0.0 || capped < ts[0];
+    ts[0] = shortened > 0.0 ? shortened : capped;
+    // Unchanged, the QP as always (its cost built from t, the stretch applied to the bounds).
+    const QpBuild b = first_changed ? BuildQp(corridor, w, ts, 1.0, o, start)
+                                    : BuildQp(corridor, w, t, stretch, o, start);
     auto ws = std::make_unique<QpWorkspace>(b.qp, solver, o.qp);
     if (attempt == 0) {
       x0 = b.warm;
@@ -381,8 +428,6 @@ TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor, std:
             x0[static_cast<Eigen::Index>((i * static_cast<std::size_t>(n + 1) + k) * 3) + a] =
                 warm.control[i][k][a];
     }
-    std::vector<double> ts(t.size());
-    for (std::size_t i = 0; i < t.size(); ++i) ts[i] = stretch * t[i];
     // The first ADMM iterate (within qp.accept_eps) whose trajectory passes the certificate.
     PiecewiseBezier accepted;
     Certificate accepted_certificate;
@@ -421,10 +466,12 @@ TrajectoryResult PlanCorridorTrajectory(std::span<const Polytope> corridor, std:
       x0 = b.warm;
       y0.resize(0);
       stretch *= o.retime_factor;
+      if (first_changed) first_cap = std::max(ts[0] / o.retime_factor, o.min_duration);
       continue;
     }
     x0 = qr.x;
     stretch *= o.retime_factor;
+    if (first_changed) first_cap = std::max(ts[0] / o.retime_factor, o.min_duration);
   }
   res.source = TrajectorySource::kPolyline;
   res.note = last;
