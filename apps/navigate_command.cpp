@@ -47,9 +47,10 @@ struct NavigateArgs {
   std::string out = "reports/out/navigate";
   bool cold_start = false;
   bool qp_to_tolerance = false;
-  std::string db;                   ///< Results database to add the trials to ("" = none).
-  std::vector<std::string> import;  ///< navigation.jsonl files to add to --db (no flights).
-  int picture_trials = 3;           ///< Random trials (by index) that keep their pictures.
+  bool shorten_first_piece = false;  ///< TrajectoryOptions::shorten_doomed_first_piece.
+  std::string db;                    ///< Results database to add the trials to ("" = none).
+  std::vector<std::string> import;   ///< navigation.jsonl files to add to --db (no flights).
+  int picture_trials = 3;            ///< Random trials (by index) that keep their pictures.
   bool quiet = false;
 };
 
@@ -117,6 +118,7 @@ nlohmann::json CellJson(const std::string& scenario, const std::string& experime
     cell["evade_predicted"] = true;
     cell["evade_horizon_s"] = cfg.evade_horizon_s;
   }
+  if (cfg.trajectory.shorten_doomed_first_piece) cell["shorten_first_piece"] = true;
   if (experiment == "random" && !a.pairs.empty()) {
     cell["pairs"] = a.pairs;
     cell["trials"] = a.pairs.size();
@@ -254,7 +256,8 @@ int RunNavigate(const NavigateArgs& a) {
      << "v_max " << a.v_max << " m/s, a_max " << a.a_max << " m/s², configuration `" << a.config
      << "`, seed " << a.seed << ", scale " << a.scale << ", commit " << context.commit
      << ", warm start " << (a.cold_start ? "off" : "on") << ", stop at a certified iterate "
-     << (a.qp_to_tolerance ? "off" : "on") << ".\n\n";
+     << (a.qp_to_tolerance ? "off" : "on") << ", shorten a doomed first piece "
+     << (a.shorten_first_piece ? "on" : "off") << ".\n\n";
   std::vector<reports::NavigationTrialRecord> records;  // Every trial, for the summary table.
   for (const std::string& name : a.scenarios) {
     datasets::ScenarioOptions so;
@@ -267,6 +270,7 @@ int RunNavigate(const NavigateArgs& a) {
     cfg.trajectory.max_acceleration = a.a_max;
     cfg.warm_start = !a.cold_start;
     cfg.trajectory.accept_certified_iterate = !a.qp_to_tolerance;
+    cfg.trajectory.shorten_doomed_first_piece = a.shorten_first_piece;
     cfg.evade_horizon_s = a.evade_horizon_s;
     if (!a.quiet) std::cerr << name << ": building the roadmap\n";
     bench::NavigationWorld world(sc, cfg);
@@ -461,6 +465,11 @@ Command AddNavigateCommand(CLI::App& dfsr) {
   cmd->add_flag("--qp-to-tolerance", a->qp_to_tolerance,
                 "run every trajectory QP to its tolerance instead of stopping at the first "
                 "certified ADMM iterate (TrajectoryOptions::accept_certified_iterate off)");
+  cmd->add_flag("--shorten-first-piece", a->shorten_first_piece,
+                "shorten a trajectory attempt's first piece when the moving start's fixed control "
+                "points lie outside its polytope (ours, off by default; "
+                "TrajectoryOptions::shorten_doomed_first_piece): such an attempt cannot be "
+                "certified, and a retime only stretches it");
   cmd->add_option("--db", a->db,
                   "results database to add every trial to (dfsr report renders them)");
   cmd->add_option("--import", a->import, "navigation.jsonl files to add to --db instead of flying")

@@ -329,6 +329,7 @@ TEST(CorridorTrajectory, AFastStartThatDoomsTheFirstPieceIsShortened) {
   TrajectoryOptions on;
   on.max_velocity = 6.5;
   on.max_acceleration = 6.5;
+  on.shorten_doomed_first_piece = true;
   TrajectoryOptions off = on;
   off.shorten_doomed_first_piece = false;
   StartState fast;

@@ -44,14 +44,15 @@ struct TrajectoryOptions {
   double cruise = 0.7;
   double min_duration = 0.05;  ///< s: no piece is shorter (a zero-length segment).
   int max_retimes = 4;         ///< Retries with stretched durations before the fallback.
-  /// Shorten a doomed first piece (ours): from a moving start the start state fixes the first
-  /// piece's first `order` control points, which leave polytope 0 as its duration grows; an
-  /// attempt at a duration that puts one outside (beyond Tolerance::kContain) cannot be
-  /// certified, and stretching makes it worse, so its first piece is shortened by the retime
-  /// factor until they lie in the QP's rows, and shortened again after each failed attempt.
-  /// Attempts whose start does not doom them are unchanged (so are the flights at 1 m/s,
-  /// where this never arose; at 6.5 m/s replans failed all five attempts so).
-  bool shorten_doomed_first_piece = true;
+  /// Shorten a doomed first piece (ours; off by default, `dfsr navigate --shorten-first-piece`):
+  /// from a moving start the start state fixes the first piece's first `order` control points,
+  /// which leave polytope 0 as its duration grows; an attempt at a duration that puts one
+  /// outside (beyond Tolerance::kContain) cannot be certified, and stretching makes it worse,
+  /// so its first piece is shortened by the retime factor until they lie in the QP's rows, and
+  /// shortened again after each failed attempt. Attempts whose start does not doom them are
+  /// unchanged. Off keeps every earlier flight; on, replans fail less at 6.5 m/s and at 1 m/s
+  /// too (docs/MEASUREMENTS.md, 2026-12-24).
+  bool shorten_doomed_first_piece = false;
   double retime_factor = 1.5;  ///< Every duration is multiplied by this per retry.
   /// Divide the cost by its largest Hessian entry (ours): the same minimiser, but ADMM's
   /// equilibration then sees a cost and constraints of one scale. The jerk cost carries
