@@ -23,11 +23,14 @@ struct Shape {
   std::vector<Vec3> verts;
   std::vector<FaceRef> faces;
   std::vector<int> idx;
+  /// Every vertex is on some face loop: Finish keeps them all, in order, without renumbering.
+  bool all_used = false;
 
   void Clear() {
     verts.clear();
     faces.clear();
     idx.clear();
+    all_used = false;
   }
 };
 
@@ -48,6 +51,7 @@ void MakeBox(const Vec3& lo, const Vec3& hi, int row0, int step, Shape& s) {
     s.faces.push_back({row0 + k * step, static_cast<int>(s.idx.size()), 4, plane});
     s.idx.insert(s.idx.end(), kLoops[k], kLoops[k] + 4);
   }
+  s.all_used = true;
 }
 
 // Twice the area of a loop (the length of its Newell vector, taken about the first vertex so
@@ -163,6 +167,7 @@ class Clipper {
     // once per face), so it only moves down.
     int write = 0;
     std::size_t kept = 0;
+    bool lost_vertices = false;  // A face with vertices was dropped.
     for (std::size_t k = 0; k < out.faces.size(); ++k) {
       const FaceRef f = out.faces[k];
       const int start = write;
@@ -184,6 +189,7 @@ class Clipper {
       if (KeepFace(out, start, write - start, touched_[k] != 0)) {
         out.faces[kept++] = {f.row, start, write - start, f.plane};
       } else {
+        lost_vertices = lost_vertices || write > start;
         write = start;
       }
     }
@@ -191,6 +197,9 @@ class Clipper {
     out.idx.resize(static_cast<std::size_t>(write));
 
     MakeCutFace(out, h, row);
+    // Every kept vertex of `in` is on a face it kept, and every unmerged crossing on the face
+    // that found it: all are used unless a face was dropped or a crossing merged.
+    out.all_used = in.all_used && !merged && !lost_vertices && !opt_->always_renumber;
     if (out.faces.size() < 4) return Result::kEmpty;
     return Result::kClipped;
   }
@@ -315,21 +324,44 @@ class Clipper {
 PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
   PolytopeGeometry g;
   if (s.faces.size() < 4) return g;
-  thread_local std::vector<int> remap;
-  remap.assign(s.verts.size(), -1);
   std::size_t loop_size = 0;
+  bool packed = true;  // The loops lie one after another from idx[0], as Finish lays them.
   for (const FaceRef& f : s.faces) {
+    packed = packed && static_cast<std::size_t>(f.off) == loop_size;
     loop_size += static_cast<std::size_t>(f.cnt);
-    for (int t = 0; t < f.cnt; ++t) {
-      int& r = remap[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])];
-      if (r == -1) r = -2;  // Used; numbered below, in vertex order.
-    }
   }
-  g.vertices.reserve(s.verts.size());
-  for (std::size_t v = 0; v < s.verts.size(); ++v) {
-    if (remap[v] == -2) {
-      remap[v] = static_cast<int>(g.vertices.size());
-      g.vertices.push_back(s.verts[v]);
+  packed = packed && loop_size == s.idx.size();
+  g.faces.resize(s.faces.size());
+  if (s.all_used && packed) {  // Nothing to drop or renumber: the shape's own arrays.
+    g.vertices = s.verts;
+    g.loops = s.idx;
+    for (std::size_t k = 0; k < s.faces.size(); ++k)
+      g.faces[k] = {s.faces[k].row, s.faces[k].off, s.faces[k].cnt};
+  } else {
+    thread_local std::vector<int> remap;
+    remap.assign(s.verts.size(), -1);
+    for (const FaceRef& f : s.faces) {
+      for (int t = 0; t < f.cnt; ++t) {
+        int& r = remap[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])];
+        if (r == -1) r = -2;  // Used; numbered below, in vertex order.
+      }
+    }
+    g.vertices.reserve(s.verts.size());
+    for (std::size_t v = 0; v < s.verts.size(); ++v) {
+      if (remap[v] == -2) {
+        remap[v] = static_cast<int>(g.vertices.size());
+        g.vertices.push_back(s.verts[v]);
+      }
+    }
+    g.loops.resize(loop_size);
+    int first = 0;
+    for (std::size_t k = 0; k < s.faces.size(); ++k) {
+      const FaceRef& f = s.faces[k];
+      g.faces[k] = {f.row, first, f.cnt};
+      int* loop = g.loops.data() + first;
+      for (int t = 0; t < f.cnt; ++t)
+        loop[t] = remap[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])];
+      first += f.cnt;
     }
   }
   Vec3 p = Vec3::Zero();
@@ -338,26 +370,19 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
     g.aabb.Extend(v);
   }
   p /= static_cast<double>(g.vertices.size());
+  // The vertices about p, once (the fan below took each difference once per triangle).
+  thread_local std::vector<Vec3> rel;
+  rel.resize(g.vertices.size());
+  for (std::size_t v = 0; v < g.vertices.size(); ++v) rel[v] = g.vertices[v] - p;
 
-  g.faces.resize(s.faces.size());
-  g.loops.resize(loop_size);
-  int first = 0;
-  for (std::size_t k = 0; k < s.faces.size(); ++k) {
-    const FaceRef& f = s.faces[k];
-    g.faces[k] = {f.row, first, f.cnt};
-    int* loop = g.loops.data() + first;
-    for (int t = 0; t < f.cnt; ++t)
-      loop[t] = remap[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])];
-    first += f.cnt;
-  }
   // The fan of every face from its first vertex: volume and moment, and (on demand) area.
   auto fan = [&](auto&& triangle) {
     for (const PolytopeFace& face : g.faces) {
       const int* loop = g.loops.data() + face.first;
-      const Vec3 a = g.vertices[static_cast<std::size_t>(loop[0])] - p;
+      const Vec3& a = rel[static_cast<std::size_t>(loop[0])];
       for (int t = 1; t + 1 < face.count; ++t)
-        triangle(a, g.vertices[static_cast<std::size_t>(loop[t])] - p,
-                 g.vertices[static_cast<std::size_t>(loop[t + 1])] - p);
+        triangle(a, rel[static_cast<std::size_t>(loop[t])],
+                 rel[static_cast<std::size_t>(loop[t + 1])]);
     }
   };
   double volume = 0.0;
@@ -410,6 +435,13 @@ void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& 
     mid /= static_cast<double>(f.count);
     s.faces.push_back({f.row, f.first, f.count, {n, n.dot(mid)}});
   }
+  // A geometry from Finish uses every vertex, but one given to Clip need not.
+  thread_local std::vector<char> used;
+  used.assign(s.verts.size(), 0);
+  for (const FaceRef& f : s.faces)
+    for (int t = 0; t < f.cnt; ++t)
+      used[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])] = 1;
+  s.all_used = std::find(used.begin(), used.end(), 0) == used.end();
 }
 
 }  // namespace

@@ -49,6 +49,10 @@ struct GeometryOptions {
   double plane_tol = 1e-10;
   /// Vertices closer than this are merged (m).
   double merge_tol = 1e-9;
+  /// The reference for tests: a clip's result is compacted and renumbered even when the clip
+  /// knows every vertex is used (no crossing merged, no face dropped), as before that was
+  /// skipped. The same bits either way (tests/clip_finish_test.cpp).
+  bool always_renumber = false;
 };
 
 /// Vertices, faces, AABB, volume and centroid. An empty (or lower-dimensional, zero-volume)

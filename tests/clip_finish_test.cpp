@@ -1,0 +1,172 @@
+// A clip that knows every vertex of its result is used (no crossing merged, no face dropped)
+// hands its arrays to the geometry without compacting and renumbering them. Against the
+// reference that always renumbers (GeometryOptions::always_renumber): the same bits, for
+// ClipEach, Clip and ComputeGeometry, on random polytopes and planes, degenerate ones
+// included (through vertices, along an edge, on a face, just off a vertex, missing the
+// polytope), and on geometries Finish would not make (an unused vertex, a repeated one). And
+// against the polytope built from scratch with the cut as one more row, to within rounding.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dfsr/geometry/polytope_geometry.hpp"
+#include "random_polytopes.hpp"
+
+namespace dfsr {
+namespace {
+
+bool SameBits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+bool SameBits(const Vec3& a, const Vec3& b) {
+  return SameBits(a.x(), b.x()) && SameBits(a.y(), b.y()) && SameBits(a.z(), b.z());
+}
+
+void ExpectSameBits(const PolytopeGeometry& a, const PolytopeGeometry& b, const std::string& what) {
+  ASSERT_EQ(a.vertices.size(), b.vertices.size()) << what;
+  for (std::size_t i = 0; i < a.vertices.size(); ++i)
+    ASSERT_TRUE(SameBits(a.vertices[i], b.vertices[i])) << what << ": vertex " << i;
+  ASSERT_EQ(a.faces.size(), b.faces.size()) << what;
+  for (std::size_t f = 0; f < a.faces.size(); ++f) {
+    EXPECT_EQ(a.faces[f].row, b.faces[f].row) << what;
+    EXPECT_EQ(a.faces[f].first, b.faces[f].first) << what;
+    const auto la = a.Loop(a.faces[f]);
+    const auto lb = b.Loop(b.faces[f]);
+    ASSERT_EQ(std::vector<int>(la.begin(), la.end()), std::vector<int>(lb.begin(), lb.end()))
+        << what << ": face " << f;
+  }
+  EXPECT_TRUE(SameBits(a.aabb.lo, b.aabb.lo) && SameBits(a.aabb.hi, b.aabb.hi)) << what;
+  EXPECT_TRUE(SameBits(a.volume, b.volume)) << what;
+  EXPECT_TRUE(SameBits(a.centroid, b.centroid)) << what;
+  EXPECT_TRUE(SameBits(a.radius, b.radius)) << what;
+}
+
+Vec3 Vertex(const PolytopeGeometry& g, Rng& rng) {
+  return g.vertices[rng.Below(static_cast<std::uint64_t>(g.vertices.size()))];
+}
+
+// Planes of every kind, each as a half-space to keep (n.x <= d).
+std::vector<Halfspace> Cuts(Rng& rng, const PolytopeGeometry& g, std::span<const Halfspace> rows) {
+  std::vector<Halfspace> cuts;
+  for (int i = 0; i < 3; ++i) {  // Generic, near the centroid.
+    const Vec3 n = testing::RandomUnit(rng);
+    cuts.push_back({n, n.dot(g.centroid) + rng.Uniform(-0.8, 0.8) * g.radius});
+  }
+  for (int i = 0; i < 2; ++i) {  // Through a vertex.
+    const Vec3 n = testing::RandomUnit(rng);
+    cuts.push_back({n, n.dot(Vertex(g, rng))});
+  }
+  // Through two vertices of a face loop (along an edge, or a diagonal), and through three.
+  const PolytopeFace& f = g.faces[rng.Below(static_cast<std::uint64_t>(g.faces.size()))];
+  const auto loop = g.Loop(f);
+  const Vec3 a = g.vertices[static_cast<std::size_t>(loop[0])];
+  const Vec3 b = g.vertices[static_cast<std::size_t>(loop[1])];
+  const Vec3 c = g.vertices[static_cast<std::size_t>(loop[2])];
+  Vec3 n = (b - a).cross(testing::RandomUnit(rng)).normalized();
+  cuts.push_back({n, n.dot(a)});
+  cuts.push_back({-n, -n.dot(b)});
+  n = (c - a).cross(testing::RandomUnit(rng)).normalized();
+  cuts.push_back({n, n.dot(c)});
+  n = (b - a).cross(c - a).normalized();  // A face's plane through its vertices, both sides.
+  cuts.push_back({n, n.dot(a)});
+  cuts.push_back({-n, -n.dot(a)});
+  const Halfspace& r = rows[static_cast<std::size_t>(f.row)];  // The face's own row.
+  cuts.push_back(r);
+  cuts.push_back(r.Flipped());
+  for (double off : {1e-11, -1e-11, 5e-10, -5e-10}) {  // Just off a vertex: merges, slivers.
+    const Vec3 m = testing::RandomUnit(rng);
+    cuts.push_back({m, m.dot(Vertex(g, rng)) + off});
+  }
+  // Off by a sliver of the whole, on either side.
+  const Vec3 m = testing::RandomUnit(rng);
+  double lo = 1e300, hi = -1e300;
+  for (const Vec3& v : g.vertices) {
+    lo = std::min(lo, m.dot(v));
+    hi = std::max(hi, m.dot(v));
+  }
+  cuts.push_back({m, lo + 1e-9});
+  cuts.push_back({m, hi - 1e-9});
+  cuts.push_back({m, hi + 1.0});  // Misses: unchanged.
+  cuts.push_back({m, lo - 1.0});  // Removes everything: empty.
+  return cuts;
+}
+
+TEST(ClipFinish, SameBitsAsRenumbering) {
+  Rng rng(20);
+  GeometryOptions scan;
+  scan.always_renumber = true;
+  std::vector<PolytopeGeometry> walked, scanned;
+  int cut = 0, empty = 0, unchanged = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
+    const Polytope p = RemoveRedundantRows(rp.poly);
+    const PolytopeGeometry g = ComputeGeometry(p);
+    ASSERT_FALSE(g.empty());
+    ExpectSameBits(g, ComputeGeometry(p, scan), "trial " + std::to_string(trial));
+    const std::vector<Halfspace> cuts = Cuts(rng, g, p.rows());
+    const int row = static_cast<int>(p.size());
+    ClipEach(g, p.rows(), cuts, row, walked);
+    ClipEach(g, p.rows(), cuts, row, scanned, scan);
+    ASSERT_EQ(walked.size(), cuts.size());
+    ASSERT_EQ(scanned.size(), cuts.size());
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      const std::string what = "trial " + std::to_string(trial) + " cut " + std::to_string(k);
+      ExpectSameBits(walked[k], scanned[k], what);
+      if (k % 4 == 0) ExpectSameBits(Clip(g, p.rows(), cuts[k], row), scanned[k], what);
+      if (walked[k].empty()) {
+        ++empty;
+        continue;
+      }
+      if (walked[k].faces.back().row != row)
+        ++unchanged;
+      else
+        ++cut;
+      // From scratch: the rows and the cut, enumerated anew (the same solid, to rounding).
+      Polytope q = p;
+      q.AddUnitRow(cuts[k]);
+      const PolytopeGeometry fresh = ComputeGeometry(q);
+      EXPECT_NEAR(walked[k].volume, fresh.volume, 1e-9 * (1.0 + fresh.volume)) << what;
+      if (fresh.volume > 1e-6)
+        EXPECT_LT((walked[k].centroid - fresh.centroid).norm(), 1e-7) << what;
+    }
+  }
+  EXPECT_GT(cut, 5000);
+  EXPECT_GT(empty, 1000);
+  EXPECT_GT(unchanged, 1000);
+}
+
+// A geometry that is not one Finish makes (a vertex no face uses, a loop repeating a vertex):
+// the clip sees it and renumbers.
+TEST(ClipFinish, IrregularInputSameBitsAsRenumbering) {
+  Rng rng(21);
+  GeometryOptions scan;
+  scan.always_renumber = true;
+  std::vector<PolytopeGeometry> walked, scanned;
+  for (int trial = 0; trial < 100; ++trial) {
+    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(20)));
+    const Polytope p = RemoveRedundantRows(rp.poly);
+    PolytopeGeometry g = ComputeGeometry(p);
+    if (trial % 2 == 0) {
+      g.vertices.push_back(g.centroid);  // Used by no face.
+    } else {
+      // Face 0's first vertex twice in a row.
+      const PolytopeFace f0 = g.faces[0];
+      g.loops.insert(g.loops.begin() + f0.first, g.loops[static_cast<std::size_t>(f0.first)]);
+      ++g.faces[0].count;
+      for (std::size_t f = 1; f < g.faces.size(); ++f) ++g.faces[f].first;
+    }
+    const std::vector<Halfspace> cuts = Cuts(rng, ComputeGeometry(p), p.rows());
+    const int row = static_cast<int>(p.size());
+    ClipEach(g, p.rows(), cuts, row, walked);
+    ClipEach(g, p.rows(), cuts, row, scanned, scan);
+    for (std::size_t k = 0; k < cuts.size(); ++k)
+      ExpectSameBits(walked[k], scanned[k],
+                     "trial " + std::to_string(trial) + " cut " + std::to_string(k));
+  }
+}
+
+}  // namespace
+}  // namespace dfsr
