@@ -1,6 +1,7 @@
 #include "dfsr/bench/navigation.hpp"
 
 #include "dfsr/bench/straight_escape.hpp"
+#include "dfsr/bench/tracker.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -468,88 +469,153 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
                                   for (const FlightObstacle& o : obstacles)
                                     boxes.push_back(o.PoseAt(at));
                                 }};
+  const Tracker tracker{cfg.kp, cfg.kd, a_cap, dt};
+  // A manoeuvre's reference: flown from `since`, then at rest at `rest`.
+  auto manoeuvre_state = [](const planning::PiecewiseBezier& m, double since, const Vec3& rest,
+                            double at, Vec3& pr, Vec3& vr, Vec3& ar) {
+    const double tau = at - since;
+    if (tau < m.duration()) {
+      pr = m.Evaluate(tau);
+      vr = m.Evaluate(tau, 1);
+      ar = m.Evaluate(tau, 2);
+    } else {
+      pr = rest;
+      vr = ar = Vec3::Zero();
+    }
+  };
+  // The true contact at x and time `at`: the map, and the obstacle x is deepest in (-1: none).
+  struct Contact {
+    bool static_hit = false;
+    int obstacle = -1;
+    bool any() const { return static_hit || obstacle >= 0; }
+  };
+  auto true_contact = [&](const Vec3& x, double at) {
+    Contact c;
+    c.static_hit = HitsStatic(x);
+    double nearest = r;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const double d = DistanceToBox(obstacles[i].PoseAt(at), x);
+      if (d < nearest) {
+        nearest = d;
+        c.obstacle = static_cast<int>(i);
+      }
+    }
+    return c;
+  };
   // The predictive evasion (NavigationConfig::evade_predicted): only what the robot knows,
   // the boxes as last observed, moved on at their observed velocity (a box that did not move
-  // over the last tick stands). Contact as the simulation's, against those predictions.
+  // over the last tick stands), and the tracked robot forecast by the flight's own tracker
+  // from its measured state (the reference alone hides the tracker's lag: real pair 38 met
+  // a wall at 1.01 m/s while its escape's reference stayed clear).
   const double horizon_s = cfg.evade_horizon_s;
-  const double predict_step_s = 0.02;
-  const int predict_steps = std::max(1, static_cast<int>(std::ceil(horizon_s / predict_step_s)));
+  const int horizon_steps = std::max(1, static_cast<int>(std::lround(horizon_s / dt)));
+  // After a reference ends the tracked robot still settles (critically damped at sqrt(kp)):
+  // its map check runs this much longer.
+  const int settle_steps = static_cast<int>(std::ceil(0.5 / dt));
+  const int tie_steps = static_cast<int>(std::lround(tick / dt));  // One tick: the forecast's age.
   std::vector<std::size_t> near;  // Boxes that can reach the robot within the horizon.
-  auto predicted_contact = [&](const Vec3& x, double at, double now) -> int {
-    if (HitsStatic(x)) return static_cast<int>(obstacles.size());
-    for (std::size_t i : near) {
-      Obb box = *placed[i];
-      if (moved[i]) box.center += observed_velocity[i] * (at - now);
-      if (DistanceToBox(box, x) < r) return static_cast<int>(i);
-    }
-    return -1;
+  int kept = 0;  // Steps the current reference stays clear, at the last predictive evasion.
+  auto predicted_box = [&](std::size_t i, double at, double now) {
+    Obb box = *placed[i];
+    if (moved[i]) box.center += observed_velocity[i] * (at - now);
+    return box;
   };
-  // Replaces the manoeuvre by the best straight escape if the current reference meets a
-  // predicted box within the horizon; true if it did.
+  // The tracked robot from its state now along `reference` for `steps` steps: the forecast's
+  // clear steps, map check (all steps) and closing speed at its first predicted box contact
+  // (within the horizon; that box's index to *box_met); `along` is the caller's.
+  auto forecast = [&](const ReferenceAt& reference, double now, int steps, int* box_met) {
+    EscapeForecast f;
+    f.clear_steps = horizon_steps;
+    f.map_clear = true;
+    bool met = false;
+    TrackForward(tracker, p, v, now, steps, reference,
+                 [&](int j, double at, const Vec3& x, const Vec3& u) {
+                   if (HitsStatic(x)) {
+                     f.map_clear = false;
+                     if (!met) f.clear_steps = std::min(horizon_steps, j - 1);
+                     return false;
+                   }
+                   if (met || j > horizon_steps) return true;
+                   for (std::size_t i : near) {
+                     const Obb box = predicted_box(i, at, now);
+                     if (DistanceToBox(box, x) >= r) continue;
+                     met = true;
+                     f.clear_steps = j - 1;
+                     if (box_met) *box_met = static_cast<int>(i);
+                     Obb before = box;
+                     if (moved[i]) before.center -= observed_velocity[i] * dt;
+                     Vec3 n, w;
+                     ContactKinematics(before, box, dt, x, n, w);
+                     f.closing_speed = w.dot(n) - u.dot(n);
+                     break;
+                   }
+                   return true;
+                 });
+    return f;
+  };
+  // Replaces the manoeuvre by the best straight escape if the tracked robot, flying the
+  // current reference, meets a predicted box or the map within the horizon; true if it did.
+  // Called at every failed replan, so a running escape is judged against each new tick's
+  // prediction.
   auto evade_predicted = [&](double now) {
     near.clear();
     const double reach = r + (cfg.trajectory.max_velocity + 1.0) * horizon_s + 1.0;
+    int threat = -1;  // The box the current reference meets first (-1: none or the map).
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       if (!placed[i]) continue;
       const double speed = moved[i] ? observed_velocity[i].norm() : 0.0;
       if (DistanceToBox(*placed[i], p) <= reach + speed * horizon_s) near.push_back(i);
     }
-    auto reference_at = [&](double at) {
-      const double tau = at - manoeuvre_since;
-      return tau < manoeuvre.duration() ? manoeuvre.Evaluate(tau) : *hold;
-    };
-    int threat = -1;
-    int kept = predict_steps;  // Steps the current reference stays clear.
-    for (int k = 1; k <= predict_steps; ++k) {
-      const double at = now + horizon_s * k / predict_steps;
-      threat = predicted_contact(reference_at(at), at, now);
-      if (threat >= 0) {
-        kept = k - 1;
-        break;
-      }
-    }
-    if (threat < 0) return false;
-    const bool box_threat = threat < static_cast<int>(obstacles.size());
-    const Vec3 along = box_threat && moved[static_cast<std::size_t>(threat)]
+    const EscapeForecast now_f = forecast(
+        [&](double at, Vec3& pr, Vec3& vr, Vec3& ar) {
+          manoeuvre_state(manoeuvre, manoeuvre_since, *hold, at, pr, vr, ar);
+        },
+        now, horizon_steps, &threat);
+    kept = now_f.clear_steps;
+    if (kept >= horizon_steps) return false;
+    const Vec3 along = threat >= 0 && moved[static_cast<std::size_t>(threat)]
                            ? observed_velocity[static_cast<std::size_t>(threat)].normalized()
                            : Vec3::Zero();
-    auto in_contact = [&](const Vec3& x, double at) { return predicted_contact(x, at, now) >= 0; };
-    std::optional<StraightEscape> best;
-    planning::PiecewiseBezier best_reference;
-    int best_clear = kept;
-    double best_along = kInf;
+    const std::vector<Vec3> dirs = FibonacciDirections(64);
+    std::vector<EscapeForecast> forecasts(dirs.size());
+    std::vector<planning::PiecewiseBezier> references(dirs.size());
     // The escape ends at rest where the roadmap can plan from: in a leaf, or in a placed box
     // (its leaves come back when it moves on). A stop elsewhere (free c-space the leaves do
     // not cover) held a robot with no corridor for minutes (cluster pairs 13, 39, 90).
-    for (const Vec3& d : FibonacciDirections(64)) {
+    for (std::size_t di = 0; di < dirs.size(); ++di) {
+      const Vec3& d = dirs[di];
       const StraightEscape e = StraightEscape::Toward(p, v, d, cfg.trajectory.max_velocity,
                                                       cfg.trajectory.max_acceleration);
       const planning::PiecewiseBezier ref = e.Reference(horizon_s, cfg.trajectory.max_acceleration);
+      if (ref.empty()) continue;
       const Vec3 end = ref.Evaluate(ref.duration());
       if (planning::LocateLeaf(rm, end) == kNoNode && !in_a_box(end)) continue;
-      // The whole reference, brake included, clear of the map: the longest-clear rule alone
-      // took escapes into a wall when every way met something (real, 3 static collisions).
-      bool static_clear = true;
-      for (double tau = predict_step_s; tau < ref.duration() + predict_step_s && static_clear;
-           tau += predict_step_s)
-        static_clear = !HitsStatic(ref.Evaluate(std::min(tau, ref.duration())));
-      if (!static_clear) continue;
-      const int clear = e.ClearSteps(in_contact, now, now + horizon_s, predict_steps);
-      const double a = std::abs(d.dot(along));
-      if (clear > best_clear || (best && clear == best_clear && a < best_along)) {
-        best = e;
-        best_reference = ref;
-        best_clear = clear;
-        best_along = a;
-      }
+      // The tracked robot clear of the map until it rests: the longest-clear rule alone took
+      // escapes into a wall when every way met something (real, 3 static collisions).
+      const int steps = static_cast<int>(std::ceil(ref.duration() / dt)) + settle_steps;
+      forecasts[di] = forecast([&](double at, Vec3& pr, Vec3& vr,
+                                   Vec3& ar) { manoeuvre_state(ref, now, end, at, pr, vr, ar); },
+                               now, std::max(steps, horizon_steps), nullptr);
+      forecasts[di].along = std::abs(d.dot(along));
+      references[di] = ref;
     }
-    if (!best) return false;  // None stays clear longer than holding on.
-    manoeuvre = best_reference;
+    const int chosen = ChooseEscape(forecasts, now_f.clear_steps, horizon_steps, tie_steps);
+    if (chosen < 0) return false;  // None stays clear longer than holding on.
+    manoeuvre = references[static_cast<std::size_t>(chosen)];
     manoeuvre_since = now;
     evading = true;
     hold = manoeuvre.Evaluate(manoeuvre.duration());
     ++res.evasions;
     return true;
+  };
+  // The evasion's exit judged by the forecast (after evade_predicted at the same tick).
+  auto exit_clears = [&](const planning::PiecewiseBezier& move, const Vec3& exit, double now) {
+    const int steps = static_cast<int>(std::ceil(move.duration() / dt)) + settle_steps;
+    const EscapeForecast f =
+        forecast([&](double at, Vec3& pr, Vec3& vr,
+                     Vec3& ar) { manoeuvre_state(move, now, exit, at, pr, vr, ar); },
+                 now, std::max(steps, horizon_steps), nullptr);
+    return f.map_clear && f.clear_steps >= std::min(kept + 1, horizon_steps);
   };
   // A collision episode's facts at its first sample, and their cause.
   auto episode = [&](double t, bool hit_static, int obstacle) {
@@ -592,12 +658,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     const auto c0 = Clock::now();
     e.unavoidable_from_s = UnavoidableFrom(contact, robot_at, t, cfg.unavoidable);
     if (e.unavoidable_from_s == 0.0 && !cfg.unavoidable.ladder_s.empty()) {
-      auto in_contact = [&](const Vec3& x, double at) {
-        if (HitsStatic(x)) return true;
-        for (const FlightObstacle& o : obstacles)
-          if (DistanceToBox(o.PoseAt(at), x) < r) return true;
-        return false;
-      };
+      auto in_contact = [&](const Vec3& x, double at) { return true_contact(x, at).any(); };
       e.escapable_from_s =
           EscapableFrom(in_contact, contact.max_speed, cfg.trajectory.max_acceleration, state_at, t,
                         cfg.unavoidable);
@@ -609,41 +670,25 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   for (long k = 1;; ++k) {
     const double t = static_cast<double>(k) * dt;
     Vec3 pr, vr, ar;
-    if (hold && t - manoeuvre_since < manoeuvre.duration()) {
-      const double tau = t - manoeuvre_since;
-      pr = manoeuvre.Evaluate(tau);
-      vr = manoeuvre.Evaluate(tau, 1);
-      ar = manoeuvre.Evaluate(tau, 2);
-    } else if (hold) {
-      pr = *hold;
-      vr = ar = Vec3::Zero();
+    if (hold) {
+      manoeuvre_state(manoeuvre, manoeuvre_since, *hold, t, pr, vr, ar);
     } else {
       const double tau = t - current->t_start;
       pr = current->trajectory.Evaluate(tau);
       vr = current->trajectory.Evaluate(tau, 1);
       ar = current->trajectory.Evaluate(tau, 2);
     }
-    Vec3 a = ar + cfg.kp * (pr - p) + cfg.kd * (vr - v);
-    if (a.norm() > a_cap) a *= a_cap / a.norm();
-    v += a * dt;
-    const Vec3 next = p + v * dt;
-    res.flown_m += (next - p).norm();
-    p = next;
+    const Vec3 before = p;
+    tracker.Step(pr, vr, ar, p, v);
+    res.flown_m += (p - before).norm();
     recent.push_back({p, v});
     if (recent.size() > keep) recent.pop_front();
     // Exact collision checks against the true geometry.
-    const bool hit_static = HitsStatic(p);
-    int hit_index = -1;  // The obstacle the robot is deepest in.
-    double nearest = r;
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      const double d = DistanceToBox(obstacles[i].PoseAt(t), p);
-      if (d < nearest) {
-        nearest = d;
-        hit_index = static_cast<int>(i);
-      }
-    }
+    const Contact contact_now = true_contact(p, t);
+    const bool hit_static = contact_now.static_hit;
+    const int hit_index = contact_now.obstacle;  // The obstacle the robot is deepest in.
     const bool hit_obstacle = hit_index >= 0;
-    const bool hit = hit_static || hit_obstacle;
+    const bool hit = contact_now.any();
     if (hit && !in_collision) {
       ++res.collisions;
       res.static_collisions += hit_static;
@@ -750,11 +795,19 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       if (cfg.evade && !fled && !(evading && !in_a_box(*hold))) {
         if (const std::optional<Vec3> exit = escape(p)) {
           const std::array<Vec3, 2> move = {p, *exit};
-          manoeuvre = planning::PolylineTrajectory(move, cfg.trajectory);
-          manoeuvre_since = t;
-          evading = true;
-          hold = *exit;
-          ++res.evasions;
+          planning::PiecewiseBezier to_exit = planning::PolylineTrajectory(move, cfg.trajectory);
+          // With the predictive evasion the exit is judged as its escapes are: the tracked
+          // robot (the move is rest to rest, the robot may be moving) clear of the map until
+          // it rests, and of the predicted boxes as long as holding on, longer if that meets
+          // one. Blind to the prediction, it took robots back toward a person sweeping over
+          // them (real, prediction 1 s: pairs 38, 42, 45, `no_plan`).
+          if (!cfg.evade_predicted || exit_clears(to_exit, *exit, t)) {
+            manoeuvre = std::move(to_exit);
+            manoeuvre_since = t;
+            evading = true;
+            hold = *exit;
+            ++res.evasions;
+          }
         }
       }
     }
