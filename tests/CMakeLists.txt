@@ -90,7 +90,8 @@ dfsr_gtest(dfsr_planning_tests LABELS unit oracle LIBRARIES dfsr_planning dfsr_b
   navigation_results_test.cpp
   flight_pictures_test.cpp
   unavoidable_collision_test.cpp
-  straight_escape_test.cpp)
+  straight_escape_test.cpp
+  escape_forecast_test.cpp)
 # Flights on the reduced cluster map (blocked-path case, random trials): tens of seconds.
 dfsr_gtest(dfsr_navigation_tests LABELS oracle integration slow LIBRARIES dfsr_bench SOURCES
   navigation_test.cpp)

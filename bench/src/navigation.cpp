@@ -1,5 +1,6 @@
 #include "dfsr/bench/navigation.hpp"
 
+#include "dfsr/bench/escape_forecast.hpp"
 #include "dfsr/bench/straight_escape.hpp"
 #include "dfsr/bench/tracker.hpp"
 
@@ -515,43 +516,11 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   const int tie_steps = static_cast<int>(std::lround(tick / dt));  // One tick: the forecast's age.
   std::vector<std::size_t> near;  // Boxes that can reach the robot within the horizon.
   int kept = 0;  // Steps the current reference stays clear, at the last predictive evasion.
-  auto predicted_box = [&](std::size_t i, double at, double now) {
-    Obb box = *placed[i];
-    if (moved[i]) box.center += observed_velocity[i] * (at - now);
-    return box;
-  };
-  // The tracked robot from its state now along `reference` for `steps` steps: the forecast's
-  // clear steps, map check (all steps) and closing speed at its first predicted box contact
-  // (within the horizon; that box's index to *box_met); `along` is the caller's.
-  auto forecast = [&](const ReferenceAt& reference, double now, int steps, int* box_met) {
-    EscapeForecast f;
-    f.clear_steps = horizon_steps;
-    f.map_clear = true;
-    bool met = false;
-    TrackForward(tracker, p, v, now, steps, reference,
-                 [&](int j, double at, const Vec3& x, const Vec3& u) {
-                   if (HitsStatic(x)) {
-                     f.map_clear = false;
-                     if (!met) f.clear_steps = std::min(horizon_steps, j - 1);
-                     return false;
-                   }
-                   if (met || j > horizon_steps) return true;
-                   for (std::size_t i : near) {
-                     const Obb box = predicted_box(i, at, now);
-                     if (DistanceToBox(box, x) >= r) continue;
-                     met = true;
-                     f.clear_steps = j - 1;
-                     if (box_met) *box_met = static_cast<int>(i);
-                     Obb before = box;
-                     if (moved[i]) before.center -= observed_velocity[i] * dt;
-                     Vec3 n, w;
-                     ContactKinematics(before, box, dt, x, n, w);
-                     f.closing_speed = w.dot(n) - u.dot(n);
-                     break;
-                   }
-                   return true;
-                 });
-    return f;
+  std::vector<PredictedBox> near_boxes;  // Their predictions, in the same order.
+  auto forecast = [&](const ReferenceAt& reference, double now, int steps) {
+    return ForecastTracked(
+        tracker, p, v, now, steps, horizon_steps, reference,
+        [&](const Vec3& x) { return HitsStatic(x); }, near_boxes, r);
   };
   // Replaces the manoeuvre by the best straight escape if the tracked robot, flying the
   // current reference, meets a predicted box or the map within the horizon; true if it did.
@@ -559,19 +528,23 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   // prediction.
   auto evade_predicted = [&](double now) {
     near.clear();
+    near_boxes.clear();
     const double reach = r + (cfg.trajectory.max_velocity + 1.0) * horizon_s + 1.0;
     int threat = -1;  // The box the current reference meets first (-1: none or the map).
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       if (!placed[i]) continue;
       const double speed = moved[i] ? observed_velocity[i].norm() : 0.0;
-      if (DistanceToBox(*placed[i], p) <= reach + speed * horizon_s) near.push_back(i);
+      if (DistanceToBox(*placed[i], p) > reach + speed * horizon_s) continue;
+      near.push_back(i);
+      near_boxes.push_back({*placed[i], moved[i] ? observed_velocity[i] : Vec3(Vec3::Zero()), now});
     }
     const EscapeForecast now_f = forecast(
         [&](double at, Vec3& pr, Vec3& vr, Vec3& ar) {
           manoeuvre_state(manoeuvre, manoeuvre_since, *hold, at, pr, vr, ar);
         },
-        now, horizon_steps, &threat);
+        now, horizon_steps);
     kept = now_f.clear_steps;
+    if (now_f.box >= 0) threat = static_cast<int>(near[static_cast<std::size_t>(now_f.box)]);
     if (kept >= horizon_steps) return false;
     const Vec3 along = threat >= 0 && moved[static_cast<std::size_t>(threat)]
                            ? observed_velocity[static_cast<std::size_t>(threat)].normalized()
@@ -595,12 +568,12 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       const int steps = static_cast<int>(std::ceil(ref.duration() / dt)) + settle_steps;
       forecasts[di] = forecast([&](double at, Vec3& pr, Vec3& vr,
                                    Vec3& ar) { manoeuvre_state(ref, now, end, at, pr, vr, ar); },
-                               now, std::max(steps, horizon_steps), nullptr);
+                               now, std::max(steps, horizon_steps));
       forecasts[di].along = std::abs(d.dot(along));
       references[di] = ref;
     }
-    const int chosen = ChooseEscape(forecasts, now_f.clear_steps, horizon_steps, tie_steps);
-    if (chosen < 0) return false;  // None stays clear longer than holding on.
+    const int chosen = ChooseEscape(forecasts, now_f, horizon_steps, tie_steps);
+    if (chosen < 0) return false;  // Going on is as good as any escape.
     manoeuvre = references[static_cast<std::size_t>(chosen)];
     manoeuvre_since = now;
     evading = true;
@@ -614,7 +587,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     const EscapeForecast f =
         forecast([&](double at, Vec3& pr, Vec3& vr,
                      Vec3& ar) { manoeuvre_state(move, now, exit, at, pr, vr, ar); },
-                 now, std::max(steps, horizon_steps), nullptr);
+                 now, std::max(steps, horizon_steps));
     return f.map_clear && f.clear_steps >= std::min(kept + 1, horizon_steps);
   };
   // A collision episode's facts at its first sample, and their cause.

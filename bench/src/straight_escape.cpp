@@ -53,32 +53,6 @@ planning::PiecewiseBezier StraightEscape::Reference(double cruise_until,
   return planning::PiecewiseBezier(std::move(pieces));
 }
 
-int ChooseEscape(const std::vector<EscapeForecast>& forecasts, int kept, int full_steps,
-                 int tie_steps) {
-  int longest = kept;
-  for (const EscapeForecast& f : forecasts)
-    if (f.map_clear) longest = std::max(longest, std::min(f.clear_steps, full_steps));
-  if (longest <= kept) return -1;  // None beats holding on.
-  const bool avoided = longest >= full_steps;
-  int best = -1;
-  for (std::size_t i = 0; i < forecasts.size(); ++i) {
-    const EscapeForecast& f = forecasts[i];
-    if (!f.map_clear || f.clear_steps <= kept) continue;
-    const int clear = std::min(f.clear_steps, full_steps);
-    if (avoided ? clear < full_steps : clear < longest - tie_steps) continue;
-    if (best >= 0) {
-      const EscapeForecast& b = forecasts[static_cast<std::size_t>(best)];
-      const bool better = avoided ? f.along < b.along
-                                  : f.closing_speed < b.closing_speed ||
-                                        (f.closing_speed == b.closing_speed &&
-                                         clear > std::min(b.clear_steps, full_steps));
-      if (!better) continue;
-    }
-    best = static_cast<int>(i);
-  }
-  return best;
-}
-
 std::vector<Vec3> FibonacciDirections(int n) {
   std::vector<Vec3> dirs;
   for (int i = 0; i < n; ++i) {

@@ -33,30 +33,6 @@ struct StraightEscape {
   planning::PiecewiseBezier Reference(double cruise_until, double deceleration) const;
 };
 
-/// What the forecast of the tracked robot flying one escape gives (the predictive evasion,
-/// NavigationConfig::evade_predicted).
-struct EscapeForecast {
-  /// Simulation steps before the tracked robot first meets a predicted box or the map (the
-  /// horizon's steps if it meets none within it).
-  int clear_steps = 0;
-  /// The tracked robot meets the map nowhere until it rests at the escape's end.
-  bool map_clear = false;
-  /// At the first predicted contact with a box: the box's speed along the contact normal
-  /// minus the robot's (m/s, > 0: closing); 0 if none.
-  double closing_speed = 0.0;
-  /// |direction · the threatening box's direction of motion| (0 for a standing box).
-  double along = 0.0;
-};
-
-/// The escape to fly (an index of `forecasts`), or -1 if none is clear of the map and stays
-/// clear of the boxes longer than `kept` steps (holding on). If some stay clear for all
-/// `full_steps`: among them the one moving least along the box. Otherwise contact is
-/// predicted for every one: among those within `tie_steps` of the longest clear, the one with
-/// the least closing speed at its contact (fleeing lessens an impact it cannot avoid), then
-/// the longest clear, then the first.
-int ChooseEscape(const std::vector<EscapeForecast>& forecasts, int kept, int full_steps,
-                 int tie_steps);
-
 /// n unit directions spread evenly over the sphere (a Fibonacci sphere; the same list for
 /// the same n).
 std::vector<Vec3> FibonacciDirections(int n);
