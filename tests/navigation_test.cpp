@@ -333,6 +333,37 @@ TEST_F(NavigationTest, PredictiveEvasionFleesABoxDrivenAtAHoldingRobot) {
                Error);
 }
 
+// Predictive evasion against a box crossing the robot's way faster than v_max (1.2 m/s, the
+// real scan's people), no obstacle prediction in the roadmap: the replan fails 0.2 s before
+// contact and the robot brakes straight along its velocity, toward the box. Until session
+// 20 no escape counted as better than that brake (each had to stay clear longer), and the
+// robot met the box still closing at 0.14 m/s (`no_plan`); now the brake competes with the
+// escapes by closing speed at the predicted contact, and the robot turns away (met while
+// moving toward the box at 0.04 m/s, under the classifier's 0.05 m/s tolerance, so the box's).
+TEST_F(NavigationTest, PredictiveEvasionTurnsAwayWhereItsBrakeWouldCloseOnTheBox) {
+  const RandomPair pair = DrawRandomPairs(*world_, 1, 11, 4.0).front();
+  const Vec3 mid = 0.5 * (pair.start + pair.goal);
+  Vec3 across = Vec3::UnitZ().cross(pair.goal - pair.start);
+  across.z() = 0.0;
+  across.normalize();
+  datasets::DynamicObstacle crosser;
+  crosser.kind = "crosser";
+  crosser.half = Vec3(0.4, 0.4, 0.4);
+  crosser.waypoints = {mid + 4.0 * across, mid - 4.0 * across};
+  crosser.speed = 1.2;
+  FlightObstacle o;
+  o.motion = &crosser;
+  o.t0 = 8.0 / crosser.speed - 3.0;  // On its way back, across the robot's way 3 s in.
+  world_->SetReplanning(ReplanTrigger::kTrajectoryInvalid, true, true, false, true);
+  const FlightResult f = world_->Fly(pair.start, pair.goal, {o});
+  world_->SetReplanning(ReplanTrigger::kCorridorChanged, false, false);
+  EXPECT_TRUE(f.reached) << f.failure;
+  EXPECT_GE(f.evasions, 2U);
+  ASSERT_GE(f.episodes.size(), 1U);
+  EXPECT_GT(f.episodes[0].facts.robot_normal_speed, -0.1);  // 0.14 m/s toward it before.
+  EXPECT_EQ(f.navigation_collisions(), 0U);
+}
+
 // A plan starts where its corridor holds the robot. The robot tracks its reference with a
 // lag (an evasion whose reference has left the box first; until session 19 also a stop's
 // overshoot), and a plan made from the reference alone began in a polytope the robot was not

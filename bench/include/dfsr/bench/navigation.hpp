@@ -80,13 +80,17 @@ struct NavigationConfig {
   bool evade_against_sweep = false;
   /// Predictive evasion (dfsr's, not the paper's; with `evade`, instead of the sweep; off =
   /// the paper's protocol): at each failed replan (the robot holds or brakes with no plan)
-  /// each box is predicted at constant velocity from its last two observed poses, and if the
-  /// robot's reference (the rest of its brake or evasion, then its hold point) comes within
-  /// the robot radius of a predicted box or meets the map within `evade_horizon_s`, the robot
-  /// flies the straight escape (StraightEscape, from its measured state, 64 directions) that
-  /// stays clear of the predicted boxes and the map longest over the horizon, then the one
-  /// moving least along that box's motion; it cruises to the horizon's end and brakes to
-  /// rest. Otherwise the exit of `evade` applies as without it.
+  /// each box is predicted at constant velocity from its last two observed poses, and the
+  /// tracked robot (the flight's Tracker flown from its measured state, ForecastTracked) is
+  /// forecast along its reference (the rest of its brake or evasion, then its hold point); if
+  /// it comes within the robot radius of a predicted box or meets the map within
+  /// `evade_horizon_s`, the robot flies the straight escape (StraightEscape, 64 directions,
+  /// each forecast the same way and clear of the map until it rests) chosen by ChooseEscape:
+  /// clear of the predicted boxes over the horizon and moving least along the box's motion,
+  /// or, when contact is predicted every way, the least closing speed at the contact within
+  /// a tick of the longest clear (the current reference included). Otherwise the exit of
+  /// `evade` applies, taken only if its forecast is clear of the map and of the boxes as long
+  /// as holding on.
   bool evade_predicted = false;
   /// s: how far ahead the predictive evasion looks (2 s: a box at v_max closes ~2 m, about
   /// a box's size plus the robot's way out of it; beyond that constant velocity is a guess).
