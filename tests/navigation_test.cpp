@@ -334,12 +334,13 @@ TEST_F(NavigationTest, PredictiveEvasionFleesABoxDrivenAtAHoldingRobot) {
 }
 
 // Predictive evasion against a box crossing the robot's way faster than v_max (1.2 m/s, the
-// real scan's people), no obstacle prediction in the roadmap: the replan fails 0.2 s before
-// contact and the robot brakes straight along its velocity, toward the box. Until session
-// 20 no escape counted as better than that brake (each had to stay clear longer), and the
-// robot met the box still closing at 0.14 m/s (`no_plan`); now the brake competes with the
-// escapes by closing speed at the predicted contact, and the robot turns away (met while
-// moving toward the box at 0.04 m/s, under the classifier's 0.05 m/s tolerance, so the box's).
+// real scan's people), no obstacle prediction in the roadmap: the replan fails 0.04 s before
+// contact and the robot brakes straight along its velocity. Until session 20 no escape
+// counted as better than that brake (each had to stay clear longer), and the robot met the
+// box still moving toward it at 0.14 m/s along the contact normal (`no_plan`); now the brake
+// competes with the escapes by closing speed at the predicted contact, and the escape taken
+// instead sheds most of that (0.04 m/s at contact, under the classifier's 0.05 m/s
+// tolerance, so the box's).
 TEST_F(NavigationTest, PredictiveEvasionTurnsAwayWhereItsBrakeWouldCloseOnTheBox) {
   const RandomPair pair = DrawRandomPairs(*world_, 1, 11, 4.0).front();
   const Vec3 mid = 0.5 * (pair.start + pair.goal);
