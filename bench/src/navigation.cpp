@@ -513,7 +513,8 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   // After a reference ends the tracked robot still settles (critically damped at sqrt(kp)):
   // its map check runs this much longer.
   const int settle_steps = static_cast<int>(std::ceil(0.5 / dt));
-  const int tie_steps = static_cast<int>(std::lround(tick / dt));  // One tick: the forecast's age.
+  // Clear times within a tick (the prediction is renewed then) count as equally long.
+  const int tie_steps = static_cast<int>(std::lround(tick / dt));
   std::vector<std::size_t> near;  // Boxes that can reach the robot within the horizon.
   int kept = 0;  // Steps the current reference stays clear, at the last predictive evasion.
   std::vector<PredictedBox> near_boxes;  // Their predictions, in the same order.
