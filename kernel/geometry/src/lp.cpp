@@ -421,14 +421,14 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
     for (int i = 0; i < total; ++i) {
       const double ap = all[i].a.dot(p);
       if (ap <= 1e-12) continue;
+      const double alpha = std::max(all[i].b - all[i].a.dot(x), 0.0) / ap;
+      if (!(alpha < step)) continue;
+      // Rows of W are not met; asked only of a row that would be the first met (few are).
       bool in_w = false;
       for (int u = 0; u < k && !in_w; ++u) in_w = work[u] == i;
       if (in_w) continue;
-      const double alpha = std::max(all[i].b - all[i].a.dot(x), 0.0) / ap;
-      if (alpha < step) {
-        step = alpha;
-        enter = i;
-      }
+      step = alpha;
+      enter = i;
     }
     if (enter < 0) break;  // Cannot happen: the box rows bound every direction.
     x += step * p;
