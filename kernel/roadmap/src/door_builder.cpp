@@ -136,20 +136,14 @@ bool MatchByNormal(std::span<const Vec3> normals, std::span<const Halfspace> fir
   return true;
 }
 
-}  // namespace
-
-bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, const WarmRows& found,
-                                    ChebyshevBall& ball, WarmResult& warm) const {
-  const int k = found.count;
-  if (k < 1) return false;
-  const auto& ra = h[lo].piece.poly.rows();
-  const auto& rb = h[hi].piece.poly.rows();
-  // The remembered rows by normal, in both pieces' rows as they are: no trimming (a row left
-  // out by trimming contains the other piece, so it holds at a ball inside both). Row u in
-  // (x, t): (n_u, 1).
-  std::array<const Halfspace*, kLpMaxDim> rows{};
-  if (!MatchByNormal(std::span(found.normals).first(static_cast<std::size_t>(k)), ra, rb, rows))
-    return false;
+// The certificate's algebra for K matched rows (K a constant: the loops unroll; the same
+// operations in the same order as for any K, so the point is the same bit for bit): true and
+// x = (centre, radius) if the rows' point nearest the remembered optimum p is optimal over
+// every row of ra and rb.
+template <int K>
+bool CertifiedVertex(const std::array<const Halfspace*, kLpMaxDim>& rows, const LpVec& p,
+                     std::span<const Halfspace> ra, std::span<const Halfspace> rb, LpVec& x) {
+  constexpr int k = K;
   auto row = [&](int u) -> const Halfspace& { return *rows[static_cast<std::size_t>(u)]; };
   // The rows' Gram matrix G (k <= 4, written out: this runs for most door pairs), factored
   // G = L D L^T; nearly dependent rows (a pivot below 1e-9 of the largest) give up.
@@ -181,7 +175,6 @@ bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, co
   };
   // The multipliers y of the rows for the radius's gradient e_4 (G y = a e_4 = ones), and the
   // point of the rows' planes nearest the remembered optimum p: x = p + a^T w, G w = b - a p.
-  const LpVec& p = found.point;
   double y[kLpMaxDim], w[kLpMaxDim];
   for (int u = 0; u < k; ++u) {
     y[u] = 1.0;
@@ -189,7 +182,7 @@ bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, co
   }
   solve(y);
   solve(w);
-  LpVec x = p;
+  x = p;
   Eigen::Vector4d res = -Eigen::Vector4d::UnitW();  // a^T y - e_4.
   for (int u = 0; u < k; ++u) {
     x.head<3>() += w[u] * row(u).n;
@@ -209,9 +202,44 @@ bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, co
   const Vec3 c = x.head<3>();
   for (int u = 0; u < k; ++u)  // The rows tight at x (to rounding).
     if (!(std::abs(row(u).d - row(u).n.dot(c) - x[3]) <= lp.feasibility_tol)) return false;
-  for (const auto* list : {&ra, &rb})
-    for (const Halfspace& r : *list)
+  for (const std::span<const Halfspace> list : {ra, rb})
+    for (const Halfspace& r : list)
       if (!(r.n.dot(c) + x[3] <= r.d + lp.feasibility_tol)) return false;
+  return true;
+}
+
+}  // namespace
+
+bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, const WarmRows& found,
+                                    ChebyshevBall& ball, WarmResult& warm) const {
+  const int k = found.count;
+  if (k < 1) return false;
+  const auto& ra = h[lo].piece.poly.rows();
+  const auto& rb = h[hi].piece.poly.rows();
+  // The remembered rows by normal, in both pieces' rows as they are: no trimming (a row left
+  // out by trimming contains the other piece, so it holds at a ball inside both). Row u in
+  // (x, t): (n_u, 1).
+  std::array<const Halfspace*, kLpMaxDim> rows{};
+  if (!MatchByNormal(std::span(found.normals).first(static_cast<std::size_t>(k)), ra, rb, rows))
+    return false;
+  LpVec x;
+  bool certified = false;
+  switch (k) {  // found.count is 1 to kLpMaxDim.
+    case 1:
+      certified = CertifiedVertex<1>(rows, found.point, ra, rb, x);
+      break;
+    case 2:
+      certified = CertifiedVertex<2>(rows, found.point, ra, rb, x);
+      break;
+    case 3:
+      certified = CertifiedVertex<3>(rows, found.point, ra, rb, x);
+      break;
+    default:
+      certified = CertifiedVertex<4>(rows, found.point, ra, rb, x);
+      break;
+  }
+  if (!certified) return false;
+  const Vec3 c = x.head<3>();
   ball.center = c;
   ball.radius = x[3];
   ball.unbounded = false;
