@@ -113,27 +113,52 @@ DoorBuilder::WarmKey DoorBuilder::KeyOf(const Hierarchy& h, NodeId lo, NodeId hi
 
 namespace {
 
-// For each of `normals`, the tightest row with exactly that normal in `first` then `second`
-// (the first on ties: of rows with equal normals only the tightest can be active): rows[u].
-// False if a normal has no row, or two normals share one. Serves the certificate (both pieces'
-// rows) and the warm-started LP (its rows, second empty).
+// MatchByNormal for K normals (a constant: the loop over them unrolls, their x components
+// stay in registers). One pass over the rows, each compared with every normal, x first (it
+// rejects almost every row); the same rows as one pass per normal.
+template <std::size_t K>
+bool MatchRowsByNormal(const Vec3* normals, std::span<const Halfspace> first,
+                       std::span<const Halfspace> second,
+                       std::array<const Halfspace*, kLpMaxDim>& rows) {
+  double nx[K];
+  for (std::size_t u = 0; u < K; ++u) nx[u] = normals[u].x();
+  std::array<const Halfspace*, kLpMaxDim> best{};
+  for (const std::span<const Halfspace> list : {first, second})
+    for (const Halfspace& r : list) {
+      const double rx = r.n.x();
+      for (std::size_t u = 0; u < K; ++u)
+        if (rx == nx[u] && r.n.y() == normals[u].y() && r.n.z() == normals[u].z() &&
+            (best[u] == nullptr || r.d < best[u]->d))
+          best[u] = &r;
+    }
+  for (std::size_t u = 0; u < K; ++u) {
+    if (best[u] == nullptr) return false;
+    for (std::size_t v = 0; v < u; ++v)
+      if (best[v] == best[u]) return false;
+    rows[u] = best[u];
+  }
+  return true;
+}
+
+// For each of `normals` (1 to kLpMaxDim of them), the tightest row with exactly that normal in
+// `first` then `second` (the first on ties: of rows with equal normals only the tightest can be
+// active): rows[u]. False if a normal has no row, or two normals share one. Serves the
+// certificate (both pieces' rows) and the warm-started LP (its rows, second empty).
 bool MatchByNormal(std::span<const Vec3> normals, std::span<const Halfspace> first,
                    std::span<const Halfspace> second,
                    std::array<const Halfspace*, kLpMaxDim>& rows) {
-  for (std::size_t u = 0; u < normals.size(); ++u) {
-    const Vec3& n = normals[u];
-    const Halfspace* best = nullptr;
-    for (const std::span<const Halfspace> list : {first, second})
-      for (const Halfspace& r : list)
-        if (r.n.x() == n.x() && r.n.y() == n.y() && r.n.z() == n.z() &&
-            (best == nullptr || r.d < best->d))
-          best = &r;
-    if (best == nullptr) return false;
-    for (std::size_t v = 0; v < u; ++v)
-      if (rows[v] == best) return false;
-    rows[u] = best;
+  switch (normals.size()) {
+    case 1:
+      return MatchRowsByNormal<1>(normals.data(), first, second, rows);
+    case 2:
+      return MatchRowsByNormal<2>(normals.data(), first, second, rows);
+    case 3:
+      return MatchRowsByNormal<3>(normals.data(), first, second, rows);
+    case 4:
+      return MatchRowsByNormal<4>(normals.data(), first, second, rows);
+    default:
+      return false;
   }
-  return true;
 }
 
 // The certificate's algebra for K matched rows (K a constant: the loops unroll; the same
