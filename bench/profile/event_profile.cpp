@@ -6,10 +6,12 @@
 // t_d's instructions alone (docs/MEASUREMENTS.md gives the commands).
 //
 //   dfsr_event_profile --scenario cluster_paper [--seed 1] [--ticks 20] [--cache FILE]
-//                      [--configs default,...] [--set SWITCH=0|1]... [--check]
+//                      [--configs default,...] [--set SWITCH=0|1]... [--check] [--fingerprint]
 //
 // With --check, the incremental graph is compared with the graph rebuilt from scratch after
-// the last event and the roadmap must be the initial one once every obstacle has left.
+// the last event and the roadmap must be the initial one once every obstacle has left. With
+// --fingerprint, an FNV-1a hash of the graph (every edge's ends, door and width, bit for bit)
+// after every event is printed: two builds that must give the same doors print the same one.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +26,7 @@
 #include "dfsr/bench/scenario_runner.hpp"
 #include "dfsr/bench/switches.hpp"
 #include "dfsr/datasets/scenario.hpp"
+#include "dfsr/geometry/fnv1a.hpp"
 #include "dfsr/roadmap/cspace.hpp"
 #include "dfsr/roadmap/oracles.hpp"
 #include "dfsr/variants/registry.hpp"
@@ -43,12 +46,13 @@ struct Args {
   std::vector<std::string> configs = {"default"};
   std::vector<std::pair<std::string, bool>> sets;
   bool check = false;
+  bool fingerprint = false;
 };
 
 [[noreturn]] void Usage(const std::string& why) {
   std::cerr << "dfsr_event_profile: " << why
             << "\nusage: dfsr_event_profile [--scenario NAME] [--seed N] [--ticks N] [--cache "
-               "FILE] [--configs A,B] [--set SWITCH=0|1]... [--check]\n";
+               "FILE] [--configs A,B] [--set SWITCH=0|1]... [--check] [--fingerprint]\n";
   std::exit(2);
 }
 
@@ -66,6 +70,10 @@ Args Parse(int argc, char** argv) {
     const std::string k = argv[i];
     if (k == "--check") {
       a.check = true;
+      continue;
+    }
+    if (k == "--fingerprint") {
+      a.fingerprint = true;
       continue;
     }
     if (i + 1 >= argc) Usage(k + " needs a value");
@@ -186,6 +194,7 @@ int main(int argc, char** argv) try {
     std::vector<int> ids;
     for (std::size_t o = 0; o < sc.obstacles.size(); ++o) ids.push_back(roadmap.AddObstacle());
     Sums s;
+    Fnv1a fingerprint;
     auto event = [&](int id, const std::optional<Obb>& pose) {
       auto t0 = Clock::now();
       if (roadmap.Restore(id) > 0) {
@@ -213,6 +222,13 @@ int main(int argc, char** argv) try {
         ++s.ng;
       }
       ++s.events;
+      if (a.fingerprint)
+        for (const auto& e : roadmap.graph().EdgeList()) {
+          fingerprint.AddBytes(&e.a, sizeof e.a);
+          fingerprint.AddBytes(&e.b, sizeof e.b);
+          fingerprint.AddBytes(e.door.data(), 3 * sizeof(double));
+          fingerprint.AddBytes(&e.width, sizeof e.width);
+        }
     };
     const auto w0 = Clock::now();
     for (int t = 0; t < sc.ticks; ++t)
@@ -258,6 +274,9 @@ int main(int argc, char** argv) try {
         static_cast<double>(c1.from_roots - c0.from_roots) / static_cast<double>(s.events),
         c1.warm_tried - c0.warm_tried, c1.warm_hits - c0.warm_hits,
         c1.warm_certified - c0.warm_certified, s.pieces, s.unchanged);
+    if (a.fingerprint)
+      std::printf("  fingerprint of the graph after every event: 0x%016llx\n",
+                  static_cast<unsigned long long>(fingerprint.value()));
   }
   return failures == 0 ? 0 : 1;
 } catch (const std::exception& e) {
