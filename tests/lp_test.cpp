@@ -3,9 +3,11 @@
 #include "dfsr/geometry/lp.hpp"
 
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "dfsr/geometry/obb.hpp"
@@ -491,6 +493,52 @@ TEST(LpFrom, DoorLpsWithADriftedWorkingSet) {
   const std::vector<testing::PinnedDoorLp> cases = testing::DriftedWorkingSetDoorLps();
   ExpectExactRadii(cases);
   for (const testing::PinnedDoorLp& c : cases) EXPECT_EQ(ActiveSetStatus(c), LpStatus::kGaveUp);
+}
+
+}  // namespace
+}  // namespace dfsr
+
+namespace dfsr {
+namespace {
+
+// SolveLinear4 repeats Eigen's partialPivLu().solve() step for step: the same bits on random
+// systems, on the door LPs' kind (unit normals and a 1 column, identity rows as padding) and on
+// small-integer ones (ties between pivot candidates, exact zeros).
+TEST(SolveLinear4, BitForBitEigensPartialPivLu) {
+  Rng rng(20261224);
+  auto same_bits = [](const LpVec& x, const LpVec& y) {
+    return std::memcmp(x.data(), y.data(), sizeof(double) * kLpMaxDim) == 0;
+  };
+  int compared = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    Eigen::Matrix4d a = Eigen::Matrix4d::Identity();
+    LpVec b;
+    const int kind = trial % 4;
+    const int rows = kind == 2 ? 1 + static_cast<int>(rng.Below(4)) : 4;
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < 4; ++j)
+        a(i, j) = kind == 3 ? static_cast<double>(static_cast<int>(rng.Below(5)) - 2)
+                            : rng.Uniform(-1.0, 1.0);
+    if (kind == 1 || kind == 2)
+      for (int i = 0; i < rows; ++i) {  // Chebyshev rows: (unit normal, 1).
+        Vec3 n(a(i, 0), a(i, 1), a(i, 2));
+        if (n.norm() < 1e-3) n = Vec3::UnitX();
+        n.normalize();
+        a.row(i) << n.x(), n.y(), n.z(), 1.0;
+      }
+    for (int i = 0; i < 4; ++i) b[i] = rng.Uniform(-10.0, 10.0);
+    const LpVec eigen = a.partialPivLu().solve(b);
+    const LpVec ours = SolveLinear4(a, b);
+    if (!eigen.allFinite()) {  // Singular: both non-finite, the bits of NaNs aside.
+      EXPECT_FALSE(ours.allFinite()) << a;
+      continue;
+    }
+    ++compared;
+    ASSERT_TRUE(same_bits(eigen, ours))
+        << "trial " << trial << "\n"
+        << a << "\nEigen " << eigen.transpose() << "\nours  " << ours.transpose();
+  }
+  EXPECT_GT(compared, 15000);
 }
 
 }  // namespace

@@ -223,6 +223,42 @@ LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng,
   return Optimum(dim, c, x, options);
 }
 
+// Eigen 3.4's partialPivLu().solve() on a 4×4, step for step: see lp.hpp.
+LpVec SolveLinear4(Eigen::Matrix4d a, LpVec b) {
+  int swap_with[kLpMaxDim];
+  for (int k = 0; k < kLpMaxDim - 1; ++k) {
+    int p = k;
+    double big = std::abs(a(k, k));
+    for (int i = k + 1; i < kLpMaxDim; ++i) {
+      const double s = std::abs(a(i, k));
+      if (s > big) {
+        big = s;
+        p = i;
+      }
+    }
+    swap_with[k] = p;
+    if (big != 0.0) {
+      if (p != k) a.row(k).swap(a.row(p));
+      for (int i = k + 1; i < kLpMaxDim; ++i) a(i, k) /= a(k, k);
+    }
+    for (int j = k + 1; j < kLpMaxDim; ++j)
+      for (int i = k + 1; i < kLpMaxDim; ++i) a(i, j) -= a(i, k) * a(k, j);
+  }
+  swap_with[kLpMaxDim - 1] = kLpMaxDim - 1;
+  for (int k = 0; k < kLpMaxDim; ++k) std::swap(b[k], b[swap_with[k]]);
+  b[1] -= a(1, 0) * b[0];
+  b[2] -= a(2, 0) * b[0] + a(2, 1) * b[1];
+  b[3] -= a(3, 0) * b[0] + (a(3, 1) * b[1] + a(3, 2) * b[2]);
+  b[3] /= a(3, 3);
+  b[2] -= a(2, 3) * b[3];
+  b[2] /= a(2, 2);
+  b[1] -= a(1, 2) * b[2] + a(1, 3) * b[3];
+  b[1] /= a(1, 1);
+  b[0] -= a(0, 1) * b[1] + (a(0, 2) * b[2] + a(0, 3) * b[3]);
+  b[0] /= a(0, 0);
+  return b;
+}
+
 namespace {
 
 // The variable box as rows (+x_j <= bound, -x_j <= bound for j < dim), written to out[0, 2 dim).
@@ -352,7 +388,7 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
         a.row(u) = all[work[u]].a.transpose();
         b[u] = all[work[u]].b;
       }
-      point = a.partialPivLu().solve(b);
+      point = SolveLinear4(a, b);
     } else {  // The point of the rows' planes nearest warm->point: point + A^T y.
       Eigen::Matrix<double, kLpMaxDim, kLpMaxDim> gram = Eigen::Matrix4d::Identity();
       Eigen::Matrix<double, kLpMaxDim, 1> r = Eigen::Matrix<double, kLpMaxDim, 1>::Zero();
@@ -360,7 +396,7 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
         r[u] = all[work[u]].b - all[work[u]].a.dot(warm->point);
         for (int v = 0; v < kw; ++v) gram(u, v) = all[work[u]].a.dot(all[work[v]].a);
       }
-      const Eigen::Matrix<double, kLpMaxDim, 1> y = gram.partialPivLu().solve(r);
+      const LpVec y = SolveLinear4(gram, r);
       point = warm->point;
       for (int u = 0; u < kw; ++u) point += y[u] * all[work[u]].a;
     }
@@ -459,7 +495,7 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
       a.row(u) = all[work[u]].a.transpose();
       b[u] = all[work[u]].b;
     }
-    const LpVec exact = a.partialPivLu().solve(b);
+    const LpVec exact = SolveLinear4(a, b);
     if (exact.allFinite() && (exact - x).lpNorm<Eigen::Infinity>() <= 1e-7 && feasible(exact))
       return done(exact);
   }

@@ -61,6 +61,14 @@ struct LpOptions {
 LpResult SolveLp(int dim, const LpVec& c, std::span<const LpRow> rows, Rng& rng, LpWorkspace& ws,
                  const LpOptions& options = {});
 
+/// a x = b for a 4×4 a, as Eigen 3.4's a.partialPivLu().solve(b) computes it, operation for
+/// operation in its order, so bit for bit the same (a test checks this on random systems), but
+/// without its dynamic-size kernel (~480 instructions a call, up to twice per door LP): partial
+/// pivoting on the first largest |a_ik|, the column below the pivot divided by it, a rank-1
+/// update; then the row swaps on b and the unit-lower and upper solves with Eigen's unrolled
+/// sums (two terms p0 + p1, three p0 + (p1 + p2)). A singular a gives non-finite entries.
+LpVec SolveLinear4(Eigen::Matrix4d a, LpVec b);
+
 /// minimise c·x subject to rows, starting from a point `start` that satisfies every row (within
 /// options.feasibility_tol; otherwise dfsr::Error). A primal active-set method (the simplex
 /// method on the vertices of the feasible set, with Bland's lowest-index rule against cycling):
