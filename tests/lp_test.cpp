@@ -307,6 +307,60 @@ TEST(Lp, DoorLpIsFeasibleInEveryOrder) {
   EXPECT_EQ(bad, 0);
 }
 
+// Regression: the door LP of leaves 2676 (a root) and 2879 of cluster_paper under `faithful`
+// after event 1175 (`dfsr run --scenario cluster_paper --config faithful`; rows bit for bit).
+// CGAL's exact LP gives the largest ball radius 0.18444998387362324 m; Seidel's method alone
+// (faithful's door LP, active_set_lp off) ended at -0.609 m in 60 of 20000 random orders, so
+// the pair lost its edge: cancellation noise in a projected objective (~1e-12) was taken for a
+// direction and drove the subproblem to the variable box (kZeroObjective, lp.cpp).
+TEST(Lp, SeidelDoorLpWithNoiseInTheProjectedObjective) {
+  const double a_rows[][4] = {
+      {-0x1.02701e6a4296fp-7, 0x1.fffbec631ec2ep-1, 0x1.5910f89e1f69cp-52, 0x1.2a616264d12d2p+5},
+      {-0x1.c42a694bebbep-50, 0x1p+0, 0x1.2ba3d62a66e49p-52, 0x1.2ccccccccccc5p+5},
+      {-0x1.84aa6cd52594fp-1, -0x1.4d4a855cf1fa1p-1, -0x1.e5c4f41ab465fp-41, -0x1.a4545fab6b38cp+5},
+      {-0x1.4b5b51861d99cp-1, -0x1.8650f1e4727acp-1, -0x1.51456a1a0d999p-35, -0x1.a28d17147ae8dp+5},
+      {-0x1.4b5b51861d99cp-1, -0x1.8650f1e4727acp-1, 0x1.b717772ba76c6p-54, -0x1.a28d171477387p+5},
+      {0x1.fbe2ed34301f4p-1, 0x1.031636c1eb656p-3, -0x1.1e517645a0a79p-33, 0x1.5f17f827d0b83p+5},
+      {0x1.fbe2ed34301f4p-1, 0x1.031636c1eb656p-3, -0x1.29186d2873a8ap-53, 0x1.5f17f827dd3fp+5},
+      {0x1p+0, -0x1.4bec72943a649p-49, -0x1.537fe24cbbfa9p-33, 0x1.3cccccccbdf1ap+5},
+      {0x1p+0, -0x1.4be744d605952p-49, -0x1.3d84abccf59d5p-53, 0x1.3ccccccccccc1p+5},
+      {0x1.a47460924a69ap-2, -0x1.d2d97ab9e6605p-1, -0x1.9e054cf26aeacp-52, -0x1.07720f72b71fbp+4},
+      {-0x1.80cefe6830b54p-1, -0x1.49fbc5c466315p-1, 0x1.1fd014b3bf546p-3, -0x1.9be2cf3a18cd8p+5},
+      {0x0p+0, 0x0p+0, 0x1p+0, 0x1.4p+2},
+      {-0x0p+0, -0x0p+0, -0x1p+0, -0x1.3333333333334p-1}};
+  const double b_rows[][4] = {
+      {-0x1.eb09cadf5a2f8p-6, -0x1.ffad3dc79a888p-1, -0x1.38a80170d2682p-6, -0x1.33534fb7c7271p+5},
+      {-0x1.b4517845237bcp-50, -0x1.ffde78507d778p-1, -0x1.7291abaa30b4cp-6, -0x1.29d97d1bcf39p+5},
+      {-0x1.1531d4323386bp-5, -0x1.ffb4f147dded3p-1, -0x1.c68bb8bc13343p-54, -0x1.344fc76cbe515p+5},
+      {-0x1.40c661c8ac351p-50, -0x1p+0, 0x1.19666259baaecp-52, -0x1.29999999999ap+5},
+      {0x1.d6628a2a25831p-1, -0x1.588fe284b661ep-3, -0x1.6dd9feeda21b7p-2, 0x1.f3a82c9de628p+4},
+      {-0x1.48f669f5278c2p-1, 0x1.884e1881340f6p-1, -0x1.3bfc499397787p-7, 0x1.7ecb7ed47e167p+2},
+      {-0x1.497b5cd070f21p-1, 0x1.87e66ce09b1f6p-1, -0x1.a8c655766a906p-53, 0x1.7b1cf62aecfa3p+2},
+      {-0x1p+0, -0x0p+0, -0x0p+0, -0x1.38p+5},
+      {0x0p+0, 0x1p+0, 0x0p+0, 0x1.4b33333333334p+5},
+      {0x0p+0, 0x0p+0, 0x1p+0, 0x1.ccccccccccccdp+1},
+      {-0x0p+0, -0x0p+0, -0x1p+0, -0x0p+0},
+      {0x1.fd4cff2245b61p-1, 0x1.a409510eb3d35p-4, 0x1.1e5e87e5ee01bp-53, 0x1.698e6172ab9ccp+5}};
+  std::vector<Halfspace> rows;
+  auto add = [&rows](const double r[4]) {
+    Halfspace h;
+    h.n = Vec3(r[0], r[1], r[2]);
+    h.d = r[3];
+    rows.push_back(h);
+  };
+  for (const auto& r : a_rows) add(r);
+  for (const auto& r : b_rows) add(r);
+  LpWorkspace ws;
+  int bad = 0;
+  for (std::uint64_t seed = 0; seed < 20000; ++seed) {
+    Rng rng(seed);
+    const ChebyshevBall ball =
+        ChebyshevOfHalfspaces(rows, rng, ws, 1e3, Vec3::Zero(), LpMethod::kSeidel);
+    if (!(std::abs(ball.radius - 0.18444998387362324) <= 1e-9)) ++bad;
+  }
+  EXPECT_EQ(bad, 0);
+}
+
 // The active-set method against Seidel's on random LPs in every dimension with a feasible
 // start: the same optimal value (optima may differ where they are not unique).
 TEST(LpFrom, AgreesWithSeidelOnRandomLps) {

@@ -22,8 +22,13 @@ namespace {
 // constrains that variable.
 constexpr double kZeroCoef = 1e-13;
 // A projected objective component below this times |c|_inf is cancellation noise: the
-// subproblem's objective is treated as zero (any feasible point is optimal).
-constexpr double kZeroObjective = 1e-13;
+// subproblem's objective is treated as zero (any feasible point is optimal). Noise taken for
+// a direction drives the subproblem's optimum to the variable box (1e4 m), where a row's tiny
+// coefficient times 1e4 exceeds feasibility_tol and the solve goes wrong: with 1e-13, 60 of
+// 20000 orders of a door LP from cluster_paper (faithful) ended at a radius of -0.61 m
+// instead of 0.184 m (tests/lp_test.cpp pins it). A real component this small moves the
+// objective by at most 1e-9 per metre, below the tolerance at map scale.
+constexpr double kZeroObjective = 1e-9;
 // A coordinate within this relative distance of the bound counts as on the bound.
 constexpr double kOnBound = 1e-9;
 
