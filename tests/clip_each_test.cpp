@@ -3,42 +3,19 @@
 // unchanged and empty cases. Their pieces against CGAL: tests/cgal/geometry_oracle_test.cpp.
 #include <gtest/gtest.h>
 
-#include <bit>
-#include <cstdint>
 #include <vector>
 
 #include "dfsr/geometry/obb.hpp"
 #include "dfsr/geometry/polytope_geometry.hpp"
 #include "dfsr/roadmap/piece.hpp"
 #include "random_polytopes.hpp"
+#include "support/same_bits.hpp"
 
 namespace dfsr {
 namespace {
 
-bool SameBits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-bool SameBits(const Vec3& a, const Vec3& b) {
-  return SameBits(a.x(), b.x()) && SameBits(a.y(), b.y()) && SameBits(a.z(), b.z());
-}
-
-void ExpectSameBits(const PolytopeGeometry& a, const PolytopeGeometry& b, const std::string& what) {
-  ASSERT_EQ(a.vertices.size(), b.vertices.size()) << what;
-  for (std::size_t i = 0; i < a.vertices.size(); ++i)
-    ASSERT_TRUE(SameBits(a.vertices[i], b.vertices[i])) << what << ": vertex " << i;
-  ASSERT_EQ(a.faces.size(), b.faces.size()) << what;
-  for (std::size_t f = 0; f < a.faces.size(); ++f) {
-    EXPECT_EQ(a.faces[f].row, b.faces[f].row) << what;
-    const auto la = a.Loop(a.faces[f]);
-    const auto lb = b.Loop(b.faces[f]);
-    ASSERT_EQ(std::vector<int>(la.begin(), la.end()), std::vector<int>(lb.begin(), lb.end()))
-        << what << ": face " << f;
-  }
-  EXPECT_TRUE(SameBits(a.aabb.lo, b.aabb.lo) && SameBits(a.aabb.hi, b.aabb.hi)) << what;
-  EXPECT_TRUE(SameBits(a.volume, b.volume)) << what;
-  EXPECT_TRUE(SameBits(a.centroid, b.centroid)) << what;
-  EXPECT_TRUE(SameBits(a.radius, b.radius)) << what;
-}
+using testing::ExpectSameBits;
+using testing::SameBits;
 
 // The six cuts of a random box near the polytope (some pieces cut, some empty, some the whole
 // polytope), plus a plane that misses it and one that removes it.

@@ -14,35 +14,13 @@
 
 #include "dfsr/geometry/polytope_geometry.hpp"
 #include "random_polytopes.hpp"
+#include "support/same_bits.hpp"
 
 namespace dfsr {
 namespace {
 
-bool SameBits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-bool SameBits(const Vec3& a, const Vec3& b) {
-  return SameBits(a.x(), b.x()) && SameBits(a.y(), b.y()) && SameBits(a.z(), b.z());
-}
-
-void ExpectSameBits(const PolytopeGeometry& a, const PolytopeGeometry& b, const std::string& what) {
-  ASSERT_EQ(a.vertices.size(), b.vertices.size()) << what;
-  for (std::size_t i = 0; i < a.vertices.size(); ++i)
-    ASSERT_TRUE(SameBits(a.vertices[i], b.vertices[i])) << what << ": vertex " << i;
-  ASSERT_EQ(a.faces.size(), b.faces.size()) << what;
-  for (std::size_t f = 0; f < a.faces.size(); ++f) {
-    EXPECT_EQ(a.faces[f].row, b.faces[f].row) << what;
-    EXPECT_EQ(a.faces[f].first, b.faces[f].first) << what;
-    const auto la = a.Loop(a.faces[f]);
-    const auto lb = b.Loop(b.faces[f]);
-    ASSERT_EQ(std::vector<int>(la.begin(), la.end()), std::vector<int>(lb.begin(), lb.end()))
-        << what << ": face " << f;
-  }
-  EXPECT_TRUE(SameBits(a.aabb.lo, b.aabb.lo) && SameBits(a.aabb.hi, b.aabb.hi)) << what;
-  EXPECT_TRUE(SameBits(a.volume, b.volume)) << what;
-  EXPECT_TRUE(SameBits(a.centroid, b.centroid)) << what;
-  EXPECT_TRUE(SameBits(a.radius, b.radius)) << what;
-}
+using testing::ExpectSameBits;
+using testing::SameBits;
 
 Vec3 Vertex(const PolytopeGeometry& g, Rng& rng) {
   return g.vertices[rng.Below(static_cast<std::uint64_t>(g.vertices.size()))];
@@ -129,8 +107,9 @@ TEST(ClipFinish, SameBitsAsRenumbering) {
       q.AddUnitRow(cuts[k]);
       const PolytopeGeometry fresh = ComputeGeometry(q);
       EXPECT_NEAR(walked[k].volume, fresh.volume, 1e-9 * (1.0 + fresh.volume)) << what;
-      if (fresh.volume > 1e-6)
+      if (fresh.volume > 1e-6) {
         EXPECT_LT((walked[k].centroid - fresh.centroid).norm(), 1e-7) << what;
+      }
     }
   }
   EXPECT_GT(cut, 5000);

@@ -19,14 +19,7 @@ Tracker FlightTracker() { return Tracker{25.0, 10.0, 6.0, 0.01}; }
 
 ReferenceAt Along(const planning::PiecewiseBezier& m, const Vec3& rest) {
   return [&m, rest](double t, Vec3& pr, Vec3& vr, Vec3& ar) {
-    if (t < m.duration()) {
-      pr = m.Evaluate(t);
-      vr = m.Evaluate(t, 1);
-      ar = m.Evaluate(t, 2);
-    } else {
-      pr = rest;
-      vr = ar = Vec3::Zero();
-    }
+    ManoeuvreStateAt(m, 0.0, rest, t, pr, vr, ar);
   };
 }
 

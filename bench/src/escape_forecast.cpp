@@ -8,6 +8,19 @@
 
 namespace dfsr::bench {
 
+void ManoeuvreStateAt(const planning::PiecewiseBezier& m, double since, const Vec3& rest, double t,
+                      Vec3& pr, Vec3& vr, Vec3& ar) {
+  const double tau = t - since;
+  if (tau < m.duration()) {
+    pr = m.Evaluate(tau);
+    vr = m.Evaluate(tau, 1);
+    ar = m.Evaluate(tau, 2);
+  } else {
+    pr = rest;
+    vr = ar = Vec3::Zero();
+  }
+}
+
 Obb PredictedBox::At(double t) const {
   Obb box = pose;
   box.center += velocity * (t - seen);

@@ -471,19 +471,6 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
                                     boxes.push_back(o.PoseAt(at));
                                 }};
   const Tracker tracker{cfg.kp, cfg.kd, a_cap, dt};
-  // A manoeuvre's reference: flown from `since`, then at rest at `rest`.
-  auto manoeuvre_state = [](const planning::PiecewiseBezier& m, double since, const Vec3& rest,
-                            double at, Vec3& pr, Vec3& vr, Vec3& ar) {
-    const double tau = at - since;
-    if (tau < m.duration()) {
-      pr = m.Evaluate(tau);
-      vr = m.Evaluate(tau, 1);
-      ar = m.Evaluate(tau, 2);
-    } else {
-      pr = rest;
-      vr = ar = Vec3::Zero();
-    }
-  };
   // The true contact at x and time `at`: the map, and the obstacle x is deepest in (-1: none).
   struct Contact {
     bool static_hit = false;
@@ -541,7 +528,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     }
     const EscapeForecast now_f = forecast(
         [&](double at, Vec3& pr, Vec3& vr, Vec3& ar) {
-          manoeuvre_state(manoeuvre, manoeuvre_since, *hold, at, pr, vr, ar);
+          ManoeuvreStateAt(manoeuvre, manoeuvre_since, *hold, at, pr, vr, ar);
         },
         now, horizon_steps);
     kept = now_f.clear_steps;
@@ -568,7 +555,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
       // escapes into a wall when every way met something (real, 3 static collisions).
       const int steps = static_cast<int>(std::ceil(ref.duration() / dt)) + settle_steps;
       forecasts[di] = forecast([&](double at, Vec3& pr, Vec3& vr,
-                                   Vec3& ar) { manoeuvre_state(ref, now, end, at, pr, vr, ar); },
+                                   Vec3& ar) { ManoeuvreStateAt(ref, now, end, at, pr, vr, ar); },
                                now, std::max(steps, horizon_steps));
       forecasts[di].along = std::abs(d.dot(along));
       references[di] = ref;
@@ -587,7 +574,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     const int steps = static_cast<int>(std::ceil(move.duration() / dt)) + settle_steps;
     const EscapeForecast f =
         forecast([&](double at, Vec3& pr, Vec3& vr,
-                     Vec3& ar) { manoeuvre_state(move, now, exit, at, pr, vr, ar); },
+                     Vec3& ar) { ManoeuvreStateAt(move, now, exit, at, pr, vr, ar); },
                  now, std::max(steps, horizon_steps));
     return f.map_clear && f.clear_steps >= std::min(kept + 1, horizon_steps);
   };
@@ -645,7 +632,7 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     const double t = static_cast<double>(k) * dt;
     Vec3 pr, vr, ar;
     if (hold) {
-      manoeuvre_state(manoeuvre, manoeuvre_since, *hold, t, pr, vr, ar);
+      ManoeuvreStateAt(manoeuvre, manoeuvre_since, *hold, t, pr, vr, ar);
     } else {
       const double tau = t - current->t_start;
       pr = current->trajectory.Evaluate(tau);

@@ -11,8 +11,14 @@
 #include "dfsr/bench/tracker.hpp"
 #include "dfsr/geometry/obb.hpp"
 #include "dfsr/geometry/types.hpp"
+#include "dfsr/planning/bezier.hpp"
 
 namespace dfsr::bench {
+
+/// A manoeuvre's reference state at time t (s): `m` flown from `since`, then at rest at
+/// `rest` (a stop's brake, an evasion: the flight and its forecasts read it alike).
+void ManoeuvreStateAt(const planning::PiecewiseBezier& m, double since, const Vec3& rest, double t,
+                      Vec3& pr, Vec3& vr, Vec3& ar);
 
 /// What the forecast of the tracked robot flying one escape gives (the predictive evasion,
 /// NavigationConfig::evade_predicted).
