@@ -181,6 +181,27 @@ TEST(CollisionCause, ContactKinematicsGiveTheNormalAndThePointVelocity) {
   EXPECT_GT(u.y(), 0.3);
 }
 
+// A box that moved and then stood was kept placed with its last margin (or sweep) for good:
+// real's blocked case held its robot for 200 s, the parked blocker's margin closing the way
+// around it. Once it stands it is placed as it is, and then left alone.
+TEST(BoxToPlace, AStoppedBoxIsPlacedAsItStands) {
+  NavigationConfig cfg;
+  cfg.tick_margin = true;
+  cfg.prediction_horizon_s = 1.0;
+  const Obb before = Obb::FromYaw(Vec3(1, 2, 1), 0.3, Vec3(0.6, 0.4, 1.0));
+  const Obb now = Obb::FromYaw(Vec3(1.08, 2.05, 1), 0.3, Vec3(0.6, 0.4, 1.0));
+  const std::optional<Obb> moving = BoxToPlace(now, before, false, 0.1, cfg);
+  ASSERT_TRUE(moving.has_value());
+  EXPECT_GT(moving->half.minCoeff() - now.half.minCoeff(), 0.05);  // Swept and grown.
+  const std::optional<Obb> stopped = BoxToPlace(now, now, true, 0.1, cfg);
+  ASSERT_TRUE(stopped.has_value());
+  EXPECT_EQ(stopped->center, now.center);
+  EXPECT_EQ(stopped->half, now.half);
+  EXPECT_EQ(stopped->rotation, now.rotation);
+  EXPECT_FALSE(BoxToPlace(now, now, false, 0.1, cfg).has_value());          // Stands as placed.
+  EXPECT_TRUE(BoxToPlace(now, std::nullopt, false, 0.1, cfg).has_value());  // First seen.
+}
+
 TEST(PlacedBox, TheTickMarginHoldsTheBoxUntilTheNextTick) {
   NavigationConfig paper, margin;
   margin.tick_margin = true;

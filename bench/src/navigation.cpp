@@ -65,6 +65,15 @@ Obb PlacedBox(const Obb& pose, const std::optional<Obb>& before, double tick_s,
   return box;
 }
 
+std::optional<Obb> BoxToPlace(const Obb& pose, const std::optional<Obb>& before, bool grown,
+                              double tick_s, const NavigationConfig& cfg) {
+  const bool stands = before && before->center == pose.center &&
+                      before->rotation == pose.rotation && before->half == pose.half;
+  if (!stands) return PlacedBox(pose, before, tick_s, cfg);
+  if (grown) return pose;
+  return std::nullopt;
+}
+
 planning::PiecewiseBezier StraightBrake(const Vec3& p, const Vec3& v, double deceleration) {
   if (!(deceleration > 0) || !std::isfinite(deceleration))
     throw Error("navigate: a brake's deceleration must be positive and finite");
@@ -241,14 +250,17 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   const std::vector<int> ids(obstacle_ids_.begin(),
                              obstacle_ids_.begin() + static_cast<std::ptrdiff_t>(obstacles.size()));
   FlightResult res;
-  // A tick moves the obstacles whose pose changed (a parked one stays placed, its pieces
-  // untouched): all movers withdrawn, placed again, one graph update.
+  // A tick moves the obstacles whose pose changed, and those that stopped while placed grown
+  // (BoxToPlace; a parked one stays placed, its pieces untouched): all movers withdrawn,
+  // placed again, one graph update.
   std::vector<std::optional<Obb>> placed(obstacles.size());  // Observed poses.
   // The boxes as placed in the roadmap (prediction and tick margin applied), inflated by the
   // robot radius: what the roadmap's leaves avoid.
   std::vector<std::optional<Obb>> in_roadmap(obstacles.size());
   std::vector<Vec3> observed_velocity(obstacles.size(), Vec3::Zero());  // Last two poses.
   std::vector<char> moved(obstacles.size(), 0);  // The pose changed at the last tick.
+  // Placed larger than its pose (the prediction's sweep, the tick margin: both from motion).
+  std::vector<char> grown(obstacles.size(), 0);
   std::vector<int> movers;
   const double tick_s = 1.0 / scenario_.tick_hz;
   auto same_pose = [](const Obb& x, const Obb& y) {
@@ -260,9 +272,11 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       const Obb pose = obstacles[i].PoseAt(t);
       moved[i] = !(placed[i] && same_pose(*placed[i], pose));
-      if (!moved[i]) continue;
+      const std::optional<Obb> to_place = BoxToPlace(pose, placed[i], grown[i], tick_s, cfg);
+      if (!to_place) continue;
       movers.push_back(ids[i]);
-      const Obb box = PlacedBox(pose, placed[i], tick_s, cfg);
+      const Obb& box = *to_place;
+      grown[i] = !same_pose(box, pose);
       poses.push_back(box);
       in_roadmap[i] = box.Inflated(scenario_.robot_radius);
       if (placed[i]) observed_velocity[i] = (pose.center - placed[i]->center) / tick_s;

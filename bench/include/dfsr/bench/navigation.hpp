@@ -209,6 +209,14 @@ Obb SweptBox(const Obb& box, const Vec3& displacement);
 Obb PlacedBox(const Obb& pose, const std::optional<Obb>& before, double tick_s,
               const NavigationConfig& cfg);
 
+/// What a tick places for one obstacle, given its pose now, its pose at the last tick and
+/// whether the box placed then was grown beyond that pose (by the sweep or the margin): none
+/// when it stands and was placed as it is (its pieces stay untouched); its pose when it stands
+/// but was placed grown (the growth came from motion that has stopped: kept, a parked box's
+/// margin closed the way around it for good); PlacedBox otherwise.
+std::optional<Obb> BoxToPlace(const Obb& pose, const std::optional<Obb>& before, bool grown,
+                              double tick_s, const NavigationConfig& cfg);
+
 /// A stop's reference (ours: the paper does not describe stopping): from position p at
 /// velocity v, a straight brake at constant deceleration `deceleration` (> 0) to rest at
 /// p + v|v| / (2 deceleration), one quadratic piece; empty when v is zero (already at rest).
