@@ -37,6 +37,11 @@ struct Plan {
   double t_start = 0.0;
 };
 
+// The same box, bit for bit (a parked obstacle reports the same pose every tick).
+bool SamePose(const Obb& x, const Obb& y) {
+  return x.center == y.center && x.rotation == y.rotation && x.half == y.half;
+}
+
 }  // namespace
 
 Obb SweptBox(const Obb& box, const Vec3& displacement) {
@@ -67,9 +72,7 @@ Obb PlacedBox(const Obb& pose, const std::optional<Obb>& before, double tick_s,
 
 std::optional<Obb> BoxToPlace(const Obb& pose, const std::optional<Obb>& before, bool grown,
                               double tick_s, const NavigationConfig& cfg) {
-  const bool stands = before && before->center == pose.center &&
-                      before->rotation == pose.rotation && before->half == pose.half;
-  if (!stands) return PlacedBox(pose, before, tick_s, cfg);
+  if (!before || !SamePose(*before, pose)) return PlacedBox(pose, before, tick_s, cfg);
   if (grown) return pose;
   return std::nullopt;
 }
@@ -263,20 +266,17 @@ FlightResult NavigationWorld::Fly(const Vec3& start, const Vec3& goal,
   std::vector<char> grown(obstacles.size(), 0);
   std::vector<int> movers;
   const double tick_s = 1.0 / scenario_.tick_hz;
-  auto same_pose = [](const Obb& x, const Obb& y) {
-    return x.center == y.center && x.rotation == y.rotation && x.half == y.half;
-  };
   auto place_all = [&](double t) {
     movers.clear();
     std::vector<Obb> poses;
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       const Obb pose = obstacles[i].PoseAt(t);
-      moved[i] = !(placed[i] && same_pose(*placed[i], pose));
+      moved[i] = !(placed[i] && SamePose(*placed[i], pose));
       const std::optional<Obb> to_place = BoxToPlace(pose, placed[i], grown[i], tick_s, cfg);
       if (!to_place) continue;
       movers.push_back(ids[i]);
       const Obb& box = *to_place;
-      grown[i] = !same_pose(box, pose);
+      grown[i] = !SamePose(box, pose);
       poses.push_back(box);
       in_roadmap[i] = box.Inflated(scenario_.robot_radius);
       if (placed[i]) observed_velocity[i] = (pose.center - placed[i]->center) / tick_s;
