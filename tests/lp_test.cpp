@@ -408,6 +408,48 @@ TEST(LpFrom, AgreesWithSeidelOnRandomLps) {
   EXPECT_LT(gave_up, 40) << "the active-set method should rarely need the fallback";
 }
 
+// The active-set method tests the variable box's rows (+-x_j <= bound) without dot products
+// (their a·p and a·x are +-p_j and +-x_j exactly). The same box given also as ordinary rows
+// (before the method's own box rows, so they win every tie) goes through the dot products: the
+// end point must be the same bit for bit, on random LPs whose optimum is often on the box.
+TEST(LpFrom, BoxRowsWithoutDotProductsAsOrdinaryRows) {
+  Rng rng(11);
+  LpWorkspace ws, ws2;
+  LpOptions options;
+  options.bound = 8.0;  // Small: the optimum lies on the box in many trials.
+  int on_box = 0, compared = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int dim = 1 + static_cast<int>(rng.Below(4));
+    const int m = static_cast<int>(rng.Below(12));
+    LpVec centre = LpVec::Zero(), c = LpVec::Zero();
+    for (int j = 0; j < dim; ++j) {
+      centre[j] = rng.Uniform(-5, 5);
+      c[j] = rng.Uniform(-1, 1);
+    }
+    std::vector<LpRow> rows;
+    for (int i = 0; i < m; ++i) {
+      LpRow r;
+      for (int j = 0; j < dim; ++j) r.a[j] = rng.Uniform(-1, 1);
+      if (r.a.norm() < 1e-3) continue;
+      r.a /= r.a.norm();
+      r.b = r.a.dot(centre) + rng.Uniform(0.0, 3.0);
+      rows.push_back(r);
+    }
+    std::vector<LpRow> with_box = rows;
+    for (const LpRow& r : BoxRows(dim, options.bound)) with_box.push_back(r);
+    const LpResult plain = SolveLpFrom(dim, c, rows, centre, ws, options);
+    const LpResult boxed = SolveLpFrom(dim, c, with_box, centre, ws2, options);
+    ASSERT_EQ(plain.status, boxed.status) << "trial " << trial;
+    if (plain.status == LpStatus::kGaveUp) continue;
+    ASSERT_EQ(std::memcmp(plain.x.data(), boxed.x.data(), sizeof(double) * kLpMaxDim), 0)
+        << "trial " << trial << ": " << plain.x.transpose() << " vs " << boxed.x.transpose();
+    on_box += plain.status == LpStatus::kUnbounded;
+    ++compared;
+  }
+  EXPECT_GT(compared, 3900);
+  EXPECT_GT(on_box, 1000) << "the box should bind in many trials";
+}
+
 TEST(LpFrom, RejectsAnInfeasibleStart) {
   LpWorkspace ws;
   const std::vector<LpRow> rows = {Row(1, 0, 0, 0, 1)};

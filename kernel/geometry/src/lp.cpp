@@ -369,9 +369,16 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
   const double gnorm = g.norm();
   LpResult res;
   res.status = LpStatus::kGaveUp;  // Every early return below gives up; Seidel's method answers.
+  // The variable box's rows (+x_j <= B, -x_j <= B, after the m rows) are e_j and -e_j: their
+  // a·y is +-y_j exactly (the other products are zeros), so they are tested without dot
+  // products, with the same results bit for bit (y finite, as at every call).
   auto feasible = [&](const LpVec& y) {
-    for (int i = 0; i < total; ++i)
+    for (int i = 0; i < m; ++i)
       if (all[i].a.dot(y) - all[i].b > options.feasibility_tol) return false;
+    for (int j = 0; j < dim; ++j)
+      if (y[j] - all[m + 2 * j].b > options.feasibility_tol ||
+          -y[j] - all[m + 2 * j + 1].b > options.feasibility_tol)
+        return false;
     return true;
   };
   // Working set: independent rows tight at x (at most dim), kept in ascending order.
@@ -459,18 +466,26 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
     // Ratio test: the first row met along p (lowest index on ties).
     int enter = -1;
     double step = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < total; ++i) {
-      const double ap = all[i].a.dot(p);
-      if (ap <= 1e-12) continue;
-      const double alpha = std::max(all[i].b - all[i].a.dot(x), 0.0) / ap;
-      if (!(alpha < step)) continue;
+    // Row i, with a·p = ap and (asked only if ap > 0) a·x = ax().
+    auto meet = [&](int i, double ap, auto ax) {
+      if (ap <= 1e-12) return;
+      const double alpha = std::max(all[i].b - ax(), 0.0) / ap;
+      if (!(alpha < step)) return;
       // Rows of W are not met; asked only of a row that would be the first met (few are).
-      bool in_w = false;
-      for (int u = 0; u < k && !in_w; ++u) in_w = work[u] == i;
-      if (in_w) continue;
+      for (int u = 0; u < k; ++u)
+        if (work[u] == i) return;
       step = alpha;
       enter = i;
-    }
+    };
+    for (int i = 0; i < m; ++i) meet(i, all[i].a.dot(p), [&] { return all[i].a.dot(x); });
+    // The box rows in their order, a·p = +-p_j and a·x = +-x_j exactly (as in `feasible`; x
+    // stays finite: a finite start, finite steps). A p that is not finite has every a·p NaN or
+    // zero, so it meets no box row, as the dot products gave.
+    if (std::isfinite(pn))
+      for (int j = 0; j < dim; ++j) {
+        meet(m + 2 * j, p[j], [&] { return x[j]; });
+        meet(m + 2 * j + 1, -p[j], [&] { return -x[j]; });
+      }
     if (enter < 0) break;  // Cannot happen: the box rows bound every direction.
     x += step * p;
     moved = true;
