@@ -5,6 +5,8 @@
 // included (through vertices, along an edge, on a face, just off a vertex, missing the
 // polytope), and on geometries Finish would not make (an unused vertex, a repeated one). And
 // against the polytope built from scratch with the cut as one more row, to within rounding.
+// And the first-triangle bound that passes wide faces without measuring their area, against
+// the reference that always measures it (GeometryOptions::always_twice_area).
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -115,6 +117,53 @@ TEST(ClipFinish, SameBitsAsRenumbering) {
   EXPECT_GT(cut, 5000);
   EXPECT_GT(empty, 1000);
   EXPECT_GT(unchanged, 1000);
+}
+
+// Cuts that leave thin faces near the area bound: a slab of width w under a face (its side
+// faces are strips w wide), and a plane through a face's vertex tilted off the face by a small
+// angle (thin wedges).
+std::vector<Halfspace> ThinCuts(Rng& rng, const PolytopeGeometry& g,
+                                std::span<const Halfspace> rows) {
+  std::vector<Halfspace> cuts;
+  const PolytopeFace& f = g.faces[rng.Below(static_cast<std::uint64_t>(g.faces.size()))];
+  const Halfspace& r = rows[static_cast<std::size_t>(f.row)];
+  for (double w : {5e-10, 1e-9, 1.5e-9, 2e-9, 3e-9, 5e-9, 1e-8, 1e-6, 1e-4})
+    cuts.push_back({-r.n, -r.d + w});
+  const Vec3 a = g.vertices[static_cast<std::size_t>(g.Loop(f)[0])];
+  for (double angle : {1e-10, 1e-9, 3e-9, 1e-8, 1e-6, 1e-3}) {
+    const Vec3 n =
+        (r.n + angle * r.n.unitOrthogonal().cross(testing::RandomUnit(rng))).normalized();
+    cuts.push_back({-n, -n.dot(a)});
+  }
+  return cuts;
+}
+
+TEST(ClipFinish, FirstTriangleSameVerdictsAsTwiceArea) {
+  Rng rng(22);
+  GeometryOptions measure;
+  measure.always_twice_area = true;
+  std::vector<PolytopeGeometry> bounded, measured;
+  int cut = 0, empty = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
+    const Polytope p = RemoveRedundantRows(rp.poly);
+    const PolytopeGeometry g = ComputeGeometry(p);
+    ASSERT_FALSE(g.empty());
+    std::vector<Halfspace> cuts = Cuts(rng, g, p.rows());
+    const std::vector<Halfspace> thin = ThinCuts(rng, g, p.rows());
+    cuts.insert(cuts.end(), thin.begin(), thin.end());
+    const int row = static_cast<int>(p.size());
+    ClipEach(g, p.rows(), cuts, row, bounded);
+    ClipEach(g, p.rows(), cuts, row, measured, measure);
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      const std::string what = "trial " + std::to_string(trial) + " cut " + std::to_string(k);
+      ExpectSameBits(bounded[k], measured[k], what);
+      if (k % 4 == 0) ExpectSameBits(Clip(g, p.rows(), cuts[k], row), measured[k], what);
+      ++(bounded[k].empty() ? empty : cut);
+    }
+  }
+  EXPECT_GT(cut, 5000);
+  EXPECT_GT(empty, 1000);
 }
 
 // A geometry that is not one Finish makes (a vertex no face uses, a loop repeating a vertex):

@@ -25,12 +25,16 @@ struct Shape {
   std::vector<int> idx;
   /// Every vertex is on some face loop: Finish keeps them all, in order, without renumbering.
   bool all_used = false;
+  /// An upper bound on the distance between two vertices of any clip of this shape (its own
+  /// vertices and the crossings placed on its edges), or 0 if unknown; see Clipper::KeepFace.
+  double extent = 0.0;
 
   void Clear() {
     verts.clear();
     faces.clear();
     idx.clear();
     all_used = false;
+    extent = 0.0;
   }
 };
 
@@ -115,12 +119,16 @@ class Clipper {
     const double tol = opt_->plane_tol;
     const std::size_t nv = in.verts.size();
     dist_.resize(nv);
+    side_.resize(nv);
     int n_out = 0, n_in = 0;
     for (std::size_t v = 0; v < nv; ++v) {
       const double s = h.n.dot(in.verts[v]) - h.d;
       dist_[v] = s;
-      n_out += s > tol ? 1 : 0;
-      n_in += s < -tol ? 1 : 0;
+      // -1 inside, 0 on the plane (within tol), +1 beyond: the loop below tests these.
+      const signed char side = s > tol ? 1 : (s < -tol ? -1 : 0);
+      side_[v] = side;
+      n_out += side > 0 ? 1 : 0;
+      n_in += side < 0 ? 1 : 0;
     }
     if (n_out == 0) return Result::kUnchanged;
     if (n_in == 0) return Result::kEmpty;
@@ -131,36 +139,54 @@ class Clipper {
     touched_.clear();
     remap_.resize(nv);
     for (std::size_t v = 0; v < nv; ++v) {
-      if (dist_[v] > tol) {
+      if (side_[v] > 0) {
         remap_[v] = -1;
         continue;
       }
       remap_[v] = static_cast<int>(out.verts.size());
-      if (dist_[v] >= -tol) cut_.push_back(remap_[v]);
+      if (side_[v] == 0) cut_.push_back(remap_[v]);
       out.verts.push_back(in.verts[v]);
     }
 
-    // Sutherland-Hodgman on every face, into raw loops (crossings not yet merged).
+    // Sutherland-Hodgman on every face, into raw loops (crossings not yet merged). An edge
+    // emits at most its first vertex and a crossing, so the loops fit in twice the input's;
+    // they are written through a pointer and the buffer trimmed after.
+    out.idx.resize(2 * in.idx.size());
+    int* const base = out.idx.data();
+    int* w = base;
+    const signed char* side = side_.data();
+    const int* remap = remap_.data();
     for (std::size_t fi = 0; fi < in.faces.size(); ++fi) {
       const FaceRef& f = in.faces[fi];
-      const int start = static_cast<int>(out.idx.size());
+      int* const start = w;
       const int* loop = in.idx.data() + f.off;
       bool touched = false;
+      int last = -1;  // The loop's last vertex: a vertex is not emitted twice in a row.
+      auto emit = [&](int v) {
+        if (v == last) return;
+        *w++ = v;
+        last = v;
+      };
       for (int t = 0; t < f.cnt; ++t) {
         const int p = loop[t];
         const int q = t + 1 < f.cnt ? loop[t + 1] : loop[0];
-        const double sp = dist_[static_cast<std::size_t>(p)];
-        const double sq = dist_[static_cast<std::size_t>(q)];
-        if (sp <= tol) Emit(out, start, remap_[static_cast<std::size_t>(p)]);
-        if (sp >= -tol) touched = true;
-        if ((sp < -tol && sq > tol) || (sp > tol && sq < -tol)) {
-          Emit(out, start, Crossing(in, p, q, static_cast<int>(fi), out));
-        }
+        const int sp = side[p];
+        if (sp <= 0) emit(remap[p]);
+        touched = touched || sp >= 0;
+        if (sp * side[q] < 0) emit(Crossing(in, p, q, static_cast<int>(fi), out));
       }
-      out.faces.push_back({f.row, start, static_cast<int>(out.idx.size()) - start, f.plane});
+      out.faces.push_back(
+          {f.row, static_cast<int>(start - base), static_cast<int>(w - start), f.plane});
       touched_.push_back(touched ? 1 : 0);
     }
+    out.idx.resize(static_cast<std::size_t>(w - base));
     const bool merged = PlaceAndMergeCrossings(in, h, out);
+    // The first-triangle bound of KeepFace, for loops that are convex and planar to rounding:
+    // not after a merge (a vertex moved by up to merge_tol) and not without the extent.
+    double sure_width = 0.0;
+    if (!merged && in.extent > 0.0 && !opt_->always_twice_area)
+      sure_width = kSureFactor * 2.0 * opt_->merge_tol * in.extent;
+    sure_area2_ = sure_width * sure_width;
 
     // Compact the loops in place through the merge map, dropping degenerate faces. Without a
     // merge every loop is already free of repeats (each vertex and each crossing is emitted
@@ -210,12 +236,6 @@ class Clipper {
     int v;       // Vertex in `out`.
     int f1, f2;  // The edge's faces in `in` (f2 = -1 until the second face is seen).
   };
-
-  // Appends v to the face loop begun at start, skipping a repeat of the previous vertex.
-  static void Emit(Shape& out, int start, int v) {
-    if (static_cast<int>(out.idx.size()) > start && out.idx.back() == v) return;
-    out.idx.push_back(v);
-  }
 
   // The vertex where edge (p, q) of face `face` crosses the plane, shared by both faces of the
   // edge. Placed by interpolation here; PlaceAndMergeCrossings refines it.
@@ -272,9 +292,25 @@ class Clipper {
 
   // A face needs 3 vertices and (when the clip touched it) a width above merge_tol: area
   // above merge_tol times its diameter.
+  //
+  // Most faces are far wider, and one cross product settles them with the same verdict: for
+  // a convex planar loop the Newell vector that TwiceArea measures is the sum of its fan's
+  // triangles from the first vertex, all pointing one way, so it is at least as long as the
+  // first, (v1 - v0) x (v2 - v0); and the diameter TwiceArea takes is at most the extent of
+  // the clipped shape. A first triangle kSureFactor times above the bound for that extent
+  // passes. The loops are convex and planar only to within rounding and the on-plane
+  // tolerance (~1e-10 m a vertex, without merges), which moves the Newell vector by some
+  // 1e-10 m times the extent a vertex: far inside the factor.
   bool KeepFace(const Shape& out, int start, int cnt, bool check_area) const {
     if (cnt < 3) return false;
     if (!check_area) return true;
+    if (sure_area2_ > 0.0) {
+      const int* loop = out.idx.data() + start;
+      const Vec3& o = out.verts[static_cast<std::size_t>(loop[0])];
+      const Vec3 first = (out.verts[static_cast<std::size_t>(loop[1])] - o)
+                             .cross(out.verts[static_cast<std::size_t>(loop[2])] - o);
+      if (first.squaredNorm() > sure_area2_) return true;
+    }
     double diameter = 0.0;
     const double twice_area = TwiceArea(out.verts, out.idx.data() + start, cnt, &diameter);
     return twice_area > 2.0 * opt_->merge_tol * diameter;
@@ -309,8 +345,13 @@ class Clipper {
     }
   }
 
+  // How far above the area bound a first triangle must be to settle a face without TwiceArea.
+  static constexpr double kSureFactor = 1e4;
+
   const GeometryOptions* opt_ = nullptr;
+  double sure_area2_ = 0.0;  // The squared first-triangle bound of this clip, 0 = none.
   std::vector<double> dist_;
+  std::vector<signed char> side_;
   std::vector<int> remap_;
   std::vector<int> cut_;
   std::vector<int> alias_;
@@ -435,6 +476,10 @@ void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& 
     mid /= static_cast<double>(f.count);
     s.faces.push_back({f.row, f.first, f.count, {n, n.dot(mid)}});
   }
+  // Every clip of the shape lies in its box, but for the crossings: placed on an edge (within
+  // rounding) or moved by at most 1e-6 (1 + |x|) onto the three planes' common point.
+  const Vec3 far = g.aabb.lo.cwiseAbs().cwiseMax(g.aabb.hi.cwiseAbs());
+  s.extent = (g.aabb.hi - g.aabb.lo).norm() + 8e-6 * (1.0 + far.norm());
   // A geometry from Finish uses every vertex, but one given to Clip need not.
   thread_local std::vector<char> used;
   used.assign(s.verts.size(), 0);

@@ -53,6 +53,10 @@ struct GeometryOptions {
   /// knows every vertex is used (no crossing merged, no face dropped), as before that was
   /// skipped. The same bits either way (tests/clip_finish_test.cpp).
   bool always_renumber = false;
+  /// The reference for tests: every face a clip touches has its area measured (the Newell
+  /// vector), as before a face whose first triangle is far above the bound was passed on that
+  /// alone. The same verdicts either way (tests/clip_finish_test.cpp).
+  bool always_twice_area = false;
 };
 
 /// Vertices, faces, AABB, volume and centroid. An empty (or lower-dimensional, zero-volume)
