@@ -153,12 +153,15 @@ TEST(ClipFinish, FirstTriangleSameVerdictsAsTwiceArea) {
     const std::vector<Halfspace> thin = ThinCuts(rng, g, p.rows());
     cuts.insert(cuts.end(), thin.begin(), thin.end());
     const int row = static_cast<int>(p.size());
-    ClipEach(g, p.rows(), cuts, row, bounded);
-    ClipEach(g, p.rows(), cuts, row, measured, measure);
+    // Every fourth trial with a wrong box: the bound must come from the vertices themselves.
+    PolytopeGeometry given = g;
+    if (trial % 4 == 0) given.aabb = Aabb::Centered(g.centroid, Vec3::Constant(1e-6));
+    ClipEach(given, p.rows(), cuts, row, bounded);
+    ClipEach(given, p.rows(), cuts, row, measured, measure);
     for (std::size_t k = 0; k < cuts.size(); ++k) {
       const std::string what = "trial " + std::to_string(trial) + " cut " + std::to_string(k);
       ExpectSameBits(bounded[k], measured[k], what);
-      if (k % 4 == 0) ExpectSameBits(Clip(g, p.rows(), cuts[k], row), measured[k], what);
+      if (k % 4 == 0) ExpectSameBits(Clip(given, p.rows(), cuts[k], row), measured[k], what);
       ++(bounded[k].empty() ? empty : cut);
     }
   }

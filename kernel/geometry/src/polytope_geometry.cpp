@@ -476,10 +476,13 @@ void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& 
     mid /= static_cast<double>(f.count);
     s.faces.push_back({f.row, f.first, f.count, {n, n.dot(mid)}});
   }
-  // Every clip of the shape lies in its box, but for the crossings: placed on an edge (within
-  // rounding) or moved by at most 1e-6 (1 + |x|) onto the three planes' common point.
-  const Vec3 far = g.aabb.lo.cwiseAbs().cwiseMax(g.aabb.hi.cwiseAbs());
-  s.extent = (g.aabb.hi - g.aabb.lo).norm() + 8e-6 * (1.0 + far.norm());
+  // Every clip of the shape lies in its vertices' box, but for the crossings: placed on an
+  // edge (within rounding) or moved by at most 1e-6 (1 + |x|) onto the three planes' common
+  // point. The box of the vertices themselves, not g.aabb: a caller's geometry may not match.
+  Aabb box;
+  for (const Vec3& v : s.verts) box.Extend(v);
+  const Vec3 far = box.lo.cwiseAbs().cwiseMax(box.hi.cwiseAbs());
+  s.extent = (box.hi - box.lo).norm() + 8e-6 * (1.0 + far.norm());
   // A geometry from Finish uses every vertex, but one given to Clip need not.
   thread_local std::vector<char> used;
   used.assign(s.verts.size(), 0);
