@@ -91,6 +91,7 @@ std::size_t DoorBuilder::WarmKeyHash::operator()(const WarmKey& k) const {
 
 bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
   WarmResult warm;
+  scratch_[0].root_memo = {};  // The hierarchy may have changed since the last call.
   const bool found = ComputeWith(scratch_[0], h, a, b, kNoNode, edge, &warm);
   Remember(warm);
   return found;
@@ -318,7 +319,10 @@ void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pair
                               std::vector<GraphEdge>& edges, std::vector<std::uint8_t>& found) {
   edges.resize(pairs.size());
   found.assign(pairs.size(), 0);
-  for (Scratch& s : scratch_) s.via = s.via_other = kNoNode;  // Ids are recycled between calls.
+  for (Scratch& s : scratch_) {  // Ids are recycled between calls.
+    s.via = s.via_other = kNoNode;
+    s.root_memo = {};
+  }
   // The warm-start memory is read during the batch and written after it, in pair order: the
   // doors do not depend on the thread count.
   warm_results_.assign(warm_active_ ? pairs.size() : 0, WarmResult{});
@@ -344,30 +348,45 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
   if (options_.prefilter && !pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
   const NodeId ra = h[lo].root, rb = h[hi].root;
   if (root_edges_ != nullptr && ra != rb && !(lo == ra && hi == rb)) {
-    const auto& edges = (*root_edges_)[static_cast<std::size_t>(std::min(ra, rb))];
-    const NodeId other = std::max(ra, rb);
-    const auto it = std::lower_bound(edges.begin(), edges.end(), other,
-                                     [](const GraphEdge& e, NodeId id) { return e.other < id; });
-    if (it == edges.end() || it->other != other) {
+    Scratch::RootDoorMemo& m = s.root_memo;
+    if (m.lo != std::min(ra, rb) || m.hi != std::max(ra, rb)) {
+      m.lo = std::min(ra, rb);
+      m.hi = std::max(ra, rb);
+      const auto& edges = (*root_edges_)[static_cast<std::size_t>(m.lo)];
+      const auto it = std::lower_bound(edges.begin(), edges.end(), m.hi,
+                                       [](const GraphEdge& e, NodeId id) { return e.other < id; });
+      m.door = it == edges.end() || it->other != m.hi ? nullptr : &*it;
+      m.leaf = {kNoNode, kNoNode};
+    }
+    if (m.door == nullptr) {
       ++s.counters.from_roots;
       return false;  // The roots are not adjacent.
     }
-    auto holds = [&](const Piece& p) {
+    const GraphEdge& door = *m.door;
+    // Whether the door ball lies in leaf id, remembered for two leaves: the one tested with
+    // `partner` stays (it is the leaf the next pairs share).
+    auto holds = [&](NodeId id, NodeId partner) {
+      for (std::size_t u = 0; u < 2; ++u)
+        if (m.leaf[u] == id) return m.holds[u];
       // The ball must lie in the leaf's AABB first: a cheap test that rejects most leaves.
+      const Piece& p = h[id].piece;
       const Aabb& box = p.geometry.aabb;
-      if (((it->door.array() - it->width) < box.lo.array() - 1e-9).any() ||
-          ((it->door.array() + it->width) > box.hi.array() + 1e-9).any())
-        return false;
-      return std::ranges::all_of(p.poly.rows(), [&](const Halfspace& r) {
-        return r.SignedDistance(it->door) + it->width <= 1e-12;
-      });
+      const bool in = !(((door.door.array() - door.width) < box.lo.array() - 1e-9).any() ||
+                        ((door.door.array() + door.width) > box.hi.array() + 1e-9).any()) &&
+                      std::ranges::all_of(p.poly.rows(), [&](const Halfspace& r) {
+                        return r.SignedDistance(door.door) + door.width <= 1e-12;
+                      });
+      const std::size_t u = m.leaf[0] == partner ? 1 : 0;
+      m.leaf[u] = id;
+      m.holds[u] = in;
+      return in;
     };
-    if (holds(pa) && holds(pb)) {
+    if (holds(lo, hi) && holds(hi, lo)) {
       ++s.counters.from_roots;
       ++s.counters.doors;
       ChebyshevBall ball;
-      ball.center = it->door;
-      ball.radius = it->width;
+      ball.center = door.door;
+      ball.radius = door.width;
       return Finish(h, a, b, ball, edge);
     }
   }

@@ -161,6 +161,15 @@ class DoorBuilder {
     bool via_adjacent = false;
     bool via_trimmed_via = false;
     std::vector<std::uint8_t> via_cuts;
+    /// The root graph's answer for the last pair's roots and whether its door ball lies in
+    /// the last two leaves tested: consecutive pairs usually share their roots and one leaf (a
+    /// split's pieces against one neighbour, a restored node against its candidates).
+    struct RootDoorMemo {
+      NodeId lo = kNoNode, hi = kNoNode;  ///< The roots (lo < hi) of `door`.
+      const GraphEdge* door = nullptr;    ///< Their root-graph edge; null: not adjacent.
+      std::array<NodeId, 2> leaf{kNoNode, kNoNode};
+      std::array<bool, 2> holds{};
+    } root_memo;
     Counters counters;
   };
   bool ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via, GraphEdge& edge,
