@@ -325,16 +325,18 @@ void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pair
   }
   // The warm-start memory is read during the batch and written after it, in pair order: the
   // doors do not depend on the thread count.
-  warm_results_.assign(warm_active_ ? pairs.size() : 0, WarmResult{});
+  warm_results_.resize(warm_active_ ? pairs.size() : 0);
   auto one = [&](std::size_t i, int worker) {
     const DoorPair& p = pairs[i];
+    if (warm_active_) warm_results_[i].valid = false;  // The rest is written where valid.
     found[i] = ComputeWith(scratch_[static_cast<std::size_t>(worker)], h, p.a, p.b, p.via, edges[i],
                            warm_active_ ? &warm_results_[i] : nullptr)
                    ? 1
                    : 0;
   };
   pool_->Run(pairs.size(), one);
-  for (const WarmResult& r : warm_results_) Remember(r);
+  for (const WarmResult& r : warm_results_)
+    if (r.valid) Remember(r);
 }
 
 bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via,
