@@ -99,7 +99,7 @@ bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edg
 
 void DoorBuilder::Remember(const WarmResult& r) {
   if (!r.valid) return;
-  warm_.Assign(r.key, r.rows);  // Bounded memory: starts afresh when full.
+  warm_.Assign(r.key, r.rows, r.hash);  // Bounded memory: starts afresh when full.
 }
 
 DoorBuilder::WarmKey DoorBuilder::KeyOf(const Hierarchy& h, NodeId lo, NodeId hi) {
@@ -399,7 +399,8 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
   const WarmRows* found = nullptr;
   if (warm_pair) {
     warm->key = KeyOf(h, lo, hi);
-    found = warm_.Find(warm->key);
+    warm->hash = WarmKeyHash{}(warm->key);
+    found = warm_.Find(warm->key, warm->hash);
   }
   // The warm certificate: the last optimal rows of the same lineages, if still optimal, with
   // no trimming and no LP.

@@ -22,9 +22,11 @@ class BoundedFlatMap {
   }
 
   /// The value last assigned to key since the last fresh start, or nullptr.
-  const Value* Find(const Key& key) const {
+  const Value* Find(const Key& key) const { return Find(key, Hash{}(key)); }
+  /// Find with hash = Hash{}(key) given (a caller that looks up and assigns one key hashes once).
+  const Value* Find(const Key& key, std::size_t hash) const {
     if (entries_.empty()) return nullptr;
-    for (std::size_t s = Hash{}(key)&mask_;; s = (s + 1) & mask_) {
+    for (std::size_t s = hash & mask_;; s = (s + 1) & mask_) {
       const std::uint32_t e = index_[s];
       if (e == kEmpty) return nullptr;
       if (entries_[e].first == key) return &entries_[e].second;
@@ -32,10 +34,12 @@ class BoundedFlatMap {
   }
 
   /// map[key] = value, after a fresh start if the map holds `capacity` entries.
-  void Assign(const Key& key, const Value& value) {
+  void Assign(const Key& key, const Value& value) { Assign(key, value, Hash{}(key)); }
+  /// Assign with hash = Hash{}(key) given.
+  void Assign(const Key& key, const Value& value, std::size_t hash) {
     if (entries_.size() >= capacity_) Clear();
     if (index_.empty()) index_.assign(mask_ + 1, kEmpty);  // First use: allocate.
-    std::size_t s = Hash{}(key)&mask_;
+    std::size_t s = hash & mask_;
     for (;; s = (s + 1) & mask_) {
       const std::uint32_t e = index_[s];
       if (e == kEmpty) break;

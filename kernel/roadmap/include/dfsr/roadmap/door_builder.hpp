@@ -148,6 +148,7 @@ class DoorBuilder {
   struct WarmResult {
     bool valid = false;
     WarmKey key;
+    std::size_t hash = 0;  ///< WarmKeyHash of key: computed once for the look-up and the insert.
     WarmRows rows;
   };
   /// One thread's buffers (reused: no allocation when warm) and counters.
