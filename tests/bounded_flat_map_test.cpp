@@ -36,9 +36,13 @@ void ExpectSameAsClearedUnorderedMap(unsigned seed, std::size_t capacity, int ke
         ++fresh_starts;
       }
       ref[k] = step;
-      flat.Assign(k, step);
+      // Both forms: the hash computed by the map, or given by the caller.
+      if (step % 2 == 0)
+        flat.Assign(k, step);
+      else
+        flat.Assign(k, step, Hash{}(k));
     } else {
-      const long* got = flat.Find(k);
+      const long* got = step % 3 == 0 ? flat.Find(k, Hash{}(k)) : flat.Find(k);
       const auto it = ref.find(k);
       ASSERT_EQ(got != nullptr, it != ref.end()) << "seed " << seed << " step " << step;
       if (got) ASSERT_EQ(*got, it->second) << "seed " << seed << " step " << step;
