@@ -34,10 +34,13 @@ bool CuttingRows(const Piece& p, const PolytopeGeometry& other, double margin,
   for (std::size_t i = 0; i < p.poly.size(); ++i) {
     const Halfspace& r = p.poly.row(i);
     const double sc = r.SignedDistance(other.centroid);
+    // Contains the other piece with room for a ball: the sphere's test first, the AABB's terms
+    // only where it does not settle the row.
+    const bool deep = sc < -margin;
+    if (deep && sc + other.radius < -kSure) continue;
     const double sm = r.SignedDistance(mid);
     const double reach = r.n.cwiseAbs().dot(half);  // Of the AABB along the normal.
-    const bool inside = sc + other.radius < -kSure || sm + reach < -kSure;
-    if (inside && sc < -margin) continue;  // Contains the other piece, with room for a ball.
+    if (deep && sm + reach < -kSure) continue;
     if (sc - other.radius > kSure || sm - reach > kSure) return false;  // Every vertex outside.
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
