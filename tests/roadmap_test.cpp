@@ -125,6 +125,70 @@ TEST(Roadmap, DoorsViaTheParentEqualDoorsOfThePair) {
   EXPECT_GT(adjacent, 20U);
 }
 
+// A batch's root-graph answers (DoorBuilder::UseRootGraph; the builder remembers the last
+// pair's roots' edge and its door-ball test of the last two leaves) equal those of the pairs
+// asked one at a time (nothing remembered between calls), bit for bit: pairs grouped by a shared
+// leaf (as a split's pieces against one neighbour), then in a shuffled order.
+TEST(Roadmap, RootGraphAnswersOfABatchEqualThoseOfSinglePairs) {
+  auto s = testing::BuildSmallRoadmap(5);
+  DynamicRoadmap& rm = *s.roadmap;
+  const int a = rm.AddObstacle();
+  const int b = rm.AddObstacle();
+  ASSERT_GT(rm.Place(a, Obb::FromYaw(Vec3(4, 4, 1.5), 0.4, Vec3(0.6, 0.5, 0.9))), 0U);
+  ASSERT_GT(rm.Place(b, Obb::FromYaw(Vec3(2.5, 5.5, 1.2), -0.3, Vec3(0.5, 0.7, 0.8))), 0U);
+  const Hierarchy& h = rm.hierarchy();
+  // The roots' graph by their own door LPs, each list ascending by neighbour.
+  const auto roots = static_cast<NodeId>(h.root_count());
+  std::vector<std::vector<GraphEdge>> root_edges(h.root_count());
+  DoorBuilder cold;
+  for (NodeId r = 0; r < roots; ++r)
+    for (NodeId q = r + 1; q < roots; ++q) {
+      GraphEdge e;
+      if (!cold.Compute(h, r, q, e)) continue;
+      root_edges[static_cast<std::size_t>(r)].push_back(e);
+      e.other = r;
+      root_edges[static_cast<std::size_t>(q)].push_back(e);
+    }
+  const std::vector<NodeId> leaves = h.Leaves();
+  std::vector<DoorPair> pairs;
+  for (NodeId n : leaves)
+    for (NodeId c : leaves)
+      if (c != n && h[c].parent != kNoNode &&
+          h[c].piece.geometry.aabb.Overlaps(h[n].piece.geometry.aabb, 0.5))
+        pairs.push_back({c, n, kNoNode});
+  ASSERT_GT(pairs.size(), 200U);
+  for (int order = 0; order < 2; ++order) {
+    if (order == 1) {
+      Rng rng(3);
+      for (std::size_t i = pairs.size() - 1; i > 0; --i)
+        std::swap(pairs[i], pairs[static_cast<std::size_t>(rng.Below(i + 1))]);
+    }
+    DoorBuilder batch, single;
+    batch.UseRootGraph(&root_edges);
+    single.UseRootGraph(&root_edges);
+    std::vector<GraphEdge> edges;
+    std::vector<std::uint8_t> found;
+    batch.ComputeMany(h, pairs, edges, found);
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      GraphEdge e;
+      const bool f = single.Compute(h, pairs[i].a, pairs[i].b, e);
+      ASSERT_EQ(f, found[i] != 0) << "order " << order << " pair " << i;
+      if (!f) continue;
+      EXPECT_EQ(edges[i].other, e.other);
+      EXPECT_EQ(edges[i].width, e.width);  // Bit for bit: the same path to the same door.
+      EXPECT_TRUE(edges[i].door == e.door);
+      EXPECT_EQ(edges[i].cost, e.cost);
+    }
+    const DoorBuilder::Counters cb = batch.counters(), cs = single.counters();
+    EXPECT_EQ(cb.from_roots, cs.from_roots);
+    EXPECT_EQ(cb.doors, cs.doors);
+    EXPECT_EQ(cb.lp_calls, cs.lp_calls);
+    // The root graph answered, with doors too (more doors than LPs: some are the roots' door).
+    EXPECT_GT(cb.from_roots, 0U);
+    EXPECT_GT(cb.doors, cb.lp_calls) << "no door came from the root graph";
+  }
+}
+
 TEST(Roadmap, BadInputIsAClearError) {
   auto s = testing::BuildSmallRoadmap(4);
   DynamicRoadmap& rm = *s.roadmap;
