@@ -17,6 +17,7 @@ option(DFSR_BUILD_BENCH "Build Google Benchmark micro-benchmarks" ON)
 
 include(cmake/DfsrWarnings.cmake)
 include(cmake/DfsrSanitizers.cmake)
+include(cmake/DfsrHotCode.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -37,11 +38,14 @@ endif()
 
 # Build facts recorded in every result file.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" DFSR_BUILD_TYPE_UPPER)
-set(DFSR_BUILD_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${DFSR_BUILD_TYPE_UPPER}}")
+list(JOIN DFSR_FP_FLAGS " " DFSR_FP_FLAGS_STR)
+list(JOIN DFSR_HOT_CODE_FLAGS " " DFSR_HOT_CODE_FLAGS_STR)
+set(DFSR_BUILD_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${DFSR_BUILD_TYPE_UPPER}} ${DFSR_FP_FLAGS_STR}")
 string(STRIP "${DFSR_BUILD_FLAGS}" DFSR_BUILD_FLAGS)
 if(DFSR_SANITIZER_FLAGS)
   string(APPEND DFSR_BUILD_FLAGS " ${DFSR_SANITIZER_FLAGS}")
 endif()
+string(APPEND DFSR_BUILD_FLAGS " [kernel, variants: ${DFSR_HOT_CODE_FLAGS_STR}]")
 
 add_subdirectory(kernel)
 add_subdirectory(variants)

@@ -6,6 +6,7 @@ target_include_directories(dfsr_variants PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(dfsr_variants PUBLIC dfsr_kernel)
 target_link_libraries(dfsr_variants PRIVATE embree Boost::headers)
 dfsr_warnings(dfsr_variants)
+dfsr_hot_code(dfsr_variants)
 
 # CGAL exact references, kept in few translation units (each takes ~25 s to compile).
 file(GLOB DFSR_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cgal/*.cpp)
