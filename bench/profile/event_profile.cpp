@@ -6,7 +6,8 @@
 // t_d's instructions alone (docs/MEASUREMENTS.md gives the commands).
 //
 //   dfsr_event_profile --scenario cluster_paper [--seed 1] [--ticks 20] [--cache FILE]
-//                      [--configs default,...] [--set SWITCH=0|1]... [--check] [--fingerprint]
+//                      [--configs default,...] [--set SWITCH=0|1]... [--threads N] [--check]
+//                      [--fingerprint]
 //
 // With --check, the incremental graph is compared with the graph rebuilt from scratch after
 // the last event and the roadmap must be the initial one once every obstacle has left. With
@@ -45,6 +46,7 @@ struct Args {
   std::string cache;
   std::vector<std::string> configs = {"default"};
   std::vector<std::pair<std::string, bool>> sets;
+  int threads = 1;  ///< The door builder's (DoorOptions::threads).
   bool check = false;
   bool fingerprint = false;
 };
@@ -52,7 +54,7 @@ struct Args {
 [[noreturn]] void Usage(const std::string& why) {
   std::cerr << "dfsr_event_profile: " << why
             << "\nusage: dfsr_event_profile [--scenario NAME] [--seed N] [--ticks N] [--cache "
-               "FILE] [--configs A,B] [--set SWITCH=0|1]... [--check] [--fingerprint]\n";
+               "FILE] [--configs A,B] [--set SWITCH=0|1]... [--threads N] [--check] [--fingerprint]\n";
   std::exit(2);
 }
 
@@ -86,6 +88,8 @@ Args Parse(int argc, char** argv) {
       a.ticks = std::stoi(v);
     else if (k == "--cache")
       a.cache = v;
+    else if (k == "--threads")
+      a.threads = std::stoi(v);
     else if (k == "--configs")
       a.configs = Split(v);
     else if (k == "--set") {
@@ -178,7 +182,9 @@ int main(int argc, char** argv) try {
   for (const std::string& name : a.configs) {
     bench::RunConfig cfg = bench::NamedConfig(name);
     for (const auto& [sw, on] : a.sets) bench::SwitchNamed(sw).set(cfg, on);
+    cfg.threads = a.threads;
     RoadmapOptions ropt = cfg.roadmap;
+    ropt.doors.threads = cfg.threads;  // As the scenario runner sets it.
     ropt.robot_radius = sc.robot_radius;
     ropt.query = variants::StabbingQueries().Create(cfg.variants[Seam::kQuery]);
     ropt.doors.point = variants::DoorPoints().Create(cfg.variants[Seam::kDoor]);
