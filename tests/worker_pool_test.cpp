@@ -15,31 +15,70 @@
 namespace dfsr {
 namespace {
 
-TEST(WorkerPool, VisitsEveryIndexOnceForAnyThreadCountAndGrain) {
+TEST(WorkerPool, VisitsEveryIndexOnceForAnyThreadCountGrainAndChunks) {
   for (int threads : {1, 2, 3}) {
     WorkerPool pool(threads);
     EXPECT_EQ(pool.size(), threads);
-    for (std::size_t grain : {std::size_t{1}, std::size_t{3}, WorkerPool::kDefaultGrain}) {
-      for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{1000}}) {
-        std::vector<std::atomic<int>> hits(n);
-        std::vector<std::atomic<int>> by_worker(static_cast<std::size_t>(threads));
-        pool.Run(
-            n,
-            [&](std::size_t i, int worker) {
-              ASSERT_GE(worker, 0);
-              ASSERT_LT(worker, threads);
-              hits[i].fetch_add(1);
-              by_worker[static_cast<std::size_t>(worker)].fetch_add(1);
-            },
-            grain);
-        for (std::size_t i = 0; i < n; ++i)
-          ASSERT_EQ(hits[i].load(), 1) << threads << " threads, grain " << grain << ", i " << i;
-        int total = 0;
-        for (const auto& w : by_worker) total += w.load();
-        EXPECT_EQ(total, static_cast<int>(n));
+    for (const WorkerPool::Chunks chunks :
+         {WorkerPool::Chunks::kFixed, WorkerPool::Chunks::kGuided})
+      for (std::size_t grain : {std::size_t{1}, std::size_t{3}, WorkerPool::kDefaultGrain}) {
+        for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{1000}}) {
+          std::vector<std::atomic<int>> hits(n);
+          std::vector<std::atomic<int>> by_worker(static_cast<std::size_t>(threads));
+          pool.Run(
+              n,
+              [&](std::size_t i, int worker) {
+                ASSERT_GE(worker, 0);
+                ASSERT_LT(worker, threads);
+                hits[i].fetch_add(1);
+                by_worker[static_cast<std::size_t>(worker)].fetch_add(1);
+              },
+              grain, chunks);
+          for (std::size_t i = 0; i < n; ++i)
+            ASSERT_EQ(hits[i].load(), 1) << threads << " threads, grain " << grain << ", i " << i;
+          int total = 0;
+          for (const auto& w : by_worker) total += w.load();
+          EXPECT_EQ(total, static_cast<int>(n));
+        }
       }
-    }
   }
+}
+
+TEST(WorkerPool, GuidedChunksAreFewLongRunsOfConsecutiveIndices) {
+  // 100 000 indices, grain 8, two threads: fixed chunks are 12 500 claims; guided ones take a
+  // quarter of what is left each (~32 claims). A worker's run of consecutive indices is one
+  // claim or more, so there are at most as many runs as claims.
+  constexpr std::size_t kN = 100000;
+  WorkerPool pool(2);
+  std::vector<int> owner(kN, -1);
+  std::atomic<bool> worker_came{false};
+  pool.Run(
+      kN,
+      [&](std::size_t i, int worker) {
+        owner[i] = worker;
+        if (worker != 0) worker_came.store(true);
+        // Both threads claim (fixed chunks would then give thousands of runs): the caller's
+        // first index waits for the worker, and every index takes a while (~10 ms in all).
+        if (i == 0)
+          while (!worker_came.load()) std::this_thread::yield();
+        volatile int spin = 0;
+        for (int k = 0; k < 100; ++k) spin = spin + k;
+      },
+      WorkerPool::kDefaultGrain, WorkerPool::Chunks::kGuided);
+  std::size_t runs = 1, shortest = kN, run = 1;
+  for (std::size_t i = 1; i < kN; ++i) {
+    if (owner[i] == owner[i - 1]) {
+      ++run;
+      continue;
+    }
+    shortest = std::min(shortest, run);
+    run = 1;
+    ++runs;
+  }
+  EXPECT_GE(runs, 2U);
+  EXPECT_LE(runs, 64U);
+  // Every claim but those at the very end holds more than the grain.
+  EXPECT_GE(shortest, WorkerPool::kDefaultGrain);
 }
 
 TEST(WorkerPool, ManyShortLoopsInARow) {
@@ -49,7 +88,9 @@ TEST(WorkerPool, ManyShortLoopsInARow) {
   for (int loop = 0; loop < 2000; ++loop) {
     const std::size_t n = 9 + static_cast<std::size_t>(loop % 50);
     std::vector<std::atomic<int>> hits(n);
-    pool.Run(n, [&](std::size_t i, int) { hits[i].fetch_add(1); });
+    pool.Run(
+        n, [&](std::size_t i, int) { hits[i].fetch_add(1); }, WorkerPool::kDefaultGrain,
+        loop % 2 == 0 ? WorkerPool::Chunks::kFixed : WorkerPool::Chunks::kGuided);
     for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "loop " << loop;
   }
 }

@@ -316,21 +316,31 @@ ChebyshevBall DoorBuilder::DoorLp(Scratch& s, NodeId lo, NodeId hi, const Vec3& 
 
 void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pairs,
                               std::vector<GraphEdge>& edges, std::vector<std::uint8_t>& found) {
+  // Every entry is written in the loop (by the thread that computes it, not cleared here
+  // first: that was a serial pass over ~150 bytes a pair whose lines then moved to a worker).
   edges.resize(pairs.size());
-  found.assign(pairs.size(), 0);
+  found.resize(pairs.size());
   for (Scratch& s : scratch_) s.via = s.via_other = kNoNode;  // Ids are recycled between calls.
   // The warm-start memory is read during the batch and written after it, in pair order: the
   // doors do not depend on the thread count.
-  warm_results_.assign(warm_active_ ? pairs.size() : 0, WarmResult{});
+  if (warm_active_) warm_results_.resize(pairs.size());
   auto one = [&](std::size_t i, int worker) {
     const DoorPair& p = pairs[i];
-    found[i] = ComputeWith(scratch_[static_cast<std::size_t>(worker)], h, p.a, p.b, p.via, edges[i],
-                           warm_active_ ? &warm_results_[i] : nullptr)
-                   ? 1
-                   : 0;
+    WarmResult* warm = nullptr;
+    if (warm_active_) {
+      warm = &warm_results_[i];
+      warm->valid = false;  // Set again if the pair's door LP or certificate has an outcome.
+    }
+    found[i] =
+        ComputeWith(scratch_[static_cast<std::size_t>(worker)], h, p.a, p.b, p.via, edges[i], warm)
+            ? 1
+            : 0;
   };
-  pool_->Run(pairs.size(), one);
-  for (const WarmResult& r : warm_results_) Remember(r);
+  // Guided chunks: a batch is ~1-4 k pairs of ~0.5 us each, and fixed chunks of 8 made the two
+  // threads meet on the pool's counters and on the lines of `found` every few microseconds.
+  pool_->Run(pairs.size(), one, WorkerPool::kDefaultGrain, WorkerPool::Chunks::kGuided);
+  if (warm_active_)
+    for (std::size_t i = 0; i < pairs.size(); ++i) Remember(warm_results_[i]);
 }
 
 bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via,

@@ -40,11 +40,25 @@ WorkerPool::~WorkerPool() {
   for (std::thread& t : workers_) t.join();
 }
 
+bool WorkerPool::Claim(std::size_t& begin, std::size_t& end) {
+  if (!guided_) {
+    begin = next_.fetch_add(grain_, std::memory_order_relaxed);
+    if (begin >= n_) return false;
+    end = std::min(n_, begin + grain_);
+    return true;
+  }
+  const std::size_t share = 2 * static_cast<std::size_t>(size());
+  begin = next_.load(std::memory_order_relaxed);
+  do {
+    if (begin >= n_) return false;
+    end = begin + std::min(n_ - begin, std::max(grain_, (n_ - begin) / share));
+  } while (!next_.compare_exchange_weak(begin, end, std::memory_order_relaxed));
+  return true;
+}
+
 void WorkerPool::Drain(int worker) {
-  while (true) {
-    const std::size_t begin = next_.fetch_add(grain_, std::memory_order_relaxed);
-    if (begin >= n_) return;
-    const std::size_t end = std::min(n_, begin + grain_);
+  std::size_t begin = 0, end = 0;
+  while (Claim(begin, end)) {
     for (std::size_t i = begin; i < end; ++i) {
       try {
         (*fn_)(i, worker);
@@ -74,7 +88,7 @@ void WorkerPool::WorkerLoop(int worker) {
 }
 
 void WorkerPool::Run(std::size_t n, const std::function<void(std::size_t, int)>& fn,
-                     std::size_t grain) {
+                     std::size_t grain, Chunks chunks) {
   if (grain == 0) throw Error("WorkerPool::Run: grain must be >= 1");
   // Refused on every path, inline ones included, so that code does not work at one thread
   // count and fail at another.
@@ -104,6 +118,7 @@ void WorkerPool::Run(std::size_t n, const std::function<void(std::size_t, int)>&
   WaitUntil([&] { return busy_.load(std::memory_order_acquire) == 0; });
   n_ = n;
   grain_ = grain;
+  guided_ = chunks == Chunks::kGuided;
   fn_ = &fn;
   error_ = nullptr;
   done_.store(0, std::memory_order_relaxed);

@@ -29,16 +29,24 @@ class WorkerPool {
 
   /// Threads, the caller included.
   int size() const { return static_cast<int>(workers_.size()) + 1; }
+  /// How a loop's indices are claimed. kFixed: `grain` at a time (1 for long iterations of
+  /// varying cost: the best balance). kGuided: a claim takes an equal share of what is left,
+  /// unclaimed / (2 size()), never less than `grain`: a loop of n short iterations costs
+  /// ~2 size() log(n) claims, not n / grain, so the threads rarely meet on the shared counters
+  /// or on neighbouring output, and each works through long runs of consecutive indices.
+  enum class Chunks { kFixed, kGuided };
+
   /// Calls fn(i, worker) once for every i in [0, n), worker in [0, size()), and returns when
   /// all calls are done; the caller is worker 0. Which worker takes which i is not fixed: fn's
   /// result for i must not depend on the worker (give each worker its own scratch). Workers
-  /// claim `grain` consecutive indices at a time (>= 1): large for short iterations (less
-  /// contention), 1 for long ones (balance); a loop of at most `grain` indices runs on the
-  /// caller alone. The first exception thrown by fn is rethrown here, after the loop (the
-  /// other iterations still run). Throws dfsr::Error, for any thread count, if called while
-  /// a loop of this pool is running (from inside fn, or from another thread).
+  /// claim consecutive indices, `grain` (>= 1) at a time or more (`chunks`): large for short
+  /// iterations (less contention), 1 for long ones (balance); a loop of at most `grain`
+  /// indices runs on the caller alone. The first exception thrown by fn is rethrown here,
+  /// after the loop (the other iterations still run). Throws dfsr::Error, for any thread
+  /// count, if called while a loop of this pool is running (from inside fn, or from another
+  /// thread).
   void Run(std::size_t n, const std::function<void(std::size_t, int)>& fn,
-           std::size_t grain = kDefaultGrain);
+           std::size_t grain = kDefaultGrain, Chunks chunks = Chunks::kFixed);
 
   /// Run's default grain: suits loops of LPs of a few microseconds each.
   static constexpr std::size_t kDefaultGrain = 8;
@@ -46,6 +54,8 @@ class WorkerPool {
  private:
   void WorkerLoop(int worker);
   void Drain(int worker);
+  /// Claims the next indices: false when none is left.
+  bool Claim(std::size_t& begin, std::size_t& end);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
@@ -58,6 +68,7 @@ class WorkerPool {
   std::atomic<bool> running_{false};  ///< A loop is running: Run refuses a second one.
   std::size_t n_ = 0;
   std::size_t grain_ = kDefaultGrain;
+  bool guided_ = false;
   const std::function<void(std::size_t, int)>* fn_ = nullptr;
   std::exception_ptr error_;
   std::mutex error_mutex_;
