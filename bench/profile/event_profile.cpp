@@ -52,9 +52,10 @@ struct Args {
 };
 
 [[noreturn]] void Usage(const std::string& why) {
-  std::cerr << "dfsr_event_profile: " << why
-            << "\nusage: dfsr_event_profile [--scenario NAME] [--seed N] [--ticks N] [--cache "
-               "FILE] [--configs A,B] [--set SWITCH=0|1]... [--threads N] [--check] [--fingerprint]\n";
+  std::cerr
+      << "dfsr_event_profile: " << why
+      << "\nusage: dfsr_event_profile [--scenario NAME] [--seed N] [--ticks N] [--cache "
+         "FILE] [--configs A,B] [--set SWITCH=0|1]... [--threads N] [--check] [--fingerprint]\n";
   std::exit(2);
 }
 
