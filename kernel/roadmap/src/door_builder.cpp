@@ -320,8 +320,10 @@ ChebyshevBall DoorBuilder::DoorLp(Scratch& s, NodeId lo, NodeId hi, const Vec3& 
 
 void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pairs,
                               std::vector<GraphEdge>& edges, std::vector<std::uint8_t>& found) {
+  // Every entry is written in the loop (by the thread that computes it, not cleared here
+  // first: that was a serial pass over ~150 bytes a pair whose lines then moved to a worker).
   edges.resize(pairs.size());
-  found.assign(pairs.size(), 0);
+  found.resize(pairs.size());
   for (Scratch& s : scratch_) {  // Ids are recycled between calls.
     s.via = s.via_other = kNoNode;
     s.root_memo = {};
@@ -337,7 +339,9 @@ void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pair
                    ? 1
                    : 0;
   };
-  pool_->Run(pairs.size(), one);
+  // Guided chunks: a batch is ~1-4 k pairs of ~0.5 us each, and fixed chunks of 8 made the two
+  // threads meet on the pool's counters and on the lines of `found` every few microseconds.
+  pool_->Run(pairs.size(), one, WorkerPool::kDefaultGrain, WorkerPool::Chunks::kGuided);
   for (const WarmResult& r : warm_results_)
     if (r.valid) Remember(r);
 }
