@@ -363,6 +363,35 @@ TEST(Lp, SeidelDoorLpWithNoiseInTheProjectedObjective) {
   EXPECT_EQ(bad, 0);
 }
 
+// A random LP in 1-4 variables with a strictly feasible point `centre` (up to max_rows - 1
+// unit rows at offsets 0-3 from it): with `degenerate`, every third row passes through the
+// centre and every fifth is duplicated; with `zero_a_cost`, one cost component is 0.
+struct LpAroundAPoint {
+  int dim = 0;
+  LpVec centre = LpVec::Zero(), c = LpVec::Zero();
+  std::vector<LpRow> rows;
+};
+LpAroundAPoint DrawLpAroundAPoint(Rng& rng, int max_rows, bool degenerate, bool zero_a_cost) {
+  LpAroundAPoint lp;
+  lp.dim = 1 + static_cast<int>(rng.Below(4));
+  const int m = static_cast<int>(rng.Below(static_cast<std::uint64_t>(max_rows)));
+  for (int j = 0; j < lp.dim; ++j) {
+    lp.centre[j] = rng.Uniform(-5, 5);
+    lp.c[j] = rng.Uniform(-1, 1);
+  }
+  if (zero_a_cost) lp.c[static_cast<int>(rng.Below(static_cast<std::uint64_t>(lp.dim)))] = 0.0;
+  for (int i = 0; i < m; ++i) {
+    LpRow r;
+    for (int j = 0; j < lp.dim; ++j) r.a[j] = rng.Uniform(-1, 1);
+    if (r.a.norm() < 1e-3) continue;
+    r.a /= r.a.norm();
+    r.b = r.a.dot(lp.centre) + (degenerate && i % 3 == 0 ? 0.0 : rng.Uniform(0.0, 3.0));
+    lp.rows.push_back(r);
+    if (degenerate && i % 5 == 0) lp.rows.push_back(r);
+  }
+  return lp;
+}
+
 // The active-set method against Seidel's on random LPs in every dimension with a feasible
 // start: the same optimal value (optima may differ where they are not unique).
 TEST(LpFrom, AgreesWithSeidelOnRandomLps) {
@@ -370,25 +399,7 @@ TEST(LpFrom, AgreesWithSeidelOnRandomLps) {
   LpWorkspace ws, ws2;
   int compared = 0, gave_up = 0;
   for (int trial = 0; trial < 4000; ++trial) {
-    const int dim = 1 + static_cast<int>(rng.Below(4));
-    const int m = static_cast<int>(rng.Below(40));
-    LpVec centre = LpVec::Zero(), c = LpVec::Zero();
-    for (int j = 0; j < dim; ++j) {
-      centre[j] = rng.Uniform(-5, 5);
-      c[j] = rng.Uniform(-1, 1);
-    }
-    if (trial % 7 == 0) c[static_cast<int>(rng.Below(static_cast<std::uint64_t>(dim)))] = 0.0;
-    std::vector<LpRow> rows;
-    for (int i = 0; i < m; ++i) {
-      LpRow r;
-      for (int j = 0; j < dim; ++j) r.a[j] = rng.Uniform(-1, 1);
-      if (r.a.norm() < 1e-3) continue;
-      r.a /= r.a.norm();
-      // Some rows through a common point (degenerate vertices), the rest at random offsets.
-      r.b = r.a.dot(centre) + (i % 3 == 0 ? 0.0 : rng.Uniform(0.0, 3.0));
-      rows.push_back(r);
-      if (i % 5 == 0) rows.push_back(r);  // Duplicates.
-    }
+    const auto [dim, centre, c, rows] = DrawLpAroundAPoint(rng, 40, true, trial % 7 == 0);
     Rng order(static_cast<std::uint64_t>(trial));
     const LpResult seidel = SolveLp(dim, c, rows, order, ws);
     const LpResult from = SolveLpFrom(dim, c, rows, centre, ws2);
@@ -419,22 +430,7 @@ TEST(LpFrom, BoxRowsWithoutDotProductsAsOrdinaryRows) {
   options.bound = 8.0;  // Small: the optimum lies on the box in many trials.
   int on_box = 0, compared = 0;
   for (int trial = 0; trial < 4000; ++trial) {
-    const int dim = 1 + static_cast<int>(rng.Below(4));
-    const int m = static_cast<int>(rng.Below(12));
-    LpVec centre = LpVec::Zero(), c = LpVec::Zero();
-    for (int j = 0; j < dim; ++j) {
-      centre[j] = rng.Uniform(-5, 5);
-      c[j] = rng.Uniform(-1, 1);
-    }
-    std::vector<LpRow> rows;
-    for (int i = 0; i < m; ++i) {
-      LpRow r;
-      for (int j = 0; j < dim; ++j) r.a[j] = rng.Uniform(-1, 1);
-      if (r.a.norm() < 1e-3) continue;
-      r.a /= r.a.norm();
-      r.b = r.a.dot(centre) + rng.Uniform(0.0, 3.0);
-      rows.push_back(r);
-    }
+    const auto [dim, centre, c, rows] = DrawLpAroundAPoint(rng, 12, false, false);
     std::vector<LpRow> with_box = rows;
     for (const LpRow& r : BoxRows(dim, options.bound)) with_box.push_back(r);
     const LpResult plain = SolveLpFrom(dim, c, rows, centre, ws, options);
