@@ -320,8 +320,8 @@ ChebyshevBall DoorBuilder::DoorLp(Scratch& s, NodeId lo, NodeId hi, const Vec3& 
 
 void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pairs,
                               std::vector<GraphEdge>& edges, std::vector<std::uint8_t>& found) {
-  // Every entry is written in the loop (by the thread that computes it, not cleared here
-  // first: that was a serial pass over ~150 bytes a pair whose lines then moved to a worker).
+  // Every entry of edges, found and warm_results_ is written in the loop, by the thread that
+  // computes it (clearing them here first was a serial pass over ~150 bytes a pair).
   edges.resize(pairs.size());
   found.resize(pairs.size());
   for (Scratch& s : scratch_) {  // Ids are recycled between calls.
