@@ -120,66 +120,97 @@ class Clipper {
     const std::size_t nv = in.verts.size();
     dist_.resize(nv);
     side_.resize(nv);
+    // Raw pointers and sizes taken once: the writes below (through `out`) could otherwise
+    // alias `in`'s vector headers, and the compiler reloads them per element.
+    const Vec3* const iv = in.verts.data();
+    double* const dist = dist_.data();
+    signed char* const side = side_.data();
     int n_out = 0, n_in = 0;
     for (std::size_t v = 0; v < nv; ++v) {
-      const double s = h.n.dot(in.verts[v]) - h.d;
-      dist_[v] = s;
+      const double s = h.n.dot(iv[v]) - h.d;
+      dist[v] = s;
       // -1 inside, 0 on the plane (within tol), +1 beyond: the loop below tests these.
-      const signed char side = s > tol ? 1 : (s < -tol ? -1 : 0);
-      side_[v] = side;
-      n_out += side > 0 ? 1 : 0;
-      n_in += side < 0 ? 1 : 0;
+      const signed char sv = s > tol ? 1 : (s < -tol ? -1 : 0);
+      side[v] = sv;
+      n_out += sv > 0 ? 1 : 0;
+      n_in += sv < 0 ? 1 : 0;
     }
     if (n_out == 0) return Result::kUnchanged;
     if (n_in == 0) return Result::kEmpty;
 
-    out.Clear();
+    // `out`'s arrays are resized, not cleared: every entry read below is written first, and
+    // a resize that does not grow writes nothing.
+    out.all_used = false;
+    out.extent = 0.0;
     cut_.clear();
     cross_.clear();
-    touched_.clear();
     remap_.resize(nv);
+    cross_head_.resize(nv);
+    int* const remap = remap_.data();
+    // The output's vertices: the kept ones, then at most one crossing per loop entry (an
+    // edge is two entries), written through a pointer into a buffer sized once, trimmed after.
+    out.verts.resize(nv + in.idx.size());
+    out_verts_ = out.verts.data();
+    n_out_verts_ = 0;
     for (std::size_t v = 0; v < nv; ++v) {
-      if (side_[v] > 0) {
-        remap_[v] = -1;
+      if (side[v] > 0) {
+        remap[v] = -1;
+        cross_head_[v] = -1;  // No crossing found on this beyond vertex's edges yet.
         continue;
       }
-      remap_[v] = static_cast<int>(out.verts.size());
-      if (side_[v] == 0) cut_.push_back(remap_[v]);
-      out.verts.push_back(in.verts[v]);
+      remap[v] = n_out_verts_;
+      if (side[v] == 0) cut_.push_back(n_out_verts_);
+      out_verts_[n_out_verts_++] = iv[v];
     }
 
     // Sutherland-Hodgman on every face, into raw loops (crossings not yet merged). An edge
     // emits at most its first vertex and a crossing, so the loops fit in twice the input's;
-    // they are written through a pointer and the buffer trimmed after.
+    // they are written through a pointer and the buffer trimmed after. The faces and their
+    // touched flags likewise (one slot per input face, and one for the cut face).
+    const std::size_t nf = in.faces.size();
     out.idx.resize(2 * in.idx.size());
+    out.faces.resize(nf + 1);
+    touched_.resize(nf);
     int* const base = out.idx.data();
     int* w = base;
-    const signed char* side = side_.data();
-    const int* remap = remap_.data();
-    for (std::size_t fi = 0; fi < in.faces.size(); ++fi) {
-      const FaceRef& f = in.faces[fi];
+    const FaceRef* const in_faces = in.faces.data();
+    const int* const in_idx = in.idx.data();
+    FaceRef* const out_faces = out.faces.data();
+    char* const touched_of = touched_.data();
+    for (std::size_t fi = 0; fi < nf; ++fi) {
+      const FaceRef& f = in_faces[fi];
       int* const start = w;
-      const int* loop = in.idx.data() + f.off;
-      bool touched = false;
+      const int* const loop = in_idx + f.off;
+      const int cnt = f.cnt;
+      int touched = 0;
       int last = -1;  // The loop's last vertex: a vertex is not emitted twice in a row.
       auto emit = [&](int v) {
         if (v == last) return;
         *w++ = v;
         last = v;
       };
-      for (int t = 0; t < f.cnt; ++t) {
-        const int p = loop[t];
-        const int q = t + 1 < f.cnt ? loop[t + 1] : loop[0];
-        const int sp = side[p];
+      // Edge (p, q): p if not beyond, then the crossing if the edge crosses. The side of q
+      // is carried to the next edge; the closing edge (last, first) is taken after the loop.
+      auto edge = [&](int p, int sp, int q, int sq) {
         if (sp <= 0) emit(remap[p]);
-        touched = touched || sp >= 0;
-        if (sp * side[q] < 0) emit(Crossing(in, p, q, static_cast<int>(fi), out));
+        touched |= sp >= 0 ? 1 : 0;
+        if (sp * sq < 0) emit(Crossing(in, p, q, static_cast<int>(fi)));
+      };
+      int p = loop[0];
+      int sp = side[p];
+      for (int t = 1; t < cnt; ++t) {
+        const int q = loop[t];
+        const int sq = side[q];
+        edge(p, sp, q, sq);
+        p = q;
+        sp = sq;
       }
-      out.faces.push_back(
-          {f.row, static_cast<int>(start - base), static_cast<int>(w - start), f.plane});
-      touched_.push_back(touched ? 1 : 0);
+      edge(p, sp, loop[0], side[loop[0]]);
+      out_faces[fi] = {f.row, static_cast<int>(start - base), static_cast<int>(w - start), f.plane};
+      touched_of[fi] = static_cast<char>(touched);
     }
     out.idx.resize(static_cast<std::size_t>(w - base));
+    out.verts.resize(static_cast<std::size_t>(n_out_verts_));
     const bool merged = PlaceAndMergeCrossings(in, h, out);
     // The first-triangle bound of KeepFace, for loops that are convex and planar to rounding:
     // not after a merge (a vertex moved by up to merge_tol) and not without the extent.
@@ -190,30 +221,32 @@ class Clipper {
 
     // Compact the loops in place through the merge map, dropping degenerate faces. Without a
     // merge every loop is already free of repeats (each vertex and each crossing is emitted
-    // once per face), so it only moves down.
+    // once per face), so it only moves down. A face keeps its slot's plane and row; only its
+    // loop's place and length change, and it moves down only after a face was dropped.
+    int* const idx = out.idx.data();
     int write = 0;
     std::size_t kept = 0;
     bool lost_vertices = false;  // A face with vertices was dropped.
-    for (std::size_t k = 0; k < out.faces.size(); ++k) {
-      const FaceRef f = out.faces[k];
+    for (std::size_t k = 0; k < nf; ++k) {
+      const int off = out_faces[k].off;
+      const int cnt = out_faces[k].cnt;
       const int start = write;
       if (!merged) {
-        if (f.off != write) std::copy_n(out.idx.begin() + f.off, f.cnt, out.idx.begin() + write);
-        write += f.cnt;
+        if (off != write) std::copy_n(idx + off, cnt, idx + write);
+        write += cnt;
       } else {
-        for (int t = 0; t < f.cnt; ++t) {
-          const int v =
-              alias_[static_cast<std::size_t>(out.idx[static_cast<std::size_t>(f.off + t)])];
-          if (write > start && out.idx[static_cast<std::size_t>(write - 1)] == v) continue;
-          out.idx[static_cast<std::size_t>(write++)] = v;
+        for (int t = 0; t < cnt; ++t) {
+          const int v = alias_[static_cast<std::size_t>(idx[off + t])];
+          if (write > start && idx[write - 1] == v) continue;
+          idx[write++] = v;
         }
-        if (write - start >= 2 && out.idx[static_cast<std::size_t>(write - 1)] ==
-                                      out.idx[static_cast<std::size_t>(start)]) {
-          --write;
-        }
+        if (write - start >= 2 && idx[write - 1] == idx[start]) --write;
       }
-      if (KeepFace(out, start, write - start, touched_[k] != 0)) {
-        out.faces[kept++] = {f.row, start, write - start, f.plane};
+      if (KeepFace(out, start, write - start, touched_of[k] != 0)) {
+        if (kept != k) out_faces[kept] = out_faces[k];
+        out_faces[kept].off = start;
+        out_faces[kept].cnt = write - start;
+        ++kept;
       } else {
         lost_vertices = lost_vertices || write > start;
         write = start;
@@ -235,27 +268,33 @@ class Clipper {
     int a, b;    // Edge endpoints in `in`, a < b.
     int v;       // Vertex in `out`.
     int f1, f2;  // The edge's faces in `in` (f2 = -1 until the second face is seen).
+    int next;    // The previous crossing on an edge of the same beyond vertex, or -1.
   };
 
   // The vertex where edge (p, q) of face `face` crosses the plane, shared by both faces of the
-  // edge. Placed by interpolation here; PlaceAndMergeCrossings refines it.
-  int Crossing(const Shape& in, int p, int q, int face, Shape& out) {
+  // edge. Placed by interpolation here; PlaceAndMergeCrossings refines it. Looked up among
+  // the crossings on the edges of the edge's beyond vertex (a handful), numbered in the order
+  // first found.
+  int Crossing(const Shape& in, int p, int q, int face) {
     const int a = std::min(p, q), b = std::max(p, q);
-    for (Cross& c : cross_) {
-      if (c.a == a && c.b == b) {
-        c.f2 = face;
-        return c.v;
-      }
-    }
     // Interpolate from the inside endpoint, so the result does not depend on the direction.
     const int i = dist_[static_cast<std::size_t>(a)] < 0.0 ? a : b;
     const int o = i == a ? b : a;
+    int& head = cross_head_[static_cast<std::size_t>(o)];
+    for (int c = head; c >= 0; c = cross_[static_cast<std::size_t>(c)].next) {
+      Cross& x = cross_[static_cast<std::size_t>(c)];
+      if (x.a == a && x.b == b) {
+        x.f2 = face;
+        return x.v;
+      }
+    }
     const double si = dist_[static_cast<std::size_t>(i)];
     const double so = dist_[static_cast<std::size_t>(o)];
     const Vec3& vi = in.verts[static_cast<std::size_t>(i)];
-    const int v = static_cast<int>(out.verts.size());
-    out.verts.push_back(vi + (si / (si - so)) * (in.verts[static_cast<std::size_t>(o)] - vi));
-    cross_.push_back({a, b, v, face, -1});
+    const int v = n_out_verts_++;
+    out_verts_[v] = vi + (si / (si - so)) * (in.verts[static_cast<std::size_t>(o)] - vi);
+    cross_.push_back({a, b, v, face, -1, head});
+    head = static_cast<int>(cross_.size()) - 1;
     return v;
   }
 
@@ -357,6 +396,9 @@ class Clipper {
   std::vector<int> alias_;
   std::vector<char> touched_;
   std::vector<Cross> cross_;
+  std::vector<int> cross_head_;  // Per beyond vertex of `in`: its latest crossing, or -1.
+  Vec3* out_verts_ = nullptr;    // The output's vertex buffer during a clip, and its fill.
+  int n_out_verts_ = 0;
   std::vector<std::pair<double, int>> sort_;
 };
 
