@@ -25,6 +25,8 @@ struct Shape {
   std::vector<int> idx;
   /// Every vertex is on some face loop: Finish keeps them all, in order, without renumbering.
   bool all_used = false;
+  /// The loops lie one after another from idx[0] and fill it (as Clip and MakeBox lay them).
+  bool packed = false;
   /// An upper bound on the distance between two vertices of any clip of this shape (its own
   /// vertices and the crossings placed on its edges), or 0 if unknown; see Clipper::KeepFace.
   double extent = 0.0;
@@ -34,6 +36,7 @@ struct Shape {
     faces.clear();
     idx.clear();
     all_used = false;
+    packed = false;
     extent = 0.0;
   }
 };
@@ -56,6 +59,7 @@ void MakeBox(const Vec3& lo, const Vec3& hi, int row0, int step, Shape& s) {
     s.idx.insert(s.idx.end(), kLoops[k], kLoops[k] + 4);
   }
   s.all_used = true;
+  s.packed = true;
 }
 
 // Twice the area of a loop (the length of its Newell vector, taken about the first vertex so
@@ -123,11 +127,12 @@ class Clipper {
     // Raw pointers and sizes taken once: the writes below (through `out`) could otherwise
     // alias `in`'s vector headers, and the compiler reloads them per element.
     const Vec3* const iv = in.verts.data();
+    const Halfspace plane = h;  // A local: the stores to side[] (chars) may alias h.
     double* const dist = dist_.data();
     signed char* const side = side_.data();
     int n_out = 0, n_in = 0;
     for (std::size_t v = 0; v < nv; ++v) {
-      const double s = h.n.dot(iv[v]) - h.d;
+      const double s = plane.n.dot(iv[v]) - plane.d;
       dist[v] = s;
       // -1 inside, 0 on the plane (within tol), +1 beyond: the loop below tests these.
       const signed char sv = s > tol ? 1 : (s < -tol ? -1 : 0);
@@ -141,6 +146,7 @@ class Clipper {
     // `out`'s arrays are resized, not cleared: every entry read below is written first, and
     // a resize that does not grow writes nothing.
     out.all_used = false;
+    out.packed = false;
     out.extent = 0.0;
     cut_.clear();
     cross_.clear();
@@ -259,6 +265,7 @@ class Clipper {
     // Every kept vertex of `in` is on a face it kept, and every unmerged crossing on the face
     // that found it: all are used unless a face was dropped or a crossing merged.
     out.all_used = in.all_used && !merged && !lost_vertices && !opt_->always_renumber;
+    out.packed = true;  // Compacted from idx[0] above, the cut face's loop appended.
     if (out.faces.size() < 4) return Result::kEmpty;
     return Result::kClipped;
   }
@@ -301,14 +308,14 @@ class Clipper {
   // Puts every crossing on the common point of its two face planes and the clip plane (when
   // well conditioned and consistent with the interpolation), then merges crossings within
   // merge_tol of an on-plane vertex or of an earlier crossing. cut_ ends as the distinct
-  // on-plane vertices; alias_ maps every out vertex to its representative. True if any
-  // crossing was merged.
+  // on-plane vertices; alias_ maps every out vertex to its representative (made only when a
+  // crossing is merged). True if any crossing was merged.
   bool PlaceAndMergeCrossings(const Shape& in, const Halfspace& h, Shape& out) {
     bool merged = false;
-    alias_.resize(out.verts.size());
-    for (std::size_t v = 0; v < alias_.size(); ++v) alias_[v] = static_cast<int>(v);
+    const double merge2 = opt_->merge_tol * opt_->merge_tol;
+    Vec3* const ov = out.verts.data();
     for (const Cross& c : cross_) {
-      Vec3& pt = out.verts[static_cast<std::size_t>(c.v)];
+      Vec3& pt = ov[c.v];
       Vec3 exact;
       if (c.f2 >= 0 &&
           ThreePlanePoint(in.faces[static_cast<std::size_t>(c.f1)].plane,
@@ -316,15 +323,24 @@ class Clipper {
           (exact - pt).squaredNorm() <= 1e-12 * (1.0 + pt.squaredNorm())) {
         pt = exact;
       }
-      const double merge2 = opt_->merge_tol * opt_->merge_tol;
+      int rep = c.v;
       for (int k : cut_) {
-        if ((out.verts[static_cast<std::size_t>(k)] - pt).squaredNorm() <= merge2) {
-          alias_[static_cast<std::size_t>(c.v)] = k;
-          merged = true;
+        if ((ov[k] - pt).squaredNorm() <= merge2) {
+          rep = k;
           break;
         }
       }
-      if (alias_[static_cast<std::size_t>(c.v)] == c.v) cut_.push_back(c.v);
+      if (rep == c.v) {
+        cut_.push_back(c.v);
+        continue;
+      }
+      // The merge map is read only after a merge: made (the identity) at the first one.
+      if (!merged) {
+        alias_.resize(out.verts.size());
+        for (std::size_t v = 0; v < alias_.size(); ++v) alias_[v] = static_cast<int>(v);
+        merged = true;
+      }
+      alias_[static_cast<std::size_t>(c.v)] = rep;
     }
     return merged;
   }
@@ -407,19 +423,25 @@ class Clipper {
 PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
   PolytopeGeometry g;
   if (s.faces.size() < 4) return g;
-  std::size_t loop_size = 0;
-  bool packed = true;  // The loops lie one after another from idx[0], as Finish lays them.
-  for (const FaceRef& f : s.faces) {
-    packed = packed && static_cast<std::size_t>(f.off) == loop_size;
-    loop_size += static_cast<std::size_t>(f.cnt);
+  const std::size_t nf = s.faces.size();
+  const FaceRef* const faces = s.faces.data();
+  bool packed = s.packed;  // Else: do the loops lie one after another from idx[0]?
+  std::size_t loop_size = s.idx.size();
+  if (!packed) {
+    loop_size = 0;
+    packed = true;
+    for (std::size_t k = 0; k < nf; ++k) {
+      packed = packed && static_cast<std::size_t>(faces[k].off) == loop_size;
+      loop_size += static_cast<std::size_t>(faces[k].cnt);
+    }
+    packed = packed && loop_size == s.idx.size();
   }
-  packed = packed && loop_size == s.idx.size();
-  g.faces.resize(s.faces.size());
+  g.faces.resize(nf);
   if (s.all_used && packed) {  // Nothing to drop or renumber: the shape's own arrays.
     g.vertices = s.verts;
     g.loops = s.idx;
-    for (std::size_t k = 0; k < s.faces.size(); ++k)
-      g.faces[k] = {s.faces[k].row, s.faces[k].off, s.faces[k].cnt};
+    PolytopeFace* const out_faces = g.faces.data();
+    for (std::size_t k = 0; k < nf; ++k) out_faces[k] = {faces[k].row, faces[k].off, faces[k].cnt};
   } else {
     thread_local std::vector<int> remap;
     remap.assign(s.verts.size(), -1);
@@ -528,9 +550,13 @@ void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& 
   // A geometry from Finish uses every vertex, but one given to Clip need not.
   thread_local std::vector<char> used;
   used.assign(s.verts.size(), 0);
-  for (const FaceRef& f : s.faces)
-    for (int t = 0; t < f.cnt; ++t)
-      used[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])] = 1;
+  char* const mark = used.data();  // Locals: a char store may alias anything else.
+  const int* const idx = s.idx.data();
+  for (const FaceRef& f : s.faces) {
+    const int* const loop = idx + f.off;
+    const int cnt = f.cnt;
+    for (int t = 0; t < cnt; ++t) mark[loop[t]] = 1;
+  }
   s.all_used = std::find(used.begin(), used.end(), 0) == used.end();
 }
 
