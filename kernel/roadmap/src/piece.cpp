@@ -8,18 +8,26 @@ namespace {
 Piece Compact(const Polytope& rows, PolytopeGeometry geometry, const Halfspace* extra = nullptr) {
   Piece out;
   if (geometry.empty()) return out;
-  const std::size_t m = rows.size() + (extra ? 1 : 0);
+  const std::size_t n = rows.size();
+  const std::size_t m = n + (extra ? 1 : 0);
   thread_local std::vector<int> remap;
   remap.assign(m, -1);
-  for (const auto& f : geometry.faces)
-    if (f.row >= 0) remap[static_cast<std::size_t>(f.row)] = 0;
-  out.poly.Reserve(geometry.faces.size());
+  // Through local pointers and sizes: the loops' stores (ints) could otherwise alias the
+  // vectors' contents the compiler would reload.
+  int* const r = remap.data();
+  PolytopeFace* const faces = geometry.faces.data();
+  const std::size_t nf = geometry.faces.size();
+  for (std::size_t k = 0; k < nf; ++k)
+    if (faces[k].row >= 0) r[faces[k].row] = 0;
+  out.poly.Reserve(nf);  // One face per kept row.
+  const Halfspace* const src = rows.rows().data();
+  int next = 0;
   for (std::size_t i = 0; i < m; ++i) {
-    if (remap[i] < 0) continue;
-    remap[i] = static_cast<int>(out.poly.size());
-    out.poly.AddUnitRow(i < rows.size() ? rows.row(i) : *extra);
+    if (r[i] < 0) continue;
+    r[i] = next++;
+    out.poly.AddUnitRow(i < n ? src[i] : *extra);
   }
-  for (auto& f : geometry.faces) f.row = remap[static_cast<std::size_t>(f.row)];
+  for (std::size_t k = 0; k < nf; ++k) faces[k].row = r[faces[k].row];
   out.geometry = std::move(geometry);
   return out;
 }
