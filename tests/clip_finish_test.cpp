@@ -6,7 +6,9 @@
 // polytope), and on geometries Finish would not make (an unused vertex, a repeated one). And
 // against the polytope built from scratch with the cut as one more row, to within rounding.
 // And the first-triangle bound that passes wide faces without measuring their area, against
-// the reference that always measures it (GeometryOptions::always_twice_area).
+// the reference that always measures it (GeometryOptions::always_twice_area). And a pinned
+// hash of every bit the clip, Finish and Piece's compaction give on random polytopes, for
+// rewrites of the one path that have no reference path to compare with.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "dfsr/geometry/polytope_geometry.hpp"
+#include "dfsr/roadmap/piece.hpp"
 #include "random_polytopes.hpp"
 #include "support/same_bits.hpp"
 
@@ -167,6 +170,95 @@ TEST(ClipFinish, FirstTriangleSameVerdictsAsTwiceArea) {
   }
   EXPECT_GT(cut, 5000);
   EXPECT_GT(empty, 1000);
+}
+
+// FNV-1a over the bits of geometries and pieces.
+class BitsHash {
+ public:
+  void Add(std::uint64_t x) {
+    for (int i = 0; i < 8; ++i) {
+      h_ ^= (x >> (8 * i)) & 0xff;
+      h_ *= 1099511628211ull;
+    }
+  }
+  void Add(double d) { Add(std::bit_cast<std::uint64_t>(d)); }
+  void Add(const Vec3& v) {
+    Add(v.x());
+    Add(v.y());
+    Add(v.z());
+  }
+  void Add(const PolytopeGeometry& g) {
+    Add(static_cast<std::uint64_t>(g.vertices.size()));
+    for (const Vec3& v : g.vertices) Add(v);
+    Add(static_cast<std::uint64_t>(g.faces.size()));
+    for (const PolytopeFace& f : g.faces) {
+      Add(static_cast<std::uint64_t>(f.row));
+      Add(static_cast<std::uint64_t>(f.first));
+      Add(static_cast<std::uint64_t>(f.count));
+    }
+    for (int i : g.loops) Add(static_cast<std::uint64_t>(i));
+    if (!g.empty()) {
+      Add(g.aabb.lo);
+      Add(g.aabb.hi);
+    }
+    Add(g.volume);
+    Add(g.centroid);
+    Add(g.radius);
+  }
+  void Add(const Piece& p) {
+    Add(p.geometry);
+    for (const Halfspace& r : p.poly.rows()) {
+      Add(r.n);
+      Add(r.d);
+    }
+  }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 1469598103934665603ull;
+};
+
+// Every bit of ComputeGeometry, ClipEach, Clip (with and without the rows), Piece::FromPolytope,
+// Piece::ClippedEach and Piece::Clipped on random polytopes and every kind of cut above,
+// hashed. The pinned value is what the code gave before its rewrites through raw buffers
+// (session 22, from main at 8f6c3b4): a change of any result in any bit fails here.
+TEST(ClipFinish, PinnedBits) {
+  Rng rng(2212);
+  BitsHash hash;
+  std::vector<PolytopeGeometry> out;
+  std::vector<Piece> pieces;
+  int clipped = 0;
+  for (int trial = 0; trial < 800; ++trial) {
+    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
+    hash.Add(ComputeGeometry(rp.poly));
+    const Piece piece = Piece::FromPolytope(rp.poly);
+    hash.Add(piece);
+    ASSERT_FALSE(piece.empty());
+    const Polytope& p = piece.poly;
+    const PolytopeGeometry& g = piece.geometry;
+    std::vector<Halfspace> cuts = Cuts(rng, g, p.rows());
+    const std::vector<Halfspace> thin = ThinCuts(rng, g, p.rows());
+    cuts.insert(cuts.end(), thin.begin(), thin.end());
+    const int row = static_cast<int>(p.size());
+    ClipEach(g, p.rows(), cuts, row, out);
+    for (const PolytopeGeometry& x : out) {
+      hash.Add(x);
+      clipped += !x.empty() && x.faces.back().row == row ? 1 : 0;
+    }
+    for (std::size_t k = 0; k < cuts.size(); k += 3) {
+      hash.Add(Clip(g, p.rows(), cuts[k], row));
+      hash.Add(Clip(g, cuts[k], row));  // Planes fitted through the loops.
+    }
+    piece.ClippedEach(cuts, pieces);
+    for (const Piece& x : pieces) hash.Add(x);
+    for (std::size_t k = 0; k < cuts.size(); k += 5) hash.Add(piece.Clipped(cuts[k]));
+    Polytope q = p;  // Two more rows, enumerated from the start box.
+    q.AddUnitRow(cuts[0]);
+    q.AddUnitRow(cuts[4]);
+    hash.Add(ComputeGeometry(q));
+  }
+  EXPECT_GT(clipped, 10000);
+  EXPECT_EQ(hash.value(), 0x9a49937f4dd31751ull) << std::hex << hash.value();
 }
 
 // A geometry that is not one Finish makes (a vertex no face uses, a loop repeating a vertex):
