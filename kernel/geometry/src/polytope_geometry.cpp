@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 namespace dfsr {
@@ -40,6 +41,15 @@ struct Shape {
     extent = 0.0;
   }
 };
+
+// to = from as one block of bytes: Vec3 is three doubles and a vector's elements are
+// contiguous, but Eigen's copy constructor makes std::vector copy them one by one.
+void CopyVertices(const std::vector<Vec3>& from, std::vector<Vec3>& to) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  to.resize(from.size());  // Vec3's default constructor writes nothing.
+  if (!from.empty())
+    std::memcpy(to.data()->data(), from.data()->data(), from.size() * sizeof(Vec3));
+}
 
 // Box [lo, hi] with face k (ordered +x,-x,+y,-y,+z,-z as Polytope::FromAabb) on row row0 + k*step.
 // Vertex i takes hi along axis a when bit a of i is set.
@@ -438,7 +448,7 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
   }
   g.faces.resize(nf);
   if (s.all_used && packed) {  // Nothing to drop or renumber: the shape's own arrays.
-    g.vertices = s.verts;
+    CopyVertices(s.verts, g.vertices);
     g.loops = s.idx;
     PolytopeFace* const out_faces = g.faces.data();
     for (std::size_t k = 0; k < nf; ++k) out_faces[k] = {faces[k].row, faces[k].off, faces[k].cnt};
@@ -525,7 +535,7 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
 // With `rows`, face f's plane is rows[f.row].
 void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& s) {
   s.Clear();
-  s.verts = g.vertices;
+  CopyVertices(g.vertices, s.verts);
   s.idx = g.loops;
   for (const PolytopeFace& f : g.faces) {
     if (!rows.empty()) {
