@@ -13,10 +13,14 @@ namespace dfsr {
 namespace {
 
 struct FaceRef {
-  int row;          // Polytope row, or -1 - k for face k of the start box.
-  int off;          // First vertex in Shape::idx.
-  int cnt;          // Vertex count (>= 3).
-  Halfspace plane;  // The face's plane (the row itself), used to place new vertices exactly.
+  int row;  // Polytope row, or -1 - k for face k of the start box.
+  int off;  // First vertex in Shape::idx.
+  int cnt;  // Vertex count (>= 3).
+  // The face's plane (the row itself), used to place new vertices exactly. Not a copy (the
+  // clip copies every face it keeps): a row of the caller's polytope or cuts, or one of
+  // Shape::own_planes of the shape a chain of clips started from; valid for the call that
+  // made the shape, and read only by a clip within it.
+  const Halfspace* plane;
 };
 
 // The working polyhedron: vertices and CCW (seen from outside) face loops.
@@ -24,6 +28,10 @@ struct Shape {
   std::vector<Vec3> verts;
   std::vector<FaceRef> faces;
   std::vector<int> idx;
+  /// Planes the shape's faces point to that are no caller's rows (the start box's, planes
+  /// fitted through loops). Set with the shape (MakeBox, ToShape), then left alone: a clip
+  /// into this shape keeps them for the faces that still point here.
+  std::vector<Halfspace> own_planes;
   /// Every vertex is on some face loop: Finish keeps them all, in order, without renumbering.
   bool all_used = false;
   /// The loops lie one after another from idx[0] and fill it (as Clip and MakeBox lay them).
@@ -36,6 +44,7 @@ struct Shape {
     verts.clear();
     faces.clear();
     idx.clear();
+    own_planes.clear();
     all_used = false;
     packed = false;
     extent = 0.0;
@@ -61,11 +70,13 @@ void MakeBox(const Vec3& lo, const Vec3& hi, int row0, int step, Shape& s) {
     s.verts.emplace_back((i & 1) != 0 ? hi.x() : lo.x(), (i & 2) != 0 ? hi.y() : lo.y(),
                          (i & 4) != 0 ? hi.z() : lo.z());
   }
+  s.own_planes.resize(6);  // Sized before the faces point into it.
   for (int k = 0; k < 6; ++k) {
     const int axis = k / 2;
-    const Halfspace plane = k % 2 == 0 ? Halfspace{Vec3::Unit(axis), hi[axis]}
-                                       : Halfspace{-Vec3::Unit(axis), -lo[axis]};
-    s.faces.push_back({row0 + k * step, static_cast<int>(s.idx.size()), 4, plane});
+    Halfspace& plane = s.own_planes[static_cast<std::size_t>(k)];
+    plane = k % 2 == 0 ? Halfspace{Vec3::Unit(axis), hi[axis]}
+                       : Halfspace{-Vec3::Unit(axis), -lo[axis]};
+    s.faces.push_back({row0 + k * step, static_cast<int>(s.idx.size()), 4, &plane});
     s.idx.insert(s.idx.end(), kLoops[k], kLoops[k] + 4);
   }
   s.all_used = true;
@@ -328,8 +339,8 @@ class Clipper {
       Vec3& pt = ov[c.v];
       Vec3 exact;
       if (c.f2 >= 0 &&
-          ThreePlanePoint(in.faces[static_cast<std::size_t>(c.f1)].plane,
-                          in.faces[static_cast<std::size_t>(c.f2)].plane, h, &exact) &&
+          ThreePlanePoint(*in.faces[static_cast<std::size_t>(c.f1)].plane,
+                          *in.faces[static_cast<std::size_t>(c.f2)].plane, h, &exact) &&
           (exact - pt).squaredNorm() <= 1e-12 * (1.0 + pt.squaredNorm())) {
         pt = exact;
       }
@@ -404,7 +415,7 @@ class Clipper {
     const int start = static_cast<int>(out.idx.size());
     for (const auto& [angle, c] : sort_) out.idx.push_back(c);
     if (KeepFace(out, start, static_cast<int>(sort_.size()), true)) {
-      out.faces.push_back({row, start, static_cast<int>(sort_.size()), h});
+      out.faces.push_back({row, start, static_cast<int>(sort_.size()), &h});
     } else {
       out.idx.resize(static_cast<std::size_t>(start));
     }
@@ -537,18 +548,21 @@ void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& 
   s.Clear();
   CopyVertices(g.vertices, s.verts);
   s.idx = g.loops;
-  for (const PolytopeFace& f : g.faces) {
+  if (rows.empty()) s.own_planes.resize(g.faces.size());  // Sized before faces point into it.
+  for (std::size_t k = 0; k < g.faces.size(); ++k) {
+    const PolytopeFace& f = g.faces[k];
     if (!rows.empty()) {
       if (f.row < 0 || static_cast<std::size_t>(f.row) >= rows.size())
         throw Error("Clip: a face's row is not among the given rows");
-      s.faces.push_back({f.row, f.first, f.count, rows[static_cast<std::size_t>(f.row)]});
+      s.faces.push_back({f.row, f.first, f.count, &rows[static_cast<std::size_t>(f.row)]});
       continue;
     }
     const Vec3 n = LoopNormal(s.verts, s.idx.data() + f.first, f.count);
     Vec3 mid = Vec3::Zero();
     for (int v : g.Loop(f)) mid += s.verts[static_cast<std::size_t>(v)];
     mid /= static_cast<double>(f.count);
-    s.faces.push_back({f.row, f.first, f.count, {n, n.dot(mid)}});
+    s.own_planes[k] = {n, n.dot(mid)};
+    s.faces.push_back({f.row, f.first, f.count, &s.own_planes[k]});
   }
   // Every clip of the shape lies in its vertices' box, but for the crossings: placed on an
   // edge (within rounding) or moved by at most 1e-6 (1 + |x|) onto the three planes' common
