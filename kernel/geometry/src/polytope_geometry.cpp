@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 namespace dfsr {
@@ -12,10 +13,14 @@ namespace dfsr {
 namespace {
 
 struct FaceRef {
-  int row;          // Polytope row, or -1 - k for face k of the start box.
-  int off;          // First vertex in Shape::idx.
-  int cnt;          // Vertex count (>= 3).
-  Halfspace plane;  // The face's plane (the row itself), used to place new vertices exactly.
+  int row;  // Polytope row, or -1 - k for face k of the start box.
+  int off;  // First vertex in Shape::idx.
+  int cnt;  // Vertex count (>= 3).
+  // The face's plane (the row itself), used to place new vertices exactly. Not a copy (the
+  // clip copies every face it keeps): a row of the caller's polytope or cuts, or one of
+  // Shape::own_planes of the shape a chain of clips started from; valid for the call that
+  // made the shape, and read only by a clip within it.
+  const Halfspace* plane;
 };
 
 // The working polyhedron: vertices and CCW (seen from outside) face loops.
@@ -23,8 +28,14 @@ struct Shape {
   std::vector<Vec3> verts;
   std::vector<FaceRef> faces;
   std::vector<int> idx;
+  /// Planes the shape's faces point to that are no caller's rows (the start box's, planes
+  /// fitted through loops). Set with the shape (MakeBox, ToShape), then left alone: a clip
+  /// into this shape keeps them for the faces that still point here.
+  std::vector<Halfspace> own_planes;
   /// Every vertex is on some face loop: Finish keeps them all, in order, without renumbering.
   bool all_used = false;
+  /// The loops lie one after another from idx[0] and fill it (as Clip and MakeBox lay them).
+  bool packed = false;
   /// An upper bound on the distance between two vertices of any clip of this shape (its own
   /// vertices and the crossings placed on its edges), or 0 if unknown; see Clipper::KeepFace.
   double extent = 0.0;
@@ -33,10 +44,21 @@ struct Shape {
     verts.clear();
     faces.clear();
     idx.clear();
+    own_planes.clear();
     all_used = false;
+    packed = false;
     extent = 0.0;
   }
 };
+
+// to = from as one block of bytes: Vec3 is three doubles and a vector's elements are
+// contiguous, but Eigen's copy constructor makes std::vector copy them one by one.
+void CopyVertices(const std::vector<Vec3>& from, std::vector<Vec3>& to) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  to.resize(from.size());  // Vec3's default constructor writes nothing.
+  if (!from.empty())
+    std::memcpy(to.data()->data(), from.data()->data(), from.size() * sizeof(Vec3));
+}
 
 // Box [lo, hi] with face k (ordered +x,-x,+y,-y,+z,-z as Polytope::FromAabb) on row row0 + k*step.
 // Vertex i takes hi along axis a when bit a of i is set.
@@ -48,14 +70,17 @@ void MakeBox(const Vec3& lo, const Vec3& hi, int row0, int step, Shape& s) {
     s.verts.emplace_back((i & 1) != 0 ? hi.x() : lo.x(), (i & 2) != 0 ? hi.y() : lo.y(),
                          (i & 4) != 0 ? hi.z() : lo.z());
   }
+  s.own_planes.resize(6);  // Sized before the faces point into it.
   for (int k = 0; k < 6; ++k) {
     const int axis = k / 2;
-    const Halfspace plane = k % 2 == 0 ? Halfspace{Vec3::Unit(axis), hi[axis]}
-                                       : Halfspace{-Vec3::Unit(axis), -lo[axis]};
-    s.faces.push_back({row0 + k * step, static_cast<int>(s.idx.size()), 4, plane});
+    Halfspace& plane = s.own_planes[static_cast<std::size_t>(k)];
+    plane = k % 2 == 0 ? Halfspace{Vec3::Unit(axis), hi[axis]}
+                       : Halfspace{-Vec3::Unit(axis), -lo[axis]};
+    s.faces.push_back({row0 + k * step, static_cast<int>(s.idx.size()), 4, &plane});
     s.idx.insert(s.idx.end(), kLoops[k], kLoops[k] + 4);
   }
   s.all_used = true;
+  s.packed = true;
 }
 
 // Twice the area of a loop (the length of its Newell vector, taken about the first vertex so
@@ -120,66 +145,99 @@ class Clipper {
     const std::size_t nv = in.verts.size();
     dist_.resize(nv);
     side_.resize(nv);
+    // Raw pointers and sizes taken once: the writes below (through `out`) could otherwise
+    // alias `in`'s vector headers, and the compiler reloads them per element.
+    const Vec3* const iv = in.verts.data();
+    const Halfspace plane = h;  // A local: the stores to side[] (chars) may alias h.
+    double* const dist = dist_.data();
+    signed char* const side = side_.data();
     int n_out = 0, n_in = 0;
     for (std::size_t v = 0; v < nv; ++v) {
-      const double s = h.n.dot(in.verts[v]) - h.d;
-      dist_[v] = s;
+      const double s = plane.n.dot(iv[v]) - plane.d;
+      dist[v] = s;
       // -1 inside, 0 on the plane (within tol), +1 beyond: the loop below tests these.
-      const signed char side = s > tol ? 1 : (s < -tol ? -1 : 0);
-      side_[v] = side;
-      n_out += side > 0 ? 1 : 0;
-      n_in += side < 0 ? 1 : 0;
+      const signed char sv = s > tol ? 1 : (s < -tol ? -1 : 0);
+      side[v] = sv;
+      n_out += sv > 0 ? 1 : 0;
+      n_in += sv < 0 ? 1 : 0;
     }
     if (n_out == 0) return Result::kUnchanged;
     if (n_in == 0) return Result::kEmpty;
 
-    out.Clear();
+    // `out`'s arrays are resized, not cleared: every entry read below is written first, and
+    // a resize that does not grow writes nothing.
+    out.all_used = false;
+    out.packed = false;
+    out.extent = 0.0;
     cut_.clear();
     cross_.clear();
-    touched_.clear();
     remap_.resize(nv);
+    cross_head_.resize(nv);
+    int* const remap = remap_.data();
+    // The output's vertices: the kept ones, then at most one crossing per loop entry (an
+    // edge is two entries), written through a pointer into a buffer sized once, trimmed after.
+    out.verts.resize(nv + in.idx.size());
+    out_verts_ = out.verts.data();
+    n_out_verts_ = 0;
     for (std::size_t v = 0; v < nv; ++v) {
-      if (side_[v] > 0) {
-        remap_[v] = -1;
+      if (side[v] > 0) {
+        remap[v] = -1;
+        cross_head_[v] = -1;  // No crossing found on this beyond vertex's edges yet.
         continue;
       }
-      remap_[v] = static_cast<int>(out.verts.size());
-      if (side_[v] == 0) cut_.push_back(remap_[v]);
-      out.verts.push_back(in.verts[v]);
+      remap[v] = n_out_verts_;
+      if (side[v] == 0) cut_.push_back(n_out_verts_);
+      out_verts_[n_out_verts_++] = iv[v];
     }
 
     // Sutherland-Hodgman on every face, into raw loops (crossings not yet merged). An edge
     // emits at most its first vertex and a crossing, so the loops fit in twice the input's;
-    // they are written through a pointer and the buffer trimmed after.
+    // they are written through a pointer and the buffer trimmed after. The faces and their
+    // touched flags likewise (one slot per input face, and one for the cut face).
+    const std::size_t nf = in.faces.size();
     out.idx.resize(2 * in.idx.size());
+    out.faces.resize(nf + 1);
+    touched_.resize(nf);
     int* const base = out.idx.data();
     int* w = base;
-    const signed char* side = side_.data();
-    const int* remap = remap_.data();
-    for (std::size_t fi = 0; fi < in.faces.size(); ++fi) {
-      const FaceRef& f = in.faces[fi];
+    const FaceRef* const in_faces = in.faces.data();
+    const int* const in_idx = in.idx.data();
+    FaceRef* const out_faces = out.faces.data();
+    char* const touched_of = touched_.data();
+    for (std::size_t fi = 0; fi < nf; ++fi) {
+      const FaceRef& f = in_faces[fi];
       int* const start = w;
-      const int* loop = in.idx.data() + f.off;
-      bool touched = false;
+      const int* const loop = in_idx + f.off;
+      const int cnt = f.cnt;
+      int touched = 0;
       int last = -1;  // The loop's last vertex: a vertex is not emitted twice in a row.
       auto emit = [&](int v) {
         if (v == last) return;
         *w++ = v;
         last = v;
       };
-      for (int t = 0; t < f.cnt; ++t) {
-        const int p = loop[t];
-        const int q = t + 1 < f.cnt ? loop[t + 1] : loop[0];
-        const int sp = side[p];
+      // Edge (p, q): p if not beyond, then the crossing if the edge crosses. The side of q
+      // is carried to the next edge; the closing edge (last, first) is taken after the loop.
+      auto edge = [&](int p, int sp, int q, int sq) {
         if (sp <= 0) emit(remap[p]);
-        touched = touched || sp >= 0;
-        if (sp * side[q] < 0) emit(Crossing(in, p, q, static_cast<int>(fi), out));
+        touched |= sp >= 0 ? 1 : 0;
+        if (sp * sq < 0) emit(Crossing(in, p, q, static_cast<int>(fi)));
+      };
+      int p = loop[0];
+      int sp = side[p];
+      for (int t = 1; t < cnt; ++t) {
+        const int q = loop[t];
+        const int sq = side[q];
+        edge(p, sp, q, sq);
+        p = q;
+        sp = sq;
       }
-      out.faces.push_back(
-          {f.row, static_cast<int>(start - base), static_cast<int>(w - start), f.plane});
-      touched_.push_back(touched ? 1 : 0);
+      edge(p, sp, loop[0], side[loop[0]]);
+      out_faces[fi] = {f.row, static_cast<int>(start - base), static_cast<int>(w - start), f.plane};
+      touched_of[fi] = static_cast<char>(touched);
     }
     out.idx.resize(static_cast<std::size_t>(w - base));
+    out.verts.resize(static_cast<std::size_t>(n_out_verts_));
     const bool merged = PlaceAndMergeCrossings(in, h, out);
     // The first-triangle bound of KeepFace, for loops that are convex and planar to rounding:
     // not after a merge (a vertex moved by up to merge_tol) and not without the extent.
@@ -190,30 +248,32 @@ class Clipper {
 
     // Compact the loops in place through the merge map, dropping degenerate faces. Without a
     // merge every loop is already free of repeats (each vertex and each crossing is emitted
-    // once per face), so it only moves down.
+    // once per face), so it only moves down. A face keeps its slot's plane and row; only its
+    // loop's place and length change, and it moves down only after a face was dropped.
+    int* const idx = out.idx.data();
     int write = 0;
     std::size_t kept = 0;
     bool lost_vertices = false;  // A face with vertices was dropped.
-    for (std::size_t k = 0; k < out.faces.size(); ++k) {
-      const FaceRef f = out.faces[k];
+    for (std::size_t k = 0; k < nf; ++k) {
+      const int off = out_faces[k].off;
+      const int cnt = out_faces[k].cnt;
       const int start = write;
       if (!merged) {
-        if (f.off != write) std::copy_n(out.idx.begin() + f.off, f.cnt, out.idx.begin() + write);
-        write += f.cnt;
+        if (off != write) std::copy_n(idx + off, cnt, idx + write);
+        write += cnt;
       } else {
-        for (int t = 0; t < f.cnt; ++t) {
-          const int v =
-              alias_[static_cast<std::size_t>(out.idx[static_cast<std::size_t>(f.off + t)])];
-          if (write > start && out.idx[static_cast<std::size_t>(write - 1)] == v) continue;
-          out.idx[static_cast<std::size_t>(write++)] = v;
+        for (int t = 0; t < cnt; ++t) {
+          const int v = alias_[static_cast<std::size_t>(idx[off + t])];
+          if (write > start && idx[write - 1] == v) continue;
+          idx[write++] = v;
         }
-        if (write - start >= 2 && out.idx[static_cast<std::size_t>(write - 1)] ==
-                                      out.idx[static_cast<std::size_t>(start)]) {
-          --write;
-        }
+        if (write - start >= 2 && idx[write - 1] == idx[start]) --write;
       }
-      if (KeepFace(out, start, write - start, touched_[k] != 0)) {
-        out.faces[kept++] = {f.row, start, write - start, f.plane};
+      if (KeepFace(out, start, write - start, touched_of[k] != 0)) {
+        if (kept != k) out_faces[kept] = out_faces[k];
+        out_faces[kept].off = start;
+        out_faces[kept].cnt = write - start;
+        ++kept;
       } else {
         lost_vertices = lost_vertices || write > start;
         write = start;
@@ -226,6 +286,7 @@ class Clipper {
     // Every kept vertex of `in` is on a face it kept, and every unmerged crossing on the face
     // that found it: all are used unless a face was dropped or a crossing merged.
     out.all_used = in.all_used && !merged && !lost_vertices && !opt_->always_renumber;
+    out.packed = true;  // Compacted from idx[0] above, the cut face's loop appended.
     if (out.faces.size() < 4) return Result::kEmpty;
     return Result::kClipped;
   }
@@ -235,57 +296,72 @@ class Clipper {
     int a, b;    // Edge endpoints in `in`, a < b.
     int v;       // Vertex in `out`.
     int f1, f2;  // The edge's faces in `in` (f2 = -1 until the second face is seen).
+    int next;    // The previous crossing on an edge of the same beyond vertex, or -1.
   };
 
   // The vertex where edge (p, q) of face `face` crosses the plane, shared by both faces of the
-  // edge. Placed by interpolation here; PlaceAndMergeCrossings refines it.
-  int Crossing(const Shape& in, int p, int q, int face, Shape& out) {
+  // edge. Placed by interpolation here; PlaceAndMergeCrossings refines it. Looked up among
+  // the crossings on the edges of the edge's beyond vertex (a handful), numbered in the order
+  // first found.
+  int Crossing(const Shape& in, int p, int q, int face) {
     const int a = std::min(p, q), b = std::max(p, q);
-    for (Cross& c : cross_) {
-      if (c.a == a && c.b == b) {
-        c.f2 = face;
-        return c.v;
-      }
-    }
     // Interpolate from the inside endpoint, so the result does not depend on the direction.
     const int i = dist_[static_cast<std::size_t>(a)] < 0.0 ? a : b;
     const int o = i == a ? b : a;
+    int& head = cross_head_[static_cast<std::size_t>(o)];
+    for (int c = head; c >= 0; c = cross_[static_cast<std::size_t>(c)].next) {
+      Cross& x = cross_[static_cast<std::size_t>(c)];
+      if (x.a == a && x.b == b) {
+        x.f2 = face;
+        return x.v;
+      }
+    }
     const double si = dist_[static_cast<std::size_t>(i)];
     const double so = dist_[static_cast<std::size_t>(o)];
     const Vec3& vi = in.verts[static_cast<std::size_t>(i)];
-    const int v = static_cast<int>(out.verts.size());
-    out.verts.push_back(vi + (si / (si - so)) * (in.verts[static_cast<std::size_t>(o)] - vi));
-    cross_.push_back({a, b, v, face, -1});
+    const int v = n_out_verts_++;
+    out_verts_[v] = vi + (si / (si - so)) * (in.verts[static_cast<std::size_t>(o)] - vi);
+    cross_.push_back({a, b, v, face, -1, head});
+    head = static_cast<int>(cross_.size()) - 1;
     return v;
   }
 
   // Puts every crossing on the common point of its two face planes and the clip plane (when
   // well conditioned and consistent with the interpolation), then merges crossings within
   // merge_tol of an on-plane vertex or of an earlier crossing. cut_ ends as the distinct
-  // on-plane vertices; alias_ maps every out vertex to its representative. True if any
-  // crossing was merged.
+  // on-plane vertices; alias_ maps every out vertex to its representative (made only when a
+  // crossing is merged). True if any crossing was merged.
   bool PlaceAndMergeCrossings(const Shape& in, const Halfspace& h, Shape& out) {
     bool merged = false;
-    alias_.resize(out.verts.size());
-    for (std::size_t v = 0; v < alias_.size(); ++v) alias_[v] = static_cast<int>(v);
+    const double merge2 = opt_->merge_tol * opt_->merge_tol;
+    Vec3* const ov = out.verts.data();
     for (const Cross& c : cross_) {
-      Vec3& pt = out.verts[static_cast<std::size_t>(c.v)];
+      Vec3& pt = ov[c.v];
       Vec3 exact;
       if (c.f2 >= 0 &&
-          ThreePlanePoint(in.faces[static_cast<std::size_t>(c.f1)].plane,
-                          in.faces[static_cast<std::size_t>(c.f2)].plane, h, &exact) &&
+          ThreePlanePoint(*in.faces[static_cast<std::size_t>(c.f1)].plane,
+                          *in.faces[static_cast<std::size_t>(c.f2)].plane, h, &exact) &&
           (exact - pt).squaredNorm() <= 1e-12 * (1.0 + pt.squaredNorm())) {
         pt = exact;
       }
-      const double merge2 = opt_->merge_tol * opt_->merge_tol;
+      int rep = c.v;
       for (int k : cut_) {
-        if ((out.verts[static_cast<std::size_t>(k)] - pt).squaredNorm() <= merge2) {
-          alias_[static_cast<std::size_t>(c.v)] = k;
-          merged = true;
+        if ((ov[k] - pt).squaredNorm() <= merge2) {
+          rep = k;
           break;
         }
       }
-      if (alias_[static_cast<std::size_t>(c.v)] == c.v) cut_.push_back(c.v);
+      if (rep == c.v) {
+        cut_.push_back(c.v);
+        continue;
+      }
+      // The merge map is read only after a merge: made (the identity) at the first one.
+      if (!merged) {
+        alias_.resize(out.verts.size());
+        for (std::size_t v = 0; v < alias_.size(); ++v) alias_[v] = static_cast<int>(v);
+        merged = true;
+      }
+      alias_[static_cast<std::size_t>(c.v)] = rep;
     }
     return merged;
   }
@@ -339,7 +415,7 @@ class Clipper {
     const int start = static_cast<int>(out.idx.size());
     for (const auto& [angle, c] : sort_) out.idx.push_back(c);
     if (KeepFace(out, start, static_cast<int>(sort_.size()), true)) {
-      out.faces.push_back({row, start, static_cast<int>(sort_.size()), h});
+      out.faces.push_back({row, start, static_cast<int>(sort_.size()), &h});
     } else {
       out.idx.resize(static_cast<std::size_t>(start));
     }
@@ -357,6 +433,9 @@ class Clipper {
   std::vector<int> alias_;
   std::vector<char> touched_;
   std::vector<Cross> cross_;
+  std::vector<int> cross_head_;  // Per beyond vertex of `in`: its latest crossing, or -1.
+  Vec3* out_verts_ = nullptr;    // The output's vertex buffer during a clip, and its fill.
+  int n_out_verts_ = 0;
   std::vector<std::pair<double, int>> sort_;
 };
 
@@ -365,19 +444,25 @@ class Clipper {
 PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
   PolytopeGeometry g;
   if (s.faces.size() < 4) return g;
-  std::size_t loop_size = 0;
-  bool packed = true;  // The loops lie one after another from idx[0], as Finish lays them.
-  for (const FaceRef& f : s.faces) {
-    packed = packed && static_cast<std::size_t>(f.off) == loop_size;
-    loop_size += static_cast<std::size_t>(f.cnt);
+  const std::size_t nf = s.faces.size();
+  const FaceRef* const faces = s.faces.data();
+  bool packed = s.packed;  // Else: do the loops lie one after another from idx[0]?
+  std::size_t loop_size = s.idx.size();
+  if (!packed) {
+    loop_size = 0;
+    packed = true;
+    for (std::size_t k = 0; k < nf; ++k) {
+      packed = packed && static_cast<std::size_t>(faces[k].off) == loop_size;
+      loop_size += static_cast<std::size_t>(faces[k].cnt);
+    }
+    packed = packed && loop_size == s.idx.size();
   }
-  packed = packed && loop_size == s.idx.size();
-  g.faces.resize(s.faces.size());
+  g.faces.resize(nf);
   if (s.all_used && packed) {  // Nothing to drop or renumber: the shape's own arrays.
-    g.vertices = s.verts;
+    CopyVertices(s.verts, g.vertices);
     g.loops = s.idx;
-    for (std::size_t k = 0; k < s.faces.size(); ++k)
-      g.faces[k] = {s.faces[k].row, s.faces[k].off, s.faces[k].cnt};
+    PolytopeFace* const out_faces = g.faces.data();
+    for (std::size_t k = 0; k < nf; ++k) out_faces[k] = {faces[k].row, faces[k].off, faces[k].cnt};
   } else {
     thread_local std::vector<int> remap;
     remap.assign(s.verts.size(), -1);
@@ -461,20 +546,23 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
 // With `rows`, face f's plane is rows[f.row].
 void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& s) {
   s.Clear();
-  s.verts = g.vertices;
+  CopyVertices(g.vertices, s.verts);
   s.idx = g.loops;
-  for (const PolytopeFace& f : g.faces) {
+  if (rows.empty()) s.own_planes.resize(g.faces.size());  // Sized before faces point into it.
+  for (std::size_t k = 0; k < g.faces.size(); ++k) {
+    const PolytopeFace& f = g.faces[k];
     if (!rows.empty()) {
       if (f.row < 0 || static_cast<std::size_t>(f.row) >= rows.size())
         throw Error("Clip: a face's row is not among the given rows");
-      s.faces.push_back({f.row, f.first, f.count, rows[static_cast<std::size_t>(f.row)]});
+      s.faces.push_back({f.row, f.first, f.count, &rows[static_cast<std::size_t>(f.row)]});
       continue;
     }
     const Vec3 n = LoopNormal(s.verts, s.idx.data() + f.first, f.count);
     Vec3 mid = Vec3::Zero();
     for (int v : g.Loop(f)) mid += s.verts[static_cast<std::size_t>(v)];
     mid /= static_cast<double>(f.count);
-    s.faces.push_back({f.row, f.first, f.count, {n, n.dot(mid)}});
+    s.own_planes[k] = {n, n.dot(mid)};
+    s.faces.push_back({f.row, f.first, f.count, &s.own_planes[k]});
   }
   // Every clip of the shape lies in its vertices' box, but for the crossings: placed on an
   // edge (within rounding) or moved by at most 1e-6 (1 + |x|) onto the three planes' common
@@ -486,9 +574,13 @@ void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& 
   // A geometry from Finish uses every vertex, but one given to Clip need not.
   thread_local std::vector<char> used;
   used.assign(s.verts.size(), 0);
-  for (const FaceRef& f : s.faces)
-    for (int t = 0; t < f.cnt; ++t)
-      used[static_cast<std::size_t>(s.idx[static_cast<std::size_t>(f.off + t)])] = 1;
+  char* const mark = used.data();  // Locals: a char store may alias anything else.
+  const int* const idx = s.idx.data();
+  for (const FaceRef& f : s.faces) {
+    const int* const loop = idx + f.off;
+    const int cnt = f.cnt;
+    for (int t = 0; t < cnt; ++t) mark[loop[t]] = 1;
+  }
   s.all_used = std::find(used.begin(), used.end(), 0) == used.end();
 }
 
