@@ -123,6 +123,7 @@ dfsr_gtest(dfsr_viz_tests LABELS unit LIBRARIES dfsr_viz dfsr_bench Open3D::Open
 dfsr_gtest(dfsr_oracle_tests LABELS oracle LIBRARIES dfsr_bench SOURCES roadmap_oracle_test.cpp
   graph_oracle_test.cpp
   keep_unchanged_pieces_test.cpp
+  prior_unread_edges_test.cpp
   switches_test.cpp)
 # Hostile scenes (whole-map, coincident, degenerate and non-finite obstacles, maps with nothing
 # free or nothing blocked or far from the origin, seeds on voxel faces, polytopes with hundreds

@@ -37,6 +37,8 @@ void PriorUpdater::Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t
       if (ctx.doors->Compute(h, c, a, e)) g.AddEdge(c, e);
       return;
     }
+    // An edge to a leaf that only a restore step removes is never read (see unread_).
+    if (Unread(c, step) || Unread(a, step)) return;
     if (ctx.doors->MayBeAdjacent(h, c, a)) {
       GraphEdge e;
       e.other = a;
@@ -71,6 +73,12 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
   for (std::size_t i = 0; i < steps.size(); ++i)
     for (NodeId r : steps[i].removed)
       removed_at_[static_cast<std::size_t>(r)] = static_cast<long>(i);
+  unread_.assign(h.capacity(), 0);
+  for (const GraphStep& s : steps)
+    for (NodeId r : s.removed) {
+      std::uint8_t& u = unread_[static_cast<std::size_t>(r)];
+      u = u == 0 && s.kind == GraphStep::Kind::kRestore ? 1 : 2;  // 2: not only by a restore.
+    }
 
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const GraphStep& s = steps[i];

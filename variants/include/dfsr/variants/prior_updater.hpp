@@ -12,6 +12,8 @@
 //   then decomposed again) gets candidate edges from the exact pre-filter instead of door LPs:
 //   its pieces are tested against the candidates, so the result is the same, with fewer LPs
 //   (GraphContext::skip_transient_lps; off, the switch skip_transient_lps: door LPs for it too).
+//   With candidate edges, none is made to a leaf that only a later restore step removes:
+//   only a split reads a removed leaf's edges, so nothing would read it (the same graph).
 // - Beyond the paper, door reuse (reuse_doors): a piece Q = P ∩ h keeps P's door to a neighbour
 //   when that door's ball lies in h (it is then a largest ball of Q's intersection too: the
 //   intersection only shrank, and the ball is still in it), and a restored root takes its
@@ -27,8 +29,10 @@ namespace dfsr::variants {
 
 class PriorUpdater final : public GraphUpdater {
  public:
-  explicit PriorUpdater(bool skip_opposite = true, bool reuse_doors = true)
-      : skip_opposite_(skip_opposite), reuse_doors_(reuse_doors) {}
+  /// skip_unread = false makes the candidate edges that no step reads too (for the test that
+  /// skipping them changes nothing).
+  explicit PriorUpdater(bool skip_opposite = true, bool reuse_doors = true, bool skip_unread = true)
+      : skip_opposite_(skip_opposite), reuse_doors_(reuse_doors), skip_unread_(skip_unread) {}
 
  protected:
   void DoUpdate(const GraphContext& ctx, std::span<const GraphStep> steps,
@@ -41,16 +45,23 @@ class PriorUpdater final : public GraphUpdater {
   bool Transient(NodeId id, std::size_t step) const {
     return removed_at_[static_cast<std::size_t>(id)] > static_cast<long>(step);
   }
+  /// Whether a later step of this update removes id, and only a restore step does: its edges
+  /// are then never read (only a split reads a removed leaf's edges, to link its pieces).
+  bool Unread(NodeId id, std::size_t step) const {
+    return skip_unread_ && Transient(id, step) && unread_[static_cast<std::size_t>(id)] == 1;
+  }
   /// The former edge of the split node to a, if reusable for piece c; else null.
   static const GraphEdge* Reusable(const Hierarchy& h, NodeId c, const GraphEdge& former);
   /// Links a restored root n to root leaf a from the root graph; false if n is not a root.
   bool LinkRoots(const GraphContext& ctx, NodeId n, NodeId a, NavigationGraph& g) const;
   bool skip_opposite_;
   bool reuse_doors_;
+  bool skip_unread_;
   std::vector<GraphEdge> former_;
   std::vector<NodeId> candidates_;
-  std::vector<long> removed_at_;   ///< Last step of the current update that removes each id.
-  std::vector<DoorPair> pending_;  ///< Pairs whose door LP runs at the end of the update.
+  std::vector<long> removed_at_;      ///< Last step of the current update that removes each id.
+  std::vector<std::uint8_t> unread_;  ///< 1: removed once in this update, by a restore step.
+  std::vector<DoorPair> pending_;     ///< Pairs whose door LP runs at the end of the update.
   std::vector<GraphEdge> edges_;
   std::vector<std::uint8_t> found_;
 };
