@@ -29,10 +29,10 @@ struct ReferenceGraph {
     adj[static_cast<std::size_t>(b)].push_back({a, width});
     ++edges;
   }
-  std::vector<NodeId> RemoveVertex(NodeId id) {
-    std::vector<NodeId> former;
+  std::vector<Entry> RemoveVertex(NodeId id) {
+    std::vector<Entry> former;
     for (const Entry& e : adj[static_cast<std::size_t>(id)]) {
-      former.push_back(e.other);
+      former.push_back(e);
       auto& back = adj[static_cast<std::size_t>(e.other)];
       for (std::size_t k = 0; k < back.size(); ++k) {
         if (back[k].other == id) {
@@ -45,7 +45,8 @@ struct ReferenceGraph {
     }
     adj[static_cast<std::size_t>(id)].clear();
     present[static_cast<std::size_t>(id)] = false;
-    std::sort(former.begin(), former.end());
+    std::sort(former.begin(), former.end(),
+              [](const Entry& x, const Entry& y) { return x.other < y.other; });
     return former;
   }
   bool Adjacent(NodeId a, NodeId b) const {
@@ -98,10 +99,13 @@ TEST(NavigationGraphAdjacency, RandomInsertRemoveKeepsTheScanOrder) {
       } else if (what < 2) {  // Remove (rarer than adding edges, so lists grow long).
         const bool with_edges = (what == 0);
         g.RemoveVertex(a, with_edges ? &former_edges : nullptr);
-        const std::vector<NodeId> want = ref.RemoveVertex(a);
-        if (with_edges) {
+        const std::vector<ReferenceGraph::Entry> want = ref.RemoveVertex(a);
+        if (with_edges) {  // The edges themselves, ascending by neighbour.
           ASSERT_EQ(former_edges.size(), want.size()) << "seed " << seed << " step " << step;
-          for (std::size_t k = 0; k < want.size(); ++k) EXPECT_EQ(former_edges[k].other, want[k]);
+          for (std::size_t k = 0; k < want.size(); ++k) {
+            EXPECT_EQ(former_edges[k].other, want[k].other);
+            EXPECT_EQ(former_edges[k].width, want[k].width);
+          }
         }
       } else {  // An edge to a present, not yet adjacent vertex (the graph stays simple).
         const auto b = static_cast<NodeId>(vertex(rng));

@@ -47,19 +47,28 @@ void NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edg
   if (former_edges) former_edges->clear();
   if (!HasVertex(id)) return;
   const auto i = static_cast<std::size_t>(id);
+  const GraphEdge* const edges = adj_[i].data();
+  const std::uint32_t* const twins = twin_[i].data();
+  const std::size_t degree = adj_[i].size();
   if (former_edges) {
-    former_edges->assign(adj_[i].begin(), adj_[i].end());
-    std::sort(former_edges->begin(), former_edges->end(),
-              [](const GraphEdge& x, const GraphEdge& y) { return x.other < y.other; });
+    // Sorted as (neighbour, position) keys, then gathered: cheaper than sorting the edges
+    // themselves (neighbours are distinct, so the order is the same).
+    sort_keys_.resize(degree);
+    for (std::size_t k = 0; k < degree; ++k)
+      sort_keys_[k] =
+          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(edges[k].other)) << 32) | k;
+    std::sort(sort_keys_.begin(), sort_keys_.end());
+    for (const std::uint64_t key : sort_keys_) former_edges->push_back(edges[key & 0xffffffffU]);
   }
   // Each back edge is removed as the former scan did (the last entry of the neighbour's list
   // moves into its place), found through twin_ instead of a scan: in a simple graph the twin is
-  // the only entry naming id, so every list keeps the order the scan left.
-  for (std::size_t k = 0; k < adj_[i].size(); ++k) {
-    const auto o = static_cast<std::size_t>(adj_[i][k].other);
+  // the only entry naming id, so every list keeps the order the scan left. No neighbour is id,
+  // so edges and twins stay valid.
+  for (std::size_t k = 0; k < degree; ++k) {
+    const auto o = static_cast<std::size_t>(edges[k].other);
     auto& back = adj_[o];
     auto& back_twin = twin_[o];
-    const std::uint32_t at = twin_[i][k];
+    const std::uint32_t at = twins[k];
     const std::size_t last = back.size() - 1;
     if (at != last) {
       back[at] = back[last];
@@ -69,8 +78,8 @@ void NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edg
     }
     back.pop_back();
     back_twin.pop_back();
-    --edges_;
   }
+  edges_ -= degree;
   adj_[i].clear();
   twin_[i].clear();
   present_[i] = 0;

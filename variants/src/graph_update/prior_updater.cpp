@@ -67,10 +67,16 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
                             NavigationGraph& graph) {
   const Hierarchy& h = *ctx.hierarchy;
   pending_.clear();
-  removed_at_.assign(h.capacity(), -1);
+  // Only the ids the last update marked are cleared: the update costs its steps, not the
+  // hierarchy's capacity.
+  for (NodeId r : marked_) removed_at_[static_cast<std::size_t>(r)] = -1;
+  marked_.clear();
+  if (removed_at_.size() < h.capacity()) removed_at_.resize(h.capacity(), -1);
   for (std::size_t i = 0; i < steps.size(); ++i)
-    for (NodeId r : steps[i].removed)
+    for (NodeId r : steps[i].removed) {
       removed_at_[static_cast<std::size_t>(r)] = static_cast<long>(i);
+      marked_.push_back(r);
+    }
 
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const GraphStep& s = steps[i];

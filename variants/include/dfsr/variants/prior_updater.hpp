@@ -50,6 +50,7 @@ class PriorUpdater final : public GraphUpdater {
   std::vector<GraphEdge> former_;
   std::vector<NodeId> candidates_;
   std::vector<long> removed_at_;   ///< Last step of the current update that removes each id.
+  std::vector<NodeId> marked_;     ///< The ids whose removed_at_ the current update set.
   std::vector<DoorPair> pending_;  ///< Pairs whose door LP runs at the end of the update.
   std::vector<GraphEdge> edges_;
   std::vector<std::uint8_t> found_;

@@ -69,6 +69,7 @@ class NavigationGraph {
   std::vector<NodeId> root_of_;
   std::vector<int> slot_in_root_;
   std::vector<std::vector<NodeId>> by_root_;
+  std::vector<std::uint64_t> sort_keys_;  ///< RemoveVertex's scratch: (neighbour, position).
   std::size_t vertices_ = 0;
   std::size_t edges_ = 0;
 };
