@@ -6,7 +6,6 @@ namespace dfsr {
 
 void NavigationGraph::Reset(std::size_t root_count) {
   adj_.clear();
-  twin_.clear();
   room_.clear();
   present_.clear();
   root_of_.clear();
@@ -20,7 +19,6 @@ void NavigationGraph::Grow(NodeId id) {
   const auto n = static_cast<std::size_t>(id) + 1;
   if (adj_.size() >= n) return;
   adj_.resize(n);
-  twin_.resize(n);
   room_.resize(n, Vec3::Zero());
   present_.resize(n, 0);
   root_of_.resize(n, kNoNode);
@@ -33,7 +31,6 @@ void NavigationGraph::AddVertex(const Hierarchy& h, NodeId id) {
   if (present_[i]) throw Error("NavigationGraph::AddVertex: vertex already present");
   present_[i] = 1;
   adj_[i].clear();
-  twin_[i].clear();
   room_[i] = h[id].piece.geometry.centroid;
   const NodeId r = h[id].root;
   root_of_[i] = r;
@@ -48,7 +45,6 @@ void NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edg
   if (!HasVertex(id)) return;
   const auto i = static_cast<std::size_t>(id);
   const GraphEdge* const edges = adj_[i].data();
-  const std::uint32_t* const twins = twin_[i].data();
   const std::size_t degree = adj_[i].size();
   if (former_edges) {
     // Sorted as (neighbour, position) keys, then gathered: cheaper than sorting the edges
@@ -61,27 +57,22 @@ void NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edg
     for (const std::uint64_t key : sort_keys_) former_edges->push_back(edges[key & 0xffffffffU]);
   }
   // Each back edge is removed as the former scan did (the last entry of the neighbour's list
-  // moves into its place), found through twin_ instead of a scan: in a simple graph the twin is
-  // the only entry naming id, so every list keeps the order the scan left. No neighbour is id,
-  // so edges and twins stay valid.
+  // moves into its place), found through its twin instead of a scan: in a simple graph the twin
+  // is the only entry naming id, so every list keeps the order the scan left. No neighbour is
+  // id, so edges stays valid.
   for (std::size_t k = 0; k < degree; ++k) {
-    const auto o = static_cast<std::size_t>(edges[k].other);
-    auto& back = adj_[o];
-    auto& back_twin = twin_[o];
-    const std::uint32_t at = twins[k];
+    auto& back = adj_[static_cast<std::size_t>(edges[k].other)];
+    const std::uint32_t at = edges[k].twin;
     const std::size_t last = back.size() - 1;
     if (at != last) {
       back[at] = back[last];
-      back_twin[at] = back_twin[last];
       // The moved entry's own twin now points at its new place.
-      twin_[static_cast<std::size_t>(back[at].other)][back_twin[at]] = at;
+      adj_[static_cast<std::size_t>(back[at].other)][back[at].twin].twin = at;
     }
     back.pop_back();
-    back_twin.pop_back();
   }
   edges_ -= degree;
   adj_[i].clear();
-  twin_[i].clear();
   present_[i] = 0;
   auto& list = by_root_[static_cast<std::size_t>(root_of_[i])];
   const int slot = slot_in_root_[i];
@@ -92,14 +83,20 @@ void NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edg
 }
 
 void NavigationGraph::AddEdge(NodeId a, const GraphEdge& e) {
-  GraphEdge back = e;
-  back.other = a;
-  auto& from = adj_[static_cast<std::size_t>(a)];
-  auto& to = adj_[static_cast<std::size_t>(e.other)];
-  from.push_back(e);
-  to.push_back(back);
-  twin_[static_cast<std::size_t>(a)].push_back(static_cast<std::uint32_t>(to.size() - 1));
-  twin_[static_cast<std::size_t>(e.other)].push_back(static_cast<std::uint32_t>(from.size() - 1));
+  const auto ia = static_cast<std::size_t>(a);
+  const auto ib = static_cast<std::size_t>(e.other);
+  auto& from = adj_[ia];
+  auto& to = adj_[ib];
+  // Each entry's twin is where the other list's new entry will sit: its size before the push.
+  const auto at_from = static_cast<std::uint32_t>(from.size());
+  const auto at_to = static_cast<std::uint32_t>(to.size());
+  // One copy serves both lists (e may be an entry of from, which the first push can move).
+  const GraphEdge edge = e;
+  from.push_back(edge);
+  from.back().twin = at_to;
+  to.push_back(edge);
+  to.back().other = a;
+  to.back().twin = at_from;
   ++edges_;
 }
 

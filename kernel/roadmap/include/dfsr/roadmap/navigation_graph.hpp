@@ -16,6 +16,10 @@ namespace dfsr {
 
 struct GraphEdge {
   NodeId other = kNoNode;
+  /// NavigationGraph's bookkeeping (in what would be padding): in a graph's list, where this
+  /// edge's reverse entry sits in other's list, so that RemoveVertex costs the degree, not a
+  /// scan of each neighbour's list. AddEdge sets it; it means nothing outside a graph.
+  std::uint32_t twin = 0;
   Vec3 door = Vec3::Zero();
   double width = 0.0;  ///< Chebyshev radius of the intersection (m); < 0: a candidate edge.
   double cost = 0.0;   ///< m.
@@ -60,10 +64,7 @@ class NavigationGraph {
 
  private:
   void Grow(NodeId id);
-  std::vector<std::vector<GraphEdge>> adj_;
-  /// twin_[a][k]: where adj_[a][k]'s reverse entry sits in adj_[adj_[a][k].other], so that
-  /// RemoveVertex costs the degree, not a scan of each neighbour's list.
-  std::vector<std::vector<std::uint32_t>> twin_;
+  std::vector<std::vector<GraphEdge>> adj_;  ///< adj_[a][k].twin: see GraphEdge::twin.
   std::vector<Vec3> room_;
   std::vector<std::uint8_t> present_;
   std::vector<NodeId> root_of_;
