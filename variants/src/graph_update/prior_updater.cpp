@@ -69,15 +69,24 @@ void PriorUpdater::DoUpdate(const GraphContext& ctx, std::span<const GraphStep> 
                             NavigationGraph& graph) {
   const Hierarchy& h = *ctx.hierarchy;
   pending_.clear();
-  removed_at_.assign(h.capacity(), -1);
+  // Only the ids the last update marked are cleared: the update costs its steps, not the
+  // hierarchy's capacity.
+  for (NodeId r : marked_) {
+    removed_at_[static_cast<std::size_t>(r)] = -1;
+    unread_[static_cast<std::size_t>(r)] = 0;
+  }
+  marked_.clear();
+  if (removed_at_.size() < h.capacity()) {
+    removed_at_.resize(h.capacity(), -1);
+    unread_.resize(h.capacity(), 0);
+  }
   for (std::size_t i = 0; i < steps.size(); ++i)
-    for (NodeId r : steps[i].removed)
+    for (NodeId r : steps[i].removed) {
       removed_at_[static_cast<std::size_t>(r)] = static_cast<long>(i);
-  unread_.assign(h.capacity(), 0);
-  for (const GraphStep& s : steps)
-    for (NodeId r : s.removed) {
       std::uint8_t& u = unread_[static_cast<std::size_t>(r)];
-      u = u == 0 && s.kind == GraphStep::Kind::kRestore ? 1 : 2;  // 2: not only by a restore.
+      // 2: not only by a restore.
+      u = u == 0 && steps[i].kind == GraphStep::Kind::kRestore ? 1 : 2;
+      marked_.push_back(r);
     }
 
   for (std::size_t i = 0; i < steps.size(); ++i) {

@@ -61,6 +61,7 @@ class PriorUpdater final : public GraphUpdater {
   std::vector<NodeId> candidates_;
   std::vector<long> removed_at_;      ///< Last step of the current update that removes each id.
   std::vector<std::uint8_t> unread_;  ///< 1: removed once in this update, by a restore step.
+  std::vector<NodeId> marked_;        ///< The ids whose removed_at_ / unread_ the update set.
   std::vector<DoorPair> pending_;     ///< Pairs whose door LP runs at the end of the update.
   std::vector<GraphEdge> edges_;
   std::vector<std::uint8_t> found_;
