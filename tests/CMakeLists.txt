@@ -70,6 +70,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   run_options_test.cpp
   seams_test.cpp
   seed_generator_contract_test.cpp
+  row_match_test.cpp
   separated_by_a_row_test.cpp
   stabbing_index_test.cpp
   test_support_test.cpp

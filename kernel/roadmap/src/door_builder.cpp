@@ -95,6 +95,7 @@ std::size_t DoorBuilder::WarmKeyHash::operator()(const WarmKey& k) const {
 bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
   WarmResult warm;
   scratch_[0].root_memo = {};  // The hierarchy may have changed since the last call.
+  if (warm_active_ && options_.warm_certificate) scratch_[0].normals.Clear(h.capacity());
   const bool found = ComputeWith(scratch_[0], h, a, b, kNoNode, edge, &warm);
   Remember(warm);
   return found;
@@ -116,54 +117,6 @@ DoorBuilder::WarmKey DoorBuilder::KeyOf(const Hierarchy& h, NodeId lo, NodeId hi
 }
 
 namespace {
-
-// MatchByNormal for K normals (a constant: the loop over them unrolls, their x components
-// stay in registers). One pass over the rows, each compared with every normal, x first (it
-// rejects almost every row); the same rows as one pass per normal.
-template <std::size_t K>
-bool MatchRowsByNormal(const Vec3* normals, std::span<const Halfspace> first,
-                       std::span<const Halfspace> second,
-                       std::array<const Halfspace*, kLpMaxDim>& rows) {
-  double nx[K];
-  for (std::size_t u = 0; u < K; ++u) nx[u] = normals[u].x();
-  std::array<const Halfspace*, kLpMaxDim> best{};
-  for (const std::span<const Halfspace> list : {first, second})
-    for (const Halfspace& r : list) {
-      const double rx = r.n.x();
-      for (std::size_t u = 0; u < K; ++u)
-        if (rx == nx[u] && r.n.y() == normals[u].y() && r.n.z() == normals[u].z() &&
-            (best[u] == nullptr || r.d < best[u]->d))
-          best[u] = &r;
-    }
-  for (std::size_t u = 0; u < K; ++u) {
-    if (best[u] == nullptr) return false;
-    for (std::size_t v = 0; v < u; ++v)
-      if (best[v] == best[u]) return false;
-    rows[u] = best[u];
-  }
-  return true;
-}
-
-// For each of `normals` (1 to kLpMaxDim of them), the tightest row with exactly that normal in
-// `first` then `second` (the first on ties: of rows with equal normals only the tightest can be
-// active): rows[u]. False if a normal has no row, or two normals share one. Serves the
-// certificate (both pieces' rows) and the warm-started LP (its rows, second empty).
-bool MatchByNormal(std::span<const Vec3> normals, std::span<const Halfspace> first,
-                   std::span<const Halfspace> second,
-                   std::array<const Halfspace*, kLpMaxDim>& rows) {
-  switch (normals.size()) {
-    case 1:
-      return MatchRowsByNormal<1>(normals.data(), first, second, rows);
-    case 2:
-      return MatchRowsByNormal<2>(normals.data(), first, second, rows);
-    case 3:
-      return MatchRowsByNormal<3>(normals.data(), first, second, rows);
-    case 4:
-      return MatchRowsByNormal<4>(normals.data(), first, second, rows);
-    default:
-      return false;
-  }
-}
 
 // The certificate's algebra for K matched rows (K a constant: the loops unroll; the same
 // operations in the same order as for any K, so the point is the same bit for bit): true and
@@ -239,17 +192,21 @@ bool CertifiedVertex(const std::array<const Halfspace*, kLpMaxDim>& rows, const 
 
 }  // namespace
 
-bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, const WarmRows& found,
-                                    ChebyshevBall& ball, WarmResult& warm) const {
+bool DoorBuilder::CertifiedWarmDoor(Scratch& s, const Hierarchy& h, NodeId lo, NodeId hi,
+                                    const WarmRows& found, ChebyshevBall& ball,
+                                    WarmResult& warm) const {
   const int k = found.count;
   if (k < 1) return false;
   const auto& ra = h[lo].piece.poly.rows();
   const auto& rb = h[hi].piece.poly.rows();
   // The remembered rows by normal, in both pieces' rows as they are: no trimming (a row left
   // out by trimming contains the other piece, so it holds at a ball inside both). Row u in
-  // (x, t): (n_u, 1).
+  // (x, t): (n_u, 1). The pieces' normal tables (the scan's rows, without the scan): a pair's
+  // pieces meet many other pieces in a batch.
   std::array<const Halfspace*, kLpMaxDim> rows{};
-  if (!MatchByNormal(std::span(found.normals).first(static_cast<std::size_t>(k)), ra, rb, rows))
+  const auto nk = static_cast<std::size_t>(k);
+  if (!s.normals.Match(std::span(found.normals).first(nk), std::span(found.hashes).first(nk), lo,
+                       ra, hi, rb, rows))
     return false;
   LpVec x;
   bool certified = false;
@@ -275,6 +232,7 @@ bool DoorBuilder::CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, co
   warm.valid = true;
   warm.rows.count = k;
   warm.rows.normals = found.normals;
+  warm.rows.hashes = found.hashes;
   warm.rows.point = x;
   return true;
 }
@@ -311,9 +269,11 @@ ChebyshevBall DoorBuilder::DoorLp(Scratch& s, NodeId lo, NodeId hi, const Vec3& 
   if (warm->valid) {
     warm->rows.count = basis.count;
     warm->rows.point = basis.point;
-    for (int u = 0; u < basis.count; ++u)
-      warm->rows.normals[static_cast<std::size_t>(u)] =
-          s.rows[static_cast<std::size_t>(basis.rows[static_cast<std::size_t>(u)])].n;
+    for (std::size_t u = 0; u < static_cast<std::size_t>(basis.count); ++u) {
+      const Vec3& n = s.rows[static_cast<std::size_t>(basis.rows[u])].n;
+      warm->rows.normals[u] = n;
+      if (options_.warm_certificate) warm->rows.hashes[u] = NormalIndex::Hash(n);
+    }
   }
   return ball;
 }
@@ -327,6 +287,7 @@ void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pair
   for (Scratch& s : scratch_) {  // Ids are recycled between calls.
     s.via = s.via_other = kNoNode;
     s.root_memo = {};
+    if (warm_active_ && options_.warm_certificate) s.normals.Clear(h.capacity());
   }
   // The warm-start memory is read during the batch and written after it, in pair order: the
   // doors do not depend on the thread count.
@@ -413,7 +374,7 @@ bool DoorBuilder::ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b
   // no trimming and no LP.
   if (options_.warm_certificate && found != nullptr) {
     ChebyshevBall ball;
-    if (CertifiedWarmDoor(h, lo, hi, *found, ball, *warm)) {
+    if (CertifiedWarmDoor(s, h, lo, hi, *found, ball, *warm)) {
       ++s.counters.warm_certified;
       if (ball.radius < options_.edge_epsilon) return false;
       ++s.counters.doors;

@@ -15,6 +15,7 @@
 #include "dfsr/roadmap/door_point.hpp"
 #include "dfsr/roadmap/hierarchy.hpp"
 #include "dfsr/roadmap/navigation_graph.hpp"
+#include "dfsr/roadmap/row_match.hpp"
 #include "dfsr/roadmap/worker_pool.hpp"
 
 namespace dfsr {
@@ -142,6 +143,8 @@ class DoorBuilder {
   struct WarmRows {
     int count = 0;
     std::array<Vec3, kLpMaxDim> normals;
+    /// NormalIndex::Hash of each normal: hashed once per LP, not at every certificate.
+    std::array<std::uint32_t, kLpMaxDim> hashes{};
     LpVec point;
   };
   /// A door LP's outcome for the warm-start memory (written after a batch, in pair order).
@@ -171,6 +174,8 @@ class DoorBuilder {
       std::array<NodeId, 2> leaf{kNoNode, kNoNode};
       std::array<bool, 2> holds{};
     } root_memo;
+    /// The certificate's tables from a piece's normals to its rows, for this batch's pieces.
+    NormalIndex normals;
     Counters counters;
   };
   bool ComputeWith(Scratch& s, const Hierarchy& h, NodeId a, NodeId b, NodeId via, GraphEdge& edge,
@@ -180,8 +185,8 @@ class DoorBuilder {
   /// The warm certificate (DoorOptions::warm_certificate): true and `ball` if the remembered
   /// vertex `found` of the pair's lineages (warm.key) is a largest ball of lo ∩ hi; fills
   /// `warm` then.
-  bool CertifiedWarmDoor(const Hierarchy& h, NodeId lo, NodeId hi, const WarmRows& found,
-                         ChebyshevBall& ball, WarmResult& warm) const;
+  bool CertifiedWarmDoor(Scratch& s, const Hierarchy& h, NodeId lo, NodeId hi,
+                         const WarmRows& found, ChebyshevBall& ball, WarmResult& warm) const;
   /// The door LP over s.rows; with `warm` (its key set), warm-started from `found`, the
   /// memory's entry for the key (null: none), and its outcome written to `warm`.
   ChebyshevBall DoorLp(Scratch& s, NodeId lo, NodeId hi, const Vec3& hint, WarmResult* warm,
