@@ -104,7 +104,10 @@ bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box) {
     // A ball around the box's centre inside both proves they meet, with no LP (the LP's ball
     // is at least as large).
     const Vec3& c = box.inflated->center;
-    if (std::min(-piece.poly.MaxViolation(c), box.inflated->half.minCoeff()) > tol) return true;
+    const double inscribed = box.inflated->half.minCoeff();
+    if (std::min(-piece.poly.MaxViolation(c), inscribed) > tol) return true;
+    // A vertex or a corner deep in the other solid, with an inner ball (the LP's verdict).
+    if (HullBallsProveMeet(piece, box.faces, box.corners, c, inscribed, tol)) return true;
   }
   // Edge-edge configurations (or every test, without certificates): the overlap LP decides.
   const ChebyshevBall ball = ChebyshevOfIntersection(piece.poly, box.box, rng_, ws_, 1e3,

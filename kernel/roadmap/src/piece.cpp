@@ -1,5 +1,7 @@
 #include "dfsr/roadmap/piece.hpp"
 
+#include <algorithm>
+
 namespace dfsr {
 namespace {
 
@@ -46,6 +48,33 @@ bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> poin
         break;
       }
     if (beyond) return true;
+  }
+  return false;
+}
+
+double BallBetween(const Vec3& v, double depth, const Vec3& q, double rho) {
+  if (!(depth > 0) || !(rho > 0)) return 0.0;
+  const double t = std::min(1.0, depth / ((q - v).norm() + rho));
+  return t * rho;
+}
+
+bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
+                        std::span<const Vec3, 8> corners, const Vec3& center, double inscribed,
+                        double tol) {
+  // Vertices and corners are rounded (~1e-14 m off their solid); the LP's radius too.
+  const double need = tol * (1 + 1e-6) + 1e-9;
+  const Vec3& q = piece.geometry.centroid;
+  const double rho = -piece.poly.MaxViolation(q);
+  if (rho > need) {
+    for (const Vec3& v : piece.geometry.vertices) {
+      double depth = -faces[0].SignedDistance(v);
+      for (std::size_t k = 1; k < 6; ++k) depth = std::min(depth, -faces[k].SignedDistance(v));
+      if (BallBetween(v, depth, q, rho) > need) return true;
+    }
+  }
+  if (inscribed > need) {
+    for (const Vec3& c : corners)
+      if (BallBetween(c, -piece.poly.MaxViolation(c), center, inscribed) > need) return true;
   }
   return false;
 }

@@ -35,4 +35,19 @@ struct Piece {
 bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> points, double margin,
                      const Vec3* inner = nullptr);
 
+/// Radius of a ball proven inside both of two convex solids A and B, from a point v with the
+/// ball B(v, depth) inside B (v in A) and a ball B(q, rho) inside A: the ball of radius t rho
+/// around v + t (q - v), t = min(1, depth / (|q - v| + rho)), lies in the hull of v and
+/// B(q, rho) (so in A) and within depth of v (so in B). 0 if depth or rho is not positive.
+double BallBetween(const Vec3& v, double depth, const Vec3& q, double rho);
+
+/// True if the two BallBetween certificates prove that the piece and the box (`faces`, its
+/// `corners` and `inscribed` ball B(center, half.minCoeff())) share a ball wider than `tol`,
+/// with a margin far above an overlap LP's rounding, so that the LP would say so too: a
+/// vertex of the piece deep in the box with the piece's centroid ball, or a corner of the box
+/// deep in the piece with the box's inscribed ball. False says nothing.
+bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
+                        std::span<const Vec3, 8> corners, const Vec3& center, double inscribed,
+                        double tol);
+
 }  // namespace dfsr

@@ -1,0 +1,107 @@
+// BallBetween and HullBallsProveMeet (DynamicRoadmap::Meets' certificates that settle a meet
+// without the overlap LP) against the overlap LP itself on random pieces and boxes: every
+// certified ball fits (never wider than the LP's largest ball), and a certified meet is one
+// the LP confirms. A deliberately wrong certificate is caught by the same check.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+
+#include "dfsr/geometry/lp.hpp"
+#include "dfsr/geometry/obb.hpp"
+#include "dfsr/roadmap/piece.hpp"
+#include "random_polytopes.hpp"
+
+namespace dfsr {
+namespace {
+
+struct Case {
+  Piece piece;
+  Obb box;
+  double lp_radius = 0;  // The largest ball in piece ∩ box (the overlap LP).
+};
+
+// A random piece and a random box around a point near it (inside, straddling or outside).
+Case RandomCase(Rng& rng) {
+  Case c;
+  c.piece =
+      Piece::FromPolytope(testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(12))).poly);
+  const PolytopeGeometry& g = c.piece.geometry;
+  const Vec3 at = g.centroid + g.radius * rng.Uniform(0, 1.3) * testing::RandomUnit(rng);
+  c.box = Obb{at, testing::RandomRotation(rng),
+              Vec3(rng.Uniform(0.02, 2), rng.Uniform(0.02, 2), rng.Uniform(0.02, 2))};
+  Rng lp_rng(7);
+  LpWorkspace ws;
+  c.lp_radius = std::max(
+      0.0, ChebyshevOfIntersection(c.piece.poly, c.box.AsPolytope(), lp_rng, ws, 1e3, c.box.center)
+               .radius);
+  return c;
+}
+
+using BallFn = std::function<double(const Vec3&, double, const Vec3&, double)>;
+
+// How many vertex and corner certificates (made by `ball`) claim a ball wider than the LP's.
+int CountOversizedBalls(const BallFn& ball, int trials, int* fired) {
+  Rng rng(2212);
+  int oversized = 0;
+  for (int t = 0; t < trials; ++t) {
+    const Case c = RandomCase(rng);
+    if (c.piece.empty()) continue;
+    const auto faces = c.box.Faces();
+    const Vec3& q = c.piece.geometry.centroid;
+    const double rho = -c.piece.poly.MaxViolation(q);
+    auto check = [&](double r) {
+      if (r > 0) ++*fired;
+      if (r > c.lp_radius + 1e-9) ++oversized;
+    };
+    for (const Vec3& v : c.piece.geometry.vertices) {
+      double depth = 1e300;
+      for (const Halfspace& f : faces) depth = std::min(depth, -f.SignedDistance(v));
+      check(ball(v, depth, q, rho));
+    }
+    for (const Vec3& k : c.box.Corners())
+      check(ball(k, -c.piece.poly.MaxViolation(k), c.box.center, c.box.half.minCoeff()));
+  }
+  return oversized;
+}
+
+TEST(HullBalls, EveryCertifiedBallFitsInTheIntersection) {
+  int fired = 0;
+  EXPECT_EQ(CountOversizedBalls(BallBetween, 3000, &fired), 0);
+  EXPECT_GT(fired, 1000);  // The certificates do fire on these cases.
+}
+
+TEST(HullBalls, AWrongCertificateIsCaught) {
+  // Without the inner ball's radius in the step (t = depth / |q - v|) the ball may leave B.
+  const BallFn wrong = [](const Vec3& v, double depth, const Vec3& q, double rho) {
+    if (!(depth > 0) || !(rho > 0)) return 0.0;
+    return std::min(1.0, depth / (q - v).norm()) * rho;
+  };
+  int fired = 0;
+  EXPECT_GT(CountOversizedBalls(wrong, 3000, &fired), 0);
+}
+
+TEST(HullBalls, ProvenMeetsAreTheLpsVerdict) {
+  Rng rng(99);
+  int proven = 0, unproven_meets = 0;
+  for (int t = 0; t < 4000; ++t) {
+    const Case c = RandomCase(rng);
+    if (c.piece.empty()) continue;
+    // Tolerances around the LP's radius, so the verdict is close to the threshold.
+    const double tol = c.lp_radius * rng.Uniform(0.3, 1.1);
+    const bool lp_meets = c.lp_radius > tol;
+    const auto faces = c.box.Faces();
+    const auto corners = c.box.Corners();
+    if (HullBallsProveMeet(c.piece, faces, corners, c.box.center, c.box.half.minCoeff(), tol)) {
+      ++proven;
+      EXPECT_TRUE(lp_meets) << "trial " << t << ": tol " << tol << ", LP radius " << c.lp_radius;
+    } else if (lp_meets) {
+      ++unproven_meets;  // Left to the LP: a sufficient test, not an exact one.
+    }
+  }
+  EXPECT_GT(proven, 200);
+  EXPECT_GT(unproven_meets, 0);
+}
+
+}  // namespace
+}  // namespace dfsr
