@@ -67,9 +67,11 @@ bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
   const double rho = -piece.poly.MaxViolation(q);
   if (rho > need) {
     for (const Vec3& v : piece.geometry.vertices) {
+      // The ball is narrower than the depth: a vertex not `need` deep cannot prove it.
       double depth = -faces[0].SignedDistance(v);
-      for (std::size_t k = 1; k < 6; ++k) depth = std::min(depth, -faces[k].SignedDistance(v));
-      if (BallBetween(v, depth, q, rho) > need) return true;
+      for (std::size_t k = 1; k < 6 && depth > need; ++k)
+        depth = std::min(depth, -faces[k].SignedDistance(v));
+      if (depth > need && BallBetween(v, depth, q, rho) > need) return true;
     }
   }
   if (inscribed > need) {
