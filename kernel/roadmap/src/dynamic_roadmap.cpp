@@ -131,8 +131,8 @@ std::size_t DynamicRoadmap::Place(int obstacle, const Obb& pose) {
   else
     stabbing_->QueryBox(st.bounds, candidate_buffer_);
   counters_.candidates = candidate_buffer_.size();
-  const std::vector<int> roots = candidate_buffer_;  // DecomposeTree may reuse the buffer.
-  for (int r : roots) DecomposeTree(static_cast<NodeId>(r), obstacle);
+  // Nothing under DecomposeTree touches the candidate buffer: no copy.
+  for (int r : candidate_buffer_) DecomposeTree(static_cast<NodeId>(r), obstacle);
   return counters_.decomposed;
 }
 
@@ -143,8 +143,10 @@ void DynamicRoadmap::DecomposeTree(NodeId node, int obstacle) {
     DecomposeLeaf(node, obstacle);
     return;
   }
-  const std::vector<NodeId> children = hierarchy_[node].children;
-  for (NodeId c : children) DecomposeTree(c, obstacle);
+  // By index, no copy: a leaf's decomposition adds nodes (the node vector may move) and
+  // children under that leaf only, never to this node's children.
+  for (std::size_t i = 0; i < hierarchy_[node].children.size(); ++i)
+    DecomposeTree(hierarchy_[node].children[i], obstacle);
 }
 
 Piece DynamicRoadmap::FreshPiece(const Piece& parent, const Halfspace& cut) {
@@ -184,17 +186,9 @@ std::array<const DynamicRoadmap::FormerLeaf*, 6> DynamicRoadmap::UnchangedFormer
 
 void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   ObstacleState& st = obstacles_[static_cast<std::size_t>(obstacle)];
-  struct Kept {
-    Piece piece;  ///< Empty when `former` holds it.
-    int face;
-    NodeId former;  ///< The former leaf that is this piece (keep_unchanged_pieces), or kNoNode.
-    std::size_t deleted_at;  ///< The step that deleted `former`.
-    const Piece& get(const Hierarchy& h) const {
-      return former == kNoNode ? piece : h[former].piece;
-    }
-  };
-  std::vector<Kept> kept;
-  kept.reserve(6);
+  // Scratch reused across leaves (DecomposeLeaf never recurses): no allocation per leaf.
+  std::vector<KeptPiece>& kept = kept_buffer_;
+  kept.clear();
   {
     const Piece& parent = hierarchy_[node].piece;
     const bool look_back = options_.keep_unchanged_pieces && !former_leaves_.empty();
@@ -208,7 +202,7 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
     std::size_t n_clip = 0;
     for (std::size_t k = 0; k < 6; ++k)
       if (!matches[k]) to_clip[n_clip++] = cuts[k];
-    std::vector<Piece> clipped;
+    std::vector<Piece>& clipped = piece_buffer_;
     if (options_.clip_pieces)
       parent.ClippedEach(std::span<const Halfspace>(to_clip.data(), n_clip), clipped);
     std::size_t next_clip = 0;
@@ -238,7 +232,7 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
       }
       // DeRedun: drop q if a kept piece contains it; drop kept pieces q contains.
       bool redundant = false;
-      for (const Kept& kp : kept)
+      for (const KeptPiece& kp : kept)
         if (redundancy_->Contains(q, kp.get(hierarchy_))) {
           redundant = true;
           break;
@@ -248,9 +242,10 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
         continue;
       }
       const std::size_t before = kept.size();
-      kept.erase(std::remove_if(
-                     kept.begin(), kept.end(),
-                     [&](const Kept& kp) { return redundancy_->Contains(kp.get(hierarchy_), q); }),
+      kept.erase(std::remove_if(kept.begin(), kept.end(),
+                                [&](const KeptPiece& kp) {
+                                  return redundancy_->Contains(kp.get(hierarchy_), q);
+                                }),
                  kept.end());
       counters_.pieces_dropped += before - kept.size();
       kept.push_back({std::move(fresh), k, former, match ? match->step : 0});
@@ -260,7 +255,7 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   step.kind = GraphStep::Kind::kSplit;
   step.node = node;
   step.removed.push_back(node);
-  for (Kept& kp : kept) {
+  for (KeptPiece& kp : kept) {
     if (kp.former == kNoNode) {
       step.added.push_back(
           hierarchy_.AddChild(node, std::move(kp.piece), kp.face,

@@ -175,6 +175,19 @@ class DynamicRoadmap {
   Rng rng_{0xD0C0ULL};
   LpWorkspace ws_;
   std::vector<int> candidate_buffer_;
+  /// A piece DecomposeLeaf keeps for the leaf it splits.
+  struct KeptPiece {
+    Piece piece;  ///< Empty when `former` holds it.
+    int face;
+    NodeId former;  ///< The former leaf that is this piece (keep_unchanged_pieces), or kNoNode.
+    std::size_t deleted_at;  ///< The step that deleted `former`.
+    const Piece& get(const Hierarchy& h) const {
+      return former == kNoNode ? piece : h[former].piece;
+    }
+  };
+  /// DecomposeLeaf's scratch, reused across leaves (it never recurses): its kept pieces and
+  /// the parent's clipped pieces.
+  std::vector<KeptPiece> kept_buffer_;
   std::vector<Piece> piece_buffer_;
   /// Leaves deleted by a restoration in the current update whose parent is the restored node,
   /// with the index of that restoration's step (keep_unchanged_pieces); cleared by UpdateGraph.
