@@ -255,6 +255,7 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   step.kind = GraphStep::Kind::kSplit;
   step.node = node;
   step.removed.push_back(node);
+  step.added.reserve(kept.size());  // One allocation, not one per doubling.
   for (KeptPiece& kp : kept) {
     if (kp.former == kNoNode) {
       step.added.push_back(
