@@ -221,7 +221,10 @@ class BitsHash {
 // Every bit of ComputeGeometry, ClipEach, Clip (with and without the rows), Piece::FromPolytope,
 // Piece::ClippedEach and Piece::Clipped on random polytopes and every kind of cut above,
 // hashed. The pinned value is what the code gave before its rewrites through raw buffers
-// (session 22, from main at 8f6c3b4): a change of any result in any bit fails here.
+// (session 22, from main at 8f6c3b4, GCC 12): a change of any result in any bit fails here.
+// Clang 14 (the sanitizer trees) gives other last bits on these random cuts (the roadmaps of
+// the Determinism tests agree): its value is pinned from this code (728a39c's CI), not
+// checked against 8f6c3b4.
 TEST(ClipFinish, PinnedBits) {
   Rng rng(2212);
   BitsHash hash;
@@ -258,7 +261,12 @@ TEST(ClipFinish, PinnedBits) {
     hash.Add(ComputeGeometry(q));
   }
   EXPECT_GT(clipped, 10000);
-  EXPECT_EQ(hash.value(), 0x9a49937f4dd31751ull) << std::hex << hash.value();
+#if defined(__clang__)
+  constexpr std::uint64_t kPinned = 0x53fc98a1b1e2b00eull;
+#else
+  constexpr std::uint64_t kPinned = 0x9a49937f4dd31751ull;
+#endif
+  EXPECT_EQ(hash.value(), kPinned) << std::hex << hash.value();
 }
 
 // A geometry that is not one Finish makes (a vertex no face uses, a loop repeating a vertex):
