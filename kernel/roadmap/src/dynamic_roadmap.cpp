@@ -170,18 +170,38 @@ bool SameBits(const Halfspace& a, const Halfspace& b) {
 
 }  // namespace
 
+std::ptrdiff_t DynamicRoadmap::LatestFormerLeaf(NodeId parent) const {
+  const auto p = static_cast<std::size_t>(parent);
+  if (p >= former_latest_.size()) return -1;
+  const std::ptrdiff_t i = former_latest_[p];
+  // Stale (from an earlier update) unless it names an entry of this update for this parent.
+  if (i < 0 || static_cast<std::size_t>(i) >= former_leaves_.size() ||
+      former_leaves_[static_cast<std::size_t>(i)].parent != parent)
+    return -1;
+  return i;
+}
+
+void DynamicRoadmap::AddFormerLeaf(NodeId parent, NodeId leaf, std::size_t step) {
+  const auto p = static_cast<std::size_t>(parent);
+  if (p >= former_latest_.size()) former_latest_.resize(p + 1, -1);
+  const std::ptrdiff_t previous = LatestFormerLeaf(parent);
+  former_latest_[p] = static_cast<std::ptrdiff_t>(former_leaves_.size());
+  former_leaves_.push_back({parent, leaf, step, previous});
+}
+
 std::array<const DynamicRoadmap::FormerLeaf*, 6> DynamicRoadmap::UnchangedFormerLeaves(
     NodeId node, const std::array<Halfspace, 6>& cuts) const {
   std::array<const FormerLeaf*, 6> match{};
   // Latest first: a leaf revived and deleted again in this update has a newer entry.
-  for (auto it = former_leaves_.rbegin(); it != former_leaves_.rend(); ++it) {
-    if (it->parent != node) continue;
-    const Node& l = hierarchy_[it->leaf];
+  for (std::ptrdiff_t i = LatestFormerLeaf(node); i >= 0;) {
+    const FormerLeaf& f = former_leaves_[static_cast<std::size_t>(i)];
+    i = f.previous;
+    const Node& l = hierarchy_[f.leaf];
     if (!l.alive && l.readable && l.face >= 0 && l.face < 6) {
       const auto k = static_cast<std::size_t>(l.face);
       // Same parent (whose piece never changes) and the same half-space, bit for bit: the
       // clip is a pure function of the two, so the piece would be this leaf's piece exactly.
-      if (!match[k] && SameBits(l.cut, cuts[k])) match[k] = &*it;
+      if (!match[k] && SameBits(l.cut, cuts[k])) match[k] = &f;
     }
   }
   return match;
@@ -332,7 +352,7 @@ std::size_t DynamicRoadmap::Restore(std::span<const int> obstacles) {
       // Its pieces that were leaves may come back unchanged when it is decomposed again.
       if (options_.keep_unchanged_pieces)
         for (NodeId d : step.removed)
-          if (hierarchy_[d].parent == id) former_leaves_.push_back({id, d, steps_.size()});
+          if (hierarchy_[d].parent == id) AddFormerLeaf(id, d, steps_.size());
       Node& restored = hierarchy_[id];
       restored.state = NodeState::kComplete;
       restored.cut_by = -1;

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <span>
@@ -195,8 +196,15 @@ class DynamicRoadmap {
     NodeId parent;
     NodeId leaf;
     std::size_t step;
+    std::ptrdiff_t previous;  // The parent's next older entry in former_leaves_, or -1.
   };
   std::vector<FormerLeaf> former_leaves_;
+  /// Per node id, the index of its latest entry in former_leaves_ (a chain through
+  /// `previous`): a leaf's look-back visits its parent's entries only. Never cleared: an
+  /// index is the node's only if it is in range and names the node as parent.
+  std::vector<std::ptrdiff_t> former_latest_;
+  void AddFormerLeaf(NodeId parent, NodeId leaf, std::size_t step);
+  std::ptrdiff_t LatestFormerLeaf(NodeId parent) const;
 };
 
 }  // namespace dfsr
