@@ -232,13 +232,19 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
     for (int k = 0; k < 6; ++k) {
       const FormerLeaf* match = matches[static_cast<std::size_t>(k)];
       const NodeId former = match ? match->leaf : kNoNode;
-      Piece fresh;
+      // A clipped piece is tested where it lies and moved once, into `kept`, if it stays.
+      Piece built;
+      Piece* fresh = nullptr;
       if (former == kNoNode) {
-        fresh = options_.clip_pieces ? std::move(clipped[next_clip])
-                                     : FreshPiece(parent, to_clip[next_clip]);
+        if (options_.clip_pieces) {
+          fresh = &clipped[next_clip];
+        } else {
+          built = FreshPiece(parent, to_clip[next_clip]);
+          fresh = &built;
+        }
         ++next_clip;
       }
-      const Piece& q = former == kNoNode ? fresh : hierarchy_[former].piece;
+      const Piece& q = fresh ? *fresh : hierarchy_[former].piece;
       // The same tests as a fresh piece gets, so the same pieces are kept either way.
       if (q.empty() || q.geometry.volume < options_.pieces.min_volume) {
         ++counters_.pieces_dropped;
@@ -271,7 +277,7 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
                                 }),
                  kept.end());
       counters_.pieces_dropped += before - kept.size();
-      kept.push_back({std::move(fresh), k, former, match ? match->step : 0});
+      kept.push_back({fresh ? std::move(*fresh) : Piece{}, k, former, match ? match->step : 0});
     }
   }
   GraphStep step;
