@@ -31,7 +31,7 @@ NodeId Hierarchy::AddRoot(Piece piece) {
   return id;
 }
 
-NodeId Hierarchy::AddChild(NodeId parent, Piece piece, int face, const Halfspace& cut) {
+NodeId Hierarchy::AddChild(NodeId parent, Piece&& piece, int face, const Halfspace& cut) {
   const NodeId id = Allocate();
   Node& n = (*this)[id];
   const Node& p = (*this)[parent];

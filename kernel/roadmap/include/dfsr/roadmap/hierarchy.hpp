@@ -36,7 +36,7 @@ struct Node {
 class Hierarchy {
  public:
   NodeId AddRoot(Piece piece);
-  NodeId AddChild(NodeId parent, Piece piece, int face, const Halfspace& cut);
+  NodeId AddChild(NodeId parent, Piece&& piece, int face, const Halfspace& cut);
 
   /// Deletes every descendant of id (not id itself), appending deleted leaf ids to
   /// `removed_leaves`; calls on_decomposed(node) for each deleted decomposed node first.
