@@ -159,11 +159,17 @@ std::unique_ptr<DynamicRoadmap> BlockMap(const std::string& updater, bool keep) 
 
 using Factory = std::unique_ptr<DynamicRoadmap> (*)(const std::string&, bool);
 
+// How an event's poses reach the roadmap: one obstacle per update; all restored, then all
+// placed, in one update; or per obstacle (one update each) restored and placed at the previous
+// pose, then restored and placed at the new one, so that a leaf revived in the update is
+// deleted again (its newer former-leaf entry must win, or the revival throws).
+enum class Ticks { kOneObstacle, kBatched, kTwicePerUpdate };
+
 // Runs `poses[event][obstacle]` on a roadmap with the switch on and one with it off: after
 // every event the same leaves (bit for bit) and edges, each graph equal to its rebuilt graph;
 // after every obstacle has left, the initial roadmap. Returns the pieces kept unchanged.
 std::size_t ExpectSameAsOff(Factory make, const std::string& updater,
-                            const std::vector<std::vector<Obb>>& poses, bool batched) {
+                            const std::vector<std::vector<Obb>>& poses, Ticks ticks) {
   std::unique_ptr<DynamicRoadmap> rms[2];
   std::vector<NavigationGraph> initial;
   for (int i = 0; i < 2; ++i) {
@@ -179,7 +185,7 @@ std::size_t ExpectSameAsOff(Factory make, const std::string& updater,
   for (std::size_t event = 0; event < poses.size(); ++event) {
     for (int i = 0; i < 2; ++i) {
       DynamicRoadmap& rm = *rms[i];
-      if (batched) {
+      if (ticks == Ticks::kBatched) {
         rm.Restore(std::span<const int>(ids));
         for (std::size_t o = 0; o < obstacles; ++o) {
           rm.Place(ids[o], poses[event][o]);
@@ -188,6 +194,11 @@ std::size_t ExpectSameAsOff(Factory make, const std::string& updater,
         rm.UpdateGraph();
       } else {
         for (std::size_t o = 0; o < obstacles; ++o) {
+          if (ticks == Ticks::kTwicePerUpdate) {
+            rm.Restore(ids[o]);
+            rm.Place(ids[o], poses[event == 0 ? 0 : event - 1][o]);
+            if (i == 0) unchanged += rm.last_counters().pieces_unchanged;
+          }
           rm.Restore(ids[o]);
           rm.Place(ids[o], poses[event][o]);
           if (i == 0) unchanged += rm.last_counters().pieces_unchanged;
@@ -231,10 +242,12 @@ class KeepUnchangedPiecesOracle : public ::testing::TestWithParam<std::string> {
 
 TEST_P(KeepUnchangedPiecesOracle, SameLeavesAndGraphAsOffAndRestores) {
   for (const Factory make : {&TwoRoots, &BlockMap})
-    for (const bool batched : {false, true}) {
+    for (const Ticks ticks : {Ticks::kOneObstacle, Ticks::kBatched, Ticks::kTwicePerUpdate}) {
       SCOPED_TRACE(std::string(make == &TwoRoots ? "two roots" : "block map") +
-                   (batched ? ", batched ticks" : ", one obstacle per event"));
-      const std::size_t unchanged = ExpectSameAsOff(make, GetParam(), AxisMotions(), batched);
+                   (ticks == Ticks::kBatched          ? ", batched ticks"
+                    : ticks == Ticks::kTwicePerUpdate ? ", each obstacle placed twice an update"
+                                                      : ", one obstacle per event"));
+      const std::size_t unchanged = ExpectSameAsOff(make, GetParam(), AxisMotions(), ticks);
       EXPECT_GT(unchanged, 20U) << "the switch should keep pieces of boxes moving along an axis";
     }
 }
@@ -277,8 +290,8 @@ TEST(KeepUnchangedPieces, RotatedOrDiagonalMotionKeepsOnlyBitIdenticalPlanes) {
   }
   // Every piece of root 0 exists at every pose (the box lies well inside it), so each
   // bit-identical plane is one kept piece.
-  EXPECT_EQ(ExpectSameAsOff(&TwoRoots, "prior", turning, false), 2U * 5U);
-  EXPECT_EQ(ExpectSameAsOff(&TwoRoots, "prior", diagonal, false), expected_diagonal);
+  EXPECT_EQ(ExpectSameAsOff(&TwoRoots, "prior", turning, Ticks::kOneObstacle), 2U * 5U);
+  EXPECT_EQ(ExpectSameAsOff(&TwoRoots, "prior", diagonal, Ticks::kOneObstacle), expected_diagonal);
   EXPECT_GE(expected_diagonal, 2U * 5U) << "the ±z planes do not move";
   EXPECT_LT(expected_diagonal, 4U * 5U) << "rounding should move some ±y plane";
 }
