@@ -6,10 +6,11 @@ namespace dfsr {
 namespace {
 
 // Keeps the rows that own a face, in their original order, and renumbers the faces. The rows
-// are `rows`, then `extra` if given (a cut, without copying the rows to append it).
-Piece Compact(const Polytope& rows, PolytopeGeometry geometry, const Halfspace* extra = nullptr) {
-  Piece out;
-  if (geometry.empty()) return out;
+// are `rows`, then `extra` if given (a cut, without copying the rows to append it). Into an
+// empty `out`, in place: a piece of a buffer is built where it stays, not moved there.
+void CompactInto(const Polytope& rows, PolytopeGeometry&& geometry, const Halfspace* extra,
+                 Piece& out) {
+  if (geometry.empty()) return;
   const std::size_t n = rows.size();
   const std::size_t m = n + (extra ? 1 : 0);
   thread_local std::vector<int> remap;
@@ -31,6 +32,11 @@ Piece Compact(const Polytope& rows, PolytopeGeometry geometry, const Halfspace* 
   }
   for (std::size_t k = 0; k < nf; ++k) faces[k].row = r[faces[k].row];
   out.geometry = std::move(geometry);
+}
+
+Piece Compact(const Polytope& rows, PolytopeGeometry geometry, const Halfspace* extra = nullptr) {
+  Piece out;
+  CompactInto(rows, std::move(geometry), extra, out);
   return out;
 }
 
@@ -96,9 +102,9 @@ void Piece::ClippedEach(std::span<const Halfspace> cuts, std::vector<Piece>& out
   }
   thread_local std::vector<PolytopeGeometry> clipped;
   ClipEach(geometry, poly.rows(), cuts, static_cast<int>(poly.size()), clipped);
-  out.reserve(cuts.size());
+  out.resize(cuts.size());
   for (std::size_t i = 0; i < cuts.size(); ++i)
-    out.push_back(Compact(poly, std::move(clipped[i]), &cuts[i]));
+    CompactInto(poly, std::move(clipped[i]), &cuts[i], out[i]);
 }
 
 }  // namespace dfsr
