@@ -51,16 +51,19 @@ TEST(WorkerPool, GuidedChunksAreFewLongRunsOfConsecutiveIndices) {
   constexpr std::size_t kN = 100000;
   WorkerPool pool(2);
   std::vector<int> owner(kN, -1);
-  std::atomic<bool> worker_came{false};
+  // Bit w set once thread w ran an index.
+  std::atomic<unsigned> came{0};
   pool.Run(
       kN,
       [&](std::size_t i, int worker) {
         owner[i] = worker;
-        if (worker != 0) worker_came.store(true);
-        // Both threads claim (fixed chunks would then give thousands of runs): the caller's
-        // first index waits for the worker, and every index takes a while (~10 ms in all).
+        came.fetch_or(1U << worker);
+        // Both threads claim (fixed chunks would then give thousands of runs): whichever
+        // thread runs index 0 waits until the other has run one too (under load the other
+        // might otherwise take every index while the first is descheduled), and every index
+        // takes a while (~10 ms in all).
         if (i == 0)
-          while (!worker_came.load()) std::this_thread::yield();
+          while (came.load() != 3U) std::this_thread::yield();
         volatile int spin = 0;
         for (int k = 0; k < 100; ++k) spin = spin + k;
       },
