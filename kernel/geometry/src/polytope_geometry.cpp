@@ -490,16 +490,26 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
       first += f.cnt;
     }
   }
+  // The box in locals, stored once: stores into g (the returned object) stayed in the loop.
   Vec3 p = Vec3::Zero();
+  Vec3 lo = g.aabb.lo, hi = g.aabb.hi;
   for (const Vec3& v : g.vertices) {
     p += v;
-    g.aabb.Extend(v);
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
   }
+  g.aabb.lo = lo;
+  g.aabb.hi = hi;
   p /= static_cast<double>(g.vertices.size());
   // The vertices about p, once (the fan below took each difference once per triangle).
   thread_local std::vector<Vec3> rel;
   rel.resize(g.vertices.size());
-  for (std::size_t v = 0; v < g.vertices.size(); ++v) rel[v] = g.vertices[v] - p;
+  {  // Through local pointers: a store into rel could alias its own (thread_local) vector.
+    const Vec3* const from = g.vertices.data();
+    Vec3* const to = rel.data();
+    const std::size_t nv = g.vertices.size();
+    for (std::size_t v = 0; v < nv; ++v) to[v] = from[v] - p;
+  }
 
   // The fan of every face from its first vertex: volume and moment, and (on demand) area.
   auto fan = [&](auto&& triangle) {
