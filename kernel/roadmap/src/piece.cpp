@@ -25,10 +25,14 @@ void CompactInto(const Polytope& rows, PolytopeGeometry&& geometry, const Halfsp
   out.poly.Reserve(nf);  // One face per kept row.
   const Halfspace* const src = rows.rows().data();
   int next = 0;
-  for (std::size_t i = 0; i < m; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (r[i] < 0) continue;
     r[i] = next++;
-    out.poly.AddUnitRow(i < n ? src[i] : *extra);
+    out.poly.AddUnitRow(src[i]);
+  }
+  if (m > n && r[n] >= 0) {  // The cut, after the rows.
+    r[n] = next++;
+    out.poly.AddUnitRow(*extra);
   }
   for (std::size_t k = 0; k < nf; ++k) faces[k].row = r[faces[k].row];
   out.geometry = std::move(geometry);
