@@ -10,7 +10,10 @@ namespace {
 // empty `out`, in place: a piece of a buffer is built where it stays, not moved there.
 void CompactInto(const Polytope& rows, PolytopeGeometry&& geometry, const Halfspace* extra,
                  Piece& out) {
-  if (geometry.empty()) return;
+  if (geometry.empty()) {
+    out.geometry = std::move(geometry);
+    return;
+  }
   const std::size_t n = rows.size();
   const std::size_t m = n + (extra ? 1 : 0);
   thread_local std::vector<int> remap;
@@ -99,16 +102,20 @@ Piece Piece::Clipped(const Halfspace& h) const {
 }
 
 void Piece::ClippedEach(std::span<const Halfspace> cuts, std::vector<Piece>& out) const {
-  out.clear();
   if (empty()) {
+    out.clear();
     out.resize(cuts.size());
     return;
   }
   thread_local std::vector<PolytopeGeometry> clipped;
   ClipEach(geometry, poly.rows(), cuts, static_cast<int>(poly.size()), clipped);
+  // The slots are reset one by one, not destroyed and constructed again: CompactInto moves
+  // the geometry in (empty or not), so only the rows need clearing.
   out.resize(cuts.size());
-  for (std::size_t i = 0; i < cuts.size(); ++i)
+  for (std::size_t i = 0; i < cuts.size(); ++i) {
+    out[i].poly.ClearRows();
     CompactInto(poly, std::move(clipped[i]), &cuts[i], out[i]);
+  }
 }
 
 }  // namespace dfsr
