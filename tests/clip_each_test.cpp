@@ -89,5 +89,44 @@ TEST(ClipEach, PiecesSameBitsAsClipped) {
   }
 }
 
+// ClippedEach resets the caller's slots in place (a dropped piece's rows keep their storage):
+// a buffer reused as DecomposeLeaf reuses it, with a varying number of cuts and some pieces
+// moved out in between, gives what a fresh buffer and Clipped give.
+TEST(ClipEach, ReusedPieceBufferSameBitsAsFresh) {
+  Rng rng(29);
+  std::vector<Piece> reused;
+  std::vector<Piece> taken;
+  int nonempty = 0, empty = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
+    const Piece parent = trial % 25 == 0 ? Piece{} : Piece::FromPolytope(rp.poly);
+    std::vector<Halfspace> cuts =
+        RandomCuts(rng, parent.empty() ? Piece::FromPolytope(rp.poly).geometry : parent.geometry);
+    cuts.resize(rng.Below(static_cast<std::uint64_t>(cuts.size()) + 1));
+    for (Piece& q : reused)  // Kept pieces leave the buffer moved from.
+      if (rng.Below(2) == 0) taken.push_back(std::move(q));
+    parent.ClippedEach(cuts, reused);
+    std::vector<Piece> fresh;
+    parent.ClippedEach(cuts, fresh);
+    ASSERT_EQ(reused.size(), cuts.size());
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      const std::string what = "trial " + std::to_string(trial) + " cut " + std::to_string(k);
+      const Piece one = parent.empty() ? Piece{} : parent.Clipped(cuts[k]);
+      for (const Piece* q : {&reused[k], &fresh[k]}) {
+        ASSERT_EQ(q->poly.size(), one.poly.size()) << what;
+        for (std::size_t i = 0; i < one.poly.size(); ++i) {
+          EXPECT_TRUE(SameBits(q->poly.row(i).n, one.poly.row(i).n) &&
+                      SameBits(q->poly.row(i).d, one.poly.row(i).d))
+              << what;
+        }
+        ExpectSameBits(q->geometry, one.geometry, what);
+      }
+      ++(one.empty() ? empty : nonempty);
+    }
+  }
+  EXPECT_GT(nonempty, 200);
+  EXPECT_GT(empty, 100);
+}
+
 }  // namespace
 }  // namespace dfsr

@@ -7,7 +7,8 @@ namespace {
 
 // Keeps the rows that own a face, in their original order, and renumbers the faces. The rows
 // are `rows`, then `extra` if given (a cut, without copying the rows to append it). Into an
-// empty `out`, in place: a piece of a buffer is built where it stays, not moved there.
+// `out` without rows, in place: a piece of a buffer is built where it stays, not moved there;
+// its geometry is replaced (also by an empty one), so a slot is reused without a reset.
 void CompactInto(const Polytope& rows, PolytopeGeometry&& geometry, const Halfspace* extra,
                  Piece& out) {
   if (geometry.empty()) {
