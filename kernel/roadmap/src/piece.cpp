@@ -7,10 +7,14 @@ namespace {
 
 // Keeps the rows that own a face, in their original order, and renumbers the faces. The rows
 // are `rows`, then `extra` if given (a cut, without copying the rows to append it). Into an
-// empty `out`, in place: a piece of a buffer is built where it stays, not moved there.
+// `out` without rows, in place: a piece of a buffer is built where it stays, not moved there;
+// its geometry is replaced (also by an empty one), so a slot is reused without a reset.
 void CompactInto(const Polytope& rows, PolytopeGeometry&& geometry, const Halfspace* extra,
                  Piece& out) {
-  if (geometry.empty()) return;
+  if (geometry.empty()) {
+    out.geometry = std::move(geometry);
+    return;
+  }
   const std::size_t n = rows.size();
   const std::size_t m = n + (extra ? 1 : 0);
   thread_local std::vector<int> remap;
@@ -25,10 +29,14 @@ void CompactInto(const Polytope& rows, PolytopeGeometry&& geometry, const Halfsp
   out.poly.Reserve(nf);  // One face per kept row.
   const Halfspace* const src = rows.rows().data();
   int next = 0;
-  for (std::size_t i = 0; i < m; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (r[i] < 0) continue;
     r[i] = next++;
-    out.poly.AddUnitRow(i < n ? src[i] : *extra);
+    out.poly.AddUnitRow(src[i]);
+  }
+  if (m > n && r[n] >= 0) {  // The cut, after the rows.
+    r[n] = next++;
+    out.poly.AddUnitRow(*extra);
   }
   for (std::size_t k = 0; k < nf; ++k) faces[k].row = r[faces[k].row];
   out.geometry = std::move(geometry);
@@ -95,16 +103,20 @@ Piece Piece::Clipped(const Halfspace& h) const {
 }
 
 void Piece::ClippedEach(std::span<const Halfspace> cuts, std::vector<Piece>& out) const {
-  out.clear();
   if (empty()) {
+    out.clear();
     out.resize(cuts.size());
     return;
   }
   thread_local std::vector<PolytopeGeometry> clipped;
   ClipEach(geometry, poly.rows(), cuts, static_cast<int>(poly.size()), clipped);
+  // The slots are reset one by one, not destroyed and constructed again: CompactInto moves
+  // the geometry in (empty or not), so only the rows need clearing.
   out.resize(cuts.size());
-  for (std::size_t i = 0; i < cuts.size(); ++i)
+  for (std::size_t i = 0; i < cuts.size(); ++i) {
+    out[i].poly.ClearRows();
     CompactInto(poly, std::move(clipped[i]), &cuts[i], out[i]);
+  }
 }
 
 }  // namespace dfsr
