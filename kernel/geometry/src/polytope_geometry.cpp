@@ -581,7 +581,8 @@ void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& 
     const int cnt = f.cnt;
     for (int t = 0; t < cnt; ++t) mark[loop[t]] = 1;
   }
-  s.all_used = std::find(used.begin(), used.end(), 0) == used.end();
+  // memchr, not std::find: the library's scans a block at a time (the same answer).
+  s.all_used = std::memchr(used.data(), 0, used.size()) == nullptr;
 }
 
 }  // namespace
