@@ -39,6 +39,20 @@ struct Shape {
   /// An upper bound on the distance between two vertices of any clip of this shape (its own
   /// vertices and the crossings placed on its edges), or 0 if unknown; see Clipper::KeepFace.
   double extent = 0.0;
+  /// What a clip of this shape reads as its vertices and loops: `verts` and `idx` (View), or
+  /// a public geometry's own arrays (ToShape), read where they are rather than copied.
+  const Vec3* in_verts = nullptr;
+  std::size_t n_verts = 0;
+  const int* in_idx = nullptr;
+  std::size_t n_idx = 0;
+
+  void View() { ViewOf(verts, idx); }
+  void ViewOf(const std::vector<Vec3>& v, const std::vector<int>& loops) {
+    in_verts = v.data();
+    n_verts = v.size();
+    in_idx = loops.data();
+    n_idx = loops.size();
+  }
 
   void Clear() {
     verts.clear();
@@ -48,6 +62,7 @@ struct Shape {
     all_used = false;
     packed = false;
     extent = 0.0;
+    View();
   }
 };
 
@@ -81,6 +96,7 @@ void MakeBox(const Vec3& lo, const Vec3& hi, int row0, int step, Shape& s) {
   }
   s.all_used = true;
   s.packed = true;
+  s.View();
 }
 
 // Twice the area of a loop (the length of its Newell vector, taken about the first vertex so
@@ -142,12 +158,12 @@ class Clipper {
   // Clips `in` by h into `out` (untouched unless kClipped).
   Result Clip(const Shape& in, const Halfspace& h, int row, Shape& out) {
     const double tol = opt_->plane_tol;
-    const std::size_t nv = in.verts.size();
+    const std::size_t nv = in.n_verts;
     dist_.resize(nv);
     side_.resize(nv);
     // Raw pointers and sizes taken once: the writes below (through `out`) could otherwise
     // alias `in`'s vector headers, and the compiler reloads them per element.
-    const Vec3* const iv = in.verts.data();
+    const Vec3* const iv = in.in_verts;
     const Halfspace plane = h;  // A local: the stores to side[] (chars) may alias h.
     double* const dist = dist_.data();
     signed char* const side = side_.data();
@@ -176,7 +192,7 @@ class Clipper {
     int* const remap = remap_.data();
     // The output's vertices: the kept ones, then at most one crossing per loop entry (an
     // edge is two entries), written through a pointer into a buffer sized once, trimmed after.
-    out.verts.resize(nv + in.idx.size());
+    out.verts.resize(nv + in.n_idx);
     out_verts_ = out.verts.data();
     n_out_verts_ = 0;
     for (std::size_t v = 0; v < nv; ++v) {
@@ -195,13 +211,13 @@ class Clipper {
     // they are written through a pointer and the buffer trimmed after. The faces and their
     // touched flags likewise (one slot per input face, and one for the cut face).
     const std::size_t nf = in.faces.size();
-    out.idx.resize(2 * in.idx.size());
+    out.idx.resize(2 * in.n_idx);
     out.faces.resize(nf + 1);
     touched_.resize(nf);
     int* const base = out.idx.data();
     int* w = base;
     const FaceRef* const in_faces = in.faces.data();
-    const int* const in_idx = in.idx.data();
+    const int* const in_idx = in.in_idx;
     FaceRef* const out_faces = out.faces.data();
     char* const touched_of = touched_.data();
     for (std::size_t fi = 0; fi < nf; ++fi) {
@@ -287,6 +303,7 @@ class Clipper {
     // that found it: all are used unless a face was dropped or a crossing merged.
     out.all_used = in.all_used && !merged && !lost_vertices && !opt_->always_renumber;
     out.packed = true;  // Compacted from idx[0] above, the cut face's loop appended.
+    out.View();         // A further clip (ComputeGeometry's chain) reads out's own arrays.
     if (out.faces.size() < 4) return Result::kEmpty;
     return Result::kClipped;
   }
@@ -318,9 +335,9 @@ class Clipper {
     }
     const double si = dist_[static_cast<std::size_t>(i)];
     const double so = dist_[static_cast<std::size_t>(o)];
-    const Vec3& vi = in.verts[static_cast<std::size_t>(i)];
+    const Vec3& vi = in.in_verts[i];
     const int v = n_out_verts_++;
-    out_verts_[v] = vi + (si / (si - so)) * (in.verts[static_cast<std::size_t>(o)] - vi);
+    out_verts_[v] = vi + (si / (si - so)) * (in.in_verts[o] - vi);
     cross_.push_back({a, b, v, face, -1, head});
     head = static_cast<int>(cross_.size()) - 1;
     return v;
@@ -546,8 +563,7 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
 // With `rows`, face f's plane is rows[f.row].
 void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& s) {
   s.Clear();
-  CopyVertices(g.vertices, s.verts);
-  s.idx = g.loops;
+  s.ViewOf(g.vertices, g.loops);  // The clip reads g's arrays: no copy into s.
   if (rows.empty()) s.own_planes.resize(g.faces.size());  // Sized before faces point into it.
   for (std::size_t k = 0; k < g.faces.size(); ++k) {
     const PolytopeFace& f = g.faces[k];
@@ -557,9 +573,9 @@ void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& 
       s.faces.push_back({f.row, f.first, f.count, &rows[static_cast<std::size_t>(f.row)]});
       continue;
     }
-    const Vec3 n = LoopNormal(s.verts, s.idx.data() + f.first, f.count);
+    const Vec3 n = LoopNormal(g.vertices, g.loops.data() + f.first, f.count);
     Vec3 mid = Vec3::Zero();
-    for (int v : g.Loop(f)) mid += s.verts[static_cast<std::size_t>(v)];
+    for (int v : g.Loop(f)) mid += g.vertices[static_cast<std::size_t>(v)];
     mid /= static_cast<double>(f.count);
     s.own_planes[k] = {n, n.dot(mid)};
     s.faces.push_back({f.row, f.first, f.count, &s.own_planes[k]});
@@ -568,14 +584,14 @@ void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& 
   // edge (within rounding) or moved by at most 1e-6 (1 + |x|) onto the three planes' common
   // point. The box of the vertices themselves, not g.aabb: a caller's geometry may not match.
   Aabb box;
-  for (const Vec3& v : s.verts) box.Extend(v);
+  for (const Vec3& v : g.vertices) box.Extend(v);
   const Vec3 far = box.lo.cwiseAbs().cwiseMax(box.hi.cwiseAbs());
   s.extent = (box.hi - box.lo).norm() + 8e-6 * (1.0 + far.norm());
   // A geometry from Finish uses every vertex, but one given to Clip need not.
   thread_local std::vector<char> used;
-  used.assign(s.verts.size(), 0);
+  used.assign(g.vertices.size(), 0);
   char* const mark = used.data();  // Locals: a char store may alias anything else.
-  const int* const idx = s.idx.data();
+  const int* const idx = g.loops.data();
   for (const FaceRef& f : s.faces) {
     const int* const loop = idx + f.off;
     const int cnt = f.cnt;
