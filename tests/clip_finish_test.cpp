@@ -6,7 +6,9 @@
 // polytope), and on geometries Finish would not make (an unused vertex, a repeated one). And
 // against the polytope built from scratch with the cut as one more row, to within rounding.
 // And the first-triangle bound that passes wide faces without measuring their area, against
-// the reference that always measures it (GeometryOptions::always_twice_area). And a pinned
+// the reference that always measures it (GeometryOptions::always_twice_area). And the cuts
+// settled by the box of the vertices alone, against the reference that measures every vertex
+// (GeometryOptions::always_distance_pass). And a pinned
 // hash of every bit the clip, Finish and Piece's compaction give on random polytopes, for
 // rewrites of the one path that have no reference path to compare with.
 #include <gtest/gtest.h>
@@ -170,6 +172,69 @@ TEST(ClipFinish, FirstTriangleSameVerdictsAsTwiceArea) {
   }
   EXPECT_GT(cut, 5000);
   EXPECT_GT(empty, 1000);
+}
+
+// Planes at the edge of what the box of the vertices settles: through the box's extreme
+// corner along a random normal, and at the vertices' own extreme, offset by the plane
+// tolerance and by a few ulp to a micrometre either side.
+std::vector<Halfspace> BoxEdgeCuts(Rng& rng, const PolytopeGeometry& g, double tol) {
+  std::vector<Halfspace> cuts;
+  Aabb box;
+  for (const Vec3& v : g.vertices) box.Extend(v);
+  for (int i = 0; i < 2; ++i) {
+    const Vec3 n = testing::RandomUnit(rng);
+    double box_lo = 0.0, box_hi = 0.0, lo = 1e300, hi = -1e300;
+    for (int a = 0; a < 3; ++a) {
+      box_lo += std::min(n[a] * box.lo[a], n[a] * box.hi[a]);
+      box_hi += std::max(n[a] * box.lo[a], n[a] * box.hi[a]);
+    }
+    for (const Vec3& v : g.vertices) {
+      lo = std::min(lo, n.dot(v));
+      hi = std::max(hi, n.dot(v));
+    }
+    for (double base : {box_lo, box_hi, lo, hi})
+      for (double off : {0.0, 1e-15, -1e-15, 1e-13, -1e-13, 1e-11, -1e-11, 1e-6, -1e-6}) {
+        cuts.push_back({n, base - tol + off});  // All beyond, or just not.
+        cuts.push_back({n, base + tol + off});  // None beyond, or just one.
+      }
+  }
+  return cuts;
+}
+
+TEST(ClipFinish, BoxSettledSameVerdictsAsDistancePass) {
+  Rng rng(23);
+  GeometryOptions pass;
+  pass.always_distance_pass = true;
+  std::vector<PolytopeGeometry> boxed, passed;
+  int cut = 0, empty = 0, unchanged = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
+    const Polytope p = RemoveRedundantRows(rp.poly);
+    const PolytopeGeometry g = ComputeGeometry(p);
+    ASSERT_FALSE(g.empty());
+    std::vector<Halfspace> cuts = Cuts(rng, g, p.rows());
+    const std::vector<Halfspace> edge = BoxEdgeCuts(rng, g, pass.plane_tol);
+    cuts.insert(cuts.end(), edge.begin(), edge.end());
+    const int row = static_cast<int>(p.size());
+    // Every fourth trial with a wrong box: the settled verdict must come from the vertices.
+    PolytopeGeometry given = g;
+    if (trial % 4 == 0) given.aabb = Aabb::Centered(g.centroid, Vec3::Constant(1e-6));
+    ClipEach(given, p.rows(), cuts, row, boxed);
+    ClipEach(given, p.rows(), cuts, row, passed, pass);
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      const std::string what = "trial " + std::to_string(trial) + " cut " + std::to_string(k);
+      ExpectSameBits(boxed[k], passed[k], what);
+      if (k % 4 == 0)
+        ExpectSameBits(Clip(given, cuts[k], row), Clip(given, cuts[k], row, pass), what);
+      if (boxed[k].empty())
+        ++empty;
+      else
+        ++(boxed[k].faces.back().row == row ? cut : unchanged);
+    }
+  }
+  EXPECT_GT(cut, 5000);
+  EXPECT_GT(empty, 5000);
+  EXPECT_GT(unchanged, 5000);
 }
 
 // FNV-1a over the bits of geometries and pieces.

@@ -43,6 +43,10 @@ struct Shape {
   /// a public geometry's own arrays (ToShape), read where they are rather than copied.
   const Vec3* in_verts = nullptr;
   std::size_t n_verts = 0;
+  /// The box of in_verts[0, n_verts) (ToShape): its centre, half size and the largest
+  /// |coordinate| per axis; `has_box` false if not known.
+  bool has_box = false;
+  Vec3 box_center = Vec3::Zero(), box_half = Vec3::Zero(), box_far = Vec3::Zero();
   const int* in_idx = nullptr;
   std::size_t n_idx = 0;
 
@@ -62,6 +66,7 @@ struct Shape {
     all_used = false;
     packed = false;
     extent = 0.0;
+    has_box = false;
     View();
   }
 };
@@ -154,6 +159,23 @@ class Clipper {
   Clipper() = default;  // Call Use before Clip.
   explicit Clipper(const GeometryOptions& options) : opt_(&options) {}
   void Use(const GeometryOptions& options) { opt_ = &options; }
+
+  // Clip's verdict when in's box settles it (every vertex beyond h, or none), else kClipped:
+  // the same verdict as the distance pass, without it (most cuts that leave a piece empty).
+  // Over the box n·x - d spans mid ± half, which bounds every vertex's n·v - d; the rounding
+  // of the box's centre and half size, of mid and half, and of each vertex's distance is
+  // below ~20 ulp of 1 + |d| + |n|·far, which the margin exceeds some 200-fold.
+  Result SettledByBox(const Shape& in, const Halfspace& h) const {
+    if (!in.has_box || opt_->always_distance_pass) return Result::kClipped;
+    const double tol = opt_->plane_tol;
+    const Vec3 an = h.n.cwiseAbs();
+    const double mid = h.n.dot(in.box_center) - h.d;  // n·x - d over the box: mid ± half.
+    const double half = an.dot(in.box_half);
+    const double margin = 1e-12 * (1.0 + std::abs(h.d) + an.dot(in.box_far));
+    if (mid + half + margin < tol) return Result::kUnchanged;  // No vertex beyond.
+    if (mid - half - margin > tol) return Result::kEmpty;      // Every vertex beyond.
+    return Result::kClipped;
+  }
 
   // Clips `in` by h into `out` (untouched unless kClipped).
   Result Clip(const Shape& in, const Halfspace& h, int row, Shape& out) {
@@ -587,6 +609,10 @@ void ToShape(const PolytopeGeometry& g, std::span<const Halfspace> rows, Shape& 
   for (const Vec3& v : g.vertices) box.Extend(v);
   const Vec3 far = box.lo.cwiseAbs().cwiseMax(box.hi.cwiseAbs());
   s.extent = (box.hi - box.lo).norm() + 8e-6 * (1.0 + far.norm());
+  s.has_box = !box.IsEmpty();
+  s.box_center = 0.5 * (box.lo + box.hi);
+  s.box_half = 0.5 * (box.hi - box.lo);
+  s.box_far = far;
   // A geometry from Finish uses every vertex, but one given to Clip need not.
   thread_local std::vector<char> used;
   used.assign(g.vertices.size(), 0);
@@ -667,7 +693,10 @@ struct ClipScratch {
 // Clips the shape in scratch.in (the geometry g) by h.
 PolytopeGeometry ClipShape(const PolytopeGeometry& g, ClipScratch& scratch, const Halfspace& h,
                            int row_index, const GeometryOptions& options) {
-  switch (scratch.clipper.Clip(scratch.in, h, row_index, scratch.out)) {
+  Clipper::Result r = scratch.clipper.SettledByBox(scratch.in, h);
+  if (r == Clipper::Result::kClipped)
+    r = scratch.clipper.Clip(scratch.in, h, row_index, scratch.out);
+  switch (r) {
     case Clipper::Result::kUnchanged:
       return g;
     case Clipper::Result::kEmpty:

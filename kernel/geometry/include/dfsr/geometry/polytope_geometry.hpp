@@ -57,6 +57,10 @@ struct GeometryOptions {
   /// vector), as before a face whose first triangle is far above the bound was passed on that
   /// alone. The same verdicts either way (tests/clip_finish_test.cpp).
   bool always_twice_area = false;
+  /// The reference for tests: every clip of a geometry measures each vertex's distance to the
+  /// plane, as before a plane the box of the vertices lies wholly beyond (or within) was
+  /// settled on that box alone. The same verdicts either way (tests/clip_finish_test.cpp).
+  bool always_distance_pass = false;
 };
 
 /// Vertices, faces, AABB, volume and centroid. An empty (or lower-dimensional, zero-volume)
