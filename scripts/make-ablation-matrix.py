@@ -23,7 +23,7 @@ FAITHFUL_SEAMS = {
 SWITCHES = [
     "active_set_lp", "door_prefilter", "row_trimming", "via_reuse", "warm_door_lps", "warm_door_certificate",
     "keep_unchanged_pieces",
-    "skip_transient_lps",
+    "skip_transient_lps", "transient_aabb_filter",
     "opposite_any_parent", "lp_certificates", "clip_pieces", "root_graph", "merged_updates",
     "true_obb",
 ]

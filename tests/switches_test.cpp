@@ -115,6 +115,14 @@ TEST(Switches, OppositeAnyParentOffAsksAboutPairsOfDifferentParents) {
   EXPECT_GT(pairs[1], pairs[0]) << "no pair of cousins on opposite faces was skipped";
 }
 
+TEST(Switches, TransientAabbFilterOnAsksAboutMorePairs) {
+  // On, transient leaves' candidates pass by their AABBs alone, so the splits' batches ask the
+  // door builder about the pairs the face scan would have rejected, with the same graph.
+  std::array<std::size_t, 2> pairs{};
+  ExpectSameRoadmap("transient_aabb_filter", &pairs);
+  EXPECT_GT(pairs[0], pairs[1]) << "no candidate edge passed the AABB test alone";
+}
+
 TEST(Switches, EveryKernelSwitchOffChangesTheRoadmapOptions) {
   // A switch whose setter wrote nothing would pass the test above vacuously.
   for (const SwitchInfo& s : Switches()) {
@@ -126,6 +134,7 @@ TEST(Switches, EveryKernelSwitchOffChangesTheRoadmapOptions) {
                          c.roadmap.lp_certificates != d.lp_certificates ||
                          c.roadmap.clip_pieces != d.clip_pieces ||
                          c.roadmap.skip_transient_lps != d.skip_transient_lps ||
+                         c.roadmap.transient_aabb_filter != d.transient_aabb_filter ||
                          c.roadmap.opposite_any_parent != d.opposite_any_parent ||
                          c.roadmap.keep_unchanged_pieces != d.keep_unchanged_pieces ||
                          c.roadmap.doors.root_graph != d.doors.root_graph ||
@@ -322,8 +331,8 @@ TEST(Switches, NamedConfigurationsSetThem) {
     // paper: dfsr's kernel with the paper's door per LP and its decomposition of a restored
     // node into new pieces.
     const std::string n = s.name;
-    EXPECT_EQ(s.get(paper),
-              n != "root_graph" && n != "keep_unchanged_pieces" && n != "warm_door_certificate")
+    EXPECT_EQ(s.get(paper), n != "root_graph" && n != "keep_unchanged_pieces" &&
+                                n != "warm_door_certificate" && n != "transient_aabb_filter")
         << s.name;
   }
   // baseline, the paper-faithful stand-in of the older tables, cuts a restored node anew too.

@@ -47,7 +47,7 @@ const std::vector<Named>& Table() {
         {Seam::kQuery, "points"},
         {Seam::kDoor, "chebyshev"}},
        /*off=*/
-       {"root_graph", "keep_unchanged_pieces", "warm_door_certificate"}},
+       {"root_graph", "keep_unchanged_pieces", "warm_door_certificate", "transient_aabb_filter"}},
       {"baseline",
        {{Seam::kSeedGenerator, "rils"},
         {Seam::kRedundancy, "vertex"},

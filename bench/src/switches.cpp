@@ -57,6 +57,12 @@ const std::vector<SwitchInfo>& Switches() {
        "LPs (dfsr's; off: door LPs for it too, as an update step by step does)",
        false, [](const RunConfig& c) { return c.roadmap.skip_transient_lps; },
        [](RunConfig& c, bool on) { c.roadmap.skip_transient_lps = on; }},
+      {"transient_aabb_filter", "transient-aabb-filter", true,
+       "with skip_transient_lps: a transient leaf's candidate edges by the AABB test alone, no "
+       "separating-face scan; the same edges, other warm memory and so other largest-ball "
+       "centres (dfsr's; off: the exact pre-filter)",
+       false, [](const RunConfig& c) { return c.roadmap.transient_aabb_filter; },
+       [](RunConfig& c, bool on) { c.roadmap.transient_aabb_filter = on; }},
       {"opposite_any_parent", "opposite-any-parent", true,
        "pieces cut by opposite faces of one obstacle's box are skipped as disjoint whatever their "
        "parents (dfsr's; off: siblings only, the paper's \"C1 and C3 [...] are naturally "

@@ -7,11 +7,15 @@
 
 namespace dfsr {
 
+bool DoorBuilder::AabbsMayMeet(const Hierarchy& h, NodeId a, NodeId b) const {
+  return h[a].piece.geometry.aabb.Overlaps(h[b].piece.geometry.aabb, -options_.edge_epsilon);
+}
+
 bool DoorBuilder::MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const {
   const Piece& pa = h[a].piece;
   const Piece& pb = h[b].piece;
   const double eps = options_.edge_epsilon;
-  if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
+  if (!AabbsMayMeet(h, a, b)) return false;
   // A face of either piece that (nearly) separates them: no ball of radius eps fits between.
   // The centroids lie in the pieces: rows that hold one deep inside need no vertex scan.
   return !SeparatedByARow(pa.poly.rows(), pb.geometry.vertices, eps, &pb.geometry.centroid) &&

@@ -44,6 +44,7 @@ GraphContext DynamicRoadmap::graph_context() {
                       &doors_,
                       &root_edges_,
                       options_.skip_transient_lps,
+                      options_.transient_aabb_filter,
                       options_.opposite_any_parent};
 }
 

@@ -39,7 +39,9 @@ void PriorUpdater::Link(const GraphContext& ctx, NodeId c, NodeId a, std::size_t
     }
     // An edge to a leaf that only a restore step removes is never read (see unread_).
     if (Unread(c, step) || Unread(a, step)) return;
-    if (ctx.doors->MayBeAdjacent(h, c, a)) {
+    // The AABB test alone is cheaper; the extra candidates cost the splits' batches LPs.
+    if (ctx.transient_aabb_filter ? ctx.doors->AabbsMayMeet(h, c, a)
+                                  : ctx.doors->MayBeAdjacent(h, c, a)) {
       GraphEdge e;
       e.other = a;
       e.width = -1.0;

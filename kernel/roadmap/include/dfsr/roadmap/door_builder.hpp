@@ -94,6 +94,8 @@ class DoorBuilder {
   /// False only if a and b are certainly not adjacent (an AABB gap, or a face of either
   /// that leaves no room for a ball of radius edge_epsilon). No LP; Compute starts with it.
   bool MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const;
+  /// MayBeAdjacent's first test alone: false only if the AABBs leave a gap of edge_epsilon.
+  bool AabbsMayMeet(const Hierarchy& h, NodeId a, NodeId b) const;
   const DoorOptions& options() const { return options_; }
   /// From now on, answer from the graph of the roots where it decides exactly (null: never).
   /// Leaves a ⊆ R and b ⊆ S lie in R ∩ S, so: if R and S (R != S) are not adjacent, neither

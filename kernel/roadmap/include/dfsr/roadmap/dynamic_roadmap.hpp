@@ -53,6 +53,12 @@ struct RoadmapOptions {
   /// A leaf that a later step of the same update removes gets candidate edges from the exact
   /// pre-filter, not door LPs (GraphContext::skip_transient_lps; the prior updater uses it).
   bool skip_transient_lps = true;
+  /// With skip_transient_lps: a transient leaf's candidate edges by the AABB test alone (no
+  /// separating-face scan), cheaper than the exact pre-filter; more candidates reach the
+  /// splits' door batches, whose LPs reject them, so the same edges, but their warm memory and
+  /// hence the largest-ball centres of later doors differ (GraphContext::transient_aabb_filter).
+  /// False: the exact pre-filter (DoorBuilder::MayBeAdjacent).
+  bool transient_aabb_filter = true;
   /// Pieces cut by opposite faces of one obstacle's box are known disjoint whatever their
   /// parents (GraphContext::opposite_any_parent); false: only siblings, as the paper states
   /// it ("C1 and C3, C2 and C4 [...] are naturally disjoint": pieces of one polyhedron).

@@ -40,6 +40,9 @@ struct GraphContext {
   /// An updater may give a leaf that a later step of the same update removes candidate edges
   /// without door LPs (RoadmapOptions::skip_transient_lps); false: door LPs for those too.
   bool skip_transient_lps = true;
+  /// With skip_transient_lps: those candidate edges by the AABB test alone
+  /// (DoorBuilder::AabbsMayMeet; RoadmapOptions::transient_aabb_filter); false: MayBeAdjacent.
+  bool transient_aabb_filter = true;
   /// An updater that skips pairs of pieces cut by opposite faces of one obstacle's box (they
   /// lie in disjoint slabs) may skip them whatever their parents
   /// (RoadmapOptions::opposite_any_parent); false: siblings only, as the paper states it.
