@@ -46,12 +46,26 @@ TEST(NormalIndex, MatchesLikeTheScan) {
   Rng rng(20261224);
   NormalIndex index;
   int matched = 0, second_won = 0, tie_to_first = 0, missing = 0, shared = 0;
+  // Ids below kRoots are roots: their rows stay across batches (their tables are kept), and
+  // now and then one is replaced by another list (its table must be rebuilt).
+  constexpr std::size_t kRoots = 3;
+  std::vector<std::vector<Halfspace>> pieces(8);
+  std::vector<Vec3> pool = NormalPool(rng);
+  for (std::size_t r = 0; r < kRoots; ++r) pieces[r] = RandomRows(rng, pool, 12);
   for (int batch = 0; batch < 400; ++batch) {
-    const std::vector<Vec3> pool = NormalPool(rng);
+    // The roots' normals stay in the pool, so they keep matching remembered normals.
+    std::vector<Vec3> fresh = NormalPool(rng);
+    for (std::size_t i = 12; i < fresh.size(); ++i) pool[i] = fresh[i];
     // A batch's pieces by id; the next batch gives the same ids other rows (recycled ids).
-    std::vector<std::vector<Halfspace>> pieces(8);
-    for (auto& p : pieces) p = RandomRows(rng, pool, batch % 3 == 0 ? 60 : 12);
-    index.Clear(pieces.size());
+    for (std::size_t i = kRoots; i < pieces.size(); ++i)
+      pieces[i] = RandomRows(rng, pool, batch % 3 == 0 ? 60 : 12);
+    if (batch % 37 == 36) {  // A new list (another address), of the same size half the time.
+      auto& r = pieces[rng.Below(kRoots)];
+      std::vector<Halfspace> other = RandomRows(rng, pool, 12);
+      if (rng.Below(2) == 0 && !r.empty()) other.resize(r.size(), r.front());
+      r = std::move(other);
+    }
+    index.Clear(pieces.size(), kRoots);
     for (int ask = 0; ask < 40; ++ask) {
       const auto a = static_cast<NodeId>(rng.Below(pieces.size()));
       const auto b = static_cast<NodeId>(rng.Below(pieces.size()));

@@ -99,7 +99,8 @@ std::size_t DoorBuilder::WarmKeyHash::operator()(const WarmKey& k) const {
 bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
   WarmResult warm;
   scratch_[0].root_memo = {};  // The hierarchy may have changed since the last call.
-  if (warm_active_ && options_.warm_certificate) scratch_[0].normals.Clear(h.capacity());
+  if (warm_active_ && options_.warm_certificate)
+    scratch_[0].normals.Clear(h.capacity(), h.root_count());
   const bool found = ComputeWith(scratch_[0], h, a, b, kNoNode, edge, &warm);
   Remember(warm);
   return found;
@@ -291,7 +292,7 @@ void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pair
   for (Scratch& s : scratch_) {  // Ids are recycled between calls.
     s.via = s.via_other = kNoNode;
     s.root_memo = {};
-    if (warm_active_ && options_.warm_certificate) s.normals.Clear(h.capacity());
+    if (warm_active_ && options_.warm_certificate) s.normals.Clear(h.capacity(), h.root_count());
   }
   // The warm-start memory is read during the batch and written after it, in pair order: the
   // doors do not depend on the thread count.

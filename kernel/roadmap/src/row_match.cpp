@@ -53,23 +53,54 @@ bool MatchByNormal(std::span<const Vec3> normals, std::span<const Halfspace> fir
   }
 }
 
-void NormalIndex::Clear(std::size_t capacity) {
-  if (++epoch_ == 0) {  // Wrapped: no table may look current.
+void NormalIndex::Clear(std::size_t capacity, std::size_t roots) {
+  if (++epoch_ == kKept || roots != roots_) {  // Wrapped, or other roots: no table is current.
     std::fill(tables_.begin(), tables_.end(), Table{});
-    epoch_ = 1;
+    if (epoch_ == kKept) epoch_ = 1;
+    roots_ = roots;
+    kept_end_ = 0;
+    new_roots_.clear();
   }
+  // The roots' blocks built since the last Clear join the kept prefix: by offset, each moves
+  // down or stays, onto no block still to move.
+  std::sort(new_roots_.begin(), new_roots_.end(), [&](NodeId a, NodeId b) {
+    return tables_[static_cast<std::size_t>(a)].offset <
+           tables_[static_cast<std::size_t>(b)].offset;
+  });
+  for (NodeId id : new_roots_) {
+    Table& t = tables_[static_cast<std::size_t>(id)];
+    t.pending = false;
+    const std::size_t size = std::size_t{t.mask} + 1;
+    std::copy_n(slots_.begin() + t.offset, size, slots_.begin() + kept_end_);
+    t.offset = static_cast<std::uint32_t>(kept_end_);
+    kept_end_ += size;
+  }
+  new_roots_.clear();
   if (tables_.size() < capacity) tables_.resize(capacity);
-  slots_.clear();
+  slots_.resize(kept_end_);
 }
 
-void NormalIndex::Build(Table& t, std::span<const Halfspace> rows) {
+void NormalIndex::Build(Table& t, NodeId id, std::span<const Halfspace> rows) {
   // At most half full: a probe ends at an empty slot soon, and a look-up that misses does too.
   const std::size_t size = std::bit_ceil(std::max<std::size_t>(2 * rows.size(), 4));
-  t.epoch = epoch_;
-  t.offset = static_cast<std::uint32_t>(slots_.size());
-  t.mask = static_cast<std::uint32_t>(size - 1);
-  slots_.resize(slots_.size() + size);
-  Slot* slot = slots_.data() + t.offset;
+  const bool root = static_cast<std::size_t>(id) < roots_;
+  Slot* slot = nullptr;
+  if (root && t.epoch == kKept && std::size_t{t.mask} + 1 == size) {
+    slot = slots_.data() + t.offset;  // Its kept block (or this batch's), refilled.
+    std::fill(slot, slot + size, Slot{});
+  } else {
+    if (root && !t.pending) {
+      t.pending = true;
+      new_roots_.push_back(id);
+    }
+    t.offset = static_cast<std::uint32_t>(slots_.size());
+    t.mask = static_cast<std::uint32_t>(size - 1);
+    slots_.resize(slots_.size() + size);
+    slot = slots_.data() + t.offset;
+  }
+  t.epoch = root ? kKept : epoch_;
+  t.rows = rows.data();
+  t.size = static_cast<std::uint32_t>(rows.size());
   // Rows in order, a later row replacing an equal normal's only if strictly tighter: each slot
   // ends with the first of the tightest rows of its normal, the scan's choice within one list.
   for (std::size_t i = 0; i < rows.size(); ++i) {

@@ -26,11 +26,15 @@ bool MatchByNormal(std::span<const Vec3> normals, std::span<const Halfspace> fir
 /// Tables from a row's normal to the tightest row with that normal (the first on ties), one
 /// per node, built on first use and kept until the next Clear: within one door batch the
 /// hierarchy does not change, so a node id names one piece (ids are recycled only between
-/// batches). Not thread-safe: one per thread.
+/// batches). The tables of roots (ids below Clear's `roots`) outlive Clear: a root is never
+/// modified nor recycled, so its table is a pure function of rows that stay the same (it is
+/// rebuilt if asked with another list: another address or size). Not thread-safe: one per
+/// thread.
 class NormalIndex {
  public:
-  /// Forgets every table (a new batch: ids may have been recycled); ids below `capacity`.
-  void Clear(std::size_t capacity);
+  /// Forgets every table but the roots' (a new batch: other ids may have been recycled); ids
+  /// below `capacity`, of which those below `roots` are roots (another count: forgets all).
+  void Clear(std::size_t capacity, std::size_t roots = 0);
   /// MatchByNormal(normals, first, second, rows) - the same answer, bit for bit - with
   /// first = the rows of node first_id and second = those of second_id (ids below Clear's
   /// capacity; each id's rows the same since Clear), hashes[u] = Hash(normals[u]). The rows'
@@ -55,21 +59,32 @@ class NormalIndex {
     std::uint32_t hash = 0;
     std::int32_t row = -1;  ///< -1: empty.
   };
+  /// A root's table's epoch: current at every epoch.
+  static constexpr std::uint32_t kKept = 0xFFFFFFFFU;
   struct Table {
-    std::uint32_t epoch = 0;  ///< Built since the Clear that set epoch_ to this.
+    std::uint32_t epoch = 0;  ///< Built since the Clear that set epoch_ to this, or kKept.
     std::uint32_t offset = 0, mask = 0;
+    std::uint32_t size = 0;           ///< A root's: the rows it was built from.
+    const Halfspace* rows = nullptr;  ///< (Another list rebuilds it.)
+    bool pending = false;             ///< A root's block outside the kept prefix (in new_roots_).
   };
   const Table& Of(NodeId id, std::span<const Halfspace> rows) {
     Table& t = tables_[static_cast<std::size_t>(id)];
-    if (t.epoch != epoch_) Build(t, rows);
+    if (t.epoch != epoch_ && (t.epoch != kKept || t.rows != rows.data() || t.size != rows.size()))
+      Build(t, id, rows);
     return t;
   }
-  /// Fills t with the table of `rows` (a new block of slots_).
-  void Build(Table& t, std::span<const Halfspace> rows);
+  /// Fills t with the table of `rows`: a new block at the end of slots_ (a root rebuilt at its
+  /// former size: its block).
+  void Build(Table& t, NodeId id, std::span<const Halfspace> rows);
   /// The index in `rows` (t's) of the tightest row with normal n (hash h), -1 if none.
   int Find(const Table& t, std::span<const Halfspace> rows, const Vec3& n, std::uint32_t h) const;
   std::vector<Table> tables_;  ///< By node id.
-  std::vector<Slot> slots_;    ///< Every table's open-addressing slots, one block each.
+  /// Every table's open-addressing slots, one block each; the roots' kept blocks first.
+  std::vector<Slot> slots_;
+  std::size_t kept_end_ = 0;       ///< slots_[0, kept_end_): roots' blocks, kept by Clear.
+  std::vector<NodeId> new_roots_;  ///< Roots whose blocks Clear must move into that prefix.
+  std::size_t roots_ = 0;
   std::uint32_t epoch_ = 0;
 };
 
