@@ -7,11 +7,15 @@
 
 namespace dfsr {
 
+bool DoorBuilder::AabbsMayMeet(const Hierarchy& h, NodeId a, NodeId b) const {
+  return h[a].piece.geometry.aabb.Overlaps(h[b].piece.geometry.aabb, -options_.edge_epsilon);
+}
+
 bool DoorBuilder::MayBeAdjacent(const Hierarchy& h, NodeId a, NodeId b) const {
   const Piece& pa = h[a].piece;
   const Piece& pb = h[b].piece;
   const double eps = options_.edge_epsilon;
-  if (!pa.geometry.aabb.Overlaps(pb.geometry.aabb, -eps)) return false;
+  if (!AabbsMayMeet(h, a, b)) return false;
   // A face of either piece that (nearly) separates them: no ball of radius eps fits between.
   // The centroids lie in the pieces: rows that hold one deep inside need no vertex scan.
   return !SeparatedByARow(pa.poly.rows(), pb.geometry.vertices, eps, &pb.geometry.centroid) &&
@@ -95,7 +99,8 @@ std::size_t DoorBuilder::WarmKeyHash::operator()(const WarmKey& k) const {
 bool DoorBuilder::Compute(const Hierarchy& h, NodeId a, NodeId b, GraphEdge& edge) {
   WarmResult warm;
   scratch_[0].root_memo = {};  // The hierarchy may have changed since the last call.
-  if (warm_active_ && options_.warm_certificate) scratch_[0].normals.Clear(h.capacity());
+  if (warm_active_ && options_.warm_certificate)
+    scratch_[0].normals.Clear(h.capacity(), h.root_count());
   const bool found = ComputeWith(scratch_[0], h, a, b, kNoNode, edge, &warm);
   Remember(warm);
   return found;
@@ -287,7 +292,7 @@ void DoorBuilder::ComputeMany(const Hierarchy& h, std::span<const DoorPair> pair
   for (Scratch& s : scratch_) {  // Ids are recycled between calls.
     s.via = s.via_other = kNoNode;
     s.root_memo = {};
-    if (warm_active_ && options_.warm_certificate) s.normals.Clear(h.capacity());
+    if (warm_active_ && options_.warm_certificate) s.normals.Clear(h.capacity(), h.root_count());
   }
   // The warm-start memory is read during the batch and written after it, in pair order: the
   // doors do not depend on the thread count.
