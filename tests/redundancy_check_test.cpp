@@ -8,6 +8,7 @@
 
 #include "dfsr/geometry/obb.hpp"
 #include "dfsr/roadmap/oracles.hpp"
+#include "dfsr/variants/vertex_redundancy.hpp"
 #include "random_polytopes.hpp"
 #include "support/roadmap_fixture.hpp"
 
@@ -74,6 +75,69 @@ TEST(RedundancyCheck, ExactChecksAgreeOnRandomDecompositions) {
   // Off-diagonal containments must occur, or the agreement says little.
   EXPECT_GT(contained, 200);
   EXPECT_GT(not_contained, 200);
+}
+
+// The vertex check's verdict as the plain scan gives it: every vertex against every row of b,
+// in order. Its own code, not the check's (which takes b's last row first).
+bool EveryVertexEveryRow(const Piece& a, const Piece& b, double tol) {
+  if (a.empty() || b.empty()) return false;
+  const Aabb box = b.geometry.aabb.Padded(std::max(tol, 1e-9));
+  if (!box.Contains(a.geometry.aabb.lo) || !box.Contains(a.geometry.aabb.hi)) return false;
+  for (const Vec3& v : a.geometry.vertices)
+    for (const Halfspace& h : b.poly.rows())
+      if (h.n.dot(v) - h.d > tol) return false;
+  return true;
+}
+
+// "vertex" tests b's last row over every vertex before the others: the same verdict as the
+// plain scan on siblings of a decomposition (where the last row is the cut) and on pairs that
+// only a row other than the last rejects, by less or more than the tolerance.
+TEST(RedundancyCheck, VertexSameVerdictsAsEveryVertexEveryRow) {
+  RegisterBuiltinVariants();
+  Rng rng(29);
+  int yes = 0, no = 0, not_by_the_last_row = 0;
+  for (const double tol : {0.0, 1e-9, 1e-4}) {
+    const VertexRedundancy check(tol);
+    auto expect_same = [&](const Piece& a, const Piece& b) {
+      const bool want = EveryVertexEveryRow(a, b, tol);
+      EXPECT_EQ(check.Contains(a, b), want) << "tol " << tol;
+      (want ? yes : no)++;
+      if (want || b.empty()) return;
+      const Halfspace& last = b.poly.rows().back();
+      bool last_accepts = true;
+      for (const Vec3& v : a.geometry.vertices) last_accepts &= last.n.dot(v) - last.d <= tol;
+      if (last_accepts) ++not_by_the_last_row;
+    };
+    for (int t = 0; t < 80; ++t) {
+      const Piece p = RandomPiece(rng, Vec3(rng.Uniform(0, 5), rng.Uniform(0, 5), 1.0));
+      const Obb box = Obb::FromYaw(
+          p.geometry.centroid + Vec3(rng.Uniform(-0.4, 0.4), rng.Uniform(-0.4, 0.4), 0),
+          rng.Uniform(-3, 3),
+          Vec3(rng.Uniform(0.1, 0.7), rng.Uniform(0.1, 0.7), rng.Uniform(0.1, 0.7)));
+      const std::vector<Piece> pieces = Decompose(p, box);
+      for (const Piece& a : pieces) {
+        expect_same(a, p);
+        for (const Piece& b : pieces) expect_same(a, b);
+      }
+      // b's row k moved in by delta: b's own vertices stand delta out of a's row k and out of
+      // no other (rows are irredundant), so only row k, not the last, can reject b in a.
+      const auto rows = p.poly.rows();
+      for (const double delta : {0.5, 1.0, 2.0, 1e3}) {
+        const std::size_t k = rng.Below(rows.size() - 1);
+        const double shift = std::max(tol, 1e-9) * delta;
+        Polytope moved;
+        for (std::size_t i = 0; i < rows.size(); ++i)
+          moved.AddUnitRow({rows[i].n, rows[i].d - (i == k ? shift : 0.0)});
+        const Piece in = Piece::FromPolytope(moved);
+        if (in.empty()) continue;
+        expect_same(p, in);
+        expect_same(in, p);
+      }
+    }
+  }
+  EXPECT_GT(yes, 300);
+  EXPECT_GT(no, 300);
+  EXPECT_GT(not_by_the_last_row, 100);  // The second pass decides these.
 }
 
 struct HandCase {
