@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "dfsr/geometry/kernel_range.hpp"
@@ -89,10 +91,10 @@ DynamicRoadmap::ObstacleState DynamicRoadmap::MakeState(const Obb& inflated) {
 }
 
 bool DynamicRoadmap::Meets(const Piece& piece, const Obb& box) {
-  return Meets(piece, MakeState(box));
+  return Meets(piece, MakeState(box), std::numeric_limits<double>::quiet_NaN());
 }
 
-bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box) {
+bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box, double centroid_depth) {
   if (piece.empty()) return false;
   const double tol = options_.meet_tolerance;
   if (options_.lp_certificates) {
@@ -107,7 +109,8 @@ bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box) {
     const double inscribed = box.inflated->half.minCoeff();
     if (std::min(-piece.poly.MaxViolation(c), inscribed) > tol) return true;
     // A vertex or a corner deep in the other solid, with an inner ball (the LP's verdict).
-    if (HullBallsProveMeet(piece, box.faces, box.corners, c, inscribed, tol)) return true;
+    if (HullBallsProveMeet(piece, box.faces, box.corners, c, inscribed, tol, centroid_depth))
+      return true;
   }
   // Edge-edge configurations (or every test, without certificates): the overlap LP decides.
   const ChebyshevBall ball = ChebyshevOfIntersection(piece.poly, box.box, rng_, ws_, 1e3,
@@ -141,7 +144,7 @@ std::size_t DynamicRoadmap::Place(int obstacle, const Obb& pose) {
 
 void DynamicRoadmap::DecomposeTree(NodeId node, int obstacle) {
   const ObstacleState& st = obstacles_[static_cast<std::size_t>(obstacle)];
-  if (!Meets(hierarchy_[node].piece, st)) return;
+  if (!Meets(hierarchy_[node].piece, st, hierarchy_[node].centroid_depth)) return;
   if (hierarchy_[node].state == NodeState::kComplete) {
     DecomposeLeaf(node, obstacle);
     return;
@@ -251,9 +254,15 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
         continue;
       }
       // The ball at the centroid that fits is a lower bound on the Chebyshev radius: it
-      // settles most pieces without the LP, with the LP's verdict.
-      const bool settled = options_.lp_certificates &&
-                           -q.poly.MaxViolation(q.geometry.centroid) >= options_.pieces.min_radius;
+      // settles most pieces without the LP, with the LP's verdict. Its radius is computed once
+      // per piece (a former leaf's node has it) and kept for the meet certificates.
+      double centroid_depth = std::numeric_limits<double>::quiet_NaN();
+      if (options_.lp_certificates) {
+        centroid_depth =
+            fresh ? -q.poly.MaxViolation(q.geometry.centroid) : hierarchy_[former].centroid_depth;
+        if (std::isnan(centroid_depth)) centroid_depth = -q.poly.MaxViolation(q.geometry.centroid);
+      }
+      const bool settled = options_.lp_certificates && centroid_depth >= options_.pieces.min_radius;
       if (!settled && Chebyshev(q.poly, rng_, ws_, 1e3, q.geometry.centroid, lp_method()).radius <
                           options_.pieces.min_radius) {
         ++counters_.pieces_dropped;
@@ -277,7 +286,8 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
                                 }),
                  kept.end());
       counters_.pieces_dropped += before - kept.size();
-      kept.push_back({fresh ? std::move(*fresh) : Piece{}, k, former, match ? match->step : 0});
+      kept.push_back({fresh ? std::move(*fresh) : Piece{}, k, centroid_depth, former,
+                      match ? match->step : 0});
     }
   }
   GraphStep step;
@@ -287,9 +297,9 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   step.added.reserve(kept.size());  // One allocation, not one per doubling.
   for (KeptPiece& kp : kept) {
     if (kp.former == kNoNode) {
-      step.added.push_back(
-          hierarchy_.AddChild(node, std::move(kp.piece), kp.face,
-                              st.faces[static_cast<std::size_t>(kp.face)].Flipped()));
+      step.added.push_back(hierarchy_.AddChild(
+          node, std::move(kp.piece), kp.face, st.faces[static_cast<std::size_t>(kp.face)].Flipped(),
+          kp.centroid_depth));
       continue;
     }
     // The former leaf never leaves the graph: out of its restoration's removed list, and

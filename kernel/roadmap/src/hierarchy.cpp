@@ -25,13 +25,15 @@ NodeId Hierarchy::AddRoot(Piece piece) {
   const NodeId id = Allocate();
   Node& n = (*this)[id];
   n.piece = std::move(piece);
+  if (!n.piece.empty()) n.centroid_depth = -n.piece.poly.MaxViolation(n.piece.geometry.centroid);
   n.root = id;
   n.alive = true;
   ++roots_;
   return id;
 }
 
-NodeId Hierarchy::AddChild(NodeId parent, Piece&& piece, int face, const Halfspace& cut) {
+NodeId Hierarchy::AddChild(NodeId parent, Piece&& piece, int face, const Halfspace& cut,
+                           double centroid_depth) {
   const NodeId id = Allocate();
   Node& n = (*this)[id];
   const Node& p = (*this)[parent];
@@ -41,6 +43,7 @@ NodeId Hierarchy::AddChild(NodeId parent, Piece&& piece, int face, const Halfspa
   n.depth = p.depth + 1;
   n.face = face;
   n.cut = cut;
+  n.centroid_depth = centroid_depth;
   n.alive = true;
   (*this)[parent].children.push_back(id);
   return id;

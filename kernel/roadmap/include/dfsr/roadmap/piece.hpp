@@ -2,6 +2,7 @@
 // centroid): the unit the roadmap stores and the seams exchange.
 #pragma once
 
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -45,9 +46,11 @@ double BallBetween(const Vec3& v, double depth, const Vec3& q, double rho);
 /// `corners` and `inscribed` ball B(center, half.minCoeff())) share a ball wider than `tol`,
 /// with a margin far above an overlap LP's rounding, so that the LP would say so too: a
 /// vertex of the piece deep in the box with the piece's centroid ball, or a corner of the box
-/// deep in the piece with the box's inscribed ball. False says nothing.
+/// deep in the piece with the box's inscribed ball. False says nothing. `centroid_depth`:
+/// -piece.poly.MaxViolation(piece.geometry.centroid) if the caller has it, NaN to compute it.
 bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
                         std::span<const Vec3, 8> corners, const Vec3& center, double inscribed,
-                        double tol);
+                        double tol,
+                        double centroid_depth = std::numeric_limits<double>::quiet_NaN());
 
 }  // namespace dfsr
