@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <functional>
+#include <span>
+#include <vector>
 
 #include "dfsr/geometry/lp.hpp"
 #include "dfsr/geometry/obb.hpp"
@@ -101,6 +103,63 @@ TEST(HullBalls, ProvenMeetsAreTheLpsVerdict) {
   }
   EXPECT_GT(proven, 200);
   EXPECT_GT(unproven_meets, 0);
+}
+
+// HullBallsProveMeet as it was with every corner's depth taken in full (-MaxViolation): its
+// corner scan now stops once the corner is too shallow to prove a meet.
+bool FullCornerScan(const Piece& piece, std::span<const Halfspace, 6> faces,
+                    std::span<const Vec3, 8> corners, const Vec3& center, double inscribed,
+                    double tol, bool* by_corner) {
+  *by_corner = false;
+  const double need = tol * (1 + 1e-6) + 1e-9;
+  const Vec3& q = piece.geometry.centroid;
+  const double rho = -piece.poly.MaxViolation(q);
+  if (rho > need) {
+    for (const Vec3& v : piece.geometry.vertices) {
+      double depth = -faces[0].SignedDistance(v);
+      for (std::size_t k = 1; k < 6 && depth > need; ++k)
+        depth = std::min(depth, -faces[k].SignedDistance(v));
+      if (depth > need && BallBetween(v, depth, q, rho) > need) return true;
+    }
+  }
+  if (inscribed > need)
+    for (const Vec3& c : corners)
+      if (BallBetween(c, -piece.poly.MaxViolation(c), center, inscribed) > need)
+        return *by_corner = true;
+  return false;
+}
+
+// The same verdicts, with tolerances drawn at random and at each corner's own certified ball
+// (a few ulps either side, where a too-eager stop would change the answer).
+TEST(HullBalls, SameVerdictsAsAFullCornerScan) {
+  Rng rng(2301);
+  int by_corner = 0, at_the_edge = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const Case c = RandomCase(rng);
+    if (c.piece.empty()) continue;
+    const auto faces = c.box.Faces();
+    const auto corners = c.box.Corners();
+    const double inscribed = c.box.half.minCoeff();
+    std::vector<double> tols = {rng.Uniform(0, 0.5), rng.Uniform(0, 0.05), 0.0, -0.1};
+    for (const Vec3& k : corners) {
+      const double r = BallBetween(k, -c.piece.poly.MaxViolation(k), c.box.center, inscribed);
+      if (!(r > 1e-9)) continue;
+      const double tol = (r - 1e-9) / (1 + 1e-6);  // need = r, up to rounding.
+      for (const double f : {1 - 1e-12, 1 - 1e-15, 1.0, 1 + 1e-15, 1 + 1e-12})
+        tols.push_back(tol * f);
+    }
+    for (const double tol : tols) {
+      bool corner = false;
+      const bool want =
+          FullCornerScan(c.piece, faces, corners, c.box.center, inscribed, tol, &corner);
+      EXPECT_EQ(HullBallsProveMeet(c.piece, faces, corners, c.box.center, inscribed, tol), want)
+          << "case " << t << " tol " << tol;
+      by_corner += corner ? 1 : 0;
+      at_the_edge += (tols.size() > 4 && !want) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(by_corner, 200);  // The corner certificate decided these.
+  EXPECT_GT(at_the_edge, 50);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dfsr {
 namespace {
@@ -82,8 +83,18 @@ bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
     }
   }
   if (inscribed > need) {
-    for (const Vec3& c : corners)
-      if (BallBetween(c, -piece.poly.MaxViolation(c), center, inscribed) > need) return true;
+    // BallBetween(c, depth, ...) <= depth (1 + 4.5e-16) in floating point, so a corner whose
+    // depth is at most `shallow` cannot prove it: its scan of the rows stops there (not for a
+    // need <= 0, which a corner outside proves). A corner scanned to the end has depth =
+    // -MaxViolation(c), the same min of the same distances.
+    const double shallow = need > 0 ? need * (1 - 1e-12) : -std::numeric_limits<double>::infinity();
+    const std::span<const Halfspace> rows = piece.poly.rows();
+    for (const Vec3& c : corners) {
+      double depth = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < rows.size() && depth > shallow; ++k)
+        depth = std::min(depth, -rows[k].SignedDistance(c));
+      if (depth > shallow && BallBetween(c, depth, center, inscribed) > need) return true;
+    }
   }
   return false;
 }
