@@ -228,25 +228,21 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
     std::size_t n_clip = 0;
     for (std::size_t k = 0; k < 6; ++k)
       if (!matches[k]) to_clip[n_clip++] = cuts[k];
-    std::vector<Piece>& clipped = piece_buffer_;
-    if (options_.clip_pieces)
-      parent.ClippedEach(std::span<const Halfspace>(to_clip.data(), n_clip), clipped);
+    std::vector<Piece>& fresh_pieces = piece_buffer_;
+    if (options_.clip_pieces) {
+      parent.ClippedEach(std::span<const Halfspace>(to_clip.data(), n_clip), fresh_pieces);
+    } else {
+      fresh_pieces.resize(n_clip);
+      for (std::size_t i = 0; i < n_clip; ++i) fresh_pieces[i] = FreshPiece(parent, to_clip[i]);
+    }
     std::size_t next_clip = 0;
     for (int k = 0; k < 6; ++k) {
       const FormerLeaf* match = matches[static_cast<std::size_t>(k)];
       const NodeId former = match ? match->leaf : kNoNode;
-      // A clipped piece is tested where it lies and moved once, into `kept`, if it stays.
-      Piece built;
-      Piece* fresh = nullptr;
-      if (former == kNoNode) {
-        if (options_.clip_pieces) {
-          fresh = &clipped[next_clip];
-        } else {
-          built = FreshPiece(parent, to_clip[next_clip]);
-          fresh = &built;
-        }
-        ++next_clip;
-      }
+      // A fresh piece is tested where it lies and moved once, into its node, if it stays.
+      const std::size_t slot = next_clip;
+      const Piece* fresh = nullptr;
+      if (former == kNoNode) fresh = &fresh_pieces[next_clip++];
       const Piece& q = fresh ? *fresh : hierarchy_[former].piece;
       // The same tests as a fresh piece gets, so the same pieces are kept either way.
       if (q.empty() || q.geometry.volume < options_.pieces.min_volume) {
@@ -271,7 +267,7 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
       // DeRedun: drop q if a kept piece contains it; drop kept pieces q contains.
       bool redundant = false;
       for (const KeptPiece& kp : kept)
-        if (redundancy_->Contains(q, kp.get(hierarchy_))) {
+        if (redundancy_->Contains(q, kp.get(hierarchy_, fresh_pieces))) {
           redundant = true;
           break;
         }
@@ -282,12 +278,11 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
       const std::size_t before = kept.size();
       kept.erase(std::remove_if(kept.begin(), kept.end(),
                                 [&](const KeptPiece& kp) {
-                                  return redundancy_->Contains(kp.get(hierarchy_), q);
+                                  return redundancy_->Contains(kp.get(hierarchy_, fresh_pieces), q);
                                 }),
                  kept.end());
       counters_.pieces_dropped += before - kept.size();
-      kept.push_back({fresh ? std::move(*fresh) : Piece{}, k, centroid_depth, former,
-                      match ? match->step : 0});
+      kept.push_back({slot, k, centroid_depth, former, match ? match->step : 0});
     }
   }
   GraphStep step;
@@ -298,8 +293,8 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   for (KeptPiece& kp : kept) {
     if (kp.former == kNoNode) {
       step.added.push_back(hierarchy_.AddChild(
-          node, std::move(kp.piece), kp.face, st.faces[static_cast<std::size_t>(kp.face)].Flipped(),
-          kp.centroid_depth));
+          node, std::move(piece_buffer_[kp.slot]), kp.face,
+          st.faces[static_cast<std::size_t>(kp.face)].Flipped(), kp.centroid_depth));
       continue;
     }
     // The former leaf never leaves the graph: out of its restoration's removed list, and

@@ -178,14 +178,16 @@ class DynamicRoadmap {
   LpWorkspace ws_;
   std::vector<int> candidate_buffer_;
   /// A piece DecomposeLeaf keeps for the leaf it splits.
+  /// A fresh piece stays in DecomposeLeaf's piece buffer until AddChild moves it into its
+  /// node (one move, not two).
   struct KeptPiece {
-    Piece piece;  ///< Empty when `former` holds it.
+    std::size_t slot;  ///< The fresh piece's index in the piece buffer (unused for `former`).
     int face;
     double centroid_depth;  ///< Node::centroid_depth for the piece.
     NodeId former;  ///< The former leaf that is this piece (keep_unchanged_pieces), or kNoNode.
     std::size_t deleted_at;  ///< The step that deleted `former`.
-    const Piece& get(const Hierarchy& h) const {
-      return former == kNoNode ? piece : h[former].piece;
+    const Piece& get(const Hierarchy& h, const std::vector<Piece>& buffer) const {
+      return former == kNoNode ? buffer[slot] : h[former].piece;
     }
   };
   /// DecomposeLeaf's scratch, reused across leaves (it never recurses): its kept pieces and
