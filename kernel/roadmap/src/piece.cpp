@@ -1,6 +1,8 @@
 #include "dfsr/roadmap/piece.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace dfsr {
 namespace {
@@ -74,11 +76,11 @@ double BallBetween(const Vec3& v, double depth, const Vec3& q, double rho) {
 
 bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
                         std::span<const Vec3, 8> corners, const Vec3& center, double inscribed,
-                        double tol) {
+                        double tol, double centroid_depth) {
   // Vertices and corners are rounded (~1e-14 m off their solid); the LP's radius too.
   const double need = tol * (1 + 1e-6) + 1e-9;
   const Vec3& q = piece.geometry.centroid;
-  const double rho = -piece.poly.MaxViolation(q);
+  const double rho = std::isnan(centroid_depth) ? -piece.poly.MaxViolation(q) : centroid_depth;
   if (rho > need) {
     for (const Vec3& v : piece.geometry.vertices) {
       // The ball is narrower than the depth: a vertex not `need` deep cannot prove it.
@@ -89,8 +91,18 @@ bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
     }
   }
   if (inscribed > need) {
-    for (const Vec3& c : corners)
-      if (BallBetween(c, -piece.poly.MaxViolation(c), center, inscribed) > need) return true;
+    // BallBetween(c, depth, ...) <= depth (1 + 4.5e-16) in floating point, so a corner whose
+    // depth is at most `shallow` cannot prove it: its scan of the rows stops there (not for a
+    // need <= 0, which a corner outside proves). A corner scanned to the end has depth =
+    // -MaxViolation(c), the same min of the same distances.
+    const double shallow = need > 0 ? need * (1 - 1e-12) : -std::numeric_limits<double>::infinity();
+    const std::span<const Halfspace> rows = piece.poly.rows();
+    for (const Vec3& c : corners) {
+      double depth = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < rows.size() && depth > shallow; ++k)
+        depth = std::min(depth, -rows[k].SignedDistance(c));
+      if (depth > shallow && BallBetween(c, depth, center, inscribed) > need) return true;
+    }
   }
   return false;
 }
