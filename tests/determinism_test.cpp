@@ -77,10 +77,12 @@ TEST(Determinism, SameSeedSameRoadmapAndGraph) {
   // pieces (keep_unchanged_pieces: the same leaves under other ids, with their earlier doors;
   // off, the hash is the previous 0x6ef525a424480317), and when warm door pairs began to be
   // answered by their certificate (warm_door_certificate: other largest-ball centres where
-  // they are not unique; off, the hash is the previous 0xc0a5e7654f873e04). Since
-  // transient_aabb_filter (other warm memory, so other largest-ball centres) the pin is of the
-  // roadmap with that switch off: its value held on GCC and on the sanitizers' clang, and the
-  // default's new hash has not been checked on clang.
+  // they are not unique; off, the hash is the previous 0xc0a5e7654f873e04), and when
+  // transient_aabb_filter came (other warm memory, so other largest-ball centres; off, the hash
+  // is the previous 0x372b698672e90c31, pinned below too). Both values hold on GCC 12 and on
+  // the sanitizer trees' clang 14.
+  EXPECT_EQ(a.hash, 0x26777a3cba73f6e7ULL) << std::hex << "0x" << a.hash << " (" << std::dec
+                                           << a.polytopes << " polytopes, " << a.edges << " edges)";
   const Snapshot c = RunSmallCluster(1, false, /*transient_aabb_filter=*/false);
   EXPECT_EQ(c.edges, a.edges);
   EXPECT_EQ(c.hash, 0x372b698672e90c31ULL) << std::hex << "0x" << c.hash << " (" << std::dec
