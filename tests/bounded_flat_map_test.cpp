@@ -22,9 +22,11 @@ struct GoodHash {
 };
 
 template <class Hash>
-void ExpectSameAsClearedUnorderedMap(unsigned seed, std::size_t capacity, int keys) {
+void ExpectSameAsClearedUnorderedMap(unsigned seed, std::size_t capacity, int keys,
+                                     bool index_first = false) {
   std::mt19937 rng(seed);
   BoundedFlatMap<int, long, Hash> flat(capacity);
+  if (index_first) flat.AllocateIndex();  // Allocated up front: the same answers.
   std::unordered_map<int, long> ref;
   std::uniform_int_distribution<int> key(0, keys - 1), op(0, 2);
   std::size_t fresh_starts = 0;
@@ -57,6 +59,8 @@ TEST(BoundedFlatMap, AnswersAsAnUnorderedMapClearedWhenFull) {
     ExpectSameAsClearedUnorderedMap<GoodHash>(seed, 37, 200);
     ExpectSameAsClearedUnorderedMap<PoorHash>(seed, 37, 200);
     ExpectSameAsClearedUnorderedMap<GoodHash>(seed, 64, 100);  // Capacity a power of two.
+    ExpectSameAsClearedUnorderedMap<GoodHash>(seed, 37, 200, /*index_first=*/true);
+    ExpectSameAsClearedUnorderedMap<PoorHash>(seed, 64, 100, /*index_first=*/true);
   }
 }
 

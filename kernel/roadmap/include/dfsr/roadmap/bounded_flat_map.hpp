@@ -52,6 +52,15 @@ class BoundedFlatMap {
     entries_.emplace_back(key, value);
   }
 
+  /// Allocates and fills the index now (its size is fixed by the capacity), not at the first
+  /// assignment. The entries still grow by doubling: a buffer of `capacity` entries reserved up
+  /// front would be fresh memory whose pages are touched for the first time event after event
+  /// as it fills, where doubled buffers can reuse freed memory already touched (measured slower:
+  /// docs/MEASUREMENTS.md, "t_d, the cold first event"). The same answers with or without it.
+  void AllocateIndex() {
+    if (index_.empty()) index_.assign(mask_ + 1, kEmpty);
+  }
+
   void Clear() {
     entries_.clear();
     if (!index_.empty()) index_.assign(mask_ + 1, kEmpty);

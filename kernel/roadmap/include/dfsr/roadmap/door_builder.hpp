@@ -106,8 +106,12 @@ class DoorBuilder {
   }
   /// From now on (if options.warm_start), remember each door LP's optimal rows and warm-start
   /// the next LP of the same two lineages from them (DoorOptions::warm_start). The memory is
-  /// bounded (it is cleared when it reaches kWarmCapacity entries).
-  void StartWarmStarts() { warm_active_ = options_.warm_start; }
+  /// bounded (it is cleared when it reaches kWarmCapacity entries); its index (kWarmCapacity
+  /// * 8 bytes) is allocated here, not in the first event's graph update.
+  void StartWarmStarts() {
+    warm_active_ = options_.warm_start;
+    if (warm_active_) warm_.AllocateIndex();
+  }
   /// Forgets every remembered door LP (the memory a fresh builder starts from).
   void ForgetWarmStarts() { warm_.Clear(); }
   static constexpr std::size_t kWarmCapacity = std::size_t{1} << 16;
