@@ -79,46 +79,85 @@ std::vector<Halfspace> Cuts(Rng& rng, const PolytopeGeometry& g, std::span<const
   return cuts;
 }
 
-TEST(ClipFinish, SameBitsAsRenumbering) {
-  Rng rng(20);
-  GeometryOptions scan;
-  scan.always_renumber = true;
-  std::vector<PolytopeGeometry> walked, scanned;
-  int cut = 0, empty = 0, unchanged = 0;
-  for (int trial = 0; trial < 500; ++trial) {
+// One trial of a comparison of ClipEach with a reference path: a random polytope, its
+// geometry `g`, the geometry given to the clips (`given`: g, or g with a wrong box), the cuts
+// and both paths' pieces.
+struct ClipTrial {
+  int trial;
+  const Polytope& p;
+  const PolytopeGeometry& g;
+  const PolytopeGeometry& given;
+  const std::vector<Halfspace>& cuts;
+  int row;
+  const std::vector<PolytopeGeometry>& fast;       // ClipEach with the default options.
+  const std::vector<PolytopeGeometry>& reference;  // ClipEach with `reference`.
+  std::string What(std::size_t k) const {
+    return "trial " + std::to_string(trial) + " cut " + std::to_string(k);
+  }
+};
+
+// The set-up the reference comparisons share: `trials` random polytopes (up to 29 rows, made
+// irredundant), each cut by Cuts plus more_cuts(rng, g, rows), clipped by ClipEach with the
+// default options and with `reference`; with `wrong_box`, every fourth trial's geometry is
+// given with a box that is not its vertices' (a bound must come from the vertices
+// themselves). check(const ClipTrial&) compares.
+template <class MoreCuts, class Check>
+void ForEachClipTrial(std::uint64_t seed, int trials, const GeometryOptions& reference,
+                      bool wrong_box, MoreCuts more_cuts, Check check) {
+  Rng rng(seed);
+  std::vector<PolytopeGeometry> fast, slow;
+  for (int trial = 0; trial < trials; ++trial) {
     const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
     const Polytope p = RemoveRedundantRows(rp.poly);
     const PolytopeGeometry g = ComputeGeometry(p);
     ASSERT_FALSE(g.empty());
-    ExpectSameBits(g, ComputeGeometry(p, scan), "trial " + std::to_string(trial));
-    const std::vector<Halfspace> cuts = Cuts(rng, g, p.rows());
+    std::vector<Halfspace> cuts = Cuts(rng, g, p.rows());
+    const std::vector<Halfspace> more = more_cuts(rng, g, p.rows());
+    cuts.insert(cuts.end(), more.begin(), more.end());
     const int row = static_cast<int>(p.size());
-    ClipEach(g, p.rows(), cuts, row, walked);
-    ClipEach(g, p.rows(), cuts, row, scanned, scan);
-    ASSERT_EQ(walked.size(), cuts.size());
-    ASSERT_EQ(scanned.size(), cuts.size());
-    for (std::size_t k = 0; k < cuts.size(); ++k) {
-      const std::string what = "trial " + std::to_string(trial) + " cut " + std::to_string(k);
-      ExpectSameBits(walked[k], scanned[k], what);
-      if (k % 4 == 0) ExpectSameBits(Clip(g, p.rows(), cuts[k], row), scanned[k], what);
-      if (walked[k].empty()) {
+    PolytopeGeometry given = g;
+    if (wrong_box && trial % 4 == 0) given.aabb = Aabb::Centered(g.centroid, Vec3::Constant(1e-6));
+    ClipEach(given, p.rows(), cuts, row, fast);
+    ClipEach(given, p.rows(), cuts, row, slow, reference);
+    ASSERT_EQ(fast.size(), cuts.size());
+    ASSERT_EQ(slow.size(), cuts.size());
+    check(ClipTrial{trial, p, g, given, cuts, row, fast, slow});
+  }
+}
+
+std::vector<Halfspace> NoMoreCuts(Rng&, const PolytopeGeometry&, std::span<const Halfspace>) {
+  return {};
+}
+
+TEST(ClipFinish, SameBitsAsRenumbering) {
+  GeometryOptions scan;
+  scan.always_renumber = true;
+  int cut = 0, empty = 0, unchanged = 0;
+  ForEachClipTrial(20, 500, scan, false, NoMoreCuts, [&](const ClipTrial& t) {
+    ExpectSameBits(t.g, ComputeGeometry(t.p, scan), "trial " + std::to_string(t.trial));
+    for (std::size_t k = 0; k < t.cuts.size(); ++k) {
+      const std::string what = t.What(k);
+      const PolytopeGeometry& walked = t.fast[k];
+      ExpectSameBits(walked, t.reference[k], what);
+      if (k % 4 == 0) ExpectSameBits(Clip(t.g, t.p.rows(), t.cuts[k], t.row), t.reference[k], what);
+      if (walked.empty()) {
         ++empty;
         continue;
       }
-      if (walked[k].faces.back().row != row)
+      if (walked.faces.back().row != t.row)
         ++unchanged;
       else
         ++cut;
       // From scratch: the rows and the cut, enumerated anew (the same solid, to rounding).
-      Polytope q = p;
-      q.AddUnitRow(cuts[k]);
+      Polytope q = t.p;
+      q.AddUnitRow(t.cuts[k]);
       const PolytopeGeometry fresh = ComputeGeometry(q);
-      EXPECT_NEAR(walked[k].volume, fresh.volume, 1e-9 * (1.0 + fresh.volume)) << what;
+      EXPECT_NEAR(walked.volume, fresh.volume, 1e-9 * (1.0 + fresh.volume)) << what;
       if (fresh.volume > 1e-6) {
-        EXPECT_LT((walked[k].centroid - fresh.centroid).norm(), 1e-7) << what;
+        EXPECT_LT((walked.centroid - fresh.centroid).norm(), 1e-7) << what;
       }
     }
-  }
+  });
   EXPECT_GT(cut, 5000);
   EXPECT_GT(empty, 1000);
   EXPECT_GT(unchanged, 1000);
@@ -144,32 +183,18 @@ std::vector<Halfspace> ThinCuts(Rng& rng, const PolytopeGeometry& g,
 }
 
 TEST(ClipFinish, FirstTriangleSameVerdictsAsTwiceArea) {
-  Rng rng(22);
   GeometryOptions measure;
   measure.always_twice_area = true;
-  std::vector<PolytopeGeometry> bounded, measured;
   int cut = 0, empty = 0;
-  for (int trial = 0; trial < 400; ++trial) {
-    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
-    const Polytope p = RemoveRedundantRows(rp.poly);
-    const PolytopeGeometry g = ComputeGeometry(p);
-    ASSERT_FALSE(g.empty());
-    std::vector<Halfspace> cuts = Cuts(rng, g, p.rows());
-    const std::vector<Halfspace> thin = ThinCuts(rng, g, p.rows());
-    cuts.insert(cuts.end(), thin.begin(), thin.end());
-    const int row = static_cast<int>(p.size());
-    // Every fourth trial with a wrong box: the bound must come from the vertices themselves.
-    PolytopeGeometry given = g;
-    if (trial % 4 == 0) given.aabb = Aabb::Centered(g.centroid, Vec3::Constant(1e-6));
-    ClipEach(given, p.rows(), cuts, row, bounded);
-    ClipEach(given, p.rows(), cuts, row, measured, measure);
-    for (std::size_t k = 0; k < cuts.size(); ++k) {
-      const std::string what = "trial " + std::to_string(trial) + " cut " + std::to_string(k);
-      ExpectSameBits(bounded[k], measured[k], what);
-      if (k % 4 == 0) ExpectSameBits(Clip(given, p.rows(), cuts[k], row), measured[k], what);
-      ++(bounded[k].empty() ? empty : cut);
+  ForEachClipTrial(22, 400, measure, true, ThinCuts, [&](const ClipTrial& t) {
+    for (std::size_t k = 0; k < t.cuts.size(); ++k) {
+      const std::string what = t.What(k);
+      ExpectSameBits(t.fast[k], t.reference[k], what);
+      if (k % 4 == 0)
+        ExpectSameBits(Clip(t.given, t.p.rows(), t.cuts[k], t.row), t.reference[k], what);
+      ++(t.fast[k].empty() ? empty : cut);
     }
-  }
+  });
   EXPECT_GT(cut, 5000);
   EXPECT_GT(empty, 1000);
 }
@@ -202,36 +227,25 @@ std::vector<Halfspace> BoxEdgeCuts(Rng& rng, const PolytopeGeometry& g, double t
 }
 
 TEST(ClipFinish, BoxSettledSameVerdictsAsDistancePass) {
-  Rng rng(23);
   GeometryOptions pass;
   pass.always_distance_pass = true;
-  std::vector<PolytopeGeometry> boxed, passed;
+  const auto edge_cuts = [&](Rng& rng, const PolytopeGeometry& g, std::span<const Halfspace>) {
+    return BoxEdgeCuts(rng, g, pass.plane_tol);
+  };
   int cut = 0, empty = 0, unchanged = 0;
-  for (int trial = 0; trial < 400; ++trial) {
-    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
-    const Polytope p = RemoveRedundantRows(rp.poly);
-    const PolytopeGeometry g = ComputeGeometry(p);
-    ASSERT_FALSE(g.empty());
-    std::vector<Halfspace> cuts = Cuts(rng, g, p.rows());
-    const std::vector<Halfspace> edge = BoxEdgeCuts(rng, g, pass.plane_tol);
-    cuts.insert(cuts.end(), edge.begin(), edge.end());
-    const int row = static_cast<int>(p.size());
-    // Every fourth trial with a wrong box: the settled verdict must come from the vertices.
-    PolytopeGeometry given = g;
-    if (trial % 4 == 0) given.aabb = Aabb::Centered(g.centroid, Vec3::Constant(1e-6));
-    ClipEach(given, p.rows(), cuts, row, boxed);
-    ClipEach(given, p.rows(), cuts, row, passed, pass);
-    for (std::size_t k = 0; k < cuts.size(); ++k) {
-      const std::string what = "trial " + std::to_string(trial) + " cut " + std::to_string(k);
-      ExpectSameBits(boxed[k], passed[k], what);
+  ForEachClipTrial(23, 400, pass, true, edge_cuts, [&](const ClipTrial& t) {
+    for (std::size_t k = 0; k < t.cuts.size(); ++k) {
+      const std::string what = t.What(k);
+      ExpectSameBits(t.fast[k], t.reference[k], what);
       if (k % 4 == 0)
-        ExpectSameBits(Clip(given, cuts[k], row), Clip(given, cuts[k], row, pass), what);
-      if (boxed[k].empty())
+        ExpectSameBits(Clip(t.given, t.cuts[k], t.row), Clip(t.given, t.cuts[k], t.row, pass),
+                       what);
+      if (t.fast[k].empty())
         ++empty;
       else
-        ++(boxed[k].faces.back().row == row ? cut : unchanged);
+        ++(t.fast[k].faces.back().row == t.row ? cut : unchanged);
     }
-  }
+  });
   EXPECT_GT(cut, 5000);
   EXPECT_GT(empty, 5000);
   EXPECT_GT(unchanged, 5000);
