@@ -3,6 +3,8 @@
 // unchanged and empty cases. Their pieces against CGAL: tests/cgal/geometry_oracle_test.cpp.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "dfsr/geometry/obb.hpp"
@@ -126,6 +128,82 @@ TEST(ClipEach, ReusedPieceBufferSameBitsAsFresh) {
   }
   EXPECT_GT(nonempty, 200);
   EXPECT_GT(empty, 100);
+}
+
+void ExpectSameBits(const Piece& a, const Piece& b, const std::string& what) {
+  ASSERT_EQ(a.poly.size(), b.poly.size()) << what;
+  for (std::size_t i = 0; i < b.poly.size(); ++i) {
+    EXPECT_TRUE(SameBits(a.poly.row(i).n, b.poly.row(i).n) &&
+                SameBits(a.poly.row(i).d, b.poly.row(i).d))
+        << what;
+  }
+  ExpectSameBits(a.geometry, b.geometry, what);
+}
+
+// Pieces written into recycled storage (RecyclePieceStorage: the arrays of pieces the roadmap
+// released, holding their old contents' sizes) against pieces allocated fresh: the reference
+// runs on a thread of its own, whose pools nothing ever fills (Piece::Clipped into new pieces
+// recycles nothing), so each of its arrays is a new allocation.
+TEST(ClipEach, RecycledStorageSameBitsAsFresh) {
+  struct Trial {
+    Piece parent;
+    std::vector<Halfspace> cuts;
+  };
+  Rng rng(31);
+  std::vector<Trial> trials;
+  for (int trial = 0; trial < 300; ++trial) {
+    const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(30)));
+    Trial t{Piece::FromPolytope(rp.poly), {}};
+    t.cuts = RandomCuts(rng, t.parent.geometry);
+    t.cuts.resize(rng.Below(static_cast<std::uint64_t>(t.cuts.size()) + 1));
+    trials.push_back(std::move(t));
+  }
+  std::vector<std::vector<Piece>> reference(trials.size());
+  std::vector<std::vector<PolytopeGeometry>> clips(trials.size());  // Clip's, before Compact.
+  std::thread([&] {
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+      const Piece& parent = trials[i].parent;
+      const int row = static_cast<int>(parent.poly.size());
+      for (const Halfspace& h : trials[i].cuts) {
+        reference[i].push_back(parent.Clipped(h));
+        clips[i].push_back(Clip(parent.geometry, parent.poly.rows(), h, row));
+      }
+    }
+  }).join();
+  // The renumbering path too (it appends vertices one by one): the same bits as the default.
+  GeometryOptions renumber;
+  renumber.always_renumber = true;
+
+  std::vector<Piece> reused;
+  int nonempty = 0, recycled = 0;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const Trial& t = trials[i];
+    // Kept pieces leave the buffer moved from; released ones (and pieces of other sizes) come
+    // back as storage.
+    for (Piece& q : reused)
+      if (rng.Below(2) == 0) {
+        RecyclePieceStorage(std::move(q));
+        ++recycled;
+      }
+    for (int k = static_cast<int>(rng.Below(4)); k > 0; --k) {
+      const auto rp = testing::MakeRandomPolytope(rng, static_cast<int>(rng.Below(40)));
+      RecyclePieceStorage(Piece::FromPolytope(rp.poly));
+      ++recycled;
+    }
+    t.parent.ClippedEach(t.cuts, reused);
+    ASSERT_EQ(reused.size(), t.cuts.size());
+    for (std::size_t k = 0; k < t.cuts.size(); ++k) {
+      const std::string what = "trial " + std::to_string(i) + " cut " + std::to_string(k);
+      ExpectSameBits(reused[k], reference[i][k], what);
+      ExpectSameBits(t.parent.Clipped(t.cuts[k]), reference[i][k], what);
+      const int row = static_cast<int>(t.parent.poly.size());
+      ExpectSameBits(Clip(t.parent.geometry, t.parent.poly.rows(), t.cuts[k], row, renumber),
+                     clips[i][k], what);
+      nonempty += reference[i][k].empty() ? 0 : 1;
+    }
+  }
+  EXPECT_GT(nonempty, 300);
+  EXPECT_GT(recycled, 300);
 }
 
 }  // namespace

@@ -478,11 +478,26 @@ class Clipper {
   std::vector<std::pair<double, int>> sort_;
 };
 
+// Storage of geometries given back (RecycleGeometryStorage), for Finish's results: a piece
+// kept by a decomposition is written into the arrays of one its roadmap released.
+struct StoragePool {
+  static constexpr std::size_t kMaxEntries = 4096;  // A bound on the memory held.
+  std::vector<PolytopeGeometry> entries;
+};
+thread_local StoragePool storage_pool;
+
 // Builds the public geometry from a shape: drops vertices no face uses, then AABB, volume and
 // centroid (tetrahedron fan from the vertex mean). Lower-dimensional results become empty.
 PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
   PolytopeGeometry g;
   if (s.faces.size() < 4) return g;
+  if (!storage_pool.entries.empty()) {  // Emptied by RecycleGeometryStorage.
+    PolytopeGeometry& spare = storage_pool.entries.back();
+    g.vertices.swap(spare.vertices);
+    g.faces.swap(spare.faces);
+    g.loops.swap(spare.loops);
+    storage_pool.entries.pop_back();
+  }
   const std::size_t nf = s.faces.size();
   const FaceRef* const faces = s.faces.data();
   bool packed = s.packed;  // Else: do the loops lie one after another from idx[0]?
@@ -741,6 +756,14 @@ void ClipEach(const PolytopeGeometry& g, std::span<const Halfspace> rows,
   ToShape(g, rows, scratch.in);  // Once for all the cuts: the clip leaves its input as it was.
   out.reserve(cuts.size());
   for (const Halfspace& h : cuts) out.push_back(ClipShape(g, scratch, h, row_index, options));
+}
+
+void RecycleGeometryStorage(PolytopeGeometry&& g) {
+  if (g.vertices.capacity() == 0 || storage_pool.entries.size() >= StoragePool::kMaxEntries) return;
+  g.vertices.clear();
+  g.faces.clear();
+  g.loops.clear();
+  storage_pool.entries.push_back(std::move(g));
 }
 
 PolytopeGeometry BoxGeometry(const Aabb& box) {

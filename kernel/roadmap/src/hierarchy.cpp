@@ -69,6 +69,8 @@ void Hierarchy::ReleaseFreed() {
   // Recycle in descending order so the smallest ids are reused first: deterministic, and it
   // keeps the id range compact.
   for (NodeId id : pending_) {
+    // The piece's arrays go to the clips' pool: the next decompositions' pieces reuse them.
+    RecyclePieceStorage(std::move(nodes_[static_cast<std::size_t>(id)].piece));
     nodes_[static_cast<std::size_t>(id)].piece = Piece{};
     nodes_[static_cast<std::size_t>(id)].readable = false;
   }

@@ -7,6 +7,11 @@
 namespace dfsr {
 namespace {
 
+// Rows of pieces given back (RecyclePieceStorage), for the rows CompactInto writes; bounded
+// like the geometries' pool.
+constexpr std::size_t kMaxSpareRows = 4096;
+thread_local std::vector<Polytope> spare_rows;
+
 // Keeps the rows that own a face, in their original order, and renumbers the faces. The rows
 // are `rows`, then `extra` if given (a cut, without copying the rows to append it). Into an
 // `out` without rows, in place: a piece of a buffer is built where it stays, not moved there;
@@ -19,6 +24,11 @@ void CompactInto(const Polytope& rows, PolytopeGeometry&& geometry, const Halfsp
   }
   const std::size_t n = rows.size();
   const std::size_t m = n + (extra ? 1 : 0);
+  // A slot whose piece was moved away (its arrays have no storage) takes spare rows' storage.
+  if (out.geometry.vertices.capacity() == 0 && !spare_rows.empty()) {
+    out.poly = std::move(spare_rows.back());
+    spare_rows.pop_back();
+  }
   thread_local std::vector<int> remap;
   remap.assign(m, -1);
   // Through local pointers and sizes: the loops' stores (ints) could otherwise alias the
@@ -41,6 +51,7 @@ void CompactInto(const Polytope& rows, PolytopeGeometry&& geometry, const Halfsp
     out.poly.AddUnitRow(*extra);
   }
   for (std::size_t k = 0; k < nf; ++k) faces[k].row = r[faces[k].row];
+  RecycleGeometryStorage(std::move(out.geometry));  // A dropped piece's, left in its slot.
   out.geometry = std::move(geometry);
 }
 
@@ -105,6 +116,14 @@ bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
     }
   }
   return false;
+}
+
+void RecyclePieceStorage(Piece&& p) {
+  if (!p.poly.empty_rows() && spare_rows.size() < kMaxSpareRows) {
+    p.poly.ClearRows();
+    spare_rows.push_back(std::move(p.poly));
+  }
+  RecycleGeometryStorage(std::move(p.geometry));
 }
 
 Piece Piece::FromPolytope(const Polytope& p) { return Compact(p, ComputeGeometry(p)); }

@@ -94,4 +94,9 @@ void ClipEach(const PolytopeGeometry& g, std::span<const Halfspace> rows,
 /// A box without positive size in every axis gives an empty geometry.
 PolytopeGeometry BoxGeometry(const Aabb& box);
 
+/// Hands g's arrays to this thread's pool of storage (g is left in a valid, unspecified
+/// state): the clips' later results are written into it rather than into fresh allocations.
+/// Results are the same bits with or without; the pool holds a bounded number of entries.
+void RecycleGeometryStorage(PolytopeGeometry&& g);
+
 }  // namespace dfsr

@@ -26,6 +26,11 @@ struct Piece {
   void ClippedEach(std::span<const Halfspace> cuts, std::vector<Piece>& out) const;
 };
 
+/// Hands p's arrays (rows and geometry) to this thread's pools of storage (p is left valid,
+/// unspecified): Piece::ClippedEach's later pieces are written into them rather than into
+/// fresh allocations (RecycleGeometryStorage). The same bits with or without; pools bounded.
+void RecyclePieceStorage(Piece&& p);
+
 /// True if some row has every point at most `margin` inside it (SignedDistance >= -margin):
 /// then the convex hull of the points meets the rows' polytope within a slab of that thickness.
 /// With the vertices of one convex solid and the rows of another, margin 0 is an exact
