@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/realtime_memory.hpp"
 #include "dfsr/bench/switches.hpp"
 #include "dfsr/variants/capabilities.hpp"
 #include "validators.hpp"
@@ -43,6 +44,7 @@ bench::RunConfig ConfigFor(const std::string& name, const RunOverrides& override
   for (const auto& [flag_name, on] : overrides.switches) bench::SwitchNamed(flag_name).set(c, on);
   c.batch_ticks = c.batch_ticks || overrides.batch_ticks;
   c.cpu_clock = c.cpu_clock || overrides.cpu_clock;
+  if (overrides.prefault_mib) c.prefault_mib = *overrides.prefault_mib;
   variants::RequireCompatible(c.variants);  // A combination a capability rules out: refused.
   return c;
 }
@@ -115,6 +117,16 @@ void AddRunOptions(CLI::App& command, RunOverrides& overrides) {
       .add_flag("--cpu-clock", overrides.cpu_clock,
                 "time t_d, t_r, t_g and the tick by the process's CPU time instead of wall "
                 "time (a shared machine's load then drops out; recorded as cpu_clock=1)")
+      ->group(kSettingsGroup);
+  command
+      .add_option_function<int>(
+          "--prefault-mib", [&overrides](const int& mib) { overrides.prefault_mib = mib; },
+          "real-time memory before the first timed event: glibc keeps freed memory, the pages "
+          "already mapped are backed and MIB MiB of heap pre-faulted, so the events take no "
+          "first-touch page faults; 0 = off (recorded as prefault_mib; no result depends on it)")
+      ->type_name("MIB")
+      ->check(IntegerIn(0, bench::kMaxPrefaultMib))
+      ->default_str(Text(d.prefault_mib))
       ->group(kSettingsGroup);
 }
 

@@ -38,8 +38,9 @@ struct RunOverrides {
   std::optional<int> threads;
   /// Switches set on the command line (bench/switches.hpp): name -> value.
   std::map<std::string, bool> switches;
-  bool batch_ticks = false;  ///< Turns batching on; off keeps the configuration's.
-  bool cpu_clock = false;    ///< Times by CPU time (RunConfig::cpu_clock).
+  bool batch_ticks = false;         ///< Turns batching on; off keeps the configuration's.
+  bool cpu_clock = false;           ///< Times by CPU time (RunConfig::cpu_clock).
+  std::optional<int> prefault_mib;  ///< Real-time memory budget (RunConfig::prefault_mib).
 };
 
 /// The named configuration `name` (bench::NamedConfig) with the overrides applied.
@@ -54,7 +55,8 @@ void AddBuildOptions(CLI::App& command, RunOverrides& overrides);
 
 /// Adds the seam options (one per row of variants::Seams()), the switches (one --FLAG BOOL per
 /// row of bench::Switches(), --root-graph among them), --check-every,
-/// --coverage, --threads and --batch-ticks, writing into `overrides`.
+/// --coverage, --threads, --batch-ticks, --cpu-clock and --prefault-mib, writing into
+/// `overrides`.
 void AddRunOptions(CLI::App& command, RunOverrides& overrides);
 
 /// Adds --configs (alias --config): named configurations, validated, into `configs`, whose

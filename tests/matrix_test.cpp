@@ -164,6 +164,54 @@ TEST(Matrix, BatchTicksAndCpuClockAreParametersThatKeepOtherCellsKeys) {
   }
 }
 
+// The real-time memory budget (RunConfig::prefault_mib) is a parameter: at its default the
+// cell is the one a matrix without it makes; another value is another cell and seed group
+// (never summarised or paired with the default's), named in the group's parameters.
+TEST(Matrix, PrefaultMibIsAParameterThatKeepsOtherCellsKeys) {
+  const Matrix m = ParseMatrix(R"({"name": "p", "scenarios": ["cluster"], "seeds": [1, 2],
+                                   "parameters": {"prefault_mib": [0, 16, 64]}})");
+  ASSERT_EQ(m.cells.size(), 6U);
+  EXPECT_EQ(m.cells[0].ToRunConfig().prefault_mib, 0);
+  EXPECT_EQ(m.cells[2].ToRunConfig().prefault_mib, RunConfig{}.prefault_mib);
+  EXPECT_EQ(m.cells[4].ToRunConfig().prefault_mib, 64);
+  const Matrix plain = ParseMatrix(R"({"name": "p", "scenarios": ["cluster"], "seeds": [1, 2]})");
+  EXPECT_EQ(plain.cells[0].ToRunConfig().prefault_mib, 16);
+  EXPECT_EQ(m.cells[2].key, plain.cells[0].key);
+  EXPECT_NE(m.cells[0].json.find("\"prefault_mib\":0"), std::string::npos) << m.cells[0].json;
+  EXPECT_NE(m.cells[0].group, m.cells[2].group);
+  EXPECT_NE(m.cells[4].group, m.cells[2].group);
+  std::vector<reports::StoredRun> stored;
+  for (const MatrixCell& c : m.cells) {
+    reports::StoredRun s;
+    s.cell_key = c.key;
+    s.record.tick.count = 10;
+    s.record.tick.mean_ms = 1.0;
+    stored.push_back(s);
+  }
+  const std::vector<GroupStats> g = MatrixStatistics(m, stored);
+  ASSERT_EQ(g.size(), 3U);  // One group per budget, each of its two seeds.
+  EXPECT_EQ(g[0].parameters, "prefault_mib=0");
+  EXPECT_EQ(g[1].parameters, "");
+  EXPECT_EQ(g[2].parameters, "prefault_mib=64");
+  EXPECT_EQ(g[0].seeds, 2U);
+  for (const char* bad : {"-1", "1025", "1.5", "[]"}) {
+    EXPECT_TRUE(testing::ThrowsErrorWith(
+        [&] {
+          ParseMatrix(std::string(R"({"name": "p", "scenarios": ["cluster"],
+                                      "parameters": {"prefault_mib": )") +
+                      bad + "}}");
+        },
+        "'parameters.prefault_mib"))
+        << bad;
+  }
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [] {
+        ParseMatrix(R"({"name": "p", "scenarios": ["cluster"],
+                        "parameters": {"prefault_mib": 2000}})");
+      },
+      "must be in [0, 1024], got 2000"));
+}
+
 TEST(Matrix, RootGraphIsAParameterOnByDefault) {
   const Matrix m = ParseMatrix(R"({"name": "r", "scenarios": ["cluster"],
                                    "parameters": {"root_graph": [0, 1]}})");

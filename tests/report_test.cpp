@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "dfsr/geometry/types.hpp"
@@ -378,6 +379,34 @@ TEST(ReportConfigComparison, SpeedUpsOverTheReferenceWithIntervalsAndChecks) {
   // No run of the reference: refused with its name.
   o.reference_config = "nosuch";
   EXPECT_TRUE(ThrowsErrorWith([&] { ConfigComparisonSection(ConfigRuns(), o); }, "'nosuch'"));
+}
+
+// Runs in another environment (the clock, the real-time memory: bench::RunConfig) are not
+// paired with the reference's: the default's prefault_mib=0 runs, listed first, would
+// otherwise stand for its seeds (2x) beside the reference's prefault_mib=16 runs.
+TEST(ReportConfigComparison, RunsOfAnotherEnvironmentAreNotPaired) {
+  std::vector<RunRecord> runs;
+  for (const auto& [config, mib, factor] :
+       std::vector<std::tuple<std::string, std::string, double>>{
+           {"default", "0", 0.5}, {"faithful", "16", 1.0}, {"default", "16", 0.25}})
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      RunRecord r = MakeRun("cluster", "brute", seed, factor);
+      r.config = config;
+      r.parameters["prefault_mib"] = mib;
+      runs.push_back(std::move(r));
+    }
+  ReportTableOptions o;
+  o.reference_config = "faithful";
+  const ReportSection s = ConfigComparisonSection(runs, o);
+  const Table& t = s.tables.front();
+  const std::size_t tg = 5 + 4 + 2;
+  bool seen = false;
+  for (const std::vector<std::string>& row : t.rows) {
+    if (row[0] != "cluster, prefault_mib=16" || row[1] != "default") continue;
+    seen = true;
+    EXPECT_EQ(row[tg], "4.00 [4.00, 4.00]");
+  }
+  EXPECT_TRUE(seen) << RenderText(t);
 }
 
 TEST(ReportConfigComparison, VaryingSpeedUpsGetAnIntervalAndTheReportHasTheTable) {

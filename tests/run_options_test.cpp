@@ -53,6 +53,9 @@ TEST(RunOptions, NothingGivenIsTheNamedConfiguration) {
     EXPECT_EQ(c.check_every, named.check_every);
     EXPECT_EQ(c.threads, named.threads);
     EXPECT_EQ(c.batch_ticks, named.batch_ticks);
+    EXPECT_EQ(c.prefault_mib, named.prefault_mib);
+    // The run's environment, alike for every named configuration.
+    EXPECT_EQ(named.prefault_mib, bench::RunConfig{}.prefault_mib) << name;
     EXPECT_EQ(c.polyhedronization.target_coverage, named.polyhedronization.target_coverage);
     for (const bench::SwitchInfo& sw : bench::Switches())
       EXPECT_EQ(sw.get(c), sw.get(named)) << name << " " << sw.name;
@@ -78,6 +81,9 @@ TEST(RunOptions, GivenOptionsOverrideOnlyTheirField) {
   EXPECT_EQ(c.polyhedronization.target_coverage, 0.5);
   EXPECT_EQ(c.coverage, 0.5);  // Explicit, so it beats a paper-scale scenario's own too.
   EXPECT_TRUE(c.batch_ticks);
+  EXPECT_EQ(c.prefault_mib, paper.prefault_mib);
+  EXPECT_EQ(ConfigFor("paper", Parse("--prefault-mib 0")).prefault_mib, 0);
+  EXPECT_EQ(ConfigFor("faithful", Parse("--prefault-mib 64")).prefault_mib, 64);
   EXPECT_TRUE(ConfigFor("paper", Parse("--root-graph true")).roadmap.doors.root_graph);
   // Every switch has its flag; given, it overrides only its own field.
   for (const bench::SwitchInfo& sw : bench::Switches()) {
@@ -108,6 +114,11 @@ TEST(RunOptions, BadValuesAreValidationErrorsNamingTheOption) {
   EXPECT_NE(message("--query rays").find("--query: unknown query variant 'rays'"),
             std::string::npos);
   EXPECT_EQ(message("--query \"points(spacing=0.2)\""), "accepted");
+  for (const char* bad : {"-1", "1025", "nan", "1.5", "8M"})
+    EXPECT_EQ(message(std::string("--prefault-mib ") + bad),
+              std::string("--prefault-mib: expected an integer in [0, 1024], got '") + bad + "'")
+        << bad;
+  EXPECT_EQ(message("--prefault-mib 1024"), "accepted");
 }
 
 TEST(Validators, RangesAndNames) {

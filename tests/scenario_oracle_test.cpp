@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/realtime_memory.hpp"
 #include "dfsr/bench/scenario_runner.hpp"
+#include "dfsr/reports/paper_table.hpp"
 #include "dfsr/variants/brute_stabbing.hpp"
 #include "dfsr/variants/registry.hpp"
 #include "support/expect_error.hpp"
@@ -304,6 +306,44 @@ TEST(ScenarioRunner, CpuClockTimesTheEventsByTheProcessCpuTime) {
   EXPECT_GT(r.graph_update.total_s, 0.0);
   EXPECT_LE(r.decomposition.total_s + r.restoration.total_s + r.graph_update.total_s, cpu_run);
   EXPECT_EQ(bench::RunScenario(sc, bench::RunConfig{}).parameters.count("cpu_clock"), 0U);
+}
+
+// The real-time memory (RunConfig::prefault_mib) changes no answer: the same run with it off
+// and on has the same counters, events, roadmap and checks; each record says its setting (and
+// run.md's footer too), and a setting out of range is refused naming it.
+TEST(ScenarioRunner, PrefaultMibIsRecordedAndChangesNoResult) {
+  datasets::ScenarioOptions so;
+  so.scale = 0.4;
+  so.ticks = 10;
+  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
+  bench::RunConfig cfg;
+  cfg.check_every = 0;
+  cfg.check_static = false;
+  cfg.prefault_mib = 0;
+  const reports::RunRecord off = bench::RunScenario(sc, cfg);
+  cfg.prefault_mib = 4;
+  const reports::RunRecord on = bench::RunScenario(sc, cfg);
+  EXPECT_EQ(off.parameters.at("prefault_mib"), "0");
+  EXPECT_EQ(on.parameters.at("prefault_mib"), "4");
+  EXPECT_EQ(bench::RunConfig{}.prefault_mib, 16);
+  EXPECT_EQ(off.counters, on.counters);
+  EXPECT_EQ(off.roadmap.polytopes, on.roadmap.polytopes);
+  EXPECT_EQ(off.roadmap.edges, on.roadmap.edges);
+  EXPECT_EQ(off.decomposition.count, on.decomposition.count);
+  EXPECT_EQ(off.graph_update.count, on.graph_update.count);
+  EXPECT_GT(on.graph_update.count, 10U);
+  EXPECT_EQ(reports::PaperMarkdown({off}).find("real-time memory: "), std::string::npos);
+  EXPECT_NE(reports::PaperMarkdown({off}).find(", real-time memory off"), std::string::npos);
+  const std::string footer = reports::PaperMarkdown({on});
+  EXPECT_TRUE(footer.find("real-time memory: 4 MiB pre-faulted") != std::string::npos ||
+              footer.find("real-time memory not applied") != std::string::npos)
+      << footer;
+  for (const int bad : {-1, bench::kMaxPrefaultMib + 1}) {
+    cfg.prefault_mib = bad;
+    EXPECT_TRUE(testing::ThrowsErrorWith(
+        [&] { bench::RunScenario(sc, cfg); },
+        "run setting prefault_mib must be in [0, 1024] MiB, got " + std::to_string(bad)));
+  }
 }
 
 // "default" means one thing: RunConfig{}'s variants are the named default configuration's.

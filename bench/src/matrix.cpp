@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/realtime_memory.hpp"
 #include "dfsr/bench/switches.hpp"
 #include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/results_db.hpp"
@@ -55,6 +56,8 @@ const std::vector<Param>& Params() {
       {"coverage", false, 0.0, 1.0, true, 0.9},
       {"batch_ticks", true, 0.0, 1.0, false, 0.0},
       {"cpu_clock", true, 0.0, 1.0, false, 0.0},
+      {"prefault_mib", true, 0.0, kMaxPrefaultMib, false,
+       static_cast<double>(RunConfig{}.prefault_mib)},
   };
   // Then every switch, 0 or 1 (root_graph first, where it always was).
   static const std::vector<Param> all = [] {
@@ -466,6 +469,7 @@ RunConfig MatrixCell::ToRunConfig() const {
   c.threads = threads;
   c.batch_ticks = batch_ticks;
   c.cpu_clock = cpu_clock;
+  c.prefault_mib = prefault_mib;
   for (const SwitchInfo& s : Switches()) s.set(c, Switch(s.name));
   return c;
 }
@@ -625,9 +629,11 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           c.coverage = params["coverage"].get<double>();
           c.batch_ticks = params["batch_ticks"].get<int>() != 0;
           c.cpu_clock = params["cpu_clock"].get<int>() != 0;
+          c.prefault_mib = params["prefault_mib"].get<int>();
           // Only when on: cells that do not use them keep their keys (and stored results).
           if (!c.batch_ticks) params.erase("batch_ticks");
           if (!c.cpu_clock) params.erase("cpu_clock");
+          if (c.prefault_mib == RunConfig{}.prefault_mib) params.erase("prefault_mib");
           for (const SwitchInfo& sw : Switches()) {
             const bool on = params[sw.name].get<int>() != 0;
             c.switches[sw.name] = on;

@@ -35,6 +35,7 @@ std::string NonDefaultParameters(const MatrixCell& c) {
   if (c.coverage != d.coverage) add("coverage", c.coverage);
   if (c.batch_ticks != d.batch_ticks) add("batch_ticks", 1);
   if (c.cpu_clock != d.cpu_clock) add("cpu_clock", 1);
+  if (c.prefault_mib != d.prefault_mib) add("prefault_mib", c.prefault_mib);
   for (const SwitchInfo& sw : Switches())
     if (c.Switch(sw.name) != sw.fallback) add(sw.name, c.Switch(sw.name) ? 1 : 0);
   return s.str();

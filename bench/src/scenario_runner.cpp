@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dfsr/bench/named_configs.hpp"
+#include "dfsr/bench/realtime_memory.hpp"
 #include "dfsr/bench/switches.hpp"
 #include "dfsr/geometry/obb_fit.hpp"
 #include "dfsr/reports/context.hpp"
@@ -73,6 +74,9 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   std::shared_ptr<const DoorPoint> door = variants::DoorPoints().Create(cfg.variants[Seam::kDoor]);
   if (sc.tick_hz <= 0 || !std::isfinite(sc.tick_hz))
     throw Error("scenario '" + sc.name + "': tick rate must be positive");
+  if (cfg.prefault_mib < 0 || cfg.prefault_mib > kMaxPrefaultMib)
+    throw Error("run setting prefault_mib must be in [0, " + std::to_string(kMaxPrefaultMib) +
+                "] MiB, got " + std::to_string(cfg.prefault_mib));
 
   reports::RunRecord rec;
   rec.scenario = sc.name;
@@ -86,6 +90,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   rec.parameters = sc.parameters;
   if (cfg.batch_ticks) rec.parameters["batch_ticks"] = "1";
   if (cfg.cpu_clock) rec.parameters["cpu_clock"] = "1";
+  rec.parameters["prefault_mib"] = std::to_string(cfg.prefault_mib);  // Every run: its memory.
   // The switches (bench/switches.hpp): root_graph always, the others when not at their
   // fallback, so records made before them keep their parameters.
   for (const SwitchInfo& sw : Switches())
@@ -314,6 +319,11 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
 
   std::vector<int> ids;
   for (std::size_t o = 0; o < sc.obstacles.size(); ++o) ids.push_back(roadmap.AddObstacle());
+  // The last thing before the timed events: everything built is mapped by now.
+  const RealtimeMemoryReport memory =
+      PrepareRealtimeMemory(static_cast<std::size_t>(cfg.prefault_mib) << 20);
+  if (memory.requested_bytes > 0 && !memory.applied) rec.parameters["prefault_applied"] = "0";
+  say(sc.name + ": " + memory.Describe());
   for (int t = 0; t < sc.ticks; ++t) {
     const double time = t / sc.tick_hz;
     double tick_s = 0.0;  // Sum of the timed regions: the checks are not part of a tick.

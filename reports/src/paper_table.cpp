@@ -71,9 +71,16 @@ std::string Section(const RunRecord& r, Style style) {
   out << '\n';
 
   const RunContext& c = r.context;
-  const std::string footer = "commit " + Code(c.commit, style) + ", " + c.compiler + ", flags " +
-                             Code(c.flags, style) + ", CPU " + c.cpu + ", " +
-                             std::to_string(c.threads) + " threads, " + c.date;
+  std::string footer = "commit " + Code(c.commit, style) + ", " + c.compiler + ", flags " +
+                       Code(c.flags, style) + ", CPU " + c.cpu + ", " + std::to_string(c.threads) +
+                       " threads, " + c.date;
+  // The run's environment as its parameters record it (bench::RunConfig).
+  if (r.parameters.count("cpu_clock") > 0) footer += ", timed by CPU time";
+  if (const auto it = r.parameters.find("prefault_mib"); it != r.parameters.end())
+    footer += it->second == "0" ? ", real-time memory off"
+              : r.parameters.count("prefault_applied") > 0
+                  ? ", real-time memory not applied (not glibc's allocator)"
+                  : ", real-time memory: " + it->second + " MiB pre-faulted";
   out << (style == Style::kMarkdown ? "_" + footer + "_" : footer) << '\n';
   return out.str();
 }

@@ -516,12 +516,14 @@ ReportSection ScalingSection(const std::string& key, const std::vector<const Run
 // ---- configuration comparison ------------------------------------------------------------
 
 /// Run parameters that come from the scenario (datasets::MakeScenario, a scenario's own
-/// roadmap settings): runs that agree on them and on the seed ran the same map and motion, so
-/// their configurations can be paired. The configurations' own keys (root_graph, ...) differ.
+/// roadmap settings), and the run's environment (its clock and memory, bench::RunConfig):
+/// runs that agree on them and on the seed ran the same map and motion in the same
+/// environment, so their configurations can be paired. The configurations' own keys
+/// (root_graph, ...) differ.
 const std::set<std::string>& ScenarioParameterKeys() {
-  static const std::set<std::string> keys = {"scale",    "obstacles",    "ticks",
-                                             "tick_hz",  "robot_radius", "obstacle_speed",
-                                             "coverage", "box_half"};
+  static const std::set<std::string> keys = {
+      "scale",    "obstacles", "ticks",     "tick_hz",      "robot_radius",    "obstacle_speed",
+      "coverage", "box_half",  "cpu_clock", "prefault_mib", "prefault_applied"};
   return keys;
 }
 

@@ -30,13 +30,15 @@ struct MatrixCell {
   double coverage = 0.9;     ///< Polyhedronization target coverage.
   bool batch_ticks = false;  ///< RunConfig::batch_ticks (parameter batch_ticks: 0 or 1).
   bool cpu_clock = false;    ///< RunConfig::cpu_clock (parameter cpu_clock: 0 or 1).
+  /// RunConfig::prefault_mib (parameter prefault_mib: 0 to kMaxPrefaultMib MiB).
+  int prefault_mib = RunConfig{}.prefault_mib;
   /// Every switch's value (bench/switches.hpp; parameter NAME: 0 or 1, default its fallback).
   std::map<std::string, bool> switches;
   int check_every = 25;
   int threads = 1;
   /// The cell as canonical JSON (sorted keys): scenario, seed, variants, parameters
-  /// (scale, obstacles, ticks, robot_radius, obstacle_speed, coverage, batch_ticks, cpu_clock
-  /// and the switches; the last ones only when not at their default),
+  /// (scale, obstacles, ticks, robot_radius, obstacle_speed, coverage, batch_ticks, cpu_clock,
+  /// prefault_mib and the switches; the last four only when not at their default),
   /// check_every, threads
   /// and real_map when given; for a map scenario, "map": the file's content hash (not its
   /// path), how it is read and its obstacles (or the CSV's hash). Everything that determines

@@ -50,6 +50,15 @@ struct RunConfig {
   /// time). With threads > 1 it is the work of all threads, not the latency. Recorded as the
   /// run's parameter cpu_clock=1, so such runs are never paired with wall-clock ones.
   bool cpu_clock = false;
+  /// Real-time memory (bench/realtime_memory.hpp, PrepareRealtimeMemory): once the roadmap
+  /// and its graph are built, before the first timed event, glibc is set to keep freed memory,
+  /// the pages already mapped are backed and this many MiB of heap pre-faulted, so that the
+  /// events' allocations take no first-touch page faults (the first event stays timed and in
+  /// every mean). 0: off. The run's environment, the same for every named configuration (no
+  /// answer depends on it); recorded as the run's parameter prefault_mib, so runs with
+  /// different settings are never paired. In [0, kMaxPrefaultMib]. 16: the smallest power of
+  /// two that leaves cluster_paper's 84 graph updates without a fault (MEASUREMENTS, session 24).
+  int prefault_mib = 16;
   /// One graph update per event, after its restoration and decomposition (dfsr's); false: the
   /// paper's protocol, an update after the restoration and another after the decomposition,
   /// each timed, their sum the event's t_g (switch merged_updates, bench/switches.hpp).

@@ -1,0 +1,54 @@
+// The benchmark's real-time memory setup, after the Linux RT wiki's "HOWTO build a simple RT
+// application": before the timed events, keep freed memory in the process, back the pages of
+// the memory already mapped, and pre-fault a heap budget, so that the events' allocations land
+// on pages already backed instead of taking a first-touch page fault each (~9-10 us per page
+// in this Firecracker VM). The run's environment, done for every configuration alike (the
+// paper says nothing about it); no answer depends on it.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace dfsr::bench {
+
+/// The largest pre-fault budget accepted (MiB): RunConfig::prefault_mib, `--prefault-mib` and
+/// a matrix's `prefault_mib` refuse more. A budget is a few MiB (docs/MEASUREMENTS.md,
+/// session 24); a GiB is a typo's size.
+inline constexpr int kMaxPrefaultMib = 1024;
+
+/// What PrepareRealtimeMemory did.
+struct RealtimeMemoryReport {
+  std::size_t requested_bytes = 0;
+  /// glibc's allocator was set to keep freed memory and the memory was prepared; false: asked
+  /// for nothing, or not glibc's allocator (a sanitizer's, another libc's): nothing done.
+  bool applied = false;
+  /// Bytes of the process's private anonymous mappings whose pages were backed in place
+  /// (madvise MADV_POPULATE_WRITE; 0 on a kernel before Linux 5.14, which lacks it).
+  std::size_t populated_bytes = 0;
+  long populate_faults = 0;          ///< Page faults that took (this thread).
+  std::size_t prefaulted_bytes = 0;  ///< Heap allocated, written page by page and freed.
+  long prefault_faults = 0;          ///< Page faults that took (this thread).
+  /// One line: what was done, or why nothing was.
+  std::string Describe() const;
+};
+
+/// With `prefault_bytes` > 0 and glibc's allocator, prepares this process's memory for the
+/// timed events:
+/// 1. glibc keeps freed memory (process-wide, for the rest of the process: mallopt settings
+///    cannot be undone exactly): M_TRIM_THRESHOLD never trims the heap's top, M_MMAP_MAX 0
+///    takes every block from the heap (a block of its own mmap would be fresh pages each time,
+///    unmapped when freed);
+/// 2. the pages of the memory already mapped (the process's private anonymous writable
+///    mappings: the heap, large blocks allocated before, thread stacks) are backed without
+///    changing their contents (MADV_POPULATE_WRITE), e.g. a vector's reserved tail;
+/// 3. `prefault_bytes` of heap are malloc'd in one block from the heap's top, one byte written
+///    per page, and freed back into the top, from which this thread's later allocations are
+///    carved (worker threads' arenas are not pre-faulted).
+/// Otherwise nothing is done, and the report says so.
+RealtimeMemoryReport PrepareRealtimeMemory(std::size_t prefault_bytes);
+
+/// Minor page faults this thread has taken so far (getrusage(RUSAGE_THREAD); 0 where it is
+/// not available).
+long ThreadMinorFaults();
+
+}  // namespace dfsr::bench

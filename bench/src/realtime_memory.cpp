@@ -1,0 +1,112 @@
+#include "dfsr/bench/realtime_memory.hpp"
+
+#include <sys/mman.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+// A sanitizer replaces malloc, and another libc has its own: glibc's settings reach neither.
+#if !defined(__GLIBC__) || defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define DFSR_GLIBC_MALLOC 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+#define DFSR_GLIBC_MALLOC 0
+#endif
+#endif
+#if !defined(DFSR_GLIBC_MALLOC)
+#define DFSR_GLIBC_MALLOC 1
+#endif
+
+namespace dfsr::bench {
+namespace {
+
+constexpr double kMib = 1024.0 * 1024.0;
+
+#if DFSR_GLIBC_MALLOC
+// Linux 5.14's value; older headers lack the name.
+#ifndef MADV_POPULATE_WRITE
+#define MADV_POPULATE_WRITE 23
+#endif
+
+/// Backs the pages of every private anonymous writable mapping (/proc/self/maps: "rw-p",
+/// inode 0; not the main stack, which grows on its own). Returns the bytes advised.
+std::size_t PopulateAnonymousMappings() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  std::size_t bytes = 0;
+  while (std::getline(maps, line)) {
+    unsigned long begin = 0, end = 0, offset = 0, inode = 0;
+    char perms[8] = {}, device[32] = {};
+    if (std::sscanf(line.c_str(), "%lx-%lx %7s %lx %31s %lu", &begin, &end, perms, &offset, device,
+                    &inode) != 6)
+      continue;
+    if (std::string(perms) != "rw-p" || inode != 0 || line.find("[stack]") != std::string::npos)
+      continue;
+    // A kernel without MADV_POPULATE_WRITE answers EINVAL: nothing backed, nothing changed.
+    if (madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0)
+      bytes += end - begin;
+  }
+  return bytes;
+}
+#endif
+
+}  // namespace
+
+long ThreadMinorFaults() {
+#if defined(RUSAGE_THREAD)
+  rusage u{};
+  if (getrusage(RUSAGE_THREAD, &u) == 0) return u.ru_minflt;
+#endif
+  return 0;
+}
+
+std::string RealtimeMemoryReport::Describe() const {
+  std::ostringstream s;
+  s << "real-time memory: ";
+  if (requested_bytes == 0) {
+    s << "off";
+  } else if (!applied) {
+    s << "not applied (not glibc's allocator)";
+  } else {
+    s << "glibc keeps freed memory (no trim, no mmap); " << populate_faults << " pages of "
+      << static_cast<double>(populated_bytes) / kMib << " MiB mapped backed; "
+      << static_cast<double>(prefaulted_bytes) / kMib << " MiB of heap pre-faulted ("
+      << prefault_faults << " page faults)";
+  }
+  return s.str();
+}
+
+RealtimeMemoryReport PrepareRealtimeMemory(std::size_t prefault_bytes) {
+  RealtimeMemoryReport r;
+  r.requested_bytes = prefault_bytes;
+#if DFSR_GLIBC_MALLOC
+  if (prefault_bytes == 0) return r;
+  r.applied = true;
+  mallopt(M_TRIM_THRESHOLD, -1);  // -1: SIZE_MAX, never.
+  mallopt(M_MMAP_MAX, 0);
+  long faults = ThreadMinorFaults();
+  r.populated_bytes = PopulateAnonymousMappings();
+  r.populate_faults = ThreadMinorFaults() - faults;
+  faults = ThreadMinorFaults();
+  auto* block = static_cast<volatile char*>(std::malloc(prefault_bytes));
+  if (block == nullptr) return r;  // No memory for it: the report says 0 bytes.
+  const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  for (std::size_t i = 0; i < prefault_bytes; i += page) block[i] = 1;
+  block[prefault_bytes - 1] = 1;
+  std::free(const_cast<char*>(block));
+  r.prefault_faults = ThreadMinorFaults() - faults;
+  r.prefaulted_bytes = prefault_bytes;
+#endif
+  return r;
+}
+
+}  // namespace dfsr::bench
