@@ -37,22 +37,33 @@ constexpr double kMib = 1024.0 * 1024.0;
 #define MADV_POPULATE_WRITE 23
 #endif
 
-/// Backs the pages of every private anonymous writable mapping (/proc/self/maps: "rw-p",
-/// inode 0; not the main stack, which grows on its own). Returns the bytes advised.
+/// Backs the pages of every private anonymous writable mapping in use (/proc/self/smaps:
+/// "rw-p", inode 0, some page resident; not the main stack, which grows on its own). A mapping
+/// with no page resident is a reservation nobody writes yet (here a 128 MiB one): backing it
+/// would cost its whole size in memory for nothing. Returns the bytes advised.
 std::size_t PopulateAnonymousMappings() {
-  std::ifstream maps("/proc/self/maps");
+  std::ifstream smaps("/proc/self/smaps");
   std::string line;
+  unsigned long begin = 0, end = 0;
+  bool candidate = false;
   std::size_t bytes = 0;
-  while (std::getline(maps, line)) {
-    unsigned long begin = 0, end = 0, offset = 0, inode = 0;
+  while (std::getline(smaps, line)) {
+    unsigned long b = 0, e = 0, offset = 0, inode = 0;
     char perms[8] = {}, device[32] = {};
-    if (std::sscanf(line.c_str(), "%lx-%lx %7s %lx %31s %lu", &begin, &end, perms, &offset, device,
-                    &inode) != 6)
+    if (std::sscanf(line.c_str(), "%lx-%lx %7s %lx %31s %lu", &b, &e, perms, &offset, device,
+                    &inode) == 6) {  // A mapping's first line; its fields follow.
+      begin = b;
+      end = e;
+      candidate =
+          std::string(perms) == "rw-p" && inode == 0 && line.find("[stack]") == std::string::npos;
       continue;
-    if (std::string(perms) != "rw-p" || inode != 0 || line.find("[stack]") != std::string::npos)
-      continue;
+    }
+    unsigned long rss_kib = 0;
+    if (!candidate || std::sscanf(line.c_str(), "Rss: %lu kB", &rss_kib) != 1) continue;
+    candidate = false;
     // A kernel without MADV_POPULATE_WRITE answers EINVAL: nothing backed, nothing changed.
-    if (madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0)
+    if (rss_kib > 0 &&
+        madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0)
       bytes += end - begin;
   }
   return bytes;

@@ -22,8 +22,8 @@ struct RealtimeMemoryReport {
   /// glibc's allocator was set to keep freed memory and the memory was prepared; false: asked
   /// for nothing, or not glibc's allocator (a sanitizer's, another libc's): nothing done.
   bool applied = false;
-  /// Bytes of the process's private anonymous mappings whose pages were backed in place
-  /// (madvise MADV_POPULATE_WRITE; 0 on a kernel before Linux 5.14, which lacks it).
+  /// Bytes of the process's private anonymous mappings in use whose pages were backed in
+  /// place (madvise MADV_POPULATE_WRITE; 0 on a kernel before Linux 5.14, which lacks it).
   std::size_t populated_bytes = 0;
   long populate_faults = 0;          ///< Page faults that took (this thread).
   std::size_t prefaulted_bytes = 0;  ///< Heap allocated, written page by page and freed.
@@ -38,9 +38,10 @@ struct RealtimeMemoryReport {
 ///    cannot be undone exactly): M_TRIM_THRESHOLD never trims the heap's top, M_MMAP_MAX 0
 ///    takes every block from the heap (a block of its own mmap would be fresh pages each time,
 ///    unmapped when freed);
-/// 2. the pages of the memory already mapped (the process's private anonymous writable
-///    mappings: the heap, large blocks allocated before, thread stacks) are backed without
-///    changing their contents (MADV_POPULATE_WRITE), e.g. a vector's reserved tail;
+/// 2. the pages of the memory already in use (the process's private anonymous writable
+///    mappings with some page resident: the heap, large blocks allocated before) are backed
+///    without changing their contents (MADV_POPULATE_WRITE), e.g. a vector's reserved tail;
+///    a mapping with no page resident (a reservation) is left alone;
 /// 3. `prefault_bytes` of heap are malloc'd in one block from the heap's top, one byte written
 ///    per page, and freed back into the top, from which this thread's later allocations are
 ///    carved (worker threads' arenas are not pre-faulted).
