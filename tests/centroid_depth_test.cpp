@@ -15,6 +15,7 @@
 namespace dfsr {
 namespace {
 
+// Written out, not CentroidDepth: the value the nodes must hold.
 double DepthOf(const Piece& p) { return -p.poly.MaxViolation(p.geometry.centroid); }
 
 TEST(CentroidDepth, EveryNodeKeepsItsPiecesOwnValue) {
@@ -37,8 +38,8 @@ TEST(CentroidDepth, EveryNodeKeepsItsPiecesOwnValue) {
     for (std::size_t id = 0; id < h.capacity(); ++id) {
       const Node& n = h[static_cast<NodeId>(id)];
       if (!n.alive || n.piece.empty()) continue;
-      ASSERT_FALSE(std::isnan(n.centroid_depth)) << "node " << id << " event " << event;
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(n.centroid_depth),
+      ASSERT_TRUE(n.centroid_depth.has_value()) << "node " << id << " event " << event;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(*n.centroid_depth),
                 std::bit_cast<std::uint64_t>(DepthOf(n.piece)))
           << "node " << id << " event " << event;
       ++checked;

@@ -92,10 +92,11 @@ DynamicRoadmap::ObstacleState DynamicRoadmap::MakeState(const Obb& inflated) {
 }
 
 bool DynamicRoadmap::Meets(const Piece& piece, const Obb& box) {
-  return Meets(piece, MakeState(box), std::numeric_limits<double>::quiet_NaN());
+  return Meets(piece, MakeState(box), std::nullopt);
 }
 
-bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box, double centroid_depth) {
+bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box,
+                           std::optional<double> centroid_depth) {
   if (piece.empty()) return false;
   const double tol = options_.meet_tolerance;
   if (options_.lp_certificates) {
@@ -253,13 +254,12 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
       // The ball at the centroid that fits is a lower bound on the Chebyshev radius: it
       // settles most pieces without the LP, with the LP's verdict. Its radius is computed once
       // per piece (a former leaf's node has it) and kept for the meet certificates.
-      double centroid_depth = std::numeric_limits<double>::quiet_NaN();
+      std::optional<double> centroid_depth;
       if (options_.lp_certificates) {
-        centroid_depth =
-            fresh ? -q.poly.MaxViolation(q.geometry.centroid) : hierarchy_[former].centroid_depth;
-        if (std::isnan(centroid_depth)) centroid_depth = -q.poly.MaxViolation(q.geometry.centroid);
+        if (!fresh) centroid_depth = hierarchy_[former].centroid_depth;
+        if (!centroid_depth) centroid_depth = CentroidDepth(q);
       }
-      const bool settled = options_.lp_certificates && centroid_depth >= options_.pieces.min_radius;
+      const bool settled = centroid_depth && *centroid_depth >= options_.pieces.min_radius;
       if (!settled && Chebyshev(q.poly, rng_, ws_, 1e3, q.geometry.centroid, lp_method()).radius <
                           options_.pieces.min_radius) {
         ++counters_.pieces_dropped;

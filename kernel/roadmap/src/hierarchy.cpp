@@ -25,7 +25,7 @@ NodeId Hierarchy::AddRoot(Piece piece) {
   const NodeId id = Allocate();
   Node& n = (*this)[id];
   n.piece = std::move(piece);
-  if (!n.piece.empty()) n.centroid_depth = -n.piece.poly.MaxViolation(n.piece.geometry.centroid);
+  if (!n.piece.empty()) n.centroid_depth = CentroidDepth(n.piece);
   n.root = id;
   n.alive = true;
   ++roots_;
@@ -33,7 +33,7 @@ NodeId Hierarchy::AddRoot(Piece piece) {
 }
 
 NodeId Hierarchy::AddChild(NodeId parent, Piece&& piece, int face, const Halfspace& cut,
-                           double centroid_depth) {
+                           std::optional<double> centroid_depth) {
   const NodeId id = Allocate();
   Node& n = (*this)[id];
   const Node& p = (*this)[parent];

@@ -76,11 +76,11 @@ double BallBetween(const Vec3& v, double depth, const Vec3& q, double rho) {
 
 bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
                         std::span<const Vec3, 8> corners, const Vec3& center, double inscribed,
-                        double tol, double centroid_depth) {
+                        double tol, std::optional<double> centroid_depth) {
   // Vertices and corners are rounded (~1e-14 m off their solid); the LP's radius too.
   const double need = tol * (1 + 1e-6) + 1e-9;
   const Vec3& q = piece.geometry.centroid;
-  const double rho = std::isnan(centroid_depth) ? -piece.poly.MaxViolation(q) : centroid_depth;
+  const double rho = centroid_depth ? *centroid_depth : CentroidDepth(piece);
   if (rho > need) {
     for (const Vec3& v : piece.geometry.vertices) {
       // The ball is narrower than the depth: a vertex not `need` deep cannot prove it.

@@ -156,8 +156,8 @@ class DynamicRoadmap {
   LpMethod lp_method() const {
     return options_.active_set_lp ? LpMethod::kActiveSet : LpMethod::kSeidel;
   }
-  /// `centroid_depth`: the piece's Node::centroid_depth (NaN: computed if needed).
-  bool Meets(const Piece& piece, const ObstacleState& box, double centroid_depth);
+  /// `centroid_depth`: the piece's Node::centroid_depth (nullopt: computed if needed).
+  bool Meets(const Piece& piece, const ObstacleState& box, std::optional<double> centroid_depth);
   void DecomposeTree(NodeId node, int obstacle);  // Algorithm 2's recursion.
   void DecomposeLeaf(NodeId node, int obstacle);  // Algorithm 2's Decomposition().
   void RemoveFromCutList(NodeId node);
@@ -189,7 +189,7 @@ class DynamicRoadmap {
   struct KeptPiece {
     std::size_t slot;  ///< The fresh piece's index in the piece buffer (unused for `former`).
     int face;
-    double centroid_depth;  ///< Node::centroid_depth for the piece.
+    std::optional<double> centroid_depth;  ///< Node::centroid_depth for the piece.
     NodeId former;  ///< The former leaf that is this piece (keep_unchanged_pieces), or kNoNode.
     std::size_t deleted_at;  ///< The step that deleted `former`.
     const Piece& get(const Hierarchy& h, const std::vector<Piece>& buffer) const {

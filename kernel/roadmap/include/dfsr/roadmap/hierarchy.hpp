@@ -3,7 +3,7 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
+#include <optional>
 #include <vector>
 
 #include "dfsr/roadmap/piece.hpp"
@@ -26,10 +26,10 @@ struct Node {
   /// The half-space that made this piece (valid when face >= 0): piece = parent ∩ cut.
   Halfspace cut;
   int depth = 0;
-  /// -piece.poly.MaxViolation(piece.geometry.centroid), the radius of the ball at the centroid
-  /// inside the piece's rows, kept so the tests that read it (a piece's radius, the meet
-  /// certificates) do not recompute it; NaN if not computed (a configuration that reads none).
-  double centroid_depth = std::numeric_limits<double>::quiet_NaN();
+  /// CentroidDepth(piece), the radius of the ball at the centroid inside the piece's rows,
+  /// kept so the tests that read it (a piece's radius, the meet certificates) do not recompute
+  /// it; nullopt if not computed (a configuration that reads none).
+  std::optional<double> centroid_depth;
   bool alive = false;
   bool readable = false;  ///< Alive, or deleted but not yet released.
   std::vector<NodeId> children;
@@ -41,9 +41,9 @@ struct Node {
 class Hierarchy {
  public:
   NodeId AddRoot(Piece piece);
-  /// `centroid_depth`: the piece's (Node::centroid_depth), or NaN if not computed.
+  /// `centroid_depth`: the piece's (Node::centroid_depth), or nullopt if not computed.
   NodeId AddChild(NodeId parent, Piece&& piece, int face, const Halfspace& cut,
-                  double centroid_depth);
+                  std::optional<double> centroid_depth);
 
   /// Deletes every descendant of id (not id itself), appending deleted leaf ids to
   /// `removed_leaves`; calls on_decomposed(node) for each deleted decomposed node first.

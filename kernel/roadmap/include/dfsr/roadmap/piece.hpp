@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -26,6 +27,13 @@ struct Piece {
   void ClippedEach(std::span<const Halfspace> cuts, std::vector<Piece>& out) const;
 };
 
+/// -piece.poly.MaxViolation(piece.geometry.centroid): the radius of the ball at the centroid
+/// inside the piece's rows, a lower bound on its Chebyshev radius. The one expression every
+/// caller uses, so a value kept (Node::centroid_depth) and one computed are the same bits.
+inline double CentroidDepth(const Piece& piece) {
+  return -piece.poly.MaxViolation(piece.geometry.centroid);
+}
+
 /// True if some row has every point at most `margin` inside it (SignedDistance >= -margin):
 /// then the convex hull of the points meets the rows' polytope within a slab of that thickness.
 /// With the vertices of one convex solid and the rows of another, margin 0 is an exact
@@ -47,10 +55,9 @@ double BallBetween(const Vec3& v, double depth, const Vec3& q, double rho);
 /// with a margin far above an overlap LP's rounding, so that the LP would say so too: a
 /// vertex of the piece deep in the box with the piece's centroid ball, or a corner of the box
 /// deep in the piece with the box's inscribed ball. False says nothing. `centroid_depth`:
-/// -piece.poly.MaxViolation(piece.geometry.centroid) if the caller has it, NaN to compute it.
+/// CentroidDepth(piece) if the caller has it (a node keeps it), or nullopt: computed here.
 bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
                         std::span<const Vec3, 8> corners, const Vec3& center, double inscribed,
-                        double tol,
-                        double centroid_depth = std::numeric_limits<double>::quiet_NaN());
+                        double tol, std::optional<double> centroid_depth = std::nullopt);
 
 }  // namespace dfsr
