@@ -2,17 +2,38 @@
 
 #include <algorithm>
 #include <iterator>
+#include <optional>
 #include <string>
 
 namespace dfsr {
+
+// Every field of Node, so that a recycled node is reset field by field (below): a field added
+// to Node must be reset there too, and this count updated.
+static_assert(sizeof(Node) == sizeof(Piece) + sizeof(Halfspace) + sizeof(std::optional<double>) +
+                                  sizeof(std::vector<NodeId>) + 40,  // The ints and flags.
+              "Node changed: update Hierarchy::Allocate");
 
 NodeId Hierarchy::Allocate() {
   ++alive_;
   if (!free_.empty()) {
     const NodeId id = free_.back();
     free_.pop_back();
-    nodes_[static_cast<std::size_t>(id)] = Node{};
-    nodes_[static_cast<std::size_t>(id)].readable = true;
+    // Field by field, not `= Node{}`: the same values, with no temporary Node and no free of
+    // the children's storage (kept for the children this node may get). The piece is a
+    // Piece{} already: a free id comes from ReleaseFreed, which resets it.
+    Node& n = nodes_[static_cast<std::size_t>(id)];
+    n.parent = kNoNode;
+    n.root = kNoNode;
+    n.state = NodeState::kComplete;
+    n.cut_by = -1;
+    n.cut_slot = -1;
+    n.face = -1;
+    n.cut = Halfspace{};
+    n.depth = 0;
+    n.centroid_depth.reset();
+    n.alive = false;
+    n.readable = true;
+    n.children.clear();
     return id;
   }
   nodes_.emplace_back();
