@@ -1,7 +1,6 @@
 #include "dfsr/roadmap/hierarchy.hpp"
 
 #include <algorithm>
-#include <iterator>
 #include <optional>
 #include <string>
 
@@ -38,6 +37,7 @@ NodeId Hierarchy::Allocate() {
   }
   nodes_.emplace_back();
   nodes_.back().readable = true;
+  pending_slot_.push_back(0);
   return static_cast<NodeId>(nodes_.size() - 1);
 }
 
@@ -75,11 +75,11 @@ void Hierarchy::Revive(NodeId id) {
       (*this)[id].parent == kNoNode || !(*this)[(*this)[id].parent].alive)
     throw Error("Hierarchy::Revive: node " + std::to_string(id) +
                 " is not a leaf deleted in this event under an alive parent");
-  // Deleted in this event, so it is pending; the last entry is the latest deletion.
-  const auto it = std::find(pending_.rbegin(), pending_.rend(), id);
-  if (it == pending_.rend())
+  // Deleted in this event, so it is pending: its latest entry leaves the list (a hole).
+  const std::size_t slot = pending_slot_[static_cast<std::size_t>(id)];
+  if (slot >= pending_.size() || pending_[slot] != id)
     throw Error("Hierarchy::Revive: node " + std::to_string(id) + " is not pending");
-  pending_.erase(std::next(it).base());
+  pending_[slot] = kNoNode;
   Node& n = (*this)[id];
   n.alive = true;
   ++alive_;
@@ -90,10 +90,11 @@ void Hierarchy::ReleaseFreed() {
   // Recycle in descending order so the smallest ids are reused first: deterministic, and it
   // keeps the id range compact.
   for (NodeId id : pending_) {
+    if (id == kNoNode) continue;  // Revived.
     nodes_[static_cast<std::size_t>(id)].piece = Piece{};
     nodes_[static_cast<std::size_t>(id)].readable = false;
+    free_.push_back(id);
   }
-  free_.insert(free_.end(), pending_.begin(), pending_.end());
   std::sort(free_.begin(), free_.end(), std::greater<>());
   pending_.clear();
 }

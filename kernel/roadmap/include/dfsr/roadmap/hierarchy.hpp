@@ -78,8 +78,13 @@ class Hierarchy {
  private:
   NodeId Allocate();
   std::vector<Node> nodes_;
-  std::vector<NodeId> free_;     ///< Reusable ids.
-  std::vector<NodeId> pending_;  ///< Freed in the current event.
+  std::vector<NodeId> free_;  ///< Reusable ids.
+  /// Freed in the current event; a revived node's entry is overwritten with kNoNode (a hole
+  /// ReleaseFreed skips) rather than erased, so no search and no shift.
+  std::vector<NodeId> pending_;
+  /// Per node id, the index of its latest entry in pending_ (valid only while that entry
+  /// holds the id: the vector is never cleared).
+  std::vector<std::size_t> pending_slot_;
   std::size_t roots_ = 0;
   std::size_t alive_ = 0;
 };
@@ -102,6 +107,7 @@ void Hierarchy::DeleteDescendants(NodeId id, std::vector<NodeId>& removed_leaves
     node.children.clear();
     node.alive = false;
     --alive_;
+    pending_slot_[static_cast<std::size_t>(n)] = pending_.size();
     pending_.push_back(n);
   }
 }
