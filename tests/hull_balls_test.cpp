@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <span>
 #include <vector>
@@ -131,6 +132,30 @@ bool FullCornerScan(const Piece& piece, std::span<const Halfspace, 6> faces,
 
 // The same verdicts, with tolerances drawn at random and at each corner's own certified ball
 // (a few ulps either side, where a too-eager stop would change the answer).
+// The box-centre ball as Meets wrote it before the scan stopped early, against
+// CentreBallProvesMeet, on random pieces and boxes, with tol at random, 0, negative and at the
+// centre's own depth (and one ulp either side), where the stop decides.
+TEST(HullBalls, CentreBallSameVerdictAsTheFullMaxViolation) {
+  Rng rng(2412);
+  int proven = 0, not_proven = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const Case c = RandomCase(rng);
+    if (c.piece.empty()) continue;
+    const double inscribed = c.box.half.minCoeff();
+    const double depth = -c.piece.poly.MaxViolation(c.box.center);
+    for (const double tol :
+         {rng.Uniform(0, 0.5), 0.0, -0.1, depth, std::nextafter(depth, -1e300),
+          std::nextafter(depth, 1e300), inscribed, std::nextafter(inscribed, -1e300)}) {
+      const bool want = std::min(depth, inscribed) > tol;
+      ASSERT_EQ(CentreBallProvesMeet(c.piece.poly, c.box.center, inscribed, tol), want)
+          << "case " << t << " tol " << tol;
+      (want ? proven : not_proven) += 1;
+    }
+  }
+  EXPECT_GT(proven, 1000);
+  EXPECT_GT(not_proven, 1000);
+}
+
 TEST(HullBalls, SameVerdictsAsAFullCornerScan) {
   Rng rng(2301);
   int by_corner = 0, at_the_edge = 0;

@@ -109,7 +109,7 @@ bool DynamicRoadmap::Meets(const Piece& piece, const ObstacleState& box,
     // is at least as large).
     const Vec3& c = box.inflated->center;
     const double inscribed = box.inflated->half.minCoeff();
-    if (std::min(-piece.poly.MaxViolation(c), inscribed) > tol) return true;
+    if (CentreBallProvesMeet(piece.poly, c, inscribed, tol)) return true;
     // A vertex or a corner deep in the other solid, with an inner ball (the LP's verdict).
     if (HullBallsProveMeet(piece, box.faces, box.corners, c, inscribed, tol, centroid_depth))
       return true;

@@ -68,6 +68,13 @@ bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> poin
   return false;
 }
 
+bool CentreBallProvesMeet(const Polytope& rows, const Vec3& center, double inscribed, double tol) {
+  if (!(inscribed > tol)) return false;
+  for (const Halfspace& h : rows.rows())
+    if (h.SignedDistance(center) >= -tol) return false;
+  return true;
+}
+
 double BallBetween(const Vec3& v, double depth, const Vec3& q, double rho) {
   if (!(depth > 0) || !(rho > 0)) return 0.0;
   const double t = std::min(1.0, depth / ((q - v).norm() + rho));

@@ -44,6 +44,12 @@ inline double CentroidDepth(const Piece& piece) {
 bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> points, double margin,
                      const Vec3* inner = nullptr);
 
+/// std::min(-rows.MaxViolation(center), inscribed) > tol (the ball B(center, inscribed) of a
+/// box, cut to the rows' depth at its centre, is wider than tol), with the rows' scan stopped at
+/// the first that has the centre at most tol deep. The same verdict for a finite `inscribed`
+/// (MaxViolation skips a NaN distance, and so does the scan's `>=`).
+bool CentreBallProvesMeet(const Polytope& rows, const Vec3& center, double inscribed, double tol);
+
 /// Radius of a ball proven inside both of two convex solids A and B, from a point v with the
 /// ball B(v, depth) inside B (v in A) and a ball B(q, rho) inside A: the ball of radius t rho
 /// around v + t (q - v), t = min(1, depth / (|q - v| + rho)), lies in the hull of v and
