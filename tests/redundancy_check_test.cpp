@@ -3,7 +3,9 @@
 // a real check while the roadmap stays correct.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "dfsr/geometry/obb.hpp"
@@ -199,6 +201,61 @@ TEST(RedundancyCheck, PreTestUsesTheChecksTolerance) {
     EXPECT_EQ(RedundancyChecks().Create(tolerant)->tolerance(), 1e-4) << tolerant;
   }
   EXPECT_EQ(RedundancyChecks().Create("none")->tolerance(), 0.0);
+}
+
+// A check whose own test accepts every pair: its Contains is the AABB pre-test alone.
+class PreTestOnly final : public RedundancyCheck {
+ public:
+  explicit PreTestOnly(double tol) : RedundancyCheck(tol) {}
+
+ protected:
+  bool DoContains(const Piece&, const Piece&) const override { return true; }
+};
+
+// The pre-test as it was written before it moved inline (Aabb's own Padded and Contains),
+// against the inline per-coordinate form, on AABBs set at, just inside and just outside the
+// padded bounds in each coordinate, and at random.
+TEST(RedundancyCheck, InlinePreTestSameAsPaddedContains) {
+  Rng rng(1224);
+  int accepted = 0, rejected = 0;
+  for (const double tol : {0.0, 1e-12, 1e-9, 1e-4, 0.3}) {
+    const PreTestOnly check(tol);
+    const double pad = std::max(tol, 1e-9);
+    for (int trial = 0; trial < 4000; ++trial) {
+      const Piece b = RandomPiece(rng, Vec3(rng.Uniform(-5, 5), rng.Uniform(-5, 5), 0));
+      Piece a = b;  // Non-empty; only its AABB is read.
+      const Aabb& bb = b.geometry.aabb;
+      Aabb& ab = a.geometry.aabb;
+      for (int i = 0; i < 3; ++i) {
+        const double lo = bb.lo[i] - pad, hi = bb.hi[i] + pad;
+        // Each bound at random: the padded bound itself, one ulp either side, or anywhere.
+        auto pick = [&](double bound) {
+          switch (rng.Below(5)) {
+            case 0:
+              return bound;
+            case 1:
+              return std::nextafter(bound, -1e300);
+            case 2:
+              return std::nextafter(bound, 1e300);
+            default:
+              return rng.Uniform(lo - 0.1, hi + 0.1);
+          }
+        };
+        ab.lo[i] = pick(rng.Below(2) ? lo : hi);
+        ab.hi[i] = pick(rng.Below(2) ? hi : lo);
+      }
+      const Aabb box = bb.Padded(pad);
+      const bool want = box.Contains(ab.lo) && box.Contains(ab.hi);
+      ASSERT_EQ(check.Contains(a, b), want) << "tol " << tol << " trial " << trial;
+      (want ? accepted : rejected) += 1;
+    }
+    const Piece unit = BoxPiece(Vec3::Zero(), Vec3::Ones());
+    EXPECT_FALSE(check.Contains(Piece{}, unit));  // An empty piece: false, as before.
+    EXPECT_FALSE(check.Contains(unit, Piece{}));
+    EXPECT_TRUE(check.Contains(unit, unit));
+  }
+  EXPECT_GT(accepted, 500);
+  EXPECT_GT(rejected, 500);
 }
 
 // Places the same obstacles in roadmaps built with `redundancy`; returns the pieces kept.

@@ -26,7 +26,22 @@ class RedundancyCheck : public SeamVariant {
   /// False for an empty piece; false if a's AABB leaves b's AABB padded by tolerance() (at
   /// least 1e-9 m, for the rounding of the vertices the AABBs come from): a free pre-test that
   /// rejects no a within that distance of b. Otherwise the check's own DoContains.
-  bool Contains(const Piece& a, const Piece& b) const;
+  /// Inline: DeRedun calls it for every ordered pair of a leaf's pieces, and most pairs end
+  /// at the pre-test.
+  bool Contains(const Piece& a, const Piece& b) const {
+    if (a.empty() || b.empty()) return false;
+    // a within `tolerance` of b implies aabb(a) ⊆ aabb(b) padded by it: a free pre-test that
+    // rejects no pair the check itself would accept at that distance. Per coordinate, stopping
+    // at the first that fails: the same comparisons of the same values as
+    // b.aabb.Padded(pad).Contains(a.aabb.lo) && ...Contains(a.aabb.hi).
+    const Aabb& ab = a.geometry.aabb;
+    const Aabb& bb = b.geometry.aabb;
+    for (int i = 0; i < 3; ++i)
+      if (!(ab.lo[i] >= bb.lo[i] - pad_) || !(ab.lo[i] <= bb.hi[i] + pad_)) return false;
+    for (int i = 0; i < 3; ++i)
+      if (!(ab.hi[i] >= bb.lo[i] - pad_) || !(ab.hi[i] <= bb.hi[i] + pad_)) return false;
+    return DoContains(a, b);
+  }
   /// The containment tolerance (m) the check was made with.
   double tolerance() const { return tolerance_; }
 
@@ -35,6 +50,10 @@ class RedundancyCheck : public SeamVariant {
 
  private:
   double tolerance_;
+  /// The pre-test's pad: tolerance_, at least the vertices' rounding (1e-9 m). The AABBs are
+  /// of computed vertices: the pad keeps their rounding from failing the pre-test of a piece
+  /// that a check with tolerance 0 (exact arithmetic on the rows) accepts.
+  double pad_;
 };
 
 }  // namespace dfsr
