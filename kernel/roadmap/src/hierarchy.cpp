@@ -1,22 +1,43 @@
 #include "dfsr/roadmap/hierarchy.hpp"
 
 #include <algorithm>
-#include <iterator>
+#include <optional>
 #include <string>
 
 namespace dfsr {
+
+// Every field of Node, so that a recycled node is reset field by field (below): a field added
+// to Node must be reset there too, and this count updated.
+static_assert(sizeof(Node) == sizeof(Piece) + sizeof(Halfspace) + sizeof(std::optional<double>) +
+                                  sizeof(std::vector<NodeId>) + 40,  // The ints and flags.
+              "Node changed: update Hierarchy::Allocate");
 
 NodeId Hierarchy::Allocate() {
   ++alive_;
   if (!free_.empty()) {
     const NodeId id = free_.back();
     free_.pop_back();
-    nodes_[static_cast<std::size_t>(id)] = Node{};
-    nodes_[static_cast<std::size_t>(id)].readable = true;
+    // Field by field, not `= Node{}`: the same values, with no temporary Node and no free of
+    // the children's storage (kept for the children this node may get). The piece is a
+    // Piece{} already: a free id comes from ReleaseFreed, which resets it.
+    Node& n = nodes_[static_cast<std::size_t>(id)];
+    n.parent = kNoNode;
+    n.root = kNoNode;
+    n.state = NodeState::kComplete;
+    n.cut_by = -1;
+    n.cut_slot = -1;
+    n.face = -1;
+    n.cut = Halfspace{};
+    n.depth = 0;
+    n.centroid_depth.reset();
+    n.alive = false;
+    n.readable = true;
+    n.children.clear();
     return id;
   }
   nodes_.emplace_back();
   nodes_.back().readable = true;
+  pending_slot_.push_back(0);
   return static_cast<NodeId>(nodes_.size() - 1);
 }
 
@@ -25,7 +46,7 @@ NodeId Hierarchy::AddRoot(Piece piece) {
   const NodeId id = Allocate();
   Node& n = (*this)[id];
   n.piece = std::move(piece);
-  if (!n.piece.empty()) n.centroid_depth = -n.piece.poly.MaxViolation(n.piece.geometry.centroid);
+  if (!n.piece.empty()) n.centroid_depth = CentroidDepth(n.piece);
   n.root = id;
   n.alive = true;
   ++roots_;
@@ -33,7 +54,7 @@ NodeId Hierarchy::AddRoot(Piece piece) {
 }
 
 NodeId Hierarchy::AddChild(NodeId parent, Piece&& piece, int face, const Halfspace& cut,
-                           double centroid_depth) {
+                           std::optional<double> centroid_depth) {
   const NodeId id = Allocate();
   Node& n = (*this)[id];
   const Node& p = (*this)[parent];
@@ -54,11 +75,11 @@ void Hierarchy::Revive(NodeId id) {
       (*this)[id].parent == kNoNode || !(*this)[(*this)[id].parent].alive)
     throw Error("Hierarchy::Revive: node " + std::to_string(id) +
                 " is not a leaf deleted in this event under an alive parent");
-  // Deleted in this event, so it is pending; the last entry is the latest deletion.
-  const auto it = std::find(pending_.rbegin(), pending_.rend(), id);
-  if (it == pending_.rend())
+  // Deleted in this event, so it is pending: its latest entry leaves the list (a hole).
+  const std::size_t slot = pending_slot_[static_cast<std::size_t>(id)];
+  if (slot >= pending_.size() || pending_[slot] != id)
     throw Error("Hierarchy::Revive: node " + std::to_string(id) + " is not pending");
-  pending_.erase(std::next(it).base());
+  pending_[slot] = kNoNode;
   Node& n = (*this)[id];
   n.alive = true;
   ++alive_;
@@ -69,12 +90,13 @@ void Hierarchy::ReleaseFreed() {
   // Recycle in descending order so the smallest ids are reused first: deterministic, and it
   // keeps the id range compact.
   for (NodeId id : pending_) {
+    if (id == kNoNode) continue;  // Revived.
     // The piece's arrays go to the clips' pool: the next decompositions' pieces reuse them.
     RecyclePieceStorage(std::move(nodes_[static_cast<std::size_t>(id)].piece));
     nodes_[static_cast<std::size_t>(id)].piece = Piece{};
     nodes_[static_cast<std::size_t>(id)].readable = false;
+    free_.push_back(id);
   }
-  free_.insert(free_.end(), pending_.begin(), pending_.end());
   std::sort(free_.begin(), free_.end(), std::greater<>());
   pending_.clear();
 }

@@ -79,6 +79,13 @@ bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> poin
   return false;
 }
 
+bool CentreBallProvesMeet(const Polytope& rows, const Vec3& center, double inscribed, double tol) {
+  if (!(inscribed > tol)) return false;
+  for (const Halfspace& h : rows.rows())
+    if (h.SignedDistance(center) >= -tol) return false;
+  return true;
+}
+
 double BallBetween(const Vec3& v, double depth, const Vec3& q, double rho) {
   if (!(depth > 0) || !(rho > 0)) return 0.0;
   const double t = std::min(1.0, depth / ((q - v).norm() + rho));
@@ -87,11 +94,11 @@ double BallBetween(const Vec3& v, double depth, const Vec3& q, double rho) {
 
 bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
                         std::span<const Vec3, 8> corners, const Vec3& center, double inscribed,
-                        double tol, double centroid_depth) {
+                        double tol, std::optional<double> centroid_depth) {
   // Vertices and corners are rounded (~1e-14 m off their solid); the LP's radius too.
   const double need = tol * (1 + 1e-6) + 1e-9;
   const Vec3& q = piece.geometry.centroid;
-  const double rho = std::isnan(centroid_depth) ? -piece.poly.MaxViolation(q) : centroid_depth;
+  const double rho = centroid_depth ? *centroid_depth : CentroidDepth(piece);
   if (rho > need) {
     for (const Vec3& v : piece.geometry.vertices) {
       // The ball is narrower than the depth: a vertex not `need` deep cannot prove it.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -31,6 +32,13 @@ struct Piece {
 /// fresh allocations (RecycleGeometryStorage). The same bits with or without; pools bounded.
 void RecyclePieceStorage(Piece&& p);
 
+/// -piece.poly.MaxViolation(piece.geometry.centroid): the radius of the ball at the centroid
+/// inside the piece's rows, a lower bound on its Chebyshev radius. The one expression every
+/// caller uses, so a value kept (Node::centroid_depth) and one computed are the same bits.
+inline double CentroidDepth(const Piece& piece) {
+  return -piece.poly.MaxViolation(piece.geometry.centroid);
+}
+
 /// True if some row has every point at most `margin` inside it (SignedDistance >= -margin):
 /// then the convex hull of the points meets the rows' polytope within a slab of that thickness.
 /// With the vertices of one convex solid and the rows of another, margin 0 is an exact
@@ -40,6 +48,12 @@ void RecyclePieceStorage(Piece&& p);
 /// rounding) is settled without the scan: the same answer, fewer dot products.
 bool SeparatedByARow(std::span<const Halfspace> rows, std::span<const Vec3> points, double margin,
                      const Vec3* inner = nullptr);
+
+/// std::min(-rows.MaxViolation(center), inscribed) > tol (the ball B(center, inscribed) of a
+/// box, cut to the rows' depth at its centre, is wider than tol), with the rows' scan stopped at
+/// the first that has the centre at most tol deep. The same verdict for a finite `inscribed`
+/// (MaxViolation skips a NaN distance, and so does the scan's `>=`).
+bool CentreBallProvesMeet(const Polytope& rows, const Vec3& center, double inscribed, double tol);
 
 /// Radius of a ball proven inside both of two convex solids A and B, from a point v with the
 /// ball B(v, depth) inside B (v in A) and a ball B(q, rho) inside A: the ball of radius t rho
@@ -52,10 +66,9 @@ double BallBetween(const Vec3& v, double depth, const Vec3& q, double rho);
 /// with a margin far above an overlap LP's rounding, so that the LP would say so too: a
 /// vertex of the piece deep in the box with the piece's centroid ball, or a corner of the box
 /// deep in the piece with the box's inscribed ball. False says nothing. `centroid_depth`:
-/// -piece.poly.MaxViolation(piece.geometry.centroid) if the caller has it, NaN to compute it.
+/// CentroidDepth(piece) if the caller has it (a node keeps it), or nullopt: computed here.
 bool HullBallsProveMeet(const Piece& piece, std::span<const Halfspace, 6> faces,
                         std::span<const Vec3, 8> corners, const Vec3& center, double inscribed,
-                        double tol,
-                        double centroid_depth = std::numeric_limits<double>::quiet_NaN());
+                        double tol, std::optional<double> centroid_depth = std::nullopt);
 
 }  // namespace dfsr
