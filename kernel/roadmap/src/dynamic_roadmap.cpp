@@ -286,9 +286,7 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
       kept.push_back({slot, k, centroid_depth, former, match ? match->step : 0});
     }
   }
-  GraphStep step;
-  step.kind = GraphStep::Kind::kSplit;
-  step.node = node;
+  GraphStep step = NewStep(GraphStep::Kind::kSplit, node);
   step.removed.push_back(node);
   step.added.reserve(kept.size());  // One allocation, not one per doubling.
   for (KeptPiece& kp : kept) {
@@ -316,6 +314,19 @@ void DynamicRoadmap::DecomposeLeaf(NodeId node, int obstacle) {
   ++counters_.decomposed;
   counters_.pieces_kept += kept.size();
   steps_.push_back(std::move(step));
+}
+
+GraphStep DynamicRoadmap::NewStep(GraphStep::Kind kind, NodeId node) {
+  GraphStep step;
+  if (!spare_steps_.empty()) {
+    step = std::move(spare_steps_.back());
+    spare_steps_.pop_back();
+    step.removed.clear();
+    step.added.clear();
+  }
+  step.kind = kind;
+  step.node = node;
+  return step;
 }
 
 void DynamicRoadmap::RemoveFromCutList(NodeId node) {
@@ -355,9 +366,7 @@ std::size_t DynamicRoadmap::Restore(std::span<const int> obstacles) {
       // are not recycled before UpdateGraph.
       Node& n = hierarchy_[id];
       if (!n.alive || n.state != NodeState::kDecomposed || n.cut_by != obstacle) continue;
-      GraphStep step;
-      step.kind = GraphStep::Kind::kRestore;
-      step.node = id;
+      GraphStep step = NewStep(GraphStep::Kind::kRestore, id);
       hierarchy_.DeleteDescendants(id, step.removed, [&](NodeId d) {
         if (hierarchy_[d].cut_by >= 0 && hierarchy_[d].cut_by != obstacle) RemoveFromCutList(d);
       });
@@ -383,6 +392,8 @@ std::size_t DynamicRoadmap::Restore(std::span<const int> obstacles) {
 void DynamicRoadmap::UpdateGraph() {
   GraphContext ctx = graph_context();
   updater_->Update(ctx, steps_, graph_);
+  // The steps' lists keep their storage for the next events' steps (NewStep).
+  for (GraphStep& step : steps_) spare_steps_.push_back(std::move(step));
   steps_.clear();
   former_leaves_.clear();
   hierarchy_.ReleaseFreed();

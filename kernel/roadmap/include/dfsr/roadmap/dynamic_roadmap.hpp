@@ -161,6 +161,9 @@ class DynamicRoadmap {
   void DecomposeTree(NodeId node, int obstacle);  // Algorithm 2's recursion.
   void DecomposeLeaf(NodeId node, int obstacle);  // Algorithm 2's Decomposition().
   void RemoveFromCutList(NodeId node);
+  /// A step of this kind for this node with empty lists, taken from spare_steps_ when there
+  /// is one: a decomposed leaf's step then allocates nothing.
+  GraphStep NewStep(GraphStep::Kind kind, NodeId node);
   struct FormerLeaf;
   /// For each face k, the former leaf of `node` (deleted by a restoration in this update) that
   /// the piece node ∩ cuts[k] would reproduce bit for bit, or null; one scan for all six.
@@ -179,6 +182,9 @@ class DynamicRoadmap {
   std::vector<std::vector<GraphEdge>> root_edges_;
   std::vector<ObstacleState> obstacles_;
   std::vector<GraphStep> steps_;
+  /// The steps an UpdateGraph applied, their lists cleared by NewStep when reused; as many as
+  /// the largest update had.
+  std::vector<GraphStep> spare_steps_;
   EventCounters counters_;
   Rng rng_{0xD0C0ULL};
   LpWorkspace ws_;
