@@ -1,5 +1,5 @@
 // Hierarchy's node recycling and revival, which keep no search and no temporary: a recycled
-// id holds a Node{}'s values (Allocate resets it field by field), and Revive takes a leaf
+// id holds a Node{}'s values (Allocate resets its NodeFields whole), and Revive takes a leaf
 // deleted in this event out of the freed list by its slot (a hole ReleaseFreed skips), so the
 // revived node stays and only the others are recycled, smallest first.
 #include <gtest/gtest.h>
@@ -38,6 +38,46 @@ void ExpectFreshChild(const Hierarchy& h, NodeId id, NodeId parent, int face, do
   EXPECT_TRUE(n.alive);
   EXPECT_TRUE(n.readable);
   EXPECT_TRUE(n.children.empty());
+}
+
+// ResetKeepingStorage: every field back to NodeFields{}'s default, no children, and the
+// children's storage (and the piece) kept.
+TEST(Hierarchy, ResetKeepingStorageRestoresTheDefaultsAndKeepsTheArrays) {
+  Node n;
+  n.parent = 4;
+  n.root = 2;
+  n.state = NodeState::kDecomposed;
+  n.cut_by = 3;
+  n.cut_slot = 7;
+  n.face = 5;
+  n.cut = Cut(2.5);
+  n.cut.n = Vec3::UnitZ();
+  n.depth = 9;
+  n.centroid_depth = 0.75;
+  n.alive = true;
+  n.readable = true;
+  n.piece = Box(1);
+  n.children.assign(40, 1);
+  const NodeId* storage = n.children.data();
+  const std::size_t capacity = n.children.capacity();
+  n.ResetKeepingStorage();
+  const NodeFields fresh{};
+  EXPECT_EQ(n.parent, fresh.parent);
+  EXPECT_EQ(n.root, fresh.root);
+  EXPECT_EQ(n.state, fresh.state);
+  EXPECT_EQ(n.cut_by, fresh.cut_by);
+  EXPECT_EQ(n.cut_slot, fresh.cut_slot);
+  EXPECT_EQ(n.face, fresh.face);
+  EXPECT_EQ(n.cut.n, fresh.cut.n);
+  EXPECT_EQ(n.cut.d, fresh.cut.d);
+  EXPECT_EQ(n.depth, fresh.depth);
+  EXPECT_EQ(n.centroid_depth, fresh.centroid_depth);
+  EXPECT_EQ(n.alive, fresh.alive);
+  EXPECT_EQ(n.readable, fresh.readable);
+  EXPECT_TRUE(n.children.empty());
+  EXPECT_EQ(n.children.data(), storage);
+  EXPECT_EQ(n.children.capacity(), capacity);
+  EXPECT_EQ(n.piece.poly, Box(1).poly);  // Left as it is.
 }
 
 TEST(Hierarchy, RecycledNodesAreFreshAndRevivedOnesStay) {

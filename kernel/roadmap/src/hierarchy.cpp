@@ -6,33 +6,23 @@
 
 namespace dfsr {
 
-// Every field of Node, so that a recycled node is reset field by field (below): a field added
-// to Node must be reset there too, and this count updated.
-static_assert(sizeof(Node) == sizeof(Piece) + sizeof(Halfspace) + sizeof(std::optional<double>) +
-                                  sizeof(std::vector<NodeId>) + 40,  // The ints and flags.
-              "Node changed: update Hierarchy::Allocate");
+// Node is NodeFields and NodeArrays, nothing else, so that ResetKeepingStorage resets every
+// field: a member of Node's own would lie after NodeArrays, whose last member (a vector) leaves
+// no tail padding to hide it in, and one of NodeArrays' after the Piece (none either).
+static_assert(sizeof(NodeArrays) == sizeof(Piece) + sizeof(std::vector<NodeId>),
+              "NodeArrays has a member beyond the piece and the children: put it in NodeFields");
+static_assert(sizeof(Node) == sizeof(NodeFields) + sizeof(NodeArrays),
+              "Node has a member of its own: put it in NodeFields");
 
 NodeId Hierarchy::Allocate() {
   ++alive_;
   if (!free_.empty()) {
     const NodeId id = free_.back();
     free_.pop_back();
-    // Field by field, not `= Node{}`: the same values, with no temporary Node and no free of
-    // the children's storage (kept for the children this node may get). The piece is a
-    // Piece{} already: a free id comes from ReleaseFreed, which resets it.
+    // The piece is a Piece{} already: a free id comes from ReleaseFreed, which resets it.
     Node& n = nodes_[static_cast<std::size_t>(id)];
-    n.parent = kNoNode;
-    n.root = kNoNode;
-    n.state = NodeState::kComplete;
-    n.cut_by = -1;
-    n.cut_slot = -1;
-    n.face = -1;
-    n.cut = Halfspace{};
-    n.depth = 0;
-    n.centroid_depth.reset();
-    n.alive = false;
+    n.ResetKeepingStorage();
     n.readable = true;
-    n.children.clear();
     return id;
   }
   nodes_.emplace_back();

@@ -15,8 +15,10 @@ inline constexpr NodeId kNoNode = -1;
 
 enum class NodeState : std::uint8_t { kComplete, kDecomposed };
 
-struct Node {
-  Piece piece;
+/// Every field of a Node but its arrays, with its default: the one place the defaults live.
+/// A recycled node is reset by assigning a default NodeFields (Node::ResetKeepingStorage), so a
+/// field added here is reset with the others.
+struct NodeFields {
   NodeId parent = kNoNode;
   NodeId root = kNoNode;  ///< The root this node descends from (itself for a root).
   NodeState state = NodeState::kComplete;
@@ -32,7 +34,27 @@ struct Node {
   std::optional<double> centroid_depth;
   bool alive = false;
   bool readable = false;  ///< Alive, or deleted but not yet released.
+};
+
+/// A node's arrays: a recycled node keeps their storage.
+struct NodeArrays {
+  Piece piece;
   std::vector<NodeId> children;
+};
+
+/// A node: its fields and its arrays, and no member of its own (hierarchy.cpp checks it): a
+/// new field goes in NodeFields, where ResetKeepingStorage resets it.
+struct Node : NodeFields, NodeArrays {
+  /// Node{}'s fields and no children, keeping the children's storage (for the children the
+  /// node may get): no temporary Node, no free. The piece is left as it is (a released node's
+  /// is a Piece{} already: Hierarchy::ReleaseFreed).
+  void ResetKeepingStorage() {
+    // Default-initialised, not `NodeFields{}`: value-initialisation zero-fills the temporary
+    // first (a dead 88-byte store the compiler keeps) before the defaults are written.
+    const NodeFields defaults;
+    static_cast<NodeFields&>(*this) = defaults;
+    children.clear();
+  }
 };
 
 /// Node storage with stable ids. A deleted node keeps its piece, and its id is recycled only
