@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "dfsr/geometry/obb.hpp"
 #include "dfsr/roadmap/oracles.hpp"
@@ -212,12 +213,12 @@ class PreTestOnly final : public RedundancyCheck {
   bool DoContains(const Piece&, const Piece&) const override { return true; }
 };
 
-// The pre-test as it was written before it moved inline (Aabb's own Padded and Contains),
-// against the inline per-coordinate form, on AABBs set at, just inside and just outside the
-// padded bounds in each coordinate, and at random.
+// Aabb::ContainsPadded, the pre-test of Contains, against Aabb's own Padded and Contains (the
+// pre-test as it was written before it moved inline), on AABBs set at, just inside and just
+// outside the padded bounds in each coordinate, at random, and with a NaN coordinate.
 TEST(RedundancyCheck, InlinePreTestSameAsPaddedContains) {
   Rng rng(1224);
-  int accepted = 0, rejected = 0;
+  int accepted = 0, rejected = 0, nans = 0;
   for (const double tol : {0.0, 1e-12, 1e-9, 1e-4, 0.3}) {
     const PreTestOnly check(tol);
     const double pad = std::max(tol, 1e-9);
@@ -230,13 +231,15 @@ TEST(RedundancyCheck, InlinePreTestSameAsPaddedContains) {
         const double lo = bb.lo[i] - pad, hi = bb.hi[i] + pad;
         // Each bound at random: the padded bound itself, one ulp either side, or anywhere.
         auto pick = [&](double bound) {
-          switch (rng.Below(5)) {
+          switch (rng.Below(6)) {
             case 0:
               return bound;
             case 1:
               return std::nextafter(bound, -1e300);
             case 2:
               return std::nextafter(bound, 1e300);
+            case 3:
+              return rng.Below(8) == 0 ? std::numeric_limits<double>::quiet_NaN() : bound;
             default:
               return rng.Uniform(lo - 0.1, hi + 0.1);
           }
@@ -246,7 +249,9 @@ TEST(RedundancyCheck, InlinePreTestSameAsPaddedContains) {
       }
       const Aabb box = bb.Padded(pad);
       const bool want = box.Contains(ab.lo) && box.Contains(ab.hi);
+      ASSERT_EQ(bb.ContainsPadded(ab, pad), want) << "tol " << tol << " trial " << trial;
       ASSERT_EQ(check.Contains(a, b), want) << "tol " << tol << " trial " << trial;
+      nans += ab.lo.array().isNaN().any() || ab.hi.array().isNaN().any() ? 1 : 0;
       (want ? accepted : rejected) += 1;
     }
     const Piece unit = BoxPiece(Vec3::Zero(), Vec3::Ones());
@@ -256,6 +261,7 @@ TEST(RedundancyCheck, InlinePreTestSameAsPaddedContains) {
   }
   EXPECT_GT(accepted, 500);
   EXPECT_GT(rejected, 500);
+  EXPECT_GT(nans, 100);
 }
 
 // Places the same obstacles in roadmaps built with `redundancy`; returns the pieces kept.
@@ -293,8 +299,7 @@ TEST(RedundancyCheck, DISABLED_RoughCostPerCall) {
                                                   Vec3::Constant(rng.Uniform(0.1, 0.6))));
     for (const Piece& a : pieces)
       for (const Piece& b : pieces)
-        if (&a != &b && b.geometry.aabb.Padded(1e-9).Contains(a.geometry.aabb.lo) &&
-            b.geometry.aabb.Padded(1e-9).Contains(a.geometry.aabb.hi))
+        if (&a != &b && b.geometry.aabb.ContainsPadded(a.geometry.aabb, 1e-9))
           pairs.emplace_back(a, b);  // Only pairs past the seam's AABB pre-test.
   }
   for (const char* name : {"vertex", "lp", "cgal"}) {

@@ -19,8 +19,7 @@ void CheckRequest(std::initializer_list<Vec3> points, const Aabb& box, const Csp
     throw Error("SeedGenerator: local box is degenerate (a side of zero or negative length)");
   for (const Vec3& p : points)
     if (!box.Contains(p)) throw Error("SeedGenerator: seed lies outside its local box");
-  if (!map.grid.bounds().Padded(1e-9).Contains(box.lo) ||
-      !map.grid.bounds().Padded(1e-9).Contains(box.hi))
+  if (!map.grid.bounds().ContainsPadded(box, 1e-9))
     throw Error("SeedGenerator: local box leaves the map bounds");
   RequireKernelRange(box, "SeedGenerator: the local box");
 }

@@ -32,6 +32,17 @@ struct Aabb {
   }
   Aabb Intersection(const Aabb& b) const { return {lo.cwiseMax(b.lo), hi.cwiseMin(b.hi)}; }
   Aabb Padded(double pad) const { return {lo.array() - pad, hi.array() + pad}; }
+  /// Padded(pad).Contains(inner.lo) && Padded(pad).Contains(inner.hi): the same comparisons of
+  /// the same values, per coordinate, lo's then hi's, stopping at the first that fails (so
+  /// false if any value is NaN), with no padded box made. Inline: RedundancyCheck::Contains's
+  /// pre-test, on every ordered pair of a leaf's pieces.
+  bool ContainsPadded(const Aabb& inner, double pad) const {
+    for (int i = 0; i < 3; ++i)
+      if (!(inner.lo[i] >= lo[i] - pad) || !(inner.lo[i] <= hi[i] + pad)) return false;
+    for (int i = 0; i < 3; ++i)
+      if (!(inner.hi[i] >= lo[i] - pad) || !(inner.hi[i] <= hi[i] + pad)) return false;
+    return true;
+  }
 };
 
 }  // namespace dfsr

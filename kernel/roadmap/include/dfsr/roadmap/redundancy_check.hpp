@@ -31,15 +31,8 @@ class RedundancyCheck : public SeamVariant {
   bool Contains(const Piece& a, const Piece& b) const {
     if (a.empty() || b.empty()) return false;
     // a within `tolerance` of b implies aabb(a) ⊆ aabb(b) padded by it: a free pre-test that
-    // rejects no pair the check itself would accept at that distance. Per coordinate, stopping
-    // at the first that fails: the same comparisons of the same values as
-    // b.aabb.Padded(pad).Contains(a.aabb.lo) && ...Contains(a.aabb.hi).
-    const Aabb& ab = a.geometry.aabb;
-    const Aabb& bb = b.geometry.aabb;
-    for (int i = 0; i < 3; ++i)
-      if (!(ab.lo[i] >= bb.lo[i] - pad_) || !(ab.lo[i] <= bb.hi[i] + pad_)) return false;
-    for (int i = 0; i < 3; ++i)
-      if (!(ab.hi[i] >= bb.lo[i] - pad_) || !(ab.hi[i] <= bb.hi[i] + pad_)) return false;
+    // rejects no pair the check itself would accept at that distance.
+    if (!b.geometry.aabb.ContainsPadded(a.geometry.aabb, pad_)) return false;
     return DoContains(a, b);
   }
   /// The containment tolerance (m) the check was made with.
