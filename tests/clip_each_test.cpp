@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "dfsr/geometry/aabb.hpp"
 #include "dfsr/geometry/obb.hpp"
 #include "dfsr/geometry/polytope_geometry.hpp"
 #include "dfsr/roadmap/piece.hpp"
@@ -138,6 +139,36 @@ void ExpectSameBits(const Piece& a, const Piece& b, const std::string& what) {
         << what;
   }
   ExpectSameBits(a.geometry, b.geometry, what);
+}
+
+// A slot of a reused buffer whose rows kept their storage (its geometry moved away, or empty)
+// keeps that storage; only a slot whose rows have none (its piece moved away whole) takes the
+// spare rows of a piece given back. On a thread of its own: its pool holds only this test's.
+TEST(ClipEach, ASlotKeepsItsOwnRowsStorage) {
+  std::thread([] {
+    const Piece parent =
+        Piece::FromPolytope(Polytope::FromAabb(Aabb::FromCorners(Vec3::Zero(), Vec3::Ones())));
+    const std::vector<Halfspace> cuts = {{Vec3::UnitX(), 0.5}, {Vec3::UnitY(), 0.5}};
+    std::vector<Piece> slots;
+    parent.ClippedEach(cuts, slots);
+    // Slot 0: the geometry taken, the rows' storage left (larger than a piece needs).
+    const PolytopeGeometry taken_geometry = std::move(slots[0].geometry);
+    slots[0].poly.Reserve(64);
+    const Halfspace* own = slots[0].poly.rows().data();
+    // Slot 1: the whole piece taken.
+    const Piece taken = std::move(slots[1]);
+    ASSERT_EQ(slots[1].poly.capacity(), 0u);
+    Piece given_back = Piece::FromPolytope(
+        Polytope::FromAabb(Aabb::FromCorners(Vec3::Constant(2), Vec3::Constant(3))));
+    const Halfspace* spare = given_back.poly.rows().data();
+    RecyclePieceStorage(std::move(given_back));
+    parent.ClippedEach(cuts, slots);
+    EXPECT_EQ(slots[0].poly.rows().data(), own);
+    EXPECT_GE(slots[0].poly.capacity(), 64u);
+    EXPECT_EQ(slots[1].poly.rows().data(), spare);
+    for (std::size_t k = 0; k < cuts.size(); ++k)
+      ExpectSameBits(slots[k], parent.Clipped(cuts[k]), "cut " + std::to_string(k));
+  }).join();
 }
 
 // Pieces written into recycled storage (RecyclePieceStorage: the arrays of pieces the roadmap

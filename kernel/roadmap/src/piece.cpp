@@ -24,8 +24,9 @@ void CompactInto(const Polytope& rows, PolytopeGeometry&& geometry, const Halfsp
   }
   const std::size_t n = rows.size();
   const std::size_t m = n + (extra ? 1 : 0);
-  // A slot whose piece was moved away (its arrays have no storage) takes spare rows' storage.
-  if (out.geometry.vertices.capacity() == 0 && !spare_rows.empty()) {
+  // A slot whose rows have no storage (its piece was moved away) takes spare rows' storage;
+  // one with its own keeps it.
+  if (out.poly.capacity() == 0 && !spare_rows.empty()) {
     out.poly = std::move(spare_rows.back());
     spare_rows.pop_back();
   }
