@@ -21,6 +21,23 @@
 namespace dfsr {
 namespace {
 
+// Built-in scenario `name` (seed 1) at `scale` of its footprint, `ticks` ticks long: the
+// reduced maps the tests run.
+datasets::Scenario Reduced(const std::string& name, double scale, int ticks) {
+  datasets::ScenarioOptions so;
+  so.scale = scale;
+  so.ticks = ticks;
+  return datasets::MakeScenario(name, 1, so);
+}
+
+// The defaults with no oracle (check_every 0): for the tests of what a run records and how it
+// is timed, not of what it checks.
+bench::RunConfig Unchecked() {
+  bench::RunConfig cfg;
+  cfg.check_every = 0;
+  return cfg;
+}
+
 struct Case {
   std::string scenario;
   double scale;
@@ -88,10 +105,8 @@ class NamedConfigOracle : public ::testing::TestWithParam<std::string> {};
 TEST_P(NamedConfigOracle, EveryEventPassesTheOracles) {
   for (const char* scenario : {"cluster", "real"}) {
     SCOPED_TRACE(scenario);
-    datasets::ScenarioOptions so;
-    so.scale = 0.4;
-    so.ticks = std::string(scenario) == "real" ? 120 : 40;
-    const datasets::Scenario sc = datasets::MakeScenario(scenario, 1, so);
+    const datasets::Scenario sc =
+        Reduced(scenario, 0.4, std::string(scenario) == "real" ? 120 : 40);
     bench::RunConfig cfg = bench::NamedConfig(GetParam());
     cfg.check_every = 1;
     const reports::RunRecord r = bench::RunScenario(sc, cfg);
@@ -143,10 +158,7 @@ TEST(ScenarioRunner, APlantedBugUnderPointsFailsTheRunRatherThanCountingAsAMiss)
     return true;
   }();
   ASSERT_TRUE(registered);
-  datasets::ScenarioOptions so;
-  so.scale = 0.4;
-  so.ticks = 40;
-  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
+  const datasets::Scenario sc = Reduced("cluster", 0.4, 40);
   bench::RunConfig cfg = bench::NamedConfig("paper");
   cfg.check_every = 1;
   const reports::RunRecord good = bench::RunScenario(sc, cfg);
@@ -160,15 +172,11 @@ TEST(ScenarioRunner, APlantedBugUnderPointsFailsTheRunRatherThanCountingAsAMiss)
 // A paper-scale scenario's own coverage and local box are what runs (and are recorded); an
 // explicit coverage (the command line's, a matrix's) beats the scenario's.
 TEST(ScenarioRunner, AScenariosOwnCoverageAndBoxApplyUnlessTheRunSetsCoverage) {
-  datasets::ScenarioOptions so;
-  so.scale = 0.15;
-  so.ticks = 1;
-  const datasets::Scenario sc = datasets::MakeScenario("cluster_paper", 1, so);
+  const datasets::Scenario sc = Reduced("cluster_paper", 0.15, 1);
   ASSERT_TRUE(sc.roadmap.target_coverage.has_value());
   ASSERT_TRUE(sc.roadmap.box_half.has_value());
-  bench::RunConfig cfg;
+  bench::RunConfig cfg = Unchecked();
   cfg.variants.Set(variants::Seam::kSeedGenerator, "rils");
-  cfg.check_every = 0;
   const PolyhedronizationOptions own = bench::PolyhedronizationFor(cfg, sc.roadmap);
   EXPECT_EQ(own.target_coverage, *sc.roadmap.target_coverage);
   EXPECT_EQ(own.box_half, *sc.roadmap.box_half);
@@ -184,7 +192,7 @@ TEST(ScenarioRunner, AScenariosOwnCoverageAndBoxApplyUnlessTheRunSetsCoverage) {
   EXPECT_EQ(low.parameters.at("coverage"), "0.5");
   EXPECT_LT(low.roadmap.polytopes, r.roadmap.polytopes);
   // Today's scenarios have none: the configuration's settings, and no new record keys.
-  const datasets::Scenario cluster = datasets::MakeScenario("cluster", 1, so);
+  const datasets::Scenario cluster = Reduced("cluster", 0.15, 1);
   EXPECT_FALSE(cluster.roadmap.target_coverage || cluster.roadmap.box_half);
   cfg.coverage.reset();
   EXPECT_EQ(bench::PolyhedronizationFor(cfg, cluster.roadmap).target_coverage,
@@ -208,10 +216,7 @@ TEST(ScenarioRunner, UnknownVariantIsAClearErrorBeforeAnyWork) {
 // the reason before any work (no progress line: not even the c-space is built).
 TEST(ScenarioRunner, RefusesAnIncompatibleCombinationBeforeAnyWork) {
   using variants::Seam;
-  datasets::ScenarioOptions so;
-  so.scale = 0.2;
-  so.ticks = 1;
-  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
+  const datasets::Scenario sc = Reduced("cluster", 0.2, 1);
   std::vector<std::string> progress;
   bench::RunConfig cfg;
   cfg.progress = [&](const std::string& line) { progress.push_back(line); };
@@ -245,10 +250,7 @@ TEST(ScenarioRunner, RefusesAnIncompatibleCombinationBeforeAnyWork) {
 // one does.
 TEST(ScenarioRunner, FaithfulPassesTheOraclesOnAReducedMap) {
   for (const char* name : {"cluster", "sparse"}) {
-    datasets::ScenarioOptions so;
-    so.scale = 0.4;
-    so.ticks = 40;
-    const datasets::Scenario sc = datasets::MakeScenario(name, 1, so);
+    const datasets::Scenario sc = Reduced(name, 0.4, 40);
     bench::RunConfig cfg = bench::NamedConfig("faithful");
     cfg.check_every = 1;
     const reports::RunRecord r = bench::RunScenario(sc, cfg);
@@ -286,12 +288,8 @@ TEST(ScenarioRunner, TheCpuClockLeavesOutTimeTheProcessDidNotRun) {
 // event times add up to no more than the CPU the process spent in the run, and the run says
 // which clock it used (a wall-clock run does not).
 TEST(ScenarioRunner, CpuClockTimesTheEventsByTheProcessCpuTime) {
-  datasets::ScenarioOptions so;
-  so.scale = 0.4;
-  so.ticks = 20;
-  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
-  bench::RunConfig cfg;
-  cfg.check_every = 0;
+  const datasets::Scenario sc = Reduced("cluster", 0.4, 20);
+  bench::RunConfig cfg = Unchecked();
   cfg.cpu_clock = true;
   auto cpu_now = [] {
     timespec t{};
@@ -312,12 +310,8 @@ TEST(ScenarioRunner, CpuClockTimesTheEventsByTheProcessCpuTime) {
 // and on has the same counters, events, roadmap and checks; each record says its setting (and
 // run.md's footer too), and a setting out of range is refused naming it.
 TEST(ScenarioRunner, PrefaultMibIsRecordedAndChangesNoResult) {
-  datasets::ScenarioOptions so;
-  so.scale = 0.4;
-  so.ticks = 10;
-  const datasets::Scenario sc = datasets::MakeScenario("cluster", 1, so);
-  bench::RunConfig cfg;
-  cfg.check_every = 0;
+  const datasets::Scenario sc = Reduced("cluster", 0.4, 10);
+  bench::RunConfig cfg = Unchecked();
   cfg.check_static = false;
   cfg.prefault_mib = 0;
   const reports::RunRecord off = bench::RunScenario(sc, cfg);
