@@ -121,9 +121,10 @@ void AddRunOptions(CLI::App& command, RunOverrides& overrides) {
   command
       .add_option_function<int>(
           "--prefault-mib", [&overrides](const int& mib) { overrides.prefault_mib = mib; },
-          "real-time memory before the first timed event: glibc keeps freed memory, the pages "
-          "already mapped are backed and MIB MiB of heap pre-faulted, so the events take no "
-          "first-touch page faults; 0 = off (recorded as prefault_mib; no result depends on it)")
+          "real-time memory before the first timed event: glibc keeps freed memory (until the "
+          "run ends: then glibc's defaults are set back), the pages already mapped are backed "
+          "and MIB MiB of heap pre-faulted, so the events take no first-touch page faults; "
+          "0 = off (recorded as prefault_mib; no result depends on it)")
       ->type_name("MIB")
       ->check(IntegerIn(0, bench::kMaxPrefaultMib))
       ->default_str(Text(d.prefault_mib))

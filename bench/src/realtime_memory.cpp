@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -32,6 +33,10 @@ namespace {
 constexpr double kMib = 1024.0 * 1024.0;
 
 #if DFSR_GLIBC_MALLOC
+// glibc's defaults (mallopt(3)), set back when a RealtimeMemory ends: mallopt has no getter.
+constexpr int kGlibcTrimThreshold = 128 * 1024;
+constexpr int kGlibcMmapMax = 65536;
+
 // Linux 5.14's value; older headers lack the name.
 #ifndef MADV_POPULATE_WRITE
 #define MADV_POPULATE_WRITE 23
@@ -96,20 +101,33 @@ std::string RealtimeMemoryReport::Describe() const {
   return s.str();
 }
 
-RealtimeMemoryReport PrepareRealtimeMemory(std::size_t prefault_bytes) {
-  RealtimeMemoryReport r;
+RealtimeMemory::RealtimeMemory(RealtimeMemory&& other) noexcept
+    : report(other.report), restore_(std::exchange(other.restore_, false)) {}
+
+RealtimeMemory::~RealtimeMemory() {
+#if DFSR_GLIBC_MALLOC
+  if (!restore_) return;
+  mallopt(M_TRIM_THRESHOLD, kGlibcTrimThreshold);
+  mallopt(M_MMAP_MAX, kGlibcMmapMax);
+#endif
+}
+
+RealtimeMemory PrepareRealtimeMemory(std::size_t prefault_bytes) {
+  RealtimeMemory memory;
+  RealtimeMemoryReport& r = memory.report;
   r.requested_bytes = prefault_bytes;
 #if DFSR_GLIBC_MALLOC
-  if (prefault_bytes == 0) return r;
+  if (prefault_bytes == 0) return memory;
   r.applied = true;
   mallopt(M_TRIM_THRESHOLD, -1);  // -1: SIZE_MAX, never.
   mallopt(M_MMAP_MAX, 0);
+  memory.restore_ = true;
   long faults = ThreadMinorFaults();
   r.populated_bytes = PopulateAnonymousMappings();
   r.populate_faults = ThreadMinorFaults() - faults;
   faults = ThreadMinorFaults();
   auto* block = static_cast<volatile char*>(std::malloc(prefault_bytes));
-  if (block == nullptr) return r;  // No memory for it: the report says 0 bytes.
+  if (block == nullptr) return memory;  // No memory for it: the report says 0 bytes.
   const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
   for (std::size_t i = 0; i < prefault_bytes; i += page) block[i] = 1;
   block[prefault_bytes - 1] = 1;
@@ -117,7 +135,7 @@ RealtimeMemoryReport PrepareRealtimeMemory(std::size_t prefault_bytes) {
   r.prefault_faults = ThreadMinorFaults() - faults;
   r.prefaulted_bytes = prefault_bytes;
 #endif
-  return r;
+  return memory;
 }
 
 }  // namespace dfsr::bench

@@ -319,11 +319,13 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
 
   std::vector<int> ids;
   for (std::size_t o = 0; o < sc.obstacles.size(); ++o) ids.push_back(roadmap.AddObstacle());
-  // The last thing before the timed events: everything built is mapped by now.
-  const RealtimeMemoryReport memory =
+  // The last thing before the timed events: everything built is mapped by now. Its settings
+  // last until this run returns (a later run of the process gets glibc's defaults back).
+  const RealtimeMemory memory =
       PrepareRealtimeMemory(static_cast<std::size_t>(cfg.prefault_mib) << 20);
-  if (memory.requested_bytes > 0 && !memory.applied) rec.parameters["prefault_applied"] = "0";
-  say(sc.name + ": " + memory.Describe());
+  if (memory.report.requested_bytes > 0 && !memory.report.applied)
+    rec.parameters["prefault_applied"] = "0";
+  say(sc.name + ": " + memory.report.Describe());
   for (int t = 0; t < sc.ticks; ++t) {
     const double time = t / sc.tick_hz;
     double tick_s = 0.0;  // Sum of the timed regions: the checks are not part of a tick.

@@ -32,12 +32,32 @@ struct RealtimeMemoryReport {
   std::string Describe() const;
 };
 
+/// PrepareRealtimeMemory's settings while it lives: what was done (`report`), and glibc's
+/// allocator keeping freed memory; when it ends, glibc's default settings are set back. Not the
+/// settings before, which mallopt cannot read: M_TRIM_THRESHOLD 128 KiB and M_MMAP_MAX 65536,
+/// glibc's defaults. What stays: glibc's dynamic mmap threshold, which raises M_MMAP_THRESHOLD
+/// (and M_TRIM_THRESHOLD to twice it) as large blocks are freed, is off for the rest of the
+/// process (any of these mallopt calls turns it off), the threshold fixed where it was. One at
+/// a time: the first to end restores the defaults.
+class [[nodiscard]] RealtimeMemory {
+ public:
+  RealtimeMemory() = default;
+  RealtimeMemory(RealtimeMemory&& other) noexcept;
+  RealtimeMemory& operator=(RealtimeMemory&&) = delete;
+  ~RealtimeMemory();
+
+  RealtimeMemoryReport report;
+
+ private:
+  friend RealtimeMemory PrepareRealtimeMemory(std::size_t prefault_bytes);
+  bool restore_ = false;  ///< Set glibc's defaults back at the end (the settings were changed).
+};
+
 /// With `prefault_bytes` > 0 and glibc's allocator, prepares this process's memory for the
 /// timed events:
-/// 1. glibc keeps freed memory (process-wide, for the rest of the process: mallopt settings
-///    cannot be undone exactly): M_TRIM_THRESHOLD never trims the heap's top, M_MMAP_MAX 0
-///    takes every block from the heap (a block of its own mmap would be fresh pages each time,
-///    unmapped when freed);
+/// 1. glibc keeps freed memory (process-wide, until the returned RealtimeMemory ends):
+///    M_TRIM_THRESHOLD never trims the heap's top, M_MMAP_MAX 0 takes every block from the
+///    heap (a block of its own mmap would be fresh pages each time, unmapped when freed);
 /// 2. the pages of the memory already in use (the process's private anonymous writable
 ///    mappings with some page resident: the heap, large blocks allocated before) are backed
 ///    without changing their contents (MADV_POPULATE_WRITE), e.g. a vector's reserved tail;
@@ -46,7 +66,7 @@ struct RealtimeMemoryReport {
 ///    per page, and freed back into the top, from which this thread's later allocations are
 ///    carved (worker threads' arenas are not pre-faulted).
 /// Otherwise nothing is done, and the report says so.
-RealtimeMemoryReport PrepareRealtimeMemory(std::size_t prefault_bytes);
+RealtimeMemory PrepareRealtimeMemory(std::size_t prefault_bytes);
 
 /// Minor page faults this thread has taken so far (getrusage(RUSAGE_THREAD); 0 where it is
 /// not available).
