@@ -60,6 +60,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   occupancy_grid_test.cpp
   polytope_test.cpp
   clip_each_test.cpp
+  pooled_capacity_test.cpp
   hierarchy_test.cpp
   hull_balls_test.cpp
   centroid_depth_test.cpp

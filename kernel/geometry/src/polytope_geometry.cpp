@@ -2,6 +2,8 @@
 // one row after another. See polytope_geometry.hpp for the contract.
 #include "dfsr/geometry/polytope_geometry.hpp"
 
+#include "dfsr/geometry/pooled_capacity.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -486,18 +488,35 @@ struct StoragePool {
 };
 thread_local StoragePool storage_pool;
 
+// An empty geometry with the arrays of the pool's latest entry, if there is one: the most
+// recently given back, the likeliest still in cache. Returned by value and inlined, so the
+// compiler knows the arrays it swaps with are null (nothing to free in the entry popped).
+inline PolytopeGeometry PooledGeometry() {
+  PolytopeGeometry g;
+  if (storage_pool.entries.empty()) return g;
+  PolytopeGeometry& spare = storage_pool.entries.back();  // Emptied by RecycleGeometryStorage.
+  g.vertices.swap(spare.vertices);
+  g.faces.swap(spare.faces);
+  g.loops.swap(spare.loops);
+  storage_pool.entries.pop_back();
+  return g;
+}
+
+// g, copied into pooled storage (a clip that leaves its input unchanged).
+PolytopeGeometry PooledCopy(const PolytopeGeometry& g) {
+  PolytopeGeometry c = PooledGeometry();
+  ReservePooled(c.vertices, g.vertices.size());
+  ReservePooled(c.faces, g.faces.size());
+  ReservePooled(c.loops, g.loops.size());
+  c = g;  // Copy assignment: each array into the storage it has.
+  return c;
+}
+
 // Builds the public geometry from a shape: drops vertices no face uses, then AABB, volume and
 // centroid (tetrahedron fan from the vertex mean). Lower-dimensional results become empty.
 PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
-  PolytopeGeometry g;
-  if (s.faces.size() < 4) return g;
-  if (!storage_pool.entries.empty()) {  // Emptied by RecycleGeometryStorage.
-    PolytopeGeometry& spare = storage_pool.entries.back();
-    g.vertices.swap(spare.vertices);
-    g.faces.swap(spare.faces);
-    g.loops.swap(spare.loops);
-    storage_pool.entries.pop_back();
-  }
+  if (s.faces.size() < 4) return {};
+  PolytopeGeometry g = PooledGeometry();
   const std::size_t nf = s.faces.size();
   const FaceRef* const faces = s.faces.data();
   bool packed = s.packed;  // Else: do the loops lie one after another from idx[0]?
@@ -511,6 +530,10 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
     }
     packed = packed && loop_size == s.idx.size();
   }
+  // Pooled capacities: the arrays go back to the pool and hold the next pieces too.
+  ReservePooled(g.faces, nf);
+  ReservePooled(g.vertices, s.verts.size());
+  ReservePooled(g.loops, loop_size);
   g.faces.resize(nf);
   if (s.all_used && packed) {  // Nothing to drop or renumber: the shape's own arrays.
     CopyVertices(s.verts, g.vertices);
@@ -526,7 +549,6 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
         if (r == -1) r = -2;  // Used; numbered below, in vertex order.
       }
     }
-    g.vertices.reserve(s.verts.size());
     for (std::size_t v = 0; v < s.verts.size(); ++v) {
       if (remap[v] == -2) {
         remap[v] = static_cast<int>(g.vertices.size());
@@ -593,7 +615,10 @@ PolytopeGeometry Finish(const Shape& s, const GeometryOptions& options) {
     double area = 0.0;
     fan([&](const Vec3& a, const Vec3& b, const Vec3& c) { area += (b - a).cross(c - a).norm(); });
     area *= 0.5;
-    if (!(volume > 0.25 * options.merge_tol * area)) return {};
+    if (!(volume > 0.25 * options.merge_tol * area)) {
+      RecycleGeometryStorage(std::move(g));
+      return {};
+    }
   }
   g.volume = volume;
   g.centroid = p + moment / (24.0 * volume);
@@ -723,7 +748,7 @@ PolytopeGeometry ClipShape(const PolytopeGeometry& g, ClipScratch& scratch, cons
     r = scratch.clipper.Clip(scratch.in, h, row_index, scratch.out);
   switch (r) {
     case Clipper::Result::kUnchanged:
-      return g;
+      return PooledCopy(g);
     case Clipper::Result::kEmpty:
       return {};
     case Clipper::Result::kClipped:

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "dfsr/geometry/pooled_capacity.hpp"
+
 namespace dfsr {
 namespace {
 
@@ -38,7 +40,8 @@ void CompactInto(const Polytope& rows, PolytopeGeometry&& geometry, const Halfsp
   const std::size_t nf = geometry.faces.size();
   for (std::size_t k = 0; k < nf; ++k)
     if (faces[k].row >= 0) r[faces[k].row] = 0;
-  out.poly.Reserve(nf);  // One face per kept row.
+  // One face per kept row; a pooled capacity, as the rows go round the pool.
+  if (out.poly.capacity() < nf) out.poly.Reserve(PooledCapacity(nf));
   const Halfspace* const src = rows.rows().data();
   int next = 0;
   for (std::size_t i = 0; i < n; ++i) {
