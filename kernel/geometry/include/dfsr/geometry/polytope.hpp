@@ -39,8 +39,6 @@ class Polytope {
   /// Adds a row that is already unit (checked in debug builds only).
   void AddUnitRow(const Halfspace& h) { rows_.push_back(h); }
   void Reserve(std::size_t m) { rows_.reserve(m); }
-  /// Rows the storage holds without reallocating.
-  std::size_t capacity() const { return rows_.capacity(); }
   /// No rows, keeping the storage for the rows added next.
   void ClearRows() { rows_.clear(); }
 
