@@ -13,6 +13,12 @@
 // the last event and the roadmap must be the initial one once every obstacle has left. With
 // --fingerprint, an FNV-1a hash of the graph (every edge's ends, door and width, bit for bit)
 // after every event is printed: two builds that must give the same doors print the same one.
+// The cache holds the roots' kept rows only, and a cached run enumerates their vertices again
+// from them (the polyhedronization enumerated them from all of the generator's rows): a run
+// from a cache file and the run that wrote it (or one without --cache) give the same counters
+// but not the same fingerprint (cluster_paper, seed 1: 0xd91d84675527ecc5 from the cache,
+// 0x70c0792e98471139 without; docs/MEASUREMENTS.md, session 25), so compare builds with the
+// same cache file.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
