@@ -41,10 +41,9 @@ void CompactInto(const Polytope& rows, PolytopeGeometry&& geometry, const Halfsp
   const std::size_t nf = geometry.faces.size();
   for (std::size_t k = 0; k < nf; ++k)
     if (faces[k].row >= 0) r[faces[k].row] = 0;
-  // One face per kept row. A pooled capacity, as the rows go round the pool: rows that had
-  // one (every piece's rows are made here) hold it already, so this allocates only if they
-  // are too small.
-  out.poly.Reserve(PooledCapacity(nf));
+  // One face per kept row. A pooled capacity, as the rows go round the pool, allocated only
+  // when the rows are too small (ReservePooled's rule; a Polytope is not a vector).
+  if (out.poly.capacity() < nf) out.poly.Reserve(PooledCapacity(nf));
   const Halfspace* const src = rows.rows().data();
   int next = 0;
   for (std::size_t i = 0; i < n; ++i) {
