@@ -62,6 +62,39 @@ TEST(Matrix, ExpandsScenariosThenConfigsThenParametersThenSeeds) {
   EXPECT_NE(m.cells[0].group, m.cells[2].group);
 }
 
+// "rounds": per scenario, every configuration with the first seed, then every one backward with
+// the second, forward with the third; the same cells (keys) as the default order.
+TEST(Matrix, RoundsOrderRunsEachSeedAcrossConfigurationsAlternatingDirection) {
+  std::string text = kSmall;
+  text.insert(text.rfind('}'), R"(, "seeds": [1, 2, 3], "order": "rounds")");
+  text.erase(text.find(R"("seeds": [1, 2],)"), std::string(R"("seeds": [1, 2],)").size());
+  const Matrix rounds = ParseMatrix(text);
+  ASSERT_EQ(rounds.cells.size(), 24U);
+  for (std::size_t i = 0; i < rounds.cells.size(); ++i) EXPECT_EQ(rounds.cells[i].index, i);
+  auto at = [&](std::size_t i) {
+    const MatrixCell& c = rounds.cells[i];
+    const std::string& stabbing = c.variants[variants::Seam::kStabbing];
+    return c.scenario + "/" + stabbing.substr(0, stabbing.find('(')) + "/" +
+           std::to_string(c.scenario_options.obstacles) + "/" + std::to_string(c.seed);
+  };
+  const std::vector<std::string> cluster = {
+      "cluster/embree_bvh/1/1", "cluster/embree_bvh/2/1", "cluster/rtree/1/1",
+      "cluster/rtree/2/1",      "cluster/rtree/2/2",      "cluster/rtree/1/2",
+      "cluster/embree_bvh/2/2", "cluster/embree_bvh/1/2", "cluster/embree_bvh/1/3",
+      "cluster/embree_bvh/2/3", "cluster/rtree/1/3",      "cluster/rtree/2/3"};
+  for (std::size_t i = 0; i < cluster.size(); ++i) EXPECT_EQ(at(i), cluster[i]) << i;
+  EXPECT_EQ(at(12), "sparse/embree_bvh/1/1");
+  EXPECT_EQ(at(23), "sparse/rtree/2/3");
+
+  std::string by_configs = text;
+  by_configs.replace(by_configs.find(R"("rounds")"), 8, R"("configs")");
+  std::multiset<std::string> a, b;
+  for (const MatrixCell& c : rounds.cells) a.insert(c.key);
+  for (const MatrixCell& c : ParseMatrix(by_configs).cells) b.insert(c.key);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(ParseMatrix(by_configs).cells[1].seed, 2U) << "configs: a cell's seeds adjacent";
+}
+
 // A paper-scale scenario's own coverage is its cells' when the matrix gives none (so the cell
 // says what runs); a matrix's coverage beats it; today's scenarios keep 0.9.
 TEST(Matrix, APaperScaleScenarioCellTakesItsOwnCoverageUnlessGiven) {
@@ -379,6 +412,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"range_keys",
                 R"({"name":"a","scenarios":["cluster"],"parameters":{"scale":{"from":1,"to":2}}})",
                 "exactly one of 'step' or 'factor'"},
+        BadCase{"unknown_order", R"({"name":"a","scenarios":["cluster"],"order":"random"})",
+                "'order' unknown order 'random'; valid: configs, rounds"},
+        BadCase{"order_not_string", R"({"name":"a","scenarios":["cluster"],"order":1})",
+                "'order' must be a string"},
         BadCase{"bad_threads", R"({"name":"a","scenarios":["cluster"],"threads":-2})",
                 "'threads' must be in [0, 1024]"},
         // A hundred bytes of ranges that would expand to 9e8 cells (memory) before any run.

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <string_view>
+#include <tuple>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -490,7 +491,7 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
   if (!j.is_object()) p.Fail("", "must be a JSON object");
   p.OnlyKeys(j, "",
              {"name", "description", "scenarios", "seeds", "variants", "configs", "parameters",
-              "check_every", "threads", "real_map"});
+              "check_every", "threads", "real_map", "order"});
 
   Matrix m;
   if (!j.contains("name")) p.Fail("name", "is missing");
@@ -587,17 +588,26 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
   const int threads =
       j.contains("threads") ? static_cast<int>(p.Integer(j["threads"], "threads", 0, 1024)) : 1;
   const std::string real_map = j.contains("real_map") ? p.String(j["real_map"], "real_map") : "";
+  const std::string order = j.contains("order") ? p.String(j["order"], "order") : "configs";
+  if (order != "configs" && order != "rounds")
+    p.Fail("order", "unknown order '" + order + "'; valid: configs, rounds");
 
   m.json = j.dump();
   std::set<std::string> keys;
-  for (const ScenarioEntry& entry : scenarios) {
+  // Each cell's place in the "rounds" order: (scenario, seed's position, run's position in the
+  // round); filled beside m.cells.
+  std::vector<std::array<std::size_t, 3>> round_keys;
+  std::size_t combo = 0;  // A configuration's sweep point: its position in the configs order.
+  for (std::size_t si = 0; si < scenarios.size(); ++si) {
+    const ScenarioEntry& entry = scenarios[si];
     const std::string& scenario = entry.name;
     for (std::size_t ci = 0; ci < configs.size(); ++ci) {
       const Config& cfg = configs[ci];
       const std::vector<std::vector<double>>& sweeps = config_sweeps[ci];
       std::vector<std::size_t> at(sweeps.size(), 0);
       while (true) {
-        for (const std::uint64_t seed : seeds) {
+        for (std::size_t seed_at = 0; seed_at < seeds.size(); ++seed_at) {
+          const std::uint64_t seed = seeds[seed_at];
           MatrixCell c;
           c.scenario = scenario;
           c.seed = seed;
@@ -668,12 +678,36 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
           if (!keys.insert(c.key).second) continue;  // The same run twice: kept once.
           c.index = m.cells.size();
           m.cells.push_back(std::move(c));
+          round_keys.push_back({si, seed_at, combo});
         }
+        ++combo;
         std::size_t k = sweeps.size();
         while (k > 0 && ++at[k - 1] == sweeps[k - 1].size()) at[--k] = 0;
         if (k == 0) break;
       }
     }
+  }
+  if (order == "rounds") {
+    // Round r runs every configuration with the r-th seed, forward when r is even and backward
+    // when odd: a host that drifts during the run (a shared machine) then shifts every row alike
+    // instead of the rows that ran in a slow minute, and a steady drift cancels over two rounds.
+    std::vector<std::size_t> at(m.cells.size());
+    for (std::size_t i = 0; i < at.size(); ++i) at[i] = i;
+    const auto place = [&](std::size_t i) {
+      const auto& [si, round, position] = round_keys[i];
+      const long long signed_position =
+          round % 2 == 0 ? static_cast<long long>(position) : -static_cast<long long>(position);
+      return std::tuple{si, round, signed_position};
+    };
+    std::sort(at.begin(), at.end(),
+              [&](std::size_t a, std::size_t b) { return place(a) < place(b); });
+    std::vector<MatrixCell> cells;
+    cells.reserve(m.cells.size());
+    for (const std::size_t i : at) {
+      cells.push_back(std::move(m.cells[i]));
+      cells.back().index = cells.size() - 1;
+    }
+    m.cells = std::move(cells);
   }
   return m;
 }

@@ -70,8 +70,9 @@ struct Matrix {
 /// an empty list, a bad range, an unknown scenario, variant or variant parameter, a map
 /// scenario whose file cannot be read or that repeats another's name, or a
 /// parameter value out of range, or a combination of variants a declared capability rules out
-/// (naming the configuration's path and the reason). Cells that are the same run (the same key) are
-/// kept once, at their first position.
+/// (naming the configuration's path and the reason), or an unknown "order". Cells that are the same
+/// run (the same key) are kept once, at their first position in the "configs" order; "order":
+/// "rounds" then reorders them seed-major (bench/configs/README.md, "Cells").
 Matrix ParseMatrix(const std::string& text, const std::string& origin = "matrix");
 
 /// Reads and parses a matrix file.
