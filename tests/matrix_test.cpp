@@ -39,16 +39,18 @@ constexpr const char* kSmall = R"({
   "parameters": {"obstacles": [1, 2]}
 })";
 
+/// A cell of kSmall as scenario/stabbing/obstacles/seed.
+std::string SmallCellName(const MatrixCell& c) {
+  const std::string& stabbing = c.variants[variants::Seam::kStabbing];
+  return c.scenario + "/" + stabbing.substr(0, stabbing.find('(')) + "/" +
+         std::to_string(c.scenario_options.obstacles) + "/" + std::to_string(c.seed);
+}
+
 TEST(Matrix, ExpandsScenariosThenConfigsThenParametersThenSeeds) {
   const Matrix m = ParseMatrix(kSmall);
   ASSERT_EQ(m.cells.size(), 16U);
   for (std::size_t i = 0; i < m.cells.size(); ++i) EXPECT_EQ(m.cells[i].index, i);
-  auto at = [&](std::size_t i) {
-    const MatrixCell& c = m.cells[i];
-    const std::string& stabbing = c.variants[variants::Seam::kStabbing];
-    return c.scenario + "/" + stabbing.substr(0, stabbing.find('(')) + "/" +
-           std::to_string(c.scenario_options.obstacles) + "/" + std::to_string(c.seed);
-  };
+  auto at = [&](std::size_t i) { return SmallCellName(m.cells[i]); };
   EXPECT_EQ(at(0), "cluster/embree_bvh/1/1");
   EXPECT_EQ(at(1), "cluster/embree_bvh/1/2");
   EXPECT_EQ(at(2), "cluster/embree_bvh/2/1");
@@ -71,12 +73,7 @@ TEST(Matrix, RoundsOrderRunsEachSeedAcrossConfigurationsAlternatingDirection) {
   const Matrix rounds = ParseMatrix(text);
   ASSERT_EQ(rounds.cells.size(), 24U);
   for (std::size_t i = 0; i < rounds.cells.size(); ++i) EXPECT_EQ(rounds.cells[i].index, i);
-  auto at = [&](std::size_t i) {
-    const MatrixCell& c = rounds.cells[i];
-    const std::string& stabbing = c.variants[variants::Seam::kStabbing];
-    return c.scenario + "/" + stabbing.substr(0, stabbing.find('(')) + "/" +
-           std::to_string(c.scenario_options.obstacles) + "/" + std::to_string(c.seed);
-  };
+  auto at = [&](std::size_t i) { return SmallCellName(rounds.cells[i]); };
   const std::vector<std::string> cluster = {
       "cluster/embree_bvh/1/1", "cluster/embree_bvh/2/1", "cluster/rtree/1/1",
       "cluster/rtree/2/1",      "cluster/rtree/2/2",      "cluster/rtree/1/2",
