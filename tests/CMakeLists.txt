@@ -220,6 +220,11 @@ add_test(NAME cli.list_variants COMMAND $<TARGET_FILE:dfsr> list-variants)
 set_tests_properties(cli.list_variants PROPERTIES PASS_REGULAR_EXPRESSION "prior.*skip_opposite")
 add_test(NAME cli.help COMMAND $<TARGET_FILE:dfsr> --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: dfsr \\[OPTIONS\\] SUBCOMMAND")
+# The profiling tool's per-event counters add up to its totals.
+add_test(NAME cli.event_profile_per_event
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/event_profile_per_event.sh
+                 $<TARGET_FILE:dfsr_event_profile>)
+set_tests_properties(cli.event_profile_per_event PROPERTIES LABELS integration)
 # The seed-generator comparison: an unknown scenario names the valid ones; its test parses JSON.
 dfsr_cli_error(compare_seeds_unknown_scenario "nope.*cluster" compare-seeds --scenario nope)
 # Capability refusals: a combination the seams rule out names the reason before any work.

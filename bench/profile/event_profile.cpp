@@ -7,12 +7,15 @@
 //
 //   dfsr_event_profile --scenario cluster_paper [--seed 1] [--ticks 20] [--cache FILE]
 //                      [--configs default,...] [--set SWITCH=0|1]... [--threads N] [--check]
-//                      [--fingerprint]
+//                      [--fingerprint] [--per-event]
 //
 // With --check, the incremental graph is compared with the graph rebuilt from scratch after
 // the last event and the roadmap must be the initial one once every obstacle has left. With
 // --fingerprint, an FNV-1a hash of the graph (every edge's ends, door and width, bit for bit)
 // after every event is printed: two builds that must give the same doors print the same one.
+// With --per-event, each event's work is printed on its own line (the counters below, for that
+// event alone): the first placement of an obstacle has no kept pieces and no warm doors, so
+// its event's work is not the others' (docs/MEASUREMENTS.md, session 26).
 // The cache holds the roots' kept rows only, and a cached run enumerates their vertices again
 // from them (the polyhedronization enumerated them from all of the generator's rows): a run
 // from a cache file and the run that wrote it (or one without --cache) give the same counters
@@ -55,13 +58,15 @@ struct Args {
   int threads = 1;  ///< The door builder's (DoorOptions::threads).
   bool check = false;
   bool fingerprint = false;
+  bool per_event = false;
 };
 
 [[noreturn]] void Usage(const std::string& why) {
   std::cerr
       << "dfsr_event_profile: " << why
       << "\nusage: dfsr_event_profile [--scenario NAME] [--seed N] [--ticks N] [--cache "
-         "FILE] [--configs A,B] [--set SWITCH=0|1]... [--threads N] [--check] [--fingerprint]\n";
+         "FILE] [--configs A,B] [--set SWITCH=0|1]... [--threads N] [--check] [--fingerprint] "
+         "[--per-event]\n";
   std::exit(2);
 }
 
@@ -83,6 +88,10 @@ Args Parse(int argc, char** argv) {
     }
     if (k == "--fingerprint") {
       a.fingerprint = true;
+      continue;
+    }
+    if (k == "--per-event") {
+      a.per_event = true;
       continue;
     }
     if (i + 1 >= argc) Usage(k + " needs a value");
@@ -153,6 +162,18 @@ bool ReadCache(const std::string& path, std::vector<dfsr::Piece>& roots) {
   return true;
 }
 
+// The door builder's work between two readings of its counters.
+dfsr::DoorBuilder::Counters Since(const dfsr::DoorBuilder::Counters& now,
+                                  const dfsr::DoorBuilder::Counters& then) {
+  return {now.pairs - then.pairs,
+          now.lp_calls - then.lp_calls,
+          now.doors - then.doors,
+          now.from_roots - then.from_roots,
+          now.warm_tried - then.warm_tried,
+          now.warm_hits - then.warm_hits,
+          now.warm_certified - then.warm_certified};
+}
+
 struct Sums {
   double td = 0, tr = 0, tg = 0;
   std::size_t events = 0, nd = 0, nr = 0, ng = 0;
@@ -208,7 +229,9 @@ int main(int argc, char** argv) try {
     for (std::size_t o = 0; o < sc.obstacles.size(); ++o) ids.push_back(roadmap.AddObstacle());
     Sums s;
     Fnv1a fingerprint;
+    DoorBuilder::Counters before = c0;
     auto event = [&](int id, const std::optional<Obb>& pose) {
+      const std::size_t pieces0 = s.pieces, unchanged0 = s.unchanged;
       auto t0 = Clock::now();
       if (roadmap.Restore(id) > 0) {
         s.tr += Seconds(t0, Clock::now());
@@ -235,6 +258,17 @@ int main(int argc, char** argv) try {
         ++s.ng;
       }
       ++s.events;
+      if (a.per_event) {
+        const DoorBuilder::Counters now = roadmap.doors().counters();
+        const DoorBuilder::Counters e = Since(now, before);
+        before = now;
+        std::printf(
+            "  event %zu (obstacle %d, %s): door pairs %zu, LPs %zu, doors %zu, from roots %zu; "
+            "warm %zu/%zu, certified %zu; pieces %zu, unchanged %zu\n",
+            s.events, id, pose ? "placed" : "removed", e.pairs, e.lp_calls, e.doors, e.from_roots,
+            e.warm_tried, e.warm_hits, e.warm_certified, s.pieces - pieces0,
+            s.unchanged - unchanged0);
+      }
       if (a.fingerprint)
         for (const auto& e : roadmap.graph().EdgeList()) {
           fingerprint.AddBytes(&e.a, sizeof e.a);
@@ -265,7 +299,7 @@ int main(int argc, char** argv) try {
       ok = ok && restored;
     }
     if (!ok) ++failures;
-    const DoorBuilder::Counters c1 = roadmap.doors().counters();
+    const DoorBuilder::Counters c = Since(roadmap.doors().counters(), c0);
     const double per = 1e3 / static_cast<double>(s.events);
     std::printf(
         "%s: %zu roots, %zu edges (build %.3f s); %zu events, wall %.3f s\n"
@@ -279,14 +313,12 @@ int main(int argc, char** argv) try {
         s.nd ? 1e3 * s.td / static_cast<double>(s.nd) : 0.0, s.nd,
         s.nr ? 1e3 * s.tr / static_cast<double>(s.nr) : 0.0,
         s.ng ? 1e3 * s.tg / static_cast<double>(s.ng) : 0.0, s.td * per, s.tr * per, s.tg * per,
-        leaves, edges, c1.pairs - c0.pairs, c1.lp_calls - c0.lp_calls, c1.doors - c0.doors,
-        c1.from_roots - c0.from_roots,
-        static_cast<double>(c1.pairs - c0.pairs) / static_cast<double>(s.events),
-        static_cast<double>(c1.lp_calls - c0.lp_calls) / static_cast<double>(s.events),
-        static_cast<double>(c1.doors - c0.doors) / static_cast<double>(s.events),
-        static_cast<double>(c1.from_roots - c0.from_roots) / static_cast<double>(s.events),
-        c1.warm_tried - c0.warm_tried, c1.warm_hits - c0.warm_hits,
-        c1.warm_certified - c0.warm_certified, s.pieces, s.unchanged);
+        leaves, edges, c.pairs, c.lp_calls, c.doors, c.from_roots,
+        static_cast<double>(c.pairs) / static_cast<double>(s.events),
+        static_cast<double>(c.lp_calls) / static_cast<double>(s.events),
+        static_cast<double>(c.doors) / static_cast<double>(s.events),
+        static_cast<double>(c.from_roots) / static_cast<double>(s.events), c.warm_tried,
+        c.warm_hits, c.warm_certified, s.pieces, s.unchanged);
     if (a.fingerprint)
       std::printf("  fingerprint of the graph after every event: 0x%016llx\n",
                   static_cast<unsigned long long>(fingerprint.value()));
