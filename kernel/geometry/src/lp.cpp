@@ -466,26 +466,32 @@ LpResult ActiveSet(int dim, const LpVec& c, std::span<const LpRow> rows, const L
     // Ratio test: the first row met along p (lowest index on ties).
     int enter = -1;
     double step = std::numeric_limits<double>::infinity();
-    // Row i, with a·p = ap and (asked only if ap > 0) a·x = ax().
+    // Row i, with a·p = ap and (asked only if ap > 0) a·x = ax(). True when the step becomes
+    // zero: every alpha is >= 0 (or -0), so no later row can be met first and the test ends.
     auto meet = [&](int i, double ap, auto ax) {
-      if (ap <= 1e-12) return;
+      if (ap <= 1e-12) return false;
       const double alpha = std::max(all[i].b - ax(), 0.0) / ap;
-      if (!(alpha < step)) return;
+      if (!(alpha < step)) return false;
       // Rows of W are not met; asked only of a row that would be the first met (few are).
       for (int u = 0; u < k; ++u)
-        if (work[u] == i) return;
+        if (work[u] == i) return false;
       step = alpha;
       enter = i;
+      return alpha == 0.0;
     };
-    for (int i = 0; i < m; ++i) meet(i, all[i].a.dot(p), [&] { return all[i].a.dot(x); });
+    bool blocked = false;  // A zero step: a degenerate vertex (~a quarter of the tests).
+    for (int i = 0; i < m; ++i)
+      if (meet(i, all[i].a.dot(p), [&] { return all[i].a.dot(x); })) {
+        blocked = true;
+        break;
+      }
     // The box rows in their order, a·p = +-p_j and a·x = +-x_j exactly (as in `feasible`; x
     // stays finite: a finite start, finite steps). A p that is not finite has every a·p NaN or
     // zero, so it meets no box row, as the dot products gave.
     if (std::isfinite(pn))
-      for (int j = 0; j < dim; ++j) {
-        meet(m + 2 * j, p[j], [&] { return x[j]; });
-        meet(m + 2 * j + 1, -p[j], [&] { return -x[j]; });
-      }
+      for (int j = 0; j < dim && !blocked; ++j)
+        blocked = meet(m + 2 * j, p[j], [&] { return x[j]; }) ||
+                  meet(m + 2 * j + 1, -p[j], [&] { return -x[j]; });
     if (enter < 0) break;  // Cannot happen: the box rows bound every direction.
     x += step * p;
     moved = true;
