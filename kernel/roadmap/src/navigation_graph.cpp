@@ -82,22 +82,12 @@ void NavigationGraph::RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edg
   --vertices_;
 }
 
-void NavigationGraph::AddEdge(NodeId a, const GraphEdge& e) {
-  const auto ia = static_cast<std::size_t>(a);
-  const auto ib = static_cast<std::size_t>(e.other);
-  auto& from = adj_[ia];
-  auto& to = adj_[ib];
-  // Each entry's twin is where the other list's new entry will sit: its size before the push.
-  const auto at_from = static_cast<std::uint32_t>(from.size());
-  const auto at_to = static_cast<std::uint32_t>(to.size());
-  // One copy serves both lists (e may be an entry of from, which the first push can move).
-  const GraphEdge edge = e;
-  from.push_back(edge);
-  from.back().twin = at_to;
-  to.push_back(edge);
-  to.back().other = a;
-  to.back().twin = at_from;
-  ++edges_;
+void NavigationGraph::AddEdgeGrowing(NodeId a, const GraphEdge& e) {
+  const GraphEdge edge = e;  // e may be an entry of a list that moves.
+  for (auto* list : {&adj_[static_cast<std::size_t>(a)], &adj_[static_cast<std::size_t>(e.other)]})
+    if (list->size() == list->capacity())
+      list->reserve(list->size() + std::max<std::size_t>(list->size(), 1));
+  AddEdge(a, edge);
 }
 
 std::vector<NodeId> NavigationGraph::Vertices() const {

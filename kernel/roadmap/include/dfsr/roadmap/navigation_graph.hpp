@@ -36,8 +36,27 @@ class NavigationGraph {
   /// neighbour). Each neighbour's list loses its entry for id by moving its last entry into that
   /// place (callers see that order). Costs the degree (no list is built that nobody asked for).
   void RemoveVertex(NodeId id, std::vector<GraphEdge>* former_edges = nullptr);
-  /// Adds the edge a-b (both directions) from edge = DoorBuilder::Compute(a, b).
-  void AddEdge(NodeId a, const GraphEdge& edge_from_a);
+  /// Adds the edge a-b (both directions) from edge = DoorBuilder::Compute(a, b). Inlined for
+  /// the usual case, both lists with room (~200 k calls in cluster_paper's 84 updates); GCC
+  /// left it a call without the attribute, and the call's prologue was most of the saving.
+  [[gnu::always_inline]] void AddEdge(NodeId a, const GraphEdge& edge_from_a) {
+    auto& from = adj_[static_cast<std::size_t>(a)];
+    auto& to = adj_[static_cast<std::size_t>(edge_from_a.other)];
+    if (from.size() == from.capacity() || to.size() == to.capacity()) {
+      AddEdgeGrowing(a, edge_from_a);
+      return;
+    }
+    // Each entry's twin is where the other list's new entry sits: its size before the push.
+    // No push reallocates, so edge_from_a stays valid even if it is an entry of a list.
+    const auto at_from = static_cast<std::uint32_t>(from.size());
+    const auto at_to = static_cast<std::uint32_t>(to.size());
+    from.push_back(edge_from_a);
+    from.back().twin = at_to;
+    to.push_back(edge_from_a);
+    to.back().other = a;
+    to.back().twin = at_from;
+    ++edges_;
+  }
 
   bool HasVertex(NodeId id) const {
     return static_cast<std::size_t>(id) < present_.size() && present_[static_cast<std::size_t>(id)];
@@ -64,6 +83,8 @@ class NavigationGraph {
 
  private:
   void Grow(NodeId id);
+  /// AddEdge when a list is full: grows it as push_back would, then adds the edge.
+  void AddEdgeGrowing(NodeId a, const GraphEdge& edge_from_a);
   std::vector<std::vector<GraphEdge>> adj_;  ///< adj_[a][k].twin: see GraphEdge::twin.
   std::vector<Vec3> room_;
   std::vector<std::uint8_t> present_;
