@@ -453,6 +453,48 @@ ConfigSpec ReadSeamSpecs(const Parser& p, const Json& obj, const std::string& pa
   return c;
 }
 
+/// The run parameters of a cell (every one filled in) into its fields.
+void SetRunParameters(const Json& params, MatrixCell& c) {
+  datasets::ScenarioOptions& o = c.scenario_options;
+  o.scale = params["scale"].get<double>();
+  o.obstacles = params["obstacles"].get<int>();
+  o.ticks = params["ticks"].get<int>();
+  o.robot_radius = params["robot_radius"].get<double>();
+  o.obstacle_speed = params["obstacle_speed"].get<double>();
+  c.coverage = params["coverage"].get<double>();
+  c.batch_ticks = params["batch_ticks"].get<int>() != 0;
+  c.cpu_clock = params["cpu_clock"].get<int>() != 0;
+  c.prefault_mib = params["prefault_mib"].get<int>();
+}
+
+/// Each cell's place in the "rounds" order: its scenario, its seed's position and its
+/// configuration's sweep point (the position in the "configs" order).
+using RoundKey = std::array<std::size_t, 3>;
+
+/// The cells in rounds: round r runs every configuration with the r-th seed, forward when r is
+/// even and backward when odd. A host that drifts during the run (a shared machine) then shifts
+/// every row alike instead of the rows that ran in a slow minute, and a steady drift cancels
+/// over two rounds. Indexes are renumbered.
+std::vector<MatrixCell> InRounds(std::vector<MatrixCell> cells, const std::vector<RoundKey>& keys) {
+  std::vector<std::size_t> at(cells.size());
+  for (std::size_t i = 0; i < at.size(); ++i) at[i] = i;
+  const auto place = [&](std::size_t i) {
+    const auto& [scenario, round, position] = keys[i];
+    const long long signed_position =
+        round % 2 == 0 ? static_cast<long long>(position) : -static_cast<long long>(position);
+    return std::tuple{scenario, round, signed_position};
+  };
+  std::sort(at.begin(), at.end(),
+            [&](std::size_t a, std::size_t b) { return place(a) < place(b); });
+  std::vector<MatrixCell> out;
+  out.reserve(cells.size());
+  for (const std::size_t i : at) {
+    out.push_back(std::move(cells[i]));
+    out.back().index = out.size() - 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 datasets::Scenario MatrixCell::MakeScenario() const {
@@ -594,9 +636,7 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
 
   m.json = j.dump();
   std::set<std::string> keys;
-  // Each cell's place in the "rounds" order: (scenario, seed's position, run's position in the
-  // round); filled beside m.cells.
-  std::vector<std::array<std::size_t, 3>> round_keys;
+  std::vector<RoundKey> round_keys;  // Beside m.cells: each one's place in the "rounds" order.
   std::size_t combo = 0;  // A configuration's sweep point: its position in the configs order.
   for (std::size_t si = 0; si < scenarios.size(); ++si) {
     const ScenarioEntry& entry = scenarios[si];
@@ -630,16 +670,8 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
             else
               params[q.key] = x;
           }
+          SetRunParameters(params, c);
           datasets::ScenarioOptions& o = c.scenario_options;
-          o.scale = params["scale"].get<double>();
-          o.obstacles = params["obstacles"].get<int>();
-          o.ticks = params["ticks"].get<int>();
-          o.robot_radius = params["robot_radius"].get<double>();
-          o.obstacle_speed = params["obstacle_speed"].get<double>();
-          c.coverage = params["coverage"].get<double>();
-          c.batch_ticks = params["batch_ticks"].get<int>() != 0;
-          c.cpu_clock = params["cpu_clock"].get<int>() != 0;
-          c.prefault_mib = params["prefault_mib"].get<int>();
           // Only when on: cells that do not use them keep their keys (and stored results).
           if (!c.batch_ticks) params.erase("batch_ticks");
           if (!c.cpu_clock) params.erase("cpu_clock");
@@ -687,28 +719,7 @@ Matrix ParseMatrix(const std::string& text, const std::string& origin) {
       }
     }
   }
-  if (order == "rounds") {
-    // Round r runs every configuration with the r-th seed, forward when r is even and backward
-    // when odd: a host that drifts during the run (a shared machine) then shifts every row alike
-    // instead of the rows that ran in a slow minute, and a steady drift cancels over two rounds.
-    std::vector<std::size_t> at(m.cells.size());
-    for (std::size_t i = 0; i < at.size(); ++i) at[i] = i;
-    const auto place = [&](std::size_t i) {
-      const auto& [si, round, position] = round_keys[i];
-      const long long signed_position =
-          round % 2 == 0 ? static_cast<long long>(position) : -static_cast<long long>(position);
-      return std::tuple{si, round, signed_position};
-    };
-    std::sort(at.begin(), at.end(),
-              [&](std::size_t a, std::size_t b) { return place(a) < place(b); });
-    std::vector<MatrixCell> cells;
-    cells.reserve(m.cells.size());
-    for (const std::size_t i : at) {
-      cells.push_back(std::move(m.cells[i]));
-      cells.back().index = cells.size() - 1;
-    }
-    m.cells = std::move(cells);
-  }
+  if (order == "rounds") m.cells = InRounds(std::move(m.cells), round_keys);
   return m;
 }
 
