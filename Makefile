@@ -9,7 +9,7 @@ BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 PAPER_ARGS ?=
-# `make ablation`: bench/configs/ablation.json (90 cells) into ABLATION_DB, ABLATION_JOBS cells
+# `make ablation`: bench/configs/ablation.json (152 cells) into ABLATION_DB, ABLATION_JOBS cells
 # at a time, then its report (the table "what each idea buys" over faithful).
 ABLATION_DB   ?= reports/out/ablation/results.db
 ABLATION_JOBS ?= 2
