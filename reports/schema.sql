@@ -52,9 +52,13 @@ CREATE TABLE IF NOT EXISTS runs (
   ticks         INTEGER NOT NULL,
   wall_s        REAL,
   date          TEXT NOT NULL,        -- when the run finished
-  threads       INTEGER               -- worker threads of this run; NULL = experiments.threads
+  threads       INTEGER,              -- worker threads of this run; NULL = experiments.threads
                                       -- (added with the writer: experiments.threads is the
                                       -- first run's, and a matrix may sweep threads)
+  host_probe_version   INTEGER,       -- the host probe around the run's events (session 27,
+  host_probe_before_ms REAL,          -- bench/host_probe.hpp): a fixed workload's time in ms,
+  host_probe_after_ms  REAL           -- in the events' clock, just before and just after them;
+                                      -- NULL if not measured. Versions do not compare.
 );
 
 -- The seams, in their canonical order (variants/seams.hpp): written by dfsr.

@@ -65,6 +65,7 @@ dfsr_gtest(dfsr_unit_tests LABELS unit LIBRARIES dfsr_bench dfsr_cli nlohmann_js
   hull_balls_test.cpp
   centroid_depth_test.cpp
   clip_finish_test.cpp
+  host_probe_test.cpp
   realtime_memory_test.cpp
   redundancy_check_test.cpp
   report_test.cpp

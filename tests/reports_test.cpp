@@ -64,6 +64,7 @@ RunRecord SampleRecord() {
       "0123456789ab-dirty",   "g++ 12.2.0", "-O3 -DNDEBUG (Release)", "Some CPU @ 3 GHz", 8,
       "2024-01-02T03:04:05Z", "node-7"};
   r.wall_s = 123.456;
+  r.host_probe = {1, 7.25, 3.5};
   return r;
 }
 
@@ -107,6 +108,9 @@ void ExpectRecordEq(const RunRecord& a, const RunRecord& b) {
   EXPECT_EQ(a.context.date, b.context.date);
   EXPECT_EQ(a.context.host, b.context.host);
   EXPECT_DOUBLE_EQ(a.wall_s, b.wall_s);
+  EXPECT_EQ(a.host_probe.version, b.host_probe.version);
+  EXPECT_DOUBLE_EQ(a.host_probe.before_ms, b.host_probe.before_ms);
+  EXPECT_DOUBLE_EQ(a.host_probe.after_ms, b.host_probe.after_ms);
 }
 
 /// Success if reading `line` is a dfsr::Error naming `part`.
@@ -180,7 +184,8 @@ TEST(ResultsJson, OneLineWithTheDocumentedKeys) {
       "polytopes edges coverage build_s samples rejected graph_build_s events "
       "decomposition restoration graph_update count total_s mean_ms median_ms p95_ms "
       "max_ms checks checked_events safety_violations graph_mismatches restore_mismatches "
-      "context commit compiler flags cpu threads date host wall_s");
+      "context commit compiler flags cpu threads date host wall_s host_probe version before_ms "
+      "after_ms");
   for (std::string key; keys >> key;) {
     EXPECT_TRUE(Contains(line, "\"" + key + "\":")) << key;
   }
@@ -190,6 +195,8 @@ TEST(ResultsJson, RoundTrip) {
   const RunRecord r = SampleRecord();
   ExpectRecordEq(FromJsonLine(ToJsonLine(r)), r);
   ExpectRecordEq(FromJsonLine(ToJsonLine(RunRecord{})), RunRecord{});
+  // A run without the host probe (version 0, as records before it) writes no key for it.
+  EXPECT_FALSE(Contains(ToJsonLine(RunRecord{}), "host_probe"));
 }
 
 TEST(ResultsJson, NonFiniteBecomesNullAndBack) {
@@ -216,6 +223,11 @@ TEST(ResultsJson, MalformedInputThrowsNamingTheProblem) {
       LineErrorWith(ReplaceOnce(good, "\"checks\":{", "\"checks\":[],\"x\":{"), "'checks'"));
   EXPECT_TRUE(
       LineErrorWith(ReplaceOnce(good, "\"firi(iterations=4)\"", "4"), "'variants.seed_generator'"));
+  EXPECT_TRUE(
+      LineErrorWith(ReplaceOnce(good, "\"version\":1", "\"version\":0"), "'host_probe.version'"));
+  EXPECT_TRUE(LineErrorWith(ReplaceOnce(good, "\"before_ms\":7.25", "\"before_ms\":\"fast\""),
+                            "'host_probe.before_ms'"));
+  EXPECT_TRUE(LineErrorWith(ReplaceOnce(good, ",\"after_ms\":3.5", ""), "'host_probe.after_ms'"));
   // A number too large for a double (found by the results_json fuzzer: it escaped as
   // nlohmann's out_of_range and terminated the reader).
   EXPECT_TRUE(LineErrorWith(ReplaceOnce(good, "\"wall_s\":123.456", "\"wall_s\":0.1e3086587"),
@@ -306,6 +318,10 @@ TEST(PaperTable, MarkdownHasRowsPaperFiguresChecksAndContext) {
   EXPECT_TRUE(Contains(md, "Some CPU @ 3 GHz"));
   EXPECT_TRUE(Contains(md, "8 threads"));
   EXPECT_TRUE(Contains(md, "2024-01-02T03:04:05Z"));
+  EXPECT_TRUE(Contains(md, "host probe v1 7.25 / 3.50 ms before / after the events"));
+  RunRecord unprobed = SampleRecord();
+  unprobed.host_probe = {};
+  EXPECT_FALSE(Contains(PaperMarkdown({unprobed}), "host probe"));
 }
 
 TEST(PaperTable, NoPaperFigureMeansDash) {

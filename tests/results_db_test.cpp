@@ -67,6 +67,7 @@ StoredRun Sample(int i, const std::string& experiment = "matrix_a") {
   r.checks = {5, 0, 1, 0};
   r.context = {"abc123", "g++ 12", "-O3 (Release)", "Some CPU", 2, "2026-12-13T06:00:00Z", "host1"};
   r.wall_s = 3.5 + i;
+  if (i % 2 == 1) r.host_probe = {1, 7.0 + i, 3.25 + i};  // The even ones without the probe.
   StoredRun s;
   s.experiment = experiment;
   s.matrix = R"({"name":"a"})";
@@ -250,6 +251,50 @@ TEST_F(ResultsDbTest, ClearErrorsForFilesThatAreNotResultsDatabases) {
     fs::permissions(Path("ro.db"), fs::perms::owner_read);
     EXPECT_TRUE(ThrowsErrorWith([&] { ResultsDb db(Path("ro.db")); }, "read-only"));
   }
+}
+
+TEST_F(ResultsDbTest, ReadsTheHostProbeAndItsAbsence) {
+  const std::string path = Path("probe.db");
+  {
+    ResultsDb db(path);
+    db.Insert(Sample(0));
+    db.Insert(Sample(1));
+  }
+  {
+    ResultsDbOptions ro;
+    ro.read_only = true;
+    const std::vector<StoredRun> runs = ResultsDb(path, ro).ReadRuns();
+    ASSERT_EQ(runs.size(), 2U);
+    EXPECT_EQ(runs[0].record.host_probe.version, 0);
+    EXPECT_EQ(runs[1].record.host_probe.version, 1);
+    EXPECT_EQ(runs[1].record.host_probe.before_ms, 8.0);
+    EXPECT_EQ(runs[1].record.host_probe.after_ms, 4.25);
+  }
+  // A database from before the probe (no columns), read-only: read as not measured; opened
+  // for writing: the columns are added and a probed run lands.
+  // (The runs table as it was, rebuilt: SQLite's DROP COLUMN trips over the schema's comments;
+  // dfsr makes the view again when it opens the database for writing.)
+  Sql(path,
+      "DROP VIEW runs_with_variants; "
+      "CREATE TABLE runs_before (id INTEGER PRIMARY KEY, experiment_id INTEGER NOT NULL, "
+      "cell_key TEXT NOT NULL UNIQUE, cell_index INTEGER NOT NULL, cell TEXT NOT NULL, "
+      "scenario TEXT NOT NULL, config TEXT NOT NULL, seed INTEGER NOT NULL, map_description "
+      "TEXT NOT NULL, dynamic_obstacles INTEGER NOT NULL, ticks INTEGER NOT NULL, wall_s REAL, "
+      "date TEXT NOT NULL, threads INTEGER);"
+      "INSERT INTO runs_before SELECT id, experiment_id, cell_key, cell_index, cell, scenario, "
+      "config, seed, map_description, dynamic_obstacles, ticks, wall_s, date, threads FROM runs;"
+      "DROP TABLE runs; ALTER TABLE runs_before RENAME TO runs;");
+  {
+    ResultsDbOptions ro;
+    ro.read_only = true;
+    const std::vector<StoredRun> runs = ResultsDb(path, ro).ReadRuns();
+    ASSERT_EQ(runs.size(), 2U);
+    EXPECT_EQ(runs[1].record.host_probe.version, 0);
+  }
+  ResultsDb(path).Insert(Sample(3));
+  ResultsDbOptions ro;
+  ro.read_only = true;
+  ExpectSameRun(ResultsDb(path, ro).ReadCell(Sample(3).cell_key), Sample(3));
 }
 
 /// A database in schema version 1 (tests/fixtures/results_db_schema_v1.sql): two runs with the

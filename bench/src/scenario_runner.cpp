@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "dfsr/bench/host_probe.hpp"
 #include "dfsr/bench/named_configs.hpp"
 #include "dfsr/bench/realtime_memory.hpp"
 #include "dfsr/bench/switches.hpp"
@@ -319,6 +320,9 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
 
   std::vector<int> ids;
   for (std::size_t o = 0; o < sc.obstacles.size(); ++o) ids.push_back(roadmap.AddObstacle());
+  // The host's speed just before the events, in the events' clock (its memory is freed before
+  // the real-time memory is set up).
+  const HostProbe probe_before = RunHostProbe(&TimedRegionNow, cfg.cpu_clock);
   // The last thing before the timed events: everything built is mapped by now. Its settings
   // last until this run returns (a later run of the process gets glibc's defaults back).
   const RealtimeMemory memory =
@@ -371,6 +375,9 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
       step();
     }
   }
+  const HostProbe probe_after = RunHostProbe(&TimedRegionNow, cfg.cpu_clock);
+  rec.host_probe = {kHostProbeVersion, probe_before.ms, probe_after.ms};
+  say(sc.name + ": " + DescribeHostProbes(probe_before.ms, probe_after.ms));
   if (cfg.check_every > 0) {
     if (!IsRestoredTo(roadmap, initial)) ++rec.checks.restore_mismatches;
     ++rec.checks.checked_events;

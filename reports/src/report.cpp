@@ -1,9 +1,11 @@
 #include "dfsr/reports/report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -14,6 +16,7 @@
 #include "dfsr/geometry/types.hpp"
 #include "dfsr/reports/navigation_pictures.hpp"
 #include "dfsr/reports/navigation_report.hpp"
+#include "dfsr/reports/quantile.hpp"
 #include "dfsr/reports/report_plots.hpp"
 #include "dfsr/reports/results_db.hpp"
 #include "dfsr/reports/table.hpp"
@@ -31,17 +34,33 @@ void WriteFile(const fs::path& path, const std::string& text) {
   WriteFileAtomically(path.string(), text);
 }
 
-/// The distinct build and machine contexts of the runs, one line each.
+/// The distinct build and machine contexts of the runs, one line each, with the range of the
+/// host probe's times in that context's runs (before and after the events, per version): how
+/// much the host's speed moved while they ran.
 std::vector<std::string> ContextLines(const std::vector<RunRecord>& runs) {
-  std::set<std::tuple<std::string, std::string, std::string, std::string, std::string>> seen;
+  using Context = std::tuple<std::string, std::string, std::string, std::string, std::string>;
+  std::map<Context, std::map<int, std::vector<double>>> seen;  // Context -> version -> ms.
   for (const RunRecord& r : runs) {
     const RunContext& c = r.context;
-    seen.emplace(c.commit, c.compiler, c.flags, c.cpu, c.host);
+    auto& probes = seen[{c.commit, c.compiler, c.flags, c.cpu, c.host}];
+    if (r.host_probe.version > 0)
+      for (double ms : {r.host_probe.before_ms, r.host_probe.after_ms})
+        if (std::isfinite(ms)) probes[r.host_probe.version].push_back(ms);
   }
   std::vector<std::string> lines;
-  for (const auto& [commit, compiler, flags, cpu, host] : seen) {
-    lines.push_back("commit `" + commit + "`, " + compiler + ", flags `" + flags + "`, CPU " + cpu +
-                    ", host " + host);
+  for (auto& [context, probes] : seen) {
+    const auto& [commit, compiler, flags, cpu, host] = context;
+    std::ostringstream line;
+    line << "commit `" << commit << "`, " << compiler << ", flags `" << flags << "`, CPU " << cpu
+         << ", host " << host;
+    for (auto& [version, ms] : probes) {
+      if (ms.empty()) continue;
+      std::sort(ms.begin(), ms.end());
+      line << "; host probe v" << version << " " << FormatNumber("%.2f", ms.front()) << "-"
+           << FormatNumber("%.2f", ms.back()) << " ms, median "
+           << FormatNumber("%.2f", Quantile(ms, 0.5)) << " (" << ms.size() << " probes)";
+    }
+    lines.push_back(line.str());
   }
   return lines;
 }

@@ -371,6 +371,13 @@ ResultsDb::ResultsDb(const std::string& path, const ResultsDbOptions& options)
       // Columns added since (session 19): NULL in the rows written before.
       if (!HasColumn(db_, path_, "navigation_collisions", "unavoidable_from_s"))
         Exec(db_, path_, "ALTER TABLE navigation_collisions ADD COLUMN unavoidable_from_s REAL");
+      // Session 27: the host probe.
+      for (const char* column : {"host_probe_version INTEGER", "host_probe_before_ms REAL",
+                                 "host_probe_after_ms REAL"}) {
+        const std::string name(column, std::strchr(column, ' '));
+        if (!HasColumn(db_, path_, "runs", name.c_str()))
+          Exec(db_, path_, ("ALTER TABLE runs ADD COLUMN " + std::string(column)).c_str());
+      }
       EnsureSeams(db_, path_);
       t.Commit();
     }
@@ -710,13 +717,19 @@ void ResultsDb::InsertRows(const StoredRun& run, bool replace) {
   {
     Stmt ins(db_, path_,
              "INSERT INTO runs (experiment_id, cell_key, cell_index, cell, scenario, config, "
-             "seed, map_description, dynamic_obstacles, ticks, wall_s, date, threads) "
-             "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+             "seed, map_description, dynamic_obstacles, ticks, wall_s, date, threads, "
+             "host_probe_version, host_probe_before_ms, host_probe_after_ms) "
+             "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     ins.Bind(1, experiment_id).Bind(2, run.cell_key).Bind(3, run.cell_index).Bind(4, run.cell);
     ins.Bind(5, r.scenario).Bind(6, r.config).Bind(7, static_cast<long long>(r.seed));
     ins.Bind(8, r.map_description);
     ins.BindCount(9, r.dynamic_obstacles).BindCount(10, r.ticks).BindReal(11, r.wall_s);
-    ins.Bind(12, c.date).Bind(13, static_cast<long long>(c.threads)).Run();
+    ins.Bind(12, c.date).Bind(13, static_cast<long long>(c.threads));
+    if (r.host_probe.version > 0) {  // Else the three stay NULL: not measured.
+      ins.Bind(14, static_cast<long long>(r.host_probe.version));
+      ins.BindReal(15, r.host_probe.before_ms).BindReal(16, r.host_probe.after_ms);
+    }
+    ins.Run();
   }
   const long long run_id = sqlite3_last_insert_rowid(db_);
 
@@ -775,11 +788,14 @@ void ResultsDb::InsertRows(const StoredRun& run, bool replace) {
 
 namespace {
 
-constexpr const char* kRunSelect =
-    "SELECT r.id, e.name, e.matrix, r.cell_key, r.cell_index, r.cell, r.scenario, r.config, "
-    "r.seed, r.map_description, r.dynamic_obstacles, r.ticks, r.wall_s, r.date, "
-    "COALESCE(r.threads, e.threads), e.commit_id, e.compiler, e.flags, e.cpu, e.host "
-    "FROM runs r JOIN experiments e ON e.id = r.experiment_id ";
+// The runs with their experiment's context; `probe` reads the host probe's three columns (a
+// read-only database from before session 27 has none: "0, NULL, NULL").
+std::string RunSelect(const std::string& probe) {
+  return "SELECT r.id, e.name, e.matrix, r.cell_key, r.cell_index, r.cell, r.scenario, r.config, "
+         "r.seed, r.map_description, r.dynamic_obstacles, r.ticks, r.wall_s, r.date, "
+         "COALESCE(r.threads, e.threads), e.commit_id, e.compiler, e.flags, e.cpu, e.host, " +
+         probe + " FROM runs r JOIN experiments e ON e.id = r.experiment_id ";
+}
 
 }  // namespace
 
@@ -796,7 +812,11 @@ std::vector<StoredRun> ResultsDb::ReadRunsWhere(const std::string& cell_key) con
   std::vector<StoredRun> out;
   std::map<long long, std::size_t> by_id;
   {
-    auto q = query(std::string(kRunSelect) + runs_filter + "ORDER BY r.id");
+    const std::string probe =
+        HasColumn(db_, path_, "runs", "host_probe_version")
+            ? "COALESCE(r.host_probe_version, 0), r.host_probe_before_ms, r.host_probe_after_ms"
+            : "0, NULL, NULL";
+    auto q = query(RunSelect(probe) + runs_filter + "ORDER BY r.id");
     Stmt& s = *q;
     while (s.Step()) {
       StoredRun run;
@@ -820,6 +840,11 @@ std::vector<StoredRun> ResultsDb::ReadRunsWhere(const std::string& cell_key) con
       r.context.flags = s.Text(17);
       r.context.cpu = s.Text(18);
       r.context.host = s.Text(19);
+      r.host_probe.version = static_cast<int>(s.Int(20));
+      if (r.host_probe.version > 0) {
+        r.host_probe.before_ms = s.Real(21);
+        r.host_probe.after_ms = s.Real(22);
+      }
       by_id[s.Int(0)] = out.size();
       out.push_back(std::move(run));
     }

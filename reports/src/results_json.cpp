@@ -201,6 +201,10 @@ std::string ToJsonLine(const RunRecord& r) {
   Json counters = Json::object();
   for (const auto& [k, v] : r.counters) counters[k] = v;
   out["counters"] = counters;
+  if (r.host_probe.version > 0)
+    out["host_probe"] = {{"version", r.host_probe.version},
+                         {"before_ms", Number(r.host_probe.before_ms)},
+                         {"after_ms", Number(r.host_probe.after_ms)}};
   // Replace invalid UTF-8 (a CPU or host string from a strange machine) instead of throwing.
   return out.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
@@ -273,6 +277,15 @@ RunRecord FromJsonLine(const std::string& line) {
   r.context.host = context.String("host");
 
   r.wall_s = top.Double("wall_s");
+  if (top.Has("host_probe")) {  // Since session 27.
+    const Reader probe = top.Object("host_probe");
+    const std::uint64_t version = probe.Unsigned("version");
+    if (version < 1 || version > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+      throw Error("results JSON: key 'host_probe.version' must be a positive integer");
+    r.host_probe.version = static_cast<int>(version);
+    r.host_probe.before_ms = probe.Double("before_ms");
+    r.host_probe.after_ms = probe.Double("after_ms");
+  }
   return r;
 }
 

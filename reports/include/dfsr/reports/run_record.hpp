@@ -78,6 +78,14 @@ struct CoveragePoint {
   double coverage = 0.0;
 };
 
+/// The host probe's times around a run's events (bench/host_probe.hpp): how fast the host ran
+/// a fixed workload then, in the events' clock. version 0: not measured (older records).
+struct HostProbeTimes {
+  int version = 0;
+  double before_ms = 0.0;
+  double after_ms = 0.0;
+};
+
 struct RunRecord {
   std::string scenario;
   std::string config = "default";
@@ -101,6 +109,7 @@ struct RunRecord {
   std::map<std::string, std::string> parameters;
   Checks checks;
   RunContext context;
+  HostProbeTimes host_probe;
   double wall_s = 0.0;  ///< Whole run including checks (s).
 };
 
