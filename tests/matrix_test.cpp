@@ -557,6 +557,33 @@ TEST(MatrixStats, GroupsStoredSeedsAndWarnsOnHighCv) {
   EXPECT_EQ(StatisticsText({g[0]}).find("warning"), std::string::npos);
 }
 
+TEST(MatrixStats, KnownMissesAreAFindingNotAFailure) {
+  const Matrix m = ParseMatrix(
+      R"({"name":"s","scenarios":["cluster"],"seeds":[1,2],"variants":{"stabbing":["brute","rtree","segment_tree"]}})");
+  ASSERT_EQ(m.cells.size(), 6U);
+  std::vector<reports::StoredRun> stored;
+  for (const MatrixCell& c : m.cells) {
+    reports::StoredRun s;
+    s.cell_key = c.key;
+    s.record.checks.checked_events = 5;
+    stored.push_back(s);
+  }
+  // rtree: one known miss in each seed (an inexact query's, checked); segment_tree: a
+  // violation no known miss explains in its second seed.
+  for (std::size_t i : {2U, 3U}) stored[i].record.checks = {5, 1, 0, 0, 1};
+  stored[5].record.checks = {5, 2, 0, 0, 1};
+  const std::vector<GroupStats> g = MatrixStatistics(m, stored);
+  ASSERT_EQ(g.size(), 3U);
+  EXPECT_EQ(g[0].ChecksText(), "ok");
+  EXPECT_EQ(g[1].ChecksText(), "ok, 2 known misses");
+  EXPECT_EQ(g[2].ChecksText(), "FAILED");
+  stored[3].record.checks = {5, 0, 0, 0, 0};
+  EXPECT_EQ(MatrixStatistics(m, stored)[1].ChecksText(), "ok, 1 known miss");
+  const std::string text = StatisticsText(g);
+  EXPECT_NE(text.find("ok, 2 known misses"), std::string::npos) << text;
+  EXPECT_NE(text.find("FAILED"), std::string::npos) << text;
+}
+
 TEST(MatrixStats, WarnsAboutFrequencyScalingGovernors) {
   const fs::path dir = fs::temp_directory_path() / ("dfsr_sysfs_" + std::to_string(::getpid()));
   fs::remove_all(dir);

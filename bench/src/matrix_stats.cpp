@@ -105,6 +105,8 @@ std::vector<GroupStats> MatrixStatistics(const Matrix& matrix,
       if (r.tick.count > 0) tt.push_back(r.tick.mean_ms);
       tb.push_back(r.roadmap.build_s);
       st.checks_ok = st.checks_ok && r.checks.ok();
+      st.checks_passed = st.checks_passed && r.checks.passed();
+      st.known_misses += r.checks.known_misses;
     }
     if (st.seeds == 0) continue;
     st.decomposition_ms = SeedSummary::Of(td);
@@ -117,6 +119,12 @@ std::vector<GroupStats> MatrixStatistics(const Matrix& matrix,
   return out;
 }
 
+std::string GroupStats::ChecksText() const {
+  if (!checks_passed) return "FAILED";
+  if (checks_ok) return "ok";
+  return "ok, " + std::to_string(known_misses) + " known miss" + (known_misses == 1 ? "" : "es");
+}
+
 std::string StatisticsText(const std::vector<GroupStats>& groups) {
   const std::vector<std::string> head = {"scenario", "config", "parameters", "seeds",   "t_d ms",
                                          "t_r ms",   "t_g ms", "tick ms",    "build s", "checks"};
@@ -126,7 +134,7 @@ std::string StatisticsText(const std::vector<GroupStats>& groups) {
                     std::to_string(g.seeds) + "/" + std::to_string(g.expected),
                     Cell(g.decomposition_ms, 3), Cell(g.restoration_ms, 3),
                     Cell(g.graph_update_ms, 3), Cell(g.tick_ms, 3), Cell(g.build_s, 2),
-                    g.checks_ok ? "ok" : "FAILED"});
+                    g.ChecksText()});
   }
   std::vector<std::size_t> width(head.size());
   for (std::size_t i = 0; i < head.size(); ++i) {
