@@ -29,8 +29,6 @@ TEST(HostProbe, TimesTheWorkInTheGivenClock) {
     EXPECT_GT(p.ms, 0.0) << cpu;
     EXPECT_LT(p.ms, 10000.0) << cpu;  // Milliseconds, not seconds or microseconds.
   }
-  EXPECT_EQ(DescribeHostProbes(7.254, 3.5),
-            "host probe 7.25 / 3.50 ms (before / after the events)");
 }
 
 }  // namespace

@@ -319,6 +319,8 @@ TEST(PaperTable, MarkdownHasRowsPaperFiguresChecksAndContext) {
   EXPECT_TRUE(Contains(md, "8 threads"));
   EXPECT_TRUE(Contains(md, "2024-01-02T03:04:05Z"));
   EXPECT_TRUE(Contains(md, "host probe v1 7.25 / 3.50 ms before / after the events"));
+  EXPECT_EQ((HostProbeTimes{2, 7.254, 13.0}).Describe(),
+            "host probe v2 7.25 / 13.00 ms before / after the events");
   RunRecord unprobed = SampleRecord();
   unprobed.host_probe = {};
   EXPECT_FALSE(Contains(PaperMarkdown({unprobed}), "host probe"));

@@ -2,18 +2,17 @@
 
 #include <bit>
 #include <cstddef>
-#include <cstdio>
 #include <utility>
 #include <vector>
 
 namespace dfsr::bench {
 namespace {
 
-// Sizes of version 1. The rows and the chain together are ~4.5 MiB: larger than a core's L2,
+// Sizes of version 1. The rows and the chain together are ~4 MiB: larger than a core's L2,
 // as an event's pieces and lists are, smaller than a shared L3.
-constexpr std::size_t kRowsPer = 40;  // Rows of a probe "polytope".
-constexpr std::size_t kPolytopes = 2400;
-constexpr std::size_t kPoints = 64;                   // 96 000 rows of 32 bytes: 3 MiB.
+constexpr std::size_t kRowsPer = 40;      // Rows of a probe "polytope".
+constexpr std::size_t kPolytopes = 2400;  // 96 000 rows of 32 bytes: 3 MiB.
+constexpr std::size_t kPoints = 64;
 constexpr std::size_t kChain = std::size_t{1} << 18;  // 1 MiB of links.
 constexpr int kRowScans = 40000;
 constexpr int kSolves = 40000;
@@ -124,13 +123,6 @@ HostProbe RunHostProbe(double (*now)(bool cpu), bool cpu) {
   p.checksum = Work(data);
   p.ms = (now(cpu) - t0) * 1e3;
   return p;
-}
-
-std::string DescribeHostProbes(double before_ms, double after_ms) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "host probe %.2f / %.2f ms (before / after the events)", before_ms,
-                after_ms);
-  return buf;
 }
 
 }  // namespace dfsr::bench

@@ -104,7 +104,6 @@ std::vector<GroupStats> MatrixStatistics(const Matrix& matrix,
       if (r.graph_update.count > 0) tg.push_back(r.graph_update.mean_ms);
       if (r.tick.count > 0) tt.push_back(r.tick.mean_ms);
       tb.push_back(r.roadmap.build_s);
-      st.checks_ok = st.checks_ok && r.checks.ok();
       st.checks_passed = st.checks_passed && r.checks.passed();
       st.known_misses += r.checks.known_misses;
     }
@@ -121,7 +120,7 @@ std::vector<GroupStats> MatrixStatistics(const Matrix& matrix,
 
 std::string GroupStats::ChecksText() const {
   if (!checks_passed) return "FAILED";
-  if (checks_ok) return "ok";
+  if (known_misses == 0) return "ok";  // Passed with no known miss: every check zero.
   return "ok, " + std::to_string(known_misses) + " known miss" + (known_misses == 1 ? "" : "es");
 }
 

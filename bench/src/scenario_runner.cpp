@@ -377,7 +377,7 @@ reports::RunRecord RunScenario(const datasets::Scenario& sc, const RunConfig& cf
   }
   const HostProbe probe_after = RunHostProbe(&TimedRegionNow, cfg.cpu_clock);
   rec.host_probe = {kHostProbeVersion, probe_before.ms, probe_after.ms};
-  say(sc.name + ": " + DescribeHostProbes(probe_before.ms, probe_after.ms));
+  say(sc.name + ": " + rec.host_probe.Describe());
   if (cfg.check_every > 0) {
     if (!IsRestoredTo(roadmap, initial)) ++rec.checks.restore_mismatches;
     ++rec.checks.checked_events;

@@ -82,9 +82,7 @@ std::string Section(const RunRecord& r, Style style) {
                   ? ", real-time memory not applied (not glibc's allocator)"
                   : ", real-time memory: " + it->second + " MiB pre-faulted";
   if (r.host_probe.version > 0)  // How fast the host was around the events (host_probe.hpp).
-    footer += ", host probe v" + std::to_string(r.host_probe.version) + " " +
-              FormatNumber("%.2f", r.host_probe.before_ms) + " / " +
-              FormatNumber("%.2f", r.host_probe.after_ms) + " ms before / after the events";
+    footer += ", " + r.host_probe.Describe();
   out << (style == Style::kMarkdown ? "_" + footer + "_" : footer) << '\n';
   return out.str();
 }

@@ -372,12 +372,12 @@ ResultsDb::ResultsDb(const std::string& path, const ResultsDbOptions& options)
       if (!HasColumn(db_, path_, "navigation_collisions", "unavoidable_from_s"))
         Exec(db_, path_, "ALTER TABLE navigation_collisions ADD COLUMN unavoidable_from_s REAL");
       // Session 27: the host probe.
-      for (const char* column : {"host_probe_version INTEGER", "host_probe_before_ms REAL",
-                                 "host_probe_after_ms REAL"}) {
-        const std::string name(column, std::strchr(column, ' '));
-        if (!HasColumn(db_, path_, "runs", name.c_str()))
-          Exec(db_, path_, ("ALTER TABLE runs ADD COLUMN " + std::string(column)).c_str());
-      }
+      for (const auto& [name, type] :
+           {std::pair{"host_probe_version", "INTEGER"}, std::pair{"host_probe_before_ms", "REAL"},
+            std::pair{"host_probe_after_ms", "REAL"}})
+        if (!HasColumn(db_, path_, "runs", name))
+          Exec(db_, path_,
+               (std::string("ALTER TABLE runs ADD COLUMN ") + name + " " + type).c_str());
       EnsureSeams(db_, path_);
       t.Commit();
     }

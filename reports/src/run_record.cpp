@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <string>
 
@@ -9,6 +10,14 @@
 #include "dfsr/reports/quantile.hpp"
 
 namespace dfsr::reports {
+
+std::string HostProbeTimes::Describe() const {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "host probe v%d %.2f / %.2f ms before / after the events", version,
+                before_ms, after_ms);
+  return buf;
+}
+
 EventStats EventStats::FromSeconds(std::vector<double> seconds) {
   EventStats s;
   if (seconds.empty()) return s;

@@ -1,7 +1,7 @@
 // The host probe: a fixed workload, timed before and after a run's events, so that runs made
 // on different hosts, or on one shared host at different moments, can be read side by side.
 // A shared machine's speed for the same instructions drifts (docs/MEASUREMENTS.md, session 27:
-// 1.5x within minutes on this 2-core VM); a run's record says how fast the host was then.
+// 1.5-2.5x within minutes on this 2-core VM); a run's record says how fast the host was then.
 //
 // The probe shares no code with dfsr's kernel, so no change to the kernel changes it: its
 // time moves with the host only. Its work is the kinds the events do: short dot products
@@ -11,7 +11,6 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
 
 namespace dfsr::bench {
 
@@ -26,10 +25,7 @@ struct HostProbe {
 
 /// Runs the workload once and times it with `now` (seconds; the run's clock: CPU time under
 /// --cpu-clock, else wall time). The data is made before the clock starts and freed after it
-/// stops. 7-14 ms on this 2.6 GHz EPYC VM (the host moves it); allocates ~4 MiB.
+/// stops. ~7-17 ms on this 2.6 GHz EPYC VM, more in its slow spells; allocates ~4 MiB.
 HostProbe RunHostProbe(double (*now)(bool cpu), bool cpu);
-
-/// "host probe 10.4 / 10.9 ms (before / after the events)".
-std::string DescribeHostProbes(double before_ms, double after_ms);
 
 }  // namespace dfsr::bench

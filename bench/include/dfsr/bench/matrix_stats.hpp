@@ -35,8 +35,6 @@ struct GroupStats {
   std::size_t expected = 0;
   /// Per-seed mean times (ms) of the events and whole ticks, and the polyhedronization (s).
   SeedSummary decomposition_ms, restoration_ms, graph_update_ms, tick_ms, build_s;
-  /// Every check zero in every stored seed.
-  bool checks_ok = true;
   /// Nothing but known misses of an inexact query (Checks::passed) in every stored seed: a
   /// finding, not a failure (dfsr bench and dfsr paper exit 0).
   bool checks_passed = true;

@@ -84,6 +84,8 @@ struct HostProbeTimes {
   int version = 0;
   double before_ms = 0.0;
   double after_ms = 0.0;
+  /// "host probe v1 7.25 / 3.50 ms before / after the events" (run.md's footer, the log).
+  std::string Describe() const;
 };
 
 struct RunRecord {
